@@ -1,0 +1,161 @@
+// The `icarus` command: check, params, sim.
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+
+#include "app/output.hpp"
+#include "sim/config/loader.hpp"
+#include "sim/simulate.hpp"
+
+namespace fs = std::filesystem;
+using namespace icarus;
+
+namespace {
+
+constexpr int exit_ok = 0;
+constexpr int exit_bad_input = 2;
+
+// Loads a case and applies --set overrides; prints errors and returns false on failure.
+bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
+                         ParameterSet& params) {
+  try {
+    model = config::load_case(path);
+  } catch (const config::ConfigException& e) {
+    std::cerr << e.errors().format();
+    std::cerr << fmt::format("icarus: {} error(s) in configuration\n", e.errors().size());
+    return false;
+  }
+  params = model.nominal();
+  bool ok = true;
+  for (const auto& s : sets) {
+    const std::string err = apply_override(params, s);
+    if (!err.empty()) {
+      std::cerr << "icarus: " << err << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+int cmd_check(const std::vector<std::string>& files) {
+  int status = exit_ok;
+  for (const auto& f : files) {
+    std::string what;
+    const config::ErrorList errors = config::check_file(f, &what);
+    if (errors.empty()) {
+      std::cout << fmt::format("{}: ok ({})\n", f, what);
+    } else {
+      std::cerr << errors.format();
+      std::cerr << fmt::format("{}: {} error(s)\n", f, errors.size());
+      status = exit_bad_input;
+    }
+  }
+  return status;
+}
+
+int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
+  Model model;
+  ParameterSet params;
+  if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  const ParameterSet nominal = model.nominal();
+  std::cout << fmt::format("{:<12} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
+  for (const auto& info : all_params())
+    std::cout << fmt::format("{:<12} {:>14.6g} {:>14.6g} {:<8} {}\n", info.name, nominal[info.id], params[info.id],
+                             info.unit, info.meaning);
+  return exit_ok;
+}
+
+int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std::string>& sets, bool quiet) {
+  Model model;
+  ParameterSet params;
+  if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  Trajectory traj;
+  try {
+    traj = simulate(model, params);
+  } catch (const SimulationError& e) {
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
+  } catch (const TableRangeError& e) {
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
+  } catch (const std::domain_error& e) {
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
+  }
+  if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(path).stem()).string();
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) {
+    std::cerr << fmt::format("icarus: {}: cannot create output folder: {}\n", out_dir, ec.message());
+    return exit_bad_input;
+  }
+  try {
+    // everything is computed before anything is written
+    const std::string traj_csv = io::trajectory_csv(traj);
+    const std::string ev_csv = io::events_csv(traj);
+    const std::string summary = io::summary_json(model, params, traj).dump(2) + "\n";
+    io::write_file_atomic((fs::path(out_dir) / "trajectory.csv").string(), traj_csv);
+    io::write_file_atomic((fs::path(out_dir) / "events.csv").string(), ev_csv);
+    io::write_file_atomic((fs::path(out_dir) / "summary.json").string(), summary);
+  } catch (const std::exception& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  if (!quiet) {
+    std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, model.system.name);
+    std::cout << io::event_table(traj);
+    const auto& s = traj.summary;
+    std::cout << fmt::format("end: {} at {:.6f} s; peak |a| {:.2f} g at {:.4f} s\n", s.end_reason, s.t_end_s,
+                             s.accel_magnitude.value, s.accel_magnitude.t_s);
+    if (s.rail_exit.valid)
+      std::cout << fmt::format("rail exit: t {:.4f} s, speed relative to carrier {:.2f} ft/s\n", s.rail_exit.t_s,
+                               s.rail_exit.velocity_rel_carrier_ft_s.norm());
+    std::cout << fmt::format("wrote {}/trajectory.csv ({} rows), events.csv, summary.json\n", out_dir, traj.rows());
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"icarus: TR-3098 (ICARUS) aircrew escape system simulation and test-data fitting"};
+  app.set_version_flag("--version", fmt::format("icarus {} ({})", io::version(), io::git_revision()));
+  app.require_subcommand(1);
+  app.footer("Run 'icarus SUBCOMMAND --help' for the options of one subcommand.");
+
+  std::vector<std::string> check_files;
+  auto* check = app.add_subcommand("check", "Validate system or case files without running them");
+  check->add_option("FILE", check_files, "YAML files (schema icarus-system/1 or icarus-case/1)")
+      ->required()->check(CLI::ExistingFile);
+  check->footer("Example:\n  icarus check configs/systems/seu3a.yaml configs/cases/zero-zero.yaml\n"
+                "Exit status: 0 all valid, 2 any error (each printed as file:line:column: key: message).");
+
+  std::string params_case;
+  std::vector<std::string> params_sets;
+  auto* params = app.add_subcommand("params", "List the fittable parameters of a case with nominal values");
+  params->add_option("CASE", params_case, "case file")->required()->check(CLI::ExistingFile);
+  params->add_option("--set", params_sets, "override a parameter: ID=VALUE (repeatable)");
+  params->footer("Example:\n  icarus params configs/cases/sled-300kt.yaml --set k_x=2e5");
+
+  std::string sim_case, sim_out;
+  std::vector<std::string> sim_sets;
+  bool sim_quiet = false;
+  auto* sim = app.add_subcommand("sim", "Simulate a case; write trajectory.csv, events.csv, summary.json");
+  sim->add_option("CASE", sim_case, "case file")->required()->check(CLI::ExistingFile);
+  sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)");
+  sim->add_option("--set", sim_sets, "override a parameter: ID=VALUE (repeatable; see 'icarus params')");
+  sim->add_flag("-q,--quiet", sim_quiet, "print nothing on success");
+  sim->footer("Example:\n  icarus sim configs/cases/zero-zero.yaml -o out/zz --set T_C_scale=1.05\n"
+              "Exit status: 0 success, 2 bad input (configuration, --set, or a run the inputs make impossible).");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : exit_bad_input;
+  }
+  if (*check) return cmd_check(check_files);
+  if (*params) return cmd_params(params_case, params_sets);
+  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet);
+  return exit_bad_input;
+}

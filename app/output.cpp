@@ -1,0 +1,121 @@
+#include "app/output.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace icarus::io {
+
+const char* version() { return ICARUS_VERSION; }
+const char* git_revision() { return ICARUS_GIT_REVISION; }
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path tmp = target.parent_path() / fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", tmp.string()));
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error(fmt::format("{}: write failed", tmp.string()));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error(fmt::format("{}: cannot rename into place: {}", path, ec.message()));
+  }
+}
+
+std::string trajectory_csv(const Trajectory& t) {
+  std::string s;
+  const std::size_t nc = t.channels.size();
+  s.reserve(t.data.size() * 14 + nc * 16);
+  for (std::size_t c = 0; c < nc; ++c) {
+    if (c) s += ',';
+    s += t.channels[c].header();
+  }
+  s += '\n';
+  fmt::memory_buffer buf;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    buf.clear();
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (c) buf.push_back(',');
+      const double v = t.data[r * nc + c];
+      // %.10g: round-trips the time grid and keeps ~1e-10 relative precision.
+      fmt::format_to(std::back_inserter(buf), "{:.10g}", v == 0.0 ? 0.0 : v);
+    }
+    buf.push_back('\n');
+    s.append(buf.data(), buf.size());
+  }
+  return s;
+}
+
+std::string events_csv(const Trajectory& t) {
+  std::string s = "event,t[s]\n";
+  for (const auto& e : t.events) s += fmt::format("{},{:.9f}\n", e.name, e.t_s);
+  return s;
+}
+
+namespace {
+nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json snap(const StateSnapshot& s) {
+  if (!s.valid) return nullptr;
+  return {{"t_s", s.t_s},
+          {"position_efcs_ft", vec(s.position_ft)},
+          {"velocity_efcs_ft_s", vec(s.velocity_efcs_ft_s)},
+          {"velocity_relative_to_carrier_efcs_ft_s", vec(s.velocity_rel_carrier_ft_s)},
+          {"speed_relative_to_carrier_ft_s", s.velocity_rel_carrier_ft_s.norm()},
+          {"body_velocity_uvw_ft_s", vec(s.body_velocity_ft_s)},
+          {"body_rates_pqr_deg_s", vec(s.rates_deg_s)},
+          {"euler_psi_theta_phi_deg", vec(s.euler_deg)},
+          {"airspeed_ft_s", s.airspeed_ft_s},
+          {"alpha_deg", s.alpha_deg},
+          {"beta_deg", s.beta_deg},
+          {"mach", s.mach}};
+}
+}  // namespace
+
+nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Trajectory& t) {
+  nlohmann::json j;
+  j["program"] = {{"name", "icarus"}, {"version", version()}, {"git_revision", git_revision()}};
+  j["case"] = {{"name", m.settings.name}, {"file", m.case_file}, {"system_file", m.system_file},
+               {"system", m.system.name}, {"carrier", to_string(m.carrier.kind())},
+               {"atmosphere", to_string(m.settings.atmosphere)}};
+  nlohmann::json params = nlohmann::json::object();
+  for (const auto& info : all_params()) params[std::string(info.name)] = p[info.id];
+  j["parameters"] = params;
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : t.events) ev.push_back({{"event", e.name}, {"t_s", e.t_s}});
+  j["events"] = ev;
+  const auto& s = t.summary;
+  const char* ax[3] = {"ax", "ay", "az"};
+  nlohmann::json peaks;
+  for (int i = 0; i < 3; ++i)
+    peaks[ax[i]] = {{"max_g", s.accel_max[i].value}, {"t_max_s", s.accel_max[i].t_s},
+                    {"min_g", s.accel_min[i].value}, {"t_min_s", s.accel_min[i].t_s}};
+  peaks["magnitude"] = {{"max_g", s.accel_magnitude.value}, {"t_s", s.accel_magnitude.t_s}};
+  j["peak_acceleration_seat_man_cg_body_axes"] = peaks;
+  j["rail_exit"] = snap(s.rail_exit);
+  j["final_state"] = snap(s.final_state);
+  j["end"] = {{"reason", s.end_reason}, {"t_s", s.t_end_s}};
+  j["run"] = {{"steps_accepted", t.stats.steps_accepted}, {"steps_rejected", t.stats.steps_rejected},
+              {"rhs_evaluations", t.stats.rhs_evaluations}, {"output_rows", t.rows()}};
+  return j;
+}
+
+std::string event_table(const Trajectory& t) {
+  std::string s = fmt::format("{:<24} {:>12}\n", "event", "t [s]");
+  for (const auto& e : t.events) s += fmt::format("{:<24} {:>12.6f}\n", e.name, e.t_s);
+  return s;
+}
+
+}  // namespace icarus::io

@@ -1,0 +1,24 @@
+# icarus_core: numerics with no knowledge of ejection seats (frames, tables,
+# atmosphere, integrators).
+add_library(icarus_core
+  core/frames.cpp
+  core/table.cpp
+  core/atmosphere.cpp
+  core/ode.cpp
+)
+target_include_directories(icarus_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icarus_core PUBLIC Eigen3::Eigen)
+
+# icarus_sim: the TR-3098 model: bodies, force elements, carriers, events,
+# configuration loading and simulate().
+add_library(icarus_sim
+  bodies/rigid_body.cpp
+  carriers/carrier.cpp
+  forces/seat_forces.cpp
+  config/yaml_reader.cpp
+  config/loader.cpp
+  params.cpp
+  simulate.cpp
+)
+target_include_directories(icarus_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icarus_sim PUBLIC icarus_core yaml-cpp fmt::fmt)

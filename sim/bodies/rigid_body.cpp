@@ -1,0 +1,50 @@
+#include "sim/bodies/rigid_body.hpp"
+
+#include <stdexcept>
+
+namespace icarus {
+
+Mat3 inertia_tensor(const InertiaProducts& i) {
+  Mat3 m;
+  m << i.Ixx, -i.Ixy, -i.Ixz, -i.Ixy, i.Iyy, -i.Iyz, -i.Ixz, -i.Iyz, i.Izz;
+  return m;
+}
+
+MassProperties MassProperties::make(double mass_slug, const Mat3& inertia) {
+  MassProperties mp;
+  mp.mass_slug = mass_slug;
+  mp.inertia = inertia;
+  Eigen::LLT<Mat3> llt(inertia);
+  if (llt.info() != Eigen::Success) throw std::invalid_argument("inertia tensor is not positive definite");
+  mp.inertia_inv = llt.solve(Mat3::Identity());
+  return mp;
+}
+
+Vec3 angular_acceleration(const MassProperties& mp, const Vec3& w, const Vec3& m) {
+  return mp.inertia_inv * (m - w.cross(mp.inertia * w));
+}
+
+void rigid_body_derivative(const MassProperties& mp, const double* s, const Mat3& A_BE,
+                           const Vec3& F, const Vec3& M, double g, double* ds) {
+  const Vec3 V(s[0], s[1], s[2]);
+  const Vec3 w(s[3], s[4], s[5]);
+  // eq. (9)-(11): Vdot = -w x V - g A_BE e_y + F/m
+  const Vec3 Vdot = -w.cross(V) - g * A_BE.col(1) + F / mp.mass_slug;
+  const Vec3 wdot = angular_acceleration(mp, w, M);
+  const Quat4 q(s[6], s[7], s[8], s[9]);
+  const Quat4 qdot = quaternion_rate(q, w);
+  const Vec3 rdot = A_BE.transpose() * V;  // [xdot ydot zdot] = A^T [u v w]
+  ds[0] = Vdot.x(); ds[1] = Vdot.y(); ds[2] = Vdot.z();
+  ds[3] = wdot.x(); ds[4] = wdot.y(); ds[5] = wdot.z();
+  ds[6] = qdot[0]; ds[7] = qdot[1]; ds[8] = qdot[2]; ds[9] = qdot[3];
+  ds[10] = rdot.x(); ds[11] = rdot.y(); ds[12] = rdot.z();
+}
+
+void point_mass_derivative(double m, const double* s, const Vec3& F, double g, double* ds) {
+  ds[0] = s[3]; ds[1] = s[4]; ds[2] = s[5];
+  ds[3] = F.x() / m;
+  ds[4] = F.y() / m - g;
+  ds[5] = F.z() / m;
+}
+
+}  // namespace icarus

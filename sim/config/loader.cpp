@@ -1,0 +1,492 @@
+#include "sim/config/loader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+
+#include "sim/core/units.hpp"
+
+namespace icarus::config {
+
+namespace {
+using units::deg;
+
+// A 1-D table {time_s: [...], <column>: [...]}: strictly increasing time.
+Table read_time_table(MapReader& m, const std::string& column, const std::string& unit,
+                      Extrapolation default_policy) {
+  auto t = m.numbers("time_s", 1);
+  auto v = m.numbers(column, 1);
+  Extrapolation policy = default_policy;
+  if (auto e = m.optional_node("extrapolation")) {
+    if (!e->IsScalar() || !parse_extrapolation(e->Scalar(), policy) || policy == Extrapolation::periodic)
+      m.error_at(*e, "extrapolation", "expected one of clamp, zero, error");
+  }
+  bool ok = !t.empty() && !v.empty();
+  for (std::size_t i = 1; ok && i < t.size(); ++i)
+    if (!(t[i] > t[i - 1])) {
+      m.error("time_s", fmt::format("breakpoints must be strictly increasing: entry {} ({:g}) follows {:g}",
+                                    i, t[i], t[i - 1]));
+      ok = false;
+    }
+  if (ok && t.size() != v.size()) {
+    m.error(column, fmt::format("table has the wrong shape: {} values for {} time breakpoints", v.size(), t.size()));
+    ok = false;
+  }
+  if (!ok) return Table(m.path(), {TableAxis{"time[s]", {0.0}, policy}}, {column}, {0.0});
+  return Table(m.path(), {TableAxis{"time[s]", t, policy}}, {column + "[" + unit + "]"}, v);
+}
+
+// A scalar control: a number, or {time_s: [...], value: [...]} held at the ends.
+Schedule read_schedule(MapReader& parent, const std::string& key, double scale, Range r,
+                       std::optional<double> fallback = std::nullopt) {
+  auto n = parent.optional_node(key);
+  if (!n) {
+    if (fallback) return Schedule::constant(*fallback, key.c_str());
+    parent.node(key);  // records "missing"
+    return Schedule::constant(0.0, key.c_str());
+  }
+  if (n->IsMap()) {
+    MapReader m(*n, parent.key_path(key), parent.file(), parent.errors());
+    Table tab = read_time_table(m, "value", "-", Extrapolation::clamp);
+    m.finish();
+    std::vector<double> vals = tab.values();
+    for (double& v : vals) {
+      if (!r.contains(v)) parent.error(key, fmt::format("value {:g} is out of range: must be {}", v, r.describe()));
+      v *= scale;
+    }
+    return Schedule{Table(key, tab.axes(), {key}, vals)};
+  }
+  auto v = read_number(*n, parent.key_path(key), parent.file(), parent.errors());
+  if (v && !r.contains(*v)) parent.error(key, fmt::format("value {:g} is out of range: must be {}", *v, r.describe()));
+  return Schedule::constant(v.value_or(0.0) * scale, key.c_str());
+}
+
+Mat3 read_angles(MapReader m) {
+  const double psi = m.number("psi", between(-360, 360));
+  const double theta = m.number("theta", between(-90, 90));
+  const double phi = m.number("phi", between(-360, 360));
+  m.finish();
+  return modified_euler_dcm(psi * deg, theta * deg, phi * deg);
+}
+
+void read_aero(MapReader m, SeatSystem& s) {
+  s.aero_area_full_ft2 = m.number("reference_area_ft2", positive());
+  s.aero_length_full_ft = m.number("reference_length_ft", positive());
+  s.nominal[Param::CF_S_scale] = m.number_or("force_scale", 1.0, positive());
+  s.nominal[Param::CM_S_scale] = m.number_or("moment_scale", 1.0, positive());
+  const Vec3 r_CSCG = m.vec3("reference_point_ccs_ft");
+  const Vec3 r_CRC = m.vec3("headbox_point_ccs_ft");
+  s.r_SSCG_full = s.D_SC0 * (r_CSCG - s.r_CS0_ft);
+  s.r_SRC = s.D_SC0 * (r_CRC - s.r_CS0_ft);
+
+  std::vector<TableAxis> axes;
+  std::vector<std::size_t> shape;
+  bool ok = true;
+  const char* axis_keys[3] = {"alpha_deg", "beta_deg", "mach"};
+  const Range axis_range[3] = {between(0, 360), between(-90, 90), non_negative()};
+  for (int d = 0; d < 3; ++d) {
+    MapReader a = m.map(axis_keys[d]);
+    TableAxis ax;
+    ax.name = axis_keys[d];
+    ax.breakpoints = a.numbers("breakpoints", 1);
+    const std::string pol = a.string_or("extrapolation", d == 0 ? "periodic" : "clamp");
+    if (!parse_extrapolation(pol, ax.extrapolation))
+      a.error("extrapolation", "expected one of clamp, zero, error, periodic");
+    a.finish();
+    const auto& bp = ax.breakpoints;
+    if (bp.empty()) { ok = false; continue; }
+    for (std::size_t i = 1; i < bp.size(); ++i)
+      if (!(bp[i] > bp[i - 1])) {
+        a.error("breakpoints", fmt::format("breakpoints must be strictly increasing: entry {} ({:g}) follows {:g}",
+                                           i, bp[i], bp[i - 1]));
+        ok = false;
+        break;
+      }
+    for (double b : bp)
+      if (!axis_range[d].contains(b)) {
+        a.error("breakpoints", fmt::format("breakpoint {:g} is out of range: must be {}", b, axis_range[d].describe()));
+        ok = false;
+        break;
+      }
+    if (ax.extrapolation == Extrapolation::periodic && (bp.size() < 2 || std::abs(bp.back() - bp.front() - 360.0) > 1e-9)) {
+      a.error("breakpoints", "a periodic angle axis must span exactly 360 deg (first and last breakpoints one period apart)");
+      ok = false;
+    }
+    shape.push_back(bp.size());
+    axes.push_back(ax);
+  }
+  const char* coeffs[6] = {"C_X", "C_Y", "C_Z", "C_l", "C_m", "C_n"};
+  std::vector<std::vector<double>> vals(6);
+  for (int c = 0; c < 6; ++c) {
+    YAML::Node n = m.node(coeffs[c]);
+    if (!n.IsDefined() || !ok) { ok = false; continue; }
+    auto v = read_nested(n, shape, m.key_path(coeffs[c]), m.file(), m.errors());
+    if (!v) { ok = false; continue; }
+    vals[c] = *v;
+  }
+  m.finish();
+  if (!ok) return;
+  // periodic axis: values at 0 and 360 deg must agree
+  if (axes[0].extrapolation == Extrapolation::periodic) {
+    const std::size_t plane = shape[1] * shape[2];
+    for (int c = 0; c < 6; ++c)
+      for (std::size_t j = 0; j < plane; ++j)
+        if (std::abs(vals[c][j] - vals[c][(shape[0] - 1) * plane + j]) > 1e-9) {
+          m.error(coeffs[c], "periodic alpha axis: the values at the first and last alpha breakpoints differ");
+          ok = false;
+          break;
+        }
+    if (!ok) return;
+  }
+  std::vector<double> inter(vals[0].size() * 6);
+  for (std::size_t i = 0; i < vals[0].size(); ++i)
+    for (int c = 0; c < 6; ++c) inter[i * 6 + c] = vals[c][i];
+  s.aero_seat_man = Table("aerodynamics.seat_man", axes, {"C_X", "C_Y", "C_Z", "C_l", "C_m", "C_n"}, inter);
+}
+
+Vec3 direction_from_angles(MapReader& m, const std::string& key) {
+  YAML::Node n = m.node(key);
+  if (!n.IsDefined()) return Vec3(0, 1, 0);
+  auto v = read_numbers(n, m.key_path(key), m.file(), m.errors());
+  if (!v) return Vec3(0, 1, 0);
+  if (v->size() != 3) {
+    m.error(key, "expected 3 direction cosine angles [alpha, beta, gamma] in deg");
+    return Vec3(0, 1, 0);
+  }
+  const Vec3 c(std::cos((*v)[0] * deg), std::cos((*v)[1] * deg), std::cos((*v)[2] * deg));
+  for (double a : *v)
+    if (a < 0 || a > 180) {
+      m.error(key, fmt::format("direction cosine angle {:g} is out of range: must be in [0, 180] deg", a));
+      return Vec3(0, 1, 0);
+    }
+  if (std::abs(c.squaredNorm() - 1.0) > 1e-3) {
+    m.error(key, fmt::format("direction cosines do not form a unit vector: cos^2 sum = {:.6f}", c.squaredNorm()));
+    return Vec3(0, 1, 0);
+  }
+  return c.normalized();
+}
+
+void read_system(MapReader root, SeatSystem& s) {
+  const std::string schema = root.string("schema");
+  if (!schema.empty() && schema != system_schema)
+    root.error("schema", fmt::format("expected '{}', found '{}'", system_schema, schema));
+  s.name = root.string("name");
+  root.string_or("notes", "");
+
+  {
+    MapReader sm = root.map("seat_man");
+    s.weight_lbf = sm.number("weight_lbf", positive());
+    MapReader in = sm.map("inertia_slug_ft2");
+    InertiaProducts ip{in.number("Ixx", positive()), in.number("Iyy", positive()), in.number("Izz", positive()),
+                       in.number("Ixy"), in.number("Ixz"), in.number("Iyz")};
+    in.finish();
+    sm.finish();
+    const Mat3 I = inertia_tensor(ip);
+    if (in.valid() && ip.Ixx > 0 && ip.Iyy > 0 && ip.Izz > 0) {
+      Eigen::SelfAdjointEigenSolver<Mat3> es(I);
+      if (es.eigenvalues().minCoeff() <= 0.0)
+        in.errors().add(in.file(), in.mark(), in.path(),
+                        fmt::format("inertia tensor is not positive definite (smallest principal moment {:.6g} slug ft^2)",
+                                    es.eigenvalues().minCoeff()));
+      else {
+        // triangle inequality of principal moments: a physical body satisfies it
+        const auto e = es.eigenvalues();
+        if (e[0] + e[1] < e[2] * (1 - 1e-9))
+          in.errors().add(in.file(), in.mark(), in.path(),
+                          "principal moments violate the triangle inequality (I1 + I2 >= I3): no real body has them");
+      }
+    }
+    if (s.weight_lbf > 0) {
+      try {
+        s.seat_man = MassProperties::make(s.weight_lbf / units::g0_ft_s2, I);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  {
+    MapReader in = root.map("installation");
+    s.r_AC_ft = in.vec3("r_AC_ft");
+    s.D_CA = read_angles(in.map("ccs_angles_deg"));
+    s.r_CS0_ft = in.vec3("r_CS_ft");
+    s.D_SC0 = read_angles(in.map("smcs_angles_deg"));
+    in.finish();
+    s.r_CA_ft = -s.D_CA * s.r_AC_ft;
+  }
+  auto to_smcs = [&](const Vec3& r_C) -> Vec3 { return s.D_SC0 * (r_C - s.r_CS0_ft); };
+  {
+    MapReader r = root.map("rails");
+    const Vec3 rre = r.vec3("right_end_ccs_ft");
+    const Vec3 lre = r.vec3("left_end_ccs_ft");
+    s.r_SRRE = to_smcs(rre);
+    s.r_SLRE = to_smcs(lre);
+    s.y_CRREO = rre.y();
+    s.y_CLREO = lre.y();
+    r.finish();
+  }
+  {
+    MapReader sb = root.map("slider_blocks");
+    s.nominal[Param::k_x] = sb.number("k_x_lbf_ft", positive());
+    s.nominal[Param::k_z] = sb.number("k_z_lbf_ft", positive());
+    s.nominal[Param::mu_f] = sb.number("mu_f", between(0, 2));
+    s.friction_velocity_ft_s = sb.number_or("friction_velocity_ft_s", 0.05, positive());
+    YAML::Node blocks = sb.node("positions_ccs_ft");
+    if (blocks.IsDefined()) {
+      if (!blocks.IsSequence() || blocks.size() != 6) {
+        sb.error_at(blocks, "positions_ccs_ft", "expected a list of 6 positions [x, y, z] (blocks 1-3 right rail, lowest first; 4-6 left)");
+      } else {
+        for (int i = 0; i < 6; ++i) {
+          const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
+          auto v = read_numbers(blocks[i], p, sb.file(), sb.errors());
+          if (v && v->size() == 3) s.slider_blocks[i] = {Vec3((*v)[0], (*v)[1], (*v)[2]), i < 3 ? 0 : 1};
+          else if (v) sb.errors().add(sb.file(), blocks[i].Mark(), p, "expected 3 components [x, y, z]");
+        }
+        // Geometry checks: blocks ordered upward, above the rail ends, on the rails.
+        for (int i = 0; i < 6; ++i) {
+          const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
+          const auto& b = s.slider_blocks[i];
+          const double y_end = b.rail == 0 ? s.y_CRREO : s.y_CLREO;
+          if (i % 3 && !(b.r_CSB_ft.y() > s.slider_blocks[i - 1].r_CSB_ft.y()))
+            sb.errors().add(sb.file(), blocks[i].Mark(), p, fmt::format("slider block {} must be above block {} (y_CSB increasing)", i + 1, i));
+          if (!(b.r_CSB_ft.y() > y_end))
+            sb.errors().add(sb.file(), blocks[i].Mark(), p, fmt::format("slider block {} must be above its rail's bottom end", i + 1));
+          // the rail line through the rail end along -z_S at install
+          const Vec3 re = b.rail == 0 ? s.r_SRRE : s.r_SLRE;
+          const Vec3 end_C = s.r_CS0_ft + s.D_SC0.transpose() * re;
+          const Vec3 dir = -s.D_SC0.row(2).transpose();
+          if (std::abs(dir.y()) < 0.5) {
+            sb.errors().add(sb.file(), blocks[i].Mark(), p, "the seat's z_S axis must run along the rails (y_C): check smcs_angles_deg");
+            break;
+          }
+          const Vec3 c = end_C + (b.r_CSB_ft.y() - end_C.y()) / dir.y() * dir;
+          const double off = std::hypot(c.x() - b.r_CSB_ft.x(), c.z() - b.r_CSB_ft.z());
+          if (off > 0.01)
+            sb.errors().add(sb.file(), blocks[i].Mark(), p,
+                            fmt::format("slider block {} is {:.4f} ft off its rail line (limit 0.01 ft)", i + 1, off));
+        }
+      }
+    }
+    sb.finish();
+  }
+  {
+    MapReader c = root.map("catapult");
+    s.catapult_stroke_ft = c.number("stroke_ft", positive());
+    s.t_CI_s = c.number("ignition_time_s", non_negative());
+    s.nominal[Param::t_CU] = c.number("unlock_time_s", non_negative());
+    s.nominal[Param::T_C_scale] = c.number_or("thrust_scale", 1.0, positive());
+    MapReader r = c.map("right");
+    s.r_SRCMA = to_smcs(r.vec3("tube_point_ccs_ft"));
+    s.catapult_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
+    r.finish();
+    MapReader l = c.map("left");
+    s.r_SLCMA = to_smcs(l.vec3("tube_point_ccs_ft"));
+    s.catapult_left_lbf = read_time_table(l, "thrust_lbf", "lbf", Extrapolation::zero);
+    l.finish();
+    c.finish();
+    if (s.nominal[Param::t_CU] < s.t_CI_s)
+      c.error("unlock_time_s", "catapult unlock must not come before catapult ignition");
+  }
+  {
+    MapReader c = root.map("sustainer_rocket");
+    s.nominal[Param::t_RI] = c.number("ignition_time_s", non_negative());
+    s.nominal[Param::T_R_scale] = c.number_or("thrust_scale", 1.0, positive());
+    MapReader r = c.map("right");
+    s.r_SRSBR = to_smcs(r.vec3("nozzle_ccs_ft"));
+    s.u_RR = s.D_SC0 * direction_from_angles(r, "thrust_direction_angles_deg");  // eq. (6)
+    s.sbr_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
+    r.finish();
+    MapReader l = c.map("left");
+    s.r_SLSBR = to_smcs(l.vec3("nozzle_ccs_ft"));
+    s.u_LR = s.D_SC0 * direction_from_angles(l, "thrust_direction_angles_deg");
+    s.sbr_left_lbf = read_time_table(l, "thrust_lbf", "lbf", Extrapolation::zero);
+    l.finish();
+    c.finish();
+    if (!s.sbr_right_lbf.empty() && !s.sbr_left_lbf.empty())
+      s.sbr_burn_time_s = std::max(s.sbr_right_lbf.first_axis_end(), s.sbr_left_lbf.first_axis_end());
+  }
+  {
+    MapReader a = root.map("aerodynamics");
+    read_aero(a.map("seat_man"), s);
+    a.finish();
+  }
+  {
+    MapReader d = root.map("dart");
+    s.nominal[Param::F_ADART] = d.number("average_force_lbf", non_negative());
+    s.dart_l_DLO_ft = d.number("line_stretch_length_ft", positive());
+    s.dart_l_DLI_ft = d.number("line_break_length_ft", positive());
+    MapReader r = d.map("right");
+    s.r_SRCP = to_smcs(r.vec3("confluence_ccs_ft"));
+    s.r_CRDL_ft = r.vec3("aircraft_attach_ccs_ft");
+    r.finish();
+    MapReader l = d.map("left");
+    s.r_SLCP = to_smcs(l.vec3("confluence_ccs_ft"));
+    s.r_CLDL_ft = l.vec3("aircraft_attach_ccs_ft");
+    l.finish();
+    if (s.dart_l_DLI_ft <= s.dart_l_DLO_ft && s.dart_l_DLO_ft > 0)
+      d.error("line_break_length_ft", "the DART lines must break (l_DLI) beyond the length at which they stretch (l_DLO)");
+    d.finish();
+  }
+  root.finish();
+}
+
+std::string resolve(const std::string& base_file, const std::string& rel) {
+  namespace fs = std::filesystem;
+  const fs::path p(rel);
+  if (p.is_absolute()) return p.string();
+  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
+Carrier read_carrier(MapReader c, ErrorList& errors, const std::string& file) {
+  const bool has_stand = c.has("stand"), has_sled = c.has("sled"), has_aircraft = c.has("aircraft");
+  const int count = int(has_stand) + int(has_sled) + int(has_aircraft);
+  if (count != 1) {
+    errors.add(file, c.mark(), c.path(), "expected exactly one of 'stand', 'sled', 'aircraft'");
+    c.finish();
+    return Carrier::make_stand({0.0, 0.0});
+  }
+  Carrier out;
+  if (has_stand) {
+    MapReader m = c.map("stand");
+    StandSetup st{m.number("elevation_ft"), m.number_or("pitch_deg", 0.0, between(-90, 90)) * deg};
+    m.finish();
+    out = Carrier::make_stand(st);
+  } else if (has_sled) {
+    MapReader m = c.map("sled");
+    SledSetup st;
+    st.speed_ft_s = read_schedule(m, "speed_kt", units::ft_per_s_per_kt, non_negative());
+    st.elevation_ft = m.number("elevation_ft");
+    st.pitch_rad = m.number_or("pitch_deg", 0.0, between(-90, 90)) * deg;
+    m.finish();
+    out = Carrier::make_sled(std::move(st));
+  } else {
+    MapReader m = c.map("aircraft");
+    AircraftSetup a;
+    a.altitude_ft = m.number("altitude_ft", between(-1000, 100000));
+    const bool keas = m.has("speed_keas"), ktas = m.has("speed_ktas");
+    double v_kt = 0.0;
+    if (keas == ktas) {
+      errors.add(file, m.mark(), m.path(), "expected exactly one of 'speed_keas', 'speed_ktas'");
+      m.optional_node("speed_keas");
+      m.optional_node("speed_ktas");
+    } else if (ktas) {
+      v_kt = m.number("speed_ktas", positive());
+    } else {
+      const double ve = m.number("speed_keas", positive());
+      // V_true = V_e sqrt(rho_0 / rho); US 1976 density at the start altitude.
+      const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
+      double rho = rho0;
+      try { rho = atmosphere(AtmosphereModel::us1976, a.altitude_ft).density_slug_ft3; } catch (...) {}
+      v_kt = ve * std::sqrt(rho0 / rho);
+    }
+    a.true_airspeed_ft_s = v_kt * units::ft_per_s_per_kt;
+    a.flight_path_rad = m.number_or("flight_path_deg", 0.0, between(-90, 90)) * deg;
+    a.heading_rad = m.number_or("heading_deg", 0.0, between(-360, 360)) * deg;
+    a.bank_rad = m.number_or("bank_deg", 0.0, between(-180, 180)) * deg;
+    a.alpha_rad = read_schedule(m, "angle_of_attack_deg", deg, between(-90, 90), 0.0);
+    a.roll_rate_rad_s = read_schedule(m, "roll_rate_deg_s", deg, between(-720, 720), 0.0);
+    if (auto lf = m.optional_map("load_factor")) {
+      a.n_x = read_schedule(*lf, "n_x", 1.0, between(-20, 20), 0.0);
+      a.n_y = read_schedule(*lf, "n_y", 1.0, between(-20, 20), 1.0);
+      a.n_z = read_schedule(*lf, "n_z", 1.0, between(-20, 20), 0.0);
+      lf->finish();
+    } else {
+      // steady 1 g flight along the flight path: n_x = sin(gamma), n_y = cos(gamma)
+      a.n_x = Schedule::constant(std::sin(a.flight_path_rad), "n_x");
+      a.n_y = Schedule::constant(std::cos(a.flight_path_rad), "n_y");
+      a.n_z = Schedule::constant(0.0, "n_z");
+    }
+    m.finish();
+    out = Carrier::make_aircraft(std::move(a));
+  }
+  c.finish();
+  return out;
+}
+
+void read_case(MapReader root, Model& model, const std::string& file, ErrorList& errors) {
+  const std::string schema = root.string("schema");
+  if (!schema.empty() && schema != case_schema)
+    root.error("schema", fmt::format("expected '{}', found '{}'", case_schema, schema));
+  model.settings.name = root.string("name");
+  root.string_or("notes", "");
+  const std::string sys_rel = root.string("system");
+  model.carrier = read_carrier(root.map("carrier"), errors, file);
+  if (auto w = root.optional_map("wind_ft_s")) {
+    model.settings.wind_efcs_ft_s = Vec3(w->number_or("x", 0.0), 0.0, w->number_or("z", 0.0));
+    w->finish();
+  }
+  model.settings.terrain_elevation_ft = root.number_or("terrain_elevation_ft", 0.0);
+  {
+    MapReader e = root.map("end");
+    model.settings.end_time_s = e.number("time_s", positive());
+    e.finish();
+  }
+  if (auto o = root.optional_map("output")) {
+    model.settings.output_rate_hz = o->number_or("rate_hz", 1000.0, between(1, 100000));
+    o->finish();
+  }
+  if (auto i = root.optional_map("integrator")) {
+    model.settings.step.rtol = i->number_or("rtol", model.settings.step.rtol, Range{0, 1e-2, true, false});
+    model.settings.step.atol = i->number_or("atol", model.settings.step.atol, Range{0, 1, true, false});
+    model.settings.step.h_max = i->number_or("max_step_s", model.settings.step.h_max, Range{0, 1, true, false});
+    i->finish();
+  }
+  {
+    const std::string atm = root.string_or("atmosphere", "us1976");
+    if (!parse_atmosphere_model(atm, model.settings.atmosphere))
+      root.error("atmosphere", fmt::format("expected 'us1976' or 'tr3098_fit', found '{}'", atm));
+  }
+  root.finish();
+  if (!sys_rel.empty()) {
+    model.system_file = resolve(file, sys_rel);
+    auto sys_node = load_yaml_file(model.system_file, errors);
+    if (sys_node) {
+      read_system(MapReader(*sys_node, "", model.system_file, errors), model.system);
+      if (!errors.empty()) return;
+    } else {
+      errors.add(file, root.mark(), "system", fmt::format("cannot load system file '{}'", model.system_file));
+    }
+  }
+}
+
+}  // namespace
+
+SeatSystem load_system(const std::string& path) {
+  ErrorList errors;
+  SeatSystem s;
+  auto node = load_yaml_file(path, errors);
+  if (node) read_system(MapReader(*node, "", path, errors), s);
+  if (!errors.empty()) throw ConfigException(std::move(errors));
+  return s;
+}
+
+Model load_case(const std::string& path) {
+  ErrorList errors;
+  Model m;
+  m.case_file = path;
+  auto node = load_yaml_file(path, errors);
+  if (node) read_case(MapReader(*node, "", path, errors), m, path, errors);
+  if (!errors.empty()) throw ConfigException(std::move(errors));
+  return m;
+}
+
+ErrorList check_file(const std::string& path, std::string* what) {
+  ErrorList errors;
+  auto node = load_yaml_file(path, errors);
+  if (!node) return errors;
+  std::string schema;
+  if (node->IsMap() && (*node)["schema"].IsScalar()) schema = (*node)["schema"].Scalar();
+  if (schema == system_schema) {
+    if (what) *what = "system";
+    SeatSystem s;
+    read_system(MapReader(*node, "", path, errors), s);
+  } else if (schema == case_schema) {
+    if (what) *what = "case";
+    Model m;
+    read_case(MapReader(*node, "", path, errors), m, path, errors);
+  } else {
+    errors.add(path, node->Mark(), "schema",
+               fmt::format("expected 'schema: {}' or 'schema: {}'", system_schema, case_schema));
+  }
+  return errors;
+}
+
+}  // namespace icarus::config

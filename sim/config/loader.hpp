@@ -1,0 +1,20 @@
+#pragma once
+// System and case files -> validated Model. docs/configuration.md documents every key.
+#include <string>
+
+#include "sim/config/yaml_reader.hpp"
+#include "sim/model.hpp"
+
+namespace icarus::config {
+
+inline constexpr const char* system_schema = "icarus-system/1";
+inline constexpr const char* case_schema = "icarus-case/1";
+
+// Both throw ConfigException with every error collected.
+SeatSystem load_system(const std::string& path);
+Model load_case(const std::string& path);
+
+// Validates a system or a case file (by its schema key) and returns the errors.
+ErrorList check_file(const std::string& path, std::string* what = nullptr);
+
+}  // namespace icarus::config

@@ -1,0 +1,245 @@
+#include "sim/config/yaml_reader.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace icarus::config {
+
+std::string ConfigError::format() const {
+  if (line > 0) return fmt::format("{}:{}:{}: {}: {}", file, line, column, key_path, message);
+  return fmt::format("{}: {}: {}", file, key_path, message);
+}
+
+void ErrorList::add(const std::string& file, const YAML::Mark& mark, const std::string& path,
+                    const std::string& message) {
+  ConfigError e;
+  e.file = file;
+  e.line = mark.line >= 0 ? mark.line + 1 : 0;
+  e.column = mark.column >= 0 ? mark.column + 1 : 0;
+  e.key_path = path.empty() ? "(top level)" : path;
+  e.message = message;
+  errors_.push_back(std::move(e));
+}
+
+std::string ErrorList::format() const {
+  std::string s;
+  for (const auto& e : errors_) s += e.format() + "\n";
+  return s;
+}
+
+std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& errors) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    ConfigError e;
+    e.file = path;
+    e.key_path = "(file)";
+    e.message = "cannot open file";
+    errors.add(e);
+  } catch (const YAML::Exception& ex) {
+    errors.add(path, ex.mark, "(syntax)", ex.msg);
+  }
+  return std::nullopt;
+}
+
+std::string Range::describe() const {
+  auto num = [](double v) { return fmt::format("{:g}", v); };
+  if (hi >= 1e300) return fmt::format("{} {}", lo_open ? ">" : ">=", num(lo));
+  if (lo <= -1e300) return fmt::format("{} {}", hi_open ? "<" : "<=", num(hi));
+  return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi), hi_open ? ")" : "]");
+}
+
+MapReader::MapReader(YAML::Node node, std::string path, const std::string& file, ErrorList& errors)
+    : node_(node), path_(std::move(path)), file_(file), errors_(&errors) {
+  valid_ = node_.IsDefined() && node_.IsMap();
+  if (node_.IsDefined() && !node_.IsMap() && !node_.IsNull())
+    errors_->add(file_, node_.Mark(), path_, "expected a mapping (key: value pairs)");
+  else if (!node_.IsDefined() || node_.IsNull()) {
+    if (node_.IsNull() && node_.IsDefined())
+      errors_->add(file_, node_.Mark(), path_, "expected a mapping, found an empty value");
+  }
+}
+
+bool MapReader::has(const std::string& key) const { return valid_ && node_[key].IsDefined(); }
+
+void MapReader::error(const std::string& key, const std::string& message) const {
+  const YAML::Node n = valid_ ? node_[key] : YAML::Node();
+  errors_->add(file_, n.IsDefined() ? n.Mark() : node_.Mark(), key_path(key), message);
+}
+
+void MapReader::error_at(const YAML::Node& n, const std::string& key, const std::string& message) const {
+  errors_->add(file_, n.IsDefined() ? n.Mark() : node_.Mark(), key_path(key), message);
+}
+
+YAML::Node MapReader::node(const std::string& key) {
+  if (!valid_) return YAML::Node();
+  used_.insert(key);
+  YAML::Node n = node_[key];
+  if (!n.IsDefined()) errors_->add(file_, node_.Mark(), key_path(key), "missing required key '" + key + "'");
+  return n;
+}
+
+std::optional<YAML::Node> MapReader::optional_node(const std::string& key) {
+  if (!valid_) return std::nullopt;
+  used_.insert(key);
+  YAML::Node n = node_[key];
+  if (!n.IsDefined()) return std::nullopt;
+  return n;
+}
+
+std::optional<double> read_number(const YAML::Node& n, const std::string& path, const std::string& file,
+                                  ErrorList& errors) {
+  if (!n.IsScalar()) {
+    errors.add(file, n.Mark(), path, "expected a number");
+    return std::nullopt;
+  }
+  const std::string s = n.Scalar();
+  try {
+    std::size_t pos = 0;
+    const double v = std::stod(s, &pos);
+    if (pos != s.size()) throw std::invalid_argument(s);
+    if (!std::isfinite(v)) {
+      errors.add(file, n.Mark(), path, fmt::format("'{}' is not a finite number", s));
+      return std::nullopt;
+    }
+    return v;
+  } catch (const std::exception&) {
+    errors.add(file, n.Mark(), path, fmt::format("expected a number, found '{}'", s));
+    return std::nullopt;
+  }
+}
+
+std::optional<std::vector<double>> read_numbers(const YAML::Node& n, const std::string& path,
+                                                const std::string& file, ErrorList& errors) {
+  if (!n.IsSequence()) {
+    errors.add(file, n.Mark(), path, "expected a list of numbers");
+    return std::nullopt;
+  }
+  std::vector<double> out;
+  bool ok = true;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    auto v = read_number(n[i], fmt::format("{}[{}]", path, i), file, errors);
+    if (v) out.push_back(*v); else ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+namespace {
+bool flatten(const YAML::Node& n, const std::vector<std::size_t>& shape, std::size_t level,
+             const std::string& path, const std::string& file, ErrorList& errors, std::vector<double>& out) {
+  if (level == shape.size()) {
+    auto v = read_number(n, path, file, errors);
+    if (!v) return false;
+    out.push_back(*v);
+    return true;
+  }
+  if (!n.IsSequence()) {
+    errors.add(file, n.Mark(), path, fmt::format("expected a list of {} entries (table axis {})", shape[level], level + 1));
+    return false;
+  }
+  if (n.size() != shape[level]) {
+    errors.add(file, n.Mark(), path,
+               fmt::format("table has the wrong shape: {} entries along axis {}, expected {}", n.size(),
+                           level + 1, shape[level]));
+    return false;
+  }
+  bool ok = true;
+  for (std::size_t i = 0; i < n.size(); ++i)
+    ok = flatten(n[i], shape, level + 1, fmt::format("{}[{}]", path, i), file, errors, out) && ok;
+  return ok;
+}
+}  // namespace
+
+std::optional<std::vector<double>> read_nested(const YAML::Node& n, const std::vector<std::size_t>& shape,
+                                               const std::string& path, const std::string& file,
+                                               ErrorList& errors) {
+  std::vector<double> out;
+  if (!flatten(n, shape, 0, path, file, errors, out)) return std::nullopt;
+  return out;
+}
+
+double MapReader::number(const std::string& key, Range r) {
+  YAML::Node n = node(key);
+  if (!n.IsDefined()) return 0.0;
+  auto v = read_number(n, key_path(key), file_, *errors_);
+  if (!v) return 0.0;
+  if (!r.contains(*v)) {
+    error_at(n, key, fmt::format("value {:g} is out of range: must be {}", *v, r.describe()));
+    return 0.0;
+  }
+  return *v;
+}
+
+double MapReader::number_or(const std::string& key, double fallback, Range r) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  return number(key, r);
+}
+
+std::string MapReader::string(const std::string& key) {
+  YAML::Node n = node(key);
+  if (!n.IsDefined()) return {};
+  if (!n.IsScalar()) {
+    error_at(n, key, "expected a string");
+    return {};
+  }
+  return n.Scalar();
+}
+
+std::string MapReader::string_or(const std::string& key, const std::string& fallback) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  return string(key);
+}
+
+Vec3 MapReader::vec3(const std::string& key) {
+  YAML::Node n = node(key);
+  if (!n.IsDefined()) return Vec3::Zero();
+  auto v = read_numbers(n, key_path(key), file_, *errors_);
+  if (!v) return Vec3::Zero();
+  if (v->size() != 3) {
+    error_at(n, key, fmt::format("expected 3 components [x, y, z], found {}", v->size()));
+    return Vec3::Zero();
+  }
+  return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::vector<double> MapReader::numbers(const std::string& key, std::size_t min_size) {
+  YAML::Node n = node(key);
+  if (!n.IsDefined()) return {};
+  auto v = read_numbers(n, key_path(key), file_, *errors_);
+  if (!v) return {};
+  if (v->size() < min_size) {
+    error_at(n, key, fmt::format("expected at least {} numbers, found {}", min_size, v->size()));
+    return {};
+  }
+  return *v;
+}
+
+MapReader MapReader::map(const std::string& key) {
+  YAML::Node n = node(key);
+  if (!n.IsDefined()) return MapReader(YAML::Node(), key_path(key), file_, *errors_);
+  return MapReader(n, key_path(key), file_, *errors_);
+}
+
+std::optional<MapReader> MapReader::optional_map(const std::string& key) {
+  auto n = optional_node(key);
+  if (!n) return std::nullopt;
+  return MapReader(*n, key_path(key), file_, *errors_);
+}
+
+void MapReader::finish() {
+  if (!valid_) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (!used_.count(k))
+      errors_->add(file_, it->first.Mark(), key_path(k), "unknown key '" + k + "'");
+  }
+}
+
+}  // namespace icarus::config

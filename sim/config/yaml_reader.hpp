@@ -1,0 +1,118 @@
+#pragma once
+// Strict YAML reading with collected errors. Every error carries file, line, column
+// and the key path; unknown keys, missing keys and wrong types are all reported, then
+// the caller decides (the command line exits with status 2).
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sim/core/frames.hpp"
+
+namespace icarus::config {
+
+struct ConfigError {
+  std::string file;
+  int line = 0;    // 1-based; 0 when unknown
+  int column = 0;  // 1-based
+  std::string key_path;
+  std::string message;
+  std::string format() const;  // "file:line:col: key.path: message"
+};
+
+class ErrorList {
+ public:
+  void add(const std::string& file, const YAML::Mark& mark, const std::string& path,
+           const std::string& message);
+  void add(ConfigError e) { errors_.push_back(std::move(e)); }
+  bool empty() const { return errors_.empty(); }
+  std::size_t size() const { return errors_.size(); }
+  const std::vector<ConfigError>& errors() const { return errors_; }
+  std::string format() const;  // one error per line
+
+ private:
+  std::vector<ConfigError> errors_;
+};
+
+// Thrown by the loaders when the collected list is not empty.
+class ConfigException : public std::runtime_error {
+ public:
+  explicit ConfigException(ErrorList e) : std::runtime_error(e.format()), errors_(std::move(e)) {}
+  const ErrorList& errors() const { return errors_; }
+
+ private:
+  ErrorList errors_;
+};
+
+// Loads a YAML file; a syntax error becomes a ConfigError with its position.
+std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& errors);
+
+struct Range {
+  double lo = -1e300, hi = 1e300;
+  bool lo_open = false, hi_open = false;
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  std::string describe() const;
+};
+inline Range positive() { return Range{0.0, 1e300, true, false}; }
+inline Range non_negative() { return Range{0.0, 1e300, false, false}; }
+inline Range between(double lo, double hi) { return Range{lo, hi, false, false}; }
+
+// A view of one YAML mapping. Reading a key marks it used; finish() reports the rest
+// as unknown. Missing or ill-typed values record an error and return a neutral value
+// so that reading goes on and every error is collected.
+class MapReader {
+ public:
+  MapReader(YAML::Node node, std::string path, const std::string& file, ErrorList& errors);
+  ~MapReader() = default;
+  MapReader(const MapReader&) = default;
+
+  bool valid() const { return valid_; }
+  bool has(const std::string& key) const;
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+  ErrorList& errors() const { return *errors_; }
+  YAML::Mark mark() const { return node_.Mark(); }
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  double number(const std::string& key, Range r = {});
+  double number_or(const std::string& key, double fallback, Range r = {});
+  std::string string(const std::string& key);
+  std::string string_or(const std::string& key, const std::string& fallback);
+  Vec3 vec3(const std::string& key);
+  std::vector<double> numbers(const std::string& key, std::size_t min_size = 1);
+  MapReader map(const std::string& key);
+  std::optional<MapReader> optional_map(const std::string& key);
+  // The raw node (marked used), or an error when missing.
+  YAML::Node node(const std::string& key);
+  std::optional<YAML::Node> optional_node(const std::string& key);
+
+  void error(const std::string& key, const std::string& message) const;
+  void error_at(const YAML::Node& n, const std::string& key, const std::string& message) const;
+  void finish();  // unknown keys
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  std::string file_;
+  ErrorList* errors_;
+  std::set<std::string> used_;
+  bool valid_ = false;
+};
+
+// Reads a scalar number at node n (path for messages). Returns nullopt and records.
+std::optional<double> read_number(const YAML::Node& n, const std::string& path,
+                                  const std::string& file, ErrorList& errors);
+// A list of numbers; nested lists (for table values) via read_nested.
+std::optional<std::vector<double>> read_numbers(const YAML::Node& n, const std::string& path,
+                                                const std::string& file, ErrorList& errors);
+// Flattens a nested list of the given shape (row-major); reports shape errors.
+std::optional<std::vector<double>> read_nested(const YAML::Node& n, const std::vector<std::size_t>& shape,
+                                               const std::string& path, const std::string& file,
+                                               ErrorList& errors);
+
+}  // namespace icarus::config

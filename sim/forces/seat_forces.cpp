@@ -1,0 +1,133 @@
+#include "sim/forces/seat_forces.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/core/units.hpp"
+
+namespace icarus {
+
+SeatPose seat_pose(const SeatSystem& sys, const CarrierKinematics& k, const double* s) {
+  SeatPose p;
+  p.A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+  p.D_CE = sys.D_CA * k.A_AE;
+  p.D_SC = p.A_SE * p.D_CE.transpose();
+  // r_CS = r_CA - D_CE (r_A - r_S)
+  p.r_CS = sys.r_CA_ft - p.D_CE * (k.r_A - Vec3(s[10], s[11], s[12]));
+  // r_CRRE = r_CS + D_SC^T r_SRRE
+  p.rail_end[0] = p.r_CS + p.D_SC.transpose() * sys.r_SRRE;
+  p.rail_end[1] = p.r_CS + p.D_SC.transpose() * sys.r_SLRE;
+  p.rail_dir = -p.D_SC.row(2).transpose();  // -z_S in CCS
+  return p;
+}
+
+double rail_travel_ft(const SeatSystem& sys, const SeatPose& pose) {
+  return 0.5 * ((pose.rail_end[0].y() - sys.y_CRREO) + (pose.rail_end[1].y() - sys.y_CLREO));
+}
+
+Wrench catapult_wrench(const SeatSystem& sys, double TR, double TL) {
+  const Vec3 FR(0.0, 0.0, -TR), FL(0.0, 0.0, -TL);
+  return {FR + FL, sys.r_SRCMA.cross(FR) + sys.r_SLCMA.cross(FL)};
+}
+
+Wrench sbr_wrench(const SeatSystem& sys, double TR, double TL) {
+  const Vec3 FR = TR * sys.u_RR, FL = TL * sys.u_LR;
+  return {FR + FL, sys.r_SRSBR.cross(FR) + sys.r_SLSBR.cross(FL)};
+}
+
+Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierKinematics& k,
+                     const double* s, double k_x, double k_z, double mu_f, unsigned engaged,
+                     Vec3* block_force_C) {
+  Vec3 F_C = Vec3::Zero(), M_C = Vec3::Zero();
+  const Vec3 V_S(s[0], s[1], s[2]), w_S(s[3], s[4], s[5]);
+  for (int i = 0; i < 6; ++i) {
+    if (block_force_C) block_force_C[i].setZero();
+    if (!(engaged & (1u << i))) continue;
+    const SliderBlock& b = sys.slider_blocks[i];
+    const Vec3& re = pose.rail_end[b.rail];
+    // Contact point: the point of the rail line at the block's height y_CSBi
+    // (eq. 16 with z_REi = (y_CRRE - y_CSBi)/d_SC32 written along the rail direction).
+    const double along = (b.r_CSB_ft.y() - re.y()) / pose.rail_dir.y();
+    const Vec3 contact = re + along * pose.rail_dir;
+    const Vec3 d = contact - b.r_CSB_ft;  // Delta r_SBi = (dx, 0, dz)
+    const double Fx = -k_x * d.x(), Fz = -k_z * d.z();
+    double fr = 0.0;
+    if (mu_f > 0.0) {
+      // Sliding velocity of the rail past the block along y_C: seat contact point
+      // velocity minus block velocity, both in EFCS, projected on y_C. The report's
+      // fr = -mu sqrt(Fx^2 + Fz^2) assumes upward sliding; tanh keeps its sign right
+      // at rest and the right-hand side smooth (docs/formulation.md C-4).
+      const Vec3 rho_S = pose.D_SC * (contact - pose.r_CS);  // C.G. to contact, SMCS
+      const Vec3 v_seat_E = pose.A_SE.transpose() * (V_S + w_S.cross(rho_S));
+      const Vec3 rho_A = sys.r_AC_ft + sys.D_CA.transpose() * b.r_CSB_ft;  // APCS
+      const Vec3 v_block_E = k.A_AE.transpose() * (k.V_A + k.omega_A.cross(rho_A));
+      const double slide = (pose.D_CE * (v_seat_E - v_block_E)).y();
+      fr = -mu_f * std::hypot(Fx, Fz) * std::tanh(slide / sys.friction_velocity_ft_s);
+    }
+    const Vec3 Fi(Fx, fr, Fz);
+    if (block_force_C) block_force_C[i] = Fi;
+    F_C += Fi;
+    M_C += (contact - pose.r_CS).cross(Fi);  // r_SSBi x F_SBi, in CCS
+  }
+  return {pose.D_SC * F_C, pose.D_SC * M_C};
+}
+
+double exposure_fraction(const SeatSystem& sys, const SeatPose& pose) {
+  const double y_top = sys.slider_blocks[2].r_CSB_ft.y();  // y_CSB3
+  const double f = (pose.rail_end[0].y() - sys.y_CRREO) / (y_top - sys.y_CRREO);
+  return std::clamp(f, 0.0, 1.0);
+}
+
+Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* s,
+                        const Vec3& wind, const AirState& air, double f, double kF,
+                        double kM, AeroState* out) {
+  // (u_AS, v_AS, w_AS) = (u_S, v_S, w_S) - A_SE (w_x, 0, w_z)
+  const Vec3 Vrel = Vec3(s[0], s[1], s[2]) - A_SE * wind;
+  const double V = Vrel.norm();
+  AeroState st;
+  st.exposure = f;
+  st.airspeed_ft_s = V;
+  st.mach = V / air.speed_of_sound_ft_s;
+  st.qbar_psf = 0.5 * air.density_slug_ft3 * V * V;
+  Wrench w;
+  if (V > 1e-9) {
+    double alpha = std::atan2(Vrel.z(), Vrel.x());  // 0 <= alpha < 2 pi
+    if (alpha < 0) alpha += 2.0 * units::pi;
+    const double beta = std::asin(std::clamp(Vrel.y() / V, -1.0, 1.0));
+    st.alpha_rad = alpha;
+    st.beta_rad = beta;
+    if (f > 0.0 && !sys.aero_seat_man.empty()) {
+      const double x[3] = {alpha / units::deg, beta / units::deg, st.mach};
+      double c[6];
+      sys.aero_seat_man.eval(x, c);
+      const Vec3 CF = kF * Vec3(c[0], c[1], c[2]);
+      const Vec3 CM = kM * Vec3(c[3], c[4], c[5]);
+      const double qS = st.qbar_psf * f * sys.aero_area_full_ft2;  // S_S scaled by exposure
+      const double b = f * sys.aero_length_full_ft;                 // b_S scaled by exposure
+      // Centre of pressure moves from the headbox (first exposure) to its full-out
+      // position (docs/formulation.md C-5 on the printed shift term).
+      const Vec3 r_cp = f * sys.r_SSCG_full + (1.0 - f) * sys.r_SRC;
+      w.force = qS * CF;
+      w.moment = qS * (r_cp.cross(CF) + b * CM);
+    }
+  }
+  if (out) *out = st;
+  return w;
+}
+
+double dart_line_length_ft(const SeatSystem& sys, const SeatPose& pose) {
+  const Vec3 r = pose.D_SC * (sys.r_CRDL_ft - pose.r_CS) - sys.r_SRCP;
+  const Vec3 l = pose.D_SC * (sys.r_CLDL_ft - pose.r_CS) - sys.r_SLCP;
+  return 0.5 * (r.norm() + l.norm());
+}
+
+Wrench dart_wrench(const SeatSystem& sys, const SeatPose& pose, double F) {
+  // r_RCPC = D_SC (r_CRDL - r_CS) - r_SRCP; F_RD = F_ADART/2 r_RCPC/|r_RCPC|
+  const Vec3 r = pose.D_SC * (sys.r_CRDL_ft - pose.r_CS) - sys.r_SRCP;
+  const Vec3 l = pose.D_SC * (sys.r_CLDL_ft - pose.r_CS) - sys.r_SLCP;
+  const Vec3 FR = 0.5 * F * r.normalized();
+  const Vec3 FL = 0.5 * F * l.normalized();
+  return {FR + FL, sys.r_SRCP.cross(FR) + sys.r_SLCP.cross(FL)};
+}
+
+}  // namespace icarus

@@ -1,0 +1,96 @@
+#pragma once
+// The validated, immutable model: what a system file and a case file describe, with
+// every derived quantity (body-fixed points in SMCS, unit vectors) computed once.
+// simulate() reads it; it holds no state (docs/DESIGN: Drake's System/Context split).
+#include <array>
+#include <string>
+
+#include "sim/bodies/rigid_body.hpp"
+#include "sim/carriers/carrier.hpp"
+#include "sim/core/atmosphere.hpp"
+#include "sim/core/frames.hpp"
+#include "sim/core/ode.hpp"
+#include "sim/core/table.hpp"
+#include "sim/params.hpp"
+
+namespace icarus {
+
+// A slider block fixed in the aircraft (CCS). Blocks 1-3 ride the right rail (1 the
+// lowest), 4-6 the left rail (TR-3098 sec. III.C.4).
+struct SliderBlock {
+  Vec3 r_CSB_ft;   // r_CSBi
+  int rail;        // 0 right, 1 left
+};
+
+struct SeatSystem {
+  std::string name;
+
+  // Seat/man rigid body (sec. III.B). W_S, m_S = W_S/g, [I] with products.
+  double weight_lbf = 0.0;
+  MassProperties seat_man;
+
+  // Installation (sec. III.A, appendix B). r_AC in APCS; D_CA from (psi_C, theta_C,
+  // phi_C); r_CS0 and D_SC0 the seat/man C.G. and attitude in CCS before motion.
+  Vec3 r_AC_ft = Vec3::Zero();
+  Mat3 D_CA = Mat3::Identity();
+  Vec3 r_CS0_ft = Vec3::Zero();
+  Mat3 D_SC0 = Mat3::Identity();
+  Vec3 r_CA_ft = Vec3::Zero();  // -D_CA r_AC
+
+  // Body-fixed points in SMCS: r_S... = D_SC0 (r_C... - r_CS0) (sec. III.A).
+  Vec3 r_SRRE, r_SLRE;          // rail bottom ends
+  Vec3 r_SRCMA, r_SLCMA;        // catapult tube thrust points
+  Vec3 r_SRSBR, r_SLSBR;        // sustainer rocket nozzles
+  Vec3 r_SRCP, r_SLCP;          // DART confluence points
+  Vec3 r_SSCG_full;             // aero reference point, fully exposed
+  Vec3 r_SRC;                   // recovery chute (headbox): centre of pressure at first exposure
+  Vec3 u_RR, u_LR;              // SBR thrust line unit vectors, eq. (6)
+  double y_CRREO = 0.0, y_CLREO = 0.0;  // initial rail end heights in CCS
+
+  // Aircraft-fixed points (CCS).
+  std::array<SliderBlock, 6> slider_blocks{};
+  Vec3 r_CRDL_ft = Vec3::Zero(), r_CLDL_ft = Vec3::Zero();  // DART line attach points
+
+  // Catapult (sec. III.C.2): thrust vs time since catapult ignition, ended by stroke.
+  Table catapult_right_lbf, catapult_left_lbf;
+  double catapult_stroke_ft = 0.0;
+  // Sustainer rocket (sec. III.C.3): thrust vs time since ignition.
+  Table sbr_right_lbf, sbr_left_lbf;
+  double sbr_burn_time_s = 0.0;  // end of the longer thrust table
+
+  // Slider blocks (sec. III.C.4). Friction is regularised: fr = -mu N tanh(v/v_eps).
+  double friction_velocity_ft_s = 0.05;
+
+  // Aerodynamics (sec. III.C.5): C_X C_Y C_Z C_l C_m C_n vs alpha[deg], beta[deg], Mach.
+  Table aero_seat_man;
+  double aero_area_full_ft2 = 0.0;   // S_S FULL OUT
+  double aero_length_full_ft = 0.0;  // b_S FULL OUT
+
+  // DART (sec. III.C.6): F_ADART from line stretch (l_DLO) to line break (l_DLI).
+  double dart_l_DLO_ft = 0.0, dart_l_DLI_ft = 0.0;
+
+  // Sequencer timing (sec. II, appendix B event times), s after handle pull.
+  double t_CI_s = 0.0;
+
+  ParameterSet nominal;  // nominal values of every fittable parameter
+};
+
+struct CaseSettings {
+  std::string name;
+  Vec3 wind_efcs_ft_s = Vec3::Zero();   // (w_x, 0, w_z)
+  double terrain_elevation_ft = 0.0;
+  double end_time_s = 2.0;
+  double output_rate_hz = 1000.0;
+  AtmosphereModel atmosphere = AtmosphereModel::us1976;
+  StepControl step;
+};
+
+struct Model {
+  SeatSystem system;
+  Carrier carrier;
+  CaseSettings settings;
+  std::string system_file, case_file;
+  ParameterSet nominal() const { return system.nominal; }
+};
+
+}  // namespace icarus

@@ -1,0 +1,55 @@
+#include "sim/params.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace icarus {
+
+namespace {
+constexpr std::array<ParamInfo, param_count> registry{{
+    {Param::k_x, "k_x", "lbf/ft", "slider block spring rate along x_C", "k_x", true},
+    {Param::k_z, "k_z", "lbf/ft", "slider block spring rate along z_C", "k_z", true},
+    {Param::mu_f, "mu_f", "-", "rail/slider block friction coefficient", "mu_f", false},
+    {Param::F_ADART, "F_ADART", "lbf", "average DART brake force in both lines", "F_ADART", false},
+    {Param::T_C_scale, "T_C_scale", "-", "catapult thrust scale factor (T_RC, T_LC tables)", "-", true},
+    {Param::T_R_scale, "T_R_scale", "-", "sustainer rocket thrust scale factor (T_RR, T_LR tables)", "-", true},
+    {Param::CF_S_scale, "CF_S_scale", "-", "seat/man aero force coefficient scale (C_XS, C_YS, C_ZS)", "-", true},
+    {Param::CM_S_scale, "CM_S_scale", "-", "seat/man aero moment coefficient scale (C_lS, C_mS, C_nS)", "-", true},
+    {Param::t_CU, "t_CU", "s", "catapult unlock time after handle pull", "t_CU", false},
+    {Param::t_RI, "t_RI", "s", "sustainer rocket ignition time after handle pull", "t_RI", false},
+}};
+}  // namespace
+
+const ParamInfo& param_info(Param p) { return registry[static_cast<int>(p)]; }
+const std::array<ParamInfo, param_count>& all_params() { return registry; }
+
+std::optional<Param> find_param(std::string_view name) {
+  for (const auto& p : registry)
+    if (p.name == name) return p.id;
+  return std::nullopt;
+}
+
+std::string apply_override(ParameterSet& ps, std::string_view a) {
+  const auto eq = a.find('=');
+  if (eq == std::string_view::npos) return fmt::format("--set {}: expected ID=VALUE", a);
+  const auto id = a.substr(0, eq);
+  const auto val = a.substr(eq + 1);
+  const auto p = find_param(id);
+  if (!p) {
+    std::string known;
+    for (const auto& r : registry) known += (known.empty() ? "" : ", ") + std::string(r.name);
+    return fmt::format("--set {}: unknown parameter '{}' (known: {})", a, id, known);
+  }
+  double v = 0.0;
+  const auto res = std::from_chars(val.data(), val.data() + val.size(), v);
+  if (res.ec != std::errc() || res.ptr != val.data() + val.size() || !std::isfinite(v))
+    return fmt::format("--set {}: '{}' is not a finite number", a, val);
+  if (param_info(*p).positive && !(v > 0.0))
+    return fmt::format("--set {}: {} must be > 0", a, id);
+  if (v < 0.0) return fmt::format("--set {}: {} must be >= 0", a, id);
+  ps[*p] = v;
+  return {};
+}
+
+}  // namespace icarus

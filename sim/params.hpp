@@ -1,0 +1,50 @@
+#pragma once
+// The registry of fittable parameters: one canonical id per parameter (the report's
+// symbol where it has one), its unit and meaning. The same ParameterSet serves
+// `--set`, the optimizers and Monte Carlo sampling. Nominal values come from the
+// system file; a ParameterSet is a plain array, cheap to copy per thread.
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace icarus {
+
+enum class Param : int {
+  k_x,         // slider block spring rate, x_C
+  k_z,         // slider block spring rate, z_C
+  mu_f,        // rail / slider block friction coefficient
+  F_ADART,     // average DART force in both lines
+  T_C_scale,   // catapult thrust scale factor (both tubes)
+  T_R_scale,   // sustainer rocket (SBR) thrust scale factor (both motors)
+  CF_S_scale,  // seat/man aerodynamic force coefficient scale
+  CM_S_scale,  // seat/man aerodynamic moment coefficient scale
+  t_CU,        // catapult unlock time
+  t_RI,        // sustainer rocket ignition time
+  count
+};
+inline constexpr int param_count = static_cast<int>(Param::count);
+
+struct ParamInfo {
+  Param id;
+  std::string_view name;     // canonical id, as typed on the command line
+  std::string_view unit;
+  std::string_view meaning;
+  std::string_view symbol;   // TR-3098 symbol or "-" when the report has none
+  bool positive;             // must be > 0 (spring rates, scale factors)
+};
+
+const ParamInfo& param_info(Param p);
+const std::array<ParamInfo, param_count>& all_params();
+std::optional<Param> find_param(std::string_view name);
+
+struct ParameterSet {
+  std::array<double, param_count> value{};
+  double operator[](Param p) const { return value[static_cast<int>(p)]; }
+  double& operator[](Param p) { return value[static_cast<int>(p)]; }
+};
+
+// Parses "ID=VALUE" and applies it; returns an error message or empty on success.
+std::string apply_override(ParameterSet& ps, std::string_view assignment);
+
+}  // namespace icarus

@@ -1,0 +1,542 @@
+#include "sim/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+#include "sim/forces/seat_forces.hpp"
+#include "sim/core/units.hpp"
+
+namespace icarus {
+
+int Trajectory::column(const std::string& name) const {
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    if (channels[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::optional<double> Trajectory::event_time(const std::string& name) const {
+  for (const auto& e : events)
+    if (e.name == name) return e.t_s;
+  return std::nullopt;
+}
+
+void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* s) {
+  // Initial conditions of sec. III.A: D_AS = D_CA^T D_SC^T, r_AS = r_AC + D_CA^T r_CS,
+  // r_S = r_A + A_AE^T r_AS, w_S = D_AS^T w_A, V_S = D_AS^T (V_A + w_A x r_AS),
+  // A_SE = D_AS^T A_AE.
+  const Mat3 D_AS = sys.D_CA.transpose() * sys.D_SC0.transpose();
+  const Vec3 r_AS = sys.r_AC_ft + sys.D_CA.transpose() * sys.r_CS0_ft;
+  const Vec3 r_S = k.r_A + k.A_AE.transpose() * r_AS;
+  const Vec3 w_S = D_AS.transpose() * k.omega_A;
+  const Vec3 V_S = D_AS.transpose() * (k.V_A + k.omega_A.cross(r_AS));
+  const Quat4 q = quaternion_from_dcm(D_AS.transpose() * k.A_AE);
+  s[0] = V_S.x(); s[1] = V_S.y(); s[2] = V_S.z();
+  s[3] = w_S.x(); s[4] = w_S.y(); s[5] = w_S.z();
+  s[6] = q[0]; s[7] = q[1]; s[8] = q[2]; s[9] = q[3];
+  s[10] = r_S.x(); s[11] = r_S.y(); s[12] = r_S.z();
+}
+
+namespace {
+
+constexpr double g = units::g0_ft_s2;
+
+// The phase: which force elements act. Changed only by events.
+struct Mode {
+  bool locked = true;
+  bool catapult_on = false;   // unlock .. catapult_separation
+  bool sbr_on = false;        // sbr_ignition .. sbr_burnout
+  bool dart_started = false;
+  bool dart_on = false;       // dart_start .. dart_end
+  bool rail_exit = false;
+  unsigned engaged = 0x3Fu;   // slider blocks still holding their rail
+};
+
+enum GuardId : int {
+  g_catapult_separation = 0,
+  g_block_first = 1,  // 1..6: slider block i leaves its rail
+  g_dart_start = 7,
+  g_dart_end = 8,
+  g_ground = 9,
+  n_guards = 10
+};
+
+struct Diag {
+  Vec3 r_S, v_E, V_S, w_S, accel_g;
+  Mat3 A_SE;
+  AeroState aero;
+  double rail_travel = 0.0;
+  Wrench catapult, sbr, slider, aero_w, dart, aps, total;
+  CarrierKinematics kin;
+  double carrier_speed = 0.0;
+};
+
+class SeatManOde {
+ public:
+  SeatManOde(const Model& m, const ParameterSet& p)
+      : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), n_(nc_ + 13) {}
+
+  int size() const { return n_; }
+  int carrier_size() const { return nc_; }
+  Mode mode;
+  long evaluations = 0;
+
+  void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
+
+  void evaluate(double t, const double* y, double* dy, Diag* d) {
+    ++evaluations;
+    model_.carrier.derivative(t, y, dy);
+    const CarrierKinematics kin = model_.carrier.kinematics(t, y);
+    const double* s = y + nc_;
+    double* ds = dy + nc_;
+    if (mode.locked) {
+      std::fill(ds, ds + 13, 0.0);
+      if (d) locked_diag(kin, d);
+      return;
+    }
+    const SeatPose pose = seat_pose(sys_, kin, s);
+    const AirState air = atmosphere(model_.settings.atmosphere, s[11]);
+    Wrench cat, sbr, slide, aero, dart;
+    if (mode.catapult_on) {
+      const double tc = t - sys_.t_CI_s, k = p_[Param::T_C_scale];
+      cat = catapult_wrench(sys_, k * sys_.catapult_right_lbf.eval1(tc),
+                            k * sys_.catapult_left_lbf.eval1(tc));
+    }
+    if (mode.sbr_on) {
+      const double tr = t - p_[Param::t_RI], k = p_[Param::T_R_scale];
+      sbr = sbr_wrench(sys_, k * sys_.sbr_right_lbf.eval1(tr), k * sys_.sbr_left_lbf.eval1(tr));
+    }
+    if (mode.engaged)
+      slide = slider_wrench(sys_, pose, kin, s, p_[Param::k_x], p_[Param::k_z], p_[Param::mu_f],
+                            mode.engaged);
+    const double f = mode.rail_exit ? 1.0 : exposure_fraction(sys_, pose);
+    AeroState ast;
+    aero = seat_aero_wrench(sys_, pose.A_SE, s, model_.settings.wind_efcs_ft_s, air, f,
+                            p_[Param::CF_S_scale], p_[Param::CM_S_scale], d ? &ast : nullptr);
+    if (mode.dart_on) dart = dart_wrench(sys_, pose, p_[Param::F_ADART]);
+    Wrench total = cat;
+    total += sbr;
+    total += slide;
+    total += aero;
+    total += dart;
+    rigid_body_derivative(sys_.seat_man, s, pose.A_SE, total.force, total.moment, g, ds);
+    if (d) {
+      d->kin = kin;
+      d->A_SE = pose.A_SE;
+      d->r_S = Vec3(s[10], s[11], s[12]);
+      d->V_S = Vec3(s[0], s[1], s[2]);
+      d->w_S = Vec3(s[3], s[4], s[5]);
+      d->v_E = pose.A_SE.transpose() * d->V_S;
+      d->accel_g = total.force / (sys_.seat_man.mass_slug * g);
+      d->aero = ast;
+      d->rail_travel = rail_travel_ft(sys_, pose);
+      d->catapult = cat; d->sbr = sbr; d->slider = slide; d->aero_w = aero; d->dart = dart;
+      d->aps = Wrench{};
+      d->total = total;
+      d->carrier_speed = kin.V_A.norm();
+    }
+  }
+
+  // Guard functions of the state events; inactive guards are left untouched.
+  void guards(double t, const double* y, double* gv) const {
+    const CarrierKinematics kin = model_.carrier.kinematics(t, y);
+    const double* s = y + nc_;
+    if (mode.locked) return;
+    const SeatPose pose = seat_pose(sys_, kin, s);
+    if (mode.catapult_on) gv[g_catapult_separation] = rail_travel_ft(sys_, pose) - sys_.catapult_stroke_ft;
+    for (int i = 0; i < 6; ++i)
+      if (mode.engaged & (1u << i)) {
+        const auto& b = sys_.slider_blocks[i];
+        gv[g_block_first + i] = pose.rail_end[b.rail].y() - b.r_CSB_ft.y();
+      }
+    const bool need_dart = !mode.dart_started || mode.dart_on;
+    if (need_dart) {
+      const double len = dart_line_length_ft(sys_, pose);
+      gv[g_dart_start] = len - sys_.dart_l_DLO_ft;
+      gv[g_dart_end] = len - sys_.dart_l_DLI_ft;
+    }
+    gv[g_ground] = s[11] - model_.settings.terrain_elevation_ft;
+  }
+
+  bool guard_active(int i) const {
+    if (mode.locked) return false;
+    if (i == g_catapult_separation) return mode.catapult_on;
+    if (i >= g_block_first && i < g_block_first + 6) return mode.engaged & (1u << (i - g_block_first));
+    if (i == g_dart_start) return !mode.dart_started;
+    if (i == g_dart_end) return mode.dart_on;
+    return true;  // ground
+  }
+  // Rising guards fire on - to +, the ground guard on + to -.
+  static bool rising(int i) { return i != g_ground; }
+
+  void locked_diag(const CarrierKinematics& k, Diag* d) const {
+    double s[13];
+    locked_seat_state(sys_, k, s);
+    const Mat3 D_AS = sys_.D_CA.transpose() * sys_.D_SC0.transpose();
+    const Vec3 r_AS = sys_.r_AC_ft + sys_.D_CA.transpose() * sys_.r_CS0_ft;
+    // Specific force at the seat point: f = a_A + w x (w x r_AS) - gravity, APCS
+    // (w_dot x r_AS neglected as in the report); F_APS = m_S D_AS^T f. The report's
+    // sign of the centripetal term is inconsistent with its own n (docs A-3).
+    const Vec3 f = k.accel_A + k.omega_A.cross(k.omega_A.cross(r_AS)) - k.A_AE * Vec3(0.0, -g, 0.0);
+    const Vec3 f_S = D_AS.transpose() * f;
+    d->kin = k;
+    d->A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+    d->r_S = Vec3(s[10], s[11], s[12]);
+    d->V_S = Vec3(s[0], s[1], s[2]);
+    d->w_S = Vec3(s[3], s[4], s[5]);
+    d->v_E = d->A_SE.transpose() * d->V_S;
+    d->accel_g = f_S / g;
+    d->aero = AeroState{};
+    d->aero.exposure = 0.0;
+    d->rail_travel = 0.0;
+    d->catapult = d->sbr = d->slider = d->aero_w = d->dart = Wrench{};
+    d->aps = Wrench{sys_.seat_man.mass_slug * f_S, Vec3::Zero()};
+    d->total = d->aps;
+    d->carrier_speed = k.V_A.norm();
+  }
+
+ private:
+  const Model& model_;
+  const SeatSystem& sys_;
+  const ParameterSet& p_;
+  int nc_, n_;
+};
+
+std::vector<Channel> make_channels() {
+  std::vector<Channel> c = {{"t", "s"}};
+  auto add3 = [&](const std::string& base, const char* a, const char* b, const char* cc,
+                  const char* unit) {
+    c.push_back({base + a, unit});
+    c.push_back({base + b, unit});
+    c.push_back({base + cc, unit});
+  };
+  add3("seat.", "x", "y", "z", "ft");
+  add3("seat.", "xdot", "ydot", "zdot", "ft/s");
+  add3("seat.", "u", "v", "w", "ft/s");
+  add3("seat.", "p", "q", "r", "deg/s");
+  add3("seat.", "psi", "theta", "phi", "deg");
+  add3("seat.", "ax", "ay", "az", "g");
+  c.push_back({"seat.airspeed", "ft/s"});
+  c.push_back({"seat.mach", "-"});
+  c.push_back({"seat.qbar", "psf"});
+  c.push_back({"seat.alpha", "deg"});
+  c.push_back({"seat.beta", "deg"});
+  c.push_back({"seat.exposure", "-"});
+  c.push_back({"seat.rail_travel", "ft"});
+  add3("carrier.", "x", "y", "z", "ft");
+  c.push_back({"carrier.speed", "ft/s"});
+  for (const char* f : {"catapult", "sbr", "slider", "aero", "dart", "aps"})
+    add3(std::string("force.") + f + ".", "x", "y", "z", "lbf");
+  add3("moment.total.", "l", "m", "n", "ft*lbf");
+  return c;
+}
+
+void fill_row(double t, const Diag& d, std::vector<double>& row) {
+  row.clear();
+  auto push3 = [&](const Vec3& v) { row.push_back(v.x()); row.push_back(v.y()); row.push_back(v.z()); };
+  row.push_back(t);
+  push3(d.r_S);
+  push3(d.v_E);
+  push3(d.V_S);
+  push3(d.w_S / units::deg);
+  const ModifiedEuler e = modified_euler_angles(d.A_SE);
+  push3(Vec3(e.psi, e.theta, e.phi) / units::deg);
+  push3(d.accel_g);
+  row.push_back(d.aero.airspeed_ft_s);
+  row.push_back(d.aero.mach);
+  row.push_back(d.aero.qbar_psf);
+  row.push_back(d.aero.alpha_rad / units::deg);
+  row.push_back(d.aero.beta_rad / units::deg);
+  row.push_back(d.aero.exposure);
+  row.push_back(d.rail_travel);
+  push3(d.kin.r_A);
+  row.push_back(d.carrier_speed);
+  for (const Wrench* w : {&d.catapult, &d.sbr, &d.slider, &d.aero_w, &d.dart, &d.aps}) push3(w->force);
+  push3(d.total.moment);
+}
+
+StateSnapshot snapshot(double t, const Diag& d, const SeatSystem& sys) {
+  StateSnapshot s;
+  s.valid = true;
+  s.t_s = t;
+  s.position_ft = d.r_S;
+  s.velocity_efcs_ft_s = d.v_E;
+  // velocity of the carrier point coincident with the seat/man C.G.
+  const Vec3 r_AS = d.kin.A_AE * (d.r_S - d.kin.r_A);
+  const Vec3 v_point = d.kin.A_AE.transpose() * (d.kin.V_A + d.kin.omega_A.cross(r_AS));
+  s.velocity_rel_carrier_ft_s = d.v_E - v_point;
+  s.body_velocity_ft_s = d.V_S;
+  s.rates_deg_s = d.w_S / units::deg;
+  const ModifiedEuler e = modified_euler_angles(d.A_SE);
+  s.euler_deg = Vec3(e.psi, e.theta, e.phi) / units::deg;
+  s.airspeed_ft_s = d.aero.airspeed_ft_s;
+  s.alpha_deg = d.aero.alpha_rad / units::deg;
+  s.beta_deg = d.aero.beta_rad / units::deg;
+  s.mach = d.aero.mach;
+  (void)sys;
+  return s;
+}
+
+enum class Timed { catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout };
+struct TimedEvent {
+  double t;
+  Timed what;
+};
+
+const char* guard_event_name(int i) {
+  static const char* names[n_guards] = {
+      "catapult_separation", "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit",
+      "slider_block_4_exit", "slider_block_5_exit", "slider_block_6_exit", "dart_start",
+      "dart_end", "ground_impact"};
+  return names[i];
+}
+const char* timed_event_name(Timed w) {
+  switch (w) {
+    case Timed::catapult_ignition: return "catapult_ignition";
+    case Timed::catapult_unlock: return "catapult_unlock";
+    case Timed::sbr_ignition: return "sbr_ignition";
+    case Timed::sbr_burnout: return "sbr_burnout";
+  }
+  return "?";
+}
+
+void update_peaks(Summary& sm, double t, const Vec3& a) {
+  for (int i = 0; i < 3; ++i) {
+    if (a[i] > sm.accel_max[i].value) sm.accel_max[i] = {a[i], t};
+    if (a[i] < sm.accel_min[i].value) sm.accel_min[i] = {a[i], t};
+  }
+  const double m = a.norm();
+  if (m > sm.accel_magnitude.value) sm.accel_magnitude = {m, t};
+}
+
+void check_parameters(const ParameterSet& p) {
+  for (const auto& info : all_params()) {
+    const double v = p[info.id];
+    if (!std::isfinite(v)) throw SimulationError(fmt::format("parameter {} = {} is not finite", info.name, v));
+    if (info.positive && !(v > 0.0)) throw SimulationError(fmt::format("parameter {} = {} must be > 0", info.name, v));
+    if (v < 0.0) throw SimulationError(fmt::format("parameter {} = {} must be >= 0", info.name, v));
+  }
+}
+
+}  // namespace
+
+Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
+  check_parameters(params);
+  const SeatSystem& sys = model.system;
+  SeatManOde ode(model, params);
+  const int n = ode.size(), nc = ode.carrier_size();
+  const StepControl sc = opt.step.value_or(model.settings.step);
+  const double t_end = opt.end_time_s.value_or(model.settings.end_time_s);
+  const double rate = opt.output_rate_hz > 0 ? opt.output_rate_hz : model.settings.output_rate_hz;
+  const double dt_out = 1.0 / rate;
+
+  Trajectory traj;
+  traj.channels = make_channels();
+  const std::size_t ncol = traj.channels.size();
+  if (opt.record) traj.data.reserve(static_cast<std::size_t>(t_end * rate + 8) * ncol);
+
+  std::vector<double> y(n, 0.0), row, dy(n);
+  model.carrier.initial_state(y.data());
+  locked_seat_state(sys, model.carrier.kinematics(0.0, y.data()), y.data() + nc);
+
+  std::vector<TimedEvent> timed = {
+      {sys.t_CI_s, Timed::catapult_ignition},
+      {params[Param::t_CU], Timed::catapult_unlock},
+      {params[Param::t_RI], Timed::sbr_ignition},
+      {params[Param::t_RI] + sys.sbr_burn_time_s, Timed::sbr_burnout}};
+  if (params[Param::t_CU] < sys.t_CI_s)
+    throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s",
+                                      params[Param::t_CU], sys.t_CI_s));
+  std::stable_sort(timed.begin(), timed.end(),
+                   [](const TimedEvent& a, const TimedEvent& b) { return a.t < b.t; });
+  std::size_t next_timed = 0;
+
+  Summary& sm = traj.summary;
+  for (int i = 0; i < 3; ++i) sm.accel_max[i] = {-1e300, 0}, sm.accel_min[i] = {1e300, 0};
+  sm.accel_magnitude = {-1.0, 0.0};
+
+  Diag diag;
+  auto sample = [&](double t, const double* ys) {
+    ode.evaluate(t, ys, dy.data(), &diag);
+    update_peaks(sm, t, diag.accel_g);
+    if (opt.record) {
+      fill_row(t, diag, row);
+      traj.data.insert(traj.data.end(), row.begin(), row.end());
+    }
+  };
+  auto log_event = [&](const std::string& name, double t) {
+    traj.events.push_back({name, t});
+    ++traj.stats.events;
+  };
+
+  double t = 0.0;
+  long k_out = 0;
+  bool stop = false;
+  std::string end_reason = "end_time";
+
+  auto apply_timed = [&](const TimedEvent& e) {
+    switch (e.what) {
+      case Timed::catapult_ignition: break;  // thrust builds against the lock
+      case Timed::catapult_unlock:
+        ode.mode.locked = false;
+        ode.mode.catapult_on = true;
+        locked_seat_state(sys, model.carrier.kinematics(t, y.data()), y.data() + nc);
+        break;
+      case Timed::sbr_ignition: ode.mode.sbr_on = true; break;
+      case Timed::sbr_burnout: ode.mode.sbr_on = false; break;
+    }
+    log_event(timed_event_name(e.what), t);
+  };
+  auto apply_guard = [&](int i) {
+    log_event(guard_event_name(i), t);
+    if (i == g_catapult_separation) ode.mode.catapult_on = false;
+    else if (i >= g_block_first && i < g_block_first + 6) {
+      ode.mode.engaged &= ~(1u << (i - g_block_first));
+      if (ode.mode.engaged == 0u) {
+        ode.mode.rail_exit = true;
+        log_event("rail_exit", t);
+        ode.evaluate(t, y.data(), dy.data(), &diag);
+        sm.rail_exit = snapshot(t, diag, sys);
+      }
+    } else if (i == g_dart_start) { ode.mode.dart_started = true; ode.mode.dart_on = true; }
+    else if (i == g_dart_end) ode.mode.dart_on = false;
+    else if (i == g_ground) { stop = true; end_reason = "ground_impact"; }
+  };
+
+  // events at t = 0 come before the first sample
+  auto process_timed_at = [&](double tt) {
+    bool any = false;
+    while (next_timed < timed.size() && timed[next_timed].t <= tt) {
+      if (!any) {  // left-side peak sample
+        ode.evaluate(t, y.data(), dy.data(), &diag);
+        update_peaks(sm, t, diag.accel_g);
+      }
+      any = true;
+      apply_timed(timed[next_timed++]);
+    }
+    if (any) {
+      ode.evaluate(t, y.data(), dy.data(), &diag);
+      update_peaks(sm, t, diag.accel_g);
+    }
+    return any;
+  };
+  process_timed_at(0.0);
+  sample(0.0, y.data());
+  k_out = 1;
+
+  DormandPrince dp(n);
+  std::vector<double> gv0(n_guards, 0.0), gv1(n_guards, 0.0), yev(n), gtmp(n_guards);
+  auto restart = [&]() {
+    ode(t, y.data(), dp.k_first());
+    std::fill(gv0.begin(), gv0.end(), 0.0);
+    ode.guards(t, y.data(), gv0.data());
+  };
+  restart();
+  double h = sc.h_init;
+  const long max_steps = 20'000'000;
+
+  while (!stop && t < t_end) {
+    const double t_target = next_timed < timed.size() ? std::min(timed[next_timed].t, t_end) : t_end;
+    if (t_target <= t) {  // a timed event is due now
+      if (process_timed_at(t)) restart();
+      if (t >= t_end) break;
+      continue;
+    }
+    bool snapped = false;
+    double hs = std::min({h, sc.h_max});
+    if (t + hs >= t_target - 1e-13) { hs = t_target - t; snapped = true; }
+    const double err = dp.attempt(ode, t, y.data(), hs, sc);
+    if (!std::isfinite(err) || err > 1.0) {
+      ++traj.stats.steps_rejected;
+      h = hs * (std::isfinite(err) ? DormandPrince::step_factor(err) : 0.2);
+      if (h < sc.h_min)
+        throw SimulationError(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s", h, t));
+      continue;
+    }
+    if (++traj.stats.steps_accepted > max_steps)
+      throw SimulationError(fmt::format("more than {} steps before t = {:.9g} s", max_steps, t));
+    const double t1 = snapped ? t_target : t + hs;
+    const double* y1 = dp.y_new();
+    std::fill(gv1.begin(), gv1.end(), 0.0);
+    ode.guards(t1, y1, gv1.data());
+
+    // State events: earliest sign change of an active guard, located on the dense output.
+    double t_ev = t1;
+    int first = -1;
+    for (int i = 0; i < n_guards; ++i) {
+      if (!ode.guard_active(i)) continue;
+      const bool cross = SeatManOde::rising(i) ? (gv0[i] < 0.0 && gv1[i] >= 0.0)
+                                               : (gv0[i] > 0.0 && gv1[i] <= 0.0);
+      if (!cross) continue;
+      auto gfun = [&](double tau) {
+        dp.dense((tau - t) / hs, yev.data());
+        ode.guards(tau, yev.data(), gtmp.data());
+        return gtmp[i];
+      };
+      const double root = find_root(gfun, t, t1, gv0[i], gv1[i], 1e-13);
+      if (root < t_ev || first < 0) { t_ev = root; first = i; }
+    }
+
+    const double t_step_end = first >= 0 ? t_ev : t1;
+    // Output samples in (t, t_step_end].
+    while (true) {
+      const double ts = k_out * dt_out;
+      if (ts > t_step_end + 1e-12 || ts > t_end + 1e-12) break;
+      dp.dense((ts - t) / hs, yev.data());
+      sample(ts, yev.data());
+      ++k_out;
+    }
+    if (first >= 0) {
+      dp.dense((t_ev - t) / hs, y.data());
+      t = t_ev;
+      ode.evaluate(t, y.data(), dy.data(), &diag);
+      update_peaks(sm, t, diag.accel_g);
+      // every guard that crosses at (numerically) the same instant fires together
+      std::fill(gtmp.begin(), gtmp.end(), 0.0);
+      ode.guards(t, y.data(), gtmp.data());
+      std::vector<int> fire = {first};
+      for (int i = 0; i < n_guards; ++i) {
+        if (i == first || !ode.guard_active(i)) continue;
+        const bool cross = SeatManOde::rising(i) ? (gv0[i] < 0.0 && gtmp[i] >= -1e-12)
+                                                 : (gv0[i] > 0.0 && gtmp[i] <= 1e-12);
+        if (cross) fire.push_back(i);
+      }
+      for (int i : fire) apply_guard(i);
+      if (!stop) {
+        ode.evaluate(t, y.data(), dy.data(), &diag);
+        update_peaks(sm, t, diag.accel_g);
+      }
+      restart();
+      h = hs;
+      continue;
+    }
+    std::copy(y1, y1 + n, y.begin());
+    t = t1;
+    dp.accept_fsal();
+    // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
+    double* q = y.data() + nc + RigidBodyState::lambda;
+    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (std::abs(qn - 1.0) > 1e-10) {
+      for (int i = 0; i < 4; ++i) q[i] /= qn;
+      ode(t, y.data(), dp.k_first());
+    }
+    std::swap(gv0, gv1);
+    h = hs * DormandPrince::step_factor(err);
+    for (double v : y)
+      if (!std::isfinite(v)) throw SimulationError(fmt::format("state is not finite at t = {:.9g} s", t));
+  }
+
+  // A last row at the end time when it is off the output grid.
+  if (opt.record) {
+    const std::size_t nr = traj.rows();
+    if (nr == 0 || std::abs(traj.at(nr - 1, 0) - t) > 1e-12) sample(t, y.data());
+  }
+  ode.evaluate(t, y.data(), dy.data(), &diag);
+  sm.final_state = snapshot(t, diag, sys);
+  sm.t_end_s = t;
+  sm.end_reason = end_reason;
+  traj.stats.rhs_evaluations = ode.evaluations;
+  return traj;
+}
+
+}  // namespace icarus

@@ -1,0 +1,92 @@
+#pragma once
+// simulate(model, params, options) -> Trajectory: a pure function (no globals, no
+// hidden caches), safe to call from many threads at once.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/model.hpp"
+#include "sim/params.hpp"
+
+namespace icarus {
+
+// A simulation that cannot continue (a table evaluated outside an `error` range, a
+// step size collapse, a non-finite state). The fit treats it as an infinite cost.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EventRecord {
+  std::string name;
+  double t_s;
+};
+
+struct Channel {
+  std::string name;  // e.g. "seat.az"
+  std::string unit;  // e.g. "g"
+  std::string header() const { return name + "[" + unit + "]"; }
+};
+
+struct PeakValue {
+  double value = 0.0;
+  double t_s = 0.0;
+};
+
+struct StateSnapshot {
+  bool valid = false;
+  double t_s = 0.0;
+  Vec3 position_ft = Vec3::Zero();        // EFCS
+  Vec3 velocity_efcs_ft_s = Vec3::Zero();
+  Vec3 velocity_rel_carrier_ft_s = Vec3::Zero();  // EFCS components, minus the carrier point velocity
+  Vec3 body_velocity_ft_s = Vec3::Zero();  // u, v, w
+  Vec3 rates_deg_s = Vec3::Zero();         // p, q, r
+  Vec3 euler_deg = Vec3::Zero();           // psi, theta, phi (modified Euler)
+  double airspeed_ft_s = 0.0, alpha_deg = 0.0, beta_deg = 0.0, mach = 0.0;
+};
+
+struct RunStats {
+  long steps_accepted = 0;
+  long steps_rejected = 0;
+  long rhs_evaluations = 0;
+  long events = 0;
+};
+
+struct Summary {
+  std::string end_reason;  // "end_time" or "ground_impact"
+  double t_end_s = 0.0;
+  // Specific force at the seat/man C.G., body axes, g: max and min per axis and the
+  // largest magnitude (sampled at every output row and at both sides of every event).
+  PeakValue accel_max[3], accel_min[3], accel_magnitude;
+  StateSnapshot rail_exit;
+  StateSnapshot final_state;
+};
+
+struct Trajectory {
+  std::vector<Channel> channels;  // channels[0] is t[s]
+  std::vector<double> data;       // row-major: rows() x channels.size()
+  std::vector<EventRecord> events;
+  Summary summary;
+  RunStats stats;
+
+  std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }
+  int column(const std::string& name) const;  // -1 when absent
+  double at(std::size_t row, int col) const { return data[row * channels.size() + col]; }
+  std::optional<double> event_time(const std::string& name) const;
+};
+
+struct SimOptions {
+  bool record = true;              // false: events and summary only (faster, for fits)
+  double output_rate_hz = 0.0;     // 0: the case's rate
+  std::optional<StepControl> step; // override the case's tolerances
+  std::optional<double> end_time_s;
+};
+
+Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});
+
+// Exposed for tests and benchmarks: the seat/man state locked to the carrier (the
+// initial conditions of sec. III.A) and the full right-hand side in the on-rails phase.
+void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* seat13);
+
+}  // namespace icarus
