@@ -15,6 +15,7 @@ add_library(icarus_sim
   bodies/rigid_body.cpp
   carriers/carrier.cpp
   forces/seat_forces.cpp
+  dynamics.cpp
   config/yaml_reader.cpp
   config/loader.cpp
   params.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "sim/dynamics.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/core/units.hpp"
 
@@ -41,167 +42,6 @@ namespace {
 
 constexpr double g = units::g0_ft_s2;
 
-// The phase: which force elements act. Changed only by events.
-struct Mode {
-  bool locked = true;
-  bool catapult_on = false;   // unlock .. catapult_separation
-  bool sbr_on = false;        // sbr_ignition .. sbr_burnout
-  bool dart_started = false;
-  bool dart_on = false;       // dart_start .. dart_end
-  bool rail_exit = false;
-  unsigned engaged = 0x3Fu;   // slider blocks still holding their rail
-};
-
-enum GuardId : int {
-  g_catapult_separation = 0,
-  g_block_first = 1,  // 1..6: slider block i leaves its rail
-  g_dart_start = 7,
-  g_dart_end = 8,
-  g_ground = 9,
-  n_guards = 10
-};
-
-struct Diag {
-  Vec3 r_S, v_E, V_S, w_S, accel_g;
-  Mat3 A_SE;
-  AeroState aero;
-  double rail_travel = 0.0;
-  Wrench catapult, sbr, slider, aero_w, dart, aps, total;
-  CarrierKinematics kin;
-  double carrier_speed = 0.0;
-};
-
-class SeatManOde {
- public:
-  SeatManOde(const Model& m, const ParameterSet& p)
-      : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), n_(nc_ + 13) {}
-
-  int size() const { return n_; }
-  int carrier_size() const { return nc_; }
-  Mode mode;
-  long evaluations = 0;
-
-  void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
-
-  void evaluate(double t, const double* y, double* dy, Diag* d) {
-    ++evaluations;
-    model_.carrier.derivative(t, y, dy);
-    const CarrierKinematics kin = model_.carrier.kinematics(t, y);
-    const double* s = y + nc_;
-    double* ds = dy + nc_;
-    if (mode.locked) {
-      std::fill(ds, ds + 13, 0.0);
-      if (d) locked_diag(kin, d);
-      return;
-    }
-    const SeatPose pose = seat_pose(sys_, kin, s);
-    const AirState air = atmosphere(model_.settings.atmosphere, s[11]);
-    Wrench cat, sbr, slide, aero, dart;
-    if (mode.catapult_on) {
-      const double tc = t - sys_.t_CI_s, k = p_[Param::T_C_scale];
-      cat = catapult_wrench(sys_, k * sys_.catapult_right_lbf.eval1(tc),
-                            k * sys_.catapult_left_lbf.eval1(tc));
-    }
-    if (mode.sbr_on) {
-      const double tr = t - p_[Param::t_RI], k = p_[Param::T_R_scale];
-      sbr = sbr_wrench(sys_, k * sys_.sbr_right_lbf.eval1(tr), k * sys_.sbr_left_lbf.eval1(tr));
-    }
-    if (mode.engaged)
-      slide = slider_wrench(sys_, pose, kin, s, p_[Param::k_x], p_[Param::k_z], p_[Param::mu_f],
-                            mode.engaged);
-    const double f = mode.rail_exit ? 1.0 : exposure_fraction(sys_, pose);
-    AeroState ast;
-    aero = seat_aero_wrench(sys_, pose.A_SE, s, model_.settings.wind_efcs_ft_s, air, f,
-                            p_[Param::CF_S_scale], p_[Param::CM_S_scale], d ? &ast : nullptr);
-    if (mode.dart_on) dart = dart_wrench(sys_, pose, p_[Param::F_ADART]);
-    Wrench total = cat;
-    total += sbr;
-    total += slide;
-    total += aero;
-    total += dart;
-    rigid_body_derivative(sys_.seat_man, s, pose.A_SE, total.force, total.moment, g, ds);
-    if (d) {
-      d->kin = kin;
-      d->A_SE = pose.A_SE;
-      d->r_S = Vec3(s[10], s[11], s[12]);
-      d->V_S = Vec3(s[0], s[1], s[2]);
-      d->w_S = Vec3(s[3], s[4], s[5]);
-      d->v_E = pose.A_SE.transpose() * d->V_S;
-      d->accel_g = total.force / (sys_.seat_man.mass_slug * g);
-      d->aero = ast;
-      d->rail_travel = rail_travel_ft(sys_, pose);
-      d->catapult = cat; d->sbr = sbr; d->slider = slide; d->aero_w = aero; d->dart = dart;
-      d->aps = Wrench{};
-      d->total = total;
-      d->carrier_speed = kin.V_A.norm();
-    }
-  }
-
-  // Guard functions of the state events; inactive guards are left untouched.
-  void guards(double t, const double* y, double* gv) const {
-    const CarrierKinematics kin = model_.carrier.kinematics(t, y);
-    const double* s = y + nc_;
-    if (mode.locked) return;
-    const SeatPose pose = seat_pose(sys_, kin, s);
-    if (mode.catapult_on) gv[g_catapult_separation] = rail_travel_ft(sys_, pose) - sys_.catapult_stroke_ft;
-    for (int i = 0; i < 6; ++i)
-      if (mode.engaged & (1u << i)) {
-        const auto& b = sys_.slider_blocks[i];
-        gv[g_block_first + i] = pose.rail_end[b.rail].y() - b.r_CSB_ft.y();
-      }
-    const bool need_dart = !mode.dart_started || mode.dart_on;
-    if (need_dart) {
-      const double len = dart_line_length_ft(sys_, pose);
-      gv[g_dart_start] = len - sys_.dart_l_DLO_ft;
-      gv[g_dart_end] = len - sys_.dart_l_DLI_ft;
-    }
-    gv[g_ground] = s[11] - model_.settings.terrain_elevation_ft;
-  }
-
-  bool guard_active(int i) const {
-    if (mode.locked) return false;
-    if (i == g_catapult_separation) return mode.catapult_on;
-    if (i >= g_block_first && i < g_block_first + 6) return mode.engaged & (1u << (i - g_block_first));
-    if (i == g_dart_start) return !mode.dart_started;
-    if (i == g_dart_end) return mode.dart_on;
-    return true;  // ground
-  }
-  // Rising guards fire on - to +, the ground guard on + to -.
-  static bool rising(int i) { return i != g_ground; }
-
-  void locked_diag(const CarrierKinematics& k, Diag* d) const {
-    double s[13];
-    locked_seat_state(sys_, k, s);
-    const Mat3 D_AS = sys_.D_CA.transpose() * sys_.D_SC0.transpose();
-    const Vec3 r_AS = sys_.r_AC_ft + sys_.D_CA.transpose() * sys_.r_CS0_ft;
-    // Specific force at the seat point: f = a_A + w x (w x r_AS) - gravity, APCS
-    // (w_dot x r_AS neglected as in the report); F_APS = m_S D_AS^T f. The report's
-    // sign of the centripetal term is inconsistent with its own n (docs A-3).
-    const Vec3 f = k.accel_A + k.omega_A.cross(k.omega_A.cross(r_AS)) - k.A_AE * Vec3(0.0, -g, 0.0);
-    const Vec3 f_S = D_AS.transpose() * f;
-    d->kin = k;
-    d->A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
-    d->r_S = Vec3(s[10], s[11], s[12]);
-    d->V_S = Vec3(s[0], s[1], s[2]);
-    d->w_S = Vec3(s[3], s[4], s[5]);
-    d->v_E = d->A_SE.transpose() * d->V_S;
-    d->accel_g = f_S / g;
-    d->aero = AeroState{};
-    d->aero.exposure = 0.0;
-    d->rail_travel = 0.0;
-    d->catapult = d->sbr = d->slider = d->aero_w = d->dart = Wrench{};
-    d->aps = Wrench{sys_.seat_man.mass_slug * f_S, Vec3::Zero()};
-    d->total = d->aps;
-    d->carrier_speed = k.V_A.norm();
-  }
-
- private:
-  const Model& model_;
-  const SeatSystem& sys_;
-  const ParameterSet& p_;
-  int nc_, n_;
-};
-
 std::vector<Channel> make_channels() {
   std::vector<Channel> c = {{"t", "s"}};
   auto add3 = [&](const std::string& base, const char* a, const char* b, const char* cc,
@@ -231,7 +71,7 @@ std::vector<Channel> make_channels() {
   return c;
 }
 
-void fill_row(double t, const Diag& d, std::vector<double>& row) {
+void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.clear();
   auto push3 = [&](const Vec3& v) { row.push_back(v.x()); row.push_back(v.y()); row.push_back(v.z()); };
   row.push_back(t);
@@ -255,7 +95,7 @@ void fill_row(double t, const Diag& d, std::vector<double>& row) {
   push3(d.total.moment);
 }
 
-StateSnapshot snapshot(double t, const Diag& d, const SeatSystem& sys) {
+StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
   StateSnapshot s;
   s.valid = true;
   s.t_s = t;
@@ -283,13 +123,6 @@ struct TimedEvent {
   Timed what;
 };
 
-const char* guard_event_name(int i) {
-  static const char* names[n_guards] = {
-      "catapult_separation", "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit",
-      "slider_block_4_exit", "slider_block_5_exit", "slider_block_6_exit", "dart_start",
-      "dart_end", "ground_impact"};
-  return names[i];
-}
 const char* timed_event_name(Timed w) {
   switch (w) {
     case Timed::catapult_ignition: return "catapult_ignition";
@@ -323,7 +156,7 @@ void check_parameters(const ParameterSet& p) {
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   check_parameters(params);
   const SeatSystem& sys = model.system;
-  SeatManOde ode(model, params);
+  SeatManDynamics ode(model, params);
   const int n = ode.size(), nc = ode.carrier_size();
   const StepControl sc = opt.step.value_or(model.settings.step);
   const double t_end = opt.end_time_s.value_or(model.settings.end_time_s);
@@ -355,7 +188,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   for (int i = 0; i < 3; ++i) sm.accel_max[i] = {-1e300, 0}, sm.accel_min[i] = {1e300, 0};
   sm.accel_magnitude = {-1.0, 0.0};
 
-  Diag diag;
+  Outputs diag;
   auto sample = [&](double t, const double* ys) {
     ode.evaluate(t, ys, dy.data(), &diag);
     update_peaks(sm, t, diag.accel_g);
@@ -378,28 +211,28 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     switch (e.what) {
       case Timed::catapult_ignition: break;  // thrust builds against the lock
       case Timed::catapult_unlock:
-        ode.mode.locked = false;
-        ode.mode.catapult_on = true;
+        ode.phase.locked = false;
+        ode.phase.catapult_on = true;
         locked_seat_state(sys, model.carrier.kinematics(t, y.data()), y.data() + nc);
         break;
-      case Timed::sbr_ignition: ode.mode.sbr_on = true; break;
-      case Timed::sbr_burnout: ode.mode.sbr_on = false; break;
+      case Timed::sbr_ignition: ode.phase.sbr_on = true; break;
+      case Timed::sbr_burnout: ode.phase.sbr_on = false; break;
     }
     log_event(timed_event_name(e.what), t);
   };
   auto apply_guard = [&](int i) {
     log_event(guard_event_name(i), t);
-    if (i == g_catapult_separation) ode.mode.catapult_on = false;
+    if (i == g_catapult_separation) ode.phase.catapult_on = false;
     else if (i >= g_block_first && i < g_block_first + 6) {
-      ode.mode.engaged &= ~(1u << (i - g_block_first));
-      if (ode.mode.engaged == 0u) {
-        ode.mode.rail_exit = true;
+      ode.phase.engaged &= ~(1u << (i - g_block_first));
+      if (ode.phase.engaged == 0u) {
+        ode.phase.rail_exit = true;
         log_event("rail_exit", t);
         ode.evaluate(t, y.data(), dy.data(), &diag);
         sm.rail_exit = snapshot(t, diag, sys);
       }
-    } else if (i == g_dart_start) { ode.mode.dart_started = true; ode.mode.dart_on = true; }
-    else if (i == g_dart_end) ode.mode.dart_on = false;
+    } else if (i == g_dart_start) { ode.phase.dart_started = true; ode.phase.dart_on = true; }
+    else if (i == g_dart_end) ode.phase.dart_on = false;
     else if (i == g_ground) { stop = true; end_reason = "ground_impact"; }
   };
 
@@ -465,7 +298,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     int first = -1;
     for (int i = 0; i < n_guards; ++i) {
       if (!ode.guard_active(i)) continue;
-      const bool cross = SeatManOde::rising(i) ? (gv0[i] < 0.0 && gv1[i] >= 0.0)
+      const bool cross = SeatManDynamics::rising(i) ? (gv0[i] < 0.0 && gv1[i] >= 0.0)
                                                : (gv0[i] > 0.0 && gv1[i] <= 0.0);
       if (!cross) continue;
       auto gfun = [&](double tau) {
@@ -497,7 +330,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       std::vector<int> fire = {first};
       for (int i = 0; i < n_guards; ++i) {
         if (i == first || !ode.guard_active(i)) continue;
-        const bool cross = SeatManOde::rising(i) ? (gv0[i] < 0.0 && gtmp[i] >= -1e-12)
+        const bool cross = SeatManDynamics::rising(i) ? (gv0[i] < 0.0 && gtmp[i] >= -1e-12)
                                                  : (gv0[i] > 0.0 && gtmp[i] <= 1e-12);
         if (cross) fire.push_back(i);
       }
@@ -535,6 +368,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   sm.final_state = snapshot(t, diag, sys);
   sm.t_end_s = t;
   sm.end_reason = end_reason;
+  traj.state_at_end = y;
   traj.stats.rhs_evaluations = ode.evaluations;
   return traj;
 }

@@ -69,6 +69,7 @@ struct Trajectory {
   std::vector<EventRecord> events;
   Summary summary;
   RunStats stats;
+  std::vector<double> state_at_end;  // raw ODE state (carrier, then seat/man 13) at t_end
 
   std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }
   int column(const std::string& name) const;  // -1 when absent

@@ -1,1 +1,18 @@
-
+include(GoogleTest)
+add_executable(icarus_tests
+  test_frames.cpp
+  test_table.cpp
+  test_atmosphere.cpp
+  test_ode.cpp
+  test_rigid_body.cpp
+  test_carrier.cpp
+  test_seat_sim.cpp
+  test_config.cpp
+  test_cli.cpp
+)
+target_link_libraries(icarus_tests PRIVATE icarus_io GTest::gtest_main)
+target_compile_definitions(icarus_tests PRIVATE
+  ICARUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  ICARUS_BINARY="$<TARGET_FILE:icarus>")
+add_dependencies(icarus_tests icarus)
+gtest_discover_tests(icarus_tests DISCOVERY_TIMEOUT 60)

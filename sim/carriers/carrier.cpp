@@ -104,8 +104,33 @@ WindAxisRates wind_axis(const AircraftSetup& a, double t, const double* s) {
 }
 }  // namespace
 
-void Carrier::derivative(double t, const double* s, double* ds) const {
-  if (kind_ != CarrierKind::aircraft) return;
+void Carrier::derivative(double t, const double* s, double* ds) const { (void)evaluate(t, s, ds); }
+
+namespace {
+Vec3 wind_rates_from(const WindAxisRates& r, double gam, double mu) {
+  // [p q r]_W = M [chi_dot gamma_dot mu_dot] (sec. III.A; printed with xdot, ydot, zdot)
+  return Vec3(-std::sin(gam) * r.chidot + r.mudot,
+              -std::cos(mu) * std::cos(gam) * r.chidot + std::sin(mu) * r.gammadot,
+              std::sin(mu) * std::cos(gam) * r.chidot + std::cos(mu) * r.gammadot);
+}
+
+CarrierKinematics aircraft_kinematics(const AircraftSetup& a, double t, const double* s, const WindAxisRates& r) {
+  CarrierKinematics k;
+  const double V = s[0], chi = s[1], gam = s[2], mu = s[3];
+  const Mat3 Ra = rot_z(a.alpha_rad(t));
+  k.r_A = Vec3(s[4], s[5], s[6]);
+  k.A_AE = Ra * modified_euler_dcm(chi, gam, mu);
+  const Vec3 wW = wind_rates_from(r, gam, mu);
+  k.omega_A = Ra * wW;  // constant alpha assumed, as in the report
+  k.V_A = Ra * Vec3(V, 0.0, 0.0);
+  // a = Vdot x_W + w_W x (V x_W) = (Vdot, r_W V, -q_W V) in WAS
+  k.accel_A = Ra * Vec3(r.Vdot, wW.z() * V, -wW.y() * V);
+  return k;
+}
+}  // namespace
+
+CarrierKinematics Carrier::evaluate(double t, const double* s, double* ds) const {
+  if (kind_ != CarrierKind::aircraft) return kinematics(t, s);
   const auto r = wind_axis(aircraft_, t, s);
   const double V = s[0], chi = s[1], gam = s[2];
   ds[0] = r.Vdot;
@@ -115,36 +140,20 @@ void Carrier::derivative(double t, const double* s, double* ds) const {
   ds[4] = V * std::cos(chi) * std::cos(gam);  // trajectory equations, sec. III.A
   ds[5] = V * std::sin(gam);
   ds[6] = V * std::sin(chi) * std::cos(gam);
+  return aircraft_kinematics(aircraft_, t, s, r);
 }
 
 Vec3 Carrier::wind_axis_rates(double t, const double* s, Vec3* euler_rates) const {
   const auto r = wind_axis(aircraft_, t, s);
-  const double gam = s[2], mu = s[3];
   if (euler_rates) *euler_rates = Vec3(r.chidot, r.gammadot, r.mudot);
-  // [p q r]_W = M [chi_dot gamma_dot mu_dot] (sec. III.A)
-  return Vec3(-std::sin(gam) * r.chidot + r.mudot,
-              -std::cos(mu) * std::cos(gam) * r.chidot + std::sin(mu) * r.gammadot,
-              std::sin(mu) * std::cos(gam) * r.chidot + std::cos(mu) * r.gammadot);
+  return wind_rates_from(r, s[2], s[3]);
 }
 
 CarrierKinematics Carrier::kinematics(double t, const double* s) const {
   CarrierKinematics k;
   switch (kind_) {
-    case CarrierKind::aircraft: {
-      const auto& a = aircraft_;
-      const double V = s[0], chi = s[1], gam = s[2], mu = s[3];
-      const double alpha = a.alpha_rad(t);
-      const Mat3 Ra = rot_z(alpha);
-      k.r_A = Vec3(s[4], s[5], s[6]);
-      k.A_AE = Ra * modified_euler_dcm(chi, gam, mu);
-      const Vec3 wW = wind_axis_rates(t, s);
-      k.omega_A = Ra * wW;  // constant alpha assumed, as in the report
-      k.V_A = Ra * Vec3(V, 0.0, 0.0);
-      const double Vdot = units::g0_ft_s2 * (a.n_x(t) - std::sin(gam));
-      // a = Vdot x_W + w_W x (V x_W) = (Vdot, r_W V, -q_W V) in WAS
-      k.accel_A = Ra * Vec3(Vdot, wW.z() * V, -wW.y() * V);
-      break;
-    }
+    case CarrierKind::aircraft:
+      return aircraft_kinematics(aircraft_, t, s, wind_axis(aircraft_, t, s));
     case CarrierKind::sled: {
       const double V = sled_.speed_ft_s(t);
       k.r_A = Vec3(sled_position(t), sled_.elevation_ft, 0.0);

@@ -68,6 +68,8 @@ class Carrier {
   void initial_state(double* s) const;
   void derivative(double t, const double* s, double* ds) const;
   CarrierKinematics kinematics(double t, const double* s) const;
+  // derivative() and kinematics() in one pass (the right-hand side needs both).
+  CarrierKinematics evaluate(double t, const double* s, double* ds) const;
   // Wind-axis rate (p_W, q_W, r_W) and modified Euler angle rates, for tests.
   Vec3 wind_axis_rates(double t, const double* s, Vec3* euler_rates = nullptr) const;
 

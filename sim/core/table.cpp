@@ -66,9 +66,11 @@ bool locate(const TableAxis& axis, const std::string& table, double x, int& i, d
     return true;
   }
   if (axis.extrapolation == Extrapolation::periodic) {
-    const double period = bp.back() - bp.front();
-    x = bp.front() + std::fmod(x - bp.front(), period);
-    if (x < bp.front()) x += period;
+    if (x < bp.front() || x >= bp.back()) {
+      const double period = bp.back() - bp.front();
+      x = bp.front() + std::fmod(x - bp.front(), period);
+      if (x < bp.front()) x += period;
+    }
   } else if (x < bp.front() || x > bp.back()) {
     switch (axis.extrapolation) {
       case Extrapolation::zero: return false;
@@ -95,31 +97,59 @@ bool locate(const TableAxis& axis, const std::string& table, double x, int& i, d
 
 void Table::eval(const double* x, double* out) const {
   const int nd = dims();
-  int idx[max_dims];
-  double wt[max_dims];
-  int span[max_dims];
+  int idx[max_dims] = {0, 0, 0};
+  double wt[max_dims] = {0.0, 0.0, 0.0};
   for (int d = 0; d < nd; ++d) {
     if (!locate(axes_[d], name_, x[d], idx[d], wt[d])) {
       for (int c = 0; c < ncols_; ++c) out[c] = 0.0;
       return;
     }
-    span[d] = axes_[d].breakpoints.size() > 1 ? 1 : 0;
   }
-  for (int c = 0; c < ncols_; ++c) out[c] = 0.0;
-  const int corners = 1 << nd;
-  for (int k = 0; k < corners; ++k) {
-    double w = 1.0;
-    int offset = 0;
-    bool skip = false;
-    for (int d = 0; d < nd; ++d) {
-      const int bit = (k >> d) & 1;
-      if (bit && !span[d]) { skip = true; break; }
-      w *= bit ? wt[d] : (1.0 - wt[d]);
-      offset += (idx[d] + bit) * stride_[d];
-    }
-    if (skip || w == 0.0) continue;
-    for (int c = 0; c < ncols_; ++c) out[c] += w * values_[offset + c];
+  // Multilinear blend of the 2^nd corners, unrolled per dimension. A single-
+  // breakpoint axis has weight 0 on its (absent) upper node, which is never read.
+  const int nc = ncols_;
+  const double* v = values_.data();
+  auto blend = [&](double w, int offset, bool first) {
+    const double* p = v + offset;
+    if (first) for (int c = 0; c < nc; ++c) out[c] = w * p[c];
+    else if (w != 0.0) for (int c = 0; c < nc; ++c) out[c] += w * p[c];
+  };
+  const int o0 = idx[0] * stride_[0];
+  const double a1 = wt[0], a0 = 1.0 - a1;
+  const int s0 = stride_[0];
+  if (nd == 1) {
+    blend(a0, o0, true);
+    blend(a1, o0 + s0, false);
+    return;
   }
+  const int o1 = idx[1] * stride_[1], s1 = stride_[1];
+  const double b1 = wt[1], b0 = 1.0 - b1;
+  if (nd == 2) {
+    blend(a0 * b0, o0 + o1, true);
+    blend(a0 * b1, o0 + o1 + s1, false);
+    blend(a1 * b0, o0 + s0 + o1, false);
+    blend(a1 * b1, o0 + s0 + o1 + s1, false);
+    return;
+  }
+  const int o2 = idx[2] * stride_[2], s2 = stride_[2];
+  const double c1 = wt[2], c0 = 1.0 - c1;
+  const int base = o0 + o1 + o2;
+  blend(a0 * b0 * c0, base, true);
+  blend(a0 * b0 * c1, base + s2, false);
+  blend(a0 * b1 * c0, base + s1, false);
+  blend(a0 * b1 * c1, base + s1 + s2, false);
+  blend(a1 * b0 * c0, base + s0, false);
+  blend(a1 * b0 * c1, base + s0 + s2, false);
+  blend(a1 * b1 * c0, base + s0 + s1, false);
+  blend(a1 * b1 * c1, base + s0 + s1 + s2, false);
+}
+
+double Table::eval1(double x) const {
+  const auto& bp = axes_[0].breakpoints;
+  if (bp.size() == 1 && dims() == 1) return values_[0];
+  double out[max_columns];
+  eval(&x, out);
+  return out[0];
 }
 
 }  // namespace icarus

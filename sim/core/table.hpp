@@ -55,11 +55,8 @@ class Table {
 
   // Interpolates all columns at x (dims() coordinates) into out (columns() values).
   void eval(const double* x, double* out) const;
-  double eval1(double x) const {
-    double out[max_columns];
-    eval(&x, out);
-    return out[0];
-  }
+  // First column of a one-axis table (thrust vs time, a control schedule).
+  double eval1(double x) const;
   // Last breakpoint of the first axis (e.g. burn time of a thrust table).
   double first_axis_end() const { return axes_.front().breakpoints.back(); }
   double first_axis_begin() const { return axes_.front().breakpoints.front(); }

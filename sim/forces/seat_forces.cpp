@@ -39,7 +39,17 @@ Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierK
                      const double* s, double k_x, double k_z, double mu_f, unsigned engaged,
                      Vec3* block_force_C) {
   Vec3 F_C = Vec3::Zero(), M_C = Vec3::Zero();
-  const Vec3 V_S(s[0], s[1], s[2]), w_S(s[3], s[4], s[5]);
+  // For friction: the sliding velocity of the rail past each block along y_C is the
+  // seat contact point velocity minus the block velocity. In CCS components:
+  // v_rel = (V_S - V_A) + w_S x (P - r_CS) - w_A x (P - r_CA), with the C.G.
+  // velocities and rates rotated into CCS once per evaluation.
+  Vec3 dV_C = Vec3::Zero(), wS_C = Vec3::Zero(), wA_C = Vec3::Zero();
+  if (mu_f > 0.0) {
+    const Vec3 V_S(s[0], s[1], s[2]), w_S(s[3], s[4], s[5]);
+    dV_C = pose.D_SC.transpose() * V_S - sys.D_CA * k.V_A;
+    wS_C = pose.D_SC.transpose() * w_S;
+    wA_C = sys.D_CA * k.omega_A;
+  }
   for (int i = 0; i < 6; ++i) {
     if (block_force_C) block_force_C[i].setZero();
     if (!(engaged & (1u << i))) continue;
@@ -53,16 +63,12 @@ Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierK
     const double Fx = -k_x * d.x(), Fz = -k_z * d.z();
     double fr = 0.0;
     if (mu_f > 0.0) {
-      // Sliding velocity of the rail past the block along y_C: seat contact point
-      // velocity minus block velocity, both in EFCS, projected on y_C. The report's
-      // fr = -mu sqrt(Fx^2 + Fz^2) assumes upward sliding; tanh keeps its sign right
-      // at rest and the right-hand side smooth (docs/formulation.md C-4).
-      const Vec3 rho_S = pose.D_SC * (contact - pose.r_CS);  // C.G. to contact, SMCS
-      const Vec3 v_seat_E = pose.A_SE.transpose() * (V_S + w_S.cross(rho_S));
-      const Vec3 rho_A = sys.r_AC_ft + sys.D_CA.transpose() * b.r_CSB_ft;  // APCS
-      const Vec3 v_block_E = k.A_AE.transpose() * (k.V_A + k.omega_A.cross(rho_A));
-      const double slide = (pose.D_CE * (v_seat_E - v_block_E)).y();
-      fr = -mu_f * std::hypot(Fx, Fz) * std::tanh(slide / sys.friction_velocity_ft_s);
+      // The report's fr = -mu sqrt(Fx^2 + Fz^2) assumes upward sliding; tanh keeps
+      // its sign right at rest and the right-hand side smooth (docs C-4).
+      const Vec3 rS = contact - pose.r_CS, rA = contact - sys.r_CA_ft;
+      const double slide = dV_C.y() + (wS_C.z() * rS.x() - wS_C.x() * rS.z()) -
+                           (wA_C.z() * rA.x() - wA_C.x() * rA.z());
+      fr = -mu_f * std::sqrt(Fx * Fx + Fz * Fz) * std::tanh(slide / sys.friction_velocity_ft_s);
     }
     const Vec3 Fi(Fx, fr, Fz);
     if (block_force_C) block_force_C[i] = Fi;
