@@ -19,6 +19,15 @@ const char* guard_event_name(int i) {
   return names[i];
 }
 
+const std::vector<std::string>& known_event_names() {
+  static const std::vector<std::string> names = {
+      "catapult_ignition",   "catapult_unlock",     "sbr_ignition",        "catapult_separation",
+      "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit", "slider_block_4_exit",
+      "slider_block_5_exit", "slider_block_6_exit", "rail_exit",           "dart_start",
+      "sbr_burnout",         "dart_end",            "ground_impact"};
+  return names;
+}
+
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), n_(nc_ + 13) {}
 

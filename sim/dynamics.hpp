@@ -2,6 +2,9 @@
 // The ODE system of a run: carrier states followed by the seat/man's 13 states, the
 // phase (which force elements act), the right-hand side and the guard functions of
 // the state events. simulate() drives it; tests and benchmarks may call it directly.
+#include <string>
+#include <vector>
+
 #include "sim/forces/seat_forces.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
@@ -28,6 +31,8 @@ enum GuardId : int {
   n_guards = 10
 };
 const char* guard_event_name(int guard);
+// Every event name a run of this model can log (for validating configs and records).
+const std::vector<std::string>& known_event_names();
 
 // Everything an output row or a summary needs at one instant.
 struct Outputs {

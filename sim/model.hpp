@@ -80,6 +80,8 @@ struct CaseSettings {
   Vec3 wind_efcs_ft_s = Vec3::Zero();   // (w_x, 0, w_z)
   double terrain_elevation_ft = 0.0;
   double end_time_s = 2.0;
+  std::string end_event;       // optional: stop end_delay_s after this event
+  double end_delay_s = 0.0;
   double output_rate_hz = 1000.0;
   AtmosphereModel atmosphere = AtmosphereModel::us1976;
   StepControl step;

@@ -71,6 +71,14 @@ std::vector<Channel> make_channels() {
   return c;
 }
 
+// Output convention for psi and phi: (-180, 180] deg, so a seat at zero heading does
+// not jump between 0 and 360 (the report's [0, 360) range is kept internally).
+Vec3 euler_out_deg(const Mat3& A) {
+  const ModifiedEuler e = modified_euler_angles(A);
+  auto wrap = [](double a) { return a > units::pi ? a - 2.0 * units::pi : a; };
+  return Vec3(wrap(e.psi), e.theta, wrap(e.phi)) / units::deg;
+}
+
 void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.clear();
   auto push3 = [&](const Vec3& v) { row.push_back(v.x()); row.push_back(v.y()); row.push_back(v.z()); };
@@ -79,8 +87,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   push3(d.v_E);
   push3(d.V_S);
   push3(d.w_S / units::deg);
-  const ModifiedEuler e = modified_euler_angles(d.A_SE);
-  push3(Vec3(e.psi, e.theta, e.phi) / units::deg);
+  push3(euler_out_deg(d.A_SE));
   push3(d.accel_g);
   row.push_back(d.aero.airspeed_ft_s);
   row.push_back(d.aero.mach);
@@ -107,8 +114,7 @@ StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
   s.velocity_rel_carrier_ft_s = d.v_E - v_point;
   s.body_velocity_ft_s = d.V_S;
   s.rates_deg_s = d.w_S / units::deg;
-  const ModifiedEuler e = modified_euler_angles(d.A_SE);
-  s.euler_deg = Vec3(e.psi, e.theta, e.phi) / units::deg;
+  s.euler_deg = euler_out_deg(d.A_SE);
   s.airspeed_ft_s = d.aero.airspeed_ft_s;
   s.alpha_deg = d.aero.alpha_rad / units::deg;
   s.beta_deg = d.aero.beta_rad / units::deg;
@@ -197,9 +203,12 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       traj.data.insert(traj.data.end(), row.begin(), row.end());
     }
   };
-  auto log_event = [&](const std::string& name, double t) {
-    traj.events.push_back({name, t});
+  double t_stop = t_end;  // may move earlier: end.event + end.delay_s
+  auto log_event = [&](const std::string& name, double te) {
+    traj.events.push_back({name, te});
     ++traj.stats.events;
+    if (!model.settings.end_event.empty() && name == model.settings.end_event)
+      t_stop = std::min(t_stop, te + model.settings.end_delay_s);
   };
 
   double t = 0.0;
@@ -268,11 +277,11 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   double h = sc.h_init;
   const long max_steps = 20'000'000;
 
-  while (!stop && t < t_end) {
-    const double t_target = next_timed < timed.size() ? std::min(timed[next_timed].t, t_end) : t_end;
+  while (!stop && t < t_stop) {
+    const double t_target = next_timed < timed.size() ? std::min(timed[next_timed].t, t_stop) : t_stop;
     if (t_target <= t) {  // a timed event is due now
       if (process_timed_at(t)) restart();
-      if (t >= t_end) break;
+      if (t >= t_stop) break;
       continue;
     }
     bool snapped = false;
@@ -314,7 +323,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     // Output samples in (t, t_step_end].
     while (true) {
       const double ts = k_out * dt_out;
-      if (ts > t_step_end + 1e-12 || ts > t_end + 1e-12) break;
+      if (ts > t_step_end + 1e-12 || ts > t_stop + 1e-12) break;
       dp.dense((ts - t) / hs, yev.data());
       sample(ts, yev.data());
       ++k_out;
@@ -366,6 +375,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   }
   ode.evaluate(t, y.data(), dy.data(), &diag);
   sm.final_state = snapshot(t, diag, sys);
+  if (end_reason == "end_time" && t_stop < t_end) end_reason = "end_event";
   sm.t_end_s = t;
   sm.end_reason = end_reason;
   traj.state_at_end = y;

@@ -7,6 +7,7 @@ add_executable(icarus_tests
   test_rigid_body.cpp
   test_carrier.cpp
   test_seat_sim.cpp
+  test_forces.cpp
   test_config.cpp
   test_cli.cpp
 )

@@ -228,3 +228,13 @@ TEST(Config, KeasConvertsToTrueAirspeed) {
   const double expected = 250.0 * 1.687810 / std::sqrt(1.75555e-3 / 2.37689e-3);
   EXPECT_NEAR(m.carrier.aircraft().true_airspeed_ft_s, expected, 0.05);
 }
+
+TEST(Config, EndEventMustBeAModelEvent) {
+  TempDir d;
+  d.write("sys.yaml", slurp(src("configs/systems/seu3a.yaml")));
+  const std::string text =
+      "schema: icarus-case/1\nname: bad\nsystem: sys.yaml\ncarrier:\n  stand: {elevation_ft: 5}\n"
+      "end: {time_s: 1, event: chute_open, delay_s: 0.5}\n";
+  const std::string p = d.write("case.yaml", text);
+  expect_error(config::check_file(p), p, line_of(text, "end:"), "end.event", "unknown event 'chute_open'");
+}

@@ -213,3 +213,13 @@ TEST(Simulate, ParametersChangeTheRun) {
   p[Param::T_C_scale] = -1.0;
   EXPECT_THROW(simulate(m, p), SimulationError);
 }
+
+TEST(Events, RunEndsAfterTheConfiguredEvent) {
+  Model m = config::load_case(src("configs/cases/zero-zero.yaml"));
+  m.settings.end_event = "rail_exit";
+  m.settings.end_delay_s = 0.25;
+  const Trajectory t = simulate(m, m.nominal());
+  EXPECT_EQ(t.summary.end_reason, "end_event");
+  EXPECT_NEAR(t.summary.t_end_s, *t.event_time("rail_exit") + 0.25, 1e-12);
+  EXPECT_NEAR(t.at(t.rows() - 1, 0), t.summary.t_end_s, 1e-12);
+}

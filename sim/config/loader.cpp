@@ -1,10 +1,12 @@
 #include "sim/config/loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
 
 #include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
 
 namespace icarus::config {
 
@@ -417,6 +419,18 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
   {
     MapReader e = root.map("end");
     model.settings.end_time_s = e.number("time_s", positive());
+    if (auto ev = e.optional_node("event")) {
+      const auto& names = known_event_names();
+      if (!ev->IsScalar() || std::find(names.begin(), names.end(), ev->Scalar()) == names.end()) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        e.error_at(*ev, "event", fmt::format("unknown event '{}' (known: {})", ev->IsScalar() ? ev->Scalar() : "?", list));
+      } else {
+        model.settings.end_event = ev->Scalar();
+      }
+    }
+    model.settings.end_delay_s = e.number_or("delay_s", 0.0, non_negative());
+    if (e.has("delay_s") && !e.has("event")) e.error("delay_s", "delay_s needs an 'event' to count from");
     e.finish();
   }
   if (auto o = root.optional_map("output")) {

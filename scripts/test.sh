@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Builds with warnings as errors and runs the whole test suite, then builds and runs
+# it again under AddressSanitizer + UndefinedBehaviorSanitizer. Used by .ci/run.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+jobs="$(nproc)"
+bash scripts/install-deps.sh
+echo "== Release build, -Werror =="
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DICARUS_WERROR=ON
+cmake --build build -j"$jobs"
+(cd build && ctest --output-on-failure -j"$jobs")
+echo "== AddressSanitizer + UndefinedBehaviorSanitizer build =="
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON \
+  -DICARUS_BUILD_BENCH=OFF
+cmake --build build-asan -j"$jobs"
+(cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
