@@ -16,6 +16,9 @@ add_library(icarus_sim
   carriers/carrier.cpp
   forces/seat_forces.cpp
   dynamics.cpp
+  forces/parachute.cpp
+  forces/elastic_line.cpp
+  analysis/dri.cpp
   config/yaml_reader.cpp
   config/loader.cpp
   params.cpp

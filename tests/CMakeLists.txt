@@ -8,6 +8,8 @@ add_executable(icarus_tests
   test_carrier.cpp
   test_seat_sim.cpp
   test_forces.cpp
+  test_dri.cpp
+  test_parachute.cpp
   test_config.cpp
   test_cli.cpp
 )

@@ -1,0 +1,28 @@
+#pragma once
+// One elastic line type for the drogue bridle, WORD lanyards, risers: a tension-only
+// linear spring between attach point A and attach point B, with free length and
+// stiffness (TR-3098 sec. III.E-G; erratum 6: the force is along the unit vector and
+// zero while slack). Optional linear damping acts only while taut and never pushes.
+#include "sim/core/frames.hpp"
+
+namespace icarus {
+
+struct ElasticLine {
+  double stiffness_lbf_ft = 0.0;
+  double free_length_ft = 0.0;
+  double damping_lbf_s_ft = 0.0;
+};
+
+struct LineState {
+  double length_ft = 0.0;
+  double tension_lbf = 0.0;      // >= 0
+  Vec3 force_on_B = Vec3::Zero(); // EFCS; the force on A is its negative
+  double stored_energy_ftlbf = 0.0;  // 1/2 k (L - L0)^2 while taut
+  double power_ftlbf_s = 0.0;        // power delivered to the two ends together (<= 0 with damping)
+};
+
+// pA, pB: attach points (EFCS); vA, vB their velocities.
+LineState evaluate_line(const ElasticLine& line, const Vec3& pA, const Vec3& pB, const Vec3& vA,
+                        const Vec3& vB);
+
+}  // namespace icarus

@@ -1,0 +1,52 @@
+#include "sim/forces/parachute.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace icarus::parachute {
+
+namespace {
+constexpr double c2 = 2.0 / (3.0 * 1.62);
+constexpr double c4 = 4.0 / (3.0 * 1.62);
+}  // namespace
+
+double added_mass_bracket(double tau) {
+  if (tau <= 0.0) return 0.0;
+  if (tau >= 1.0) return 11.0 / 12.0;
+  const double d = tau - 1.31;
+  return std::pow(tau, 2.5) / 4.0 - c2 * d * d + 0.7062;
+}
+
+double added_mass_bracket_slope(double tau) {
+  if (tau <= 0.0 || tau >= 1.0) return tau <= 0.0 ? -c4 * (0.0 - 1.31) : 0.0;
+  return 5.0 / 8.0 * std::pow(tau, 1.5) - c4 * (tau - 1.31);
+}
+
+double added_mass_slug(double rho, double D0, double tau) {
+  return rho * D0 * D0 * D0 / (pi * pi) * added_mass_bracket(tau);
+}
+
+double added_mass_rate_slug_s(double rho, double D0, double tau, double t_f) {
+  if (tau >= 1.0) return 0.0;
+  return rho * D0 * D0 * D0 / (pi * pi * t_f) * added_mass_bracket_slope(std::max(tau, 0.0));
+}
+
+ForceCoefficients drag_lift(double C_TP, double C_NP, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {C_TP * c + C_NP * s, -C_TP * s + C_NP * c};
+}
+
+Vec3 lift_direction(const Vec3& V, const Vec3& r) {
+  const Vec3 u = V.cross(V.cross(r));
+  const double n = u.norm();
+  if (n <= 1e-9 * V.squaredNorm() * r.norm() || n == 0.0) return Vec3::Zero();
+  return u / n;
+}
+
+double canopy_alpha_rad(const Vec3& V, const Vec3& r) {
+  const double den = V.norm() * r.norm();
+  if (den == 0.0) return 0.0;
+  return std::acos(std::clamp(-r.dot(V) / den, -1.0, 1.0));
+}
+
+}  // namespace icarus::parachute

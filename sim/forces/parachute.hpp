@@ -1,0 +1,50 @@
+#pragma once
+// Parachute opening model of TR-3098 sec. III.E and III.G (after Heinrich, ref. 8):
+// filling time, included-plus-apparent air mass and its rate, drag area growth,
+// tangential/normal to drag/lift coefficients, collapsed canopy, lift direction.
+// Free functions of plain numbers so each can be tested alone.
+#include "sim/core/frames.hpp"
+
+namespace icarus::parachute {
+
+inline constexpr double pi = 3.14159265358979323846;
+
+// Heinrich's bracket [tau^2.5/4 - 2/(3*1.62) (tau - 1.31)^2 + 0.7062] for 0 <= tau <= 1,
+// 11/12 after filling (erratum 4: the phase-3 copy drops the square). It is 0 at
+// tau = 0 (to 4 digits: 0.7062 = 2/(3*1.62)*1.31^2) and 11/12 at tau = 1.
+double added_mass_bracket(double tau);
+// d(bracket)/d(tau) = 5/8 tau^1.5 - 4/(3*1.62) (tau - 1.31) for 0 <= tau < 1, else 0.
+double added_mass_bracket_slope(double tau);
+
+// m_a = rho D0^3 / pi^2 * bracket(tau) (slug); m_a_dot = rho D0^3/(pi^2 t_f) * slope
+// (slug/s; erratum 4: the first copy prints tau for t_f, and drops rho).
+double added_mass_slug(double rho, double D0_ft, double tau);
+double added_mass_rate_slug_s(double rho, double D0_ft, double tau, double t_fill_s);
+
+// Filling time t_f = k/V (s): k is a distance (ft) fixed when the fill starts.
+inline double fill_time_s(double k_fill_ft, double speed_ft_s) { return k_fill_ft / speed_ft_s; }
+
+// Projected area of the inflated canopy S_p = D0^2/pi (Heinrich's hemisphere of
+// diameter D_p = 2 D0/pi); the report's pi D_p^2/4 equals it.
+inline double projected_area_ft2(double D0_ft) { return D0_ft * D0_ft / pi; }
+
+struct ForceCoefficients {
+  double CD, CL;  // on the projected area
+};
+// C_D = C_TP cos(alpha) + C_NP sin(alpha); C_L = -C_TP sin(alpha) + C_NP cos(alpha).
+ForceCoefficients drag_lift(double C_TP, double C_NP, double alpha_rad);
+
+// Collapsed canopy drag area (S C_D) = D0^2 / (pi k_SQ) C_TP(alpha = 0); no lift.
+inline double collapsed_drag_area_ft2(double D0_ft, double k_SQ, double C_TP0) {
+  return D0_ft * D0_ft / (pi * k_SQ) * C_TP0;
+}
+
+// Lift unit vector u_L = V x (V x r) / |V x (V x r)| (erratum 10): r is the vector
+// from the suspension point to the canopy (drogue: r_WRDDC; recovery: r_RRC). Zero
+// vector when V is (nearly) parallel to r: no lift direction, no lift.
+Vec3 lift_direction(const Vec3& V_air, const Vec3& r);
+
+// Canopy angle of attack alpha = acos(-r . V / (|r||V|)) in [0, pi].
+double canopy_alpha_rad(const Vec3& V_air, const Vec3& r);
+
+}  // namespace icarus::parachute
