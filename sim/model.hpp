@@ -15,11 +15,40 @@
 
 namespace icarus {
 
+// Static aerodynamics of a rigid body: C_X C_Y C_Z C_l C_m C_n against alpha [deg],
+// beta [deg] and Mach in one table; reference area and length; the aerodynamic
+// reference point (from the body C.G., body axes).
+struct BodyAero {
+  Table coefficients;
+  double area_ft2 = 0.0;
+  double length_ft = 0.0;
+  Vec3 r_ref = Vec3::Zero();
+};
+
 // A slider block fixed in the aircraft (CCS). Blocks 1-3 ride the right rail (1 the
 // lowest), 4-6 the left rail (TR-3098 sec. III.C.4).
 struct SliderBlock {
   Vec3 r_CSB_ft;   // r_CSBi
   int rail;        // 0 right, 1 left
+};
+
+// Man alone (sec. III.H): a rigid body from seat/man separation, MACS = SMCS there.
+struct ManAlone {
+  double weight_lbf = 0.0;
+  MassProperties mass;
+  Vec3 r_SM = Vec3::Zero();   // seat/man C.G. to man C.G., SMCS
+  Vec3 r_MRR = Vec3::Zero(), r_MLR = Vec3::Zero();  // riser attach points, MACS
+  BodyAero aero;              // C_XM ... C_nM; r_ref = r_MMCG
+};
+
+// Recovery parachute (sec. III.G) as a point mass with included/apparent air mass.
+struct RecoveryChute {
+  double D0_ft = 0.0;          // D_0RC nominal diameter
+  double weight_lbf = 0.0, mass_slug = 0.0;  // W_RC, m_RC
+  double k_SQ = 16.0;          // k_SQRC collapsed-canopy factor
+  double l_SL_ft = 0.0;        // l_SLRC: suspension-line confluence to canopy C.G.
+  double l_riser_ft = 0.0;     // l_RISER
+  Table coefficients;          // C_TP, C_NP (projected area) vs alpha [deg]
 };
 
 struct SeatSystem {
@@ -42,7 +71,6 @@ struct SeatSystem {
   Vec3 r_SRCMA, r_SLCMA;        // catapult tube thrust points
   Vec3 r_SRSBR, r_SLSBR;        // sustainer rocket nozzles
   Vec3 r_SRCP, r_SLCP;          // DART confluence points
-  Vec3 r_SSCG_full;             // aero reference point, fully exposed
   Vec3 r_SRC;                   // recovery chute (headbox): centre of pressure at first exposure
   Vec3 u_RR, u_LR;              // SBR thrust line unit vectors, eq. (6)
   double y_CRREO = 0.0, y_CLREO = 0.0;  // initial rail end heights in CCS
@@ -61,13 +89,14 @@ struct SeatSystem {
   // Slider blocks (sec. III.C.4). Friction is regularised: fr = -mu N tanh(v/v_eps).
   double friction_velocity_ft_s = 0.05;
 
-  // Aerodynamics (sec. III.C.5): C_X C_Y C_Z C_l C_m C_n vs alpha[deg], beta[deg], Mach.
-  Table aero_seat_man;
-  double aero_area_full_ft2 = 0.0;   // S_S FULL OUT
-  double aero_length_full_ft = 0.0;  // b_S FULL OUT
+  // Aerodynamics (sec. III.C.5; III.H for the man alone).
+  BodyAero seat_man_aero;  // S_S, b_S FULL OUT, r_SSCG FULL OUT
 
   // DART (sec. III.C.6): F_ADART from line stretch (l_DLO) to line break (l_DLI).
   double dart_l_DLO_ft = 0.0, dart_l_DLI_ft = 0.0;
+
+  ManAlone man;
+  RecoveryChute recovery_chute;
 
   // Sequencer timing (sec. II, appendix B event times), s after handle pull.
   double t_CI_s = 0.0;
@@ -75,8 +104,23 @@ struct SeatSystem {
   ParameterSet nominal;  // nominal values of every fittable parameter
 };
 
+// Where a run starts. Real test programmes test subsystems alone.
+enum class StartStage {
+  handle_pull,  // the escape sequence from t = 0 on its carrier
+  man_chute,    // man alone + recovery chute from spreader-gun fire (drop or sled test)
+};
+
+struct DropStart {
+  double true_airspeed_ft_s = 0.0;
+  double altitude_ft = 0.0;
+  double flight_path_rad = 0.0;
+  double heading_rad = 0.0;
+};
+
 struct CaseSettings {
   std::string name;
+  StartStage start = StartStage::handle_pull;
+  DropStart drop;
   Vec3 wind_efcs_ft_s = Vec3::Zero();   // (w_x, 0, w_z)
   double terrain_elevation_ft = 0.0;
   double end_time_s = 2.0;

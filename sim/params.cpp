@@ -18,6 +18,11 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::CM_S_scale, "CM_S_scale", "-", "seat/man aero moment coefficient scale (C_lS, C_mS, C_nS)", "-", true},
     {Param::t_CU, "t_CU", "s", "catapult unlock time after handle pull", "t_CU", false},
     {Param::t_RI, "t_RI", "s", "sustainer rocket ignition time after handle pull", "t_RI", false},
+    {Param::k_SRC, "k_SRC", "lbf/ft", "recovery chute suspension line + riser spring rate, each riser", "k_SRC", true},
+    {Param::k_RC, "k_RC", "ft", "recovery chute filling distance (t_fRC = k_RC / V at spreader-gun fire)", "k_RC", true},
+    {Param::n_RC, "n", "-", "recovery chute drag-area exponent: S C_D grows as tau^n", "n", true},
+    {Param::CF_M_scale, "CF_M_scale", "-", "man-alone aero force coefficient scale (C_XM, C_YM, C_ZM)", "-", true},
+    {Param::CM_M_scale, "CM_M_scale", "-", "man-alone aero moment coefficient scale (C_lM, C_mM, C_nM)", "-", true},
 }};
 }  // namespace
 

@@ -21,6 +21,11 @@ enum class Param : int {
   CM_S_scale,  // seat/man aerodynamic moment coefficient scale
   t_CU,        // catapult unlock time
   t_RI,        // sustainer rocket ignition time
+  k_SRC,       // recovery chute suspension line + riser spring rate (each riser)
+  k_RC,        // recovery chute filling distance, t_f = k_RC / V
+  n_RC,        // drag-area exponent n: S C_D grows as tau^n
+  CF_M_scale,  // man-alone aero force coefficient scale
+  CM_M_scale,  // man-alone aero moment coefficient scale
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

@@ -142,8 +142,8 @@ TEST(Aero, ZeroExposureGivesNoLoadAndFullExposureMatchesQSC) {
   w = seat_aero_wrench(s, A, st, Vec3::Zero(), air, 1.0, 1.0, 1.0, &as);
   // alpha = beta = 0, Mach ~0.54: C_X = -(1 + 0.35 M^2) interpolated in Mach
   double x[3] = {0.0, 0.0, as.mach}, c[6];
-  s.aero_seat_man.eval(x, c);
-  EXPECT_NEAR(w.force.x(), as.qbar_psf * s.aero_area_full_ft2 * c[0], 1e-9);
+  s.seat_man_aero.coefficients.eval(x, c);
+  EXPECT_NEAR(w.force.x(), as.qbar_psf * s.seat_man_aero.area_ft2 * c[0], 1e-9);
   EXPECT_LT(w.force.x(), 0.0);  // drag opposes the motion
   // headwind of 100 ft/s along x_E adds to the airspeed
   w = seat_aero_wrench(s, A, st, Vec3(-100.0, 0, 0), air, 1.0, 1.0, 1.0, &as);

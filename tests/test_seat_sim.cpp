@@ -29,7 +29,7 @@ Model catapult_only(double mu_f, ParameterSet& p) {
   s.catapult_left_lbf = constant_thrust(3000.0);
   s.r_SRCMA = Vec3(0.0, 0.45, -1.0);
   s.r_SLCMA = Vec3(0.0, -0.45, -1.0);
-  s.aero_seat_man = Table();
+  s.seat_man_aero.coefficients = Table();
   m.carrier = Carrier::make_stand({5.0, -17.0 * deg});
   m.settings.end_time_s = 0.3;
   p = m.nominal();
@@ -159,8 +159,8 @@ TEST(Aero, ForceEqualsQbarTimesExposedAreaTimesCoefficient) {
     if (f <= 0.0) continue;
     const double x[3] = {t.at(r, ca), t.at(r, cb), t.at(r, cm)};
     double c[6];
-    m.system.aero_seat_man.eval(x, c);
-    const double expected = t.at(r, cq) * f * m.system.aero_area_full_ft2 * Vec3(c[0], c[1], c[2]).norm();
+    m.system.seat_man_aero.coefficients.eval(x, c);
+    const double expected = t.at(r, cq) * f * m.system.seat_man_aero.area_ft2 * Vec3(c[0], c[1], c[2]).norm();
     const Vec3 F(t.at(r, t.column("force.aero.x")), t.at(r, t.column("force.aero.y")),
                  t.at(r, t.column("force.aero.z")));
     EXPECT_NEAR(F.norm(), expected, 1e-6 * expected + 1e-9) << "t " << t.at(r, 0);

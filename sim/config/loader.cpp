@@ -71,16 +71,11 @@ Mat3 read_angles(MapReader m) {
   return modified_euler_dcm(psi * deg, theta * deg, phi * deg);
 }
 
-void read_aero(MapReader m, SeatSystem& s) {
-  s.aero_area_full_ft2 = m.number("reference_area_ft2", positive());
-  s.aero_length_full_ft = m.number("reference_length_ft", positive());
-  s.nominal[Param::CF_S_scale] = m.number_or("force_scale", 1.0, positive());
-  s.nominal[Param::CM_S_scale] = m.number_or("moment_scale", 1.0, positive());
-  const Vec3 r_CSCG = m.vec3("reference_point_ccs_ft");
-  const Vec3 r_CRC = m.vec3("headbox_point_ccs_ft");
-  s.r_SSCG_full = s.D_SC0 * (r_CSCG - s.r_CS0_ft);
-  s.r_SRC = s.D_SC0 * (r_CRC - s.r_CS0_ft);
-
+// Reads area, length and the six-coefficient table of a rigid body (the caller reads
+// the reference points and scale factors, and calls finish()).
+void read_aero_table(MapReader& m, BodyAero& out) {
+  out.area_ft2 = m.number("reference_area_ft2", positive());
+  out.length_ft = m.number("reference_length_ft", positive());
   std::vector<TableAxis> axes;
   std::vector<std::size_t> shape;
   bool ok = true;
@@ -126,7 +121,6 @@ void read_aero(MapReader m, SeatSystem& s) {
     if (!v) { ok = false; continue; }
     vals[c] = *v;
   }
-  m.finish();
   if (!ok) return;
   // periodic axis: values at 0 and 360 deg must agree
   if (axes[0].extrapolation == Extrapolation::periodic) {
@@ -143,7 +137,70 @@ void read_aero(MapReader m, SeatSystem& s) {
   std::vector<double> inter(vals[0].size() * 6);
   for (std::size_t i = 0; i < vals[0].size(); ++i)
     for (int c = 0; c < 6; ++c) inter[i * 6 + c] = vals[c][i];
-  s.aero_seat_man = Table("aerodynamics.seat_man", axes, {"C_X", "C_Y", "C_Z", "C_l", "C_m", "C_n"}, inter);
+  out.coefficients = Table(m.path(), axes, {"C_X", "C_Y", "C_Z", "C_l", "C_m", "C_n"}, inter);
+}
+
+void read_aero(MapReader m, SeatSystem& s) {
+  read_aero_table(m, s.seat_man_aero);
+  s.nominal[Param::CF_S_scale] = m.number_or("force_scale", 1.0, positive());
+  s.nominal[Param::CM_S_scale] = m.number_or("moment_scale", 1.0, positive());
+  const Vec3 r_CSCG = m.vec3("reference_point_ccs_ft");
+  const Vec3 r_CRC = m.vec3("headbox_point_ccs_ft");
+  s.seat_man_aero.r_ref = s.D_SC0 * (r_CSCG - s.r_CS0_ft);
+  s.r_SRC = s.D_SC0 * (r_CRC - s.r_CS0_ft);
+  m.finish();
+}
+
+// Mass properties {weight_lbf, inertia_slug_ft2} of a rigid body; checks as for the seat/man.
+MassProperties read_mass(MapReader& sm, double& weight_lbf) {
+  weight_lbf = sm.number("weight_lbf", positive());
+  MapReader in = sm.map("inertia_slug_ft2");
+  InertiaProducts ip{in.number("Ixx", positive()), in.number("Iyy", positive()), in.number("Izz", positive()),
+                     in.number("Ixy"), in.number("Ixz"), in.number("Iyz")};
+  in.finish();
+  const Mat3 I = inertia_tensor(ip);
+  MassProperties mp;
+  if (in.valid() && ip.Ixx > 0 && ip.Iyy > 0 && ip.Izz > 0) {
+    Eigen::SelfAdjointEigenSolver<Mat3> es(I);
+    const auto e = es.eigenvalues();
+    if (e.minCoeff() <= 0.0)
+      in.errors().add(in.file(), in.mark(), in.path(),
+                      fmt::format("inertia tensor is not positive definite (smallest principal moment {:.6g} slug ft^2)",
+                                  e.minCoeff()));
+    else if (e[0] + e[1] < e[2] * (1 - 1e-9))
+      in.errors().add(in.file(), in.mark(), in.path(),
+                      "principal moments violate the triangle inequality (I1 + I2 >= I3): no real body has them");
+    else if (weight_lbf > 0)
+      mp = MassProperties::make(weight_lbf / units::g0_ft_s2, I);
+  }
+  return mp;
+}
+
+// Canopy force coefficients on the projected area vs angle of attack 0-90 deg.
+Table read_canopy_table(MapReader m) {
+  auto a = m.numbers("alpha_deg", 2);
+  auto ct = m.numbers("C_TP", 2);
+  auto cn = m.numbers("C_NP", 2);
+  m.finish();
+  bool ok = !a.empty() && !ct.empty() && !cn.empty();
+  for (std::size_t i = 1; ok && i < a.size(); ++i)
+    if (!(a[i] > a[i - 1])) {
+      m.error("alpha_deg", fmt::format("breakpoints must be strictly increasing: entry {} ({:g}) follows {:g}", i, a[i], a[i - 1]));
+      ok = false;
+    }
+  if (ok && (a.front() != 0.0 || a.back() > 180.0)) {
+    m.error("alpha_deg", "canopy alpha breakpoints must start at 0 deg and end at or below 180 deg");
+    ok = false;
+  }
+  if (ok && (ct.size() != a.size() || cn.size() != a.size())) {
+    m.error(ct.size() != a.size() ? "C_TP" : "C_NP",
+            fmt::format("table has the wrong shape: {} alpha breakpoints, {} C_TP and {} C_NP values", a.size(), ct.size(), cn.size()));
+    ok = false;
+  }
+  if (!ok) return Table();
+  std::vector<double> v;
+  for (std::size_t i = 0; i < a.size(); ++i) { v.push_back(ct[i]); v.push_back(cn[i]); }
+  return Table(m.path(), {TableAxis{"alpha[deg]", a, Extrapolation::error}}, {"C_TP", "C_NP"}, v);
 }
 
 Vec3 direction_from_angles(MapReader& m, const std::string& key) {
@@ -177,33 +234,8 @@ void read_system(MapReader root, SeatSystem& s) {
 
   {
     MapReader sm = root.map("seat_man");
-    s.weight_lbf = sm.number("weight_lbf", positive());
-    MapReader in = sm.map("inertia_slug_ft2");
-    InertiaProducts ip{in.number("Ixx", positive()), in.number("Iyy", positive()), in.number("Izz", positive()),
-                       in.number("Ixy"), in.number("Ixz"), in.number("Iyz")};
-    in.finish();
+    s.seat_man = read_mass(sm, s.weight_lbf);
     sm.finish();
-    const Mat3 I = inertia_tensor(ip);
-    if (in.valid() && ip.Ixx > 0 && ip.Iyy > 0 && ip.Izz > 0) {
-      Eigen::SelfAdjointEigenSolver<Mat3> es(I);
-      if (es.eigenvalues().minCoeff() <= 0.0)
-        in.errors().add(in.file(), in.mark(), in.path(),
-                        fmt::format("inertia tensor is not positive definite (smallest principal moment {:.6g} slug ft^2)",
-                                    es.eigenvalues().minCoeff()));
-      else {
-        // triangle inequality of principal moments: a physical body satisfies it
-        const auto e = es.eigenvalues();
-        if (e[0] + e[1] < e[2] * (1 - 1e-9))
-          in.errors().add(in.file(), in.mark(), in.path(),
-                          "principal moments violate the triangle inequality (I1 + I2 >= I3): no real body has them");
-      }
-    }
-    if (s.weight_lbf > 0) {
-      try {
-        s.seat_man = MassProperties::make(s.weight_lbf / units::g0_ft_s2, I);
-      } catch (const std::exception&) {
-      }
-    }
   }
   {
     MapReader in = root.map("installation");
@@ -327,6 +359,37 @@ void read_system(MapReader root, SeatSystem& s) {
       d.error("line_break_length_ft", "the DART lines must break (l_DLI) beyond the length at which they stretch (l_DLO)");
     d.finish();
   }
+  {
+    MapReader m = root.map("man_alone");
+    s.man.mass = read_mass(m, s.man.weight_lbf);
+    const Vec3 r_CM = m.vec3("cg_ccs_ft");
+    s.man.r_SM = to_smcs(r_CM);                                  // r_SM = D_SC (r_CM - r_CS)
+    auto to_macs = [&](const Vec3& r_C) -> Vec3 { return s.D_SC0 * (r_C - r_CM); };
+    s.man.r_MRR = to_macs(m.vec3("riser_attach_right_ccs_ft"));  // r_MRR = r_SRR - r_SM
+    s.man.r_MLR = to_macs(m.vec3("riser_attach_left_ccs_ft"));
+    MapReader a = m.map("aerodynamics");
+    read_aero_table(a, s.man.aero);
+    s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, positive());
+    s.nominal[Param::CM_M_scale] = a.number_or("moment_scale", 1.0, positive());
+    s.man.aero.r_ref = to_macs(a.vec3("reference_point_ccs_ft"));  // r_MMCG
+    a.finish();
+    m.finish();
+  }
+  {
+    MapReader c = root.map("recovery_chute");
+    auto& rc = s.recovery_chute;
+    rc.D0_ft = c.number("nominal_diameter_ft", positive());
+    rc.weight_lbf = c.number("weight_lbf", positive());
+    rc.mass_slug = rc.weight_lbf / units::g0_ft_s2;
+    rc.k_SQ = c.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
+    rc.l_SL_ft = c.number("suspension_line_to_canopy_cg_ft", positive());
+    rc.l_riser_ft = c.number("riser_length_ft", positive());
+    s.nominal[Param::k_SRC] = c.number("riser_stiffness_lbf_ft", positive());
+    s.nominal[Param::k_RC] = c.number("fill_distance_ft", positive());
+    s.nominal[Param::n_RC] = c.number("fill_exponent", between(0.25, 8.0));
+    rc.coefficients = read_canopy_table(c.map("coefficients"));
+    c.finish();
+  }
   root.finish();
 }
 
@@ -410,7 +473,41 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
   model.settings.name = root.string("name");
   root.string_or("notes", "");
   const std::string sys_rel = root.string("system");
-  model.carrier = read_carrier(root.map("carrier"), errors, file);
+  if (root.has("start") == root.has("carrier")) {
+    errors.add(file, root.mark(), "carrier",
+               "expected exactly one of 'carrier' (a run from handle pull) or 'start' (a later stage)");
+    root.optional_node("start");
+    root.optional_node("carrier");
+  } else if (root.has("carrier")) {
+    model.carrier = read_carrier(root.map("carrier"), errors, file);
+  } else {
+    MapReader st = root.map("start");
+    const std::string stage = st.string("stage");
+    if (stage == "man_chute") model.settings.start = StartStage::man_chute;
+    else st.error("stage", fmt::format("expected 'man_chute', found '{}'", stage));
+    DropStart& d = model.settings.drop;
+    d.altitude_ft = st.number("altitude_ft", between(-1000, 100000));
+    const bool keas = st.has("speed_keas"), ktas = st.has("speed_ktas");
+    double v_kt = 0.0;
+    if (keas == ktas) {
+      errors.add(file, st.mark(), st.path(), "expected exactly one of 'speed_keas', 'speed_ktas'");
+      st.optional_node("speed_keas");
+      st.optional_node("speed_ktas");
+    } else if (ktas) {
+      v_kt = st.number("speed_ktas", positive());
+    } else {
+      const double ve = st.number("speed_keas", positive());
+      double rho = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
+      const double rho0 = rho;
+      try { rho = atmosphere(AtmosphereModel::us1976, d.altitude_ft).density_slug_ft3; } catch (...) {}
+      v_kt = ve * std::sqrt(rho0 / rho);
+    }
+    d.true_airspeed_ft_s = v_kt * units::ft_per_s_per_kt;
+    d.flight_path_rad = st.number_or("flight_path_deg", 0.0, between(-90, 90)) * deg;
+    d.heading_rad = st.number_or("heading_deg", 0.0, between(-360, 360)) * deg;
+    st.finish();
+    model.carrier = Carrier::make_stand({0.0, 0.0});  // no carrier: nothing is installed
+  }
   if (auto w = root.optional_map("wind_ft_s")) {
     model.settings.wind_efcs_ft_s = Vec3(w->number_or("x", 0.0), 0.0, w->number_or("z", 0.0));
     w->finish();

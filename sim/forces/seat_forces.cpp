@@ -84,11 +84,11 @@ double exposure_fraction(const SeatSystem& sys, const SeatPose& pose) {
   return std::clamp(f, 0.0, 1.0);
 }
 
-Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* s,
-                        const Vec3& wind, const AirState& air, double f, double kF,
+Wrench body_aero_wrench(const BodyAero& aero, const Vec3& r_first_exposure, const Mat3& A_BE,
+                        const double* s, const Vec3& wind, const AirState& air, double f, double kF,
                         double kM, AeroState* out) {
-  // (u_AS, v_AS, w_AS) = (u_S, v_S, w_S) - A_SE (w_x, 0, w_z)
-  const Vec3 Vrel = Vec3(s[0], s[1], s[2]) - A_SE * wind;
+  // (u_A, v_A, w_A) = (u, v, w) - A_BE (w_x, 0, w_z)
+  const Vec3 Vrel = Vec3(s[0], s[1], s[2]) - A_BE * wind;
   const double V = Vrel.norm();
   AeroState st;
   st.exposure = f;
@@ -102,23 +102,28 @@ Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* s
     const double beta = std::asin(std::clamp(Vrel.y() / V, -1.0, 1.0));
     st.alpha_rad = alpha;
     st.beta_rad = beta;
-    if (f > 0.0 && !sys.aero_seat_man.empty()) {
+    if (f > 0.0 && !aero.coefficients.empty()) {
       const double x[3] = {alpha / units::deg, beta / units::deg, st.mach};
       double c[6];
-      sys.aero_seat_man.eval(x, c);
+      aero.coefficients.eval(x, c);
       const Vec3 CF = kF * Vec3(c[0], c[1], c[2]);
       const Vec3 CM = kM * Vec3(c[3], c[4], c[5]);
-      const double qS = st.qbar_psf * f * sys.aero_area_full_ft2;  // S_S scaled by exposure
-      const double b = f * sys.aero_length_full_ft;                 // b_S scaled by exposure
-      // Centre of pressure moves from the headbox (first exposure) to its full-out
-      // position (docs/formulation.md C-5 on the printed shift term).
-      const Vec3 r_cp = f * sys.r_SSCG_full + (1.0 - f) * sys.r_SRC;
+      const double qS = st.qbar_psf * f * aero.area_ft2;  // S scaled by exposure
+      const double b = f * aero.length_ft;                // b scaled by exposure
+      // Centre of pressure moves from the first-exposed point to its full-out
+      // position (docs/formulation.md C-5b on the printed shift term).
+      const Vec3 r_cp = f * aero.r_ref + (1.0 - f) * r_first_exposure;
       w.force = qS * CF;
       w.moment = qS * (r_cp.cross(CF) + b * CM);
     }
   }
   if (out) *out = st;
   return w;
+}
+
+Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* s, const Vec3& wind,
+                        const AirState& air, double f, double kF, double kM, AeroState* out) {
+  return body_aero_wrench(sys.seat_man_aero, sys.r_SRC, A_SE, s, wind, air, f, kF, kM, out);
 }
 
 double dart_line_length_ft(const SeatSystem& sys, const SeatPose& pose) {

@@ -50,6 +50,12 @@ struct AeroState {
   double airspeed_ft_s = 0, alpha_rad = 0, beta_rad = 0, mach = 0, qbar_psf = 0;
   double exposure = 1.0;
 };
+// Any rigid body's static aerodynamics (sec. III.C.5, III.H, III.I). exposure scales
+// area and length; the centre of pressure moves from r_first_exposure (f = 0) to the
+// reference point (f = 1). Fully exposed bodies pass f = 1.
+Wrench body_aero_wrench(const BodyAero& aero, const Vec3& r_first_exposure, const Mat3& A_BE,
+                        const double* body_state, const Vec3& wind_efcs, const AirState& air,
+                        double exposure, double force_scale, double moment_scale, AeroState* out = nullptr);
 Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* seat_state,
                         const Vec3& wind_efcs, const AirState& air, double exposure,
                         double force_scale, double moment_scale, AeroState* out = nullptr);
