@@ -106,8 +106,17 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
     std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, model.system.name);
     std::cout << io::event_table(traj);
     const auto& s = traj.summary;
-    std::cout << fmt::format("end: {} at {:.6f} s; peak |a| {:.2f} g at {:.4f} s\n", s.end_reason, s.t_end_s,
-                             s.accel_magnitude.value, s.accel_magnitude.t_s);
+    std::cout << fmt::format("end: {} at {:.6f} s\n", s.end_reason, s.t_end_s);
+    if (s.seat_man.seen)
+      std::cout << fmt::format("seat/man: peak |a| {:.2f} g at {:.4f} s, DRI {:.2f}\n", s.seat_man.magnitude.value,
+                               s.seat_man.magnitude.t_s, s.dri);
+    if (s.man_alone.seen)
+      std::cout << fmt::format("man alone: peak |a| {:.2f} g at {:.4f} s; peak riser tension {:.0f} / {:.0f} lbf\n",
+                               s.man_alone.magnitude.value, s.man_alone.magnitude.t_s, s.riser_tension_lbf[0].value,
+                               s.riser_tension_lbf[1].value);
+    if (s.full_inflation)
+      std::cout << fmt::format("full inflation: t {:.4f} s at {:.0f} ft; final descent rate {:.2f} ft/s\n",
+                               s.full_inflation_t_s, s.full_inflation_altitude_ft, s.final_descent_rate_ft_s);
     if (s.rail_exit.valid)
       std::cout << fmt::format("rail exit: t {:.4f} s, speed relative to carrier {:.2f} ft/s\n", s.rail_exit.t_s,
                                s.rail_exit.velocity_rel_carrier_ft_s.norm());

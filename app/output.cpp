@@ -1,5 +1,6 @@
 #include "app/output.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
@@ -50,6 +51,7 @@ std::string trajectory_csv(const Trajectory& t) {
     for (std::size_t c = 0; c < nc; ++c) {
       if (c) buf.push_back(',');
       const double v = t.data[r * nc + c];
+      if (std::isnan(v)) continue;  // an absent body: empty cell (a missing sample)
       // %.10g: round-trips the time grid and keeps ~1e-10 relative precision.
       fmt::format_to(std::back_inserter(buf), "{:.10g}", v == 0.0 ? 0.0 : v);
     }
@@ -88,7 +90,9 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   nlohmann::json j;
   j["program"] = {{"name", "icarus"}, {"version", version()}, {"git_revision", git_revision()}};
   j["case"] = {{"name", m.settings.name}, {"file", m.case_file}, {"system_file", m.system_file},
-               {"system", m.system.name}, {"carrier", to_string(m.carrier.kind())},
+               {"system", m.system.name},
+               {"carrier", m.settings.start == StartStage::handle_pull ? to_string(m.carrier.kind()) : "none"},
+               {"start", m.settings.start == StartStage::handle_pull ? "handle_pull" : "man_chute"},
                {"atmosphere", to_string(m.settings.atmosphere)}};
   nlohmann::json params = nlohmann::json::object();
   for (const auto& info : all_params()) params[std::string(info.name)] = p[info.id];
@@ -97,13 +101,28 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   for (const auto& e : t.events) ev.push_back({{"event", e.name}, {"t_s", e.t_s}});
   j["events"] = ev;
   const auto& s = t.summary;
-  const char* ax[3] = {"ax", "ay", "az"};
-  nlohmann::json peaks;
-  for (int i = 0; i < 3; ++i)
-    peaks[ax[i]] = {{"max_g", s.accel_max[i].value}, {"t_max_s", s.accel_max[i].t_s},
-                    {"min_g", s.accel_min[i].value}, {"t_min_s", s.accel_min[i].t_s}};
-  peaks["magnitude"] = {{"max_g", s.accel_magnitude.value}, {"t_s", s.accel_magnitude.t_s}};
-  j["peak_acceleration_seat_man_cg_body_axes"] = peaks;
+  auto peaks = [](const PeakSet& p) -> nlohmann::json {
+    if (!p.seen) return nullptr;
+    const char* ax[3] = {"ax", "ay", "az"};
+    nlohmann::json j;
+    for (int i = 0; i < 3; ++i)
+      j[ax[i]] = {{"max_g", p.max[i].value}, {"t_max_s", p.max[i].t_s},
+                  {"min_g", p.min[i].value}, {"t_min_s", p.min[i].t_s}};
+    j["magnitude"] = {{"max_g", p.magnitude.value}, {"t_s", p.magnitude.t_s}};
+    return j;
+  };
+  j["peak_acceleration_cg_body_axes"] = {{"seat_man", peaks(s.seat_man)}, {"man_alone", peaks(s.man_alone)}};
+  j["peak_line_tension_lbf"] = {
+      {"riser_right", {{"max_lbf", s.riser_tension_lbf[0].value}, {"t_s", s.riser_tension_lbf[0].t_s}}},
+      {"riser_left", {{"max_lbf", s.riser_tension_lbf[1].value}, {"t_s", s.riser_tension_lbf[1].t_s}}}};
+  if (s.seat_man.seen) j["dri"] = {{"seat_man", s.dri}, {"t_peak_s", s.dri_t_s}};
+  else j["dri"] = nullptr;
+  if (s.full_inflation)
+    j["full_inflation"] = {{"t_s", s.full_inflation_t_s}, {"altitude_ft", s.full_inflation_altitude_ft},
+                           {"height_above_terrain_ft", s.full_inflation_altitude_ft - m.settings.terrain_elevation_ft}};
+  else
+    j["full_inflation"] = nullptr;
+  j["final_descent_rate_ft_s"] = s.final_descent_rate_ft_s;
   j["rail_exit"] = snap(s.rail_exit);
   j["final_state"] = snap(s.final_state);
   j["end"] = {{"reason", s.end_reason}, {"t_s", s.t_end_s}};

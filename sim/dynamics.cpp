@@ -1,8 +1,12 @@
 #include "sim/dynamics.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "sim/core/units.hpp"
+#include "sim/forces/elastic_line.hpp"
+#include "sim/forces/parachute.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus {
@@ -15,7 +19,7 @@ const char* guard_event_name(int i) {
   static const char* names[n_guards] = {
       "catapult_separation", "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit",
       "slider_block_4_exit", "slider_block_5_exit", "slider_block_6_exit", "dart_start",
-      "dart_end", "ground_impact"};
+      "dart_end", "ground_impact", "ground_impact"};
   return names[i];
 }
 
@@ -24,20 +28,50 @@ const std::vector<std::string>& known_event_names() {
       "catapult_ignition",   "catapult_unlock",     "sbr_ignition",        "catapult_separation",
       "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit", "slider_block_4_exit",
       "slider_block_5_exit", "slider_block_6_exit", "rail_exit",           "dart_start",
-      "sbr_burnout",         "dart_end",            "ground_impact"};
+      "sbr_burnout",         "dart_end",            "ground_impact",       "spreader_gun_fire",
+      "full_inflation"};
   return names;
 }
 
+Outputs Outputs::inactive() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Vec3 v = Vec3::Constant(nan);
+  Outputs o;
+  o.r_S = o.v_E = o.V_S = o.w_S = o.accel_g = v;
+  o.A_SE = Mat3::Constant(nan);
+  o.aero = AeroState{nan, nan, nan, nan, nan, nan};
+  o.rail_travel = nan;
+  for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total, &o.man_aero_w, &o.man_risers})
+    *w = Wrench{v, v};
+  o.man_r = o.man_v_E = o.man_V = o.man_w = o.man_accel_g = v;
+  o.A_ME = Mat3::Constant(nan);
+  o.man_aero = AeroState{nan, nan, nan, nan, nan, nan};
+  o.chute_r = o.chute_v_E = v;
+  o.chute_airspeed = o.chute_tau = o.chute_drag_area_ft2 = o.chute_alpha_rad = o.chute_added_mass_slug = nan;
+  o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
+  return o;
+}
+
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
-    : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), n_(nc_ + 13) {}
+    : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), layout_(nc_) {}
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
   const CarrierKinematics kin = model_.carrier.evaluate(t, y, dy);
-  const double* s = y + nc_;
-  double* ds = dy + nc_;
+  std::fill(dy + nc_, dy + layout_.size, 0.0);  // inactive bodies stand still
+  if (d) {
+    *d = Outputs::inactive();
+    d->kin = kin;
+    d->carrier_speed = kin.V_A.norm();
+  }
+  if (phase.seat_active) seat_man(t, kin, y, dy, d);
+  if (phase.man_active || phase.chute_active) man_and_chute(t, y, dy, d);
+}
+
+void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d) {
+  const double* s = y + layout_.seat;
+  double* ds = dy + layout_.seat;
   if (phase.locked) {
-    std::fill(ds, ds + 13, 0.0);
     if (d) locked_outputs(kin, d);
     return;
   }
@@ -87,9 +121,10 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
 // Guard functions of the state events; inactive guards are left untouched.
 
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
+  if (phase.man_active) gv[g_ground_man] = y[layout_.man + 11] - model_.settings.terrain_elevation_ft;
+  if (!phase.seat_active || phase.locked) return;
   const CarrierKinematics kin = model_.carrier.kinematics(t, y);
-  const double* s = y + nc_;
-  if (phase.locked) return;
+  const double* s = y + layout_.seat;
   const SeatPose pose = seat_pose(sys_, kin, s);
   if (phase.catapult_on) gv[g_catapult_separation] = rail_travel_ft(sys_, pose) - sys_.catapult_stroke_ft;
   for (int i = 0; i < 6; ++i)
@@ -108,7 +143,8 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
 
 
 bool SeatManDynamics::guard_active(int i) const {
-  if (phase.locked) return false;
+  if (i == g_ground_man) return phase.man_active;
+  if (!phase.seat_active || phase.locked) return false;
   if (i == g_catapult_separation) return phase.catapult_on;
   if (i >= g_block_first && i < g_block_first + 6) return phase.engaged & (1u << (i - g_block_first));
   if (i == g_dart_start) return !phase.dart_started;
@@ -143,5 +179,94 @@ void SeatManDynamics::locked_outputs(const CarrierKinematics& k, Outputs* d) con
   d->carrier_speed = k.V_A.norm();
 }
 
+
+void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outputs* d) const {
+  // sec. III.G phases 3-5 (recovery chute as a point mass with included + apparent air
+  // mass, risers as tension-only springs) and sec. III.H (man alone, 6 DOF).
+  const ManAlone& man = sys_.man;
+  const RecoveryChute& rc = sys_.recovery_chute;
+  const Vec3& wind = model_.settings.wind_efcs_ft_s;
+  const double* m = y + layout_.man;
+  const double* c = y + layout_.chute;
+  const Mat3 A_ME = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9]));
+  const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
+  const Vec3 r_RC(c[0], c[1], c[2]), v_RC(c[3], c[4], c[5]);
+
+  // Risers: r_RRRC = r_RC - A_ME^T r_MRR - r_M; F_MRR = -k_SRC (|r| - l_SLRC - l_RISER) r/|r|.
+  const ElasticLine riser{p_[Param::k_SRC], rc.l_SL_ft + rc.l_riser_ft, 0.0};
+  const Vec3 pR = r_M + A_ME.transpose() * man.r_MRR, pL = r_M + A_ME.transpose() * man.r_MLR;
+  const Vec3 vR = A_ME.transpose() * (V_M + w_M.cross(man.r_MRR));
+  const Vec3 vL = A_ME.transpose() * (V_M + w_M.cross(man.r_MLR));
+  const LineState lr = evaluate_line(riser, pR, r_RC, vR, v_RC);
+  const LineState ll = evaluate_line(riser, pL, r_RC, vL, v_RC);
+  const Vec3 F_on_chute = lr.force_on_B + ll.force_on_B;  // F_MRC
+  // F_RCRR = -A_ME F_MRR: the chute pulls the man at the attach points.
+  const Vec3 F_RCRR = -(A_ME * lr.force_on_B), F_RCLR = -(A_ME * ll.force_on_B);
+  const Wrench risers{F_RCRR + F_RCLR, man.r_MRR.cross(F_RCRR) + man.r_MLR.cross(F_RCLR)};
+
+  // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
+  // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the
+  // table; air at the canopy's own altitude (the report uses the seat's; docs G-3).
+  const AirState air_c = atmosphere(model_.settings.atmosphere, r_RC.y());
+  const double rho = air_c.density_slug_ft3;
+  const Vec3 V_A = v_RC - wind;
+  const double V = V_A.norm();
+  const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
+  const double tau = phase.chute_full ? 1.0 : std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
+  const double alpha = parachute::canopy_alpha_rad(V_A, r_RRC);
+  double SCD, SCL;
+  const double alpha_max = rc.coefficients.first_axis_end() * units::deg;
+  if (alpha <= alpha_max) {
+    double ctn[2];
+    const double a_deg = alpha / units::deg;
+    rc.coefficients.eval(&a_deg, ctn);
+    const auto cf = parachute::drag_lift(ctn[0], ctn[1], alpha);
+    const double grow = std::pow(tau, p_[Param::n_RC]) * parachute::projected_area_ft2(rc.D0_ft);
+    SCD = grow * cf.CD;
+    SCL = grow * cf.CL;
+  } else {
+    SCD = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, rc.coefficients.values()[0]);
+    SCL = 0.0;
+  }
+  const double m_a = parachute::added_mass_slug(rho, rc.D0_ft, tau);
+  const double m_a_dot = phase.chute_full ? 0.0 : parachute::added_mass_rate_slug_s(rho, rc.D0_ft, tau, phase.t_fill_s);
+  const double E = 0.5 * rho * SCD * V, L = 0.5 * rho * SCL * V * V;
+  const Vec3 u_L = parachute::lift_direction(V_A, r_RRC);
+  const Vec3 a_RC = (-(E + m_a_dot) * V_A + L * u_L + F_on_chute - Vec3(0.0, rc.mass_slug * g, 0.0)) /
+                    (rc.mass_slug + m_a);
+  double* dc = dy + layout_.chute;
+  dc[0] = v_RC.x(); dc[1] = v_RC.y(); dc[2] = v_RC.z();
+  dc[3] = a_RC.x(); dc[4] = a_RC.y(); dc[5] = a_RC.z();
+
+  // Man alone, erratum 2 (gravity -g a_ME12.., every force over m_M).
+  const AirState air_m = atmosphere(model_.settings.atmosphere, r_M.y());
+  AeroState ast;
+  const Wrench aero = body_aero_wrench(man.aero, man.aero.r_ref, A_ME, m, wind, air_m, 1.0, p_[Param::CF_M_scale],
+                                       p_[Param::CM_M_scale], d ? &ast : nullptr);
+  Wrench total = aero;
+  total += risers;
+  rigid_body_derivative(man.mass, m, A_ME, total.force, total.moment, g, dy + layout_.man);
+
+  if (d) {
+    d->man_r = r_M;
+    d->A_ME = A_ME;
+    d->man_V = V_M;
+    d->man_w = w_M;
+    d->man_v_E = A_ME.transpose() * V_M;
+    d->man_accel_g = total.force / (man.mass.mass_slug * g);
+    d->man_aero = ast;
+    d->man_aero_w = aero;
+    d->man_risers = risers;
+    d->chute_r = r_RC;
+    d->chute_v_E = v_RC;
+    d->chute_airspeed = V;
+    d->chute_tau = tau;
+    d->chute_drag_area_ft2 = SCD;
+    d->chute_alpha_rad = alpha;
+    d->chute_added_mass_slug = m_a;
+    d->riser_tension_lbf[0] = lr.tension_lbf;
+    d->riser_tension_lbf[1] = ll.tension_lbf;
+  }
+}
 
 }  // namespace icarus

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "sim/analysis/dri.hpp"
 #include "sim/dynamics.hpp"
+#include "sim/forces/parachute.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/core/units.hpp"
 
@@ -68,6 +70,26 @@ std::vector<Channel> make_channels() {
   for (const char* f : {"catapult", "sbr", "slider", "aero", "dart", "aps"})
     add3(std::string("force.") + f + ".", "x", "y", "z", "lbf");
   add3("moment.total.", "l", "m", "n", "ft*lbf");
+  add3("man.", "x", "y", "z", "ft");
+  add3("man.", "xdot", "ydot", "zdot", "ft/s");
+  add3("man.", "u", "v", "w", "ft/s");
+  add3("man.", "p", "q", "r", "deg/s");
+  add3("man.", "psi", "theta", "phi", "deg");
+  add3("man.", "ax", "ay", "az", "g");
+  c.push_back({"man.airspeed", "ft/s"});
+  c.push_back({"man.alpha", "deg"});
+  c.push_back({"man.beta", "deg"});
+  add3("force.man_aero.", "x", "y", "z", "lbf");
+  add3("force.risers.", "x", "y", "z", "lbf");
+  add3("chute.", "x", "y", "z", "ft");
+  add3("chute.", "xdot", "ydot", "zdot", "ft/s");
+  c.push_back({"chute.airspeed", "ft/s"});
+  c.push_back({"chute.tau", "-"});
+  c.push_back({"chute.drag_area", "ft^2"});
+  c.push_back({"chute.alpha", "deg"});
+  c.push_back({"chute.added_mass", "slug"});
+  c.push_back({"line.riser_right.tension", "lbf"});
+  c.push_back({"line.riser_left.tension", "lbf"});
   return c;
 }
 
@@ -100,6 +122,26 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.push_back(d.carrier_speed);
   for (const Wrench* w : {&d.catapult, &d.sbr, &d.slider, &d.aero_w, &d.dart, &d.aps}) push3(w->force);
   push3(d.total.moment);
+  push3(d.man_r);
+  push3(d.man_v_E);
+  push3(d.man_V);
+  push3(d.man_w / units::deg);
+  push3(euler_out_deg(d.A_ME));
+  push3(d.man_accel_g);
+  row.push_back(d.man_aero.airspeed_ft_s);
+  row.push_back(d.man_aero.alpha_rad / units::deg);
+  row.push_back(d.man_aero.beta_rad / units::deg);
+  push3(d.man_aero_w.force);
+  push3(d.man_risers.force);
+  push3(d.chute_r);
+  push3(d.chute_v_E);
+  row.push_back(d.chute_airspeed);
+  row.push_back(d.chute_tau);
+  row.push_back(d.chute_drag_area_ft2);
+  row.push_back(d.chute_alpha_rad / units::deg);
+  row.push_back(d.chute_added_mass_slug);
+  row.push_back(d.riser_tension_lbf[0]);
+  row.push_back(d.riser_tension_lbf[1]);
 }
 
 StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
@@ -123,7 +165,7 @@ StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
   return s;
 }
 
-enum class Timed { catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout };
+enum class Timed { catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, full_inflation };
 struct TimedEvent {
   double t;
   Timed what;
@@ -135,17 +177,19 @@ const char* timed_event_name(Timed w) {
     case Timed::catapult_unlock: return "catapult_unlock";
     case Timed::sbr_ignition: return "sbr_ignition";
     case Timed::sbr_burnout: return "sbr_burnout";
+    case Timed::full_inflation: return "full_inflation";
   }
   return "?";
 }
 
-void update_peaks(Summary& sm, double t, const Vec3& a) {
-  for (int i = 0; i < 3; ++i) {
-    if (a[i] > sm.accel_max[i].value) sm.accel_max[i] = {a[i], t};
-    if (a[i] < sm.accel_min[i].value) sm.accel_min[i] = {a[i], t};
+// Peaks of every active body and line from one evaluated instant.
+void update_peaks(Summary& sm, double t, const Outputs& d, const Phase& ph) {
+  if (ph.seat_active) sm.seat_man.update(t, d.accel_g);
+  if (ph.man_active) {
+    sm.man_alone.update(t, d.man_accel_g);
+    for (int i = 0; i < 2; ++i)
+      if (d.riser_tension_lbf[i] > sm.riser_tension_lbf[i].value) sm.riser_tension_lbf[i] = {d.riser_tension_lbf[i], t};
   }
-  const double m = a.norm();
-  if (m > sm.accel_magnitude.value) sm.accel_magnitude = {m, t};
 }
 
 void check_parameters(const ParameterSet& p) {
@@ -158,6 +202,45 @@ void check_parameters(const ParameterSet& p) {
 }
 
 }  // namespace
+
+namespace {
+// Initial state of a man-alone + recovery-chute run (a drop or sled test of the
+// recovery subsystem): the man upright (MACS x along the flight path, z down), the
+// canopy trailing on straight risers at line stretch, both at the start velocity.
+void start_man_chute(const SeatSystem& sys, const DropStart& d, const StateLayout& L, std::vector<double>& y) {
+  const Mat3 A_WE = modified_euler_dcm(d.heading_rad, d.flight_path_rad, 0.0);
+  const Mat3 A_ME = rot_x(90.0 * units::deg) * A_WE;  // z_M down, y_M right: a seated man
+  const Vec3 v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
+  const Vec3 r_M(0.0, d.altitude_ft, 0.0);
+  const Vec3 V_M = A_ME * v_E;
+  const Quat4 q = quaternion_from_dcm(A_ME);
+  double* m = y.data() + L.man;
+  m[0] = V_M.x(); m[1] = V_M.y(); m[2] = V_M.z();
+  m[3] = m[4] = m[5] = 0.0;
+  m[6] = q[0]; m[7] = q[1]; m[8] = q[2]; m[9] = q[3];
+  m[10] = r_M.x(); m[11] = r_M.y(); m[12] = r_M.z();
+  const Vec3 mid = r_M + A_ME.transpose() * (0.5 * (sys.man.r_MRR + sys.man.r_MLR));
+  const double len = sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft;
+  const Vec3 r_RC = mid - len * v_E.normalized();
+  double* c = y.data() + L.chute;
+  c[0] = r_RC.x(); c[1] = r_RC.y(); c[2] = r_RC.z();
+  c[3] = v_E.x(); c[4] = v_E.y(); c[5] = v_E.z();
+}
+}  // namespace
+
+void PeakSet::update(double t, const Vec3& a) {
+  if (!seen) {
+    for (int i = 0; i < 3; ++i) max[i] = min[i] = {a[i], t};
+    magnitude = {a.norm(), t};
+    seen = true;
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (a[i] > max[i].value) max[i] = {a[i], t};
+    if (a[i] < min[i].value) min[i] = {a[i], t};
+  }
+  if (a.norm() > magnitude.value) magnitude = {a.norm(), t};
+}
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   check_parameters(params);
@@ -174,30 +257,46 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   const std::size_t ncol = traj.channels.size();
   if (opt.record) traj.data.reserve(static_cast<std::size_t>(t_end * rate + 8) * ncol);
 
+  const StateLayout L = ode.layout();
   std::vector<double> y(n, 0.0), row, dy(n);
   model.carrier.initial_state(y.data());
-  locked_seat_state(sys, model.carrier.kinematics(0.0, y.data()), y.data() + nc);
-
-  std::vector<TimedEvent> timed = {
-      {sys.t_CI_s, Timed::catapult_ignition},
-      {params[Param::t_CU], Timed::catapult_unlock},
-      {params[Param::t_RI], Timed::sbr_ignition},
-      {params[Param::t_RI] + sys.sbr_burn_time_s, Timed::sbr_burnout}};
-  if (params[Param::t_CU] < sys.t_CI_s)
-    throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s",
-                                      params[Param::t_CU], sys.t_CI_s));
-  std::stable_sort(timed.begin(), timed.end(),
-                   [](const TimedEvent& a, const TimedEvent& b) { return a.t < b.t; });
+  std::vector<TimedEvent> timed;
+  const bool from_handle_pull = model.settings.start == StartStage::handle_pull;
+  if (from_handle_pull) {
+    locked_seat_state(sys, model.carrier.kinematics(0.0, y.data()), y.data() + L.seat);
+    timed = {{sys.t_CI_s, Timed::catapult_ignition},
+             {params[Param::t_CU], Timed::catapult_unlock},
+             {params[Param::t_RI], Timed::sbr_ignition},
+             {params[Param::t_RI] + sys.sbr_burn_time_s, Timed::sbr_burnout}};
+    if (params[Param::t_CU] < sys.t_CI_s)
+      throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s",
+                                        params[Param::t_CU], sys.t_CI_s));
+  } else {
+    ode.phase.seat_active = false;
+    ode.phase.locked = false;
+    ode.phase.engaged = 0u;
+    start_man_chute(sys, model.settings.drop, L, y);
+  }
+  auto by_time = [](const TimedEvent& a, const TimedEvent& b) { return a.t < b.t; };
+  std::stable_sort(timed.begin(), timed.end(), by_time);
   std::size_t next_timed = 0;
+  // Timed events scheduled by an event (full_inflation at t_SG + t_f).
+  auto schedule = [&](TimedEvent e) {
+    auto it = std::upper_bound(timed.begin() + static_cast<std::ptrdiff_t>(next_timed), timed.end(), e, by_time);
+    timed.insert(it, e);
+  };
 
   Summary& sm = traj.summary;
-  for (int i = 0; i < 3; ++i) sm.accel_max[i] = {-1e300, 0}, sm.accel_min[i] = {1e300, 0};
-  sm.accel_magnitude = {-1.0, 0.0};
+  std::vector<double> dri_t, dri_a;  // headward acceleration of the seat/man for the DRI
 
   Outputs diag;
   auto sample = [&](double t, const double* ys) {
     ode.evaluate(t, ys, dy.data(), &diag);
-    update_peaks(sm, t, diag.accel_g);
+    update_peaks(sm, t, diag, ode.phase);
+    if (ode.phase.seat_active) {
+      dri_t.push_back(t);
+      dri_a.push_back(-diag.accel_g.z());
+    }
     if (opt.record) {
       fill_row(t, diag, row);
       traj.data.insert(traj.data.end(), row.begin(), row.end());
@@ -226,9 +325,32 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
         break;
       case Timed::sbr_ignition: ode.phase.sbr_on = true; break;
       case Timed::sbr_burnout: ode.phase.sbr_on = false; break;
+      case Timed::full_inflation: {
+        ode.phase.chute_full = true;
+        sm.full_inflation = true;
+        sm.full_inflation_t_s = t;
+        sm.full_inflation_altitude_ft = y[L.man + 11];
+        break;
+      }
     }
     log_event(timed_event_name(e.what), t);
   };
+  // Spreader-gun fire starts the fill: t_fRC = k_RC / V with the speed of the body
+  // carrying the risers (sec. III.G phase 3).
+  auto spreader_gun_fire = [&](double speed_ft_s) {
+    ode.phase.chute_active = true;
+    ode.phase.t_SG_s = t;
+    ode.phase.t_fill_s = parachute::fill_time_s(params[Param::k_RC], std::max(speed_ft_s, 1.0));
+    log_event("spreader_gun_fire", t);
+    schedule({t + ode.phase.t_fill_s, Timed::full_inflation});
+  };
+  if (!from_handle_pull) {
+    ode.phase.man_active = true;
+    const Vec3 V_M(y[L.man], y[L.man + 1], y[L.man + 2]);
+    const Vec3 wind_M = dcm_from_quaternion(Quat4(y[L.man + 6], y[L.man + 7], y[L.man + 8], y[L.man + 9])) *
+                        model.settings.wind_efcs_ft_s;
+    spreader_gun_fire((V_M - wind_M).norm());
+  }
   auto apply_guard = [&](int i) {
     log_event(guard_event_name(i), t);
     if (i == g_catapult_separation) ode.phase.catapult_on = false;
@@ -242,7 +364,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       }
     } else if (i == g_dart_start) { ode.phase.dart_started = true; ode.phase.dart_on = true; }
     else if (i == g_dart_end) ode.phase.dart_on = false;
-    else if (i == g_ground) { stop = true; end_reason = "ground_impact"; }
+    else if (i == g_ground || i == g_ground_man) { stop = true; end_reason = "ground_impact"; }
   };
 
   // events at t = 0 come before the first sample
@@ -251,14 +373,15 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     while (next_timed < timed.size() && timed[next_timed].t <= tt) {
       if (!any) {  // left-side peak sample
         ode.evaluate(t, y.data(), dy.data(), &diag);
-        update_peaks(sm, t, diag.accel_g);
+        update_peaks(sm, t, diag, ode.phase);
       }
       any = true;
-      apply_timed(timed[next_timed++]);
+      const TimedEvent e = timed[next_timed++];
+      apply_timed(e);
     }
     if (any) {
       ode.evaluate(t, y.data(), dy.data(), &diag);
-      update_peaks(sm, t, diag.accel_g);
+      update_peaks(sm, t, diag, ode.phase);
     }
     return any;
   };
@@ -332,7 +455,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       dp.dense((t_ev - t) / hs, y.data());
       t = t_ev;
       ode.evaluate(t, y.data(), dy.data(), &diag);
-      update_peaks(sm, t, diag.accel_g);
+      update_peaks(sm, t, diag, ode.phase);
       // every guard that crosses at (numerically) the same instant fires together
       std::fill(gtmp.begin(), gtmp.end(), 0.0);
       ode.guards(t, y.data(), gtmp.data());
@@ -346,7 +469,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       for (int i : fire) apply_guard(i);
       if (!stop) {
         ode.evaluate(t, y.data(), dy.data(), &diag);
-        update_peaks(sm, t, diag.accel_g);
+        update_peaks(sm, t, diag, ode.phase);
       }
       restart();
       h = hs;
@@ -356,12 +479,16 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     t = t1;
     dp.accept_fsal();
     // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
-    double* q = y.data() + nc + RigidBodyState::lambda;
-    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (std::abs(qn - 1.0) > 1e-10) {
-      for (int i = 0; i < 4; ++i) q[i] /= qn;
-      ode(t, y.data(), dp.k_first());
+    bool renormalised = false;
+    for (const int body : {L.seat, L.man}) {
+      double* q = y.data() + body + RigidBodyState::lambda;
+      const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+      if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {
+        for (int i = 0; i < 4; ++i) q[i] /= qn;
+        renormalised = true;
+      }
     }
+    if (renormalised) ode(t, y.data(), dp.k_first());
     std::swap(gv0, gv1);
     h = hs * DormandPrince::step_factor(err);
     for (double v : y)
@@ -374,7 +501,13 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     if (nr == 0 || std::abs(traj.at(nr - 1, 0) - t) > 1e-12) sample(t, y.data());
   }
   ode.evaluate(t, y.data(), dy.data(), &diag);
-  sm.final_state = snapshot(t, diag, sys);
+  if (ode.phase.seat_active) sm.final_state = snapshot(t, diag, sys);
+  sm.final_descent_rate_ft_s = ode.phase.man_active ? -diag.man_v_E.y() : -diag.v_E.y();
+  if (dri_t.size() >= 2) {
+    const DriResult dri = dynamic_response_index(dri_t, dri_a);
+    sm.dri = dri.dri;
+    sm.dri_t_s = dri.t_peak_s;
+  }
   if (end_reason == "end_time" && t_stop < t_end) end_reason = "end_event";
   sm.t_end_s = t;
   sm.end_reason = end_reason;

@@ -53,12 +53,23 @@ struct RunStats {
   long events = 0;
 };
 
+// Specific force at a body's C.G., body axes, g: max and min per axis and the largest
+// magnitude (sampled at every output row and at both sides of every event).
+struct PeakSet {
+  bool seen = false;
+  PeakValue max[3], min[3], magnitude;
+  void update(double t, const Vec3& a);
+};
+
 struct Summary {
-  std::string end_reason;  // "end_time" or "ground_impact"
+  std::string end_reason;  // "end_time", "end_event" or "ground_impact"
   double t_end_s = 0.0;
-  // Specific force at the seat/man C.G., body axes, g: max and min per axis and the
-  // largest magnitude (sampled at every output row and at both sides of every event).
-  PeakValue accel_max[3], accel_min[3], accel_magnitude;
+  PeakSet seat_man, man_alone;
+  PeakValue riser_tension_lbf[2];  // right, left
+  double dri = 0.0, dri_t_s = 0.0; // seat/man spinal DRI (from -az at the output rows)
+  bool full_inflation = false;
+  double full_inflation_t_s = 0.0, full_inflation_altitude_ft = 0.0;
+  double final_descent_rate_ft_s = 0.0;  // of the man (seat/man before separation)
   StateSnapshot rail_exit;
   StateSnapshot final_state;
 };
@@ -77,6 +88,7 @@ struct Trajectory {
   std::optional<double> event_time(const std::string& name) const;
 };
 
+struct SimOptions;
 struct SimOptions {
   bool record = true;              // false: events and summary only (faster, for fits)
   double output_rate_hz = 0.0;     // 0: the case's rate

@@ -10,6 +10,7 @@ add_executable(icarus_tests
   test_forces.cpp
   test_dri.cpp
   test_parachute.cpp
+  test_recovery.cpp
   test_config.cpp
   test_cli.cpp
 )

@@ -1,0 +1,164 @@
+// Man alone + recovery chute (sec. III.G phases 3-5, III.H): drop tests.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/config/loader.hpp"
+#include "sim/core/ode.hpp"
+#include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
+#include "sim/forces/parachute.hpp"
+#include "sim/simulate.hpp"
+
+using namespace icarus;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+
+Model drop_at(double altitude_ft, double terrain_ft, double end_s) {
+  Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  m.settings.drop.altitude_ft = altitude_ft;
+  m.settings.terrain_elevation_ft = terrain_ft;
+  m.settings.end_time_s = end_s;
+  m.settings.output_rate_hz = 100;
+  return m;
+}
+
+// Mean descent rate while the man passes within +-band of the altitude.
+double descent_rate_at(const Trajectory& t, double altitude, double band) {
+  const int cy = t.column("man.y"), cv = t.column("man.ydot");
+  double sum = 0;
+  int n = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (std::abs(t.at(r, cy) - altitude) < band) {
+      sum += -t.at(r, cv);
+      ++n;
+    }
+  EXPECT_GT(n, 10);
+  return sum / n;
+}
+}  // namespace
+
+TEST(Recovery, SteadyDescentRateAtSeaLevelAnd20000ft) {
+  // W = 1/2 rho V^2 (S C_D): canopy S_p C_TP(0) plus the man's drag area (the bundled
+  // man-alone table has |C_F| = C_D(M) at every attitude).
+  for (double alt : {0.0, 20000.0}) {
+    const Model m = drop_at(alt + 1500.0, alt - 5000.0, 90.0);
+    const Trajectory t = simulate(m, m.nominal());
+    const auto& rc = m.system.recovery_chute;
+    const double W = m.system.man.weight_lbf + rc.weight_lbf;
+    const double rho = atmosphere(AtmosphereModel::us1976, alt).density_slug_ft3;
+    const double SCD = parachute::projected_area_ft2(rc.D0_ft) * rc.coefficients.values()[0] + m.system.man.aero.area_ft2;
+    const double expected = std::sqrt(2.0 * W / (rho * SCD));
+    EXPECT_NEAR(descent_rate_at(t, alt, 50.0) / expected, 1.0, 0.01) << alt;
+  }
+}
+
+TEST(Recovery, FillStartsAtSpreaderGunAndEndsAtKOverV) {
+  const Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  const Trajectory t = simulate(m, m.nominal());
+  ASSERT_TRUE(t.event_time("spreader_gun_fire"));
+  ASSERT_TRUE(t.event_time("full_inflation"));
+  const double V0 = m.settings.drop.true_airspeed_ft_s;
+  EXPECT_NEAR(*t.event_time("full_inflation") - *t.event_time("spreader_gun_fire"), m.nominal()[Param::k_RC] / V0, 1e-9);
+  // tau channel runs 0 -> 1 over the fill, then stays at 1
+  const int ct = t.column("chute.tau");
+  EXPECT_NEAR(t.at(0, ct), 0.0, 1e-12);
+  EXPECT_NEAR(t.at(t.rows() - 1, ct), 1.0, 1e-12);
+  EXPECT_TRUE(t.summary.full_inflation);
+  EXPECT_NEAR(t.summary.full_inflation_t_s, *t.event_time("full_inflation"), 1e-12);
+}
+
+TEST(Recovery, LongerFillDistanceLowersTheOpeningLoad) {
+  // Knacke: the opening load falls as the fill time grows. Both k_RC and n shape it.
+  const Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  ParameterSet p = m.nominal();
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = 4.0;
+  auto peak = [&](double k, double n) {
+    p[Param::k_RC] = k;
+    p[Param::n_RC] = n;
+    return simulate(m, p, o).summary.riser_tension_lbf[0].value;
+  };
+  const double short_fill = peak(120.0, 2.0), long_fill = peak(300.0, 2.0);
+  EXPECT_GT(short_fill, 1.2 * long_fill);
+  EXPECT_NE(peak(200.0, 1.0), peak(200.0, 3.0));
+}
+
+TEST(Recovery, EnergyIsConservedAcrossRiserStretchWithAeroOff) {
+  // Man (rigid body) and canopy (point mass) joined by the two risers, gravity on,
+  // aerodynamics off, negligible air mass: kinetic + potential + stored riser energy is
+  // constant to 1e-6 relative while the risers snatch taut and rebound.
+  Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  m.system.recovery_chute.D0_ft = 1e-3;
+  m.system.recovery_chute.coefficients =
+      Table("zero", {TableAxis{"alpha", {0.0, 180.0}, Extrapolation::error}}, {"C_TP", "C_NP"}, {0, 0, 0, 0});
+  m.system.man.aero.coefficients = Table();
+  const ParameterSet p = m.nominal();
+  SeatManDynamics dyn(m, p);
+  dyn.phase.seat_active = false;
+  dyn.phase.locked = false;
+  dyn.phase.engaged = 0;
+  dyn.phase.man_active = dyn.phase.chute_active = dyn.phase.chute_full = true;
+  const StateLayout L = dyn.layout();
+  std::vector<double> y(L.size, 0.0);
+  // man upright at 3000 ft, tumbling slowly; canopy 20 ft above moving up at 60 ft/s
+  const Quat4 q = quaternion_from_dcm(rot_x(90 * units::deg));
+  double* s = y.data() + L.man;
+  s[3] = 0.3; s[4] = -0.2; s[5] = 0.1;
+  for (int i = 0; i < 4; ++i) s[6 + i] = q[i];
+  s[11] = 3000.0;
+  double* c = y.data() + L.chute;
+  c[1] = 3023.0; c[4] = 60.0; c[3] = 5.0;
+  const auto& man = m.system.man;
+  const double mc = m.system.recovery_chute.mass_slug, g = units::g0_ft_s2;
+  auto energy = [&](const std::vector<double>& st, double* stored) {
+    const double* b = st.data() + L.man;
+    const Vec3 V(b[0], b[1], b[2]), w(b[3], b[4], b[5]);
+    const double* cc = st.data() + L.chute;
+    Outputs out;
+    std::vector<double> d(st.size());
+    dyn.evaluate(0.0, st.data(), d.data(), &out);
+    const double k = p[Param::k_SRC], l0 = m.system.recovery_chute.l_SL_ft + m.system.recovery_chute.l_riser_ft;
+    double e_spring = 0;
+    for (double T : out.riser_tension_lbf) e_spring += 0.5 * T * T / k;
+    (void)l0;
+    if (stored) *stored = e_spring;
+    return 0.5 * man.mass.mass_slug * V.squaredNorm() + 0.5 * w.dot(man.mass.inertia * w) +
+           man.mass.mass_slug * g * b[11] + 0.5 * mc * (cc[3] * cc[3] + cc[4] * cc[4] + cc[5] * cc[5]) +
+           mc * g * cc[1] + e_spring;
+  };
+  const double E0 = energy(y, nullptr);
+  DormandPrince dp(L.size);
+  StepControl sc;
+  sc.rtol = sc.atol = 1e-12;
+  double t = 0, h = 1e-4, max_spring = 0;
+  dyn(t, y.data(), dp.k_first());
+  while (t < 3.0) {
+    const double hs = std::min({h, 3.0 - t, 2e-3});
+    const double err = dp.attempt(dyn, t, y.data(), hs, sc);
+    if (err <= 1.0) {
+      std::copy(dp.y_new(), dp.y_new() + L.size, y.begin());
+      dp.accept_fsal();
+      t += hs;
+      double stored;
+      energy(y, &stored);
+      max_spring = std::max(max_spring, stored);
+    }
+    h = hs * DormandPrince::step_factor(err);
+  }
+  EXPECT_GT(max_spring, 10.0);  // the risers did stretch (ft lbf)
+  EXPECT_LT(std::abs(energy(y, nullptr) - E0) / std::abs(E0), 1e-6);
+}
+
+TEST(Recovery, DropOutputsLeaveTheSeatChannelsEmpty) {
+  const Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  SimOptions o;
+  o.end_time_s = 1.0;
+  const Trajectory t = simulate(m, m.nominal(), o);
+  EXPECT_TRUE(std::isnan(t.at(0, t.column("seat.x"))));
+  EXPECT_FALSE(std::isnan(t.at(0, t.column("man.x"))));
+  EXPECT_FALSE(t.summary.seat_man.seen);
+  EXPECT_TRUE(t.summary.man_alone.seen);
+}
