@@ -107,6 +107,9 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
     std::cout << io::event_table(traj);
     const auto& s = traj.summary;
     std::cout << fmt::format("end: {} at {:.6f} s\n", s.end_reason, s.t_end_s);
+    if (!s.mode.empty())
+      std::cout << fmt::format("sequencer row: {} ({:.1f} KEAS, {:.0f} ft pressure altitude at SBR ignition), {}\n",
+                               s.mode, s.mode_keas, s.mode_pressure_altitude_ft, s.word_mode.empty() ? "WORD not fired" : s.word_mode);
     if (s.seat_man.seen)
       std::cout << fmt::format("seat/man: peak |a| {:.2f} g at {:.4f} s, DRI {:.2f}\n", s.seat_man.magnitude.value,
                                s.seat_man.magnitude.t_s, s.dri);

@@ -123,6 +123,17 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   else
     j["full_inflation"] = nullptr;
   j["final_descent_rate_ft_s"] = s.final_descent_rate_ft_s;
+  j["mode"] = s.mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.mode);
+  j["mode_sensed"] = s.mode.empty() ? nlohmann::json(nullptr)
+                                    : nlohmann::json{{"keas", s.mode_keas}, {"pressure_altitude_ft", s.mode_pressure_altitude_ft}};
+  j["word_mode"] = s.word_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.word_mode);
+  j["apex_altitude_ft"] = s.apex_altitude_ft > -1e299 ? nlohmann::json(s.apex_altitude_ft) : nlohmann::json(nullptr);
+  j["seat_man_separation"] = snap(s.separation_state);
+  j["terrain_clearance_at_full_inflation_ft"] =
+      s.full_inflation ? nlohmann::json(s.full_inflation_altitude_ft - m.settings.terrain_elevation_ft) : nlohmann::json(nullptr);
+  j["peak_acceleration_cg_body_axes"]["seat_alone"] = peaks(s.seat_alone);
+  j["peak_line_tension_lbf"]["drogue_bridle"] = {{"max_lbf", s.bridle_tension_lbf.value}, {"t_s", s.bridle_tension_lbf.t_s}};
+  j["peak_line_tension_lbf"]["word_lanyard"] = {{"max_lbf", s.lanyard_tension_lbf.value}, {"t_s", s.lanyard_tension_lbf.t_s}};
   j["rail_exit"] = snap(s.rail_exit);
   j["final_state"] = snap(s.final_state);
   j["end"] = {{"reason", s.end_reason}, {"t_s", s.t_end_s}};

@@ -40,6 +40,7 @@ void run_case(benchmark::State& state, const char* file, bool record) {
   const ParameterSet p = m.nominal();
   SimOptions o;
   o.record = record;
+  o.end_time_s = 1.5;  // handle pull to 1.5 s (Simulator I target)
   long rhs = 0;
   for (auto _ : state) {
     Trajectory t = simulate(m, p, o);

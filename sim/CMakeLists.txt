@@ -16,6 +16,7 @@ add_library(icarus_sim
   carriers/carrier.cpp
   forces/seat_forces.cpp
   dynamics.cpp
+  deployment.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
   analysis/dri.cpp

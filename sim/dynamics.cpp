@@ -19,7 +19,9 @@ const char* guard_event_name(int i) {
   static const char* names[n_guards] = {
       "catapult_separation", "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit",
       "slider_block_4_exit", "slider_block_5_exit", "slider_block_6_exit", "dart_start",
-      "dart_end", "ground_impact", "ground_impact"};
+      "dart_end", "ground_impact", "ground_impact", "drogue_line_stretch", "recovery_container_open",
+      "recovery_line_stretch", "recovery_canopy_extracted", "spreader_gun_fire", "seat_man_separation",
+      "seat_alone_ground_impact"};
   return names[i];
 }
 
@@ -29,7 +31,9 @@ const std::vector<std::string>& known_event_names() {
       "slider_block_1_exit", "slider_block_2_exit", "slider_block_3_exit", "slider_block_4_exit",
       "slider_block_5_exit", "slider_block_6_exit", "rail_exit",           "dart_start",
       "sbr_burnout",         "dart_end",            "ground_impact",       "spreader_gun_fire",
-      "full_inflation"};
+      "full_inflation",      "drogue_projection",   "word_release",        "word_ignition",
+      "drogue_line_stretch", "recovery_container_open", "recovery_line_stretch", "recovery_canopy_extracted",
+      "seat_man_separation", "seat_alone_ground_impact", "drogue_full_inflation"};
   return names;
 }
 
@@ -49,6 +53,9 @@ Outputs Outputs::inactive() {
   o.chute_r = o.chute_v_E = v;
   o.chute_airspeed = o.chute_tau = o.chute_drag_area_ft2 = o.chute_alpha_rad = o.chute_added_mass_slug = nan;
   o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
+  o.drogue_r = o.drogue_v_E = o.word_r = o.word_v_E = o.sa_r = o.sa_v_E = o.sa_accel_g = v;
+  o.A_SAE = Mat3::Constant(nan);
+  o.drogue_tau = o.bridle_tension_lbf = o.lanyard_tension_lbf = o.word_thrust_lbf = nan;
   return o;
 }
 
@@ -64,11 +71,14 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     d->kin = kin;
     d->carrier_speed = kin.V_A.norm();
   }
-  if (phase.seat_active) seat_man(t, kin, y, dy, d);
-  if (phase.man_active || phase.chute_active) man_and_chute(t, y, dy, d);
+  Vec3 seat_F_E = Vec3::Zero(), seat_M = Vec3::Zero();
+  deployment(t, y, dy, d, seat_F_E, seat_M);
+  if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M);
+  if (phase.man_active) man_and_chute(t, y, dy, d);
 }
 
-void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d) {
+void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
+                               const Vec3& extra_F_E, const Vec3& extra_M) {
   const double* s = y + layout_.seat;
   double* ds = dy + layout_.seat;
   if (phase.locked) {
@@ -100,6 +110,7 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
   total += slide;
   total += aero;
   total += dart;
+  total += Wrench{pose.A_SE * extra_F_E, extra_M};  // drogue bridle, WORD lanyard, strip-out
   rigid_body_derivative(sys_.seat_man, s, pose.A_SE, total.force, total.moment, g, ds);
   if (d) {
     d->kin = kin;
@@ -121,7 +132,34 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
 // Guard functions of the state events; inactive guards are left untouched.
 
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
-  if (phase.man_active) gv[g_ground_man] = y[layout_.man + 11] - model_.settings.terrain_elevation_ft;
+  const double terrain = model_.settings.terrain_elevation_ft;
+  if (phase.man_active) gv[g_ground_man] = y[layout_.man + 11] - terrain;
+  if (phase.seat_alone_active) gv[g_ground_seat_alone] = y[layout_.seat_alone + 11] - terrain;
+  if (phase.seat_active && !phase.locked) {
+    const double* s = y + layout_.seat;
+    const Mat3 A = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+    const Vec3 r_S(s[10], s[11], s[12]);
+    if (phase.drogue_active && !phase.drogue_deployed) {
+      // |r_WRDDC|: to the seat's WORD-drogue attach point before WORD ignition, to the WORD after
+      const Vec3 r_DC(y[layout_.drogue], y[layout_.drogue + 1], y[layout_.drogue + 2]);
+      const Vec3 anchor = phase.word_active ? Vec3(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2])
+                                            : Vec3(r_S + A.transpose() * sys_.word.r_SWRDR);
+      gv[g_drogue_line_stretch] = (r_DC - anchor).norm() - sys_.drogue.l_DCL_ft;
+    }
+    if (phase.word_released && !phase.container_open)
+      gv[g_container_altitude] = atmosphere(model_.settings.atmosphere, s[11]).pressure_psf - phase.Y_RCO_psf;
+    if (phase.container_open && phase.word_active && phase.rc_stage == 0 && !phase.word_lanyard_cut) {
+      const Vec3 r_W(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2]);
+      gv[g_recovery_line_stretch] = (r_W - r_S - A.transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
+    }
+    if (phase.rc_stage >= 1 && phase.rc_stage <= 3) {
+      const auto& rc = sys_.recovery_chute;
+      const double gap = riser_gap_ft(y);
+      if (phase.rc_stage == 1) gv[g_canopy_extracted] = gap - rc.l_RECOV_ft;
+      if (phase.rc_stage == 2) gv[g_spreader_gun] = gap - (rc.l_RECOV_ft + rc.l_SG_ft + rc.l_FL_ft);
+      if (phase.rc_stage == 3) gv[g_separation] = gap - (rc.l_SL_ft + rc.l_riser_ft);
+    }
+  }
   if (!phase.seat_active || phase.locked) return;
   const CarrierKinematics kin = model_.carrier.kinematics(t, y);
   const double* s = y + layout_.seat;
@@ -144,6 +182,15 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
 
 bool SeatManDynamics::guard_active(int i) const {
   if (i == g_ground_man) return phase.man_active;
+  if (i == g_ground_seat_alone) return phase.seat_alone_active;
+  const bool free_seat = phase.seat_active && !phase.locked;
+  if (i == g_drogue_line_stretch) return free_seat && phase.drogue_active && !phase.drogue_deployed;
+  if (i == g_container_altitude) return free_seat && phase.word_released && !phase.container_open;
+  if (i == g_recovery_line_stretch)
+    return free_seat && phase.container_open && phase.word_active && phase.rc_stage == 0 && !phase.word_lanyard_cut;
+  if (i == g_canopy_extracted) return free_seat && phase.rc_stage == 1;
+  if (i == g_spreader_gun) return free_seat && phase.rc_stage == 2;
+  if (i == g_separation) return free_seat && phase.rc_stage == 3;
   if (!phase.seat_active || phase.locked) return false;
   if (i == g_catapult_separation) return phase.catapult_on;
   if (i >= g_block_first && i < g_block_first + 6) return phase.engaged & (1u << (i - g_block_first));
@@ -207,33 +254,13 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
   // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the
   // table; air at the canopy's own altitude (the report uses the seat's; docs G-3).
-  const AirState air_c = atmosphere(model_.settings.atmosphere, r_RC.y());
-  const double rho = air_c.density_slug_ft3;
+  const double rho = atmosphere(model_.settings.atmosphere, r_RC.y()).density_slug_ft3;
   const Vec3 V_A = v_RC - wind;
-  const double V = V_A.norm();
   const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
   const double tau = phase.chute_full ? 1.0 : std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
-  const double alpha = parachute::canopy_alpha_rad(V_A, r_RRC);
-  double SCD, SCL;
-  const double alpha_max = rc.coefficients.first_axis_end() * units::deg;
-  if (alpha <= alpha_max) {
-    double ctn[2];
-    const double a_deg = alpha / units::deg;
-    rc.coefficients.eval(&a_deg, ctn);
-    const auto cf = parachute::drag_lift(ctn[0], ctn[1], alpha);
-    const double grow = std::pow(tau, p_[Param::n_RC]) * parachute::projected_area_ft2(rc.D0_ft);
-    SCD = grow * cf.CD;
-    SCL = grow * cf.CL;
-  } else {
-    SCD = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, rc.coefficients.values()[0]);
-    SCL = 0.0;
-  }
-  const double m_a = parachute::added_mass_slug(rho, rc.D0_ft, tau);
-  const double m_a_dot = phase.chute_full ? 0.0 : parachute::added_mass_rate_slug_s(rho, rc.D0_ft, tau, phase.t_fill_s);
-  const double E = 0.5 * rho * SCD * V, L = 0.5 * rho * SCL * V * V;
-  const Vec3 u_L = parachute::lift_direction(V_A, r_RRC);
-  const Vec3 a_RC = (-(E + m_a_dot) * V_A + L * u_L + F_on_chute - Vec3(0.0, rc.mass_slug * g, 0.0)) /
-                    (rc.mass_slug + m_a);
+  const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
+                                                          phase.chute_full, phase.t_fill_s, rho, V_A, r_RRC);
+  const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, rc.mass_slug * g, 0.0)) / (rc.mass_slug + cl.added_mass_slug);
   double* dc = dy + layout_.chute;
   dc[0] = v_RC.x(); dc[1] = v_RC.y(); dc[2] = v_RC.z();
   dc[3] = a_RC.x(); dc[4] = a_RC.y(); dc[5] = a_RC.z();
@@ -259,11 +286,11 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
     d->man_risers = risers;
     d->chute_r = r_RC;
     d->chute_v_E = v_RC;
-    d->chute_airspeed = V;
+    d->chute_airspeed = V_A.norm();
     d->chute_tau = tau;
-    d->chute_drag_area_ft2 = SCD;
-    d->chute_alpha_rad = alpha;
-    d->chute_added_mass_slug = m_a;
+    d->chute_drag_area_ft2 = cl.drag_area_ft2;
+    d->chute_alpha_rad = cl.alpha_rad;
+    d->chute_added_mass_slug = cl.added_mass_slug;
     d->riser_tension_lbf[0] = lr.tension_lbf;
     d->riser_tension_lbf[1] = ll.tension_lbf;
   }

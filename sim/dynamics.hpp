@@ -27,12 +27,27 @@ struct Phase {
   bool chute_full = false;    // after full_inflation (phase 5)
   double t_SG_s = 0.0;        // spreader-gun fire: start of filling (t_LSRC)
   double t_fill_s = 1.0;      // t_fRC = k_RC / V at spreader-gun fire
+  // Deployment (sec. II, III.D-G, III.I)
+  int row = -1;                // decision-table row taken at SBR ignition
+  double Y_RCO_psf = 0.0;      // pressure at which the recovery container opens
+  bool drogue_active = false;  // container projected
+  bool drogue_deployed = false;// drogue line stretched before WORD ignition: a drogue chute
+  double t_LSDC_s = 0.0, t_fDC_s = 1.0;
+  bool word_released = false, word_active = false, word_drogue_mode = false;
+  double t_WRDI_s = 0.0;
+  Vec3 u_WRD_inertia = Vec3::Zero();  // EFCS, fixed at ignition (Inertia-WORD)
+  bool container_open = false;
+  bool word_lanyard_cut = false;      // at spreader-gun fire (docs F-4)
+  int rc_stage = 0;            // 0 packed, 1 extraction, 2 firing lanyard, 3 lines/risers, 4 man + canopy
+  bool seat_alone_active = false;
 };
 
 // Offsets of each body's slice in the flat state vector.
 struct StateLayout {
-  int carrier = 0, seat = 0, chute = 0, man = 0, size = 0;
-  explicit StateLayout(int nc) : seat(nc), chute(nc + 13), man(nc + 19), size(nc + 32) {}
+  int carrier = 0, seat = 0, chute = 0, man = 0, drogue = 0, word = 0, seat_alone = 0, size = 0;
+  explicit StateLayout(int nc)
+      : seat(nc), chute(nc + 13), man(nc + 19), drogue(nc + 32), word(nc + 38), seat_alone(nc + 44),
+        size(nc + 57) {}
 };
 
 enum GuardId : int {
@@ -42,7 +57,14 @@ enum GuardId : int {
   g_dart_end = 8,             // DART lines break (l_DLI)
   g_ground = 9,               // seat/man C.G. reaches the terrain
   g_ground_man = 10,          // man-alone C.G. reaches the terrain
-  n_guards = 11
+  g_drogue_line_stretch = 11, // |r_WRDDC| reaches l_DCL before WORD ignition
+  g_container_altitude = 12,  // seat descends to the container's opening pressure altitude
+  g_recovery_line_stretch = 13,  // WORD lanyard stretches with the container open
+  g_canopy_extracted = 14,    // |r_RRC| = l_RECOV (end of phase 1)
+  g_spreader_gun = 15,        // |r_RRC| = l_RECOV + l_SG + l_FL (end of phase 2)
+  g_separation = 16,          // |r_RRC| = l_RISER + l_SLRC (end of phase 3)
+  g_ground_seat_alone = 17,   // the seat alone lands (it stops; the run goes on)
+  n_guards = 18
 };
 const char* guard_event_name(int guard);
 // Every event name a run of this model can log (for validating configs and records).
@@ -67,6 +89,9 @@ struct Outputs {
   double chute_airspeed = 0.0, chute_tau = 0.0, chute_drag_area_ft2 = 0.0, chute_alpha_rad = 0.0,
          chute_added_mass_slug = 0.0;
   double riser_tension_lbf[2] = {0.0, 0.0};
+  Vec3 drogue_r, drogue_v_E, word_r, word_v_E, sa_r, sa_v_E, sa_accel_g;
+  Mat3 A_SAE = Mat3::Identity();
+  double drogue_tau = 0.0, bridle_tension_lbf = 0.0, lanyard_tension_lbf = 0.0, word_thrust_lbf = 0.0;
   // Every body channel NaN (written as an empty cell): the state of an absent body.
   static Outputs inactive();
 };
@@ -89,12 +114,20 @@ class SeatManDynamics {
   void guards(double t, const double* y, double* g) const;
   bool guard_active(int i) const;
   // Rising guards fire on - to +, the ground guard on + to -.
-  static bool rising(int i) { return i != g_ground; }
+  static bool rising(int i) {
+    return i != g_ground && i != g_ground_man && i != g_ground_seat_alone;
+  }
+  // Distance from the seat/man riser midpoint to the recovery chute, ft (|r_RRC|).
+  double riser_gap_ft(const double* y) const;
 
  private:
   void locked_outputs(const CarrierKinematics& k, Outputs* d) const;
-  void seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d);
+  void seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
+                const Vec3& extra_F_E, const Vec3& extra_M);
   void man_and_chute(double t, const double* y, double* dy, Outputs* d) const;
+  // Drogue, WORD, the recovery chute before separation, the seat alone; adds the line
+  // forces they put on the seat/man into seat_F_E (EFCS) and seat_M (SMCS).
+  void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M) const;
   const Model& model_;
   const SeatSystem& sys_;
   const ParameterSet& p_;

@@ -4,6 +4,7 @@
 // simulate() reads it; it holds no state (docs/DESIGN: Drake's System/Context split).
 #include <array>
 #include <string>
+#include <vector>
 
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/carriers/carrier.hpp"
@@ -49,6 +50,53 @@ struct RecoveryChute {
   double l_SL_ft = 0.0;        // l_SLRC: suspension-line confluence to canopy C.G.
   double l_riser_ft = 0.0;     // l_RISER
   Table coefficients;          // C_TP, C_NP (projected area) vs alpha [deg]
+  // Deployment (phases 1-2)
+  Vec3 r_SRC_ft = Vec3::Zero(); // seat/man C.G. to the canopy in its container, SMCS
+  double l_RECOV_ft = 0.0;     // collapsed canopy length (apex to skirt)
+  double l_SG_ft = 0.0;        // spreader gun length
+  double l_FL_ft = 0.0;        // firing lanyard length
+  double F_OSO_lbf = 0.0;      // strip-out force
+  Vec3 r_SR_ft = Vec3::Zero(); // seat/man C.G. to the riser attach midpoint, SMCS (r_SR)
+};
+
+// Seat alone (sec. III.I): from seat/man separation, SACS = SMCS there.
+struct SeatAlone {
+  double weight_lbf = 0.0;
+  MassProperties mass;
+  Vec3 r_SSA = Vec3::Zero();   // seat/man C.G. to seat-alone C.G., SMCS
+  BodyAero aero;               // r_ref = r_SASCG
+};
+
+// Drogue container (sec. III.D) and drogue chute (III.E), one point mass.
+struct Drogue {
+  Vec3 r_SDC = Vec3::Zero();   // container on the seat, SMCS
+  Vec3 V_DP = Vec3::Zero();    // projection velocity relative to the seat, SMCS
+  double container_mass_slug = 0.0, container_area_ft2 = 0.0;
+  Table container_cd;          // C_DC vs Mach
+  double l_DCL_ft = 0.0, l_SLDC_ft = 0.0;
+  double D0_ft = 0.0, mass_slug = 0.0, k_SQ = 16.0;
+  Table coefficients;          // C_TP, C_NP vs alpha [deg]
+};
+
+// WORD rocket (sec. III.F), a point mass from ignition.
+struct Word {
+  Vec3 r_SWRDA = Vec3::Zero(), r_SWRDR = Vec3::Zero(), r_SRCC = Vec3::Zero();  // SMCS
+  double mass_slug = 0.0, area_ft2 = 0.0, d_cg_ft = 0.0, l_WRDL_ft = 0.0;
+  Table cd;                    // C_DWRD vs Mach
+  Table thrust_lbf;            // T_WRD vs time since ignition
+};
+
+// The SEU-3/A decision table (sec. II) as data: the row whose speed and altitude
+// bands hold the seat's state at SBR ignition sets the WORD release delay and the
+// recovery container's opening altitude.
+struct SequencerRow {
+  std::string name;
+  double keas_lo = 0, keas_hi = 0, alt_lo_ft = 0, alt_hi_ft = 0;
+  int delay = 0;  // 0 short, 1 intermediate, 2 long (parameters delay_short ...)
+  double Y_RCO_ft = 14000.0;
+};
+struct Sequencer {
+  std::vector<SequencerRow> rows;
 };
 
 struct SeatSystem {
@@ -97,6 +145,10 @@ struct SeatSystem {
 
   ManAlone man;
   RecoveryChute recovery_chute;
+  SeatAlone seat_alone;
+  Drogue drogue;
+  Word word;
+  Sequencer sequencer;
 
   // Sequencer timing (sec. II, appendix B event times), s after handle pull.
   double t_CI_s = 0.0;

@@ -23,6 +23,16 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::n_RC, "n", "-", "recovery chute drag-area exponent: S C_D grows as tau^n", "n", true},
     {Param::CF_M_scale, "CF_M_scale", "-", "man-alone aero force coefficient scale (C_XM, C_YM, C_ZM)", "-", true},
     {Param::CM_M_scale, "CM_M_scale", "-", "man-alone aero moment coefficient scale (C_lM, C_mM, C_nM)", "-", true},
+    {Param::k_DC, "k_DC", "ft", "drogue chute filling distance (t_fDC = k_DC / V_AS at line stretch)", "k_DC", true},
+    {Param::k_SDC, "k_SDC", "lbf/ft", "drogue bridle + suspension line spring rate", "k_SDC", true},
+    {Param::k_SWRD, "k_SWRD", "lbf/ft", "WORD lanyard spring rate", "k_SWRD", true},
+    {Param::t_DP, "t_DP", "s", "drogue container projection time after handle pull", "t_DP", false},
+    {Param::delay_short, "delay_short", "s", "WORD release delay after SBR ignition, short (sequencer)", "-", false},
+    {Param::delay_intermediate, "delay_intermediate", "s", "WORD release delay after SBR ignition, intermediate", "-", false},
+    {Param::delay_long, "delay_long", "s", "WORD release delay after SBR ignition, long", "-", false},
+    {Param::dt_WRDI, "dt_WRDI", "s", "WORD ignition after release (firing-pin pull)", "-", false},
+    {Param::CF_SA_scale, "CF_SA_scale", "-", "seat-alone aero force coefficient scale (C_XSA, C_YSA, C_ZSA)", "-", true},
+    {Param::CM_SA_scale, "CM_SA_scale", "-", "seat-alone aero moment coefficient scale (C_lSA, C_mSA, C_nSA)", "-", true},
 }};
 }  // namespace
 

@@ -26,6 +26,14 @@ enum class Param : int {
   n_RC,        // drag-area exponent n: S C_D grows as tau^n
   CF_M_scale,  // man-alone aero force coefficient scale
   CM_M_scale,  // man-alone aero moment coefficient scale
+  k_DC,        // drogue filling distance, t_fDC = k_DC / V_AS
+  k_SDC,       // drogue bridle + suspension line spring rate
+  k_SWRD,      // WORD lanyard spring rate
+  t_DP,        // drogue projection time
+  delay_short, delay_intermediate, delay_long,  // WORD release delays after t_RI
+  dt_WRDI,     // WORD ignition after release (firing-pin pull)
+  CF_SA_scale, // seat-alone aero force coefficient scale
+  CM_SA_scale, // seat-alone aero moment coefficient scale
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

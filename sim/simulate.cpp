@@ -90,6 +90,18 @@ std::vector<Channel> make_channels() {
   c.push_back({"chute.added_mass", "slug"});
   c.push_back({"line.riser_right.tension", "lbf"});
   c.push_back({"line.riser_left.tension", "lbf"});
+  add3("drogue.", "x", "y", "z", "ft");
+  add3("drogue.", "xdot", "ydot", "zdot", "ft/s");
+  c.push_back({"drogue.tau", "-"});
+  c.push_back({"line.drogue_bridle.tension", "lbf"});
+  add3("word.", "x", "y", "z", "ft");
+  add3("word.", "xdot", "ydot", "zdot", "ft/s");
+  c.push_back({"word.thrust", "lbf"});
+  c.push_back({"line.word_lanyard.tension", "lbf"});
+  add3("seat_alone.", "x", "y", "z", "ft");
+  add3("seat_alone.", "xdot", "ydot", "zdot", "ft/s");
+  add3("seat_alone.", "psi", "theta", "phi", "deg");
+  add3("seat_alone.", "ax", "ay", "az", "g");
   return c;
 }
 
@@ -142,6 +154,18 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.push_back(d.chute_added_mass_slug);
   row.push_back(d.riser_tension_lbf[0]);
   row.push_back(d.riser_tension_lbf[1]);
+  push3(d.drogue_r);
+  push3(d.drogue_v_E);
+  row.push_back(d.drogue_tau);
+  row.push_back(d.bridle_tension_lbf);
+  push3(d.word_r);
+  push3(d.word_v_E);
+  row.push_back(d.word_thrust_lbf);
+  row.push_back(d.lanyard_tension_lbf);
+  push3(d.sa_r);
+  push3(d.sa_v_E);
+  push3(euler_out_deg(d.A_SAE));
+  push3(d.sa_accel_g);
 }
 
 StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
@@ -165,7 +189,10 @@ StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
   return s;
 }
 
-enum class Timed { catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, full_inflation };
+enum class Timed {
+  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, full_inflation,
+  drogue_projection, word_release, word_ignition, drogue_full_inflation
+};
 struct TimedEvent {
   double t;
   Timed what;
@@ -178,13 +205,25 @@ const char* timed_event_name(Timed w) {
     case Timed::sbr_ignition: return "sbr_ignition";
     case Timed::sbr_burnout: return "sbr_burnout";
     case Timed::full_inflation: return "full_inflation";
+    case Timed::drogue_projection: return "drogue_projection";
+    case Timed::word_release: return "word_release";
+    case Timed::word_ignition: return "word_ignition";
+    case Timed::drogue_full_inflation: return "drogue_full_inflation";
   }
   return "?";
 }
 
 // Peaks of every active body and line from one evaluated instant.
 void update_peaks(Summary& sm, double t, const Outputs& d, const Phase& ph) {
-  if (ph.seat_active) sm.seat_man.update(t, d.accel_g);
+  if (ph.seat_active) {
+    sm.seat_man.update(t, d.accel_g);
+    sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
+  }
+  if (ph.man_active) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
+  if (ph.seat_alone_active) sm.seat_alone.update(t, d.sa_accel_g);
+  if (ph.drogue_deployed && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
+  if (ph.word_active && !ph.word_lanyard_cut && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
+    sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
   if (ph.man_active) {
     sm.man_alone.update(t, d.man_accel_g);
     for (int i = 0; i < 2; ++i)
@@ -267,7 +306,8 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     timed = {{sys.t_CI_s, Timed::catapult_ignition},
              {params[Param::t_CU], Timed::catapult_unlock},
              {params[Param::t_RI], Timed::sbr_ignition},
-             {params[Param::t_RI] + sys.sbr_burn_time_s, Timed::sbr_burnout}};
+             {params[Param::t_RI] + sys.sbr_burn_time_s, Timed::sbr_burnout},
+             {params[Param::t_DP], Timed::drogue_projection}};
     if (params[Param::t_CU] < sys.t_CI_s)
       throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s",
                                         params[Param::t_CU], sys.t_CI_s));
@@ -275,6 +315,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     ode.phase.seat_active = false;
     ode.phase.locked = false;
     ode.phase.engaged = 0u;
+    ode.phase.rc_stage = 4;
     start_man_chute(sys, model.settings.drop, L, y);
   }
   auto by_time = [](const TimedEvent& a, const TimedEvent& b) { return a.t < b.t; };
@@ -315,6 +356,31 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   bool stop = false;
   std::string end_reason = "end_time";
 
+  bool open_container = false;
+  // The canopy leaves its pack when the WORD lanyard stretches with the container open
+  // (sec. III.G): r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S + w x r_SRC).
+  auto recovery_line_stretch = [&]() {
+    const double* st = y.data() + L.seat;
+    const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+    const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+    const Vec3 rp = r + A.transpose() * sys.recovery_chute.r_SRC_ft;
+    const Vec3 vp = A.transpose() * (V + w.cross(sys.recovery_chute.r_SRC_ft));
+    double* c = y.data() + L.chute;
+    for (int i = 0; i < 3; ++i) { c[i] = rp[i]; c[3 + i] = vp[i]; }
+    ode.phase.chute_active = true;
+    ode.phase.rc_stage = 1;
+    log_event("recovery_line_stretch", t);
+  };
+  auto container_open_now = [&]() {
+    ode.phase.container_open = true;
+    log_event("recovery_container_open", t);
+    if (ode.phase.word_active) {  // a lanyard already taut (held by the head box) pulls the canopy at once
+      const double* st = y.data() + L.seat;
+      const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+      const Vec3 box = Vec3(st[10], st[11], st[12]) + A.transpose() * sys.word.r_SRCC;
+      if ((Vec3(y[L.word], y[L.word + 1], y[L.word + 2]) - box).norm() >= sys.word.l_WRDL_ft) recovery_line_stretch();
+    }
+  };
   auto apply_timed = [&](const TimedEvent& e) {
     switch (e.what) {
       case Timed::catapult_ignition: break;  // thrust builds against the lock
@@ -323,7 +389,83 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
         ode.phase.catapult_on = true;
         locked_seat_state(sys, model.carrier.kinematics(t, y.data()), y.data() + nc);
         break;
-      case Timed::sbr_ignition: ode.phase.sbr_on = true; break;
+      case Timed::sbr_ignition: {
+        ode.phase.sbr_on = true;
+        // The sequencer senses the seat's equivalent airspeed and pressure altitude now
+        // and picks its decision-table row (sec. II; docs S-1).
+        const double* st = y.data() + L.seat;
+        const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+        const Vec3 V_air = Vec3(st[0], st[1], st[2]) - A * model.settings.wind_efcs_ft_s;
+        const AirState air = atmosphere(model.settings.atmosphere, st[11]);
+        const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
+        const double keas = units::ft_s_to_kt(V_air.norm() * std::sqrt(air.density_slug_ft3 / rho0));
+        const double alt_p = pressure_altitude_ft(air.pressure_psf);
+        int row = -1;
+        for (std::size_t i = 0; i < sys.sequencer.rows.size(); ++i) {
+          const auto& r = sys.sequencer.rows[i];
+          if (keas >= r.keas_lo && keas < r.keas_hi && alt_p >= r.alt_lo_ft && alt_p < r.alt_hi_ft) {
+            row = static_cast<int>(i);
+            break;
+          }
+        }
+        if (row < 0)
+          throw SimulationError(fmt::format("no sequencer row covers {:.1f} KEAS at {:.0f} ft pressure altitude "
+                                            "(sbr_ignition, t = {:.4f} s)", keas, alt_p, t));
+        const auto& r = sys.sequencer.rows[row];
+        ode.phase.row = row;
+        ode.phase.Y_RCO_psf = atmosphere(AtmosphereModel::us1976, r.Y_RCO_ft).pressure_psf;
+        sm.mode = r.name;
+        sm.mode_keas = keas;
+        sm.mode_pressure_altitude_ft = alt_p;
+        const Param delays[3] = {Param::delay_short, Param::delay_intermediate, Param::delay_long};
+        schedule({t + params[delays[r.delay]], Timed::word_release});
+        break;
+      }
+      case Timed::drogue_projection: {
+        // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
+        const double* st = y.data() + L.seat;
+        const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+        const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+        const Vec3 rp = r + A.transpose() * sys.drogue.r_SDC;
+        const Vec3 vp = A.transpose() * (V + w.cross(sys.drogue.r_SDC) + sys.drogue.V_DP);
+        double* dc = y.data() + L.drogue;
+        for (int i = 0; i < 3; ++i) { dc[i] = rp[i]; dc[3 + i] = vp[i]; }
+        ode.phase.drogue_active = true;
+        break;
+      }
+      case Timed::drogue_full_inflation: break;  // tau_DC reaches 1: m_a_dot drops to 0 (a restart)
+      case Timed::word_release: {
+        ode.phase.word_released = true;
+        schedule({t + params[Param::dt_WRDI], Timed::word_ignition});
+        const double p_seat = atmosphere(model.settings.atmosphere, y[L.seat + 11]).pressure_psf;
+        if (p_seat >= ode.phase.Y_RCO_psf) open_container = true;  // below Y_RCO: the container opens
+        break;
+      }
+      case Timed::word_ignition: {
+        // sec. III.F: r_WRD = r_S + A^T r_SWRDA + d_WRDCG u_WRD, rdot = A^T (V_S + w x r_SWRDA)
+        const double* st = y.data() + L.seat;
+        const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+        const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+        Vec3 u;
+        if (ode.phase.drogue_deployed) {
+          // Drogue-WORD: along the line to the drogue chute
+          const Vec3 r_DC(y[L.drogue], y[L.drogue + 1], y[L.drogue + 2]);
+          u = (r_DC - r - A.transpose() * sys.word.r_SWRDR).normalized();
+          ode.phase.word_drogue_mode = true;
+        } else {
+          // Inertia-WORD: opposite the sustainer thrust, u_WRD = -A^T (u_RR + u_LR)/|..|
+          u = -(A.transpose() * (sys.u_RR + sys.u_LR)).normalized();
+          ode.phase.u_WRD_inertia = u;  // the drogue stays on its line to the WORD (docs E-3)
+        }
+        const Vec3 rw = r + A.transpose() * sys.word.r_SWRDA + sys.word.d_cg_ft * u;
+        const Vec3 vw = A.transpose() * (V + w.cross(sys.word.r_SWRDA));
+        double* wd = y.data() + L.word;
+        for (int i = 0; i < 3; ++i) { wd[i] = rw[i]; wd[3 + i] = vw[i]; }
+        ode.phase.word_active = true;
+        ode.phase.t_WRDI_s = t;
+        sm.word_mode = ode.phase.word_drogue_mode ? "drogue-word" : "inertia-word";
+        break;
+      }
       case Timed::sbr_burnout: ode.phase.sbr_on = false; break;
       case Timed::full_inflation: {
         ode.phase.chute_full = true;
@@ -334,6 +476,10 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       }
     }
     log_event(timed_event_name(e.what), t);
+    if (open_container) {
+      open_container = false;
+      container_open_now();
+    }
   };
   // Spreader-gun fire starts the fill: t_fRC = k_RC / V with the speed of the body
   // carrying the risers (sec. III.G phase 3).
@@ -351,8 +497,31 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
                         model.settings.wind_efcs_ft_s;
     spreader_gun_fire((V_M - wind_M).norm());
   }
+  // Seat/man separation at riser stretch (sec. III.H-I): MACS and SACS start equal to
+  // SMCS; r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S (same for the seat alone).
+  auto separate = [&]() {
+    const double* st = y.data() + L.seat;
+    const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+    const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+    auto place = [&](int off, const Vec3& rho) {
+      double* b = y.data() + off;
+      const Vec3 Vb = V + w.cross(rho), rb = r + A.transpose() * rho;
+      for (int i = 0; i < 3; ++i) { b[i] = Vb[i]; b[3 + i] = w[i]; b[10 + i] = rb[i]; }
+      for (int i = 0; i < 4; ++i) b[6 + i] = st[6 + i];
+    };
+    place(L.man, sys.man.r_SM);
+    place(L.seat_alone, sys.seat_alone.r_SSA);
+    ode.evaluate(t, y.data(), dy.data(), &diag);
+    sm.separation_state = snapshot(t, diag, sys);
+    ode.phase.seat_active = false;
+    ode.phase.man_active = true;
+    ode.phase.seat_alone_active = true;
+    ode.phase.rc_stage = 4;
+  };
   auto apply_guard = [&](int i) {
-    log_event(guard_event_name(i), t);
+    // these three log their own event (they may be reached another way too)
+    if (i != g_container_altitude && i != g_recovery_line_stretch && i != g_spreader_gun)
+      log_event(guard_event_name(i), t);
     if (i == g_catapult_separation) ode.phase.catapult_on = false;
     else if (i >= g_block_first && i < g_block_first + 6) {
       ode.phase.engaged &= ~(1u << (i - g_block_first));
@@ -365,6 +534,31 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     } else if (i == g_dart_start) { ode.phase.dart_started = true; ode.phase.dart_on = true; }
     else if (i == g_dart_end) ode.phase.dart_on = false;
     else if (i == g_ground || i == g_ground_man) { stop = true; end_reason = "ground_impact"; }
+    else if (i == g_drogue_line_stretch) {
+      // Drogue-WORD mode: t_fDC = k_DC / V_AS with the seat airspeed now (sec. III.E)
+      const double* st = y.data() + L.seat;
+      const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+      const double V_AS = (Vec3(st[0], st[1], st[2]) - A * model.settings.wind_efcs_ft_s).norm();
+      ode.phase.drogue_deployed = true;
+      ode.phase.t_LSDC_s = t;
+      ode.phase.t_fDC_s = parachute::fill_time_s(params[Param::k_DC], std::max(V_AS, 1.0));
+      schedule({t + ode.phase.t_fDC_s, Timed::drogue_full_inflation});
+    } else if (i == g_container_altitude) {
+      container_open_now();
+    } else if (i == g_recovery_line_stretch) {
+      recovery_line_stretch();
+    } else if (i == g_canopy_extracted) ode.phase.rc_stage = 2;
+    else if (i == g_spreader_gun) {
+      ode.phase.rc_stage = 3;
+      ode.phase.word_lanyard_cut = true;
+      const double* st = y.data() + L.seat;
+      const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+      spreader_gun_fire((Vec3(st[0], st[1], st[2]) - A * model.settings.wind_efcs_ft_s).norm());  // t_fRC = k_RC / V_S
+    } else if (i == g_separation) {
+      separate();
+    } else if (i == g_ground_seat_alone) {
+      ode.phase.seat_alone_active = false;
+    }
   };
 
   // events at t = 0 come before the first sample
@@ -480,7 +674,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     dp.accept_fsal();
     // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
     bool renormalised = false;
-    for (const int body : {L.seat, L.man}) {
+    for (const int body : {L.seat, L.man, L.seat_alone}) {
       double* q = y.data() + body + RigidBodyState::lambda;
       const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
       if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {

@@ -70,6 +70,13 @@ struct Summary {
   bool full_inflation = false;
   double full_inflation_t_s = 0.0, full_inflation_altitude_ft = 0.0;
   double final_descent_rate_ft_s = 0.0;  // of the man (seat/man before separation)
+  std::string mode;                // decision-table row taken at sbr_ignition
+  double mode_keas = 0.0, mode_pressure_altitude_ft = 0.0;
+  std::string word_mode;           // "inertia-word" or "drogue-word"
+  StateSnapshot separation_state;  // seat/man at seat_man_separation
+  double apex_altitude_ft = -1e300;  // highest seat/man or man C.G.
+  PeakSet seat_alone;
+  PeakValue bridle_tension_lbf, lanyard_tension_lbf;
   StateSnapshot rail_exit;
   StateSnapshot final_state;
 };

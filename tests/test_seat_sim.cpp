@@ -156,7 +156,7 @@ TEST(Aero, ForceEqualsQbarTimesExposedAreaTimesCoefficient) {
   int checked = 0, partial = 0;
   for (std::size_t r = 0; r < t.rows(); r += 7) {
     const double f = t.at(r, cf);
-    if (f <= 0.0) continue;
+    if (std::isnan(f) || f <= 0.0) continue;  // seat/man absent after separation, or not exposed
     const double x[3] = {t.at(r, ca), t.at(r, cb), t.at(r, cm)};
     double c[6];
     m.system.seat_man_aero.coefficients.eval(x, c);
@@ -180,6 +180,7 @@ TEST(Dart, ForceActsOnlyBetweenStretchAndBreak) {
     const double tt = t.at(r, 0);
     const Vec3 Fd(t.at(r, t.column("force.dart.x")), t.at(r, t.column("force.dart.y")),
                   t.at(r, t.column("force.dart.z")));
+    if (std::isnan(Fd.x())) continue;  // after seat/man separation
     if (tt < ds - 1e-9 || tt > de + 1e-9) EXPECT_EQ(Fd.norm(), 0.0) << tt;
     else if (tt > ds + 1e-9 && tt < de - 1e-9) {
       // two lines of F/2 each: |sum| <= F, and the lines are nearly parallel

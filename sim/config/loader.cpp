@@ -176,6 +176,25 @@ MassProperties read_mass(MapReader& sm, double& weight_lbf) {
   return mp;
 }
 
+// A drag coefficient against Mach: {mach: [...], C_D: [...]}, held at the ends.
+Table read_mach_table(MapReader m) {
+  auto mach = m.numbers("mach", 1);
+  auto cd = m.numbers("C_D", 1);
+  m.finish();
+  bool ok = !mach.empty() && !cd.empty();
+  for (std::size_t i = 1; ok && i < mach.size(); ++i)
+    if (!(mach[i] > mach[i - 1])) {
+      m.error("mach", fmt::format("breakpoints must be strictly increasing: entry {} ({:g}) follows {:g}", i, mach[i], mach[i - 1]));
+      ok = false;
+    }
+  if (ok && mach.size() != cd.size()) {
+    m.error("C_D", fmt::format("table has the wrong shape: {} Mach breakpoints, {} C_D values", mach.size(), cd.size()));
+    ok = false;
+  }
+  if (!ok) return Table(m.path(), {TableAxis{"mach", {0.0}, Extrapolation::clamp}}, {"C_D"}, {0.0});
+  return Table(m.path(), {TableAxis{"mach", mach, Extrapolation::clamp}}, {"C_D"}, cd);
+}
+
 // Canopy force coefficients on the projected area vs angle of attack 0-90 deg.
 Table read_canopy_table(MapReader m) {
   auto a = m.numbers("alpha_deg", 2);
@@ -388,7 +407,116 @@ void read_system(MapReader root, SeatSystem& s) {
     s.nominal[Param::k_RC] = c.number("fill_distance_ft", positive());
     s.nominal[Param::n_RC] = c.number("fill_exponent", between(0.25, 8.0));
     rc.coefficients = read_canopy_table(c.map("coefficients"));
+    rc.r_SRC_ft = to_smcs(c.vec3("container_point_ccs_ft"));
+    rc.l_RECOV_ft = c.number("canopy_length_ft", positive());
+    rc.l_SG_ft = c.number("spreader_gun_length_ft", non_negative());
+    rc.l_FL_ft = c.number("firing_lanyard_length_ft", non_negative());
+    rc.F_OSO_lbf = c.number("strip_out_force_lbf", non_negative());
+    // r_SR: midpoint of the riser attach points on the seat/man (r_SRR = r_SM + r_MRR)
+    rc.r_SR_ft = s.man.r_SM + 0.5 * (s.man.r_MRR + s.man.r_MLR);
+    if (rc.l_RECOV_ft + rc.l_SG_ft + rc.l_FL_ft >= rc.l_SL_ft + rc.l_riser_ft && rc.l_RECOV_ft > 0)
+      c.error("canopy_length_ft", "canopy + spreader gun + firing lanyard must be shorter than lines + risers "
+                                  "(phase 3 ends at riser stretch)");
     c.finish();
+  }
+  {
+    MapReader m = root.map("seat_alone");
+    s.seat_alone.mass = read_mass(m, s.seat_alone.weight_lbf);
+    const Vec3 r_CSA = m.vec3("cg_ccs_ft");
+    s.seat_alone.r_SSA = to_smcs(r_CSA);
+    MapReader a = m.map("aerodynamics");
+    read_aero_table(a, s.seat_alone.aero);
+    s.nominal[Param::CF_SA_scale] = a.number_or("force_scale", 1.0, positive());
+    s.nominal[Param::CM_SA_scale] = a.number_or("moment_scale", 1.0, positive());
+    s.seat_alone.aero.r_ref = s.D_SC0 * (a.vec3("reference_point_ccs_ft") - r_CSA);
+    a.finish();
+    if (s.weight_lbf > 0 && std::abs(s.seat_alone.weight_lbf + s.man.weight_lbf - s.weight_lbf) > 1.0)
+      m.error("weight_lbf", fmt::format("seat alone ({:g}) + man alone ({:g}) must weigh what the seat/man weighs ({:g}) to 1 lbf",
+                                        s.seat_alone.weight_lbf, s.man.weight_lbf, s.weight_lbf));
+    const Vec3 cg = (s.seat_alone.weight_lbf * s.seat_alone.r_SSA + s.man.weight_lbf * s.man.r_SM) / std::max(s.weight_lbf, 1e-9);
+    if (s.weight_lbf > 0 && cg.norm() > 0.02)
+      m.error("cg_ccs_ft", fmt::format("the seat-alone and man-alone C.G.s put the seat/man C.G. {:.3f} ft from r_CS (limit 0.02 ft)", cg.norm()));
+    m.finish();
+  }
+  {
+    MapReader d = root.map("drogue");
+    auto& dr = s.drogue;
+    dr.r_SDC = to_smcs(d.vec3("container_point_ccs_ft"));
+    s.nominal[Param::t_DP] = d.number("projection_time_s", non_negative());
+    dr.V_DP = d.vec3("projection_velocity_smcs_ft_s");
+    {
+      MapReader c = d.map("container");
+      dr.container_mass_slug = c.number("weight_lbf", positive()) / units::g0_ft_s2;
+      dr.container_area_ft2 = c.number("reference_area_ft2", positive());
+      dr.container_cd = read_mach_table(c.map("drag_coefficient"));
+      c.finish();
+    }
+    dr.l_DCL_ft = d.number("lanyard_length_ft", positive());
+    dr.l_SLDC_ft = d.number("suspension_line_to_canopy_cg_ft", non_negative());
+    s.nominal[Param::k_SDC] = d.number("bridle_stiffness_lbf_ft", positive());
+    dr.D0_ft = d.number("nominal_diameter_ft", positive());
+    dr.mass_slug = d.number("weight_lbf", positive()) / units::g0_ft_s2;
+    s.nominal[Param::k_DC] = d.number("fill_distance_ft", positive());
+    dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
+    dr.coefficients = read_canopy_table(d.map("coefficients"));
+    d.finish();
+  }
+  {
+    MapReader w = root.map("word");
+    auto& wd = s.word;
+    wd.r_SWRDA = to_smcs(w.vec3("attach_point_ccs_ft"));
+    wd.r_SWRDR = to_smcs(w.vec3("drogue_line_attach_ccs_ft"));
+    wd.r_SRCC = to_smcs(w.vec3("lanyard_container_point_ccs_ft"));
+    wd.mass_slug = w.number("weight_lbf", positive()) / units::g0_ft_s2;
+    wd.area_ft2 = w.number("reference_area_ft2", positive());
+    wd.cd = read_mach_table(w.map("drag_coefficient"));
+    wd.d_cg_ft = w.number("cg_offset_ft", non_negative());
+    s.nominal[Param::dt_WRDI] = w.number("ignition_delay_s", non_negative());
+    wd.l_WRDL_ft = w.number("lanyard_length_ft", positive());
+    s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", positive());
+    wd.thrust_lbf = read_time_table(w, "thrust_lbf", "lbf", Extrapolation::zero);
+    w.finish();
+  }
+  {
+    MapReader q = root.map("sequencer");
+    MapReader dl = q.map("delays_s");
+    s.nominal[Param::delay_short] = dl.number("short", non_negative());
+    s.nominal[Param::delay_intermediate] = dl.number("intermediate", non_negative());
+    s.nominal[Param::delay_long] = dl.number("long", non_negative());
+    dl.finish();
+    YAML::Node rows = q.node("rows");
+    if (rows.IsDefined()) {
+      if (!rows.IsSequence() || rows.size() == 0) {
+        q.error_at(rows, "rows", "expected a list of decision-table rows");
+      } else {
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+          MapReader r(rows[i], fmt::format("{}[{}]", q.key_path("rows"), i), q.file(), q.errors());
+          SequencerRow row;
+          row.name = r.string("name");
+          auto band = [&](const char* key, double& lo, double& hi) {
+            auto v = r.numbers(key, 2);
+            if (v.size() != 2) {
+              if (!v.empty()) r.error(key, "expected [low, high]");
+              return;
+            }
+            if (!(v[1] > v[0])) r.error(key, "expected [low, high] with high > low");
+            lo = v[0];
+            hi = v[1];
+          };
+          band("speed_keas", row.keas_lo, row.keas_hi);
+          band("pressure_altitude_ft", row.alt_lo_ft, row.alt_hi_ft);
+          const std::string dn = r.string("delay");
+          if (dn == "short") row.delay = 0;
+          else if (dn == "intermediate") row.delay = 1;
+          else if (dn == "long") row.delay = 2;
+          else r.error("delay", fmt::format("expected short, intermediate or long, found '{}'", dn));
+          row.Y_RCO_ft = r.number("recovery_container_opens_below_ft");
+          r.finish();
+          s.sequencer.rows.push_back(row);
+        }
+      }
+    }
+    q.finish();
   }
   root.finish();
 }

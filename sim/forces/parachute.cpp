@@ -49,4 +49,32 @@ double canopy_alpha_rad(const Vec3& V, const Vec3& r) {
   return std::acos(std::clamp(-r.dot(V) / den, -1.0, 1.0));
 }
 
+CanopyLoad canopy_load(double D0, double k_SQ, const Table& coeffs, double n, double tau, bool full, double t_fill,
+                       double rho, const Vec3& V, const Vec3& r) {
+  CanopyLoad c;
+  const double Vn = V.norm();
+  c.alpha_rad = canopy_alpha_rad(V, r);
+  const double alpha_max = coeffs.first_axis_end() * pi / 180.0;
+  const double collapsed = collapsed_drag_area_ft2(D0, k_SQ, coeffs.values()[0]);
+  // Inside the table: the filling canopy. Beyond it the canopy collapses; the change
+  // is blended over collapse_band_rad so that the right-hand side stays continuous
+  // (a jump there makes the integrator chatter when alpha hovers at the table edge;
+  // docs E-2).
+  const double a_eval = std::min(c.alpha_rad, alpha_max);
+  double ctn[2];
+  const double a_deg = a_eval * 180.0 / pi;
+  coeffs.eval(&a_deg, ctn);
+  const auto cf = drag_lift(ctn[0], ctn[1], a_eval);
+  const double grow = std::pow(std::clamp(tau, 0.0, 1.0), n) * projected_area_ft2(D0);
+  double w = 0.0;  // weight of the collapsed state
+  if (c.alpha_rad > alpha_max) w = std::min(1.0, (c.alpha_rad - alpha_max) / collapse_band_rad);
+  c.drag_area_ft2 = (1.0 - w) * grow * cf.CD + w * collapsed;
+  c.lift_area_ft2 = (1.0 - w) * grow * cf.CL;
+  c.added_mass_slug = added_mass_slug(rho, D0, full ? 1.0 : tau);
+  c.added_mass_rate = full ? 0.0 : added_mass_rate_slug_s(rho, D0, tau, t_fill);
+  const double E = 0.5 * rho * c.drag_area_ft2 * Vn, L = 0.5 * rho * c.lift_area_ft2 * Vn * Vn;
+  c.force = -(E + c.added_mass_rate) * V + L * lift_direction(V, r);
+  return c;
+}
+
 }  // namespace icarus::parachute

@@ -4,6 +4,7 @@
 // tangential/normal to drag/lift coefficients, collapsed canopy, lift direction.
 // Free functions of plain numbers so each can be tested alone.
 #include "sim/core/frames.hpp"
+#include "sim/core/table.hpp"
 
 namespace icarus::parachute {
 
@@ -46,5 +47,18 @@ Vec3 lift_direction(const Vec3& V_air, const Vec3& r);
 
 // Canopy angle of attack alpha = acos(-r . V / (|r||V|)) in [0, pi].
 double canopy_alpha_rad(const Vec3& V_air, const Vec3& r);
+
+// The aerodynamic load on a filling or filled canopy point mass (sec. III.E, III.G):
+// alpha from the line vector r (suspension point to canopy); inside the table
+// S C_D = S_p tau^n C_D, S C_L = S_p tau^n C_L; outside it, the collapsed canopy;
+// force = -(E + m_a_dot) V + L u_L with E = rho (S C_D) V / 2, L = rho (S C_L) V^2 / 2.
+// The caller divides by (m + m_a) and adds line forces and weight.
+inline constexpr double collapse_band_rad = 10.0 * pi / 180.0;
+struct CanopyLoad {
+  double alpha_rad = 0, drag_area_ft2 = 0, lift_area_ft2 = 0, added_mass_slug = 0, added_mass_rate = 0;
+  Vec3 force = Vec3::Zero();  // lbf, EFCS
+};
+CanopyLoad canopy_load(double D0_ft, double k_SQ, const Table& coefficients, double exponent,
+                       double tau, bool full, double t_fill_s, double rho, const Vec3& V_air, const Vec3& r_line);
 
 }  // namespace icarus::parachute
