@@ -11,6 +11,7 @@ add_executable(icarus_tests
   test_dri.cpp
   test_parachute.cpp
   test_recovery.cpp
+  test_sequence.cpp
   test_config.cpp
   test_cli.cpp
 )

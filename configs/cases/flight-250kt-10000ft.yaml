@@ -13,6 +13,6 @@ carrier:
     load_factor: {n_x: 0.0, n_y: 1.0, n_z: 0.0}
     roll_rate_deg_s: 0.0
 end:
-  time_s: 1.5
+  time_s: 60.0
 output:
-  rate_hz: 1000
+  rate_hz: 200

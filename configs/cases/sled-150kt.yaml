@@ -9,6 +9,6 @@ carrier:
     pitch_deg: 0.0
 terrain_elevation_ft: 0.0
 end:
-  time_s: 1.5
+  time_s: 4.0
 output:
   rate_hz: 1000
