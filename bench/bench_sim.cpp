@@ -1,6 +1,7 @@
 // Simulator benchmarks (issue "Simulator I"): right-hand side on the rails and a
 // whole run from handle pull to 1.5 s. Run: build/bin/icarus_bench
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include "sim/config/loader.hpp"
 #include "sim/dynamics.hpp"
@@ -55,6 +56,65 @@ void BM_HandlePullTo1p5s_Flight250(benchmark::State& s) { run_case(s, "configs/c
 void BM_HandlePullTo1p5s_ZeroZero(benchmark::State& s) { run_case(s, "configs/cases/zero-zero.yaml", true); }
 // The same without output rows (what a fit needs: events and summary).
 void BM_HandlePullTo1p5s_Sled300_NoRows(benchmark::State& s) { run_case(s, "configs/cases/sled-300kt.yaml", false); }
+// Simulator II: the busiest phase is canopy extraction (phase 1): seat/man, drogue chute,
+// WORD, recovery chute, three lines. flight-300kt-5000ft at 1.25 s is in it.
+void BM_RhsBusiestPhase(benchmark::State& state) {
+  const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
+  const ParameterSet p = m.nominal();
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = 1.25;
+  const Trajectory t = simulate(m, p, o);
+  if (t.phase_at_end.rc_stage != 1 || !t.phase_at_end.word_active || !t.phase_at_end.drogue_deployed)
+    state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
+  SeatManDynamics dyn(m, p);
+  dyn.phase = t.phase_at_end;
+  std::vector<double> y = t.state_at_end, dy(y.size());
+  for (auto _ : state) {
+    dyn(1.25, y.data(), dy.data());
+    benchmark::DoNotOptimize(dy.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_RhsBusiestPhase);
+
+// Handle pull to 2 s after full_inflation, with output rows at the case's rate
+// (zero-zero: 1 kHz). Peak resident memory of the process is reported as a counter.
+void run_to_full_inflation(benchmark::State& state, const char* file, bool record = true) {
+  Model m = config::load_case(src(file));
+  m.settings.end_event = "full_inflation";
+  m.settings.end_delay_s = 2.0;
+  m.settings.output_rate_hz = 1000;
+  const ParameterSet p = m.nominal();
+  long rows = 0;
+  SimOptions o;
+  o.record = record;
+  long rhs = 0, rejected = 0, accepted = 0;
+  for (auto _ : state) {
+    Trajectory t = simulate(m, p, o);
+    rows = static_cast<long>(t.rows());
+    rhs = t.stats.rhs_evaluations;
+    rejected = t.stats.steps_rejected;
+    accepted = t.stats.steps_accepted;
+    benchmark::DoNotOptimize(t.data.data());
+  }
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  state.counters["rows"] = static_cast<double>(rows);
+  state.counters["rhs_evals"] = static_cast<double>(rhs);
+  state.counters["steps"] = static_cast<double>(accepted);
+  state.counters["rejected"] = static_cast<double>(rejected);
+  state.counters["peak_rss_MB"] = static_cast<double>(ru.ru_maxrss) / 1024.0;
+}
+void BM_ToFullInflationPlus2s_ZeroZero(benchmark::State& s) { run_to_full_inflation(s, "configs/cases/zero-zero.yaml"); }
+void BM_ToFullInflationPlus2s_Flight300(benchmark::State& s) { run_to_full_inflation(s, "configs/cases/flight-300kt-5000ft.yaml"); }
+void BM_ToFullInflationPlus2s_ZeroZero_NoRows(benchmark::State& s) {
+  run_to_full_inflation(s, "configs/cases/zero-zero.yaml", false);
+}
+BENCHMARK(BM_ToFullInflationPlus2s_ZeroZero)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ToFullInflationPlus2s_ZeroZero_NoRows)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ToFullInflationPlus2s_Flight300)->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_HandlePullTo1p5s_Sled300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_Flight250)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_ZeroZero)->Unit(benchmark::kMillisecond);

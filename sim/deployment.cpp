@@ -37,8 +37,8 @@ double SeatManDynamics::riser_gap_ft(const double* y) const {
   return (Vec3(y[layout_.chute], y[layout_.chute + 1], y[layout_.chute + 2]) - mid.r).norm();
 }
 
-void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E,
-                                 Vec3& seat_M) const {
+void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
+                                 const AirState& air) const {
   const Vec3& wind = model_.settings.wind_efcs_ft_s;
   const AtmosphereModel atm = model_.settings.atmosphere;
   const bool seat = phase.seat_active && !phase.locked;
@@ -57,8 +57,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   // --- Drogue container (sec. III.D) / drogue chute (III.E) ---------------------------
   if (phase.drogue_active) {
     const Point dc = particle(y + layout_.drogue);
-    const double rho = atmosphere(atm, dc.r.y()).density_slug_ft3;
-    const AirState air = atmosphere(atm, dc.r.y());
+    const double rho = air.density_slug_ft3;
     const Vec3 V_A = dc.v - wind;  // V_ADC (erratum 5: ydot_DC, not ydot_A)
     const auto& dr = sys_.drogue;
     Vec3 a;
@@ -117,7 +116,6 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
 
   // --- WORD rocket (sec. III.F) -----------------------------------------------------------
   if (phase.word_active) {
-    const AirState air = atmosphere(atm, word.r.y());
     const Vec3 V_A = word.v - wind;
     const double V = V_A.norm();
     const double E = 0.5 * air.density_slug_ft3 * wd.cd.eval1(V / air.speed_of_sound_ft_s) * wd.area_ft2 * V;
@@ -140,7 +138,6 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   if (phase.chute_active && phase.rc_stage >= 1 && phase.rc_stage <= 3 && seat) {
     const auto& rc = sys_.recovery_chute;
     const Point c = particle(y + layout_.chute);
-    const AirState air = atmosphere(atm, c.r.y());
     const double rho = air.density_slug_ft3;
     const Vec3 V_A = c.v - wind;  // rdot_ARC
     const Point mid = body_point(s, A_SE, rc.r_SR_ft);
@@ -196,9 +193,9 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   if (phase.seat_alone_active) {
     const double* b = y + layout_.seat_alone;
     const Mat3 A = dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9]));
-    const AirState air = atmosphere(atm, b[11]);
+    const AirState air_sa = atmosphere(atm, b[11]);  // the seat alone falls away: its own air
     const auto& sa = sys_.seat_alone;
-    const Wrench w = body_aero_wrench(sa.aero, sa.aero.r_ref, A, b, wind, air, 1.0, p_[Param::CF_SA_scale],
+    const Wrench w = body_aero_wrench(sa.aero, sa.aero.r_ref, A, b, wind, air_sa, 1.0, p_[Param::CF_SA_scale],
                                       p_[Param::CM_SA_scale]);
     rigid_body_derivative(sa.mass, b, A, w.force, w.moment, g, dy + layout_.seat_alone);
     if (d) {

@@ -72,13 +72,23 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     d->carrier_speed = kin.V_A.norm();
   }
   Vec3 seat_F_E = Vec3::Zero(), seat_M = Vec3::Zero();
-  deployment(t, y, dy, d, seat_F_E, seat_M);
-  if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M);
-  if (phase.man_active) man_and_chute(t, y, dy, d);
+  if (phase.seat_active && phase.locked) {  // riding the carrier: kinematic, no air needed
+    seat_man(t, kin, y, dy, d, seat_F_E, seat_M, AirState{});
+    return;
+  }
+  if (!phase.seat_active && !phase.man_active) return;
+  // One atmosphere evaluation for the seat/man (man after separation) and the bodies
+  // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
+  const double y_principal = phase.seat_active ? y[layout_.seat + 11] : y[layout_.man + 11];
+  const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
+  if (phase.drogue_active || phase.word_active || phase.chute_active || phase.seat_alone_active)
+    deployment(t, y, dy, d, seat_F_E, seat_M, air);
+  if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M, air);
+  if (phase.man_active) man_and_chute(t, y, dy, d, air);
 }
 
 void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
-                               const Vec3& extra_F_E, const Vec3& extra_M) {
+                               const Vec3& extra_F_E, const Vec3& extra_M, const AirState& air) {
   const double* s = y + layout_.seat;
   double* ds = dy + layout_.seat;
   if (phase.locked) {
@@ -86,7 +96,6 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
     return;
   }
   const SeatPose pose = seat_pose(sys_, kin, s);
-  const AirState air = atmosphere(model_.settings.atmosphere, s[11]);
   Wrench cat, sbr, slide, aero, dart;
   if (phase.catapult_on) {
     const double tc = t - sys_.t_CI_s, k = p_[Param::T_C_scale];
@@ -135,6 +144,8 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
   const double terrain = model_.settings.terrain_elevation_ft;
   if (phase.man_active) gv[g_ground_man] = y[layout_.man + 11] - terrain;
   if (phase.seat_alone_active) gv[g_ground_seat_alone] = y[layout_.seat_alone + 11] - terrain;
+  for (int i = g_line_bridle; i <= g_line_riser_left; ++i)
+    if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
   if (phase.seat_active && !phase.locked) {
     const double* s = y + layout_.seat;
     const Mat3 A = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
@@ -180,8 +191,38 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
 }
 
 
+double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
+  auto pos = [&](int off) { return Vec3(y[off], y[off + 1], y[off + 2]); };
+  auto body_pt = [&](int off, const Vec3& rho) {
+    const Mat3 A = dcm_from_quaternion(Quat4(y[off + 6], y[off + 7], y[off + 8], y[off + 9]));
+    return Vec3(pos(off + 10) + A.transpose() * rho);
+  };
+  const auto& rc = sys_.recovery_chute;
+  switch (i) {
+    case g_line_bridle: {
+      const Vec3 anchor = phase.word_active ? pos(layout_.word) : body_pt(layout_.seat, sys_.word.r_SWRDR);
+      return (pos(layout_.drogue) - anchor).norm() - (sys_.drogue.l_DCL_ft + sys_.drogue.l_SLDC_ft);
+    }
+    case g_line_lanyard: {
+      const Vec3 other = phase.container_open ? pos(layout_.chute) : body_pt(layout_.seat, sys_.word.r_SRCC);
+      return (pos(layout_.word) - other).norm() - sys_.word.l_WRDL_ft;
+    }
+    case g_line_riser_right:
+      return (pos(layout_.chute) - body_pt(layout_.man, sys_.man.r_MRR)).norm() - (rc.l_SL_ft + rc.l_riser_ft);
+    case g_line_riser_left:
+      return (pos(layout_.chute) - body_pt(layout_.man, sys_.man.r_MLR)).norm() - (rc.l_SL_ft + rc.l_riser_ft);
+  }
+  return 0.0;
+}
+
 bool SeatManDynamics::guard_active(int i) const {
   if (i == g_ground_man) return phase.man_active;
+  if (i == g_line_bridle)
+    return phase.drogue_active && phase.drogue_deployed && (phase.word_active || (phase.seat_active && !phase.locked));
+  if (i == g_line_lanyard)
+    return phase.word_active && !phase.word_lanyard_cut &&
+           ((!phase.container_open && phase.seat_active) || phase.rc_stage == 1 || phase.rc_stage == 2);
+  if (i == g_line_riser_right || i == g_line_riser_left) return phase.man_active && phase.chute_active && phase.rc_stage >= 4;
   if (i == g_ground_seat_alone) return phase.seat_alone_active;
   const bool free_seat = phase.seat_active && !phase.locked;
   if (i == g_drogue_line_stretch) return free_seat && phase.drogue_active && !phase.drogue_deployed;
@@ -227,7 +268,7 @@ void SeatManDynamics::locked_outputs(const CarrierKinematics& k, Outputs* d) con
 }
 
 
-void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outputs* d) const {
+void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
   // sec. III.G phases 3-5 (recovery chute as a point mass with included + apparent air
   // mass, risers as tension-only springs) and sec. III.H (man alone, 6 DOF).
   const ManAlone& man = sys_.man;
@@ -254,7 +295,7 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
   // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the
   // table; air at the canopy's own altitude (the report uses the seat's; docs G-3).
-  const double rho = atmosphere(model_.settings.atmosphere, r_RC.y()).density_slug_ft3;
+  const double rho = air.density_slug_ft3;
   const Vec3 V_A = v_RC - wind;
   const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
   const double tau = phase.chute_full ? 1.0 : std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
@@ -266,7 +307,7 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   dc[3] = a_RC.x(); dc[4] = a_RC.y(); dc[5] = a_RC.z();
 
   // Man alone, erratum 2 (gravity -g a_ME12.., every force over m_M).
-  const AirState air_m = atmosphere(model_.settings.atmosphere, r_M.y());
+  const AirState& air_m = air;
   AeroState ast;
   const Wrench aero = body_aero_wrench(man.aero, man.aero.r_ref, A_ME, m, wind, air_m, 1.0, p_[Param::CF_M_scale],
                                        p_[Param::CM_M_scale], d ? &ast : nullptr);

@@ -64,7 +64,13 @@ enum GuardId : int {
   g_spreader_gun = 15,        // |r_RRC| = l_RECOV + l_SG + l_FL (end of phase 2)
   g_separation = 16,          // |r_RRC| = l_RISER + l_SLRC (end of phase 3)
   g_ground_seat_alone = 17,   // the seat alone lands (it stops; the run goes on)
-  n_guards = 18
+  // Tension-only lines going taut or slack: a kink in the force, so a restart (no
+  // event is logged; the step would otherwise be rejected until it straddles nothing).
+  g_line_bridle = 18,
+  g_line_lanyard = 19,
+  g_line_riser_right = 20,
+  g_line_riser_left = 21,
+  n_guards = 22
 };
 const char* guard_event_name(int guard);
 // Every event name a run of this model can log (for validating configs and records).
@@ -114,20 +120,25 @@ class SeatManDynamics {
   void guards(double t, const double* y, double* g) const;
   bool guard_active(int i) const;
   // Rising guards fire on - to +, the ground guard on + to -.
+  static bool silent(int i) { return i >= g_line_bridle && i <= g_line_riser_left; }
+  static bool either_direction(int i) { return silent(i); }
   static bool rising(int i) {
     return i != g_ground && i != g_ground_man && i != g_ground_seat_alone;
   }
+  // Length minus free length of a tension-only line guard (> 0: taut), ft.
+  double line_stretch_ft(int guard, const double* y) const;
   // Distance from the seat/man riser midpoint to the recovery chute, ft (|r_RRC|).
   double riser_gap_ft(const double* y) const;
 
  private:
   void locked_outputs(const CarrierKinematics& k, Outputs* d) const;
   void seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
-                const Vec3& extra_F_E, const Vec3& extra_M);
-  void man_and_chute(double t, const double* y, double* dy, Outputs* d) const;
+                const Vec3& extra_F_E, const Vec3& extra_M, const AirState& air);
+  void man_and_chute(double t, const double* y, double* dy, Outputs* d, const AirState& air) const;
   // Drogue, WORD, the recovery chute before separation, the seat alone; adds the line
   // forces they put on the seat/man into seat_F_E (EFCS) and seat_M (SMCS).
-  void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M) const;
+  void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
+                  const AirState& air) const;
   const Model& model_;
   const SeatSystem& sys_;
   const ParameterSet& p_;

@@ -519,6 +519,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     ode.phase.rc_stage = 4;
   };
   auto apply_guard = [&](int i) {
+    if (SeatManDynamics::silent(i)) return;  // line taut/slack: restart only
     // these three log their own event (they may be reached another way too)
     if (i != g_container_altitude && i != g_recovery_line_stretch && i != g_spreader_gun)
       log_event(guard_event_name(i), t);
@@ -592,6 +593,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   };
   restart();
   double h = sc.h_init;
+  bool last_rejected = false;
   const long max_steps = 20'000'000;
 
   while (!stop && t < t_stop) {
@@ -607,6 +609,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     const double err = dp.attempt(ode, t, y.data(), hs, sc);
     if (!std::isfinite(err) || err > 1.0) {
       ++traj.stats.steps_rejected;
+      last_rejected = true;
       h = hs * (std::isfinite(err) ? DormandPrince::step_factor(err) : 0.2);
       if (h < sc.h_min)
         throw SimulationError(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s", h, t));
@@ -624,8 +627,10 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     int first = -1;
     for (int i = 0; i < n_guards; ++i) {
       if (!ode.guard_active(i)) continue;
-      const bool cross = SeatManDynamics::rising(i) ? (gv0[i] < 0.0 && gv1[i] >= 0.0)
-                                               : (gv0[i] > 0.0 && gv1[i] <= 0.0);
+      const bool cross = SeatManDynamics::either_direction(i)
+                             ? ((gv0[i] < 0.0 && gv1[i] >= 0.0) || (gv0[i] > 0.0 && gv1[i] <= 0.0))
+                             : SeatManDynamics::rising(i) ? (gv0[i] < 0.0 && gv1[i] >= 0.0)
+                                                          : (gv0[i] > 0.0 && gv1[i] <= 0.0);
       if (!cross) continue;
       auto gfun = [&](double tau) {
         dp.dense((tau - t) / hs, yev.data());
@@ -656,6 +661,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       std::vector<int> fire = {first};
       for (int i = 0; i < n_guards; ++i) {
         if (i == first || !ode.guard_active(i)) continue;
+        if (SeatManDynamics::silent(i)) continue;  // a kink only: the restart handles it
         const bool cross = SeatManDynamics::rising(i) ? (gv0[i] < 0.0 && gtmp[i] >= -1e-12)
                                                  : (gv0[i] > 0.0 && gtmp[i] <= 1e-12);
         if (cross) fire.push_back(i);
@@ -666,6 +672,10 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
         update_peaks(sm, t, diag, ode.phase);
       }
       restart();
+      // A line guard that just crossed sits at ~0 on either side of its root: start it on
+      // the side it crossed to, so the same crossing is not found again.
+      for (int i = 0; i < n_guards; ++i)
+        if (SeatManDynamics::silent(i) && ode.guard_active(i) && std::abs(gv0[i]) < 1e-9) gv0[i] = gv1[i];
       h = hs;
       continue;
     }
@@ -684,7 +694,10 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     }
     if (renormalised) ode(t, y.data(), dp.k_first());
     std::swap(gv0, gv1);
-    h = hs * DormandPrince::step_factor(err);
+    // no growth right after a rejection (Hairer, Norsett & Wanner II.4): it stops the
+    // grow-reject cycle at a line snatch
+    h = hs * (last_rejected ? std::min(1.0, DormandPrince::step_factor(err)) : DormandPrince::step_factor(err));
+    last_rejected = false;
     for (double v : y)
       if (!std::isfinite(v)) throw SimulationError(fmt::format("state is not finite at t = {:.9g} s", t));
   }
@@ -706,6 +719,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   sm.t_end_s = t;
   sm.end_reason = end_reason;
   traj.state_at_end = y;
+  traj.phase_at_end = ode.phase;
   traj.stats.rhs_evaluations = ode.evaluations;
   return traj;
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/dynamics.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
 
@@ -87,7 +88,8 @@ struct Trajectory {
   std::vector<EventRecord> events;
   Summary summary;
   RunStats stats;
-  std::vector<double> state_at_end;  // raw ODE state (carrier, then seat/man 13) at t_end
+  std::vector<double> state_at_end;  // raw ODE state (layout: StateLayout) at t_end
+  Phase phase_at_end;                // which bodies and force elements were active then
 
   std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }
   int column(const std::string& name) const;  // -1 when absent
