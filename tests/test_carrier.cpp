@@ -8,26 +8,14 @@
 #include "sim/core/ode.hpp"
 #include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
+#include "test_util.hpp"
 
 using namespace icarus;
 using units::deg;
 
 namespace {
-AircraftSetup level(double V, double mu, double alpha) {
-  AircraftSetup a;
-  a.true_airspeed_ft_s = V;
-  a.altitude_ft = 10000;
-  a.flight_path_rad = 0;
-  a.heading_rad = 0;
-  a.bank_rad = mu;
-  a.n_x = Schedule::constant(0.0, "n_x");
-  a.n_y = Schedule::constant(1.0 / std::cos(mu), "n_y");
-  a.n_z = Schedule::constant(0.0, "n_z");
-  a.roll_rate_rad_s = Schedule::constant(0.0, "p");
-  a.alpha_rad = Schedule::constant(alpha, "alpha");
-  return a;
-}
-std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+using test::src;
+AircraftSetup level(double V, double mu, double alpha) { return test::level_flight(V, mu, alpha); }
 }  // namespace
 
 TEST(Aircraft, SteadyBankedTurnRate) {

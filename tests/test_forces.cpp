@@ -7,6 +7,7 @@
 #include "sim/core/units.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/simulate.hpp"
+#include "test_util.hpp"
 
 using namespace icarus;
 using units::deg;
@@ -17,20 +18,7 @@ const SeatSystem& seat() {
   static const SeatSystem s = config::load_system(src("configs/systems/seu3a.yaml"));
   return s;
 }
-AircraftSetup turning(double V, double mu) {
-  AircraftSetup a;
-  a.true_airspeed_ft_s = V;
-  a.altitude_ft = 5000;
-  a.flight_path_rad = 0;
-  a.heading_rad = 0;
-  a.bank_rad = mu;
-  a.n_x = Schedule::constant(0.0, "n_x");
-  a.n_y = Schedule::constant(1.0 / std::cos(mu), "n_y");
-  a.n_z = Schedule::constant(0.0, "n_z");
-  a.roll_rate_rad_s = Schedule::constant(0.0, "p");
-  a.alpha_rad = Schedule::constant(5 * deg, "alpha");
-  return a;
-}
+AircraftSetup turning(double V, double mu) { return test::level_flight(V, mu, 5 * deg, 5000.0); }
 }  // namespace
 
 TEST(Catapult, ForceAlongMinusZsAndMomentIsRCrossF) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <ostream>
 
 #include "sim/config/loader.hpp"
 #include "sim/simulate.hpp"
@@ -20,6 +21,8 @@ struct Expect {
   bool drogue_before_word;  // drogue line stretch before WORD ignition (Drogue-WORD)
   bool container_at_release;// container opens at WORD release (below Y_RCO) or at 14,000 ft
 };
+
+void PrintTo(const Expect& e, std::ostream* os) { *os << e.file; }
 
 // Events that must come in this order in every mode (each present).
 const char* ordered[] = {"catapult_ignition", "catapult_unlock", "sbr_ignition", "word_release", "word_ignition",

@@ -528,6 +528,28 @@ std::string resolve(const std::string& base_file, const std::string& rel) {
   return (fs::path(base_file).parent_path() / p).lexically_normal().string();
 }
 
+// Exactly one of speed_keas / speed_ktas; returns the true airspeed (ft/s). KEAS
+// converts with the US 1976 density at the altitude: V_T = V_E sqrt(rho_0 / rho).
+double read_true_airspeed_ft_s(MapReader& m, double altitude_ft) {
+  const bool keas = m.has("speed_keas"), ktas = m.has("speed_ktas");
+  if (keas == ktas) {
+    m.errors().add(m.file(), m.mark(), m.path(), "expected exactly one of 'speed_keas', 'speed_ktas'");
+    m.optional_node("speed_keas");
+    m.optional_node("speed_ktas");
+    return 0.0;
+  }
+  if (ktas) return m.number("speed_ktas", positive()) * units::ft_per_s_per_kt;
+  const double ve = m.number("speed_keas", positive());
+  const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
+  double rho = rho0;
+  try {
+    rho = atmosphere(AtmosphereModel::us1976, altitude_ft).density_slug_ft3;
+  } catch (const std::domain_error&) {
+    // the altitude range error is reported by the altitude key itself
+  }
+  return ve * std::sqrt(rho0 / rho) * units::ft_per_s_per_kt;
+}
+
 Carrier read_carrier(MapReader c, ErrorList& errors, const std::string& file) {
   const bool has_stand = c.has("stand"), has_sled = c.has("sled"), has_aircraft = c.has("aircraft");
   const int count = int(has_stand) + int(has_sled) + int(has_aircraft);
@@ -554,23 +576,7 @@ Carrier read_carrier(MapReader c, ErrorList& errors, const std::string& file) {
     MapReader m = c.map("aircraft");
     AircraftSetup a;
     a.altitude_ft = m.number("altitude_ft", between(-1000, 100000));
-    const bool keas = m.has("speed_keas"), ktas = m.has("speed_ktas");
-    double v_kt = 0.0;
-    if (keas == ktas) {
-      errors.add(file, m.mark(), m.path(), "expected exactly one of 'speed_keas', 'speed_ktas'");
-      m.optional_node("speed_keas");
-      m.optional_node("speed_ktas");
-    } else if (ktas) {
-      v_kt = m.number("speed_ktas", positive());
-    } else {
-      const double ve = m.number("speed_keas", positive());
-      // V_true = V_e sqrt(rho_0 / rho); US 1976 density at the start altitude.
-      const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
-      double rho = rho0;
-      try { rho = atmosphere(AtmosphereModel::us1976, a.altitude_ft).density_slug_ft3; } catch (...) {}
-      v_kt = ve * std::sqrt(rho0 / rho);
-    }
-    a.true_airspeed_ft_s = v_kt * units::ft_per_s_per_kt;
+    a.true_airspeed_ft_s = read_true_airspeed_ft_s(m, a.altitude_ft);
     a.flight_path_rad = m.number_or("flight_path_deg", 0.0, between(-90, 90)) * deg;
     a.heading_rad = m.number_or("heading_deg", 0.0, between(-360, 360)) * deg;
     a.bank_rad = m.number_or("bank_deg", 0.0, between(-180, 180)) * deg;
@@ -615,22 +621,7 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     else st.error("stage", fmt::format("expected 'man_chute', found '{}'", stage));
     DropStart& d = model.settings.drop;
     d.altitude_ft = st.number("altitude_ft", between(-1000, 100000));
-    const bool keas = st.has("speed_keas"), ktas = st.has("speed_ktas");
-    double v_kt = 0.0;
-    if (keas == ktas) {
-      errors.add(file, st.mark(), st.path(), "expected exactly one of 'speed_keas', 'speed_ktas'");
-      st.optional_node("speed_keas");
-      st.optional_node("speed_ktas");
-    } else if (ktas) {
-      v_kt = st.number("speed_ktas", positive());
-    } else {
-      const double ve = st.number("speed_keas", positive());
-      double rho = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
-      const double rho0 = rho;
-      try { rho = atmosphere(AtmosphereModel::us1976, d.altitude_ft).density_slug_ft3; } catch (...) {}
-      v_kt = ve * std::sqrt(rho0 / rho);
-    }
-    d.true_airspeed_ft_s = v_kt * units::ft_per_s_per_kt;
+    d.true_airspeed_ft_s = read_true_airspeed_ft_s(st, d.altitude_ft);
     d.flight_path_rad = st.number_or("flight_path_deg", 0.0, between(-90, 90)) * deg;
     d.heading_rad = st.number_or("heading_deg", 0.0, between(-360, 360)) * deg;
     st.finish();
