@@ -586,7 +586,21 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
 
   DormandPrince dp(n);
   std::vector<double> gv0(n_guards, 0.0), gv1(n_guards, 0.0), yev(n), gtmp(n_guards);
+  // Integrate only the bodies present (their slices of the state vector).
+  auto active_ranges = [&]() {
+    const Phase& ph = ode.phase;
+    std::vector<std::pair<int, int>> r;
+    if (nc > 0) r.push_back({0, nc});
+    if (ph.seat_active && !ph.locked) r.push_back({L.seat, L.seat + 13});
+    if (ph.chute_active) r.push_back({L.chute, L.chute + 6});
+    if (ph.man_active) r.push_back({L.man, L.man + 13});
+    if (ph.drogue_active) r.push_back({L.drogue, L.drogue + 6});
+    if (ph.word_active) r.push_back({L.word, L.word + 6});
+    if (ph.seat_alone_active) r.push_back({L.seat_alone, L.seat_alone + 13});
+    return r;
+  };
   auto restart = [&]() {
+    dp.set_active(active_ranges());
     ode(t, y.data(), dp.k_first());
     std::fill(gv0.begin(), gv0.end(), 0.0);
     ode.guards(t, y.data(), gv0.data());

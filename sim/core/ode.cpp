@@ -1,9 +1,19 @@
 #include "sim/core/ode.hpp"
 
+#include <algorithm>
+
 namespace icarus {
+
+void DormandPrince::set_active(std::vector<std::pair<int, int>> ranges) {
+  active_ = std::move(ranges);
+  n_active_ = 0;
+  for (const auto& r : active_) n_active_ += r.second - r.first;
+}
 
 void DormandPrince::resize(int n) {
   n_ = n;
+  active_ = {{0, n}};
+  n_active_ = n;
   for (auto& k : k_) k.assign(n, 0.0);
   y0_.assign(n, 0.0);
   ynew_.assign(n, 0.0);
@@ -30,11 +40,13 @@ void DormandPrince::dense(double theta, double* out) const {
   double q[7];
   const double t1 = theta, t2 = t1 * theta, t3 = t2 * theta, t4 = t3 * theta;
   for (int j = 0; j < 7; ++j) q[j] = h_ * (P[j][0] * t1 + P[j][1] * t2 + P[j][2] * t3 + P[j][3] * t4);
-  for (int i = 0; i < n_; ++i) {
-    double s = y0_[i];
-    for (int j = 0; j < 7; ++j) s += q[j] * k_[j][i];
-    out[i] = s;
-  }
+  std::copy(y0_.begin(), y0_.end(), out);
+  for (const auto& r : active_)
+    for (int i = r.first; i < r.second; ++i) {
+      double s = y0_[i];
+      for (int j = 0; j < 7; ++j) s += q[j] * k_[j][i];
+      out[i] = s;
+    }
 }
 
 }  // namespace icarus

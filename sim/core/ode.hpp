@@ -5,6 +5,7 @@
 // dense() with find_root() below.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace icarus {
@@ -22,6 +23,10 @@ class DormandPrince {
   explicit DormandPrince(int n = 0) { resize(n); }
   void resize(int n);
   int size() const { return n_; }
+  // Integrate only these index ranges [first, last): the other components must have a
+  // zero derivative (absent bodies). They are carried unchanged and take no part in
+  // the error norm, so the tolerance does not depend on how many bodies are absent.
+  void set_active(std::vector<std::pair<int, int>> ranges);
 
   // One trial step from (t, y) with derivative k1 = f(t, y) already in k(0).
   // Fills y_new and returns the scaled RMS error norm (accept when <= 1).
@@ -43,6 +48,8 @@ class DormandPrince {
 
  private:
   int n_ = 0;
+  std::vector<std::pair<int, int>> active_;
+  int n_active_ = 0;
   std::vector<double> k_[7];
   std::vector<double> y0_, ynew_, tmp_;
   double h_ = 0.0;
@@ -79,37 +86,39 @@ template <class F>
 double DormandPrince::attempt(F& f, double t, const double* y, double h, const StepControl& c) {
   using namespace dp;
   h_ = h;
-  const int n = n_;
   double* k1 = k_[0].data();
   double *k2 = k_[1].data(), *k3 = k_[2].data(), *k4 = k_[3].data(), *k5 = k_[4].data(),
          *k6 = k_[5].data(), *k7 = k_[6].data();
   double* w = tmp_.data();
-  std::copy(y, y + n, y0_.begin());
-  for (int i = 0; i < n; ++i) w[i] = y[i] + h * a21 * k1[i];
-  f(t + c2 * h, w, k2);
-  for (int i = 0; i < n; ++i) w[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]);
-  f(t + c3 * h, w, k3);
-  for (int i = 0; i < n; ++i) w[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
-  f(t + c4 * h, w, k4);
-  for (int i = 0; i < n; ++i)
-    w[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
-  f(t + c5 * h, w, k5);
-  for (int i = 0; i < n; ++i)
-    w[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
-  f(t + h, w, k6);
   double* yn = ynew_.data();
-  for (int i = 0; i < n; ++i)
-    yn[i] = y[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
+  std::copy(y, y + n_, y0_.begin());
+  std::copy(y, y + n_, tmp_.begin());
+  std::copy(y, y + n_, ynew_.begin());
+  auto each = [&](auto&& body) {
+    for (const auto& r : active_)
+      for (int i = r.first; i < r.second; ++i) body(i);
+  };
+  each([&](int i) { w[i] = y[i] + h * a21 * k1[i]; });
+  f(t + c2 * h, w, k2);
+  each([&](int i) { w[i] = y[i] + h * (a31 * k1[i] + a32 * k2[i]); });
+  f(t + c3 * h, w, k3);
+  each([&](int i) { w[i] = y[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]); });
+  f(t + c4 * h, w, k4);
+  each([&](int i) { w[i] = y[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]); });
+  f(t + c5 * h, w, k5);
+  each([&](int i) { w[i] = y[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]); });
+  f(t + h, w, k6);
+  each([&](int i) { yn[i] = y[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]); });
   f(t + h, yn, k7);
   double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
+  each([&](int i) {
     const double err =
         h * (e1 * k1[i] + e3 * k3[i] + e4 * k4[i] + e5 * k5[i] + e6 * k6[i] + e7 * k7[i]);
     const double sc = c.atol + c.rtol * std::max(std::abs(y[i]), std::abs(yn[i]));
     const double r = err / sc;
     sum += r * r;
-  }
-  return n > 0 ? std::sqrt(sum / n) : 0.0;
+  });
+  return n_active_ > 0 ? std::sqrt(sum / n_active_) : 0.0;
 }
 
 template <class F>
