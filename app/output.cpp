@@ -92,7 +92,8 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   j["case"] = {{"name", m.settings.name}, {"file", m.case_file}, {"system_file", m.system_file},
                {"system", m.system.name},
                {"carrier", m.settings.start == StartStage::handle_pull ? to_string(m.carrier.kind()) : "none"},
-               {"start", m.settings.start == StartStage::handle_pull ? "handle_pull" : "man_chute"},
+               {"start", m.settings.start == StartStage::handle_pull ? "handle_pull"
+                         : m.settings.start == StartStage::man_chute ? "man_chute" : "seat_drogue"},
                {"atmosphere", to_string(m.settings.atmosphere)}};
   nlohmann::json params = nlohmann::json::object();
   for (const auto& info : all_params()) params[std::string(info.name)] = p[info.id];

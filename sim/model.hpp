@@ -160,6 +160,7 @@ struct SeatSystem {
 enum class StartStage {
   handle_pull,  // the escape sequence from t = 0 on its carrier
   man_chute,    // man alone + recovery chute from spreader-gun fire (drop or sled test)
+  seat_drogue,  // seat/man in free flight with its drogue chute at line stretch (drogue test)
 };
 
 struct DropStart {

@@ -267,6 +267,29 @@ void start_man_chute(const SeatSystem& sys, const DropStart& d, const StateLayou
 }
 }  // namespace
 
+namespace {
+// Initial state of a drogue test: the seat/man upright (SMCS x along the flight path,
+// z down the spine) and its drogue chute trailing at line stretch (|r_WRDDC| = l_DCL).
+void start_seat_drogue(const SeatSystem& sys, const DropStart& d, const StateLayout& L, std::vector<double>& y) {
+  const Mat3 A_WE = modified_euler_dcm(d.heading_rad, d.flight_path_rad, 0.0);
+  const Mat3 A_SE = rot_x(90.0 * units::deg) * A_WE;
+  const Vec3 v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
+  const Vec3 r_S(0.0, d.altitude_ft, 0.0);
+  const Vec3 V_S = A_SE * v_E;
+  const Quat4 q = quaternion_from_dcm(A_SE);
+  double* s = y.data() + L.seat;
+  s[0] = V_S.x(); s[1] = V_S.y(); s[2] = V_S.z();
+  s[3] = s[4] = s[5] = 0.0;
+  s[6] = q[0]; s[7] = q[1]; s[8] = q[2]; s[9] = q[3];
+  s[10] = r_S.x(); s[11] = r_S.y(); s[12] = r_S.z();
+  const Vec3 attach = r_S + A_SE.transpose() * sys.word.r_SWRDR;
+  const Vec3 r_DC = attach - sys.drogue.l_DCL_ft * v_E.normalized();
+  double* dc = y.data() + L.drogue;
+  dc[0] = r_DC.x(); dc[1] = r_DC.y(); dc[2] = r_DC.z();
+  dc[3] = v_E.x(); dc[4] = v_E.y(); dc[5] = v_E.z();
+}
+}  // namespace
+
 void PeakSet::update(double t, const Vec3& a) {
   if (!seen) {
     for (int i = 0; i < 3; ++i) max[i] = min[i] = {a[i], t};
@@ -311,12 +334,20 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     if (params[Param::t_CU] < sys.t_CI_s)
       throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s",
                                         params[Param::t_CU], sys.t_CI_s));
-  } else {
+  } else if (model.settings.start == StartStage::man_chute) {
     ode.phase.seat_active = false;
     ode.phase.locked = false;
     ode.phase.engaged = 0u;
     ode.phase.rc_stage = 4;
     start_man_chute(sys, model.settings.drop, L, y);
+  } else {
+    // seat/man in free flight, out of the cockpit, its drogue at line stretch
+    ode.phase.locked = false;
+    ode.phase.engaged = 0u;
+    ode.phase.rail_exit = true;
+    ode.phase.dart_started = true;
+    ode.phase.drogue_active = true;
+    start_seat_drogue(sys, model.settings.drop, L, y);
   }
   auto by_time = [](const TimedEvent& a, const TimedEvent& b) { return a.t < b.t; };
   std::stable_sort(timed.begin(), timed.end(), by_time);
@@ -490,7 +521,16 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     log_event("spreader_gun_fire", t);
     schedule({t + ode.phase.t_fill_s, Timed::full_inflation});
   };
-  if (!from_handle_pull) {
+  if (model.settings.start == StartStage::seat_drogue) {
+    const Vec3 V_S(y[L.seat], y[L.seat + 1], y[L.seat + 2]);
+    const Mat3 A = dcm_from_quaternion(Quat4(y[L.seat + 6], y[L.seat + 7], y[L.seat + 8], y[L.seat + 9]));
+    ode.phase.drogue_deployed = true;
+    ode.phase.t_LSDC_s = 0.0;
+    ode.phase.t_fDC_s = parachute::fill_time_s(params[Param::k_DC], std::max((V_S - A * model.settings.wind_efcs_ft_s).norm(), 1.0));
+    log_event("drogue_line_stretch", 0.0);
+    schedule({ode.phase.t_fDC_s, Timed::drogue_full_inflation});
+  }
+  if (model.settings.start == StartStage::man_chute) {
     ode.phase.man_active = true;
     const Vec3 V_M(y[L.man], y[L.man + 1], y[L.man + 2]);
     const Vec3 wind_M = dcm_from_quaternion(Quat4(y[L.man + 6], y[L.man + 7], y[L.man + 8], y[L.man + 9])) *

@@ -162,3 +162,25 @@ TEST(Recovery, DropOutputsLeaveTheSeatChannelsEmpty) {
   EXPECT_FALSE(t.summary.seat_man.seen);
   EXPECT_TRUE(t.summary.man_alone.seen);
 }
+
+TEST(DrogueTest, SeatDescendsAtTheDrogueTerminalSpeedAndTheBridleCarriesTheDrogueDrag) {
+  // A drogue-only test (start stage seat_drogue): at terminal descent the bridle
+  // carries the drogue's drag q S_p C_TP(0), and W = q (S_S C_S + S_p C_TP(0)). The bundled
+  // seat table has |C_F| = 1 + 0.35 M^2 at every attitude. Tolerance 1.5%: descending
+  // into denser air the seat decelerates by ~V^2/(2H) g (H ~ 30,000 ft), a ~0.8% lag.
+  const Model m = config::load_case(src("configs/cases/drogue-seat-250kt.yaml"));
+  const Trajectory t = simulate(m, m.nominal());
+  ASSERT_TRUE(t.event_time("drogue_line_stretch"));
+  ASSERT_TRUE(t.event_time("drogue_full_inflation"));
+  EXPECT_FALSE(t.event_time("word_release"));  // no sequencer in a drogue test
+  const auto& dr = m.system.drogue;
+  const std::size_t r = t.rows() - 1;
+  const double y = t.at(r, t.column("seat.y")), V = -t.at(r, t.column("seat.ydot"));
+  const AirState air = atmosphere(AtmosphereModel::us1976, y);
+  const double q = 0.5 * air.density_slug_ft3 * V * V, M = V / air.speed_of_sound_ft_s;
+  const double SCD_drogue = parachute::projected_area_ft2(dr.D0_ft) * dr.coefficients.values()[0];
+  EXPECT_NEAR(t.at(r, t.column("line.drogue_bridle.tension")) / (q * SCD_drogue), 1.0, 0.015);
+  const double W = m.system.weight_lbf + dr.mass_slug * units::g0_ft_s2;
+  const double SCD = m.system.seat_man_aero.area_ft2 * (1 + 0.35 * M * M) + SCD_drogue;
+  EXPECT_NEAR(V / std::sqrt(2 * W / (air.density_slug_ft3 * SCD)), 1.0, 0.015);
+}

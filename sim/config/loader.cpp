@@ -618,7 +618,8 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     MapReader st = root.map("start");
     const std::string stage = st.string("stage");
     if (stage == "man_chute") model.settings.start = StartStage::man_chute;
-    else st.error("stage", fmt::format("expected 'man_chute', found '{}'", stage));
+    else if (stage == "seat_drogue") model.settings.start = StartStage::seat_drogue;
+    else st.error("stage", fmt::format("expected 'man_chute' or 'seat_drogue', found '{}'", stage));
     DropStart& d = model.settings.drop;
     d.altitude_ft = st.number("altitude_ft", between(-1000, 100000));
     d.true_airspeed_ft_s = read_true_airspeed_ft_s(st, d.altitude_ft);
