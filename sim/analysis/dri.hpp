@@ -14,9 +14,10 @@ struct DriResult {
 };
 
 // Samples (t_s[i], a_up_g[i]) joined linearly; integrated by RK4 with sub-steps of at
-// most h_max_s. t_s must be increasing (equal consecutive times mark a jump).
+// most h_max_s (1e-4 s: (w h)^4 ~ 1e-9, far below the 1% of the check values).
+// t_s must be increasing (equal consecutive times mark a jump).
 DriResult dynamic_response_index(const std::vector<double>& t_s, const std::vector<double>& a_up_g,
-                                  double h_max_s = 1e-5);
+                                  double h_max_s = 1e-4);
 
 inline constexpr double dri_omega_rad_s = 52.90;
 inline constexpr double dri_zeta = 0.224;

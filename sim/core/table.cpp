@@ -44,6 +44,14 @@ Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<std::str
                                     " breakpoints are not strictly increasing");
     if (axes_[d].extrapolation == Extrapolation::periodic && bp.size() < 2)
       throw std::invalid_argument(name_ + ": periodic axis needs two breakpoints");
+    axes_[d].uniform_step = 0.0;
+    if (bp.size() >= 3) {
+      const double step = (bp.back() - bp.front()) / static_cast<double>(bp.size() - 1);
+      bool uniform = true;
+      for (std::size_t i = 1; i < bp.size() && uniform; ++i)
+        uniform = std::abs((bp[i] - bp[i - 1]) - step) <= 1e-12 * std::abs(step);
+      if (uniform) axes_[d].uniform_step = step;
+    }
     stride_[d] = static_cast<int>(n);
     n *= bp.size();
   }
@@ -86,9 +94,13 @@ bool locate(const TableAxis& axis, const std::string& table, double x, int& i, d
       case Extrapolation::periodic: break;
     }
   }
-  // upper_bound finds the first breakpoint > x; the interval starts one before.
-  const auto it = std::upper_bound(bp.begin(), bp.end(), x);
-  i = std::clamp(static_cast<int>(it - bp.begin()) - 1, 0, n - 2);
+  if (axis.uniform_step > 0.0) {
+    i = std::clamp(static_cast<int>((x - bp.front()) / axis.uniform_step), 0, n - 2);
+  } else {
+    // upper_bound finds the first breakpoint > x; the interval starts one before.
+    const auto it = std::upper_bound(bp.begin(), bp.end(), x);
+    i = std::clamp(static_cast<int>(it - bp.begin()) - 1, 0, n - 2);
+  }
   w = (x - bp[i]) / (bp[i + 1] - bp[i]);
   w = std::clamp(w, 0.0, 1.0);
   return true;

@@ -31,6 +31,7 @@ struct TableAxis {
   std::string name;  // for messages, e.g. "alpha[deg]"
   std::vector<double> breakpoints;  // strictly increasing; a single point is allowed
   Extrapolation extrapolation = Extrapolation::clamp;
+  double uniform_step = 0.0;  // set by Table when the breakpoints are evenly spaced (O(1) lookup)
 };
 
 class Table {
