@@ -59,9 +59,9 @@ int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
   ParameterSet params;
   if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
   const ParameterSet nominal = model.nominal();
-  std::cout << fmt::format("{:<12} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
+  std::cout << fmt::format("{:<18} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
   for (const auto& info : all_params())
-    std::cout << fmt::format("{:<12} {:>14.6g} {:>14.6g} {:<8} {}\n", info.name, nominal[info.id], params[info.id],
+    std::cout << fmt::format("{:<18} {:>14.6g} {:>14.6g} {:<8} {}\n", info.name, nominal[info.id], params[info.id],
                              info.unit, info.meaning);
   return exit_ok;
 }
