@@ -45,6 +45,13 @@ std::optional<Param> find_param(std::string_view name) {
   return std::nullopt;
 }
 
+std::string check_value(const ParamInfo& info, double v) {
+  if (!std::isfinite(v)) return fmt::format("{} = {} is not finite", info.name, v);
+  if (info.positive && !(v > 0.0)) return fmt::format("{} = {} must be > 0", info.name, v);
+  if (v < 0.0) return fmt::format("{} = {} must be >= 0", info.name, v);
+  return {};
+}
+
 std::string apply_override(ParameterSet& ps, std::string_view a) {
   const auto eq = a.find('=');
   if (eq == std::string_view::npos) return fmt::format("--set {}: expected ID=VALUE", a);
@@ -60,9 +67,7 @@ std::string apply_override(ParameterSet& ps, std::string_view a) {
   const auto res = std::from_chars(val.data(), val.data() + val.size(), v);
   if (res.ec != std::errc() || res.ptr != val.data() + val.size() || !std::isfinite(v))
     return fmt::format("--set {}: '{}' is not a finite number", a, val);
-  if (param_info(*p).positive && !(v > 0.0))
-    return fmt::format("--set {}: {} must be > 0", a, id);
-  if (v < 0.0) return fmt::format("--set {}: {} must be >= 0", a, id);
+  if (const std::string err = check_value(param_info(*p), v); !err.empty()) return fmt::format("--set {}: {}", a, err);
   ps[*p] = v;
   return {};
 }

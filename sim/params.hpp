@@ -57,6 +57,10 @@ struct ParameterSet {
   double& operator[](Param p) { return value[static_cast<int>(p)]; }
 };
 
+// Checks a value against its parameter's rule (finite; > 0 or >= 0); returns the
+// problem, or empty when the value is allowed.
+std::string check_value(const ParamInfo& info, double value);
+
 // Parses "ID=VALUE" and applies it; returns an error message or empty on success.
 std::string apply_override(ParameterSet& ps, std::string_view assignment);
 

@@ -168,7 +168,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   push3(d.sa_accel_g);
 }
 
-StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
+StateSnapshot snapshot(double t, const Outputs& d) {
   StateSnapshot s;
   s.valid = true;
   s.t_s = t;
@@ -185,7 +185,6 @@ StateSnapshot snapshot(double t, const Outputs& d, const SeatSystem& sys) {
   s.alpha_deg = d.aero.alpha_rad / units::deg;
   s.beta_deg = d.aero.beta_rad / units::deg;
   s.mach = d.aero.mach;
-  (void)sys;
   return s;
 }
 
@@ -232,12 +231,8 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const Phase& ph) {
 }
 
 void check_parameters(const ParameterSet& p) {
-  for (const auto& info : all_params()) {
-    const double v = p[info.id];
-    if (!std::isfinite(v)) throw SimulationError(fmt::format("parameter {} = {} is not finite", info.name, v));
-    if (info.positive && !(v > 0.0)) throw SimulationError(fmt::format("parameter {} = {} must be > 0", info.name, v));
-    if (v < 0.0) throw SimulationError(fmt::format("parameter {} = {} must be >= 0", info.name, v));
-  }
+  for (const auto& info : all_params())
+    if (const std::string err = check_value(info, p[info.id]); !err.empty()) throw SimulationError("parameter " + err);
 }
 
 }  // namespace
@@ -371,6 +366,8 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     }
     if (opt.record) {
       fill_row(t, diag, row);
+      // make_channels() and fill_row() must list the same channels in the same order
+      if (row.size() != ncol) throw std::logic_error("trajectory row does not match its channel list");
       traj.data.insert(traj.data.end(), row.begin(), row.end());
     }
   };
@@ -388,16 +385,28 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   std::string end_reason = "end_time";
 
   bool open_container = false;
+  // The seat/man now: its attitude, a body point in EFCS (sec. III.A-G initial values
+  // of every body deployed from it: r_S + A^T rho, A^T (V_S + w_S x rho + v_rel)), and
+  // its airspeed (the V_S / V_AS of the filling times and the sequencer).
+  auto seat_A = [&]() {
+    const double* st = y.data() + L.seat;
+    return dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+  };
+  auto seat_point = [&](const Vec3& rho, const Vec3& v_rel, double* out6) {
+    const double* st = y.data() + L.seat;
+    const Mat3 A = seat_A();
+    const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+    const Vec3 rp = r + A.transpose() * rho, vp = A.transpose() * (V + w.cross(rho) + v_rel);
+    for (int i = 0; i < 3; ++i) { out6[i] = rp[i]; out6[3 + i] = vp[i]; }
+  };
+  auto seat_airspeed = [&]() {
+    const double* st = y.data() + L.seat;
+    return (Vec3(st[0], st[1], st[2]) - seat_A() * model.settings.wind_efcs_ft_s).norm();
+  };
   // The canopy leaves its pack when the WORD lanyard stretches with the container open
   // (sec. III.G): r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S + w x r_SRC).
   auto recovery_line_stretch = [&]() {
-    const double* st = y.data() + L.seat;
-    const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
-    const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
-    const Vec3 rp = r + A.transpose() * sys.recovery_chute.r_SRC_ft;
-    const Vec3 vp = A.transpose() * (V + w.cross(sys.recovery_chute.r_SRC_ft));
-    double* c = y.data() + L.chute;
-    for (int i = 0; i < 3; ++i) { c[i] = rp[i]; c[3 + i] = vp[i]; }
+    seat_point(sys.recovery_chute.r_SRC_ft, Vec3::Zero(), y.data() + L.chute);
     ode.phase.chute_active = true;
     ode.phase.rc_stage = 1;
     log_event("recovery_line_stretch", t);
@@ -454,13 +463,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       }
       case Timed::drogue_projection: {
         // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
-        const double* st = y.data() + L.seat;
-        const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
-        const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
-        const Vec3 rp = r + A.transpose() * sys.drogue.r_SDC;
-        const Vec3 vp = A.transpose() * (V + w.cross(sys.drogue.r_SDC) + sys.drogue.V_DP);
-        double* dc = y.data() + L.drogue;
-        for (int i = 0; i < 3; ++i) { dc[i] = rp[i]; dc[3 + i] = vp[i]; }
+        seat_point(sys.drogue.r_SDC, sys.drogue.V_DP, y.data() + L.drogue);
         ode.phase.drogue_active = true;
         break;
       }
@@ -552,7 +555,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     place(L.man, sys.man.r_SM);
     place(L.seat_alone, sys.seat_alone.r_SSA);
     ode.evaluate(t, y.data(), dy.data(), &diag);
-    sm.separation_state = snapshot(t, diag, sys);
+    sm.separation_state = snapshot(t, diag);
     ode.phase.seat_active = false;
     ode.phase.man_active = true;
     ode.phase.seat_alone_active = true;
@@ -570,16 +573,14 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
         ode.phase.rail_exit = true;
         log_event("rail_exit", t);
         ode.evaluate(t, y.data(), dy.data(), &diag);
-        sm.rail_exit = snapshot(t, diag, sys);
+        sm.rail_exit = snapshot(t, diag);
       }
     } else if (i == g_dart_start) { ode.phase.dart_started = true; ode.phase.dart_on = true; }
     else if (i == g_dart_end) ode.phase.dart_on = false;
     else if (i == g_ground || i == g_ground_man) { stop = true; end_reason = "ground_impact"; }
     else if (i == g_drogue_line_stretch) {
       // Drogue-WORD mode: t_fDC = k_DC / V_AS with the seat airspeed now (sec. III.E)
-      const double* st = y.data() + L.seat;
-      const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
-      const double V_AS = (Vec3(st[0], st[1], st[2]) - A * model.settings.wind_efcs_ft_s).norm();
+      const double V_AS = seat_airspeed();
       ode.phase.drogue_deployed = true;
       ode.phase.t_LSDC_s = t;
       ode.phase.t_fDC_s = parachute::fill_time_s(params[Param::k_DC], std::max(V_AS, 1.0));
@@ -592,9 +593,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     else if (i == g_spreader_gun) {
       ode.phase.rc_stage = 3;
       ode.phase.word_lanyard_cut = true;
-      const double* st = y.data() + L.seat;
-      const Mat3 A = dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
-      spreader_gun_fire((Vec3(st[0], st[1], st[2]) - A * model.settings.wind_efcs_ft_s).norm());  // t_fRC = k_RC / V_S
+      spreader_gun_fire(seat_airspeed());  // t_fRC = k_RC / V_S
     } else if (i == g_separation) {
       separate();
     } else if (i == g_ground_seat_alone) {
@@ -762,7 +761,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     if (nr == 0 || std::abs(traj.at(nr - 1, 0) - t) > 1e-12) sample(t, y.data());
   }
   ode.evaluate(t, y.data(), dy.data(), &diag);
-  if (ode.phase.seat_active) sm.final_state = snapshot(t, diag, sys);
+  if (ode.phase.seat_active) sm.final_state = snapshot(t, diag);
   sm.final_descent_rate_ft_s = ode.phase.man_active ? -diag.man_v_E.y() : -diag.v_E.y();
   if (dri_t.size() >= 2) {
     const DriResult dri = dynamic_response_index(dri_t, dri_a);

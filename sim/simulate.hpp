@@ -97,7 +97,6 @@ struct Trajectory {
   std::optional<double> event_time(const std::string& name) const;
 };
 
-struct SimOptions;
 struct SimOptions {
   bool record = true;              // false: events and summary only (faster, for fits)
   double output_rate_hz = 0.0;     // 0: the case's rate

@@ -120,10 +120,9 @@ TEST(Recovery, EnergyIsConservedAcrossRiserStretchWithAeroOff) {
     Outputs out;
     std::vector<double> d(st.size());
     dyn.evaluate(0.0, st.data(), d.data(), &out);
-    const double k = p[Param::k_SRC], l0 = m.system.recovery_chute.l_SL_ft + m.system.recovery_chute.l_riser_ft;
-    double e_spring = 0;
+    const double k = p[Param::k_SRC];
+    double e_spring = 0;  // 1/2 k x^2 = T^2 / (2k) for each undamped riser
     for (double T : out.riser_tension_lbf) e_spring += 0.5 * T * T / k;
-    (void)l0;
     if (stored) *stored = e_spring;
     return 0.5 * man.mass.mass_slug * V.squaredNorm() + 0.5 * w.dot(man.mass.inertia * w) +
            man.mass.mass_slug * g * b[11] + 0.5 * mc * (cc[3] * cc[3] + cc[4] * cc[4] + cc[5] * cc[5]) +
