@@ -14,6 +14,9 @@ option(ICARUS_BUILD_TESTS "Build the test suite" ON)
 option(ICARUS_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra)
+# errno is never read: without it libm calls are pure, so sin/cos pairs fuse into sincos
+# and repeated calls are shared (results are unchanged; IEEE semantics are kept).
+add_compile_options(-fno-math-errno)
 if(ICARUS_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -3,6 +3,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <cmath>
+
 #include "sim/config/loader.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/simulate.hpp"
@@ -80,8 +82,9 @@ BENCHMARK(BM_RhsBusiestPhase);
 
 // Handle pull to 2 s after full_inflation, with output rows at the case's rate
 // (zero-zero: 1 kHz). Peak resident memory of the process is reported as a counter.
-void run_to_full_inflation(benchmark::State& state, const char* file, bool record = true) {
+void run_to_full_inflation(benchmark::State& state, const char* file, bool record = true, double tol = 0) {
   Model m = config::load_case(src(file));
+  if (tol > 0) m.settings.step.rtol = m.settings.step.atol = tol;
   m.settings.end_event = "full_inflation";
   m.settings.end_delay_s = 2.0;
   m.settings.output_rate_hz = 1000;
@@ -114,6 +117,11 @@ void BM_ToFullInflationPlus2s_ZeroZero_NoRows(benchmark::State& s) {
 BENCHMARK(BM_ToFullInflationPlus2s_ZeroZero)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ToFullInflationPlus2s_ZeroZero_NoRows)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ToFullInflationPlus2s_Flight300)->Unit(benchmark::kMillisecond);
+// The same at rtol = atol = 1e-9 (the default before Simulator II's time target) and 1e-10.
+void BM_ToFullInflationPlus2s_ZeroZero_Tol(benchmark::State& s) {
+  run_to_full_inflation(s, "configs/cases/zero-zero.yaml", true, std::pow(10.0, -static_cast<double>(s.range(0))));
+}
+BENCHMARK(BM_ToFullInflationPlus2s_ZeroZero_Tol)->Arg(9)->Arg(10)->Unit(benchmark::kMillisecond);
 
 BENCHMARK(BM_HandlePullTo1p5s_Sled300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_Flight250)->Unit(benchmark::kMillisecond);

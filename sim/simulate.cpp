@@ -647,6 +647,11 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   restart();
   double h = sc.h_init;
   bool last_rejected = false;
+  int aimed_tries = 0;
+  // How far past an estimated guard root an aimed step ends: a kink in the force
+  // straddled by this much costs a local error of order k v delta^3 / m, far below
+  // the tolerance for any line of the model.
+  constexpr double aim_past_s = 1e-7;
   const long max_steps = 20'000'000;
 
   while (!stop && t < t_stop) {
@@ -664,10 +669,30 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       ++traj.stats.steps_rejected;
       last_rejected = true;
       h = hs * (std::isfinite(err) ? DormandPrince::step_factor(err) : 0.2);
+      // A rejected step that straddles a guard root (a line going taut, a thrust
+      // cut-off) was rejected for the kink or jump there. Shrinking step by step onto
+      // it costs ~10 tries; instead aim the next try just past the root (linear
+      // estimate of the guard), so it is accepted and the root is located on its
+      // dense output. Three aimed tries at most, then the plain controller.
+      if (std::isfinite(err) && aimed_tries < 3) {
+        std::fill(gtmp.begin(), gtmp.end(), 0.0);
+        ode.guards(t + hs, dp.y_new(), gtmp.data());
+        double theta = 2.0;
+        for (int i = 0; i < n_guards; ++i) {
+          if (!ode.guard_active(i) || gv0[i] == 0.0) continue;
+          if ((gv0[i] < 0.0) == (gtmp[i] < 0.0)) continue;
+          theta = std::min(theta, gv0[i] / (gv0[i] - gtmp[i]));
+        }
+        if (theta < 1.0) {
+          h = theta * hs + aim_past_s;
+          ++aimed_tries;
+        }
+      }
       if (h < sc.h_min)
         throw SimulationError(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s", h, t));
       continue;
     }
+    aimed_tries = 0;
     if (++traj.stats.steps_accepted > max_steps)
       throw SimulationError(fmt::format("more than {} steps before t = {:.9g} s", max_steps, t));
     const double t1 = snapped ? t_target : t + hs;

@@ -62,12 +62,14 @@ TEST(Catapult, ExitSpeedFromWorkEnergyBalance) {
     const double v = t.summary.rail_exit.velocity_rel_carrier_ft_s.norm();
     EXPECT_NEAR(v / v_expected, 1.0, 0.005) << "mu_f " << mu;
     EXPECT_NEAR(v / v_expected, 1.0, 1e-6) << "mu_f " << mu;  // in fact, to integration accuracy
-    // aligned rails: the slider blocks carry no lateral force. The bound is 1e-7 of
-    // the thrust: a 2e5 lbf/ft spring turns the ~1e-9 ft integration error of the
-    // position into ~2e-4 lbf; a misaligned rail would give tens of lbf.
+    // aligned rails: the slider blocks carry no lateral force. The bound follows the
+    // integration tolerance: a 2e5 lbf/ft spring turns a position error of a few atol
+    // (1e-8 ft by default) into ~2e-3 lbf, so 1e-6 of the thrust (6e-3 lbf) is the
+    // bound; a misaligned rail would give tens of lbf.
     const double t_exit = t.summary.rail_exit.t_s;
+    const double bound_lbf = 3.0 * 2e5 * m.settings.step.atol;
     for (const char* axis : {"force.slider.x", "force.slider.y", "force.slider.z"})
-      EXPECT_LT(max_abs_column(t, axis, t_exit), 6000.0 * 1e-7) << axis;
+      EXPECT_LT(max_abs_column(t, axis, t_exit), bound_lbf) << axis;
     // and the seat does not rotate
     EXPECT_LT(max_abs_column(t, "seat.q", 0.3), 1e-5);
   }

@@ -11,8 +11,8 @@
 namespace icarus {
 
 struct StepControl {
-  double rtol = 1e-9;
-  double atol = 1e-9;
+  double rtol = 1e-8;
+  double atol = 1e-8;
   double h_max = 0.01;    // s
   double h_min = 1e-12;   // s; a smaller step needed means the problem is ill-posed
   double h_init = 1e-4;   // s, after a start or restart
