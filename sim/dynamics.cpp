@@ -42,6 +42,7 @@ Outputs Outputs::inactive() {
   const Vec3 v = Vec3::Constant(nan);
   Outputs o;
   o.r_S = o.v_E = o.V_S = o.w_S = o.accel_g = v;
+  o.w_dot_S = o.man_w_dot = o.sa_w = o.sa_w_dot = v;
   o.A_SE = Mat3::Constant(nan);
   o.aero = AeroState{nan, nan, nan, nan, nan, nan};
   o.rail_travel = nan;

@@ -79,6 +79,9 @@ const std::vector<std::string>& known_event_names();
 // Everything an output row or a summary needs at one instant.
 struct Outputs {
   Vec3 r_S, v_E, V_S, w_S;
+  // Angular accelerations (body axes, rad/s^2) and the seat-alone rates: filled by
+  // simulate() from the derivative (zero for the seat while locked to the carrier).
+  Vec3 w_dot_S, man_w_dot, sa_w, sa_w_dot;
   Vec3 accel_g;  // specific force at the seat/man C.G., body axes, g
   Mat3 A_SE;
   AeroState aero;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 
 #include "sim/analysis/dri.hpp"
@@ -58,6 +59,7 @@ std::vector<Channel> make_channels() {
   add3("seat.", "p", "q", "r", "deg/s");
   add3("seat.", "psi", "theta", "phi", "deg");
   add3("seat.", "ax", "ay", "az", "g");
+  add3("seat.", "pdot", "qdot", "rdot", "deg/s^2");
   c.push_back({"seat.airspeed", "ft/s"});
   c.push_back({"seat.mach", "-"});
   c.push_back({"seat.qbar", "psf"});
@@ -76,6 +78,7 @@ std::vector<Channel> make_channels() {
   add3("man.", "p", "q", "r", "deg/s");
   add3("man.", "psi", "theta", "phi", "deg");
   add3("man.", "ax", "ay", "az", "g");
+  add3("man.", "pdot", "qdot", "rdot", "deg/s^2");
   c.push_back({"man.airspeed", "ft/s"});
   c.push_back({"man.alpha", "deg"});
   c.push_back({"man.beta", "deg"});
@@ -100,8 +103,10 @@ std::vector<Channel> make_channels() {
   c.push_back({"line.word_lanyard.tension", "lbf"});
   add3("seat_alone.", "x", "y", "z", "ft");
   add3("seat_alone.", "xdot", "ydot", "zdot", "ft/s");
+  add3("seat_alone.", "p", "q", "r", "deg/s");
   add3("seat_alone.", "psi", "theta", "phi", "deg");
   add3("seat_alone.", "ax", "ay", "az", "g");
+  add3("seat_alone.", "pdot", "qdot", "rdot", "deg/s^2");
   return c;
 }
 
@@ -123,6 +128,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   push3(d.w_S / units::deg);
   push3(euler_out_deg(d.A_SE));
   push3(d.accel_g);
+  push3(d.w_dot_S / units::deg);
   row.push_back(d.aero.airspeed_ft_s);
   row.push_back(d.aero.mach);
   row.push_back(d.aero.qbar_psf);
@@ -140,6 +146,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   push3(d.man_w / units::deg);
   push3(euler_out_deg(d.A_ME));
   push3(d.man_accel_g);
+  push3(d.man_w_dot / units::deg);
   row.push_back(d.man_aero.airspeed_ft_s);
   row.push_back(d.man_aero.alpha_rad / units::deg);
   row.push_back(d.man_aero.beta_rad / units::deg);
@@ -164,8 +171,10 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.push_back(d.lanyard_tension_lbf);
   push3(d.sa_r);
   push3(d.sa_v_E);
+  push3(d.sa_w / units::deg);
   push3(euler_out_deg(d.A_SAE));
   push3(d.sa_accel_g);
+  push3(d.sa_w_dot / units::deg);
 }
 
 StateSnapshot snapshot(double t, const Outputs& d) {
@@ -312,7 +321,8 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   Trajectory traj;
   traj.channels = make_channels();
   const std::size_t ncol = traj.channels.size();
-  if (opt.record) traj.data.reserve(static_cast<std::size_t>(t_end * rate + 8) * ncol);
+  if (opt.record)
+    traj.data.reserve((opt.sample_times.empty() ? static_cast<std::size_t>(t_end * rate + 8) : opt.sample_times.size()) * ncol);
 
   const StateLayout L = ode.layout();
   std::vector<double> y(n, 0.0), row, dy(n);
@@ -359,6 +369,14 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   Outputs diag;
   auto sample = [&](double t, const double* ys) {
     ode.evaluate(t, ys, dy.data(), &diag);
+    const Phase& ph = ode.phase;
+    auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
+    if (ph.seat_active) diag.w_dot_S = ph.locked ? Vec3::Zero() : rates(dy.data(), L.seat);
+    if (ph.man_active) diag.man_w_dot = rates(dy.data(), L.man);
+    if (ph.seat_alone_active) {
+      diag.sa_w = rates(ys, L.seat_alone);
+      diag.sa_w_dot = rates(dy.data(), L.seat_alone);
+    }
     update_peaks(sm, t, diag, ode.phase);
     if (ode.phase.seat_active) {
       dri_t.push_back(t);
@@ -620,8 +638,24 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     return any;
   };
   process_timed_at(0.0);
-  sample(0.0, y.data());
-  k_out = 1;
+  // Output rows: the regular grid k * dt_out, or exactly the caller's sample times.
+  const std::vector<double>& grid = opt.sample_times;
+  const bool on_grid = !grid.empty();
+  auto sample_time = [&](long k) {
+    if (!on_grid) return static_cast<double>(k) * dt_out;
+    return k < static_cast<long>(grid.size()) ? grid[static_cast<std::size_t>(k)]
+                                              : std::numeric_limits<double>::infinity();
+  };
+  if (on_grid) {
+    for (std::size_t i = 0; i < grid.size(); ++i)
+      if (!(grid[i] >= 0.0) || (i > 0 && grid[i] < grid[i - 1]))
+        throw std::invalid_argument("SimOptions::sample_times must be non-negative and non-decreasing");
+    for (; k_out < static_cast<long>(grid.size()) && grid[static_cast<std::size_t>(k_out)] <= 0.0; ++k_out)
+      sample(0.0, y.data());
+  } else {
+    sample(0.0, y.data());
+    k_out = 1;
+  }
 
   DormandPrince dp(n);
   std::vector<double> gv0(n_guards, 0.0), gv1(n_guards, 0.0), yev(n), gtmp(n_guards);
@@ -722,7 +756,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     const double t_step_end = first >= 0 ? t_ev : t1;
     // Output samples in (t, t_step_end].
     while (true) {
-      const double ts = k_out * dt_out;
+      const double ts = sample_time(k_out);
       if (ts > t_step_end + 1e-12 || ts > t_stop + 1e-12) break;
       dp.dense((ts - t) / hs, yev.data());
       sample(ts, yev.data());
@@ -781,7 +815,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   }
 
   // A last row at the end time when it is off the output grid.
-  if (opt.record) {
+  if (opt.record && !on_grid) {
     const std::size_t nr = traj.rows();
     if (nr == 0 || std::abs(traj.at(nr - 1, 0) - t) > 1e-12) sample(t, y.data());
   }

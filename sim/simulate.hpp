@@ -102,6 +102,10 @@ struct SimOptions {
   double output_rate_hz = 0.0;     // 0: the case's rate
   std::optional<StepControl> step; // override the case's tolerances
   std::optional<double> end_time_s;
+  // When not empty: output rows exactly at these times (s, >= 0, non-decreasing)
+  // instead of the regular grid, e.g. a test record's sample times. Times after the
+  // run ends (ground impact, end event) get no row.
+  std::vector<double> sample_times;
 };
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});

@@ -226,3 +226,53 @@ TEST(Events, RunEndsAfterTheConfiguredEvent) {
   EXPECT_NEAR(t.summary.t_end_s, *t.event_time("rail_exit") + 0.25, 1e-12);
   EXPECT_NEAR(t.at(t.rows() - 1, 0), t.summary.t_end_s, 1e-12);
 }
+
+// Rows at a record's own sample times come from the same steps as the regular grid:
+// on-grid times give bitwise the same row; times after the run ends give no row.
+TEST(Simulate, SampleTimesGiveRowsAtExactlyThoseTimes) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  SimOptions grid;
+  grid.end_time_s = 0.5;
+  grid.output_rate_hz = 1000;
+  const Trajectory a = simulate(m, m.nominal(), grid);
+  SimOptions at = grid;
+  at.sample_times = {0.0, 0.0125, 0.1, 0.1375, 0.25, 0.4999, 0.6};
+  const Trajectory b = simulate(m, m.nominal(), at);
+  ASSERT_EQ(b.rows(), 6u);  // 0.6 s is past the end
+  const std::size_t nc = a.channels.size();
+  for (std::size_t r = 0; r < b.rows(); ++r) {
+    const double tb = b.at(r, 0);
+    EXPECT_EQ(tb, at.sample_times[r]);
+    const double k = tb * 1000.0;
+    if (std::abs(k - std::round(k)) > 1e-9) continue;  // off the 1 kHz grid
+    const std::size_t ra = static_cast<std::size_t>(std::lround(k));
+    EXPECT_EQ(std::memcmp(&a.data[ra * nc], &b.data[r * nc], nc * sizeof(double)), 0) << "t " << tb;
+  }
+  // the events are the same: sampling does not change the steps
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i].t_s, b.events[i].t_s);
+}
+
+// seat.qdot is the derivative of seat.q: its Simpson integral over the free flight
+// after rail exit (4 kHz rows) reproduces the change of q. A kink in qdot (a line
+// going taut) costs O(h^2) of the jump, far inside the bound.
+TEST(Outputs, AngularAccelerationIsTheRateDerivative) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  SimOptions o;
+  o.end_time_s = 0.6;
+  o.output_rate_hz = 4000;
+  const Trajectory t = simulate(m, m.nominal(), o);
+  const int q = t.column("seat.q"), qd = t.column("seat.qdot");
+  ASSERT_GE(q, 0);
+  ASSERT_GE(qd, 0);
+  const std::size_t r0 = 600;  // 0.15 s
+  double integral = 0.0, span = 0.0;
+  const double h = 1.0 / 4000.0;
+  for (std::size_t r = r0; r + 2 < t.rows(); r += 2) {
+    integral += h / 3.0 * (t.at(r, qd) + 4.0 * t.at(r + 1, qd) + t.at(r + 2, qd));
+    const double change = t.at(r + 2, q) - t.at(r0, q);
+    span = std::max(span, std::abs(change));
+    EXPECT_NEAR(integral, change, 1e-3 * span + 1e-3) << "t " << t.at(r + 2, 0);
+  }
+  EXPECT_GT(span, 100.0);  // deg/s: the seat does rotate
+}
