@@ -32,6 +32,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(NLopt REQUIRED)
 
 # Revision baked into outputs for provenance.
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -42,6 +44,7 @@ if(NOT ICARUS_GIT_REVISION)
 endif()
 
 add_subdirectory(sim)
+add_subdirectory(fit)
 add_subdirectory(app)
 
 if(ICARUS_BUILD_TESTS)

@@ -1,9 +1,10 @@
-// The `icarus` command: check, params, sim.
+// The `icarus` command: check, params, sim here; synth, fit, jaccheck in app/cmd_*.cpp.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 
+#include "app/commands.hpp"
 #include "app/output.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/simulate.hpp"
@@ -11,12 +12,7 @@
 namespace fs = std::filesystem;
 using namespace icarus;
 
-namespace {
-
-constexpr int exit_ok = 0;
-constexpr int exit_bad_input = 2;
-
-// Loads a case and applies --set overrides; prints errors and returns false on failure.
+namespace icarus::app {
 bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
                          ParameterSet& params) {
   try {
@@ -37,6 +33,12 @@ bool load_with_overrides(const std::string& path, const std::vector<std::string>
   }
   return ok;
 }
+}  // namespace icarus::app
+
+namespace {
+using app::exit_bad_input;
+using app::exit_ok;
+using app::load_with_overrides;
 
 int cmd_check(const std::vector<std::string>& files) {
   int status = exit_ok;
@@ -161,6 +163,8 @@ int main(int argc, char** argv) {
   sim->footer("Example:\n  icarus sim configs/cases/zero-zero.yaml -o out/zz --set T_C_scale=1.05\n"
               "Exit status: 0 success, 2 bad input (configuration, --set, or a run the inputs make impossible).");
 
+  const app::Runner synth = app::add_synth(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -169,5 +173,6 @@ int main(int argc, char** argv) {
   if (*check) return cmd_check(check_files);
   if (*params) return cmd_params(params_case, params_sets);
   if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet);
+  if (app.got_subcommand("synth")) return synth();
   return exit_bad_input;
 }

@@ -45,7 +45,7 @@ namespace {
 
 constexpr double g = units::g0_ft_s2;
 
-std::vector<Channel> make_channels() {
+std::vector<Channel> make_channels_impl() {
   std::vector<Channel> c = {{"t", "s"}};
   auto add3 = [&](const std::string& base, const char* a, const char* b, const char* cc,
                   const char* unit) {
@@ -308,6 +308,11 @@ void PeakSet::update(double t, const Vec3& a) {
   if (a.norm() > magnitude.value) magnitude = {a.norm(), t};
 }
 
+const std::vector<Channel>& trajectory_channels() {
+  static const std::vector<Channel> c = make_channels_impl();
+  return c;
+}
+
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   check_parameters(params);
   const SeatSystem& sys = model.system;
@@ -319,7 +324,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   const double dt_out = 1.0 / rate;
 
   Trajectory traj;
-  traj.channels = make_channels();
+  traj.channels = trajectory_channels();
   const std::size_t ncol = traj.channels.size();
   if (opt.record)
     traj.data.reserve((opt.sample_times.empty() ? static_cast<std::size_t>(t_end * rate + 8) : opt.sample_times.size()) * ncol);

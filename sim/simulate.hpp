@@ -110,6 +110,9 @@ struct SimOptions {
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});
 
+// The channels of every trajectory, in column order (the same for every model).
+const std::vector<Channel>& trajectory_channels();
+
 // Exposed for tests and benchmarks: the seat/man state locked to the carrier (the
 // initial conditions of sec. III.A) and the full right-hand side in the on-rails phase.
 void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* seat13);

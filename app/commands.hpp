@@ -1,0 +1,25 @@
+#pragma once
+// Subcommands of `icarus` beyond check, params and sim, each in its own file.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/model.hpp"
+#include "sim/params.hpp"
+
+namespace icarus::app {
+
+constexpr int exit_ok = 0;
+constexpr int exit_check_failed = 1;
+constexpr int exit_bad_input = 2;
+
+// Loads a case and applies --set overrides; prints errors and returns false on failure.
+bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
+                         ParameterSet& params);
+
+// Each add_* registers a subcommand and returns the function that runs it once parsed.
+using Runner = std::function<int()>;
+Runner add_synth(CLI::App& app);
+
+}  // namespace icarus::app

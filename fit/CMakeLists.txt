@@ -1,0 +1,10 @@
+# icarus_fit: test records, sensor models, residuals, optimizers, uncertainty.
+find_package(Threads REQUIRED)
+add_library(icarus_fit
+  measurement.cpp
+  record.cpp
+  prediction.cpp
+  synth.cpp
+)
+target_include_directories(icarus_fit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(icarus_fit PUBLIC icarus_sim yaml-cpp fmt::fmt Threads::Threads)

@@ -1,0 +1,142 @@
+#include "fit/measurement.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "sim/core/units.hpp"
+
+namespace icarus::fit {
+
+namespace {
+struct QuantityRow {
+  Quantity q;
+  const char* name;
+  std::vector<UnitInfo> units;  // the first is the model unit
+};
+const std::vector<QuantityRow>& quantities() {
+  using units::deg;
+  static const std::vector<QuantityRow> rows = {
+      {Quantity::specific_force, "specific_force",
+       {{"g", 1.0}, {"ft/s^2", 1.0 / units::g0_ft_s2}, {"m/s^2", 1.0 / (units::g0_ft_s2 * 0.3048)}}},
+      {Quantity::angular_rate, "angular_rate", {{"deg/s", 1.0}, {"rad/s", 1.0 / deg}}},
+      {Quantity::angular_acceleration, "angular_acceleration", {{"deg/s^2", 1.0}, {"rad/s^2", 1.0 / deg}}},
+      {Quantity::position, "position", {{"ft", 1.0}, {"m", 1.0 / 0.3048}, {"in", 1.0 / 12.0}}},
+      {Quantity::velocity, "velocity", {{"ft/s", 1.0}, {"m/s", 1.0 / 0.3048}, {"kt", 1852.0 / 3600.0 / 0.3048}}},
+      {Quantity::attitude, "attitude", {{"deg", 1.0}, {"rad", 1.0 / deg}}},
+      {Quantity::line_tension, "line_tension", {{"lbf", 1.0}, {"N", 1.0 / 4.4482216152605}, {"kN", 1000.0 / 4.4482216152605}}},
+  };
+  return rows;
+}
+const QuantityRow& row_of(Quantity q) {
+  for (const auto& r : quantities())
+    if (r.q == q) return r;
+  throw std::logic_error("unknown quantity");
+}
+const std::vector<std::string> rigid = {"seat", "man", "seat_alone"};
+const std::vector<std::string> particles = {"chute", "drogue", "word"};
+const std::vector<std::string> lines = {"riser_right", "riser_left", "drogue_bridle", "word_lanyard"};
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+}  // namespace
+
+const char* to_string(Quantity q) { return row_of(q).name; }
+std::optional<Quantity> parse_quantity(const std::string& s) {
+  for (const auto& r : quantities())
+    if (s == r.name) return r.q;
+  return std::nullopt;
+}
+std::string quantity_names() {
+  std::vector<std::string> v;
+  for (const auto& r : quantities()) v.push_back(r.name);
+  return join(v);
+}
+std::optional<UnitInfo> find_unit(Quantity q, const std::string& unit) {
+  for (const auto& u : row_of(q).units)
+    if (unit == u.name) return u;
+  return std::nullopt;
+}
+std::string unit_names(Quantity q) {
+  std::vector<std::string> v;
+  for (const auto& u : row_of(q).units) v.push_back(u.name);
+  return join(v);
+}
+bool is_rigid_body(const std::string& b) { return std::find(rigid.begin(), rigid.end(), b) != rigid.end(); }
+bool is_particle(const std::string& b) { return std::find(particles.begin(), particles.end(), b) != particles.end(); }
+bool is_line(const std::string& n) { return std::find(lines.begin(), lines.end(), n) != lines.end(); }
+std::string body_names() { return join(rigid) + ", " + join(particles); }
+std::string line_names() { return join(lines); }
+
+SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels) : spec_(spec) {
+  auto col = [&](const std::string& name) {
+    for (std::size_t i = 0; i < channels.size(); ++i)
+      if (channels[i].name == name) return static_cast<int>(i);
+    throw std::invalid_argument("the trajectory has no channel " + name);
+  };
+  const std::string& b = spec.body;
+  const bool point = spec.location_ft.squaredNorm() > 0.0;
+  switch (spec.quantity) {
+    case Quantity::specific_force:
+      accel_ = col(b + ".ax");
+      if (point) { rate_ = col(b + ".p"); rate_dot_ = col(b + ".pdot"); }
+      break;
+    case Quantity::angular_rate: rate_ = col(b + ".p"); break;
+    case Quantity::angular_acceleration: rate_dot_ = col(b + ".pdot"); break;
+    case Quantity::position:
+      pos_ = col(b + ".x");
+      if (point) euler_ = col(b + ".psi");
+      if (spec.relative_to_carrier) carrier_ = col("carrier.x");
+      break;
+    case Quantity::velocity:
+      vel_ = col(b + ".xdot");
+      if (point) { euler_ = col(b + ".psi"); rate_ = col(b + ".p"); }
+      if (spec.relative_to_carrier) throw std::invalid_argument("velocity relative to the carrier is not modelled");
+      break;
+    case Quantity::attitude: euler_ = col(b + ".psi"); break;
+    case Quantity::line_tension: direct_ = col("line." + b + ".tension"); break;
+  }
+}
+
+double SensorModel::value(const Trajectory& t, std::size_t r) const {
+  using units::deg;
+  const int a = spec_.axis;
+  const Vec3& rho = spec_.location_ft;
+  auto v3 = [&](int c) { return Vec3(t.at(r, c), t.at(r, c + 1), t.at(r, c + 2)); };
+  // body-to-earth rotation from the output angles (psi, theta, phi), sec. III.B
+  auto A_BE = [&]() {
+    const Vec3 e = v3(euler_) * deg;
+    return modified_euler_dcm(e.x(), e.y(), e.z());
+  };
+  switch (spec_.quantity) {
+    case Quantity::specific_force: {
+      // f_P = f_CG + (wdot x rho + w x (w x rho)) / g: an accelerometer off the C.G.
+      Vec3 f = v3(accel_);
+      if (rate_ >= 0) {
+        const Vec3 w = v3(rate_) * deg, wd = v3(rate_dot_) * deg;
+        f += (wd.cross(rho) + w.cross(w.cross(rho))) / units::g0_ft_s2;
+      }
+      return f[a];
+    }
+    case Quantity::angular_rate: return t.at(r, rate_ + a);
+    case Quantity::angular_acceleration: return t.at(r, rate_dot_ + a);
+    case Quantity::position: {
+      Vec3 p = v3(pos_);
+      if (euler_ >= 0) p += A_BE().transpose() * rho;
+      if (carrier_ >= 0) p -= v3(carrier_);
+      return p[a];
+    }
+    case Quantity::velocity: {
+      Vec3 v = v3(vel_);
+      if (euler_ >= 0) v += A_BE().transpose() * (v3(rate_) * deg).cross(rho);
+      return v[a];
+    }
+    case Quantity::attitude: return t.at(r, euler_ + a);
+    case Quantity::line_tension: return t.at(r, direct_);
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace icarus::fit

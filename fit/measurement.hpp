@@ -1,0 +1,61 @@
+#pragma once
+// What a test channel measures and how the model predicts it: the sensor models of
+// issue "Fitting engine". A channel is one scalar: an accelerometer axis at a point of
+// a body (specific force, rotational terms included), a rate-gyro axis, a position or
+// velocity component of a body point in earth axes or relative to the carrier, an
+// attitude angle, a line tension.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/core/frames.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus::fit {
+
+enum class Quantity { specific_force, angular_rate, angular_acceleration, position, velocity, attitude, line_tension };
+const char* to_string(Quantity q);
+std::optional<Quantity> parse_quantity(const std::string& s);
+std::string quantity_names();  // for messages: "specific_force, angular_rate, ..."
+
+// A unit a record may use for a quantity: value_in_model_units = value * to_model.
+// Model units: g, deg/s, deg/s^2, ft, ft/s, deg, lbf.
+struct UnitInfo {
+  const char* name;
+  double to_model;
+};
+std::optional<UnitInfo> find_unit(Quantity q, const std::string& unit);
+std::string unit_names(Quantity q);  // for messages
+
+// Where the channel sits: which body or line, which axis, which point.
+struct SensorSpec {
+  Quantity quantity = Quantity::specific_force;
+  std::string body;           // seat (the seat/man), man, seat_alone, chute, drogue, word; or a line
+  int axis = 0;               // x y z (0 1 2); psi theta phi for attitude
+  Vec3 location_ft = Vec3::Zero();  // sensor point from the body C.G., body axes
+  bool relative_to_carrier = false; // position / velocity: minus the carrier reference point
+};
+
+// The bodies and lines a spec may name; a rigid body has attitude and rates.
+bool is_rigid_body(const std::string& body);
+bool is_particle(const std::string& body);
+bool is_line(const std::string& name);
+std::string body_names();
+std::string line_names();
+
+// Column indices of the trajectory channels a sensor reads, resolved once.
+class SensorModel {
+ public:
+  SensorModel() = default;
+  // Throws std::invalid_argument when the trajectory lacks a needed channel.
+  SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels);
+  // The model value at trajectory row r in model units; NaN when the body is absent.
+  double value(const Trajectory& t, std::size_t r) const;
+  const SensorSpec& spec() const { return spec_; }
+
+ private:
+  SensorSpec spec_;
+  int pos_ = -1, vel_ = -1, euler_ = -1, rate_ = -1, accel_ = -1, rate_dot_ = -1, carrier_ = -1, direct_ = -1;
+};
+
+}  // namespace icarus::fit

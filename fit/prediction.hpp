@@ -1,0 +1,44 @@
+#pragma once
+// The model's prediction of a test record: one simulation at the record's own sample
+// times (t_sim = t_record - time_zero - time_offset), read through each channel's
+// sensor model. Shared by `icarus synth` and every residual of a fit.
+#include <optional>
+#include <vector>
+
+#include "fit/record.hpp"
+#include "sim/model.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus::fit {
+
+struct Prediction {
+  Trajectory trajectory;  // rows at the record's sample times (before handle pull: the t = 0 state)
+  // value[c][i]: channel c at telemetry row i in channel units; NaN where the model
+  // has none (the body is absent, or the run ended before that sample)
+  std::vector<std::vector<double>> value;
+  // predicted record time of each event marker; nullopt when the run has no such event
+  std::vector<std::optional<double>> event_t_s;
+};
+
+class RecordPredictor {
+ public:
+  // Throws std::invalid_argument when a channel cannot be modelled.
+  RecordPredictor(const TestRecord& record, const Model& model);
+  // time_offset_s: the record clock's lag (a per-test nuisance parameter).
+  // Throws SimulationError when the simulation fails.
+  Prediction predict(const ParameterSet& p, double time_offset_s, const SimOptions& base = {}) const;
+  const TestRecord& record() const { return *record_; }
+  const Model& model() const { return *model_; }
+
+ private:
+  const TestRecord* record_;
+  const Model* model_;
+  std::vector<SensorModel> sensors_;
+};
+
+// The regular time base of a channel spec without telemetry: the union of every
+// channel's sampling grid (record time), and which channels sample at each row.
+// Throws std::invalid_argument when a channel has no sampling.
+void build_time_base(TestRecord& spec);
+
+}  // namespace icarus::fit

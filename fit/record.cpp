@@ -1,0 +1,370 @@
+#include "fit/record.hpp"
+
+// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 flags when inlined.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
+#pragma GCC diagnostic pop
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <limits>
+#include <set>
+
+#include "sim/dynamics.hpp"
+
+namespace icarus::fit {
+
+namespace fs = std::filesystem;
+using config::ErrorList;
+using config::MapReader;
+
+const char* to_string(RecordKind k) {
+  switch (k) {
+    case RecordKind::sled: return "sled";
+    case RecordKind::flight: return "flight";
+    case RecordKind::drop: return "drop";
+    case RecordKind::stand: return "stand";
+  }
+  return "?";
+}
+
+int TestRecord::channel_index(const std::string& name) const {
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    if (channels[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+int parse_axis(Quantity q, const std::string& s) {
+  static const char* vec[] = {"x", "y", "z"};
+  static const char* ang[] = {"psi", "theta", "phi"};
+  const char** names = q == Quantity::attitude ? ang : vec;
+  for (int i = 0; i < 3; ++i)
+    if (s == names[i]) return i;
+  return -1;
+}
+
+ChannelSpec read_channel(const std::string& name, MapReader r) {
+  ChannelSpec c;
+  c.name = name;
+  const std::string qs = r.string("quantity");
+  const auto q = parse_quantity(qs);
+  if (!q) {
+    if (!qs.empty()) r.error("quantity", fmt::format("unknown quantity '{}' (one of: {})", qs, quantity_names()));
+    r.finish();
+    return c;
+  }
+  c.sensor.quantity = *q;
+  if (*q == Quantity::line_tension) {
+    c.sensor.body = r.string("line");
+    if (!c.sensor.body.empty() && !is_line(c.sensor.body))
+      r.error("line", fmt::format("unknown line '{}' (one of: {})", c.sensor.body, line_names()));
+  } else {
+    c.sensor.body = r.string("body");
+    const std::string& b = c.sensor.body;
+    const bool rotational = *q == Quantity::angular_rate || *q == Quantity::angular_acceleration ||
+                            *q == Quantity::attitude;
+    if (!b.empty() && !is_rigid_body(b) && !is_particle(b))
+      r.error("body", fmt::format("unknown body '{}' (one of: {})", b, body_names()));
+    else if (!b.empty() && is_particle(b) && (rotational || *q == Quantity::specific_force))
+      r.error("body", fmt::format("'{}' is a point mass: it has no {} in the model", b, to_string(*q)));
+    const std::string ax = r.string("axis");
+    c.sensor.axis = parse_axis(*q, ax);
+    if (!ax.empty() && c.sensor.axis < 0)
+      r.error("axis", *q == Quantity::attitude ? "expected psi, theta or phi" : "expected x, y or z");
+    if (r.has("location_ft")) {
+      c.sensor.location_ft = r.vec3("location_ft");
+      if (rotational) r.error("location_ft", "a rotational quantity is the same at every point of a body");
+      else if (is_particle(b) && c.sensor.location_ft.squaredNorm() > 0.0)
+        r.error("location_ft", fmt::format("'{}' is a point mass: the sensor is at its centre", b));
+    }
+    if (*q == Quantity::position || *q == Quantity::velocity) {
+      const std::string frame = r.string_or("frame", "earth");
+      if (frame == "carrier") c.sensor.relative_to_carrier = true;
+      else if (frame != "earth") r.error("frame", "expected earth or carrier");
+      if (frame == "carrier" && *q == Quantity::velocity)
+        r.error("frame", "velocity relative to the carrier is not modelled; use frame: earth");
+    }
+  }
+  c.unit = r.string("unit");
+  if (const auto u = find_unit(*q, c.unit)) c.to_model = u->to_model;
+  else if (!c.unit.empty())
+    r.error("unit", fmt::format("unknown unit '{}' for {} (one of: {})", c.unit, qs, unit_names(*q)));
+  c.sigma = r.number("sigma", config::positive());
+  if (auto n = r.optional_map("noise")) {
+    c.noise.bias = n->number_or("bias", 0.0);
+    c.noise.dropout_fraction = n->number_or("dropout_fraction", 0.0, config::Range{0.0, 1.0, false, true});
+    c.noise.spike_fraction = n->number_or("spike_fraction", 0.0, config::Range{0.0, 1.0, false, true});
+    c.noise.spike_sigma = n->number_or("spike_sigma", 10.0, config::positive());
+    n->finish();
+  }
+  if (auto s = r.optional_map("sampling")) {
+    c.sampling.rate_hz = s->number("rate_hz", config::positive());
+    c.sampling.t_start_s = s->number("t_start_s");
+    c.sampling.t_end_s = s->number("t_end_s");
+    if (c.sampling.t_end_s <= c.sampling.t_start_s) s->error("t_end_s", "must be after t_start_s");
+    s->finish();
+  }
+  r.finish();
+  return c;
+}
+
+// Splits a csv line at commas; each field with its 1-based character column.
+struct Field {
+  std::string_view text;
+  int column;
+};
+std::vector<Field> split(const char* line) {
+  std::vector<Field> out;
+  const std::string_view s(line);
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = s.find(',', start);
+    std::string_view f = s.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    int col = static_cast<int>(start) + 1;
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) { f.remove_prefix(1); ++col; }
+    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r')) f.remove_suffix(1);
+    out.push_back({f, col});
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+// A whole field as a number; "nan" and "inf" parse (and are rejected by the caller).
+bool parse_double(std::string_view f, double& v) {
+  if (!f.empty() && f.front() == '+') f.remove_prefix(1);
+  const auto res = std::from_chars(f.data(), f.data() + f.size(), v);
+  return res.ec == std::errc() && res.ptr == f.data() + f.size();
+}
+
+// "name[unit]" -> name, unit; false when the brackets are missing.
+bool split_header(std::string_view h, std::string& name, std::string& unit) {
+  const auto open = h.find('[');
+  if (open == std::string_view::npos || h.empty() || h.back() != ']' || open == 0) return false;
+  name = std::string(h.substr(0, open));
+  unit = std::string(h.substr(open + 1, h.size() - open - 2));
+  return true;
+}
+
+}  // namespace
+
+TestRecord load_record_spec(const std::string& yaml_path) {
+  ErrorList errors;
+  TestRecord rec;
+  rec.yaml_path = yaml_path;
+  rec.dir = fs::path(yaml_path).parent_path().string();
+  const auto root = config::load_yaml_file(yaml_path, errors);
+  if (!root) throw config::ConfigException(errors);
+  MapReader r(*root, "", yaml_path, errors);
+  const std::string schema = r.string("schema");
+  if (!schema.empty() && schema != "icarus-record/1")
+    r.error("schema", fmt::format("expected 'icarus-record/1', found '{}'", schema));
+  rec.id = r.string("id");
+  const std::string kind = r.string("kind");
+  if (kind == "sled") rec.kind = RecordKind::sled;
+  else if (kind == "flight") rec.kind = RecordKind::flight;
+  else if (kind == "drop") rec.kind = RecordKind::drop;
+  else if (kind == "stand") rec.kind = RecordKind::stand;
+  else if (!kind.empty()) r.error("kind", fmt::format("unknown kind '{}' (one of: sled, flight, drop, stand)", kind));
+  const std::string case_rel = r.string("case");
+  if (!case_rel.empty()) {
+    const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(rec.dir) / case_rel;
+    rec.case_path = p.lexically_normal().string();
+    if (!fs::is_regular_file(rec.case_path))
+      r.error("case", fmt::format("no case file '{}' (resolved against the record folder)", rec.case_path));
+  }
+  rec.description = r.string_or("description", "");
+  rec.time_zero_s = r.number_or("time_zero_s", 0.0);
+  if (const auto ch = r.optional_node("channels")) {
+    if (!ch->IsMap() || ch->size() == 0) {
+      r.error_at(*ch, "channels", "expected a mapping of channel name to its description");
+    } else {
+      for (const auto& kv : *ch) {
+        const std::string name = kv.first.as<std::string>();
+        if (name.empty() || name.find_first_of(",[]\" ") != std::string::npos)
+          errors.add(yaml_path, kv.first.Mark(), "channels." + name,
+                     "a channel name may not be empty or hold commas, brackets, quotes or spaces");
+        rec.channels.push_back(read_channel(name, MapReader(kv.second, "channels." + name, yaml_path, errors)));
+      }
+    }
+  } else {
+    r.error("channels", "missing required key 'channels'");
+  }
+  if (const auto ev = r.optional_node("events")) {
+    if (!ev->IsMap()) {
+      r.error_at(*ev, "events", "expected a mapping of event name to {t_s, sigma_s}");
+    } else {
+      const auto& known = known_event_names();
+      for (const auto& kv : *ev) {
+        EventMarker e;
+        e.name = kv.first.as<std::string>();
+        MapReader er(kv.second, "events." + e.name, yaml_path, errors);
+        if (std::find(known.begin(), known.end(), e.name) == known.end())
+          errors.add(yaml_path, kv.first.Mark(), "events." + e.name,
+                     fmt::format("the model has no event '{}' (see docs/configuration.md for the list)", e.name));
+        // a channel spec for `icarus synth` may leave t_s out; load_record requires it
+        e.t_s = er.has("t_s") ? er.number("t_s") : std::numeric_limits<double>::quiet_NaN();
+        e.sigma_s = er.number("sigma_s", config::positive());
+        er.finish();
+        rec.events.push_back(e);
+      }
+    }
+  }
+  r.optional_node("synth");  // provenance written by `icarus synth`; free form
+  r.finish();
+  if (!errors.empty()) throw config::ConfigException(errors);
+  return rec;
+}
+
+void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& errors) {
+  rec.csv_path = csv_path;
+  auto err = [&](int line, int col, const std::string& key, const std::string& msg) {
+    config::ConfigError e;
+    e.file = csv_path;
+    e.line = line;
+    e.column = col;
+    e.key_path = key;
+    e.message = msg;
+    errors.add(e);
+  };
+  constexpr std::size_t max_errors = 25;
+  std::unique_ptr<io::LineReader> in;
+  try {
+    in = std::make_unique<io::LineReader>(csv_path);
+  } catch (const std::exception&) {
+    config::ConfigError e;
+    e.file = csv_path;
+    e.key_path = "(file)";
+    e.message = "cannot open file";
+    errors.add(e);
+    return;
+  }
+  char* line = nullptr;
+  try {
+    line = in->next_line();
+  } catch (const std::exception& ex) {
+    err(1, 1, "(file)", ex.what());
+    return;
+  }
+  if (!line) {
+    err(1, 1, "(header)", "the file is empty: expected a header t[s],channel[unit],...");
+    return;
+  }
+  // header: t[s] then channel[unit]; each against record.yaml
+  const auto head = split(line);
+  std::vector<ChannelSpec> ordered;
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < head.size(); ++i) {
+    std::string name, unit;
+    if (!split_header(head[i].text, name, unit)) {
+      err(1, head[i].column, "(header)", fmt::format("'{}' is not of the form name[unit]", head[i].text));
+      continue;
+    }
+    if (i == 0) {
+      if (name != "t" || unit != "s") err(1, head[i].column, "(header)", "the first column must be t[s]");
+      continue;
+    }
+    if (!seen.insert(name).second) {
+      err(1, head[i].column, name, "this channel appears twice in the header");
+      continue;
+    }
+    const int c = rec.channel_index(name);
+    if (c < 0) {
+      err(1, head[i].column, name, "channel is in telemetry.csv but not in record.yaml");
+      ordered.push_back(ChannelSpec{});
+      continue;
+    }
+    ChannelSpec spec = rec.channels[static_cast<std::size_t>(c)];
+    if (!find_unit(spec.sensor.quantity, unit))
+      err(1, head[i].column, name,
+          fmt::format("unknown unit '{}' for {} (one of: {})", unit, to_string(spec.sensor.quantity),
+                      unit_names(spec.sensor.quantity)));
+    else if (unit != spec.unit)
+      err(1, head[i].column, name, fmt::format("unit '{}' differs from record.yaml's '{}'", unit, spec.unit));
+    ordered.push_back(spec);
+  }
+  for (const auto& c : rec.channels)
+    if (!seen.count(c.name))
+      err(1, 1, c.name, fmt::format("channel is in record.yaml ({}) but not in telemetry.csv", rec.yaml_path));
+  if (!errors.empty()) return;
+  rec.channels = ordered;
+  const std::size_t ncols = head.size();
+  rec.values.assign(rec.channels.size(), {});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  try {
+    while ((line = in->next_line()) != nullptr) {
+      const int ln = static_cast<int>(in->get_file_line());
+      if (errors.size() >= max_errors) {
+        err(ln, 1, "(file)", "too many errors; reading stopped here");
+        return;
+      }
+      if (line[0] == '\0') continue;  // a blank line (e.g. at the end)
+      const auto f = split(line);
+      if (f.size() != ncols) {
+        err(ln, f.back().column, "(row)",
+            fmt::format("{} fields, the header has {} ({} row)", f.size(), ncols, f.size() < ncols ? "short" : "long"));
+        continue;
+      }
+      double t = 0.0;
+      if (f[0].text.empty() || !parse_double(f[0].text, t) || !std::isfinite(t)) {
+        err(ln, f[0].column, "t", fmt::format("'{}' is not a finite time", f[0].text));
+        continue;
+      }
+      if (!rec.t_s.empty() && t <= rec.t_s.back()) {
+        err(ln, f[0].column, "t",
+            t == rec.t_s.back() ? fmt::format("duplicate time {} s", t)
+                                : fmt::format("time {} s is before the previous row's {} s", t, rec.t_s.back()));
+        continue;
+      }
+      rec.t_s.push_back(t);
+      for (std::size_t c = 1; c < ncols; ++c) {
+        double v = nan;
+        if (!f[c].text.empty()) {
+          if (!parse_double(f[c].text, v) || !std::isfinite(v)) {
+            err(ln, f[c].column, rec.channels[c - 1].name,
+                fmt::format("'{}' is not a finite number (leave the cell empty for a missing sample)", f[c].text));
+            v = nan;
+          }
+        }
+        rec.values[c - 1].push_back(v);
+      }
+    }
+  } catch (const std::exception& ex) {
+    err(static_cast<int>(in->get_file_line()), 1, "(file)", ex.what());
+  }
+  if (errors.empty() && rec.t_s.empty()) err(2, 1, "(file)", "no data rows after the header");
+}
+
+TestRecord load_record(const std::string& dir) {
+  const fs::path d(dir);
+  if (!fs::is_directory(d)) {
+    ErrorList errors;
+    config::ConfigError e;
+    e.file = dir;
+    e.key_path = "(record)";
+    e.message = "not a folder (a record is a folder with record.yaml and telemetry.csv)";
+    errors.add(e);
+    throw config::ConfigException(errors);
+  }
+  TestRecord rec = load_record_spec((d / "record.yaml").string());
+  rec.dir = dir;
+  ErrorList errors;
+  for (const auto& e : rec.events)
+    if (std::isnan(e.t_s)) {
+      config::ConfigError ce;
+      ce.file = rec.yaml_path;
+      ce.key_path = "events." + e.name + ".t_s";
+      ce.message = "missing required key 't_s' (only a channel spec for synth may leave it out)";
+      errors.add(ce);
+    }
+  read_telemetry((d / "telemetry.csv").string(), rec, errors);
+  if (!errors.empty()) throw config::ConfigException(errors);
+  return rec;
+}
+
+}  // namespace icarus::fit

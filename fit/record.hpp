@@ -1,0 +1,72 @@
+#pragma once
+// A test record: a folder with record.yaml (what each channel measures, its unit and
+// noise, the event markers) and telemetry.csv (t[s] then channel[unit] columns; an
+// empty cell is a missing sample). Loading checks both files against each other and
+// reports every problem as file:line:column: key: message (exit status 2).
+#include <string>
+#include <vector>
+
+#include "fit/measurement.hpp"
+#include "sim/config/yaml_reader.hpp"
+
+namespace icarus::fit {
+
+enum class RecordKind { sled, flight, drop, stand };
+const char* to_string(RecordKind k);
+
+// How `icarus synth` corrupts a channel (all optional; sigma is always applied).
+struct SynthNoise {
+  double bias = 0.0;             // constant offset, channel units
+  double dropout_fraction = 0.0; // share of samples left empty
+  double spike_fraction = 0.0;   // share of samples with a spike
+  double spike_sigma = 10.0;     // spike size in multiples of sigma
+};
+
+// A regular time base for a channel spec without telemetry (synth from a spec file).
+struct Sampling {
+  double rate_hz = 0.0;          // 0: none given
+  double t_start_s = 0.0, t_end_s = 0.0;  // record time
+};
+
+struct ChannelSpec {
+  std::string name;    // the telemetry column, without its [unit]
+  std::string unit;    // as written in record.yaml and the csv header
+  SensorSpec sensor;
+  double to_model = 1.0;  // value_in_model_units = value * to_model
+  double sigma = 0.0;     // noise standard deviation, channel units (> 0)
+  SynthNoise noise;
+  Sampling sampling;
+};
+
+struct EventMarker {
+  std::string name;    // a model event name (known_event_names())
+  double t_s = 0.0;    // record time
+  double sigma_s = 0.0;
+};
+
+struct TestRecord {
+  std::string dir;          // the folder (or the spec file for a channel spec)
+  std::string yaml_path, csv_path;
+  std::string id;
+  RecordKind kind = RecordKind::sled;
+  std::string case_path;    // resolved against the record.yaml folder
+  std::string description;
+  double time_zero_s = 0.0; // record time of handle pull (or release): t_sim = t - time_zero_s
+  std::vector<ChannelSpec> channels;  // in telemetry column order
+  std::vector<EventMarker> events;
+  std::vector<double> t_s;  // record time of each telemetry row
+  // values[c][i]: channel c at row i, channel units; NaN marks a missing sample
+  std::vector<std::vector<double>> values;
+  bool has_telemetry() const { return !t_s.empty(); }
+  int channel_index(const std::string& name) const;  // -1 when absent
+};
+
+// record.yaml alone (its channels, events, sampling): the spec part of a record.
+// Throws config::ConfigException with every problem found.
+TestRecord load_record_spec(const std::string& yaml_path);
+// A whole record folder: DIR/record.yaml and DIR/telemetry.csv, checked together.
+TestRecord load_record(const std::string& dir);
+// Reads telemetry.csv into rec (which holds the spec); problems go to errors.
+void read_telemetry(const std::string& csv_path, TestRecord& rec, config::ErrorList& errors);
+
+}  // namespace icarus::fit

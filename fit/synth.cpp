@@ -1,0 +1,188 @@
+#include "fit/synth.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <random>
+#include <unistd.h>
+
+#include "fit/prediction.hpp"
+
+namespace icarus::fit {
+
+namespace fs = std::filesystem;
+
+namespace {
+// FNV-1a: a stable per-channel stream, independent of the channel order.
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) { h ^= c; h *= 1099511628211ull; }
+  return h;
+}
+std::mt19937_64 stream(std::uint64_t seed, const std::string& name) {
+  std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                    static_cast<std::uint32_t>(fnv1a(name)), static_cast<std::uint32_t>(fnv1a(name) >> 32)};
+  return std::mt19937_64(seq);
+}
+}  // namespace
+
+TestRecord synthesize(const TestRecord& tmpl, const Model& model, const ParameterSet& p, const SynthRequest& req) {
+  TestRecord rec = tmpl;
+  if (!rec.has_telemetry()) build_time_base(rec);
+  const RecordPredictor predictor(rec, model);
+  const Prediction pred = predictor.predict(p, req.time_offset_s);
+  for (std::size_t c = 0; c < rec.channels.size(); ++c) {
+    const ChannelSpec& ch = rec.channels[c];
+    std::mt19937_64 rng = stream(req.seed, "channel:" + ch.name);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+      // draw the same numbers for every cell, sampled or not, so that one cell's
+      // fate does not shift the noise of the others
+      const double n = normal(rng), u_drop = uniform(rng), u_spike = uniform(rng), u_sign = uniform(rng);
+      double& cell = rec.values[c][i];
+      if (std::isnan(cell)) continue;  // not sampled at this row
+      double v = pred.value[c][i];
+      if (req.noise && !std::isnan(v)) {
+        if (u_drop < ch.noise.dropout_fraction) v = std::numeric_limits<double>::quiet_NaN();
+        else {
+          v += ch.noise.bias + ch.sigma * n;
+          if (u_spike < ch.noise.spike_fraction) v += (u_sign < 0.5 ? -1.0 : 1.0) * ch.noise.spike_sigma * ch.sigma;
+        }
+      }
+      cell = v;
+    }
+  }
+  std::mt19937_64 erng = stream(req.seed, "events");
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<EventMarker> events;
+  for (std::size_t k = 0; k < rec.events.size(); ++k) {
+    const double n = normal(erng);
+    if (!pred.event_t_s[k]) continue;  // the run has no such event: no marker
+    EventMarker e = rec.events[k];
+    e.t_s = *pred.event_t_s[k] + (req.noise ? e.sigma_s * n : 0.0);
+    events.push_back(e);
+  }
+  rec.events = events;
+  return rec;
+}
+
+namespace {
+std::string num(double v) { return fmt::format("{:.12g}", v); }
+
+std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
+                        const std::vector<std::pair<std::string, std::string>>& provenance) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "schema" << YAML::Value << "icarus-record/1";
+  y << YAML::Key << "id" << YAML::Value << rec.id;
+  y << YAML::Key << "kind" << YAML::Value << to_string(rec.kind);
+  y << YAML::Key << "case" << YAML::Value << case_rel;
+  if (!rec.description.empty()) y << YAML::Key << "description" << YAML::Value << rec.description;
+  y << YAML::Key << "time_zero_s" << YAML::Value << num(rec.time_zero_s);
+  y << YAML::Key << "channels" << YAML::Value << YAML::BeginMap;
+  static const char* vec[] = {"x", "y", "z"};
+  static const char* ang[] = {"psi", "theta", "phi"};
+  for (const auto& c : rec.channels) {
+    const SensorSpec& s = c.sensor;
+    y << YAML::Key << c.name << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "quantity" << YAML::Value << to_string(s.quantity);
+    if (s.quantity == Quantity::line_tension) {
+      y << YAML::Key << "line" << YAML::Value << s.body;
+    } else {
+      y << YAML::Key << "body" << YAML::Value << s.body;
+      y << YAML::Key << "axis" << YAML::Value << (s.quantity == Quantity::attitude ? ang : vec)[s.axis];
+      if (s.location_ft.squaredNorm() > 0.0)
+        y << YAML::Key << "location_ft" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(s.location_ft.x())
+          << num(s.location_ft.y()) << num(s.location_ft.z()) << YAML::EndSeq;
+      if (s.quantity == Quantity::position || s.quantity == Quantity::velocity)
+        y << YAML::Key << "frame" << YAML::Value << (s.relative_to_carrier ? "carrier" : "earth");
+    }
+    y << YAML::Key << "unit" << YAML::Value << c.unit;
+    y << YAML::Key << "sigma" << YAML::Value << num(c.sigma);
+    const SynthNoise& n = c.noise;
+    if (n.bias != 0.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0) {
+      y << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      y << YAML::Key << "bias" << YAML::Value << num(n.bias);
+      y << YAML::Key << "dropout_fraction" << YAML::Value << num(n.dropout_fraction);
+      y << YAML::Key << "spike_fraction" << YAML::Value << num(n.spike_fraction);
+      y << YAML::Key << "spike_sigma" << YAML::Value << num(n.spike_sigma);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
+  if (!rec.events.empty()) {
+    y << YAML::Key << "events" << YAML::Value << YAML::BeginMap;
+    for (const auto& e : rec.events) {
+      y << YAML::Key << e.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+      y << YAML::Key << "t_s" << YAML::Value << num(e.t_s);
+      y << YAML::Key << "sigma_s" << YAML::Value << num(e.sigma_s);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+  if (!provenance.empty()) {
+    y << YAML::Key << "synth" << YAML::Value << YAML::BeginMap;
+    for (const auto& [k, v] : provenance) y << YAML::Key << k << YAML::Value << v;
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+std::string telemetry_csv(const TestRecord& rec) {
+  std::string s = "t[s]";
+  for (const auto& c : rec.channels) s += fmt::format(",{}[{}]", c.name, c.unit);
+  s += "\n";
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+    s += fmt::format("{:.9f}", rec.t_s[i]);
+    for (std::size_t c = 0; c < rec.channels.size(); ++c) {
+      const double v = rec.values[c][i];
+      s += ',';
+      if (!std::isnan(v)) s += num(v);
+    }
+    s += '\n';
+  }
+  return s;
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+}
+}  // namespace
+
+void write_record(const TestRecord& rec, const std::string& dir,
+                  const std::vector<std::pair<std::string, std::string>>& provenance) {
+  const fs::path target = fs::absolute(dir).lexically_normal();
+  const fs::path parent = target.parent_path();
+  fs::create_directories(parent);
+  const fs::path tmp = parent / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
+  fs::remove_all(tmp);
+  fs::create_directory(tmp);
+  try {
+    const std::string case_rel =
+        rec.case_path.empty() ? "" : fs::relative(fs::absolute(rec.case_path), target).generic_string();
+    write_text(tmp / "record.yaml", record_yaml(rec, case_rel, provenance));
+    write_text(tmp / "telemetry.csv", telemetry_csv(rec));
+    if (fs::exists(target)) {
+      const fs::path old = parent / fmt::format(".{}.old-{}", target.filename().string(), ::getpid());
+      fs::rename(target, old);
+      fs::rename(tmp, target);
+      fs::remove_all(old);
+    } else {
+      fs::rename(tmp, target);
+    }
+  } catch (...) {
+    fs::remove_all(tmp);
+    throw;
+  }
+}
+
+}  // namespace icarus::fit

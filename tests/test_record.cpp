@@ -1,0 +1,199 @@
+// Test records: record.yaml + telemetry.csv, and every rule a bad record breaks (each
+// message names the file, the line and column, and the key or channel).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "fit/prediction.hpp"
+#include "fit/record.hpp"
+#include "fit/synth.hpp"
+#include "sim/config/loader.hpp"
+
+using namespace icarus;
+namespace fs = std::filesystem;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+
+const char* good_yaml = R"(schema: icarus-record/1
+id: t1
+kind: sled
+case: CASE
+time_zero_s: 0.0
+channels:
+  acc_z: {quantity: specific_force, body: seat, axis: z, unit: g, sigma: 0.1}
+  q: {quantity: angular_rate, body: seat, axis: y, unit: rad/s, sigma: 0.02}
+events:
+  catapult_separation: {t_s: 0.14, sigma_s: 0.001}
+)";
+const char* good_csv = "t[s],acc_z[g],q[rad/s]\n0.0,-1.0,0.0\n0.001,-1.1,\n0.002,-1.2,0.01\n";
+
+struct TempRecord {
+  fs::path dir;
+  explicit TempRecord(const std::string& yaml = good_yaml, const std::string& csv = good_csv) {
+    dir = fs::temp_directory_path() / fs::path("icarus_rec_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                               "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::string y = yaml;
+    const auto pos = y.find("CASE");
+    if (pos != std::string::npos) y.replace(pos, 4, src("configs/cases/sled-300kt.yaml"));
+    std::ofstream(dir / "record.yaml") << y;
+    std::ofstream(dir / "telemetry.csv") << csv;
+  }
+  ~TempRecord() { fs::remove_all(dir); }
+};
+
+// The message of the first error a bad record gives (empty when it loads).
+std::string first_error(const std::string& yaml, const std::string& csv) {
+  TempRecord r(yaml, csv);
+  try {
+    fit::load_record(r.dir.string());
+  } catch (const config::ConfigException& e) {
+    return e.errors().errors().front().format();
+  }
+  return "";
+}
+std::string with_csv(const std::string& csv) { return first_error(good_yaml, csv); }
+}  // namespace
+
+TEST(Record, GoodRecordLoadsWithUnitsConvertedAndGapsKept) {
+  TempRecord r;
+  const fit::TestRecord rec = fit::load_record(r.dir.string());
+  ASSERT_EQ(rec.channels.size(), 2u);
+  EXPECT_EQ(rec.channels[1].name, "q");
+  EXPECT_NEAR(rec.channels[1].to_model, 57.29577951308232, 1e-12);  // rad/s to deg/s
+  ASSERT_EQ(rec.t_s.size(), 3u);
+  EXPECT_TRUE(std::isnan(rec.values[1][1]));  // the empty cell is a missing sample
+  EXPECT_EQ(rec.values[0][2], -1.2);
+  ASSERT_EQ(rec.events.size(), 1u);
+  EXPECT_EQ(rec.events[0].sigma_s, 0.001);
+}
+
+TEST(Record, UnknownUnitInTheHeader) {
+  const std::string e = with_csv("t[s],acc_z[furlong],q[rad/s]\n0,1,2\n");
+  EXPECT_NE(e.find("telemetry.csv:1:6: acc_z: unknown unit 'furlong'"), std::string::npos) << e;
+}
+TEST(Record, UnknownUnitInRecordYaml) {
+  std::string y = good_yaml;
+  y.replace(y.find("unit: g"), 7, "unit: gee");
+  const std::string e = first_error(y, good_csv);
+  EXPECT_NE(e.find("record.yaml:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("channels.acc_z.unit: unknown unit 'gee' for specific_force"), std::string::npos) << e;
+}
+TEST(Record, DuplicateTime) {
+  const std::string e = with_csv("t[s],acc_z[g],q[rad/s]\n0.0,1,2\n0.001,1,2\n0.001,1,2\n");
+  EXPECT_NE(e.find("telemetry.csv:4:1: t: duplicate time 0.001 s"), std::string::npos) << e;
+}
+TEST(Record, NonMonotonicTime) {
+  const std::string e = with_csv("t[s],acc_z[g],q[rad/s]\n0.0,1,2\n0.002,1,2\n0.001,1,2\n");
+  EXPECT_NE(e.find("telemetry.csv:4:1: t: time 0.001 s is before the previous row's 0.002 s"), std::string::npos) << e;
+}
+TEST(Record, NanAndInfAreRejected) {
+  EXPECT_NE(with_csv("t[s],acc_z[g],q[rad/s]\n0.0,nan,2\n").find("telemetry.csv:2:5: acc_z: 'nan' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(with_csv("t[s],acc_z[g],q[rad/s]\n0.0,1,-inf\n").find("telemetry.csv:2:7: q: '-inf' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(with_csv("t[s],acc_z[g],q[rad/s]\ninf,1,2\n").find("telemetry.csv:2:1: t: 'inf' is not a finite time"),
+            std::string::npos);
+}
+TEST(Record, ShortAndLongRows) {
+  const std::string s = with_csv("t[s],acc_z[g],q[rad/s]\n0.0,1\n");
+  EXPECT_NE(s.find("telemetry.csv:2:5: (row): 2 fields, the header has 3 (short row)"), std::string::npos) << s;
+  const std::string l = with_csv("t[s],acc_z[g],q[rad/s]\n0.0,1,2,3\n");
+  EXPECT_NE(l.find("telemetry.csv:2:9: (row): 4 fields, the header has 3 (long row)"), std::string::npos) << l;
+}
+TEST(Record, ChannelInCsvButNotInYaml) {
+  const std::string e = with_csv("t[s],acc_z[g],q[rad/s],extra[g]\n0,1,2,3\n");
+  EXPECT_NE(e.find("telemetry.csv:1:24: extra: channel is in telemetry.csv but not in record.yaml"), std::string::npos) << e;
+}
+TEST(Record, ChannelInYamlButNotInCsv) {
+  const std::string e = with_csv("t[s],acc_z[g]\n0,1\n");
+  EXPECT_NE(e.find("telemetry.csv:1:1: q: channel is in record.yaml"), std::string::npos) << e;
+}
+TEST(Record, UnitDiffersBetweenYamlAndCsv) {
+  const std::string e = with_csv("t[s],acc_z[g],q[deg/s]\n0,1,2\n");
+  EXPECT_NE(e.find("q: unit 'deg/s' differs from record.yaml's 'rad/s'"), std::string::npos) << e;
+}
+TEST(Record, EventTheModelDoesNotHave) {
+  std::string y = good_yaml;
+  y.replace(y.find("catapult_separation"), 19, "canopy_bloom");
+  const std::string e = first_error(y, good_csv);
+  EXPECT_NE(e.find("record.yaml:10:3: events.canopy_bloom: the model has no event 'canopy_bloom'"), std::string::npos) << e;
+}
+TEST(Record, FirstColumnMustBeTime) {
+  const std::string e = with_csv("time[s],acc_z[g],q[rad/s]\n0,1,2\n");
+  EXPECT_NE(e.find("telemetry.csv:1:1: (header): the first column must be t[s]"), std::string::npos) << e;
+}
+TEST(Record, PointMassHasNoAttitudeAndBadAxisIsNamed) {
+  std::string y = good_yaml;
+  y.replace(y.find("body: seat, axis: y"), 19, "body: drogue, axis: w");
+  const std::string e = first_error(y, good_csv);
+  EXPECT_NE(e.find("channels.q.body: 'drogue' is a point mass"), std::string::npos) << e;
+}
+
+// A synthetic record read back through load_record: the values are the prediction
+// (noise-free), the markers are the model's event times, and two runs give the same bytes.
+TEST(Synth, NoiseFreeRecordRoundTripsAndIsDeterministic) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/sled.yaml"));
+  spec.case_path = src("configs/cases/sled-300kt.yaml");
+  fit::SynthRequest req;
+  req.noise = false;
+  req.time_offset_s = 0.003;
+  const fit::TestRecord a = fit::synthesize(spec, m, m.nominal(), req);
+  const fs::path dir = fs::temp_directory_path() / "icarus_synth_roundtrip";
+  fit::write_record(a, dir.string(), {{"seed", "1"}});
+  const fit::TestRecord b = fit::load_record(dir.string());
+  ASSERT_EQ(a.t_s.size(), b.t_s.size());
+  ASSERT_EQ(a.channels.size(), b.channels.size());
+  for (std::size_t c = 0; c < a.channels.size(); ++c)
+    for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+      if (std::isnan(a.values[c][i])) { EXPECT_TRUE(std::isnan(b.values[c][i])); continue; }
+      EXPECT_NEAR(b.values[c][i], a.values[c][i], 1e-11 * (1.0 + std::abs(a.values[c][i])));  // 12 digits
+    }
+  // the catapult_separation marker is the model's time shifted by time zero and the offset
+  const Trajectory t = simulate(m, m.nominal());
+  EXPECT_NEAR(b.events[0].t_s, *t.event_time("catapult_separation") + spec.time_zero_s + 0.003, 1e-9);
+  // same seed, same bytes
+  req.noise = true;
+  req.seed = 9;
+  const fit::TestRecord n1 = fit::synthesize(spec, m, m.nominal(), req);
+  const fit::TestRecord n2 = fit::synthesize(spec, m, m.nominal(), req);
+  for (std::size_t c = 0; c < n1.channels.size(); ++c)
+    EXPECT_EQ(std::memcmp(n1.values[c].data(), n2.values[c].data(), n1.values[c].size() * sizeof(double)), 0);
+  fs::remove_all(dir);
+}
+
+// The white noise has the channel's sigma and the bias its value (a 3-sigma check on
+// thousands of samples), and the dropout share is near what record.yaml asks.
+TEST(Synth, NoiseHasTheRequestedStatistics) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/sled.yaml"));
+  fit::SynthRequest clean;
+  clean.noise = false;
+  fit::SynthRequest noisy;
+  noisy.seed = 3;
+  const fit::TestRecord a = fit::synthesize(spec, m, m.nominal(), clean);
+  const fit::TestRecord b = fit::synthesize(spec, m, m.nominal(), noisy);
+  const int c = a.channel_index("seat_ax");
+  const auto& ch = a.channels[static_cast<std::size_t>(c)];
+  double sum = 0, sum2 = 0;
+  int n = 0, dropped = 0, sampled = 0;
+  for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+    const double x = a.values[c][i], y = b.values[c][i];
+    if (std::isnan(x)) continue;
+    ++sampled;
+    if (std::isnan(y)) { ++dropped; continue; }
+    sum += y - x;
+    sum2 += (y - x) * (y - x);
+    ++n;
+  }
+  ASSERT_GT(n, 1000);
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(mean, ch.noise.bias, 3.0 * ch.sigma / std::sqrt(n));
+  EXPECT_NEAR(sd, ch.sigma, 3.0 * ch.sigma / std::sqrt(2.0 * n));
+  const double p = ch.noise.dropout_fraction;
+  EXPECT_NEAR(static_cast<double>(dropped) / sampled, p, 4.0 * std::sqrt(p * (1 - p) / sampled));
+}
