@@ -1,10 +1,11 @@
 add_library(icarus_io
   output.cpp
+  fit_report.cpp
 )
 target_include_directories(icarus_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icarus_io PUBLIC icarus_sim icarus_fit nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(icarus_io PRIVATE
   ICARUS_VERSION="${PROJECT_VERSION}" ICARUS_GIT_REVISION="${ICARUS_GIT_REVISION}")
 
-add_executable(icarus main.cpp cmd_synth.cpp)
+add_executable(icarus main.cpp cmd_synth.cpp cmd_fit.cpp)
 target_link_libraries(icarus PRIVATE icarus_io CLI11::CLI11)

@@ -21,5 +21,7 @@ bool load_with_overrides(const std::string& path, const std::vector<std::string>
 // Each add_* registers a subcommand and returns the function that runs it once parsed.
 using Runner = std::function<int()>;
 Runner add_synth(CLI::App& app);
+Runner add_fit(CLI::App& app);
+Runner add_jaccheck(CLI::App& app);
 
 }  // namespace icarus::app

@@ -164,6 +164,8 @@ int main(int argc, char** argv) {
               "Exit status: 0 success, 2 bad input (configuration, --set, or a run the inputs make impossible).");
 
   const app::Runner synth = app::add_synth(app);
+  const app::Runner fit = app::add_fit(app);
+  const app::Runner jaccheck = app::add_jaccheck(app);
 
   try {
     app.parse(argc, argv);
@@ -174,5 +176,7 @@ int main(int argc, char** argv) {
   if (*params) return cmd_params(params_case, params_sets);
   if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet);
   if (app.got_subcommand("synth")) return synth();
+  if (app.got_subcommand("fit")) return fit();
+  if (app.got_subcommand("jaccheck")) return jaccheck();
   return exit_bad_input;
 }

@@ -5,6 +5,10 @@ add_library(icarus_fit
   record.cpp
   prediction.cpp
   synth.cpp
+  spec.cpp
+  problem.cpp
+  solve.cpp
+  uncertainty.cpp
 )
 target_include_directories(icarus_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icarus_fit PUBLIC icarus_sim yaml-cpp fmt::fmt Threads::Threads)
+target_link_libraries(icarus_fit PUBLIC icarus_sim yaml-cpp fmt::fmt Ceres::ceres NLopt::nlopt Threads::Threads)

@@ -18,22 +18,95 @@ RecordPredictor::RecordPredictor(const TestRecord& record, const Model& model) :
   }
 }
 
+namespace {
+// First-order low-pass y' = (u - y) / tau, exact for u linear between rows; a jump
+// (two rows at one time) leaves y continuous.
+struct LowPass {
+  double tau = 0.0, y = 0.0, u_prev = 0.0, t_prev = 0.0;
+  bool started = false;
+  double step(double t, double u) {
+    if (std::isnan(u)) {  // the body is absent: start afresh when it appears
+      started = false;
+      return u;
+    }
+    if (!started) {
+      started = true;
+      y = u;  // at rest on its input (the pre-trigger steady state)
+    } else if (t > t_prev) {
+      const double h = t - t_prev, a = std::exp(-h / tau), s = (u - u_prev) / h;
+      y = u - s * tau + (y - u_prev + s * tau) * a;
+    }
+    u_prev = u;
+    t_prev = t;
+    return y;
+  }
+};
+}  // namespace
+
 Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s, const SimOptions& base) const {
   const TestRecord& rec = *record_;
+  const std::size_t nrec = rec.t_s.size(), nch = rec.channels.size();
+  // record sample times in simulation time (before handle pull: the t = 0 state)
+  std::vector<double> t_rec(nrec);
+  for (std::size_t i = 0; i < nrec; ++i) t_rec[i] = std::max(0.0, rec.t_s[i] - rec.time_zero_s - time_offset_s);
+  // Filtered channels need the model between samples: a fine grid (tau / 4) over their
+  // span, merged with the record times, plus rows on both sides of every event.
+  double tau_min = 0.0, span_lo = 1e300, span_hi = -1e300;
+  for (std::size_t c = 0; c < nch; ++c) {
+    const ChannelSpec& ch = rec.channels[c];
+    if (!(ch.lowpass_hz > 0.0)) continue;
+    const double tau = 1.0 / (2.0 * 3.14159265358979323846 * ch.lowpass_hz);
+    tau_min = tau_min > 0.0 ? std::min(tau_min, tau) : tau;
+    for (std::size_t i = 0; i < nrec; ++i)
+      if (!std::isnan(rec.values[c][i])) {
+        span_lo = std::min(span_lo, t_rec[i]);
+        span_hi = std::max(span_hi, t_rec[i]);
+      }
+  }
+  std::vector<double> times;
+  std::vector<long> rec_row;  // the record row of each requested time, -1 for a fine-grid time
+  times.reserve(nrec);
+  const bool filtered = tau_min > 0.0 && span_hi >= span_lo;
+  if (filtered) {
+    // the filter starts at rest at t = 0; the grid runs from 0 to the last filtered sample
+    const double dt = tau_min / 4.0;
+    const long nf = static_cast<long>(std::ceil(span_hi / dt));
+    std::size_t i = 0;
+    for (long k = 0; k <= nf; ++k) {
+      const double tf = static_cast<double>(k) * dt;
+      while (i < nrec && t_rec[i] <= tf) { times.push_back(t_rec[i]); rec_row.push_back(static_cast<long>(i++)); }
+      times.push_back(tf);
+      rec_row.push_back(-1);
+    }
+    for (; i < nrec; ++i) { times.push_back(t_rec[i]); rec_row.push_back(static_cast<long>(i)); }
+  } else {
+    times = t_rec;
+    for (std::size_t i = 0; i < nrec; ++i) rec_row.push_back(static_cast<long>(i));
+  }
   SimOptions o = base;
   o.record = true;
-  o.sample_times.resize(rec.t_s.size());
-  for (std::size_t i = 0; i < rec.t_s.size(); ++i)
-    o.sample_times[i] = std::max(0.0, rec.t_s[i] - rec.time_zero_s - time_offset_s);
+  o.sample_times = std::move(times);
+  o.rows_at_events = filtered;
   Prediction out;
   out.trajectory = simulate(*model_, p, o);
   const Trajectory& t = out.trajectory;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  out.value.assign(rec.channels.size(), std::vector<double>(rec.t_s.size(), nan));
-  const std::size_t rows = t.rows();
-  for (std::size_t c = 0; c < rec.channels.size(); ++c) {
-    const double to_channel = 1.0 / rec.channels[c].to_model;
-    for (std::size_t i = 0; i < rows; ++i) out.value[c][i] = sensors_[c].value(t, i) * to_channel;
+  out.value.assign(nch, std::vector<double>(nrec, nan));
+  std::vector<LowPass> filters(nch);
+  for (std::size_t c = 0; c < nch; ++c)
+    if (rec.channels[c].lowpass_hz > 0.0) filters[c].tau = 1.0 / (2.0 * 3.14159265358979323846 * rec.channels[c].lowpass_hz);
+  std::size_t g = 0;  // index into the requested times
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const bool ev = filtered && t.event_row[r];
+    const double tr = t.at(r, 0);
+    const long rr = ev ? -1 : rec_row[g++];
+    for (std::size_t c = 0; c < nch; ++c) {
+      const bool f = filters[c].tau > 0.0;
+      if (!f && rr < 0) continue;
+      const double u = sensors_[c].value(t, r);
+      const double v = f ? filters[c].step(tr, u) : u;
+      if (rr >= 0) out.value[c][static_cast<std::size_t>(rr)] = v / rec.channels[c].to_model;
+    }
   }
   for (const auto& e : rec.events) {
     const auto ts = t.event_time(e.name);

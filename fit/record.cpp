@@ -95,6 +95,7 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
   else if (!c.unit.empty())
     r.error("unit", fmt::format("unknown unit '{}' for {} (one of: {})", c.unit, qs, unit_names(*q)));
   c.sigma = r.number("sigma", config::positive());
+  c.lowpass_hz = r.number_or("lowpass_hz", 0.0, config::non_negative());
   if (auto n = r.optional_map("noise")) {
     c.noise.bias = n->number_or("bias", 0.0);
     c.noise.dropout_fraction = n->number_or("dropout_fraction", 0.0, config::Range{0.0, 1.0, false, true});

@@ -34,6 +34,9 @@ struct ChannelSpec {
   SensorSpec sensor;
   double to_model = 1.0;  // value_in_model_units = value * to_model
   double sigma = 0.0;     // noise standard deviation, channel units (> 0)
+  // Anti-aliasing filter of the channel: first-order low-pass, -3 dB at this
+  // frequency (0: none). The model is filtered the same way (fit/prediction.cpp).
+  double lowpass_hz = 0.0;
   SynthNoise noise;
   Sampling sampling;
 };

@@ -103,6 +103,7 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
     }
     y << YAML::Key << "unit" << YAML::Value << c.unit;
     y << YAML::Key << "sigma" << YAML::Value << num(c.sigma);
+    if (c.lowpass_hz > 0.0) y << YAML::Key << "lowpass_hz" << YAML::Value << num(c.lowpass_hz);
     const SynthNoise& n = c.noise;
     if (n.bias != 0.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0) {
       y << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;

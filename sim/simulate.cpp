@@ -372,7 +372,8 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   std::vector<double> dri_t, dri_a;  // headward acceleration of the seat/man for the DRI
 
   Outputs diag;
-  auto sample = [&](double t, const double* ys) {
+  // One output row at t (the phase in force now); regular rows also feed the DRI.
+  auto fill = [&](double t, const double* ys) {
     ode.evaluate(t, ys, dy.data(), &diag);
     const Phase& ph = ode.phase;
     auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
@@ -382,17 +383,29 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       diag.sa_w = rates(ys, L.seat_alone);
       diag.sa_w_dot = rates(dy.data(), L.seat_alone);
     }
+  };
+  auto push_row = [&](double t, bool event_row) {
+    fill_row(t, diag, row);
+    // make_channels() and fill_row() must list the same channels in the same order
+    if (row.size() != ncol) throw std::logic_error("trajectory row does not match its channel list");
+    traj.data.insert(traj.data.end(), row.begin(), row.end());
+    if (opt.rows_at_events) traj.event_row.push_back(event_row ? 1 : 0);
+  };
+  auto sample = [&](double t, const double* ys) {
+    fill(t, ys);
     update_peaks(sm, t, diag, ode.phase);
     if (ode.phase.seat_active) {
       dri_t.push_back(t);
       dri_a.push_back(-diag.accel_g.z());
     }
-    if (opt.record) {
-      fill_row(t, diag, row);
-      // make_channels() and fill_row() must list the same channels in the same order
-      if (row.size() != ncol) throw std::logic_error("trajectory row does not match its channel list");
-      traj.data.insert(traj.data.end(), row.begin(), row.end());
-    }
+    if (opt.record) push_row(t, false);
+  };
+  // Rows on both sides of an event (SimOptions::rows_at_events): a jump in a channel
+  // is then in the rows exactly, for sensor filters that must see it.
+  auto event_row = [&](double t, const double* ys) {
+    if (!opt.rows_at_events || !opt.record) return;
+    fill(t, ys);
+    push_row(t, true);
   };
   double t_stop = t_end;  // may move earlier: end.event + end.delay_s
   auto log_event = [&](const std::string& name, double te) {
@@ -631,6 +644,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       if (!any) {  // left-side peak sample
         ode.evaluate(t, y.data(), dy.data(), &diag);
         update_peaks(sm, t, diag, ode.phase);
+        event_row(t, y.data());
       }
       any = true;
       const TimedEvent e = timed[next_timed++];
@@ -639,6 +653,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     if (any) {
       ode.evaluate(t, y.data(), dy.data(), &diag);
       update_peaks(sm, t, diag, ode.phase);
+      event_row(t, y.data());
     }
     return any;
   };
@@ -772,6 +787,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
       t = t_ev;
       ode.evaluate(t, y.data(), dy.data(), &diag);
       update_peaks(sm, t, diag, ode.phase);
+      event_row(t, y.data());
       // every guard that crosses at (numerically) the same instant fires together
       std::fill(gtmp.begin(), gtmp.end(), 0.0);
       ode.guards(t, y.data(), gtmp.data());
@@ -788,6 +804,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
         ode.evaluate(t, y.data(), dy.data(), &diag);
         update_peaks(sm, t, diag, ode.phase);
       }
+      event_row(t, y.data());
       restart();
       // A line guard that just crossed sits at ~0 on either side of its root: start it on
       // the side it crossed to, so the same crossing is not found again.

@@ -86,6 +86,7 @@ struct Trajectory {
   std::vector<Channel> channels;  // channels[0] is t[s]
   std::vector<double> data;       // row-major: rows() x channels.size()
   std::vector<EventRecord> events;
+  std::vector<char> event_row;  // with SimOptions::rows_at_events: 1 for an event-side row
   Summary summary;
   RunStats stats;
   std::vector<double> state_at_end;  // raw ODE state (layout: StateLayout) at t_end
@@ -106,6 +107,9 @@ struct SimOptions {
   // instead of the regular grid, e.g. a test record's sample times. Times after the
   // run ends (ground impact, end event) get no row.
   std::vector<double> sample_times;
+  // Also a row on each side of every event (Trajectory::event_row marks them), so a
+  // jump is in the rows exactly (sensor filters, fit/prediction.cpp).
+  bool rows_at_events = false;
 };
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});

@@ -14,7 +14,7 @@ synth() {  # case spec seed [extra args]
     --id "$case-synth" "${TRUTH[@]}" "$@" -o "testdata/records/$case"
 }
 synth sled-150kt sled 101
-synth sled-300kt sled 102 --time-offset 0.002
+synth sled-300kt sled 102 --time-offset 0.00213
 synth sled-450kt sled 103
 synth zero-zero stand 104
 synth flight-250kt-10000ft flight 105

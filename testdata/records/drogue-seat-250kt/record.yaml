@@ -12,6 +12,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: 0.05, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_ay:
     quantity: specific_force
@@ -20,6 +21,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: -0.03, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_az:
     quantity: specific_force
@@ -28,6 +30,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: 0.02, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_p:
     quantity: angular_rate
@@ -52,6 +55,7 @@ channels:
     line: drogue_bridle
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
   seat_track_x:
     quantity: position
     body: seat

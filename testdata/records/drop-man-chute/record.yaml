@@ -12,6 +12,7 @@ channels:
     location_ft: [0.3, 0.5, 0]
     unit: g
     sigma: 0.2
+    lowpass_hz: 100
   man_ay:
     quantity: specific_force
     body: man
@@ -19,6 +20,7 @@ channels:
     location_ft: [0.3, 0.5, 0]
     unit: g
     sigma: 0.2
+    lowpass_hz: 100
   man_az:
     quantity: specific_force
     body: man
@@ -26,6 +28,7 @@ channels:
     location_ft: [0.3, 0.5, 0]
     unit: g
     sigma: 0.2
+    lowpass_hz: 100
   man_q:
     quantity: angular_rate
     body: man
@@ -37,11 +40,13 @@ channels:
     line: riser_right
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
   riser_left_load:
     quantity: line_tension
     line: riser_left
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
   chute_track_x:
     quantity: position
     body: chute

@@ -12,6 +12,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: 0.05, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_ay:
     quantity: specific_force
@@ -20,6 +21,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: -0.03, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_az:
     quantity: specific_force
@@ -28,6 +30,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: 0.02, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_p:
     quantity: angular_rate
@@ -116,17 +119,20 @@ channels:
     line: drogue_bridle
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
   riser_right_load:
     quantity: line_tension
     line: riser_right
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
     noise: {bias: 0, dropout_fraction: 0, spike_fraction: 0.0005, spike_sigma: 8}
   riser_left_load:
     quantity: line_tension
     line: riser_left
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
     noise: {bias: 0, dropout_fraction: 0, spike_fraction: 0.0005, spike_sigma: 8}
   man_az:
     quantity: specific_force
@@ -135,6 +141,7 @@ channels:
     location_ft: [0.3, 0.5, 0]
     unit: g
     sigma: 0.2
+    lowpass_hz: 100
 events:
   catapult_separation: {t_s: 0.134258756545, sigma_s: 0.0005}
   rail_exit: {t_s: 0.135933176066, sigma_s: 0.002}

@@ -12,6 +12,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: 0.05, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_ay:
     quantity: specific_force
@@ -20,6 +21,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: -0.03, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_az:
     quantity: specific_force
@@ -28,6 +30,7 @@ channels:
     location_ft: [0.6, -0.9, 0]
     unit: g
     sigma: 0.1
+    lowpass_hz: 100
     noise: {bias: 0.02, dropout_fraction: 0.002, spike_fraction: 0, spike_sigma: 10}
   seat_p:
     quantity: angular_rate
@@ -74,17 +77,20 @@ channels:
     line: drogue_bridle
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
   riser_right_load:
     quantity: line_tension
     line: riser_right
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
     noise: {bias: 0, dropout_fraction: 0, spike_fraction: 0.0005, spike_sigma: 8}
   riser_left_load:
     quantity: line_tension
     line: riser_left
     unit: lbf
     sigma: 10
+    lowpass_hz: 100
     noise: {bias: 0, dropout_fraction: 0, spike_fraction: 0.0005, spike_sigma: 8}
   man_az:
     quantity: specific_force
@@ -93,19 +99,20 @@ channels:
     location_ft: [0.3, 0.5, 0]
     unit: g
     sigma: 0.2
+    lowpass_hz: 100
 events:
-  catapult_separation: {t_s: 0.23541443168, sigma_s: 0.0005}
-  rail_exit: {t_s: 0.239137444309, sigma_s: 0.002}
-  drogue_line_stretch: {t_s: 0.341724658964, sigma_s: 0.002}
-  seat_man_separation: {t_s: 1.48432638959, sigma_s: 0.005}
-  full_inflation: {t_s: 1.94645145158, sigma_s: 0.01}
+  catapult_separation: {t_s: 0.23554443168, sigma_s: 0.0005}
+  rail_exit: {t_s: 0.239267444309, sigma_s: 0.002}
+  drogue_line_stretch: {t_s: 0.341854658964, sigma_s: 0.002}
+  seat_man_separation: {t_s: 1.48445638959, sigma_s: 0.005}
+  full_inflation: {t_s: 1.94658145158, sigma_s: 0.01}
 synth:
   program: icarus 0.1.0
-  command: icarus synth configs/cases/sled-300kt.yaml --like testdata/specs/sled.yaml -o testdata/records/sled-300kt --seed 102 --set T_C_scale=1.03 --set T_R_scale=0.96 --set F_ADART=560 --set k_DC=46 --set k_RC=135 --set k_SRC=430 --set k_SDC=850 --set CF_S_scale=1.05 --time-offset 0.002 --id sled-300kt-synth
+  command: icarus synth configs/cases/sled-300kt.yaml --like testdata/specs/sled.yaml -o testdata/records/sled-300kt --seed 102 --set T_C_scale=1.03 --set T_R_scale=0.96 --set F_ADART=560 --set k_DC=46 --set k_RC=135 --set k_SRC=430 --set k_SDC=850 --set CF_S_scale=1.05 --time-offset 0.00213 --id sled-300kt-synth
   like: testdata/specs/sled.yaml
   seed: 102
   noise: white (sigma), bias, dropouts and spikes as each channel asks
-  time_offset_s: 0.002
+  time_offset_s: 0.00213
   set.F_ADART: 560
   set.T_C_scale: 1.03
   set.T_R_scale: 0.96

@@ -1,0 +1,272 @@
+// icarus fit and icarus jaccheck.
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <iostream>
+#include <yaml-cpp/yaml.h>
+
+#include "app/commands.hpp"
+#include "app/fit_report.hpp"
+#include "fit/solve.hpp"
+#include "fit/uncertainty.hpp"
+#include "sim/config/loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace icarus::app {
+
+namespace {
+
+struct FitArgs {
+  std::string spec, out;
+  std::vector<std::string> sets;
+  bool quiet = false, progress = false;
+  int threads = -1;
+  std::vector<std::string> words;
+};
+
+// Spec, records and models; prints every problem and returns false on bad input.
+bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair<fit::TestRecord, Model>>& tests,
+                     std::vector<std::string>& inputs) {
+  try {
+    spec = fit::load_fit_spec(a.spec);
+  } catch (const config::ConfigException& e) {
+    std::cerr << e.errors().format() << fmt::format("icarus: {} error(s) in {}\n", e.errors().size(), a.spec);
+    return false;
+  }
+  if (a.threads >= 0) spec.optimizer.threads = a.threads;
+  inputs.push_back(a.spec);
+  bool ok = true;
+  for (const auto& t : spec.tests) {
+    try {
+      fit::TestRecord rec = fit::load_record(t.record_dir);
+      Model m = config::load_case(rec.case_path);
+      for (const auto& s : a.sets) {
+        const std::string err = apply_override(m.system.nominal, s);
+        if (!err.empty()) {
+          std::cerr << "icarus: " << err << "\n";
+          return false;
+        }
+      }
+      inputs.push_back(rec.yaml_path);
+      inputs.push_back(rec.csv_path);
+      inputs.push_back(m.case_file);
+      inputs.push_back(m.system_file);
+      tests.push_back({std::move(rec), std::move(m)});
+    } catch (const config::ConfigException& e) {
+      std::cerr << e.errors().format() << fmt::format("icarus: {} error(s) in test record {}\n", e.errors().size(), t.record_dir);
+      ok = false;
+    }
+  }
+  // every per-channel setting must name a channel of some test
+  for (const auto& [name, s] : spec.channels) {
+    bool any = false;
+    for (const auto& [rec, m] : tests) any |= rec.channel_index(name) >= 0;
+    if (!any && ok) {
+      std::cerr << fmt::format("{}: channels.{}: no test record has this channel\n", a.spec, name);
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+bool show_progress(const FitArgs& a) { return !a.quiet && (a.progress || ::isatty(STDERR_FILENO)); }
+
+int run_fit_cmd(const FitArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  fit::FitSpec spec;
+  std::vector<std::pair<fit::TestRecord, Model>> tests;
+  std::vector<std::string> inputs;
+  if (!load_fit_inputs(a, spec, tests, inputs)) return exit_bad_input;
+  const fit::Progress progress = show_progress(a) ? fit::Progress([](const std::string& s) { std::cerr << s << "\n"; })
+                                                  : fit::Progress();
+  const int threads = fit::resolve_threads(spec.optimizer.threads);
+  fit::FitRun run;
+  try {
+    run = fit::run_fit(spec, tests, progress);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << fmt::format("icarus: {}: {}\n", a.spec, e.what());
+    return exit_bad_input;
+  }
+  const fit::FitProblem& p = *run.problem;
+  if (!run.result.usable) {
+    std::cerr << fmt::format("icarus: {}: the fit found no point where every test simulates ({})\n", a.spec,
+                             run.result.termination);
+    return exit_check_failed;
+  }
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
+  p.residuals(run.result.z.data(), r.data(), threads);
+  p.jacobian(run.result.z.data(), r.data(), J.data(), threads);
+  const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J);
+
+  // profile likelihood: refit the others with the parameter held on a grid of +-3 se
+  std::vector<Profile> profiles;
+  for (const auto& id : spec.profiles) {
+    int a_idx = -1;
+    for (int j = 0; j < p.num_params(); ++j)
+      if (p.free_params()[j].label == id) a_idx = j;
+    if (a_idx < 0) {
+      std::cerr << fmt::format("icarus: profile {}: a per-test or discrete parameter cannot be profiled\n", id);
+      continue;
+    }
+    Profile pr;
+    pr.id = id;
+    const auto& f = p.free_params()[a_idx];
+    const double est = u.estimate[a_idx], se = std::isfinite(u.std_error[a_idx]) && u.std_error[a_idx] > 0 ? u.std_error[a_idx] : f.scale;
+    const int n = spec.profile_points;
+    for (int i = 0; i < n; ++i) {
+      const double v = std::clamp(est + se * (-3.0 + 6.0 * i / (n - 1)), f.lower, f.upper);
+      auto fixed = run.fixed;
+      fixed.push_back({id, v});
+      fit::FitProblem sub(spec, tests, fixed);
+      // start from the estimate of the others
+      std::vector<double> z0;
+      for (int j = 0; j < p.num_params(); ++j)
+        if (j != a_idx) z0.push_back(run.result.z[j]);
+      const fit::SolveResult s = fit::solve_ceres(sub, z0, fit::Method::levenberg_marquardt, threads, fit::Progress());
+      pr.points.push_back({v, s.final_cost, s.usable});
+      if (progress) progress(fmt::format("profile {} = {:.6g}: cost {:.6e}", id, v, s.final_cost));
+    }
+    // the interval where 2 (cost - cost_min) / s^2 <= t95^2, by linear interpolation
+    const double lim = run.result.final_cost + 0.5 * u.s2 * u.t95 * u.t95;
+    pr.lo = pr.hi = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i + 1 < n; ++i) {
+      const auto &A = pr.points[i], &B = pr.points[i + 1];
+      if (!A.ok || !B.ok) continue;
+      if ((A.cost - lim) * (B.cost - lim) <= 0 && A.cost != B.cost) {
+        const double v = A.value + (lim - A.cost) / (B.cost - A.cost) * (B.value - A.value);
+        if (v <= est) pr.lo = v; else if (std::isnan(pr.hi)) pr.hi = v;
+      }
+    }
+    profiles.push_back(pr);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string out_dir = a.out.empty() ? (fs::path("out") / ("fit-" + spec.name)).string() : a.out;
+  std::string cmd;
+  for (const auto& w : a.words) cmd += (cmd.empty() ? "" : " ") + w;
+  try {
+    FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads);
+    outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
+    write_folder_atomic(out_dir, outs.files);
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("icarus: {}: {}\n", out_dir, e.what());
+    return exit_bad_input;
+  }
+  if (!a.quiet) {
+    std::cout << fmt::format("fit {}: {} tests, {} residuals, {} parameters; {} ({})\n", spec.name, p.tests().size(),
+                             u.n_residuals, p.num_params(), run.result.method, run.result.termination);
+    for (const auto& [id, v] : run.fixed) std::cout << fmt::format("  {} = {} (discrete, best)\n", id, v);
+    std::cout << fmt::format("  {:<34} {:>14} {:>12} {:>27}\n", "parameter", "estimate", "std error", "95% interval");
+    for (int j = 0; j < p.num_params(); ++j)
+      std::cout << fmt::format("  {:<34} {:>14.7g} {:>12.4g}   [{:>11.6g}, {:>11.6g}]{}\n", p.free_params()[j].label,
+                               u.estimate[j], u.std_error[j], u.ci95[j].first, u.ci95[j].second,
+                               u.at_bound[j] ? "  AT BOUND" : "");
+    std::cout << fmt::format("  cost {:.6e} -> {:.6e}; s^2 = {:.4g} (dof {}); {} simulations in {:.1f} s\n",
+                             run.result.initial_cost, run.result.final_cost, u.s2, u.dof, p.simulations(), wall);
+    for (const auto& f : u.flags) std::cout << "  warning: " << f << "\n";
+    std::cout << fmt::format("wrote {}/fit.json and per-test trajectory.csv, events.csv, residuals.csv\n", out_dir);
+  }
+  return exit_ok;
+}
+
+struct JacArgs {
+  FitArgs fit;
+  std::vector<double> steps = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7};
+};
+
+int run_jaccheck(const JacArgs& a) {
+  fit::FitSpec spec;
+  std::vector<std::pair<fit::TestRecord, Model>> tests;
+  std::vector<std::string> inputs;
+  if (!load_fit_inputs(a.fit, spec, tests, inputs)) return exit_bad_input;
+  std::vector<std::vector<double>> cols;  // per step: column norms, and the columns
+  std::vector<std::vector<double>> J_by_step;
+  const fit::FitProblem base(spec, tests);
+  const int threads = fit::resolve_threads(spec.optimizer.threads);
+  const std::vector<double> z = base.initial_z();
+  std::vector<double> r(static_cast<std::size_t>(base.num_residuals()));
+  if (!base.residuals(z.data(), r.data(), threads)) {
+    std::cerr << "icarus: jaccheck: a simulation fails at the initial point\n";
+    return exit_check_failed;
+  }
+  const int np = base.num_params(), N = base.num_residuals();
+  for (double h : a.steps) {
+    fit::FitSpec s = spec;
+    s.optimizer.relative_step = h;
+    const fit::FitProblem p(s, tests);
+    std::vector<double> J(static_cast<std::size_t>(N) * np);
+    p.jacobian(z.data(), r.data(), J.data(), threads);
+    J_by_step.push_back(J);
+  }
+  std::cout << fmt::format("jaccheck {}: {} residuals, {} parameters, {} differences at the initial point\n",
+                           spec.name, N, np, fit::to_string(spec.optimizer.diff));
+  std::cout << "relative change of each Jacobian column between successive steps (|J_h - J_h/10| / |J_h|):\n";
+  std::cout << fmt::format("  {:<34}", "parameter");
+  for (std::size_t s = 0; s + 1 < a.steps.size(); ++s) std::cout << fmt::format(" {:>9.0e}", a.steps[s + 1]);
+  std::cout << "   |column|\n";
+  std::vector<double> worst(a.steps.size(), 0.0);
+  for (int j = 0; j < np; ++j) {
+    std::cout << fmt::format("  {:<34}", base.free_params()[j].label);
+    double norm = 0;
+    for (int i = 0; i < N; ++i) norm += J_by_step[0][static_cast<std::size_t>(i) * np + j] * J_by_step[0][static_cast<std::size_t>(i) * np + j];
+    for (std::size_t s = 0; s + 1 < a.steps.size(); ++s) {
+      double d = 0, n0 = 0;
+      for (int i = 0; i < N; ++i) {
+        const double x0 = J_by_step[s][static_cast<std::size_t>(i) * np + j], x1 = J_by_step[s + 1][static_cast<std::size_t>(i) * np + j];
+        d += (x1 - x0) * (x1 - x0);
+        n0 += x0 * x0;
+      }
+      const double rel = n0 > 0 ? std::sqrt(d / n0) : 0.0;
+      worst[s + 1] = std::max(worst[s + 1], rel);
+      std::cout << fmt::format(" {:>9.2e}", rel);
+    }
+    std::cout << fmt::format("   {:.3e}\n", std::sqrt(norm));
+  }
+  std::size_t best = 1;
+  for (std::size_t s = 1; s < a.steps.size(); ++s)
+    if (worst[s] < worst[best]) best = s;
+  std::cout << fmt::format("most stable: relative_step between {:.0e} and {:.0e} (worst column change {:.2e})\n",
+                           a.steps[best - 1], a.steps[best], worst[best]);
+  return exit_ok;
+}
+
+void add_common(CLI::App* c, FitArgs& a) {
+  c->add_option("SPEC", a.spec, "fit specification (schema icarus-fit/1)")->required()->check(CLI::ExistingFile);
+  c->add_option("--set", a.sets, "hold a parameter at VALUE, or start a fitted one there: ID=VALUE (repeatable)");
+  c->add_option("--threads", a.threads, "worker threads (default: the spec's, else all cores)");
+}
+
+}  // namespace
+
+Runner add_fit(CLI::App& app) {
+  auto a = std::make_shared<FitArgs>();
+  auto* c = app.add_subcommand("fit", "Fit model parameters to test records (Ceres / NLopt); write fit.json");
+  add_common(c, *a);
+  c->add_option("-o,--output", a->out, "output folder (default: out/fit-<spec name>), replaced atomically");
+  c->add_flag("--progress", a->progress, "print a line per iteration even when stderr is not a terminal");
+  c->add_flag("-q,--quiet", a->quiet, "print nothing on success");
+  c->footer("Example:\n  icarus fit configs/fits/sled-300kt.yaml -o out/fit-sled\n"
+            "Exit status: 0 success, 1 no usable fit, 2 bad input.");
+  return [a]() {
+    a->words = {"icarus", "fit", a->spec};
+    if (!a->out.empty()) { a->words.push_back("-o"); a->words.push_back(a->out); }
+    for (const auto& s : a->sets) { a->words.push_back("--set"); a->words.push_back(s); }
+    return run_fit_cmd(*a);
+  };
+}
+
+Runner add_jaccheck(CLI::App& app) {
+  auto a = std::make_shared<JacArgs>();
+  auto* c = app.add_subcommand("jaccheck", "Compare numeric Jacobian columns at several relative steps");
+  add_common(c, a->fit);
+  c->add_option("--steps", a->steps, "relative steps, largest first")->delimiter(',');
+  c->footer("Example:\n  icarus jaccheck configs/fits/sled-300kt.yaml --steps 1e-2,1e-3,1e-4,1e-5,1e-6\n"
+            "Exit status: 0 printed, 1 the initial point does not simulate, 2 bad input.");
+  return [a]() { return run_jaccheck(*a); };
+}
+
+}  // namespace icarus::app

@@ -1,0 +1,212 @@
+#include "app/fit_report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "app/output.hpp"
+
+namespace fs = std::filesystem;
+
+namespace icarus::app {
+
+std::string file_hash(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return "missing";
+  std::uint64_t h = 1469598103934665603ull;
+  char buf[65536];
+  while (f) {
+    f.read(buf, sizeof buf);
+    for (std::streamsize i = 0; i < f.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 1099511628211ull;
+    }
+  }
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+void write_folder_atomic(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  const fs::path target = fs::absolute(dir).lexically_normal();
+  const fs::path parent = target.parent_path();
+  fs::create_directories(parent);
+  const fs::path tmp = parent / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
+  fs::remove_all(tmp);
+  try {
+    for (const auto& [rel, content] : files) {
+      const fs::path p = tmp / rel;
+      fs::create_directories(p.parent_path());
+      std::ofstream out(p, std::ios::binary);
+      out.write(content.data(), static_cast<std::streamsize>(content.size()));
+      out.close();
+      if (!out) throw std::runtime_error("cannot write " + p.string());
+    }
+    if (fs::exists(target)) {
+      const fs::path old = parent / fmt::format(".{}.old-{}", target.filename().string(), ::getpid());
+      fs::rename(target, old);
+      fs::rename(tmp, target);
+      fs::remove_all(old);
+    } else {
+      fs::rename(tmp, target);
+    }
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+}
+
+namespace {
+nlohmann::json num(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  return v;
+}
+}  // namespace
+
+FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, const std::vector<double>& r,
+                             const std::vector<Profile>& profiles, double wall_s, const std::string& command_line,
+                             const std::vector<std::string>& input_files, int threads) {
+  const fit::FitProblem& p = *run.problem;
+  const fit::FitSpec& spec = p.spec();
+  const fit::SolveResult& res = run.result;
+  FitOutputs out;
+  nlohmann::json& j = out.fit_json;
+  j["schema"] = "icarus-fit-result/1";
+  j["spec"] = spec.name;
+  j["program"] = {{"name", "icarus"}, {"version", io::version()}, {"git_revision", io::git_revision()}};
+
+  nlohmann::json params = nlohmann::json::array();
+  for (int a = 0; a < p.num_params(); ++a) {
+    const auto& f = p.free_params()[a];
+    const auto& ps = spec.parameters[f.spec_index];
+    params.push_back({{"id", f.label}, {"unit", ps.unit}, {"initial", f.initial}, {"estimate", u.estimate[a]},
+                      {"std_error", num(u.std_error[a])}, {"ci95", {num(u.ci95[a].first), num(u.ci95[a].second)}},
+                      {"lower", num(f.lower)}, {"upper", num(f.upper)}, {"at_bound", static_cast<bool>(u.at_bound[a])},
+                      {"test", f.test < 0 ? nlohmann::json(nullptr) : nlohmann::json(p.tests()[f.test].record.id)}});
+  }
+  j["parameters"] = params;
+  nlohmann::json fixed = nlohmann::json::array();
+  for (const auto& [id, v] : run.fixed) fixed.push_back({{"id", id}, {"value", v}, {"why", "discrete: best of the values tried"}});
+  j["fixed"] = fixed;
+  nlohmann::json disc = nlohmann::json::array();
+  for (const auto& [combo, c] : run.discrete_costs) {
+    nlohmann::json cj = nlohmann::json::object();
+    for (const auto& [id, v] : combo) cj[id] = v;
+    disc.push_back({{"values", cj}, {"cost", num(c)}});
+  }
+  if (run.discrete_costs.size() > 1) j["discrete"] = disc;
+  j["correlation"] = u.correlation;
+  j["uncertainty"] = {{"n_residuals", u.n_residuals}, {"n_params", u.n_params}, {"dof", u.dof}, {"ssr", u.ssr},
+                      {"s2", num(u.s2)}, {"t95", num(u.t95)}, {"rank", u.rank},
+                      {"singular_values", u.singular_values}, {"flags", u.flags},
+                      {"null_directions", u.null_directions},
+                      {"method", "dense SVD of the column-scaled whitened Jacobian; covariance s^2 (J^T J)^+, "
+                                 "singular values below 1e-7 of the largest dropped"}};
+
+  // per test and channel
+  const fit::FitProblem::Detail d = p.detail(res.z.data());
+  nlohmann::json tests = nlohmann::json::array();
+  nlohmann::json events = nlohmann::json::array();
+  const auto& info = p.residual_info();
+  for (int k = 0; k < static_cast<int>(p.tests().size()); ++k) {
+    const fit::Test& t = p.tests()[k];
+    const fit::Prediction& pred = d.predictions[k];
+    nlohmann::json chans = nlohmann::json::array();
+    std::ostringstream rcsv;
+    rcsv << "t[s],channel,unit,measured,model,whitened_residual\n";
+    // residual index of each (channel,row) of this test
+    std::vector<std::vector<std::pair<int, std::size_t>>> rows_of(t.record.channels.size());
+    for (std::size_t i = t.offset; i < t.offset + t.count; ++i)
+      if (info[i].channel >= 0) rows_of[info[i].channel].push_back({info[i].row, i});
+    ParameterSet ps;
+    double offset;
+    std::vector<double> bias, scale;
+    p.test_inputs(k, p.to_x(res.z.data()), ps, offset, bias, scale);
+    for (std::size_t c = 0; c < t.record.channels.size(); ++c) {
+      const auto& ch = t.record.channels[c];
+      double se = 0, sy = 0, sm = 0, mean = 0, ymin = 1e300, ymax = -1e300;
+      int n = 0;
+      std::vector<double> ys;
+      for (const auto& [row, ri] : rows_of[c]) {
+        const double y = t.record.values[c][static_cast<std::size_t>(row)];
+        const double m0 = pred.value[c][static_cast<std::size_t>(row)];
+        const double m = std::isnan(m0) ? m0 : scale[c] * m0 + bias[c];
+        rcsv << fmt::format("{:.9f},{},{},{:.10g},{},{:.6g}\n", t.record.t_s[static_cast<std::size_t>(row)], ch.name,
+                            ch.unit, y, std::isnan(m) ? std::string() : fmt::format("{:.10g}", m), r[ri]);
+        if (std::isnan(m)) continue;
+        se += (m - y) * (m - y);
+        sy += y * y;
+        sm += m * m;
+        mean += y;
+        ymin = std::min(ymin, y);
+        ymax = std::max(ymax, y);
+        ys.push_back(y);
+        ++n;
+      }
+      nlohmann::json cj = {{"channel", ch.name}, {"unit", ch.unit}, {"n", n}};
+      if (n > 0) {
+        mean /= n;
+        double sdev = 0;
+        for (double y : ys) sdev += (y - mean) * (y - mean);
+        const double rms = std::sqrt(se / n);
+        cj["rms"] = rms;
+        cj["sigma"] = ch.sigma;
+        cj["theil_u"] = num(std::sqrt(se) / (std::sqrt(sy) + std::sqrt(sm)));
+        cj["nrmse"] = num(ymax > ymin ? rms / (ymax - ymin) : NAN);
+        cj["fit_percent"] = num(sdev > 0 ? 100.0 * (1.0 - std::sqrt(se / sdev)) : NAN);
+      }
+      chans.push_back(cj);
+    }
+    for (std::size_t e = 0; e < t.record.events.size(); ++e) {
+      const auto& m = t.record.events[e];
+      const auto tp = pred.event_t_s[e];
+      events.push_back({{"test", t.record.id}, {"event", m.name}, {"t_record", m.t_s}, {"sigma", m.sigma_s},
+                        {"t_sim", tp ? nlohmann::json(*tp) : nlohmann::json(nullptr)},
+                        {"dt", tp ? nlohmann::json(*tp - m.t_s) : nlohmann::json(nullptr)}});
+    }
+    tests.push_back({{"id", t.record.id}, {"record", t.record.dir}, {"case", t.model.case_file},
+                     {"time_offset_s", offset}, {"channels", chans}});
+    // the fitted run at the case's own output rate, and its residuals
+    SimOptions so;
+    const Trajectory full = simulate(t.model, ps, so);
+    out.files.push_back({t.record.id + "/trajectory.csv", io::trajectory_csv(full)});
+    out.files.push_back({t.record.id + "/events.csv", io::events_csv(full)});
+    out.files.push_back({t.record.id + "/residuals.csv", rcsv.str()});
+  }
+  j["tests"] = tests;
+  j["events"] = events;
+  nlohmann::json hist = nlohmann::json::array();
+  for (const auto& h : res.history)
+    hist.push_back({{"stage", h.stage}, {"iteration", h.iteration}, {"cost", h.cost},
+                    {"gradient_max_norm", h.gradient_max_norm}, {"step_norm", h.step_norm},
+                    {"simulations", h.simulations}, {"time_s", h.time_s}});
+  j["cost_history"] = hist;
+  j["result"] = {{"initial_cost", res.initial_cost}, {"final_cost", res.final_cost}, {"iterations", res.iterations},
+                 {"cost_evaluations", res.cost_evaluations}, {"jacobian_evaluations", res.jacobian_evaluations},
+                 {"line_search_steps", res.line_search_steps}, {"termination", res.termination},
+                 {"usable", res.usable}, {"simulations", p.simulations()},
+                 {"failed_simulations", p.failed_simulations()}, {"wall_time_s", wall_s}};
+  const auto& o = spec.optimizer;
+  j["optimizer"] = {{"method", res.method}, {"max_iterations", o.max_iterations},
+                    {"max_evaluations", o.max_evaluations}, {"max_time_s", o.max_time_s}, {"seed", o.seed},
+                    {"multistart", o.multistart}, {"threads", threads}, {"diff", fit::to_string(o.diff)},
+                    {"relative_step", o.relative_step}, {"polish", o.polish},
+                    {"bounds", "box manifold (clamped steps, no projected line search)"},
+                    {"function_tolerance", o.function_tolerance}, {"parameter_tolerance", o.parameter_tolerance},
+                    {"gradient_tolerance", o.gradient_tolerance}};
+  nlohmann::json prof = nlohmann::json::array();
+  for (const auto& pr : profiles) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& pt : pr.points) pts.push_back({{"value", pt.value}, {"cost", pt.ok ? num(pt.cost) : nullptr}});
+    prof.push_back({{"id", pr.id}, {"points", pts}, {"ci95", {num(pr.lo), num(pr.hi)}}});
+  }
+  j["profiles"] = prof;
+  nlohmann::json inputs = nlohmann::json::array();
+  for (const auto& f : input_files) inputs.push_back({{"file", f}, {"hash", file_hash(f)}});
+  j["provenance"] = {{"command_line", command_line}, {"inputs", inputs}};
+  return out;
+}
+
+}  // namespace icarus::app

@@ -1,0 +1,39 @@
+#pragma once
+// fit.json and the per-test files of `icarus fit` (docs/fitting.md, "Outputs").
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "fit/solve.hpp"
+#include "fit/uncertainty.hpp"
+
+namespace icarus::app {
+
+struct ProfilePoint {
+  double value = 0.0, cost = 0.0;
+  bool ok = false;
+};
+struct Profile {
+  std::string id;
+  std::vector<ProfilePoint> points;
+  double lo = 0.0, hi = 0.0;   // the 95 % profile interval (NaN where the grid does not reach)
+};
+
+struct FitOutputs {
+  nlohmann::json fit_json;
+  // per test: relative path -> content
+  std::vector<std::pair<std::string, std::string>> files;
+};
+
+FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, const std::vector<double>& r,
+                             const std::vector<Profile>& profiles, double wall_s, const std::string& command_line,
+                             const std::vector<std::string>& input_files, int threads);
+
+// FNV-1a 64 of a file's bytes, hex; "missing" when it cannot be read.
+std::string file_hash(const std::string& path);
+
+// Writes files (relative path -> content) into a temporary folder next to dir, then
+// renames it into place: an interrupted or failed run leaves dir as it was.
+void write_folder_atomic(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+
+}  // namespace icarus::app

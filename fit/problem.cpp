@@ -1,0 +1,325 @@
+#include "fit/problem.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+#include <thread>
+
+#include "sim/simulate.hpp"
+
+namespace icarus::fit {
+
+int resolve_threads(int requested) {
+  if (requested > 0) return requested;
+  const unsigned hc = std::thread::hardware_concurrency();
+  return hc > 0 ? static_cast<int>(hc) : 1;
+}
+
+void parallel_for(int n, int threads, const std::function<void(int)>& f) {
+  threads = std::max(1, std::min(threads, n));
+  if (threads == 1) {
+    for (int i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::atomic<int> next{0};
+  std::vector<std::thread> pool;
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&]() {
+      for (int i = next++; i < n; i = next++) {
+        try {
+          f(i);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+        }
+      }
+    });
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+double robust_residual(Loss loss, double a, double r) {
+  const double s = r * r, a2 = a * a;
+  double rho = s;
+  switch (loss) {
+    case Loss::none: return r;
+    case Loss::huber: rho = s <= a2 ? s : 2.0 * a * std::sqrt(s) - a2; break;
+    case Loss::cauchy: rho = a2 * std::log1p(s / a2); break;
+    case Loss::soft_l1: rho = 2.0 * a2 * (std::sqrt(1.0 + s / a2) - 1.0); break;
+  }
+  return std::copysign(std::sqrt(rho), r);
+}
+
+FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Model>> tests,
+                       std::vector<std::pair<std::string, double>> fixed)
+    : spec_(&spec), fixed_(std::move(fixed)) {
+  for (auto& [rec, model] : tests) {
+    Test t;
+    t.record = std::move(rec);
+    t.model = std::move(model);
+    t.model.settings.step = spec.integrator;
+    tests_.push_back(std::move(t));
+  }
+  // predictors hold pointers into tests_: build them once tests_ no longer moves
+  for (auto& t : tests_) t.predictor = std::make_unique<RecordPredictor>(t.record, t.model);
+
+  for (int i = 0; i < static_cast<int>(spec.parameters.size()); ++i) {
+    const ParamSpec& ps = spec.parameters[i];
+    bool is_fixed = false;
+    for (const auto& [id, v] : fixed_) is_fixed |= id == ps.id;
+    if (is_fixed) continue;
+    if (!ps.discrete.empty())
+      throw std::invalid_argument(ps.id + ": a discrete parameter must be fixed for each sub-fit");
+    auto initial_for = [&](int k) {
+      if (ps.has_initial) return ps.initial;
+      if (ps.kind == ParamKind::model) return tests_[static_cast<std::size_t>(std::max(k, 0))].model.nominal()[ps.model_param];
+      return ps.kind == ParamKind::channel_scale ? 1.0 : 0.0;
+    };
+    if (ps.per_test) {
+      for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
+        if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale) &&
+            tests_[k].record.channel_index(ps.channel) < 0)
+          continue;  // this test has no such channel
+        free_.push_back({i, k, fmt::format("{}[{}]", ps.id, tests_[k].record.id), initial_for(k), ps.lower, ps.upper, ps.scale});
+      }
+    } else {
+      free_.push_back({i, -1, ps.id, initial_for(0), ps.lower, ps.upper, ps.scale});
+    }
+  }
+  for (const auto& ps : spec.parameters)
+    if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale)) {
+      bool any = false;
+      for (const auto& t : tests_) any |= t.record.channel_index(ps.channel) >= 0;
+      if (!any) throw std::invalid_argument(fmt::format("{}: no test has a channel '{}'", ps.id, ps.channel));
+    }
+
+  // The residual layout depends on the records only: it is fixed for the whole fit.
+  for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
+    Test& t = tests_[k];
+    t.offset = info_.size();
+    std::vector<ChannelUse> uses;
+    for (int c = 0; c < static_cast<int>(t.record.channels.size()); ++c) {
+      ChannelUse u;
+      u.settings = spec.channel(t.record.channels[c].name);
+      if (u.settings.weight > 0.0)
+        for (int i = 0; i < static_cast<int>(t.record.t_s.size()); ++i) {
+          if (std::isnan(t.record.values[c][i])) continue;
+          const double tr = t.record.t_s[i];
+          if (u.settings.window_s && (tr < u.settings.window_s->first || tr > u.settings.window_s->second)) continue;
+          u.rows.push_back(i);
+          info_.push_back({k, c, i});
+        }
+      uses.push_back(std::move(u));
+    }
+    if (spec.event_weight > 0.0)
+      for (int e = 0; e < static_cast<int>(t.record.events.size()); ++e) info_.push_back({k, -1, e});
+    t.count = info_.size() - t.offset;
+    use_.push_back(std::move(uses));
+  }
+}
+
+std::vector<double> FitProblem::initial_z() const {
+  std::vector<double> z;
+  for (const auto& f : free_) z.push_back(f.initial / f.scale);
+  return z;
+}
+
+std::vector<double> FitProblem::to_x(const double* z) const {
+  std::vector<double> x(free_.size());
+  for (std::size_t j = 0; j < free_.size(); ++j) x[j] = z[j] * free_[j].scale;
+  return x;
+}
+
+void FitProblem::test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset,
+                             std::vector<double>& bias, std::vector<double>& scale) const {
+  const Test& t = tests_[k];
+  p = t.model.nominal();
+  offset = 0.0;
+  bias.assign(t.record.channels.size(), 0.0);
+  scale.assign(t.record.channels.size(), 1.0);
+  for (const auto& [id, v] : fixed_)
+    if (const auto mp = find_param(id)) p[*mp] = v;
+  for (std::size_t j = 0; j < free_.size(); ++j) {
+    const FreeParam& f = free_[j];
+    if (f.test >= 0 && f.test != k) continue;
+    const ParamSpec& ps = spec_->parameters[f.spec_index];
+    switch (ps.kind) {
+      case ParamKind::model: p[ps.model_param] = x[j]; break;
+      case ParamKind::time_offset: offset = x[j]; break;
+      case ParamKind::channel_bias: bias[t.record.channel_index(ps.channel)] = x[j]; break;
+      case ParamKind::channel_scale: scale[t.record.channel_index(ps.channel)] = x[j]; break;
+    }
+  }
+}
+
+bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) const {
+  const Test& t = tests_[k];
+  ParameterSet p;
+  double offset;
+  std::vector<double> bias, scale;
+  test_inputs(k, x, p, offset, bias, scale);
+  ++sims_;
+  Prediction pred;
+  try {
+    pred = t.predictor->predict(p, offset);
+  } catch (const std::exception&) {  // SimulationError, TableRangeError, a bad parameter value
+    ++failed_;
+    return false;
+  }
+  std::size_t n = 0;
+  for (std::size_t c = 0; c < t.record.channels.size(); ++c) {
+    const ChannelUse& u = use_[k][c];
+    const ChannelSpec& ch = t.record.channels[c];
+    const double w = std::sqrt(u.settings.weight);
+    for (int i : u.rows) {
+      const double m = pred.value[c][static_cast<std::size_t>(i)];
+      // no model value here (the body is absent, or the run ended): no information
+      const double e = std::isnan(m) ? 0.0 : (scale[c] * m + bias[c] - t.record.values[c][static_cast<std::size_t>(i)]) / ch.sigma;
+      r[n++] = w * robust_residual(u.settings.loss, u.settings.loss_scale, e);
+    }
+  }
+  if (spec_->event_weight > 0.0) {
+    const double w = std::sqrt(spec_->event_weight);
+    const double t_end_record = pred.trajectory.summary.t_end_s + t.record.time_zero_s + offset;
+    for (std::size_t e = 0; e < t.record.events.size(); ++e) {
+      const EventMarker& m = t.record.events[e];
+      // an event the run does not reach counts as happening at its end
+      const double tp = pred.event_t_s[e].value_or(t_end_record);
+      r[n++] = w * (tp - m.t_s) / m.sigma_s;
+    }
+  }
+  if (n != t.count) throw std::logic_error("residual count changed");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(r[i])) {
+      ++failed_;
+      return false;
+    }
+  return true;
+}
+
+bool FitProblem::residuals(const double* z, double* r, int threads) const {
+  const std::vector<double> x = to_x(z);
+  std::vector<char> ok(tests_.size(), 0);
+  parallel_for(static_cast<int>(tests_.size()), threads, [&](int k) {
+    ok[k] = test_residuals(k, x, r + tests_[k].offset) ? 1 : 0;
+  });
+  return std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; });
+}
+
+bool FitProblem::jacobian(const double* z, const double* r0, double* J, int threads) const {
+  const int p = num_params(), N = num_residuals();
+  const DiffMethod method = spec_->optimizer.diff;
+  const double rel = spec_->optimizer.relative_step;
+  const std::vector<double> x0 = to_x(z);
+  // step in z for column j: rel * max(|x|, scale) / scale
+  std::vector<double> hz(p);
+  for (int j = 0; j < p; ++j) hz[j] = rel * std::max(std::abs(x0[j]), free_[j].scale) / free_[j].scale;
+  const int levels = method == DiffMethod::ridders ? 4 : 1;   // Ridders: h, h/2, h/4, h/8
+  const int sides = method == DiffMethod::forward ? 1 : 2;
+  struct Task {
+    int j, k, level, side;  // side 0: +h, 1: -h
+  };
+  std::vector<Task> tasks;
+  for (int j = 0; j < p; ++j)
+    for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
+      if (!affects(j, k)) continue;
+      for (int l = 0; l < levels; ++l)
+        for (int s = 0; s < sides; ++s) tasks.push_back({j, k, l, s});
+    }
+  std::vector<std::vector<double>> out(tasks.size());
+  std::vector<char> ok(tasks.size(), 0);
+  parallel_for(static_cast<int>(tasks.size()), threads, [&](int i) {
+    const Task& t = tasks[i];
+    std::vector<double> x = x0;
+    const double h = hz[t.j] / std::pow(2.0, t.level);
+    x[t.j] = (z[t.j] + (t.side == 0 ? h : -h)) * free_[t.j].scale;
+    out[i].resize(tests_[t.k].count);
+    ok[i] = test_residuals(t.k, x, out[i].data()) ? 1 : 0;
+  });
+  std::fill(J, J + static_cast<std::size_t>(N) * p, 0.0);
+  bool all_ok = true;
+  std::size_t ti = 0;
+  for (int j = 0; j < p; ++j)
+    for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
+      if (!affects(j, k)) continue;
+      const Test& test = tests_[k];
+      const double* base = r0 + test.offset;
+      const std::size_t n = test.count;
+      // column slice for one level: central, or one-sided when a side failed
+      auto slice = [&](int level, std::vector<double>& col) -> bool {
+        const std::size_t a = ti + static_cast<std::size_t>(level * sides);
+        const double h = hz[j] / std::pow(2.0, level);
+        col.assign(n, 0.0);
+        if (sides == 1) {
+          if (!ok[a]) return false;
+          for (std::size_t i = 0; i < n; ++i) col[i] = (out[a][i] - base[i]) / h;
+          return true;
+        }
+        if (ok[a] && ok[a + 1]) {
+          for (std::size_t i = 0; i < n; ++i) col[i] = (out[a][i] - out[a + 1][i]) / (2.0 * h);
+        } else if (ok[a]) {
+          for (std::size_t i = 0; i < n; ++i) col[i] = (out[a][i] - base[i]) / h;
+        } else if (ok[a + 1]) {
+          for (std::size_t i = 0; i < n; ++i) col[i] = (base[i] - out[a + 1][i]) / h;
+        } else {
+          return false;
+        }
+        return true;
+      };
+      std::vector<double> best;
+      if (levels == 1) {
+        if (!slice(0, best)) all_ok = false;
+      } else {
+        // Ridders (Numerical Recipes 5.7): Richardson tableau on h / 2^l, keep the entry
+        // with the smallest change estimate (on the column norm)
+        std::vector<std::vector<std::vector<double>>> a(levels, std::vector<std::vector<double>>(levels));
+        double best_err = 1e300;
+        bool any = false;
+        for (int l = 0; l < levels; ++l) {
+          if (!slice(l, a[0][l])) continue;
+          any = true;
+          double fac = 4.0;
+          for (int m = 1; m <= l; ++m) {
+            if (a[m - 1][l].empty() || a[m - 1][l - 1].empty()) break;
+            a[m][l].resize(n);
+            for (std::size_t i = 0; i < n; ++i) a[m][l][i] = (fac * a[m - 1][l][i] - a[m - 1][l - 1][i]) / (fac - 1.0);
+            fac *= 4.0;
+            double e1 = 0, e2 = 0;
+            for (std::size_t i = 0; i < n; ++i) {
+              e1 += (a[m][l][i] - a[m - 1][l][i]) * (a[m][l][i] - a[m - 1][l][i]);
+              e2 += (a[m][l][i] - a[m - 1][l - 1][i]) * (a[m][l][i] - a[m - 1][l - 1][i]);
+            }
+            const double err = std::sqrt(std::max(e1, e2));
+            if (err <= best_err) { best_err = err; best = a[m][l]; }
+          }
+        }
+        if (best.empty() && any)
+          for (int l = 0; l < levels && best.empty(); ++l) best = a[0][l];
+        if (!any) all_ok = false;
+      }
+      if (!best.empty())
+        for (std::size_t i = 0; i < n; ++i) J[(test.offset + i) * static_cast<std::size_t>(p) + j] = best[i];
+      ti += static_cast<std::size_t>(levels * sides);
+    }
+  return all_ok;
+}
+
+FitProblem::Detail FitProblem::detail(const double* z) const {
+  Detail d;
+  const std::vector<double> x = to_x(z);
+  for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
+    ParameterSet p;
+    double offset;
+    std::vector<double> bias, scale;
+    test_inputs(k, x, p, offset, bias, scale);
+    d.params.push_back(p);
+    d.time_offset.push_back(offset);
+    d.predictions.push_back(tests_[k].predictor->predict(p, offset));
+  }
+  return d;
+}
+
+}  // namespace icarus::fit

@@ -1,0 +1,108 @@
+#pragma once
+// The fit as a residual function: tests (record + case model), the free parameters
+// (shared or per test), and the whitened residual vector of every used sample and
+// event marker. One simulation per test per parameter point; the numeric Jacobian's
+// columns are computed in parallel threads, bitwise equal to the serial result.
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fit/prediction.hpp"
+#include "fit/record.hpp"
+#include "fit/spec.hpp"
+#include "sim/model.hpp"
+
+namespace icarus::fit {
+
+// One optimizer variable: a spec parameter, for one test (per_test) or all (test -1).
+struct FreeParam {
+  int spec_index = 0;
+  int test = -1;
+  std::string label;  // "k_RC", "time_offset[sled-300kt-synth]"
+  double initial = 0.0, lower = 0.0, upper = 0.0, scale = 1.0;
+};
+
+// Where a residual comes from (for reports).
+struct ResidualInfo {
+  int test = 0;
+  int channel = -1;     // -1: an event marker
+  int row = 0;          // telemetry row, or the event's index in the record
+};
+
+struct Test {
+  TestRecord record;
+  Model model;
+  std::unique_ptr<RecordPredictor> predictor;
+  std::size_t offset = 0, count = 0;  // slice of the residual vector
+};
+
+class FitProblem {
+ public:
+  // fixed: model parameters held at a value for this problem (a discrete n, a profile point).
+  FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Model>> tests,
+             std::vector<std::pair<std::string, double>> fixed = {});
+
+  int num_params() const { return static_cast<int>(free_.size()); }
+  int num_residuals() const { return static_cast<int>(info_.size()); }
+  const std::vector<FreeParam>& free_params() const { return free_; }
+  const std::vector<ResidualInfo>& residual_info() const { return info_; }
+  const std::vector<Test>& tests() const { return tests_; }
+  const FitSpec& spec() const { return *spec_; }
+
+  // Optimizer variables z = x / scale.
+  std::vector<double> initial_z() const;
+  std::vector<double> to_x(const double* z) const;
+
+  // Residuals at z; false when a simulation fails (the caller treats it as an
+  // infinite cost). With threads > 1 the tests run in parallel.
+  bool residuals(const double* z, double* r, int threads = 1) const;
+  // Jacobian dr/dz at z (row-major N x p) given r(z); numeric differences per the spec,
+  // task-parallel over (column, test, step); identical bytes for any thread count.
+  bool jacobian(const double* z, const double* r, double* J, int threads) const;
+
+  // Everything a report needs at z: per-test predictions and the model parameter sets.
+  struct Detail {
+    std::vector<Prediction> predictions;
+    std::vector<ParameterSet> params;
+    std::vector<double> time_offset;
+  };
+  Detail detail(const double* z) const;
+
+  long simulations() const { return sims_.load(); }
+  long failed_simulations() const { return failed_.load(); }
+
+  // Test k's parameter set, time offset and channel bias / scale at x.
+  void test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset, std::vector<double>& bias,
+                   std::vector<double>& scale) const;
+
+ private:
+  bool test_residuals(int k, const std::vector<double>& x, double* r) const;
+  bool affects(int j, int k) const { return free_[j].test < 0 || free_[j].test == k; }
+
+  const FitSpec* spec_;
+  std::vector<Test> tests_;
+  std::vector<std::pair<std::string, double>> fixed_;
+  std::vector<FreeParam> free_;
+  std::vector<ResidualInfo> info_;
+  // per test, per channel: settings resolved (weight, loss), and used rows
+  struct ChannelUse {
+    ChannelSettings settings;
+    std::vector<int> rows;
+  };
+  std::vector<std::vector<ChannelUse>> use_;
+  mutable std::atomic<long> sims_{0}, failed_{0};
+};
+
+// Runs f(i) for i in [0, n) on up to `threads` threads (1: inline). Each index runs once.
+void parallel_for(int n, int threads, const std::function<void(int)>& f);
+int resolve_threads(int requested);
+
+// The robust loss as a residual transform: r' = sign(r) sqrt(rho(r^2)), so that
+// 1/2 sum r'^2 = 1/2 sum rho(r^2) (Ceres' convention), per sample.
+double robust_residual(Loss loss, double scale, double r);
+
+}  // namespace icarus::fit

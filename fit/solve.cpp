@@ -1,0 +1,328 @@
+#include "fit/solve.hpp"
+
+#include <ceres/ceres.h>
+#include <nlopt.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <mutex>
+#include <random>
+
+namespace icarus::fit {
+
+namespace {
+
+double now_s() {
+  using namespace std::chrono;
+  return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+double cost_of(const std::vector<double>& r) {
+  double s = 0.0;
+  for (double v : r) s += v * v;
+  return 0.5 * s;
+}
+
+// The whole fit as one Ceres residual block: the residuals share one simulation per
+// test, and the Jacobian is FitProblem's parallel numeric one.
+class FitCost : public ceres::CostFunction {
+ public:
+  FitCost(const FitProblem& p, int threads, int* jac_count) : p_(p), threads_(threads), jac_count_(jac_count) {
+    set_num_residuals(p.num_residuals());
+    mutable_parameter_block_sizes()->push_back(p.num_params());
+  }
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    if (!p_.residuals(params[0], residuals, threads_)) return false;
+    if (jacobians && jacobians[0]) {
+      ++*jac_count_;
+      // a failed perturbed run falls back to a one-sided difference inside jacobian()
+      p_.jacobian(params[0], residuals, jacobians[0], threads_);
+    }
+    return true;
+  }
+
+ private:
+  const FitProblem& p_;
+  int threads_;
+  int* jac_count_;
+};
+
+// Bounds as a manifold: Plus(x, delta) = clamp(x + delta, lower, upper). Ceres then sees
+// an unconstrained problem and skips the projected line search it runs on every step
+// of a bounded problem (docs/fitting.md, "Bounds").
+class BoxManifold : public ceres::Manifold {
+ public:
+  BoxManifold(std::vector<double> lo, std::vector<double> hi) : lo_(std::move(lo)), hi_(std::move(hi)) {}
+  int AmbientSize() const override { return static_cast<int>(lo_.size()); }
+  int TangentSize() const override { return static_cast<int>(lo_.size()); }
+  bool Plus(const double* x, const double* delta, double* x_plus_delta) const override {
+    for (std::size_t i = 0; i < lo_.size(); ++i) x_plus_delta[i] = std::clamp(x[i] + delta[i], lo_[i], hi_[i]);
+    return true;
+  }
+  bool PlusJacobian(const double*, double* jacobian) const override {
+    const std::size_t n = lo_.size();
+    std::fill(jacobian, jacobian + n * n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) jacobian[i * n + i] = 1.0;
+    return true;
+  }
+  bool Minus(const double* y, const double* x, double* y_minus_x) const override {
+    for (std::size_t i = 0; i < lo_.size(); ++i) y_minus_x[i] = y[i] - x[i];
+    return true;
+  }
+  bool MinusJacobian(const double* x, double* jacobian) const override { return PlusJacobian(x, jacobian); }
+
+ private:
+  std::vector<double> lo_, hi_;
+};
+
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ProgressCallback(const FitProblem& p, const Progress& progress, SolveResult& r, std::string stage, double t0)
+      : p_(p), progress_(progress), r_(r), stage_(std::move(stage)), t0_(t0) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    IterationLog log{stage_, s.iteration, s.cost, s.gradient_max_norm, s.step_norm, p_.simulations(), now_s() - t0_};
+    r_.history.push_back(log);
+    if (progress_)
+      progress_(fmt::format("{:>6} {:4d}  cost {:.6e}  |g| {:.2e}  step {:.2e}  {}  sims {:6d}  {:6.1f} s", stage_,
+                            s.iteration, s.cost, s.gradient_max_norm, s.step_norm, s.step_is_successful ? "ok " : "rej",
+                            log.simulations, log.time_s));
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const FitProblem& p_;
+  const Progress& progress_;
+  SolveResult& r_;
+  std::string stage_;
+  double t0_;
+};
+
+void bounds_z(const FitProblem& p, std::vector<double>& lo, std::vector<double>& hi) {
+  lo.clear();
+  hi.clear();
+  for (const auto& f : p.free_params()) {
+    lo.push_back(f.lower / f.scale);
+    hi.push_back(f.upper / f.scale);
+  }
+}
+
+}  // namespace
+
+SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method method, int threads,
+                        const Progress& progress, BoundsMode bounds) {
+  SolveResult out;
+  out.method = to_string(method);
+  const OptimizerSettings& o = p.spec().optimizer;
+  std::vector<double> lo, hi;
+  bounds_z(p, lo, hi);
+  for (std::size_t i = 0; i < z.size(); ++i) z[i] = std::clamp(z[i], lo[i], hi[i]);
+  int jac_count = 0;
+  ceres::Problem::Options po;
+  ceres::Problem problem(po);
+  problem.AddResidualBlock(new FitCost(p, threads, &jac_count), nullptr, z.data());
+  if (bounds == BoundsMode::box_manifold) {
+    problem.SetManifold(z.data(), new BoxManifold(lo, hi));
+  } else {
+    for (std::size_t i = 0; i < z.size(); ++i) {
+      problem.SetParameterLowerBound(z.data(), static_cast<int>(i), lo[i]);
+      problem.SetParameterUpperBound(z.data(), static_cast<int>(i), hi[i]);
+    }
+  }
+  ceres::Solver::Options so;
+  so.trust_region_strategy_type = method == Method::dogleg ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = o.max_iterations;
+  so.function_tolerance = o.function_tolerance;
+  so.parameter_tolerance = o.parameter_tolerance;
+  so.gradient_tolerance = o.gradient_tolerance;
+  if (o.max_time_s > 0) so.max_solver_time_in_seconds = o.max_time_s;
+  so.num_threads = 1;  // one residual block; the parallelism is inside FitCost
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  so.update_state_every_iteration = false;
+  ProgressCallback cb(p, progress, out, method == Method::dogleg ? "dogleg" : "lm", now_s());
+  so.callbacks.push_back(&cb);
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  out.z = z;
+  out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  out.cost_evaluations = summary.num_residual_evaluations;
+  out.jacobian_evaluations = jac_count;
+  out.line_search_steps = summary.num_line_search_steps;
+  out.termination = summary.message;
+  out.usable = summary.IsSolutionUsable() && std::isfinite(summary.final_cost);
+  return out;
+}
+
+SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method method, int threads,
+                        const Progress& progress) {
+  SolveResult out;
+  out.method = to_string(method);
+  const OptimizerSettings& o = p.spec().optimizer;
+  const unsigned n = static_cast<unsigned>(p.num_params());
+  nlopt::algorithm alg = nlopt::LN_BOBYQA;
+  switch (method) {
+    case Method::bobyqa: alg = nlopt::LN_BOBYQA; break;
+    case Method::sbplx: alg = nlopt::LN_SBPLX; break;
+    case Method::cobyla: alg = nlopt::LN_COBYLA; break;
+    case Method::neldermead: alg = nlopt::LN_NELDERMEAD; break;
+    case Method::crs2_lm: alg = nlopt::GN_CRS2_LM; break;
+    case Method::isres: alg = nlopt::GN_ISRES; break;
+    case Method::direct_l: alg = nlopt::GN_DIRECT_L; break;
+    case Method::mlsl: alg = nlopt::G_MLSL_LDS; break;
+    default: throw std::invalid_argument("not an NLopt method");
+  }
+  std::vector<double> lo, hi;
+  bounds_z(p, lo, hi);
+  for (unsigned i = 0; i < n; ++i) {
+    z[i] = std::clamp(z[i], lo[i], hi[i]);
+    if (is_global(method) && !(std::isfinite(lo[i]) && std::isfinite(hi[i]) && hi[i] - lo[i] < 1e200))
+      throw std::invalid_argument(p.free_params()[i].label + ": a global method needs finite lower and upper bounds");
+  }
+  nlopt::srand(o.seed);  // the stochastic methods (CRS2, ISRES, MLSL) draw from it
+  nlopt::opt opt(alg, n);
+  nlopt::opt local(nlopt::LN_BOBYQA, n);
+  if (method == Method::mlsl) {
+    local.set_xtol_rel(1e-6);
+    local.set_maxeval(std::max(50, o.max_evaluations / 20));
+    opt.set_local_optimizer(local);
+  }
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_maxeval(o.max_evaluations);
+  if (o.max_time_s > 0) opt.set_maxtime(o.max_time_s);
+  if (!is_global(method)) opt.set_xtol_rel(o.parameter_tolerance > 1e-8 ? o.parameter_tolerance : 1e-8);
+  std::vector<double> step(n);
+  for (unsigned i = 0; i < n; ++i) step[i] = std::min(1.0, 0.25 * (hi[i] - lo[i]));
+  if (!is_global(method)) opt.set_initial_step(step);
+
+  struct Data {
+    const FitProblem* p;
+    int threads;
+    std::vector<double> r;
+    double best = std::numeric_limits<double>::infinity();
+    std::vector<double> best_z;
+    int evals = 0;
+    double t0;
+    const Progress* progress;
+    SolveResult* out;
+  } d{&p, threads, std::vector<double>(static_cast<std::size_t>(p.num_residuals())),
+      std::numeric_limits<double>::infinity(), z, 0, now_s(), &progress, &out};
+  auto f = [](unsigned, const double* x, double*, void* data) -> double {
+    Data& dd = *static_cast<Data*>(data);
+    ++dd.evals;
+    // a failed run is a very high cost, never an aborted fit
+    if (!dd.p->residuals(x, dd.r.data(), dd.threads)) return 1e300;
+    const double c = cost_of(dd.r);
+    if (dd.evals == 1) dd.out->initial_cost = c;
+    if (c < dd.best) {
+      dd.best = c;
+      dd.best_z.assign(x, x + dd.p->num_params());
+      IterationLog log{"nlopt", dd.evals, c, 0.0, 0.0, dd.p->simulations(), now_s() - dd.t0};
+      dd.out->history.push_back(log);
+      if (*dd.progress)
+        (*dd.progress)(fmt::format(" nlopt {:5d}  cost {:.6e}  (new best)  sims {:6d}  {:6.1f} s", dd.evals, c,
+                                   log.simulations, log.time_s));
+    }
+    return c;
+  };
+  opt.set_min_objective(f, &d);
+  double fmin = 0.0;
+  try {
+    const nlopt::result res = opt.optimize(z, fmin);
+    out.termination = fmt::format("NLopt {} finished (code {})", to_string(method), static_cast<int>(res));
+  } catch (const std::exception& e) {  // roundoff_limited, forced_stop: the best point so far stands
+    out.termination = fmt::format("NLopt {} stopped: {}", to_string(method), e.what());
+  }
+  out.z = d.best_z;
+  out.final_cost = d.best;
+  out.cost_evaluations = d.evals;
+  out.iterations = d.evals;
+  out.usable = std::isfinite(d.best) && d.best < 1e299;
+  return out;
+}
+
+SolveResult solve(const FitProblem& p, const Progress& progress) {
+  const OptimizerSettings& o = p.spec().optimizer;
+  const int threads = resolve_threads(o.threads);
+  const int starts = std::max(1, o.multistart);
+  std::vector<std::vector<double>> z0(starts, p.initial_z());
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int s = 1; s < starts; ++s)
+    for (int j = 0; j < p.num_params(); ++j) {
+      const auto& f = p.free_params()[j];
+      const double lo = f.lower / f.scale, hi = f.upper / f.scale;
+      z0[s][j] = (std::isfinite(lo) && std::isfinite(hi) && hi - lo < 1e200) ? lo + (hi - lo) * u(rng) : z0[0][j];
+    }
+  auto one = [&](const std::vector<double>& start, int jac_threads, const Progress& prog) {
+    if (is_ceres(o.method)) return solve_ceres(p, start, o.method, jac_threads, prog);
+    SolveResult r = solve_nlopt(p, start, o.method, jac_threads, prog);
+    if (o.polish && r.usable) {
+      SolveResult pol = solve_ceres(p, r.z, Method::levenberg_marquardt, jac_threads, prog);
+      pol.initial_cost = r.initial_cost;
+      pol.history.insert(pol.history.begin(), r.history.begin(), r.history.end());
+      pol.cost_evaluations += r.cost_evaluations;
+      pol.method = r.method + "+lm";
+      pol.termination = r.termination + "; polish: " + pol.termination;
+      if (pol.usable && pol.final_cost <= r.final_cost) return pol;
+    }
+    return r;
+  };
+  if (starts == 1) return one(z0[0], threads, progress);
+  // one optimizer per thread; each start's Jacobian runs serially inside it
+  std::vector<SolveResult> results(starts);
+  std::mutex m;
+  parallel_for(starts, threads, [&](int s) {
+    const Progress prog = progress ? Progress([&, s](const std::string& line) {
+      std::lock_guard<std::mutex> lock(m);
+      progress(fmt::format("[start {}] {}", s, line));
+    }) : Progress();
+    results[s] = one(z0[s], 1, prog);
+  });
+  int best = -1;
+  for (int s = 0; s < starts; ++s)
+    if (results[s].usable && (best < 0 || results[s].final_cost < results[best].final_cost)) best = s;
+  SolveResult r = results[best < 0 ? 0 : best];
+  r.termination = fmt::format("best of {} starts (start {}): {}", starts, best < 0 ? 0 : best, r.termination);
+  return r;
+}
+
+FitRun run_fit(const FitSpec& spec, const std::vector<std::pair<TestRecord, Model>>& tests, const Progress& progress) {
+  // every combination of the discrete parameters' values
+  std::vector<std::vector<std::pair<std::string, double>>> combos = {{}};
+  for (const auto& ps : spec.parameters) {
+    if (ps.discrete.empty()) continue;
+    std::vector<std::vector<std::pair<std::string, double>>> next;
+    for (const auto& c : combos)
+      for (double v : ps.discrete) {
+        auto cc = c;
+        cc.push_back({ps.id, v});
+        next.push_back(cc);
+      }
+    combos = next;
+  }
+  FitRun best;
+  for (const auto& combo : combos) {
+    auto problem = std::make_unique<FitProblem>(spec, tests, combo);
+    if (progress && !combo.empty()) {
+      std::string s;
+      for (const auto& [id, v] : combo) s += fmt::format(" {}={}", id, v);
+      progress("discrete:" + s);
+    }
+    SolveResult r = solve(*problem, progress);
+    best.discrete_costs.push_back({combo, r.usable ? r.final_cost : std::numeric_limits<double>::infinity()});
+    if (!best.problem || (r.usable && (!best.result.usable || r.final_cost < best.result.final_cost))) {
+      best.problem = std::move(problem);
+      best.result = std::move(r);
+      best.fixed = combo;
+    }
+  }
+  return best;
+}
+
+}  // namespace icarus::fit

@@ -1,0 +1,59 @@
+#pragma once
+// Optimizers on a FitProblem: Ceres (Levenberg-Marquardt, dogleg) with the parallel
+// numeric Jacobian, NLopt (local and global, then a Ceres polish), multi-start in
+// parallel threads and the discrete-value loop. Deterministic for a given spec.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fit/problem.hpp"
+
+namespace icarus::fit {
+
+struct IterationLog {
+  std::string stage;   // "ceres", "nlopt", "polish"
+  int iteration = 0;   // Ceres iteration, or NLopt evaluation count at a new best
+  double cost = 0.0;   // 1/2 sum r^2
+  double gradient_max_norm = 0.0, step_norm = 0.0;
+  long simulations = 0;
+  double time_s = 0.0;
+};
+
+struct SolveResult {
+  std::vector<double> z;
+  double initial_cost = 0.0, final_cost = 0.0;
+  std::vector<IterationLog> history;
+  int iterations = 0;
+  int cost_evaluations = 0, jacobian_evaluations = 0, line_search_steps = 0;
+  std::string termination;
+  bool usable = false;  // a finite cost at z
+  std::string method;
+};
+
+// Progress lines (a line per iteration); empty function: silent.
+using Progress = std::function<void(const std::string&)>;
+
+// How bounds reach Ceres (docs/fitting.md, "Bounds"): a box manifold that clamps
+// x + delta (no projected line search), or Ceres' own parameter bounds.
+enum class BoundsMode { box_manifold, ceres_bounds };
+
+SolveResult solve_ceres(const FitProblem& p, std::vector<double> z0, Method method, int threads,
+                        const Progress& progress, BoundsMode bounds = BoundsMode::box_manifold);
+SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z0, Method method, int threads,
+                        const Progress& progress);
+
+// The spec's optimizer: NLopt then a Ceres polish when asked, multi-start (start 0 is
+// the initial point, the others uniform in the bounds from the seed), best kept.
+SolveResult solve(const FitProblem& p, const Progress& progress);
+
+// A fit with every discrete parameter chosen: one FitProblem per combination, best kept.
+struct FitRun {
+  std::unique_ptr<FitProblem> problem;
+  SolveResult result;
+  std::vector<std::pair<std::string, double>> fixed;           // the discrete values chosen
+  std::vector<std::pair<std::vector<std::pair<std::string, double>>, double>> discrete_costs;  // each tried
+};
+FitRun run_fit(const FitSpec& spec, const std::vector<std::pair<TestRecord, Model>>& tests, const Progress& progress);
+
+}  // namespace icarus::fit

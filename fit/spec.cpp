@@ -1,0 +1,239 @@
+#include "fit/spec.hpp"
+
+#include <filesystem>
+#include <fmt/format.h>
+#include <set>
+
+#include "sim/config/yaml_reader.hpp"
+
+namespace icarus::fit {
+
+namespace fs = std::filesystem;
+using config::MapReader;
+
+const char* to_string(Loss l) {
+  switch (l) {
+    case Loss::none: return "none";
+    case Loss::huber: return "huber";
+    case Loss::cauchy: return "cauchy";
+    case Loss::soft_l1: return "soft_l1";
+  }
+  return "?";
+}
+
+namespace {
+const std::vector<std::pair<Method, const char*>> methods = {
+    {Method::levenberg_marquardt, "levenberg_marquardt"}, {Method::dogleg, "dogleg"},
+    {Method::bobyqa, "bobyqa"}, {Method::sbplx, "sbplx"}, {Method::cobyla, "cobyla"},
+    {Method::neldermead, "neldermead"}, {Method::crs2_lm, "crs2_lm"}, {Method::isres, "isres"},
+    {Method::direct_l, "direct_l"}, {Method::mlsl, "mlsl"}};
+}
+
+const char* to_string(Method m) {
+  for (const auto& [k, v] : methods)
+    if (k == m) return v;
+  return "?";
+}
+bool is_global(Method m) {
+  return m == Method::crs2_lm || m == Method::isres || m == Method::direct_l || m == Method::mlsl;
+}
+bool is_ceres(Method m) { return m == Method::levenberg_marquardt || m == Method::dogleg; }
+const char* to_string(DiffMethod m) {
+  switch (m) {
+    case DiffMethod::central: return "central";
+    case DiffMethod::forward: return "forward";
+    case DiffMethod::ridders: return "ridders";
+  }
+  return "?";
+}
+
+const ChannelSettings& FitSpec::channel(const std::string& name) const {
+  for (const auto& [n, s] : channels)
+    if (n == name) return s;
+  return default_channel;
+}
+
+namespace {
+ChannelSettings read_channel_settings(MapReader r, const ChannelSettings& base) {
+  ChannelSettings c = base;
+  c.weight = r.number_or("weight", base.weight, config::non_negative());
+  if (r.has("window_s")) {
+    const auto w = r.numbers("window_s", 2);
+    if (w.size() != 2) r.error("window_s", "expected [start, end] in record time, s");
+    else if (!(w[1] > w[0])) r.error("window_s", "the window must end after it starts");
+    else c.window_s = std::make_pair(w[0], w[1]);
+  }
+  const std::string loss = r.string_or("loss", to_string(base.loss));
+  if (loss == "none") c.loss = Loss::none;
+  else if (loss == "huber") c.loss = Loss::huber;
+  else if (loss == "cauchy") c.loss = Loss::cauchy;
+  else if (loss == "soft_l1") c.loss = Loss::soft_l1;
+  else r.error("loss", fmt::format("unknown loss '{}' (none, huber, cauchy, soft_l1)", loss));
+  c.loss_scale = r.number_or("loss_scale", base.loss_scale, config::positive());
+  r.finish();
+  return c;
+}
+}  // namespace
+
+FitSpec load_fit_spec(const std::string& path) {
+  config::ErrorList errors;
+  FitSpec spec;
+  spec.path = path;
+  const auto root = config::load_yaml_file(path, errors);
+  if (!root) throw config::ConfigException(errors);
+  const fs::path dir = fs::path(path).parent_path();
+  MapReader r(*root, "", path, errors);
+  const std::string schema = r.string("schema");
+  if (!schema.empty() && schema != "icarus-fit/1")
+    r.error("schema", fmt::format("expected 'icarus-fit/1', found '{}'", schema));
+  spec.name = r.string_or("name", fs::path(path).stem().string());
+
+  const YAML::Node tests = r.node("tests");
+  if (tests.IsDefined()) {
+    if (!tests.IsSequence() || tests.size() == 0) {
+      r.error_at(tests, "tests", "expected a list of {record: PATH}");
+    } else {
+      for (std::size_t i = 0; i < tests.size(); ++i) {
+        MapReader t(tests[i], fmt::format("tests[{}]", i), path, errors);
+        TestSpec ts;
+        const std::string rec = t.string("record");
+        if (!rec.empty()) {
+          ts.record_dir = (fs::path(rec).is_absolute() ? fs::path(rec) : dir / rec).lexically_normal().string();
+          if (!fs::is_directory(ts.record_dir))
+            t.error("record", fmt::format("no record folder '{}' (resolved against the spec's folder)", ts.record_dir));
+        }
+        t.finish();
+        spec.tests.push_back(ts);
+      }
+    }
+  }
+
+  const YAML::Node params = r.node("parameters");
+  std::set<std::string> seen;
+  if (params.IsDefined()) {
+    if (!params.IsSequence() || params.size() == 0) {
+      r.error_at(params, "parameters", "expected a list of {id, initial, lower, upper, scale, per_test}");
+    } else {
+      for (std::size_t i = 0; i < params.size(); ++i) {
+        MapReader p(params[i], fmt::format("parameters[{}]", i), path, errors);
+        ParamSpec ps;
+        ps.id = p.string("id");
+        if (!ps.id.empty() && !seen.insert(ps.id).second) p.error("id", fmt::format("'{}' is listed twice", ps.id));
+        bool nuisance = true;
+        if (ps.id == "time_offset") {
+          ps.kind = ParamKind::time_offset;
+          ps.unit = "s";
+        } else if (ps.id.rfind("bias.", 0) == 0 && ps.id.size() > 5) {
+          ps.kind = ParamKind::channel_bias;
+          ps.channel = ps.id.substr(5);
+          ps.unit = "channel unit";
+        } else if (ps.id.rfind("scale.", 0) == 0 && ps.id.size() > 6) {
+          ps.kind = ParamKind::channel_scale;
+          ps.channel = ps.id.substr(6);
+          ps.unit = "-";
+        } else {
+          nuisance = false;
+          if (const auto mp = find_param(ps.id)) {
+            ps.model_param = *mp;
+            ps.unit = std::string(param_info(*mp).unit);
+          } else if (!ps.id.empty()) {
+            p.error("id", fmt::format("unknown parameter '{}' (a model parameter listed by 'icarus params', "
+                                      "time_offset, bias.CHANNEL or scale.CHANNEL)", ps.id));
+          }
+        }
+        ps.has_initial = p.has("initial");
+        ps.initial = p.number_or("initial", ps.kind == ParamKind::channel_scale ? 1.0 : 0.0);
+        if (p.has("discrete")) {
+          ps.discrete = p.numbers("discrete", 1);
+          if (nuisance) p.error("discrete", "only a model parameter may take discrete values");
+        }
+        const bool need_bounds = ps.discrete.empty();
+        ps.lower = need_bounds ? p.number("lower") : p.number_or("lower", -1e300);
+        ps.upper = need_bounds ? p.number("upper") : p.number_or("upper", 1e300);
+        if (need_bounds && !(ps.upper > ps.lower)) p.error("upper", "must be greater than lower");
+        if (ps.has_initial && need_bounds && (ps.initial < ps.lower || ps.initial > ps.upper))
+          p.error("initial", fmt::format("{} is outside [{}, {}]", ps.initial, ps.lower, ps.upper));
+        ps.scale = p.number_or("scale", need_bounds ? (ps.upper - ps.lower) / 10.0 : 1.0, config::positive());
+        ps.per_test = p.has("per_test") ? (p.string("per_test") == "true") : nuisance;
+        if (nuisance && !ps.per_test) p.error("per_test", "a nuisance parameter belongs to one test: per_test must be true");
+        if (ps.kind == ParamKind::model && !ps.discrete.empty() && ps.per_test)
+          p.error("per_test", "a discrete parameter is shared by all tests");
+        p.finish();
+        spec.parameters.push_back(ps);
+      }
+    }
+  }
+
+  if (auto ch = r.optional_map("channels")) {
+    if (auto d = ch->optional_map("default")) spec.default_channel = read_channel_settings(*d, ChannelSettings{});
+    if (auto ev = ch->optional_map("events")) {
+      spec.event_weight = ev->number_or("weight", 1.0, config::non_negative());
+      ev->finish();
+    }
+    const YAML::Node node = *root;
+    for (const auto& kv : node["channels"]) {
+      const std::string name = kv.first.as<std::string>();
+      if (name == "default" || name == "events") continue;
+      ch->node(name);  // mark used
+      spec.channels.push_back({name, read_channel_settings(MapReader(kv.second, "channels." + name, path, errors),
+                                                           spec.default_channel)});
+    }
+    ch->finish();
+  }
+
+  if (auto o = r.optional_map("optimizer")) {
+    OptimizerSettings& s = spec.optimizer;
+    const std::string m = o->string_or("method", "levenberg_marquardt");
+    bool found = false;
+    for (const auto& [k, v] : methods)
+      if (m == v) { s.method = k; found = true; }
+    if (!found) {
+      std::string names;
+      for (const auto& [k, v] : methods) names += (names.empty() ? "" : ", ") + std::string(v);
+      o->error("method", fmt::format("unknown method '{}' ({})", m, names));
+    }
+    s.max_iterations = static_cast<int>(o->number_or("max_iterations", s.max_iterations, config::Range{1, 1e6}));
+    s.max_evaluations = static_cast<int>(o->number_or("max_evaluations", s.max_evaluations, config::Range{1, 1e9}));
+    s.max_time_s = o->number_or("max_time_s", 0.0, config::non_negative());
+    s.seed = static_cast<std::uint64_t>(o->number_or("seed", 1.0, config::Range{0, 1.8e19}));
+    s.multistart = static_cast<int>(o->number_or("multistart", 1.0, config::Range{1, 1e4}));
+    s.threads = static_cast<int>(o->number_or("threads", 0.0, config::Range{0, 1024}));
+    s.polish = o->string_or("polish", "true") == "true";
+    s.function_tolerance = o->number_or("function_tolerance", s.function_tolerance, config::positive());
+    s.parameter_tolerance = o->number_or("parameter_tolerance", s.parameter_tolerance, config::positive());
+    s.gradient_tolerance = o->number_or("gradient_tolerance", s.gradient_tolerance, config::positive());
+    if (auto d = o->optional_map("diff")) {
+      const std::string dm = d->string_or("method", "central");
+      if (dm == "central") s.diff = DiffMethod::central;
+      else if (dm == "forward") s.diff = DiffMethod::forward;
+      else if (dm == "ridders") s.diff = DiffMethod::ridders;
+      else d->error("method", fmt::format("unknown difference method '{}' (central, forward, ridders)", dm));
+      s.relative_step = d->number_or("relative_step", s.relative_step, config::Range{1e-12, 0.5});
+      d->finish();
+    }
+    o->finish();
+  }
+  if (auto i = r.optional_map("integrator")) {
+    StepControl sc = fit_step_control();
+    sc.rtol = i->number_or("rtol", sc.rtol, config::Range{0, 1e-2, true, false});
+    sc.atol = i->number_or("atol", sc.atol, config::Range{0, 1e-2, true, false});
+    sc.h_max = i->number_or("max_step_s", sc.h_max, config::positive());
+    spec.integrator = sc;
+    i->finish();
+  }
+  if (const auto pr = r.optional_node("profiles")) {
+    if (!pr->IsSequence()) r.error_at(*pr, "profiles", "expected a list of parameter ids");
+    else
+      for (const auto& n : *pr) {
+        const std::string id = n.as<std::string>();
+        if (!seen.count(id)) errors.add(path, n.Mark(), "profiles", fmt::format("'{}' is not a fitted parameter", id));
+        spec.profiles.push_back(id);
+      }
+  }
+  spec.profile_points = static_cast<int>(r.number_or("profile_points", 7.0, config::Range{3, 101}));
+  r.finish();
+  if (!errors.empty()) throw config::ConfigException(errors);
+  return spec;
+}
+
+}  // namespace icarus::fit

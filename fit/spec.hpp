@@ -1,0 +1,96 @@
+#pragma once
+// A fit specification (schema icarus-fit/1): which test records, which parameters
+// (model parameters from the registry and per-test nuisances), channel weights,
+// windows and robust losses, and the optimizer. See docs/fitting.md.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/core/ode.hpp"
+#include "sim/params.hpp"
+
+namespace icarus::fit {
+
+// What a fitted parameter is: a model parameter, or a per-test nuisance.
+enum class ParamKind { model, time_offset, channel_bias, channel_scale };
+
+struct ParamSpec {
+  std::string id;            // as written: "k_RC", "time_offset", "bias.seat_az", "scale.seat_az"
+  ParamKind kind = ParamKind::model;
+  Param model_param = Param::count;  // kind == model
+  std::string channel;       // kind == channel_bias / channel_scale
+  std::string unit;
+  double initial = 0.0, lower = -1e300, upper = 1e300;
+  double scale = 1.0;        // typical size of a change: the optimizer works on value / scale
+  bool per_test = false;     // one value per test (nuisances always are)
+  std::vector<double> discrete;  // when not empty: fit the others for each value, keep the best
+  bool has_initial = false;  // false: the case's nominal value (model) or 0 / 1 (nuisance)
+};
+
+enum class Loss { none, huber, cauchy, soft_l1 };
+const char* to_string(Loss l);
+
+struct ChannelSettings {
+  double weight = 1.0;
+  std::optional<std::pair<double, double>> window_s;  // record time
+  Loss loss = Loss::none;
+  double loss_scale = 3.0;  // in units of the whitened residual (sigmas)
+};
+
+enum class Method {
+  levenberg_marquardt, dogleg,                    // Ceres
+  bobyqa, sbplx, cobyla, neldermead,              // NLopt, local
+  crs2_lm, isres, direct_l, mlsl                  // NLopt, global (then a Ceres polish)
+};
+const char* to_string(Method m);
+bool is_global(Method m);
+bool is_ceres(Method m);
+
+enum class DiffMethod { central, forward, ridders };
+const char* to_string(DiffMethod m);
+
+struct OptimizerSettings {
+  Method method = Method::levenberg_marquardt;
+  int max_iterations = 100;        // Ceres
+  int max_evaluations = 2000;      // NLopt
+  double max_time_s = 0.0;         // 0: no limit
+  std::uint64_t seed = 1;
+  int multistart = 1;              // starts (the first is the spec's initial point)
+  int threads = 0;                 // 0: hardware concurrency
+  DiffMethod diff = DiffMethod::central;
+  double relative_step = 1e-4;     // see docs/fitting.md (jaccheck)
+  bool polish = true;              // Ceres LM after an NLopt method
+  double function_tolerance = 1e-10, parameter_tolerance = 1e-10, gradient_tolerance = 1e-12;
+};
+
+inline StepControl fit_step_control() {
+  StepControl s;
+  s.rtol = s.atol = 1e-10;
+  return s;
+}
+
+struct TestSpec {
+  std::string record_dir;  // resolved against the spec's folder
+};
+
+struct FitSpec {
+  std::string path;
+  std::string name;
+  std::vector<TestSpec> tests;
+  std::vector<ParamSpec> parameters;
+  ChannelSettings default_channel;
+  std::vector<std::pair<std::string, ChannelSettings>> channels;  // by channel name (all tests)
+  double event_weight = 1.0;
+  OptimizerSettings optimizer;
+  // The fit's simulations: tighter than a plain run (1e-10), so that integration noise
+  // stays far below the numeric-difference steps (docs/fitting.md, jaccheck).
+  StepControl integrator = fit_step_control();
+  std::vector<std::string> profiles;      // parameter ids to profile
+  int profile_points = 7;
+  const ChannelSettings& channel(const std::string& name) const;
+};
+
+// Throws config::ConfigException with every problem found (file:line:col: key: message).
+FitSpec load_fit_spec(const std::string& path);
+
+}  // namespace icarus::fit

@@ -1,0 +1,145 @@
+#include "fit/uncertainty.hpp"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace icarus::fit {
+
+namespace {
+// Continued fraction of the incomplete beta function (modified Lentz).
+double beta_cf(double a, double b, double x) {
+  const double tiny = 1e-300, eps = 1e-15;
+  double c = 1.0, d = 1.0 - (a + b) * x / (a + 1.0);
+  if (std::abs(d) < tiny) d = tiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= 500; ++m) {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((a + m2 - 1.0) * (a + m2));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < tiny) d = tiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    h *= d * c;
+    aa = -(a + m) * (a + b + m) * x / ((a + m2) * (a + m2 + 1.0));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < tiny) d = tiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::abs(del - 1.0) < eps) break;
+  }
+  return h;
+}
+}  // namespace
+
+double incomplete_beta(double a, double b, double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double lbt = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  if (x < (a + 1.0) / (a + b + 2.0)) return std::exp(lbt) * beta_cf(a, b, x) / a;
+  return 1.0 - std::exp(lbt) * beta_cf(b, a, 1.0 - x) / b;
+}
+
+double student_t_quantile(double p, double dof) {
+  if (!(p > 0.0 && p < 1.0) || !(dof > 0.0)) throw std::invalid_argument("student_t_quantile: p in (0,1), dof > 0");
+  if (p == 0.5) return 0.0;
+  // CDF(t) = 1 - I_{dof/(dof+t^2)}(dof/2, 1/2) / 2 for t > 0; bisection on t (monotone)
+  const double q = p > 0.5 ? p : 1.0 - p;
+  auto cdf = [&](double t) { return 1.0 - 0.5 * incomplete_beta(0.5 * dof, 0.5, dof / (dof + t * t)); };
+  double lo = 0.0, hi = 1.0;
+  while (cdf(hi) < q) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-14 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (cdf(mid) < q ? lo : hi) = mid;
+  }
+  const double t = 0.5 * (lo + hi);
+  return p > 0.5 ? t : -t;
+}
+
+Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>& z, const std::vector<double>& r,
+                                 const std::vector<double>& Jv) {
+  Uncertainty u;
+  const int N = p.num_residuals(), np = p.num_params();
+  u.n_params = np;
+  Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(Jv.data(), N, np);
+  for (int i = 0; i < N; ++i) {
+    u.ssr += r[i] * r[i];
+    // a sample where the model has no value gives r = 0 and a zero row: no information
+    if (r[i] != 0.0 || J.row(i).squaredNorm() > 0.0) ++u.n_residuals;
+  }
+  u.dof = u.n_residuals - np;
+  u.s2 = u.dof > 0 ? u.ssr / u.dof : std::numeric_limits<double>::quiet_NaN();
+  u.t95 = u.dof > 0 ? student_t_quantile(0.975, u.dof) : std::numeric_limits<double>::quiet_NaN();
+  // Column scaling (unit column norms) before the SVD, so the rank test is unit-free.
+  Eigen::VectorXd cn(np);
+  for (int j = 0; j < np; ++j) cn[j] = std::max(J.col(j).norm(), 1e-300);
+  const Eigen::MatrixXd Js = J * cn.cwiseInverse().asDiagonal();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Js, Eigen::ComputeThinV);
+  const Eigen::VectorXd sv = svd.singularValues();
+  const Eigen::MatrixXd V = svd.matrixV();
+  // Ceres' DENSE_SVD default: min_reciprocal_condition_number 1e-14 on eigenvalues of
+  // J^T J, i.e. 1e-7 on singular values
+  const double cut = sv.size() > 0 ? sv[0] * 1e-7 : 0.0;
+  Eigen::MatrixXd inv = Eigen::MatrixXd::Zero(np, np);
+  for (int i = 0; i < sv.size(); ++i) {
+    u.singular_values.push_back(sv[i]);
+    if (sv[i] > cut && sv[i] > 0.0) {
+      ++u.rank;
+      inv += V.col(i) * V.col(i).transpose() / (sv[i] * sv[i]);
+    } else {
+      // name the direction: the parameter combination the data cannot see
+      std::string dir;
+      for (int j = 0; j < np; ++j) {
+        const double c = V(j, i);
+        if (std::abs(c) < 0.1) continue;
+        dir += fmt::format("{}{:.2f} {}", dir.empty() ? (c < 0 ? "-" : "") : (c < 0 ? " - " : " + "), std::abs(c),
+                           p.free_params()[j].label);
+      }
+      u.null_directions.push_back(dir);
+    }
+  }
+  if (u.rank < np)
+    u.flags.push_back(fmt::format("rank deficient: rank {} of {}; unidentifiable direction(s): {}", u.rank, np,
+                                  fmt::join(u.null_directions, "; ")));
+  // back to z (undo the column scaling), then to x (z = x / scale)
+  const Eigen::MatrixXd cov_z = cn.cwiseInverse().asDiagonal() * inv * cn.cwiseInverse().asDiagonal() * u.s2;
+  const std::vector<double> x = p.to_x(z.data());
+  u.estimate = x;
+  u.covariance.assign(np, std::vector<double>(np, 0.0));
+  u.correlation.assign(np, std::vector<double>(np, 0.0));
+  for (int a = 0; a < np; ++a)
+    for (int b = 0; b < np; ++b)
+      u.covariance[a][b] = cov_z(a, b) * p.free_params()[a].scale * p.free_params()[b].scale;
+  for (int a = 0; a < np; ++a) {
+    const double se = std::sqrt(std::max(u.covariance[a][a], 0.0));
+    u.std_error.push_back(se);
+    u.ci95.push_back({x[a] - u.t95 * se, x[a] + u.t95 * se});
+    const auto& f = p.free_params()[a];
+    const double tol = 1e-6 * (f.upper - f.lower);
+    u.at_bound.push_back(x[a] <= f.lower + tol || x[a] >= f.upper - tol);
+    if (u.at_bound.back())
+      u.flags.push_back(fmt::format("{} is at its {} bound ({}): its interval is not meaningful", f.label,
+                                    x[a] <= f.lower + tol ? "lower" : "upper", x[a]));
+  }
+  for (int a = 0; a < np; ++a)
+    for (int b = 0; b < np; ++b) {
+      const double d = u.std_error[a] * u.std_error[b];
+      u.correlation[a][b] = d > 0 ? u.covariance[a][b] / d : (a == b ? 1.0 : 0.0);
+    }
+  for (int a = 0; a < np; ++a)
+    for (int b = a + 1; b < np; ++b)
+      if (std::abs(u.correlation[a][b]) > 0.95)
+        u.flags.push_back(fmt::format("{} and {} are correlated (rho = {:.3f})", p.free_params()[a].label,
+                                      p.free_params()[b].label, u.correlation[a][b]));
+  return u;
+}
+
+}  // namespace icarus::fit
