@@ -43,12 +43,18 @@ struct LowPass {
 };
 }  // namespace
 
-Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s, const SimOptions& base) const {
+Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s, const SimOptions& base,
+                                     const std::vector<char>& needed, double stop_record_s) const {
   const TestRecord& rec = *record_;
-  const std::size_t nrec = rec.t_s.size(), nch = rec.channels.size();
+  const std::size_t nch = rec.channels.size();
   // record sample times in simulation time (before handle pull: the t = 0 state)
+  std::vector<std::size_t> rows_used;
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i)
+    if (needed.empty() || needed[i]) rows_used.push_back(i);
+  const std::size_t nrec = rows_used.size();
   std::vector<double> t_rec(nrec);
-  for (std::size_t i = 0; i < nrec; ++i) t_rec[i] = std::max(0.0, rec.t_s[i] - rec.time_zero_s - time_offset_s);
+  for (std::size_t i = 0; i < nrec; ++i)
+    t_rec[i] = std::max(0.0, rec.t_s[rows_used[i]] - rec.time_zero_s - time_offset_s);
   // Filtered channels need the model between samples: a fine grid (tau / 4) over their
   // span, merged with the record times, plus rows on both sides of every event.
   double tau_min = 0.0, span_lo = 1e300, span_hi = -1e300;
@@ -58,7 +64,7 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
     const double tau = 1.0 / (2.0 * 3.14159265358979323846 * ch.lowpass_hz);
     tau_min = tau_min > 0.0 ? std::min(tau_min, tau) : tau;
     for (std::size_t i = 0; i < nrec; ++i)
-      if (!std::isnan(rec.values[c][i])) {
+      if (!std::isnan(rec.values[c][rows_used[i]])) {
         span_lo = std::min(span_lo, t_rec[i]);
         span_hi = std::max(span_hi, t_rec[i]);
       }
@@ -85,13 +91,18 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
   }
   SimOptions o = base;
   o.record = true;
+  if (!needed.empty()) {
+    const double last = nrec > 0 ? t_rec.back() : 0.0;
+    const double stop = std::max(last, stop_record_s - rec.time_zero_s - time_offset_s);
+    if (stop < model_->settings.end_time_s) o.end_time_s = std::max(stop, 1e-6);
+  }
   o.sample_times = std::move(times);
   o.rows_at_events = filtered;
   Prediction out;
   out.trajectory = simulate(*model_, p, o);
   const Trajectory& t = out.trajectory;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  out.value.assign(nch, std::vector<double>(nrec, nan));
+  out.value.assign(nch, std::vector<double>(rec.t_s.size(), nan));
   std::vector<LowPass> filters(nch);
   for (std::size_t c = 0; c < nch; ++c)
     if (rec.channels[c].lowpass_hz > 0.0) filters[c].tau = 1.0 / (2.0 * 3.14159265358979323846 * rec.channels[c].lowpass_hz);
@@ -105,7 +116,7 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
       if (!f && rr < 0) continue;
       const double u = sensors_[c].value(t, r);
       const double v = f ? filters[c].step(tr, u) : u;
-      if (rr >= 0) out.value[c][static_cast<std::size_t>(rr)] = v / rec.channels[c].to_model;
+      if (rr >= 0) out.value[c][rows_used[static_cast<std::size_t>(rr)]] = v / rec.channels[c].to_model;
     }
   }
   for (const auto& e : rec.events) {

@@ -26,7 +26,11 @@ class RecordPredictor {
   RecordPredictor(const TestRecord& record, const Model& model);
   // time_offset_s: the record clock's lag (a per-test nuisance parameter).
   // Throws SimulationError when the simulation fails.
-  Prediction predict(const ParameterSet& p, double time_offset_s, const SimOptions& base = {}) const;
+  // needed: record rows to predict (empty: all); the run stops after the last needed
+  // row or at stop_record_s (record time), whichever is later, when that is before
+  // the case's end. Rows not needed stay NaN.
+  Prediction predict(const ParameterSet& p, double time_offset_s, const SimOptions& base = {},
+                     const std::vector<char>& needed = {}, double stop_record_s = -1e300) const;
   const TestRecord& record() const { return *record_; }
   const Model& model() const { return *model_; }
 

@@ -114,10 +114,26 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
         }
       uses.push_back(std::move(u));
     }
+    std::vector<int> ev_used;
+    double stop = -1e300;
     if (spec.event_weight > 0.0)
-      for (int e = 0; e < static_cast<int>(t.record.events.size()); ++e) info_.push_back({k, -1, e});
+      for (int e = 0; e < static_cast<int>(t.record.events.size()); ++e) {
+        const EventMarker& m = t.record.events[e];
+        if (spec.event_window_s && (m.t_s < spec.event_window_s->first || m.t_s > spec.event_window_s->second)) continue;
+        info_.push_back({k, -1, e});
+        ev_used.push_back(e);
+        // run far enough past the marker for the event to happen even when the
+        // parameters move it: 20 sigma or 0.5 s, whichever is more
+        stop = std::max(stop, m.t_s + std::max(20.0 * m.sigma_s, 0.5));
+      }
+    std::vector<char> needed(t.record.t_s.size(), 0);
+    for (const auto& u : uses)
+      for (int i : u.rows) needed[static_cast<std::size_t>(i)] = 1;
     t.count = info_.size() - t.offset;
     use_.push_back(std::move(uses));
+    events_used_.push_back(std::move(ev_used));
+    needed_.push_back(std::move(needed));
+    stop_record_s_.push_back(stop);
   }
 }
 
@@ -164,7 +180,7 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   ++sims_;
   Prediction pred;
   try {
-    pred = t.predictor->predict(p, offset);
+    pred = t.predictor->predict(p, offset, {}, needed_[k], stop_record_s_[k]);
   } catch (const std::exception&) {  // SimulationError, TableRangeError, a bad parameter value
     ++failed_;
     return false;
@@ -184,7 +200,7 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   if (spec_->event_weight > 0.0) {
     const double w = std::sqrt(spec_->event_weight);
     const double t_end_record = pred.trajectory.summary.t_end_s + t.record.time_zero_s + offset;
-    for (std::size_t e = 0; e < t.record.events.size(); ++e) {
+    for (const int e : events_used_[k]) {
       const EventMarker& m = t.record.events[e];
       // an event the run does not reach counts as happening at its end
       const double tp = pred.event_t_s[e].value_or(t_end_record);

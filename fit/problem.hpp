@@ -94,6 +94,9 @@ class FitProblem {
     std::vector<int> rows;
   };
   std::vector<std::vector<ChannelUse>> use_;
+  std::vector<std::vector<int>> events_used_;  // per test: marker indices in the residuals
+  std::vector<std::vector<char>> needed_;      // per test: record rows any residual reads
+  std::vector<double> stop_record_s_;          // per test: run at least to this record time
   mutable std::atomic<long> sims_{0}, failed_{0};
 };
 

@@ -168,6 +168,11 @@ FitSpec load_fit_spec(const std::string& path) {
     if (auto d = ch->optional_map("default")) spec.default_channel = read_channel_settings(*d, ChannelSettings{});
     if (auto ev = ch->optional_map("events")) {
       spec.event_weight = ev->number_or("weight", 1.0, config::non_negative());
+      if (ev->has("window_s")) {
+        const auto w = ev->numbers("window_s", 2);
+        if (w.size() != 2 || !(w[1] > w[0])) ev->error("window_s", "expected [start, end] in record time, s");
+        else spec.event_window_s = std::make_pair(w[0], w[1]);
+      }
       ev->finish();
     }
     const YAML::Node node = *root;

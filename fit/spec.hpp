@@ -58,7 +58,7 @@ struct OptimizerSettings {
   int multistart = 1;              // starts (the first is the spec's initial point)
   int threads = 0;                 // 0: hardware concurrency
   DiffMethod diff = DiffMethod::central;
-  double relative_step = 1e-4;     // see docs/fitting.md (jaccheck)
+  double relative_step = 1e-5;     // see docs/fitting.md (jaccheck)
   bool polish = true;              // Ceres LM after an NLopt method
   double function_tolerance = 1e-10, parameter_tolerance = 1e-10, gradient_tolerance = 1e-12;
 };
@@ -81,6 +81,7 @@ struct FitSpec {
   ChannelSettings default_channel;
   std::vector<std::pair<std::string, ChannelSettings>> channels;  // by channel name (all tests)
   double event_weight = 1.0;
+  std::optional<std::pair<double, double>> event_window_s;  // record time of the markers used
   OptimizerSettings optimizer;
   // The fit's simulations: tighter than a plain run (1e-10), so that integration noise
   // stays far below the numeric-difference steps (docs/fitting.md, jaccheck).

@@ -18,6 +18,7 @@ parameters:
   - {id: bias.seat_az, initial: 0.0, lower: -0.5, upper: 0.5, scale: 0.01}
 channels:
   default: {window_s: [0.0, 0.5]}
+  events: {window_s: [0.0, 0.5]}
 optimizer:
   method: levenberg_marquardt
   max_iterations: 50
