@@ -23,6 +23,8 @@ endif()
 if(ICARUS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # the slowest statistical tests (20 fits each) skip themselves under the sanitizers
+  add_compile_definitions(ICARUS_SANITIZED)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -15,6 +15,7 @@ add_executable(icarus_tests
   test_config.cpp
   test_cli.cpp
   test_record.cpp
+  test_fit.cpp
 )
 target_link_libraries(icarus_tests PRIVATE icarus_io GTest::gtest_main)
 target_compile_definitions(icarus_tests PRIVATE

@@ -1,0 +1,325 @@
+// The fitting engine: parameters recovered from synthetic records, interval coverage,
+// parallel Jacobians, global search, uncertainty flags and spec errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "fit/solve.hpp"
+#include "fit/synth.hpp"
+#include "fit/uncertainty.hpp"
+#include "sim/config/loader.hpp"
+
+using namespace icarus;
+namespace fs = std::filesystem;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+
+// A record of `case_file` seen through `spec_file` at `truth`, in a temp folder.
+struct SynthRecord {
+  fs::path dir;
+  SynthRecord(const std::string& name, const std::string& case_file, const std::string& spec_file,
+              const std::vector<std::pair<Param, double>>& truth, double time_offset, bool noise, std::uint64_t seed = 1) {
+    dir = fs::temp_directory_path() / ("icarus_fit_" + name);
+    Model m = config::load_case(src(case_file));
+    ParameterSet p = m.nominal();
+    for (const auto& [id, v] : truth) p[id] = v;
+    fit::TestRecord spec = fit::load_record_spec(src(spec_file));
+    spec.case_path = src(case_file);
+    spec.id = name;
+    fit::SynthRequest req;
+    req.noise = noise;
+    req.seed = seed;
+    req.time_offset_s = time_offset;
+    fit::write_record(fit::synthesize(spec, m, p, req), dir.string(), {});
+  }
+  ~SynthRecord() { fs::remove_all(dir); }
+};
+
+// Writes a fit spec with `body` (YAML after the tests list) for these records.
+fit::FitSpec make_spec(const std::string& name, const std::vector<const SynthRecord*>& recs, const std::string& body) {
+  const fs::path p = fs::temp_directory_path() / ("icarus_fitspec_" + name + ".yaml");
+  std::ofstream f(p);
+  f << "schema: icarus-fit/1\nname: " << name << "\ntests:\n";
+  for (const auto* r : recs) f << "  - record: " << r->dir.string() << "\n";
+  f << body;
+  f.close();
+  fit::FitSpec s = fit::load_fit_spec(p.string());
+  fs::remove(p);
+  return s;
+}
+
+std::vector<std::pair<fit::TestRecord, Model>> load_tests(const fit::FitSpec& spec) {
+  std::vector<std::pair<fit::TestRecord, Model>> t;
+  for (const auto& ts : spec.tests) {
+    fit::TestRecord r = fit::load_record(ts.record_dir);
+    Model m = config::load_case(r.case_path);
+    t.push_back({std::move(r), std::move(m)});
+  }
+  return t;
+}
+
+double estimate_of(const fit::FitRun& run, const std::string& label) {
+  const auto x = run.problem->to_x(run.result.z.data());
+  for (int j = 0; j < run.problem->num_params(); ++j)
+    if (run.problem->free_params()[j].label == label) return x[j];
+  ADD_FAILURE() << "no parameter " << label;
+  return NAN;
+}
+
+// Noise-free sled record, escape phase: thrust scales, DART force, aero scale, drogue.
+const std::vector<std::pair<Param, double>> sled_truth = {
+    {Param::T_C_scale, 1.03}, {Param::T_R_scale, 0.96}, {Param::F_ADART, 560.0},
+    {Param::CF_S_scale, 1.05}, {Param::k_DC, 46.0}, {Param::k_SDC, 850.0}};
+const char* sled_params_30pct = R"(parameters:
+  - {id: T_C_scale, initial: 0.721, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: T_R_scale, initial: 1.248, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: F_ADART, initial: 392, lower: 200, upper: 900, scale: 10}
+  - {id: CF_S_scale, initial: 1.365, lower: 0.5, upper: 1.5, scale: 0.01}
+  - {id: k_DC, initial: 59.8, lower: 20, upper: 80, scale: 1}
+  - {id: k_SDC, initial: 595, lower: 300, upper: 2000, scale: 10}
+  - {id: time_offset, initial: 0.0, lower: -0.01, upper: 0.01, scale: 0.0005}
+channels:
+  default: {window_s: [0.0, 0.5]}
+  events: {window_s: [0.0, 0.5]}
+)";
+}  // namespace
+
+// The issue's recovery test: every parameter to 4 significant digits (relative error
+// <= 1e-4) from a start 30 % away, noise-free record, correct model.
+TEST(Fit, RecoversSledParametersFromThirtyPercentOff) {
+  const SynthRecord rec("sled_clean", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.00137,
+                        false);
+  const fit::FitSpec spec = make_spec("sled_clean", {&rec}, std::string(sled_params_30pct) + "optimizer: {threads: 2}\n");
+  const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  for (const auto& [id, v] : sled_truth) {
+    const double est = estimate_of(run, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+  EXPECT_NEAR(estimate_of(run, "time_offset[sled_clean]"), 0.00137, 1e-4 * 0.00137 + 1e-8);
+}
+
+// Recovery chute filling distance and drag-area exponent from a drop test (man alone
+// and canopy, opening phase and 3 s of descent).
+TEST(Fit, RecoversRecoveryChuteFillingFromADrop) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
+  const SynthRecord rec("drop_clean", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, false);
+  const fit::FitSpec spec = make_spec("drop_clean", {&rec}, R"(parameters:
+  - {id: k_RC, initial: 175.5, lower: 50, upper: 300, scale: 1}
+  - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 3.0]}
+optimizer: {threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  for (const auto& [id, v] : truth) {
+    const double est = estimate_of(run, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+}
+
+// With the riser spring rate also unknown, the ringing of the risers makes the cost
+// multi-modal: Levenberg-Marquardt from 30 % off stalls in a local minimum, CRS2-LM
+// followed by the Ceres polish finds the truth.
+TEST(Fit, GlobalSearchWithPolishFindsWhatLevenbergMarquardtMisses) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}, {Param::k_SRC, 430.0}};
+  const SynthRecord rec("drop_multi", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, false);
+  const std::string params = R"(parameters:
+  - {id: k_RC, initial: 175.5, lower: 50, upper: 300, scale: 1}
+  - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
+  - {id: k_SRC, initial: 301, lower: 100, upper: 1000, scale: 10}
+channels:
+  default: {window_s: [0.0, 3.0]}
+)";
+  const fit::FitSpec lm = make_spec("drop_multi_lm", {&rec}, params + "optimizer: {threads: 2}\n");
+  const fit::FitRun a = fit::run_fit(lm, load_tests(lm), fit::Progress());
+  ASSERT_TRUE(a.result.usable);
+  EXPECT_GT(std::abs(estimate_of(a, "k_RC") / 135.0 - 1.0), 0.01) << "LM found the truth: the case no longer tests the global search";
+  const fit::FitSpec gl =
+      make_spec("drop_multi_gl", {&rec}, params + "optimizer: {method: crs2_lm, max_evaluations: 500, seed: 1, threads: 2}\n");
+  const fit::FitRun b = fit::run_fit(gl, load_tests(gl), fit::Progress());
+  ASSERT_TRUE(b.result.usable) << b.result.termination;
+  for (const auto& [id, v] : truth) {
+    const double est = estimate_of(b, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+  EXPECT_LT(b.result.final_cost, 1e-3 * a.result.final_cost);
+}
+
+// Parallel Jacobian columns are the serial ones, byte for byte.
+TEST(Fit, ParallelJacobianIsBitwiseSerial) {
+  const SynthRecord rec("sled_jac", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
+  const fit::FitSpec spec = make_spec("sled_jac", {&rec}, sled_params_30pct);
+  const fit::FitProblem p(spec, load_tests(spec));
+  const std::vector<double> z = p.initial_z();
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  ASSERT_TRUE(p.residuals(z.data(), r.data(), 1));
+  std::vector<double> J1(r.size() * static_cast<std::size_t>(p.num_params())), J2 = J1, J3 = J1;
+  p.jacobian(z.data(), r.data(), J1.data(), 1);
+  p.jacobian(z.data(), r.data(), J2.data(), 2);
+  p.jacobian(z.data(), r.data(), J3.data(), 5);
+  EXPECT_EQ(std::memcmp(J1.data(), J2.data(), J1.size() * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(J1.data(), J3.data(), J1.size() * sizeof(double)), 0);
+  double norm = 0;
+  for (double v : J1) norm += v * v;
+  EXPECT_GT(norm, 0.0);
+}
+
+// A parameter the data cannot see (the seat alone does not exist in the window) makes
+// the problem rank deficient, and the flag names it.
+TEST(Fit, RankDeficiencyNamesTheUnidentifiableParameter) {
+  const SynthRecord rec("sled_rank", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
+  const fit::FitSpec spec = make_spec("sled_rank", {&rec}, R"(parameters:
+  - {id: T_C_scale, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: CM_SA_scale, lower: 0.5, upper: 1.5, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 0.3]}
+  events: {window_s: [0.0, 0.3]}
+)");
+  const fit::FitProblem p(spec, load_tests(spec));
+  const std::vector<double> z = p.initial_z();
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  ASSERT_TRUE(p.residuals(z.data(), r.data(), 2));
+  std::vector<double> J(r.size() * 2);
+  p.jacobian(z.data(), r.data(), J.data(), 2);
+  const fit::Uncertainty u = fit::estimate_uncertainty(p, z, r, J);
+  EXPECT_EQ(u.rank, 1);
+  ASSERT_EQ(u.null_directions.size(), 1u);
+  EXPECT_EQ(u.null_directions[0], "1.00 CM_SA_scale");
+  EXPECT_GT(u.std_error[0], 0.0);
+}
+
+TEST(Uncertainty, StudentTQuantilesMatchTables) {
+  // two-sided 95 % points (Abramowitz & Stegun table 26.10)
+  EXPECT_NEAR(fit::student_t_quantile(0.975, 1), 12.7062, 1e-4);
+  EXPECT_NEAR(fit::student_t_quantile(0.975, 2), 4.3027, 1e-4);
+  EXPECT_NEAR(fit::student_t_quantile(0.975, 10), 2.2281, 1e-4);
+  EXPECT_NEAR(fit::student_t_quantile(0.975, 30), 2.0423, 1e-4);
+  EXPECT_NEAR(fit::student_t_quantile(0.975, 1e7), 1.959964, 1e-5);
+  EXPECT_NEAR(fit::student_t_quantile(0.025, 10), -2.2281, 1e-4);
+}
+
+// The transform makes 1/2 r'^2 the robust cost 1/2 rho(r^2), with rho = s near zero.
+TEST(RobustLoss, TransformedResidualSquaresToRho) {
+  const double a = 3.0;
+  for (double r : {-20.0, -3.5, -1.0, 0.0, 0.5, 2.9, 3.1, 50.0}) {
+    const double s = r * r;
+    const double huber = s <= a * a ? s : 2 * a * std::abs(r) - a * a;
+    const double cauchy = a * a * std::log1p(s / (a * a));
+    const double soft = 2 * a * a * (std::sqrt(1 + s / (a * a)) - 1);
+    EXPECT_NEAR(std::pow(fit::robust_residual(fit::Loss::huber, a, r), 2), huber, 1e-12 * (1 + huber));
+    EXPECT_NEAR(std::pow(fit::robust_residual(fit::Loss::cauchy, a, r), 2), cauchy, 1e-12 * (1 + cauchy));
+    EXPECT_NEAR(std::pow(fit::robust_residual(fit::Loss::soft_l1, a, r), 2), soft, 1e-12 * (1 + soft));
+    EXPECT_EQ(fit::robust_residual(fit::Loss::none, a, r), r);
+    if (r != 0.0) {
+      EXPECT_EQ(std::signbit(fit::robust_residual(fit::Loss::huber, a, r)), std::signbit(r));
+    }
+  }
+}
+
+TEST(FitSpec, ErrorsNameFileLineAndKey) {
+  const fs::path p = fs::temp_directory_path() / "icarus_bad_fitspec.yaml";
+  std::ofstream(p) << "schema: icarus-fit/1\ntests:\n  - record: /nonexistent/rec\nparameters:\n"
+                      "  - {id: k_RCX, lower: 1, upper: 2}\n  - {id: k_DC, lower: 5, upper: 1}\n"
+                      "optimizer: {method: simplex}\n";
+  try {
+    fit::load_fit_spec(p.string());
+    ADD_FAILURE() << "the spec loaded";
+  } catch (const config::ConfigException& e) {
+    const std::string m = e.errors().format();
+    EXPECT_NE(m.find(":3:13: tests[0].record: no record folder '/nonexistent/rec'"), std::string::npos) << m;
+    EXPECT_NE(m.find(":5:10: parameters[0].id: unknown parameter 'k_RCX'"), std::string::npos) << m;
+    EXPECT_NE(m.find("parameters[1].upper: must be greater than lower"), std::string::npos) << m;
+    EXPECT_NE(m.find("optimizer.method: unknown method 'simplex'"), std::string::npos) << m;
+  }
+  fs::remove(p);
+}
+
+// The issue's coverage test: noisy records, 20 seeds; the 95 % interval must cover the
+// truth in at least 17 of 20 fits for each parameter. Binomial(20, 0.95): P(<= 16) = 1.6 %.
+// The fits start at the truth: this tests the intervals, not the optimizer.
+namespace {
+int covered(const fit::FitRun& run, const fit::Uncertainty& u, const std::string& label, double truth) {
+  for (int j = 0; j < run.problem->num_params(); ++j)
+    if (run.problem->free_params()[j].label == label) return u.ci95[j].first <= truth && truth <= u.ci95[j].second;
+  ADD_FAILURE() << "no parameter " << label;
+  return 0;
+}
+fit::Uncertainty uncertainty_of(const fit::FitRun& run) {
+  const fit::FitProblem& p = *run.problem;
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  p.residuals(run.result.z.data(), r.data(), 2);
+  std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
+  p.jacobian(run.result.z.data(), r.data(), J.data(), 2);
+  return fit::estimate_uncertainty(p, run.result.z, r, J);
+}
+}  // namespace
+
+TEST(FitCoverage, DartForceAndDrogueFillingIntervalsCoverTheTruth) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "20 fits: run in the optimized build only";
+#endif
+  int c_dart = 0, c_kdc = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    const SynthRecord rec("cov_sled", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0,
+                          true, static_cast<std::uint64_t>(seed));
+    const fit::FitSpec spec = make_spec("cov_sled", {&rec}, R"(parameters:
+  - {id: T_C_scale, initial: 1.03, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: T_R_scale, initial: 0.96, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: F_ADART, initial: 560, lower: 200, upper: 900, scale: 10}
+  - {id: CF_S_scale, initial: 1.05, lower: 0.5, upper: 1.5, scale: 0.01}
+  - {id: k_DC, initial: 46, lower: 20, upper: 80, scale: 1}
+  - {id: k_SDC, initial: 850, lower: 300, upper: 2000, scale: 10}
+  - {id: bias.seat_ax, lower: -0.5, upper: 0.5, scale: 0.01}
+  - {id: bias.seat_ay, lower: -0.5, upper: 0.5, scale: 0.01}
+  - {id: bias.seat_az, lower: -0.5, upper: 0.5, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 0.5]}
+  events: {window_s: [0.0, 0.5]}
+optimizer: {threads: 2}
+)");
+    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+    ASSERT_TRUE(run.result.usable);
+    const fit::Uncertainty u = uncertainty_of(run);
+    c_dart += covered(run, u, "F_ADART", 560.0);
+    c_kdc += covered(run, u, "k_DC", 46.0);
+  }
+  EXPECT_GE(c_dart, 17);
+  EXPECT_GE(c_kdc, 17);
+  std::cout << "coverage: F_ADART " << c_dart << "/20, k_DC " << c_kdc << "/20\n";
+}
+
+TEST(FitCoverage, RecoveryChuteFillingIntervalsCoverTheTruth) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "20 fits: run in the optimized build only";
+#endif
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
+  int c_krc = 0, c_n = 0;
+  for (int seed = 1; seed <= 20; ++seed) {
+    const SynthRecord rec("cov_drop", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, true,
+                          static_cast<std::uint64_t>(seed));
+    const fit::FitSpec spec = make_spec("cov_drop", {&rec}, R"(parameters:
+  - {id: k_RC, initial: 135, lower: 50, upper: 300, scale: 1}
+  - {id: n, initial: 2, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 3.0]}
+  man_q: {weight: 0}
+  riser_right_load: {weight: 0}
+  riser_left_load: {weight: 0}
+optimizer: {threads: 2}
+)");
+    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+    ASSERT_TRUE(run.result.usable);
+    const fit::Uncertainty u = uncertainty_of(run);
+    c_krc += covered(run, u, "k_RC", 135.0);
+    c_n += covered(run, u, "n", 2.0);
+  }
+  EXPECT_GE(c_krc, 17);
+  EXPECT_GE(c_n, 17);
+  std::cout << "coverage: k_RC " << c_krc << "/20, n " << c_n << "/20\n";
+}
