@@ -39,7 +39,7 @@ fs::path temp(const std::string& name) {
 }  // namespace
 
 TEST(Cli, HelpHasAnExampleForEverySubcommand) {
-  for (const char* sub : {"check", "params", "sim"}) {
+  for (const char* sub : {"check", "params", "sim", "synth", "fit", "jaccheck"}) {
     const CmdResult r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.out.find("Example"), std::string::npos) << sub << r.out;
@@ -94,4 +94,72 @@ TEST(Cli, SetOverridesAndRejectsBadValues) {
   const CmdResult neg = run("sim " + c + " --set k_x=-5 -o " + temp("bad").string());
   EXPECT_EQ(neg.status, 2);
   EXPECT_FALSE(fs::exists(temp("bad") / "trajectory.csv"));
+}
+
+// synth regenerates a bundled record byte for byte (the command in its record.yaml).
+TEST(Cli, SynthRegeneratesTheBundledRecordBitForBit) {
+  const fs::path d = temp("synth");
+  const std::string truth =
+      " --set T_C_scale=1.03 --set T_R_scale=0.96 --set F_ADART=560 --set k_DC=46 --set k_RC=135"
+      " --set k_SRC=430 --set k_SDC=850 --set CF_S_scale=1.05";
+  const CmdResult r = run("synth " + src("configs/cases/sled-150kt.yaml") + " --like " + src("testdata/specs/sled.yaml") +
+                          " --seed 101 --id sled-150kt-synth" + truth + " -o " + d.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(d / "telemetry.csv"), slurp(src("testdata/records/sled-150kt/telemetry.csv")));
+  // record.yaml differs only in the paths: the command line, the case and the template
+  std::string a = slurp(d / "record.yaml"), b = slurp(src("testdata/records/sled-150kt/record.yaml"));
+  auto strip = [](std::string s) {
+    std::string out, line;
+    std::istringstream in(s);
+    while (std::getline(in, line))
+      if (line.find("command:") == std::string::npos && line.find("case:") == std::string::npos &&
+          line.find("like:") == std::string::npos)
+        out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(strip(a), strip(b));
+  // a bad template is exit 2 with the file named
+  const CmdResult bad = run("synth " + src("configs/cases/sled-150kt.yaml") + " --like " +
+                            src("configs/cases/sled-150kt.yaml") + " -o " + d.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("sled-150kt.yaml"), std::string::npos) << bad.out;
+  fs::remove_all(d);
+}
+
+// fit on the bundled escape-phase spec: fit.json with the documented keys, per-test
+// files, no progress lines in a pipe, and the same result twice.
+TEST(Cli, FitWritesFitJsonAndIsQuietInAPipe) {
+  const fs::path d = temp("fit");
+  const CmdResult r = run("fit " + src("configs/fits/sled-300kt-catapult.yaml") + " --threads 2 -o " + d.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(r.out.find(" lm    1 "), std::string::npos) << "progress lines in a pipe:\n" << r.out;
+  const std::string j = slurp(d / "fit.json");
+  for (const char* key : {"\"parameters\"", "\"std_error\"", "\"ci95\"", "\"at_bound\"", "\"correlation\"",
+                          "\"theil_u\"", "\"nrmse\"", "\"fit_percent\"", "\"events\"", "\"cost_history\"",
+                          "\"simulations\"", "\"wall_time_s\"", "\"optimizer\"", "\"provenance\"", "\"git_revision\"",
+                          "\"fnv1a64:"})
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  EXPECT_TRUE(fs::exists(d / "sled-300kt-synth" / "residuals.csv"));
+  EXPECT_TRUE(fs::exists(d / "sled-300kt-synth" / "trajectory.csv"));
+  // deterministic: the residuals are the same bytes on a second run
+  const fs::path d2 = temp("fit2");
+  ASSERT_EQ(run("fit " + src("configs/fits/sled-300kt-catapult.yaml") + " --threads 1 -q -o " + d2.string()).status, 0);
+  EXPECT_EQ(slurp(d / "sled-300kt-synth" / "residuals.csv"), slurp(d2 / "sled-300kt-synth" / "residuals.csv"));
+  // progress on request
+  const CmdResult p = run("fit " + src("configs/fits/sled-300kt-catapult.yaml") + " --progress -o " + d2.string());
+  EXPECT_NE(p.out.find("    lm    1 "), std::string::npos) << p.out;
+  fs::remove_all(d);
+  fs::remove_all(d2);
+}
+
+TEST(Cli, FitBadSpecIsExitTwoAndWritesNothing) {
+  const fs::path d = temp("fitbad");
+  fs::create_directories(d);
+  std::ofstream(d / "spec.yaml") << "schema: icarus-fit/1\ntests:\n  - record: nowhere\nparameters:\n  - {id: k_RC}\n";
+  const CmdResult r = run("fit " + (d / "spec.yaml").string() + " -o " + (d / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("spec.yaml:3:13: tests[0].record: no record folder"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("parameters[0].lower: missing required key 'lower'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out"));
+  fs::remove_all(d);
 }
