@@ -1,0 +1,95 @@
+// Fitting-engine benchmarks (issue "Fitting engine"): the joint fit of three sled
+// tests from a 30 % perturbed start (configs/fits/sled-joint.yaml), the parallel
+// Jacobian speed-up, and the bounds remedy (box manifold vs Ceres' own bounds).
+// Run: build/bin/icarus_fit_bench
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "fit/solve.hpp"
+#include "sim/config/loader.hpp"
+
+using namespace icarus;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+
+std::vector<std::pair<fit::TestRecord, Model>> load(const fit::FitSpec& spec) {
+  std::vector<std::pair<fit::TestRecord, Model>> t;
+  for (const auto& ts : spec.tests) {
+    fit::TestRecord r = fit::load_record(ts.record_dir);
+    Model m = config::load_case(r.case_path);
+    t.push_back({std::move(r), std::move(m)});
+  }
+  return t;
+}
+
+// The whole fit: simulations, fit overhead (everything that is not a simulation:
+// residual assembly, Ceres, the SVD is not included) and the result.
+void BM_JointSledFit(benchmark::State& state) {
+  fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-joint.yaml"));
+  spec.optimizer.threads = static_cast<int>(state.range(0));
+  const auto tests = load(spec);
+  long sims = 0;
+  double cost = 0, iters = 0;
+  for (auto _ : state) {
+    const fit::FitRun run = fit::run_fit(spec, tests, fit::Progress());
+    sims = run.problem->simulations();
+    cost = run.result.final_cost;
+    iters = run.result.iterations;
+  }
+  // the mean cost of one simulation of these tests, measured alone
+  const fit::FitProblem p(spec, tests);
+  std::vector<double> z = p.initial_z(), r(static_cast<std::size_t>(p.num_residuals()));
+  const auto t0 = std::chrono::steady_clock::now();
+  const int reps = 10;
+  for (int i = 0; i < reps; ++i) p.residuals(z.data(), r.data(), 1);
+  const double per_sim =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / (reps * static_cast<double>(tests.size()));
+  state.counters["simulations"] = static_cast<double>(sims);
+  state.counters["iterations"] = iters;
+  state.counters["final_cost"] = cost;
+  state.counters["ms_per_sim"] = per_sim * 1e3;
+  state.counters["sim_cpu_s"] = per_sim * static_cast<double>(sims);
+}
+BENCHMARK(BM_JointSledFit)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// One Jacobian of the joint problem (8 columns x 3 tests x 2 sides = 48 runs).
+void BM_JacobianThreads(benchmark::State& state) {
+  const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-joint.yaml"));
+  const auto tests = load(spec);
+  const fit::FitProblem p(spec, tests);
+  std::vector<double> z = p.initial_z(), r(static_cast<std::size_t>(p.num_residuals()));
+  p.residuals(z.data(), r.data(), 1);
+  std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
+  for (auto _ : state) {
+    p.jacobian(z.data(), r.data(), J.data(), static_cast<int>(state.range(0)));
+    benchmark::DoNotOptimize(J.data());
+  }
+}
+BENCHMARK(BM_JacobianThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The bounds remedy: Ceres' own bounds run a projected line search on every step
+// (extra cost evaluations); the box manifold clamps the step instead.
+void BM_Bounds(benchmark::State& state) {
+  const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-300kt-catapult.yaml"));
+  const auto tests = load(spec);
+  const auto mode = state.range(0) == 0 ? fit::BoundsMode::box_manifold : fit::BoundsMode::ceres_bounds;
+  fit::SolveResult res;
+  long sims = 0;
+  for (auto _ : state) {
+    const fit::FitProblem p(spec, tests);
+    res = fit::solve_ceres(p, p.initial_z(), fit::Method::levenberg_marquardt, 2, fit::Progress(), mode);
+    sims = p.simulations();
+  }
+  state.SetLabel(state.range(0) == 0 ? "box manifold" : "ceres bounds");
+  state.counters["cost_evaluations"] = res.cost_evaluations;
+  state.counters["line_search_steps"] = res.line_search_steps;
+  state.counters["iterations"] = res.iterations;
+  state.counters["simulations"] = static_cast<double>(sims);
+  state.counters["final_cost"] = res.final_cost;
+}
+BENCHMARK(BM_Bounds)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+}  // namespace
+
+BENCHMARK_MAIN();
