@@ -106,43 +106,15 @@ int run_fit_cmd(const FitArgs& a) {
   // profile likelihood: refit the others with the parameter held on a grid of +-3 se
   std::vector<Profile> profiles;
   for (const auto& id : spec.profiles) {
-    int a_idx = -1;
-    for (int j = 0; j < p.num_params(); ++j)
-      if (p.free_params()[j].label == id) a_idx = j;
-    if (a_idx < 0) {
+    int j = -1;
+    for (int k = 0; k < p.num_params(); ++k)
+      if (p.free_params()[k].label == id) j = k;
+    if (j < 0) {
       std::cerr << fmt::format("icarus: profile {}: a per-test or discrete parameter cannot be profiled\n", id);
       continue;
     }
-    Profile pr;
-    pr.id = id;
-    const auto& f = p.free_params()[a_idx];
-    const double est = u.estimate[a_idx], se = std::isfinite(u.std_error[a_idx]) && u.std_error[a_idx] > 0 ? u.std_error[a_idx] : f.scale;
-    const int n = spec.profile_points;
-    for (int i = 0; i < n; ++i) {
-      const double v = std::clamp(est + se * (-3.0 + 6.0 * i / (n - 1)), f.lower, f.upper);
-      auto fixed = run.fixed;
-      fixed.push_back({id, v});
-      fit::FitProblem sub(spec, tests, fixed);
-      // start from the estimate of the others
-      std::vector<double> z0;
-      for (int j = 0; j < p.num_params(); ++j)
-        if (j != a_idx) z0.push_back(run.result.z[j]);
-      const fit::SolveResult s = fit::solve_ceres(sub, z0, fit::Method::levenberg_marquardt, threads, fit::Progress());
-      pr.points.push_back({v, s.final_cost, s.usable});
-      if (progress) progress(fmt::format("profile {} = {:.6g}: cost {:.6e}", id, v, s.final_cost));
-    }
-    // the interval where 2 (cost - cost_min) / s^2 <= t95^2, by linear interpolation
-    const double lim = run.result.final_cost + 0.5 * u.s2 * u.t95 * u.t95;
-    pr.lo = pr.hi = std::numeric_limits<double>::quiet_NaN();
-    for (int i = 0; i + 1 < n; ++i) {
-      const auto &A = pr.points[i], &B = pr.points[i + 1];
-      if (!A.ok || !B.ok) continue;
-      if ((A.cost - lim) * (B.cost - lim) <= 0 && A.cost != B.cost) {
-        const double v = A.value + (lim - A.cost) / (B.cost - A.cost) * (B.value - A.value);
-        if (v <= est) pr.lo = v; else if (std::isnan(pr.hi)) pr.hi = v;
-      }
-    }
-    profiles.push_back(pr);
+    profiles.push_back(fit::profile_likelihood(run, tests, id, u.estimate[j], u.std_error[j], u.s2, u.t95,
+                                               spec.profile_points, threads, progress));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::string out_dir = a.out.empty() ? (fs::path("out") / ("fit-" + spec.name)).string() : a.out;

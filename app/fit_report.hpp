@@ -9,15 +9,7 @@
 
 namespace icarus::app {
 
-struct ProfilePoint {
-  double value = 0.0, cost = 0.0;
-  bool ok = false;
-};
-struct Profile {
-  std::string id;
-  std::vector<ProfilePoint> points;
-  double lo = 0.0, hi = 0.0;   // the 95 % profile interval (NaN where the grid does not reach)
-};
+using fit::Profile;
 
 struct FitOutputs {
   nlohmann::json fit_json;

@@ -325,4 +325,40 @@ FitRun run_fit(const FitSpec& spec, const std::vector<std::pair<TestRecord, Mode
   return best;
 }
 
+Profile profile_likelihood(const FitRun& run, const std::vector<std::pair<TestRecord, Model>>& tests,
+                           const std::string& id, double est, double se, double s2, double t95, int n, int threads,
+                           const Progress& progress) {
+  const FitProblem& p = *run.problem;
+  int a = -1;
+  for (int j = 0; j < p.num_params(); ++j)
+    if (p.free_params()[j].label == id) a = j;
+  if (a < 0) throw std::invalid_argument(id + ": only a shared, fitted, continuous parameter can be profiled");
+  const auto& f = p.free_params()[a];
+  if (!(std::isfinite(se) && se > 0)) se = f.scale;
+  Profile pr;
+  pr.id = id;
+  for (int i = 0; i < n; ++i) {
+    const double v = std::clamp(est + se * (-3.0 + 6.0 * i / (n - 1)), f.lower, f.upper);
+    auto fixed = run.fixed;
+    fixed.push_back({id, v});
+    const FitProblem sub(p.spec(), tests, fixed);
+    std::vector<double> z0;
+    for (int j = 0; j < p.num_params(); ++j)
+      if (j != a) z0.push_back(run.result.z[j]);
+    const SolveResult s = solve_ceres(sub, z0, Method::levenberg_marquardt, threads, Progress());
+    pr.points.push_back({v, s.final_cost, s.usable});
+    if (progress) progress(fmt::format("profile {} = {:.6g}: cost {:.6e}", id, v, s.final_cost));
+  }
+  const double lim = run.result.final_cost + 0.5 * s2 * t95 * t95;
+  pr.lo = pr.hi = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i + 1 < n; ++i) {
+    const auto &A = pr.points[i], &B = pr.points[i + 1];
+    if (!A.ok || !B.ok || A.cost == B.cost || (A.cost - lim) * (B.cost - lim) > 0) continue;
+    const double v = A.value + (lim - A.cost) / (B.cost - A.cost) * (B.value - A.value);
+    if (v <= est) pr.lo = v;
+    else if (std::isnan(pr.hi)) pr.hi = v;
+  }
+  return pr;
+}
+
 }  // namespace icarus::fit

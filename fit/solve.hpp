@@ -56,4 +56,20 @@ struct FitRun {
 };
 FitRun run_fit(const FitSpec& spec, const std::vector<std::pair<TestRecord, Model>>& tests, const Progress& progress);
 
+// Profile likelihood of a shared parameter: held on `points` values over +-3 se
+// (within its bounds), the others refitted by LM from the estimate. lo, hi: where
+// 2 (cost - cost_min) / s^2 = t95^2, by linear interpolation (NaN off the grid).
+struct ProfilePoint {
+  double value = 0.0, cost = 0.0;
+  bool ok = false;
+};
+struct Profile {
+  std::string id;
+  std::vector<ProfilePoint> points;
+  double lo = 0.0, hi = 0.0;
+};
+Profile profile_likelihood(const FitRun& run, const std::vector<std::pair<TestRecord, Model>>& tests,
+                           const std::string& id, double estimate, double std_error, double s2, double t95, int points,
+                           int threads, const Progress& progress);
+
 }  // namespace icarus::fit

@@ -323,3 +323,71 @@ optimizer: {threads: 2}
   EXPECT_GE(c_n, 17);
   std::cout << "coverage: k_RC " << c_krc << "/20, n " << c_n << "/20\n";
 }
+
+// discrete: [1, 2, 3] fits k_RC for each exponent and keeps the best: the truth, n = 2.
+TEST(Fit, DiscreteExponentKeepsTheBestValue) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
+  const SynthRecord rec("drop_disc", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, true, 4);
+  const fit::FitSpec spec = make_spec("drop_disc", {&rec}, R"(parameters:
+  - {id: k_RC, initial: 160, lower: 50, upper: 300, scale: 1}
+  - {id: n, discrete: [1, 2, 3]}
+channels:
+  default: {window_s: [0.0, 3.0]}
+optimizer: {threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+  ASSERT_EQ(run.fixed.size(), 1u);
+  EXPECT_EQ(run.fixed[0].first, "n");
+  EXPECT_EQ(run.fixed[0].second, 2.0);
+  ASSERT_EQ(run.discrete_costs.size(), 3u);
+  for (const auto& [combo, cost] : run.discrete_costs)
+    if (combo[0].second != 2.0) {
+      EXPECT_GT(cost, run.result.final_cost);
+    }
+  EXPECT_NEAR(estimate_of(run, "k_RC"), 135.0, 1.0);
+}
+
+// Multi-start runs its starts in parallel threads, one optimizer each: the result does
+// not depend on the thread count, and it is at least as good as the single start.
+TEST(Fit, MultiStartIsDeterministicAcrossThreadCounts) {
+  const SynthRecord rec("drop_ms", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
+                        {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
+  const std::string body = R"(parameters:
+  - {id: k_RC, initial: 175.5, lower: 50, upper: 300, scale: 1}
+  - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 1.5]}
+)";
+  const fit::FitSpec one = make_spec("drop_ms1", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 1}\n");
+  const fit::FitSpec two = make_spec("drop_ms2", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 2}\n");
+  const fit::FitRun a = fit::run_fit(one, load_tests(one), fit::Progress());
+  const fit::FitRun b = fit::run_fit(two, load_tests(two), fit::Progress());
+  ASSERT_TRUE(a.result.usable && b.result.usable);
+  EXPECT_EQ(a.result.z, b.result.z);
+  EXPECT_EQ(a.result.final_cost, b.result.final_cost);
+}
+
+// For a nearly linear parameter the profile-likelihood interval is the Wald interval.
+TEST(Fit, ProfileIntervalAgreesWithTheWaldInterval) {
+  const SynthRecord rec("sled_prof", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true, 6);
+  const fit::FitSpec spec = make_spec("sled_prof", {&rec}, R"(parameters:
+  - {id: T_C_scale, initial: 1.03, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: F_ADART, initial: 560, lower: 200, upper: 900, scale: 10}
+  - {id: bias.seat_ax, lower: -0.5, upper: 0.5, scale: 0.01}
+  - {id: bias.seat_ay, lower: -0.5, upper: 0.5, scale: 0.01}
+  - {id: bias.seat_az, lower: -0.5, upper: 0.5, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 0.25]}
+  events: {window_s: [0.0, 0.25]}
+optimizer: {threads: 2}
+)");
+  const auto tests = load_tests(spec);
+  const fit::FitRun run = fit::run_fit(spec, tests, fit::Progress());
+  const fit::Uncertainty u = uncertainty_of(run);
+  const fit::Profile pr = fit::profile_likelihood(run, tests, "F_ADART", u.estimate[1], u.std_error[1], u.s2, u.t95, 9, 2,
+                                                  fit::Progress());
+  ASSERT_TRUE(std::isfinite(pr.lo) && std::isfinite(pr.hi));
+  const double half = u.ci95[1].second - u.estimate[1];
+  EXPECT_NEAR(pr.lo, u.ci95[1].first, 0.15 * half);
+  EXPECT_NEAR(pr.hi, u.ci95[1].second, 0.15 * half);
+}
