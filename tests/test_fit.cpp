@@ -391,3 +391,43 @@ optimizer: {threads: 2}
   EXPECT_NEAR(pr.lo, u.ci95[1].first, 0.15 * half);
   EXPECT_NEAR(pr.hi, u.ci95[1].second, 0.15 * half);
 }
+
+// Every NLopt method runs on its budget and, with the Ceres polish, reaches the truth of
+// an easy two-parameter drop fit from 30 % off.
+TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
+  const SynthRecord rec("drop_nl", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
+                        {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
+  for (const char* method : {"bobyqa", "sbplx", "cobyla", "neldermead", "crs2_lm", "isres", "direct_l", "mlsl"}) {
+    const fit::FitSpec spec = make_spec(std::string("drop_nl_") + method, {&rec}, std::string(R"(parameters:
+  - {id: k_RC, initial: 175.5, lower: 50, upper: 300, scale: 1}
+  - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 1.0]}
+optimizer: {max_evaluations: 120, seed: 2, threads: 2, method: )") + method + "}\n");
+    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+    ASSERT_TRUE(run.result.usable) << method << ": " << run.result.termination;
+    EXPECT_NE(run.result.method.find("+lm"), std::string::npos) << method << ": the polish was not kept";
+    EXPECT_NEAR(estimate_of(run, "k_RC"), 135.0, 0.01) << method;
+    EXPECT_NEAR(estimate_of(run, "n"), 2.0, 1e-4) << method;
+  }
+}
+
+// A parameter point the model cannot run is a failed evaluation (false), counted, not
+// an exception out of the fit.
+TEST(Fit, AFailedSimulationIsAFailedEvaluationNotAnAbort) {
+  const SynthRecord rec("sled_fail", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
+  const fit::FitSpec spec = make_spec("sled_fail", {&rec}, R"(parameters:
+  - {id: T_C_scale, initial: 1.0, lower: -1, upper: 1.4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 0.3]}
+  events: {window_s: [0.0, 0.3]}
+)");
+  const fit::FitProblem p(spec, load_tests(spec));
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  const double bad = -0.5 / 0.01;  // z of T_C_scale = -0.5: a negative thrust scale
+  EXPECT_FALSE(p.residuals(&bad, r.data(), 1));
+  EXPECT_EQ(p.failed_simulations(), 1);
+  const double good = 1.0 / 0.01;
+  EXPECT_TRUE(p.residuals(&good, r.data(), 1));
+  EXPECT_EQ(p.simulations(), 2);
+}
