@@ -110,8 +110,24 @@ void bounds_z(const FitProblem& p, std::vector<double>& lo, std::vector<double>&
 
 }  // namespace
 
+namespace {
+// Nothing left to fit (a profile point of a one-parameter fit): the cost at z.
+SolveResult evaluate_only(const FitProblem& p, std::vector<double> z, Method method, int threads) {
+  SolveResult out;
+  out.method = to_string(method);
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  out.usable = p.residuals(z.data(), r.data(), threads);
+  out.initial_cost = out.final_cost = out.usable ? cost_of(r) : std::numeric_limits<double>::infinity();
+  out.cost_evaluations = 1;
+  out.termination = "no free parameters: cost evaluated";
+  out.z = std::move(z);
+  return out;
+}
+}  // namespace
+
 SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method method, int threads,
                         const Progress& progress, BoundsMode bounds) {
+  if (p.num_params() == 0) return evaluate_only(p, std::move(z), method, threads);
   SolveResult out;
   out.method = to_string(method);
   const OptimizerSettings& o = p.spec().optimizer;
@@ -160,6 +176,7 @@ SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method metho
 
 SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method method, int threads,
                         const Progress& progress) {
+  if (p.num_params() == 0) return evaluate_only(p, std::move(z), method, threads);
   SolveResult out;
   out.method = to_string(method);
   const OptimizerSettings& o = p.spec().optimizer;
