@@ -1,11 +1,14 @@
 // The `icarus` command: check, params, sim here; synth, fit, jaccheck in app/cmd_*.cpp.
 #include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "fit/record.hpp"
+#include "fit/spec.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/simulate.hpp"
 
@@ -40,11 +43,44 @@ using app::exit_bad_input;
 using app::exit_ok;
 using app::load_with_overrides;
 
+// A system or case file, a fit spec, or a record (its record.yaml, or the folder).
+config::ErrorList check_any_file(const std::string& f, std::string& what) {
+  std::string path = f;
+  if (fs::is_directory(f)) path = (fs::path(f) / "record.yaml").string();
+  std::string schema;
+  try {
+    const YAML::Node n = YAML::LoadFile(path);
+    if (n.IsMap() && n["schema"].IsScalar()) schema = n["schema"].Scalar();
+  } catch (const std::exception&) {  // reported by the loaders below, with the position
+  }
+  try {
+    if (schema == "icarus-fit/1") {
+      what = "fit specification";
+      fit::load_fit_spec(path);
+      return {};
+    }
+    if (schema == "icarus-record/1") {
+      const fs::path dir = fs::path(path).parent_path();
+      if (fs::exists(dir / "telemetry.csv")) {
+        what = "test record";
+        fit::load_record(dir.string());
+      } else {
+        what = "channel spec";
+        fit::load_record_spec(path);
+      }
+      return {};
+    }
+  } catch (const config::ConfigException& e) {
+    return e.errors();
+  }
+  return config::check_file(path, &what);
+}
+
 int cmd_check(const std::vector<std::string>& files) {
   int status = exit_ok;
   for (const auto& f : files) {
     std::string what;
-    const config::ErrorList errors = config::check_file(f, &what);
+    const config::ErrorList errors = check_any_file(f, what);
     if (errors.empty()) {
       std::cout << fmt::format("{}: ok ({})\n", f, what);
     } else {
@@ -140,9 +176,11 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> check_files;
   auto* check = app.add_subcommand("check", "Validate system or case files without running them");
-  check->add_option("FILE", check_files, "YAML files (schema icarus-system/1 or icarus-case/1)")
-      ->required()->check(CLI::ExistingFile);
-  check->footer("Example:\n  icarus check configs/systems/seu3a.yaml configs/cases/zero-zero.yaml\n"
+  check->add_option("FILE", check_files,
+                    "YAML files (icarus-system/1, icarus-case/1, icarus-fit/1, icarus-record/1) or record folders")
+      ->required()->check(CLI::ExistingPath);
+  check->footer("Example:\n  icarus check configs/systems/seu3a.yaml configs/cases/zero-zero.yaml \\\n"
+                "      configs/fits/sled-joint.yaml testdata/records/sled-300kt\n"
                 "Exit status: 0 all valid, 2 any error (each printed as file:line:column: key: message).");
 
   std::string params_case;

@@ -163,3 +163,18 @@ TEST(Cli, FitBadSpecIsExitTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(d / "out"));
   fs::remove_all(d);
 }
+
+// check also validates fit specs and record folders.
+TEST(Cli, CheckValidatesRecordsAndFitSpecs) {
+  const CmdResult ok = run("check " + src("configs/fits/sled-joint.yaml") + " " + src("testdata/records/sled-300kt"));
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_NE(ok.out.find("ok (test record)"), std::string::npos) << ok.out;
+  const fs::path d = temp("badrec");
+  fs::create_directories(d);
+  fs::copy_file(src("testdata/records/sled-300kt/record.yaml"), d / "record.yaml");
+  std::ofstream(d / "telemetry.csv") << "t[s],seat_ax[g]\n0,1\n";
+  const CmdResult bad = run("check " + d.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("telemetry.csv:1:1: seat_ay: channel is in record.yaml"), std::string::npos) << bad.out;
+  fs::remove_all(d);
+}
