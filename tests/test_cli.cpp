@@ -171,7 +171,9 @@ TEST(Cli, CheckValidatesRecordsAndFitSpecs) {
   EXPECT_NE(ok.out.find("ok (test record)"), std::string::npos) << ok.out;
   const fs::path d = temp("badrec");
   fs::create_directories(d);
-  fs::copy_file(src("testdata/records/sled-300kt/record.yaml"), d / "record.yaml");
+  std::string y = slurp(src("testdata/records/sled-300kt/record.yaml"));
+  y.replace(y.find("case: "), y.find('\n', y.find("case: ")) - y.find("case: "), "case: " + src("configs/cases/sled-300kt.yaml"));
+  std::ofstream(d / "record.yaml") << y;
   std::ofstream(d / "telemetry.csv") << "t[s],seat_ax[g]\n0,1\n";
   const CmdResult bad = run("check " + d.string());
   EXPECT_EQ(bad.status, 2);
