@@ -187,7 +187,8 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                  {"cost_evaluations", res.cost_evaluations}, {"jacobian_evaluations", res.jacobian_evaluations},
                  {"line_search_steps", res.line_search_steps}, {"termination", res.termination},
                  {"usable", res.usable}, {"simulations", p.simulations()},
-                 {"failed_simulations", p.failed_simulations()}, {"wall_time_s", wall_s}};
+                 {"failed_simulations", p.failed_simulations()}, {"wall_time_s", wall_s},
+                 {"simulation_cpu_s", p.simulation_seconds()}};
   const auto& o = spec.optimizer;
   j["optimizer"] = {{"method", res.method}, {"max_iterations", o.max_iterations},
                     {"max_evaluations", o.max_evaluations}, {"max_time_s", o.max_time_s}, {"seed", o.seed},

@@ -31,26 +31,24 @@ void BM_JointSledFit(benchmark::State& state) {
   spec.optimizer.threads = static_cast<int>(state.range(0));
   const auto tests = load(spec);
   long sims = 0;
-  double cost = 0, iters = 0;
+  double cost = 0, iters = 0, sim_s = 0, wall = 0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     const fit::FitRun run = fit::run_fit(spec, tests, fit::Progress());
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     sims = run.problem->simulations();
     cost = run.result.final_cost;
     iters = run.result.iterations;
+    sim_s = run.problem->simulation_seconds();
   }
-  // the mean cost of one simulation of these tests, measured alone
-  const fit::FitProblem p(spec, tests);
-  std::vector<double> z = p.initial_z(), r(static_cast<std::size_t>(p.num_residuals()));
-  const auto t0 = std::chrono::steady_clock::now();
-  const int reps = 10;
-  for (int i = 0; i < reps; ++i) p.residuals(z.data(), r.data(), 1);
-  const double per_sim =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / (reps * static_cast<double>(tests.size()));
+  // overhead: the fit's CPU time beyond the simulations (and their sensor models),
+  // on one thread the wall time minus the simulation time
   state.counters["simulations"] = static_cast<double>(sims);
   state.counters["iterations"] = iters;
   state.counters["final_cost"] = cost;
-  state.counters["ms_per_sim"] = per_sim * 1e3;
-  state.counters["sim_cpu_s"] = per_sim * static_cast<double>(sims);
+  state.counters["ms_per_sim"] = sim_s / static_cast<double>(sims) * 1e3;
+  state.counters["sim_cpu_s"] = sim_s;
+  if (state.range(0) == 1) state.counters["overhead_s"] = wall - sim_s;
 }
 BENCHMARK(BM_JointSledFit)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

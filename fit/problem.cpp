@@ -1,6 +1,7 @@
 #include "fit/problem.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
@@ -179,12 +180,18 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   test_inputs(k, x, p, offset, bias, scale);
   ++sims_;
   Prediction pred;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto account = [&]() {
+    sim_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  };
   try {
     pred = t.predictor->predict(p, offset, {}, needed_[k], stop_record_s_[k]);
   } catch (const std::exception&) {  // SimulationError, TableRangeError, a bad parameter value
+    account();
     ++failed_;
     return false;
   }
+  account();
   std::size_t n = 0;
   for (std::size_t c = 0; c < t.record.channels.size(); ++c) {
     const ChannelUse& u = use_[k][c];

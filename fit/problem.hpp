@@ -74,6 +74,8 @@ class FitProblem {
 
   long simulations() const { return sims_.load(); }
   long failed_simulations() const { return failed_.load(); }
+  // CPU seconds spent inside the simulations and their sensor models (all threads).
+  double simulation_seconds() const { return static_cast<double>(sim_ns_.load()) * 1e-9; }
 
   // Test k's parameter set, time offset and channel bias / scale at x.
   void test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset, std::vector<double>& bias,
@@ -98,6 +100,7 @@ class FitProblem {
   std::vector<std::vector<char>> needed_;      // per test: record rows any residual reads
   std::vector<double> stop_record_s_;          // per test: run at least to this record time
   mutable std::atomic<long> sims_{0}, failed_{0};
+  mutable std::atomic<long long> sim_ns_{0};
 };
 
 // Runs f(i) for i in [0, n) on up to `threads` threads (1: inline). Each index runs once.
