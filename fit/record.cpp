@@ -98,6 +98,7 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
   c.lowpass_hz = r.number_or("lowpass_hz", 0.0, config::non_negative());
   if (auto n = r.optional_map("noise")) {
     c.noise.bias = n->number_or("bias", 0.0);
+    c.noise.gain = n->number_or("gain", 1.0, config::positive());
     c.noise.dropout_fraction = n->number_or("dropout_fraction", 0.0, config::Range{0.0, 1.0, false, true});
     c.noise.spike_fraction = n->number_or("spike_fraction", 0.0, config::Range{0.0, 1.0, false, true});
     c.noise.spike_sigma = n->number_or("spike_sigma", 10.0, config::positive());

@@ -17,6 +17,7 @@ const char* to_string(RecordKind k);
 // How `icarus synth` corrupts a channel (all optional; sigma is always applied).
 struct SynthNoise {
   double bias = 0.0;             // constant offset, channel units
+  double gain = 1.0;             // calibration (scale) error: reads gain * true + bias
   double dropout_fraction = 0.0; // share of samples left empty
   double spike_fraction = 0.0;   // share of samples with a spike
   double spike_sigma = 10.0;     // spike size in multiples of sigma

@@ -49,7 +49,7 @@ TestRecord synthesize(const TestRecord& tmpl, const Model& model, const Paramete
       if (req.noise && !std::isnan(v)) {
         if (u_drop < ch.noise.dropout_fraction) v = std::numeric_limits<double>::quiet_NaN();
         else {
-          v += ch.noise.bias + ch.sigma * n;
+          v = ch.noise.gain * v + ch.noise.bias + ch.sigma * n;
           if (u_spike < ch.noise.spike_fraction) v += (u_sign < 0.5 ? -1.0 : 1.0) * ch.noise.spike_sigma * ch.sigma;
         }
       }
@@ -105,9 +105,10 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
     y << YAML::Key << "sigma" << YAML::Value << num(c.sigma);
     if (c.lowpass_hz > 0.0) y << YAML::Key << "lowpass_hz" << YAML::Value << num(c.lowpass_hz);
     const SynthNoise& n = c.noise;
-    if (n.bias != 0.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0) {
+    if (n.bias != 0.0 || n.gain != 1.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0) {
       y << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
       y << YAML::Key << "bias" << YAML::Value << num(n.bias);
+      if (n.gain != 1.0) y << YAML::Key << "gain" << YAML::Value << num(n.gain);
       y << YAML::Key << "dropout_fraction" << YAML::Value << num(n.dropout_fraction);
       y << YAML::Key << "spike_fraction" << YAML::Value << num(n.spike_fraction);
       y << YAML::Key << "spike_sigma" << YAML::Value << num(n.spike_sigma);

@@ -431,3 +431,64 @@ channels:
   EXPECT_TRUE(p.residuals(&good, r.data(), 1));
   EXPECT_EQ(p.simulations(), 2);
 }
+
+// Dogleg, and the forward and Ridders difference schemes, recover the sled escape
+// phase from 30 % off as LM with central differences does.
+TEST(Fit, DoglegForwardAndRiddersAlsoRecoverTheSled) {
+  const SynthRecord rec("sled_schemes", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.00137,
+                        false);
+  struct Variant {
+    const char* optimizer;
+    double tol;  // forward differences are first order: a looser bound
+  };
+  for (const Variant v : {Variant{"{method: dogleg, threads: 2}", 1e-4},
+                          Variant{"{threads: 2, diff: {method: forward, relative_step: 1e-6}}", 1e-3},
+                          Variant{"{threads: 2, diff: {method: ridders, relative_step: 1e-4}}", 1e-4}}) {
+    const fit::FitSpec spec =
+        make_spec("sled_schemes", {&rec}, std::string(sled_params_30pct) + "optimizer: " + v.optimizer + "\n");
+    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+    ASSERT_TRUE(run.result.usable) << v.optimizer << ": " << run.result.termination;
+    for (const auto& [id, val] : sled_truth) {
+      const double est = estimate_of(run, std::string(param_info(id).name));
+      EXPECT_LE(std::abs(est / val - 1.0), v.tol) << v.optimizer << " " << param_info(id).name << " = " << est;
+    }
+  }
+}
+
+// Channel nuisances: a seat accelerometer with a 4 % gain error and a 0.07 g bias (the
+// noise is off, the calibration error is on): scale.seat_az and bias.seat_az recover them.
+TEST(Fit, ChannelScaleAndBiasRecoverACalibrationError) {
+  const fs::path dir = fs::temp_directory_path() / "icarus_fit_gain";
+  Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/sled.yaml"));
+  spec.case_path = src("configs/cases/sled-300kt.yaml");
+  spec.id = "gain";
+  for (auto& c : spec.channels) {
+    c.sigma = c.sigma * 1e-6;  // effectively noise-free, with the calibration error kept
+    c.noise = fit::SynthNoise{};
+    if (c.name == "seat_az") {
+      c.noise.gain = 1.04;
+      c.noise.bias = 0.07;
+    }
+  }
+  fit::SynthRequest req;
+  req.seed = 3;
+  fit::write_record(fit::synthesize(spec, m, m.nominal(), req), dir.string(), {});
+  const fs::path sp = fs::temp_directory_path() / "icarus_fitspec_gain.yaml";
+  std::ofstream(sp) << "schema: icarus-fit/1\ntests:\n  - record: " << dir.string() << R"(
+parameters:
+  - {id: scale.seat_az, lower: 0.8, upper: 1.2, scale: 0.01}
+  - {id: bias.seat_az, lower: -0.5, upper: 0.5, scale: 0.01}
+  - {id: F_ADART, lower: 200, upper: 900, scale: 10}
+channels:
+  default: {window_s: [0.0, 0.5]}
+  events: {weight: 0}
+)";
+  const fit::FitSpec fs_ = fit::load_fit_spec(sp.string());
+  const fit::FitRun run = fit::run_fit(fs_, load_tests(fs_), fit::Progress());
+  EXPECT_NEAR(estimate_of(run, "scale.seat_az[gain]"), 1.04, 1e-4);
+  EXPECT_NEAR(estimate_of(run, "bias.seat_az[gain]"), 0.07, 1e-4);
+  EXPECT_NEAR(estimate_of(run, "F_ADART"), 500.0, 0.05);
+  fs::remove_all(dir);
+  fs::remove(sp);
+}
