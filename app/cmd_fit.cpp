@@ -120,8 +120,10 @@ int run_fit_cmd(const FitArgs& a) {
   std::string out_dir = a.out.empty() ? (fs::path("out") / ("fit-" + spec.name)).string() : a.out;
   std::string cmd;
   for (const auto& w : a.words) cmd += (cmd.empty() ? "" : " ") + w;
+  nlohmann::json fj;
   try {
     FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads);
+    fj = outs.fit_json;
     outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
     write_folder_atomic(out_dir, outs.files);
   } catch (const std::exception& e) {
@@ -139,6 +141,19 @@ int run_fit_cmd(const FitArgs& a) {
                                u.at_bound[j] ? "  AT BOUND" : "");
     std::cout << fmt::format("  cost {:.6e} -> {:.6e}; s^2 = {:.4g} (dof {}); {} simulations in {:.1f} s\n",
                              run.result.initial_cost, run.result.final_cost, u.s2, u.dof, p.simulations(), wall);
+    // fit quality: rms / sigma near 1 is a fit to the noise; markers in sigmas
+    for (const auto& t : fj["tests"]) {
+      const std::string id = t["id"].get<std::string>();
+      std::string line, ev;
+      for (const auto& c : t["channels"])
+        if (c.contains("rms") && c["n"].get<int>() > 0)
+          line += fmt::format(" {} {:.2f}", c["channel"].get<std::string>(), c["rms"].get<double>() / c["sigma"].get<double>());
+      for (const auto& e : fj["events"])
+        if (e["test"] == id && e["used"].get<bool>() && !e["dt"].is_null())
+          ev += fmt::format(" {} {:+.2f}", e["event"].get<std::string>(), e["dt"].get<double>() / e["sigma"].get<double>());
+      std::cout << fmt::format("  {}: rms/sigma{}\n", id, line);
+      if (!ev.empty()) std::cout << fmt::format("  {}: markers (t_sim - t_record)/sigma{}\n", id, ev);
+    }
     for (const auto& f : u.flags) std::cout << "  warning: " << f << "\n";
     std::cout << fmt::format("wrote {}/fit.json and per-test trajectory.csv, events.csv, residuals.csv\n", out_dir);
   }

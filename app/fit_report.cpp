@@ -159,10 +159,13 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
       }
       chans.push_back(cj);
     }
+    std::vector<char> used(t.record.events.size(), 0);
+    for (std::size_t i = t.offset; i < t.offset + t.count; ++i)
+      if (info[i].channel < 0) used[static_cast<std::size_t>(info[i].row)] = 1;
     for (std::size_t e = 0; e < t.record.events.size(); ++e) {
       const auto& m = t.record.events[e];
       const auto tp = pred.event_t_s[e];
-      events.push_back({{"test", t.record.id}, {"event", m.name}, {"t_record", m.t_s}, {"sigma", m.sigma_s},
+      events.push_back({{"test", t.record.id}, {"event", m.name}, {"used", used[e] != 0}, {"t_record", m.t_s}, {"sigma", m.sigma_s},
                         {"t_sim", tp ? nlohmann::json(*tp) : nlohmann::json(nullptr)},
                         {"dt", tp ? nlohmann::json(*tp - m.t_s) : nlohmann::json(nullptr)}});
     }
