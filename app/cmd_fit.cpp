@@ -134,9 +134,11 @@ int run_fit_cmd(const FitArgs& a) {
     std::cout << fmt::format("fit {}: {} tests, {} residuals, {} parameters; {} ({})\n", spec.name, p.tests().size(),
                              u.n_residuals, p.num_params(), run.result.method, run.result.termination);
     for (const auto& [id, v] : run.fixed) std::cout << fmt::format("  {} = {} (discrete, best)\n", id, v);
-    std::cout << fmt::format("  {:<34} {:>14} {:>12} {:>27}\n", "parameter", "estimate", "std error", "95% interval");
+    std::size_t w = 9;
+    for (const auto& f : p.free_params()) w = std::max(w, f.label.size());
+    std::cout << fmt::format("  {:<{}} {:>14} {:>12} {:>27}\n", "parameter", w, "estimate", "std error", "95% interval");
     for (int j = 0; j < p.num_params(); ++j)
-      std::cout << fmt::format("  {:<34} {:>14.7g} {:>12.4g}   [{:>11.6g}, {:>11.6g}]{}\n", p.free_params()[j].label,
+      std::cout << fmt::format("  {:<{}} {:>14.7g} {:>12.4g}   [{:>11.6g}, {:>11.6g}]{}\n", p.free_params()[j].label, w,
                                u.estimate[j], u.std_error[j], u.ci95[j].first, u.ci95[j].second,
                                u.at_bound[j] ? "  AT BOUND" : "");
     std::cout << fmt::format("  cost {:.6e} -> {:.6e}; s^2 = {:.4g} (dof {}); {} simulations in {:.1f} s\n",
@@ -192,12 +194,14 @@ int run_jaccheck(const JacArgs& a) {
   std::cout << fmt::format("jaccheck {}: {} residuals, {} parameters, {} differences at the initial point\n",
                            spec.name, N, np, fit::to_string(spec.optimizer.diff));
   std::cout << "relative change of each Jacobian column between successive steps (|J_h - J_h/10| / |J_h|):\n";
-  std::cout << fmt::format("  {:<34}", "parameter");
+  std::size_t w = 9;
+  for (const auto& f : base.free_params()) w = std::max(w, f.label.size());
+  std::cout << fmt::format("  {:<{}}", "parameter", w);
   for (std::size_t s = 0; s + 1 < a.steps.size(); ++s) std::cout << fmt::format(" {:>9.0e}", a.steps[s + 1]);
   std::cout << "   |column|\n";
   std::vector<double> worst(a.steps.size(), 0.0);
   for (int j = 0; j < np; ++j) {
-    std::cout << fmt::format("  {:<34}", base.free_params()[j].label);
+    std::cout << fmt::format("  {:<{}}", base.free_params()[j].label, w);
     double norm = 0;
     for (int i = 0; i < N; ++i) norm += J_by_step[0][static_cast<std::size_t>(i) * np + j] * J_by_step[0][static_cast<std::size_t>(i) * np + j];
     for (std::size_t s = 0; s + 1 < a.steps.size(); ++s) {
