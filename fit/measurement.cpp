@@ -88,7 +88,10 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
     case Quantity::position:
       pos_ = col(b + ".x");
       if (point) euler_ = col(b + ".psi");
-      if (spec.relative_to_carrier) carrier_ = col("carrier.x");
+      if (spec.relative_to_carrier) {
+        carrier_ = col("carrier.x");
+        carrier_euler_ = col("carrier.psi");
+      }
       break;
     case Quantity::velocity:
       vel_ = col(b + ".xdot");
@@ -125,7 +128,10 @@ double SensorModel::value(const Trajectory& t, std::size_t r) const {
     case Quantity::position: {
       Vec3 p = v3(pos_);
       if (euler_ >= 0) p += A_BE().transpose() * rho;
-      if (carrier_ >= 0) p -= v3(carrier_);
+      if (carrier_ >= 0) {  // seen from the carrier: its axes (APCS), from its reference point
+        const Vec3 e = v3(carrier_euler_) * deg;
+        p = modified_euler_dcm(e.x(), e.y(), e.z()) * (p - v3(carrier_));
+      }
       return p[a];
     }
     case Quantity::velocity: {

@@ -33,7 +33,7 @@ struct SensorSpec {
   std::string body;           // seat (the seat/man), man, seat_alone, chute, drogue, word; or a line
   int axis = 0;               // x y z (0 1 2); psi theta phi for attitude
   Vec3 location_ft = Vec3::Zero();  // sensor point from the body C.G., body axes
-  bool relative_to_carrier = false; // position / velocity: minus the carrier reference point
+  bool relative_to_carrier = false; // position: from the carrier reference point, in carrier axes (APCS)
 };
 
 // The bodies and lines a spec may name; a rigid body has attitude and rates.
@@ -55,7 +55,8 @@ class SensorModel {
 
  private:
   SensorSpec spec_;
-  int pos_ = -1, vel_ = -1, euler_ = -1, rate_ = -1, accel_ = -1, rate_dot_ = -1, carrier_ = -1, direct_ = -1;
+  int pos_ = -1, vel_ = -1, euler_ = -1, rate_ = -1, accel_ = -1, rate_dot_ = -1, carrier_ = -1, carrier_euler_ = -1,
+      direct_ = -1;
 };
 
 }  // namespace icarus::fit

@@ -69,6 +69,7 @@ std::vector<Channel> make_channels_impl() {
   c.push_back({"seat.rail_travel", "ft"});
   add3("carrier.", "x", "y", "z", "ft");
   c.push_back({"carrier.speed", "ft/s"});
+  add3("carrier.", "psi", "theta", "phi", "deg");  // APCS attitude (A_AE)
   for (const char* f : {"catapult", "sbr", "slider", "aero", "dart", "aps"})
     add3(std::string("force.") + f + ".", "x", "y", "z", "lbf");
   add3("moment.total.", "l", "m", "n", "ft*lbf");
@@ -138,6 +139,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.push_back(d.rail_travel);
   push3(d.kin.r_A);
   row.push_back(d.carrier_speed);
+  push3(euler_out_deg(d.kin.A_AE));
   for (const Wrench* w : {&d.catapult, &d.sbr, &d.slider, &d.aero_w, &d.dart, &d.aps}) push3(w->force);
   push3(d.total.moment);
   push3(d.man_r);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "fit/prediction.hpp"
 #include "fit/record.hpp"
@@ -196,4 +197,42 @@ TEST(Synth, NoiseHasTheRequestedStatistics) {
   EXPECT_NEAR(sd, ch.sigma, 3.0 * ch.sigma / std::sqrt(2.0 * n));
   const double p = ch.noise.dropout_fraction;
   EXPECT_NEAR(static_cast<double>(dropped) / sampled, p, 4.0 * std::sqrt(p * (1 - p) / sampled));
+}
+
+// A camera on the carrier sees the locked seat standing still in carrier axes while
+// the aircraft rolls at 60 deg/s at 4 deg angle of attack: the seat C.G. stays at the
+// installation point r_AS = r_AC + D_CA^T r_CS (sec. III.A), where earth axes see it move.
+TEST(Sensors, CarrierFramePositionIsFixedForTheLockedSeat) {
+  const fs::path dir = fs::temp_directory_path() / "icarus_carrier_frame";
+  fs::create_directories(dir);
+  std::string c;
+  {
+    std::ifstream in(src("configs/cases/flight-300kt-5000ft.yaml"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    c = ss.str();
+  }
+  c.replace(c.find("roll_rate_deg_s: 0.0"), 20, "roll_rate_deg_s: 60.0");
+  c.replace(c.find("../systems/seu3a.yaml"), 21, src("configs/systems/seu3a.yaml"));
+  std::ofstream(dir / "case.yaml") << c;
+  const Model m = config::load_case((dir / "case.yaml").string());
+  fit::TestRecord rec;
+  rec.channels.resize(6);
+  for (int a = 0; a < 3; ++a) {
+    rec.channels[a].name = std::string("cam_") + "xyz"[a];
+    rec.channels[a].sensor = {fit::Quantity::position, "seat", a, Vec3::Zero(), true};
+    rec.channels[a + 3].name = std::string("earth_") + "xyz"[a];
+    rec.channels[a + 3].sensor = {fit::Quantity::position, "seat", a, Vec3::Zero(), false};
+  }
+  for (double t = 0.0; t < 0.0115; t += 0.001) rec.t_s.push_back(t);  // locked until t_CU = 0.012 s
+  rec.values.assign(6, std::vector<double>(rec.t_s.size(), 0.0));
+  const fit::RecordPredictor pred(rec, m);
+  const fit::Prediction p = pred.predict(m.nominal(), 0.0);
+  const SeatSystem& s = m.system;
+  const Vec3 r_AS = s.r_AC_ft + s.D_CA.transpose() * s.r_CS0_ft;
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i)
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(p.value[a][i], r_AS[a], 1e-6) << "t " << rec.t_s[i] << " axis " << a;
+  // while in earth axes the seat flies at 300 KEAS
+  EXPECT_GT(std::abs(p.value[3].back() - p.value[3].front()), 5.0);
+  fs::remove_all(dir);
 }
