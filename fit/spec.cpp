@@ -154,7 +154,12 @@ FitSpec load_fit_spec(const std::string& path) {
         if (ps.has_initial && need_bounds && (ps.initial < ps.lower || ps.initial > ps.upper))
           p.error("initial", fmt::format("{} is outside [{}, {}]", ps.initial, ps.lower, ps.upper));
         ps.scale = p.number_or("scale", need_bounds ? (ps.upper - ps.lower) / 10.0 : 1.0, config::positive());
-        ps.per_test = p.has("per_test") ? (p.string("per_test") == "true") : nuisance;
+        ps.per_test = nuisance;
+        if (p.has("per_test")) {
+          const std::string v = p.string("per_test");
+          if (v == "true" || v == "false") ps.per_test = v == "true";
+          else p.error("per_test", fmt::format("expected true or false, found '{}'", v));
+        }
         if (nuisance && !ps.per_test) p.error("per_test", "a nuisance parameter belongs to one test: per_test must be true");
         if (ps.kind == ParamKind::model && !ps.discrete.empty() && ps.per_test)
           p.error("per_test", "a discrete parameter is shared by all tests");
@@ -203,7 +208,9 @@ FitSpec load_fit_spec(const std::string& path) {
     s.seed = static_cast<std::uint64_t>(o->number_or("seed", 1.0, config::Range{0, 1.8e19}));
     s.multistart = static_cast<int>(o->number_or("multistart", 1.0, config::Range{1, 1e4}));
     s.threads = static_cast<int>(o->number_or("threads", 0.0, config::Range{0, 1024}));
-    s.polish = o->string_or("polish", "true") == "true";
+    const std::string polish = o->string_or("polish", "true");
+    if (polish != "true" && polish != "false") o->error("polish", fmt::format("expected true or false, found '{}'", polish));
+    s.polish = polish == "true";
     s.function_tolerance = o->number_or("function_tolerance", s.function_tolerance, config::positive());
     s.parameter_tolerance = o->number_or("parameter_tolerance", s.parameter_tolerance, config::positive());
     s.gradient_tolerance = o->number_or("gradient_tolerance", s.gradient_tolerance, config::positive());
