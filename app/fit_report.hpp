@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/files.hpp"
 #include "fit/solve.hpp"
 #include "fit/uncertainty.hpp"
 
@@ -24,8 +25,6 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
 // FNV-1a 64 of a file's bytes, hex; "missing" when it cannot be read.
 std::string file_hash(const std::string& path);
 
-// Writes files (relative path -> content) into a temporary folder next to dir, then
-// renames it into place: an interrupted or failed run leaves dir as it was.
-void write_folder_atomic(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+using fit::write_folder_atomic;
 
 }  // namespace icarus::app

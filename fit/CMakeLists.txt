@@ -5,6 +5,7 @@ add_library(icarus_fit
   record.cpp
   prediction.cpp
   synth.cpp
+  files.cpp
   spec.cpp
   problem.cpp
   solve.cpp

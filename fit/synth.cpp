@@ -5,10 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
-#include <fstream>
 #include <random>
-#include <unistd.h>
 
+#include "fit/files.hpp"
 #include "fit/prediction.hpp"
 
 namespace icarus::fit {
@@ -152,39 +151,14 @@ std::string telemetry_csv(const TestRecord& rec) {
   return s;
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-}
 }  // namespace
 
 void write_record(const TestRecord& rec, const std::string& dir,
                   const std::vector<std::pair<std::string, std::string>>& provenance) {
   const fs::path target = fs::absolute(dir).lexically_normal();
-  const fs::path parent = target.parent_path();
-  fs::create_directories(parent);
-  const fs::path tmp = parent / fmt::format(".{}.tmp-{}", target.filename().string(), ::getpid());
-  fs::remove_all(tmp);
-  fs::create_directory(tmp);
-  try {
-    const std::string case_rel =
-        rec.case_path.empty() ? "" : fs::relative(fs::absolute(rec.case_path), target).generic_string();
-    write_text(tmp / "record.yaml", record_yaml(rec, case_rel, provenance));
-    write_text(tmp / "telemetry.csv", telemetry_csv(rec));
-    if (fs::exists(target)) {
-      const fs::path old = parent / fmt::format(".{}.old-{}", target.filename().string(), ::getpid());
-      fs::rename(target, old);
-      fs::rename(tmp, target);
-      fs::remove_all(old);
-    } else {
-      fs::rename(tmp, target);
-    }
-  } catch (...) {
-    fs::remove_all(tmp);
-    throw;
-  }
+  const std::string case_rel =
+      rec.case_path.empty() ? "" : fs::relative(fs::absolute(rec.case_path), target).generic_string();
+  write_folder_atomic(dir, {{"record.yaml", record_yaml(rec, case_rel, provenance)}, {"telemetry.csv", telemetry_csv(rec)}});
 }
 
 }  // namespace icarus::fit
