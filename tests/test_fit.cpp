@@ -127,6 +127,10 @@ optimizer: {threads: 2}
 // multi-modal: Levenberg-Marquardt from 30 % off stalls in a local minimum, CRS2-LM
 // followed by the Ceres polish finds the truth.
 TEST(Fit, GlobalSearchWithPolishFindsWhatLevenbergMarquardtMisses) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a numerical property, 3 minutes under the sanitizers: the optimized build runs it "
+                  "(the CRS2 path runs under them in EveryNloptMethodWithPolishReachesTheTruth)";
+#endif
   const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}, {Param::k_SRC, 430.0}};
   const SynthRecord rec("drop_multi", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, false);
   const std::string params = R"(parameters:
@@ -397,7 +401,13 @@ optimizer: {threads: 2}
 TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
   const SynthRecord rec("drop_nl", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
                         {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
-  for (const char* method : {"bobyqa", "sbplx", "cobyla", "neldermead", "crs2_lm", "isres", "direct_l", "mlsl"}) {
+#ifdef ICARUS_SANITIZED
+  // under the sanitizers one local and one global method (the same code paths)
+  const std::vector<const char*> methods = {"bobyqa", "crs2_lm"};
+#else
+  const std::vector<const char*> methods = {"bobyqa", "sbplx", "cobyla", "neldermead", "crs2_lm", "isres", "direct_l", "mlsl"};
+#endif
+  for (const char* method : methods) {
     const fit::FitSpec spec = make_spec(std::string("drop_nl_") + method, {&rec}, std::string(R"(parameters:
   - {id: k_RC, initial: 175.5, lower: 50, upper: 300, scale: 1}
   - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
@@ -441,9 +451,15 @@ TEST(Fit, DoglegForwardAndRiddersAlsoRecoverTheSled) {
     const char* optimizer;
     double tol;  // forward differences are first order: a looser bound
   };
-  for (const Variant v : {Variant{"{method: dogleg, threads: 2}", 1e-4},
-                          Variant{"{threads: 2, diff: {method: forward, relative_step: 1e-6}}", 1e-3},
-                          Variant{"{threads: 2, diff: {method: ridders, relative_step: 1e-4}}", 1e-4}}) {
+#ifdef ICARUS_SANITIZED
+  // under the sanitizers only Ridders, the one variant with code of its own in FitProblem
+  const std::vector<Variant> variants = {Variant{"{threads: 2, diff: {method: ridders, relative_step: 1e-4}}", 1e-4}};
+#else
+  const std::vector<Variant> variants = {Variant{"{method: dogleg, threads: 2}", 1e-4},
+                                         Variant{"{threads: 2, diff: {method: forward, relative_step: 1e-6}}", 1e-3},
+                                         Variant{"{threads: 2, diff: {method: ridders, relative_step: 1e-4}}", 1e-4}};
+#endif
+  for (const Variant& v : variants) {
     const fit::FitSpec spec =
         make_spec("sled_schemes", {&rec}, std::string(sled_params_30pct) + "optimizer: " + v.optimizer + "\n");
     const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
