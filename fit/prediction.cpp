@@ -19,26 +19,36 @@ RecordPredictor::RecordPredictor(const TestRecord& record, const Model& model) :
 }
 
 namespace {
-// First-order low-pass y' = (u - y) / tau, exact for u linear between rows; a jump
-// (two rows at one time) leaves y continuous.
+// First-order low-pass y' = (u - y) / tau, exact for u linear between its nodes (the
+// fine grid and the event rows); a jump (two nodes at one time) leaves y continuous.
+// A record sample between two nodes takes the exact solution there for the input
+// interpolated between them, so the filter's path does not depend on which record rows
+// are asked for (a fit asks only for the rows it needs).
 struct LowPass {
   double tau = 0.0, y = 0.0, u_prev = 0.0, t_prev = 0.0;
   bool started = false;
-  double step(double t, double u) {
+  // y at t in [t_prev, t_b] for the input linear from (t_prev, u_prev) to (t_b, u_b)
+  double between(double t, double t_b, double u_b) const {
+    if (std::isnan(u_b)) return u_b;
+    if (!started) return u_b;  // at rest on its input from the first node on
+    const double hb = t_b - t_prev, h = t - t_prev;
+    if (!(hb > 0.0)) return y;
+    const double s = (u_b - u_prev) / hb, u = u_prev + s * h;
+    return u - s * tau + (y - u_prev + s * tau) * std::exp(-h / tau);
+  }
+  void node(double t, double u) {
     if (std::isnan(u)) {  // the body is absent: start afresh when it appears
       started = false;
-      return u;
+      return;
     }
     if (!started) {
       started = true;
       y = u;  // at rest on its input (the pre-trigger steady state)
-    } else if (t > t_prev) {
-      const double h = t - t_prev, a = std::exp(-h / tau), s = (u - u_prev) / h;
-      y = u - s * tau + (y - u_prev + s * tau) * a;
+    } else {
+      y = between(t, t, u);
     }
     u_prev = u;
     t_prev = t;
-    return y;
   }
 };
 }  // namespace
@@ -92,7 +102,8 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
   SimOptions o = base;
   o.record = true;
   if (!needed.empty()) {
-    const double last = nrec > 0 ? t_rec.back() : 0.0;
+    // through the last requested time: a filter node after the last sample resolves it
+    const double last = times.empty() ? 0.0 : times.back();
     const double stop = std::max(last, stop_record_s - rec.time_zero_s - time_offset_s);
     if (stop < model_->settings.end_time_s) o.end_time_s = std::max(stop, 1e-6);
   }
@@ -106,19 +117,35 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
   std::vector<LowPass> filters(nch);
   for (std::size_t c = 0; c < nch; ++c)
     if (rec.channels[c].lowpass_hz > 0.0) filters[c].tau = 1.0 / (2.0 * 3.14159265358979323846 * rec.channels[c].lowpass_hz);
+  // record rows of filtered channels waiting for the next filter node: (row, time)
+  std::vector<std::pair<long, double>> pending;
   std::size_t g = 0;  // index into the requested times
   for (std::size_t r = 0; r < t.rows(); ++r) {
     const bool ev = filtered && t.event_row[r];
     const double tr = t.at(r, 0);
     const long rr = ev ? -1 : rec_row[g++];
+    const bool node = ev || rr < 0;  // a fine-grid or event row
     for (std::size_t c = 0; c < nch; ++c) {
       const bool f = filters[c].tau > 0.0;
+      if (f && !node) continue;  // resolved at the next node
       if (!f && rr < 0) continue;
       const double u = sensors_[c].value(t, r);
-      const double v = f ? filters[c].step(tr, u) : u;
-      if (rr >= 0) out.value[c][rows_used[static_cast<std::size_t>(rr)]] = v / rec.channels[c].to_model;
+      if (!f) {
+        out.value[c][rows_used[static_cast<std::size_t>(rr)]] = u / rec.channels[c].to_model;
+        continue;
+      }
+      for (const auto& [prow, pt] : pending)
+        out.value[c][rows_used[static_cast<std::size_t>(prow)]] = filters[c].between(pt, tr, u) / rec.channels[c].to_model;
+      filters[c].node(tr, u);
     }
+    if (node) pending.clear();
+    else if (filtered) pending.push_back({rr, tr});
   }
+  // record rows after the last node (past the filtered span): the filter held there
+  for (const auto& [prow, pt] : pending)
+    for (std::size_t c = 0; c < nch; ++c)
+      if (filters[c].tau > 0.0 && filters[c].started)
+        out.value[c][rows_used[static_cast<std::size_t>(prow)]] = filters[c].y / rec.channels[c].to_model;
   for (const auto& e : rec.events) {
     const auto ts = t.event_time(e.name);
     out.event_t_s.push_back(ts ? std::optional<double>(*ts + rec.time_zero_s + time_offset_s) : std::nullopt);

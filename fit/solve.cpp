@@ -287,6 +287,8 @@ SolveResult solve(const FitProblem& p, const Progress& progress) {
       pol.method = r.method + "+lm";
       pol.termination = r.termination + "; polish: " + pol.termination;
       if (pol.usable && pol.final_cost <= r.final_cost) return pol;
+      // at the noise floor of the simulation the polish may not improve: keep NLopt's point
+      r.termination += fmt::format("; polish did not improve (cost {:.6e}): {}", pol.final_cost, pol.termination);
     }
     return r;
   };

@@ -416,7 +416,8 @@ channels:
 optimizer: {max_evaluations: 120, seed: 2, threads: 2, method: )") + method + "}\n");
     const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
     ASSERT_TRUE(run.result.usable) << method << ": " << run.result.termination;
-    EXPECT_NE(run.result.method.find("+lm"), std::string::npos) << method << ": the polish was not kept";
+    // the polish ran: kept (method "+lm"), or reported as not improving
+    EXPECT_NE(run.result.termination.find("polish"), std::string::npos) << method << ": " << run.result.termination;
     EXPECT_NEAR(estimate_of(run, "k_RC"), 135.0, 0.01) << method;
     EXPECT_NEAR(estimate_of(run, "n"), 2.0, 1e-4) << method;
   }

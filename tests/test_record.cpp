@@ -236,3 +236,32 @@ TEST(Sensors, CarrierFramePositionIsFixedForTheLockedSeat) {
   EXPECT_GT(std::abs(p.value[3].back() - p.value[3].front()), 5.0);
   fs::remove_all(dir);
 }
+
+// Predicting only the rows a fit needs, with the run stopped after the last of them,
+// gives those rows the values of the full prediction.
+TEST(Sensors, PredictingNeededRowsOnlyMatchesTheFullPrediction) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const fit::TestRecord rec = fit::load_record(src("testdata/records/sled-300kt"));
+  const fit::RecordPredictor pred(rec, m);
+  SimOptions tight;
+  tight.step = StepControl{};
+  tight.step->rtol = tight.step->atol = 1e-10;
+  const fit::Prediction full = pred.predict(m.nominal(), 0.0013, tight);
+  std::vector<char> needed(rec.t_s.size(), 0);
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i) needed[i] = rec.t_s[i] <= 0.5 && i % 3 == 0;
+  const fit::Prediction part = pred.predict(m.nominal(), 0.0013, tight, needed, 0.45);
+  EXPECT_LT(part.trajectory.summary.t_end_s, 0.6);  // stopped early (the case runs 4 s)
+  int compared = 0;
+  for (std::size_t c = 0; c < rec.channels.size(); ++c)
+    for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+      if (!needed[i]) {
+        EXPECT_TRUE(std::isnan(part.value[c][i]));
+        continue;
+      }
+      const double a = full.value[c][i], b = part.value[c][i];
+      if (std::isnan(a)) { EXPECT_TRUE(std::isnan(b)); continue; }
+      EXPECT_NEAR(b, a, 1e-7 * (1.0 + std::abs(a))) << rec.channels[c].name << " row " << i;
+      ++compared;
+    }
+  EXPECT_GT(compared, 1000);
+}
