@@ -172,9 +172,20 @@ int run_jaccheck(const JacArgs& a) {
   std::vector<std::pair<fit::TestRecord, Model>> tests;
   std::vector<std::string> inputs;
   if (!load_fit_inputs(a.fit, spec, tests, inputs)) return exit_bad_input;
-  std::vector<std::vector<double>> cols;  // per step: column norms, and the columns
   std::vector<std::vector<double>> J_by_step;
-  const fit::FitProblem base(spec, tests);
+  // a discrete parameter is held at its first value (each sub-fit of `fit` holds one)
+  std::vector<std::pair<std::string, double>> fixed;
+  for (const auto& ps : spec.parameters)
+    if (!ps.discrete.empty()) fixed.push_back({ps.id, ps.discrete.front()});
+  std::unique_ptr<fit::FitProblem> base_ptr;
+  try {
+    base_ptr = std::make_unique<fit::FitProblem>(spec, tests, fixed);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << fmt::format("icarus: {}: {}\n", a.fit.spec, e.what());
+    return exit_bad_input;
+  }
+  const fit::FitProblem& base = *base_ptr;
+  for (const auto& [id, v] : fixed) std::cout << fmt::format("{} held at {} (discrete)\n", id, v);
   const int threads = fit::resolve_threads(spec.optimizer.threads);
   const std::vector<double> z = base.initial_z();
   std::vector<double> r(static_cast<std::size_t>(base.num_residuals()));
@@ -186,7 +197,7 @@ int run_jaccheck(const JacArgs& a) {
   for (double h : a.steps) {
     fit::FitSpec s = spec;
     s.optimizer.relative_step = h;
-    const fit::FitProblem p(s, tests);
+    const fit::FitProblem p(s, tests, fixed);
     std::vector<double> J(static_cast<std::size_t>(N) * np);
     p.jacobian(z.data(), r.data(), J.data(), threads);
     J_by_step.push_back(J);

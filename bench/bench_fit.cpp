@@ -14,22 +14,13 @@ using namespace icarus;
 namespace {
 std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
 
-std::vector<std::pair<fit::TestRecord, Model>> load(const fit::FitSpec& spec) {
-  std::vector<std::pair<fit::TestRecord, Model>> t;
-  for (const auto& ts : spec.tests) {
-    fit::TestRecord r = fit::load_record(ts.record_dir);
-    Model m = config::load_case(r.case_path);
-    t.push_back({std::move(r), std::move(m)});
-  }
-  return t;
-}
 
 // The whole fit: simulations, fit overhead (everything that is not a simulation:
 // residual assembly, Ceres, the SVD is not included) and the result.
 void BM_JointSledFit(benchmark::State& state) {
   fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-joint.yaml"));
   spec.optimizer.threads = static_cast<int>(state.range(0));
-  const auto tests = load(spec);
+  const auto tests = fit::load_tests(spec);
   long sims = 0;
   double cost = 0, iters = 0, sim_s = 0, wall = 0;
   for (auto _ : state) {
@@ -55,7 +46,7 @@ BENCHMARK(BM_JointSledFit)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations
 // One Jacobian of the joint problem (8 columns x 3 tests x 2 sides = 48 runs).
 void BM_JacobianThreads(benchmark::State& state) {
   const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-joint.yaml"));
-  const auto tests = load(spec);
+  const auto tests = fit::load_tests(spec);
   const fit::FitProblem p(spec, tests);
   std::vector<double> z = p.initial_z(), r(static_cast<std::size_t>(p.num_residuals()));
   p.residuals(z.data(), r.data(), 1);
@@ -71,7 +62,7 @@ BENCHMARK(BM_JacobianThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 // (extra cost evaluations); the box manifold clamps the step instead.
 void BM_Bounds(benchmark::State& state) {
   const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-300kt-catapult.yaml"));
-  const auto tests = load(spec);
+  const auto tests = fit::load_tests(spec);
   const auto mode = state.range(0) == 0 ? fit::BoundsMode::box_manifold : fit::BoundsMode::ceres_bounds;
   fit::SolveResult res;
   long sims = 0;

@@ -7,9 +7,20 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sim/config/loader.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus::fit {
+
+std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec) {
+  std::vector<std::pair<TestRecord, Model>> t;
+  for (const auto& ts : spec.tests) {
+    TestRecord r = load_record(ts.record_dir);
+    Model m = config::load_case(r.case_path);
+    t.push_back({std::move(r), std::move(m)});
+  }
+  return t;
+}
 
 int resolve_threads(int requested) {
   if (requested > 0) return requested;

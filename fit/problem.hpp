@@ -103,6 +103,10 @@ class FitProblem {
   mutable std::atomic<long long> sim_ns_{0};
 };
 
+// The records of a spec with their case models (throws config::ConfigException on the
+// first bad record; `icarus fit` collects every record's errors itself).
+std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec);
+
 // Runs f(i) for i in [0, n) on up to `threads` threads (1: inline). Each index runs once.
 void parallel_for(int n, int threads, const std::function<void(int)>& f);
 int resolve_threads(int requested);

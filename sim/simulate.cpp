@@ -249,50 +249,46 @@ void check_parameters(const ParameterSet& p) {
 }  // namespace
 
 namespace {
-// Initial state of a man-alone + recovery-chute run (a drop or sled test of the
-// recovery subsystem): the man upright (MACS x along the flight path, z down), the
-// canopy trailing on straight risers at line stretch, both at the start velocity.
-void start_man_chute(const SeatSystem& sys, const DropStart& d, const StateLayout& L, std::vector<double>& y) {
+// A rigid body released upright in straight flight (body x along the flight path, z
+// down: rot_x(90 deg) of the wind axes), at rest in rotation. Writes its 13 states and
+// returns its A_BE; v_E is the release velocity (EFCS).
+Mat3 release_upright(const DropStart& d, double* b, Vec3& v_E) {
   const Mat3 A_WE = modified_euler_dcm(d.heading_rad, d.flight_path_rad, 0.0);
-  const Mat3 A_ME = rot_x(90.0 * units::deg) * A_WE;  // z_M down, y_M right: a seated man
-  const Vec3 v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
-  const Vec3 r_M(0.0, d.altitude_ft, 0.0);
-  const Vec3 V_M = A_ME * v_E;
-  const Quat4 q = quaternion_from_dcm(A_ME);
-  double* m = y.data() + L.man;
-  m[0] = V_M.x(); m[1] = V_M.y(); m[2] = V_M.z();
-  m[3] = m[4] = m[5] = 0.0;
-  m[6] = q[0]; m[7] = q[1]; m[8] = q[2]; m[9] = q[3];
-  m[10] = r_M.x(); m[11] = r_M.y(); m[12] = r_M.z();
-  const Vec3 mid = r_M + A_ME.transpose() * (0.5 * (sys.man.r_MRR + sys.man.r_MLR));
-  const double len = sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft;
-  const Vec3 r_RC = mid - len * v_E.normalized();
-  double* c = y.data() + L.chute;
-  c[0] = r_RC.x(); c[1] = r_RC.y(); c[2] = r_RC.z();
-  c[3] = v_E.x(); c[4] = v_E.y(); c[5] = v_E.z();
+  const Mat3 A_BE = rot_x(90.0 * units::deg) * A_WE;
+  v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
+  const Vec3 V = A_BE * v_E;
+  const Quat4 q = quaternion_from_dcm(A_BE);
+  b[0] = V.x(); b[1] = V.y(); b[2] = V.z();
+  b[3] = b[4] = b[5] = 0.0;
+  b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
+  b[10] = 0.0; b[11] = d.altitude_ft; b[12] = 0.0;
+  return A_BE;
 }
-}  // namespace
+// A point mass trailing `len` behind `anchor` at the release velocity.
+void trail(double* p, const Vec3& anchor, double len, const Vec3& v_E) {
+  const Vec3 r = anchor - len * v_E.normalized();
+  p[0] = r.x(); p[1] = r.y(); p[2] = r.z();
+  p[3] = v_E.x(); p[4] = v_E.y(); p[5] = v_E.z();
+}
 
-namespace {
-// Initial state of a drogue test: the seat/man upright (SMCS x along the flight path,
-// z down the spine) and its drogue chute trailing at line stretch (|r_WRDDC| = l_DCL).
+// Initial state of a man-alone + recovery-chute run (a drop or sled test of the
+// recovery subsystem): the man upright, the canopy trailing on straight risers at line
+// stretch, both at the start velocity.
+void start_man_chute(const SeatSystem& sys, const DropStart& d, const StateLayout& L, std::vector<double>& y) {
+  Vec3 v_E;
+  const Mat3 A_ME = release_upright(d, y.data() + L.man, v_E);
+  const Vec3 r_M(0.0, d.altitude_ft, 0.0);
+  const Vec3 mid = r_M + A_ME.transpose() * (0.5 * (sys.man.r_MRR + sys.man.r_MLR));
+  trail(y.data() + L.chute, mid, sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft, v_E);
+}
+
+// Initial state of a drogue test: the seat/man upright and its drogue chute trailing
+// at line stretch (|r_WRDDC| = l_DCL).
 void start_seat_drogue(const SeatSystem& sys, const DropStart& d, const StateLayout& L, std::vector<double>& y) {
-  const Mat3 A_WE = modified_euler_dcm(d.heading_rad, d.flight_path_rad, 0.0);
-  const Mat3 A_SE = rot_x(90.0 * units::deg) * A_WE;
-  const Vec3 v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
+  Vec3 v_E;
+  const Mat3 A_SE = release_upright(d, y.data() + L.seat, v_E);
   const Vec3 r_S(0.0, d.altitude_ft, 0.0);
-  const Vec3 V_S = A_SE * v_E;
-  const Quat4 q = quaternion_from_dcm(A_SE);
-  double* s = y.data() + L.seat;
-  s[0] = V_S.x(); s[1] = V_S.y(); s[2] = V_S.z();
-  s[3] = s[4] = s[5] = 0.0;
-  s[6] = q[0]; s[7] = q[1]; s[8] = q[2]; s[9] = q[3];
-  s[10] = r_S.x(); s[11] = r_S.y(); s[12] = r_S.z();
-  const Vec3 attach = r_S + A_SE.transpose() * sys.word.r_SWRDR;
-  const Vec3 r_DC = attach - sys.drogue.l_DCL_ft * v_E.normalized();
-  double* dc = y.data() + L.drogue;
-  dc[0] = r_DC.x(); dc[1] = r_DC.y(); dc[2] = r_DC.z();
-  dc[3] = v_E.x(); dc[4] = v_E.y(); dc[5] = v_E.z();
+  trail(y.data() + L.drogue, r_S + A_SE.transpose() * sys.word.r_SWRDR, sys.drogue.l_DCL_ft, v_E);
 }
 }  // namespace
 

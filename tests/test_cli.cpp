@@ -180,3 +180,11 @@ TEST(Cli, CheckValidatesRecordsAndFitSpecs) {
   EXPECT_NE(bad.out.find("telemetry.csv:1:1: seat_ay: channel is in record.yaml"), std::string::npos) << bad.out;
   fs::remove_all(d);
 }
+
+// jaccheck on a spec with a discrete parameter: held at its first value, columns printed.
+TEST(Cli, JaccheckHoldsDiscreteParameters) {
+  const CmdResult r = run("jaccheck " + src("configs/fits/drop-man-chute.yaml") + " --steps 1e-3,1e-4 --threads 2");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("n held at 1 (discrete)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("k_SRC"), std::string::npos) << r.out;
+}

@@ -11,12 +11,13 @@
 #include "fit/synth.hpp"
 #include "fit/uncertainty.hpp"
 #include "sim/config/loader.hpp"
+#include "tests/test_util.hpp"
 
 using namespace icarus;
 namespace fs = std::filesystem;
 
 namespace {
-std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+using test::src;
 
 // A record of `case_file` seen through `spec_file` at `truth`, in a temp folder.
 struct SynthRecord {
@@ -52,15 +53,6 @@ fit::FitSpec make_spec(const std::string& name, const std::vector<const SynthRec
   return s;
 }
 
-std::vector<std::pair<fit::TestRecord, Model>> load_tests(const fit::FitSpec& spec) {
-  std::vector<std::pair<fit::TestRecord, Model>> t;
-  for (const auto& ts : spec.tests) {
-    fit::TestRecord r = fit::load_record(ts.record_dir);
-    Model m = config::load_case(r.case_path);
-    t.push_back({std::move(r), std::move(m)});
-  }
-  return t;
-}
 
 double estimate_of(const fit::FitRun& run, const std::string& label) {
   const auto x = run.problem->to_x(run.result.z.data());
@@ -94,7 +86,7 @@ TEST(Fit, RecoversSledParametersFromThirtyPercentOff) {
   const SynthRecord rec("sled_clean", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.00137,
                         false);
   const fit::FitSpec spec = make_spec("sled_clean", {&rec}, std::string(sled_params_30pct) + "optimizer: {threads: 2}\n");
-  const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
   for (const auto& [id, v] : sled_truth) {
     const double est = estimate_of(run, std::string(param_info(id).name));
@@ -115,7 +107,7 @@ channels:
   default: {window_s: [0.0, 3.0]}
 optimizer: {threads: 2}
 )");
-  const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
   for (const auto& [id, v] : truth) {
     const double est = estimate_of(run, std::string(param_info(id).name));
@@ -141,12 +133,12 @@ channels:
   default: {window_s: [0.0, 3.0]}
 )";
   const fit::FitSpec lm = make_spec("drop_multi_lm", {&rec}, params + "optimizer: {threads: 2}\n");
-  const fit::FitRun a = fit::run_fit(lm, load_tests(lm), fit::Progress());
+  const fit::FitRun a = fit::run_fit(lm, fit::load_tests(lm), fit::Progress());
   ASSERT_TRUE(a.result.usable);
   EXPECT_GT(std::abs(estimate_of(a, "k_RC") / 135.0 - 1.0), 0.01) << "LM found the truth: the case no longer tests the global search";
   const fit::FitSpec gl =
       make_spec("drop_multi_gl", {&rec}, params + "optimizer: {method: crs2_lm, max_evaluations: 500, seed: 1, threads: 2}\n");
-  const fit::FitRun b = fit::run_fit(gl, load_tests(gl), fit::Progress());
+  const fit::FitRun b = fit::run_fit(gl, fit::load_tests(gl), fit::Progress());
   ASSERT_TRUE(b.result.usable) << b.result.termination;
   for (const auto& [id, v] : truth) {
     const double est = estimate_of(b, std::string(param_info(id).name));
@@ -159,7 +151,7 @@ channels:
 TEST(Fit, ParallelJacobianIsBitwiseSerial) {
   const SynthRecord rec("sled_jac", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
   const fit::FitSpec spec = make_spec("sled_jac", {&rec}, sled_params_30pct);
-  const fit::FitProblem p(spec, load_tests(spec));
+  const fit::FitProblem p(spec, fit::load_tests(spec));
   const std::vector<double> z = p.initial_z();
   std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
   ASSERT_TRUE(p.residuals(z.data(), r.data(), 1));
@@ -185,7 +177,7 @@ channels:
   default: {window_s: [0.0, 0.3]}
   events: {window_s: [0.0, 0.3]}
 )");
-  const fit::FitProblem p(spec, load_tests(spec));
+  const fit::FitProblem p(spec, fit::load_tests(spec));
   const std::vector<double> z = p.initial_z();
   std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
   ASSERT_TRUE(p.residuals(z.data(), r.data(), 2));
@@ -264,15 +256,34 @@ fit::Uncertainty uncertainty_of(const fit::FitRun& run) {
 }
 }  // namespace
 
+namespace {
+// Fits 20 noisy records (seeds 1-20) of `case_file` through `spec_file` at `truth`
+// and counts, for each (label, truth value) checked, the 95 % intervals that cover it.
+std::vector<int> coverage(const std::string& name, const std::string& case_file, const std::string& spec_file,
+                          const std::vector<std::pair<Param, double>>& truth, const std::string& body,
+                          const std::vector<std::pair<std::string, double>>& checked) {
+  std::vector<int> hits(checked.size(), 0);
+  for (int seed = 1; seed <= 20; ++seed) {
+    const SynthRecord rec(name, case_file, spec_file, truth, 0.0, true, static_cast<std::uint64_t>(seed));
+    const fit::FitSpec spec = make_spec(name, {&rec}, body);
+    const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+    EXPECT_TRUE(run.result.usable) << "seed " << seed;
+    const fit::Uncertainty u = uncertainty_of(run);
+    for (std::size_t i = 0; i < checked.size(); ++i) hits[i] += covered(run, u, checked[i].first, checked[i].second);
+  }
+  for (std::size_t i = 0; i < checked.size(); ++i) {
+    EXPECT_GE(hits[i], 17) << checked[i].first;
+    std::cout << "coverage: " << checked[i].first << " " << hits[i] << "/20\n";
+  }
+  return hits;
+}
+}  // namespace
+
 TEST(FitCoverage, DartForceAndDrogueFillingIntervalsCoverTheTruth) {
 #ifdef ICARUS_SANITIZED
   GTEST_SKIP() << "20 fits: run in the optimized build only";
 #endif
-  int c_dart = 0, c_kdc = 0;
-  for (int seed = 1; seed <= 20; ++seed) {
-    const SynthRecord rec("cov_sled", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0,
-                          true, static_cast<std::uint64_t>(seed));
-    const fit::FitSpec spec = make_spec("cov_sled", {&rec}, R"(parameters:
+  coverage("cov_sled", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, R"(parameters:
   - {id: T_C_scale, initial: 1.03, lower: 0.6, upper: 1.4, scale: 0.01}
   - {id: T_R_scale, initial: 0.96, lower: 0.6, upper: 1.4, scale: 0.01}
   - {id: F_ADART, initial: 560, lower: 200, upper: 900, scale: 10}
@@ -286,28 +297,15 @@ channels:
   default: {window_s: [0.0, 0.5]}
   events: {window_s: [0.0, 0.5]}
 optimizer: {threads: 2}
-)");
-    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
-    ASSERT_TRUE(run.result.usable);
-    const fit::Uncertainty u = uncertainty_of(run);
-    c_dart += covered(run, u, "F_ADART", 560.0);
-    c_kdc += covered(run, u, "k_DC", 46.0);
-  }
-  EXPECT_GE(c_dart, 17);
-  EXPECT_GE(c_kdc, 17);
-  std::cout << "coverage: F_ADART " << c_dart << "/20, k_DC " << c_kdc << "/20\n";
+)", {{"F_ADART", 560.0}, {"k_DC", 46.0}});
 }
 
 TEST(FitCoverage, RecoveryChuteFillingIntervalsCoverTheTruth) {
 #ifdef ICARUS_SANITIZED
   GTEST_SKIP() << "20 fits: run in the optimized build only";
 #endif
-  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
-  int c_krc = 0, c_n = 0;
-  for (int seed = 1; seed <= 20; ++seed) {
-    const SynthRecord rec("cov_drop", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, true,
-                          static_cast<std::uint64_t>(seed));
-    const fit::FitSpec spec = make_spec("cov_drop", {&rec}, R"(parameters:
+  coverage("cov_drop", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
+           {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, R"(parameters:
   - {id: k_RC, initial: 135, lower: 50, upper: 300, scale: 1}
   - {id: n, initial: 2, lower: 0.5, upper: 4, scale: 0.01}
 channels:
@@ -316,16 +314,7 @@ channels:
   riser_right_load: {weight: 0}
   riser_left_load: {weight: 0}
 optimizer: {threads: 2}
-)");
-    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
-    ASSERT_TRUE(run.result.usable);
-    const fit::Uncertainty u = uncertainty_of(run);
-    c_krc += covered(run, u, "k_RC", 135.0);
-    c_n += covered(run, u, "n", 2.0);
-  }
-  EXPECT_GE(c_krc, 17);
-  EXPECT_GE(c_n, 17);
-  std::cout << "coverage: k_RC " << c_krc << "/20, n " << c_n << "/20\n";
+)", {{"k_RC", 135.0}, {"n", 2.0}});
 }
 
 // discrete: [1, 2, 3] fits k_RC for each exponent and keeps the best: the truth, n = 2.
@@ -339,7 +328,7 @@ channels:
   default: {window_s: [0.0, 3.0]}
 optimizer: {threads: 2}
 )");
-  const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_EQ(run.fixed.size(), 1u);
   EXPECT_EQ(run.fixed[0].first, "n");
   EXPECT_EQ(run.fixed[0].second, 2.0);
@@ -364,8 +353,8 @@ channels:
 )";
   const fit::FitSpec one = make_spec("drop_ms1", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 1}\n");
   const fit::FitSpec two = make_spec("drop_ms2", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 2}\n");
-  const fit::FitRun a = fit::run_fit(one, load_tests(one), fit::Progress());
-  const fit::FitRun b = fit::run_fit(two, load_tests(two), fit::Progress());
+  const fit::FitRun a = fit::run_fit(one, fit::load_tests(one), fit::Progress());
+  const fit::FitRun b = fit::run_fit(two, fit::load_tests(two), fit::Progress());
   ASSERT_TRUE(a.result.usable && b.result.usable);
   EXPECT_EQ(a.result.z, b.result.z);
   EXPECT_EQ(a.result.final_cost, b.result.final_cost);
@@ -385,7 +374,7 @@ channels:
   events: {window_s: [0.0, 0.25]}
 optimizer: {threads: 2}
 )");
-  const auto tests = load_tests(spec);
+  const auto tests = fit::load_tests(spec);
   const fit::FitRun run = fit::run_fit(spec, tests, fit::Progress());
   const fit::Uncertainty u = uncertainty_of(run);
   const fit::Profile pr = fit::profile_likelihood(run, tests, "F_ADART", u.estimate[1], u.std_error[1], u.s2, u.t95, 9, 2,
@@ -414,7 +403,7 @@ TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
 channels:
   default: {window_s: [0.0, 1.0]}
 optimizer: {max_evaluations: 120, seed: 2, threads: 2, method: )") + method + "}\n");
-    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+    const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
     ASSERT_TRUE(run.result.usable) << method << ": " << run.result.termination;
     // the polish ran: kept (method "+lm"), or reported as not improving
     EXPECT_NE(run.result.termination.find("polish"), std::string::npos) << method << ": " << run.result.termination;
@@ -433,7 +422,7 @@ channels:
   default: {window_s: [0.0, 0.3]}
   events: {window_s: [0.0, 0.3]}
 )");
-  const fit::FitProblem p(spec, load_tests(spec));
+  const fit::FitProblem p(spec, fit::load_tests(spec));
   std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
   const double bad = -0.5 / 0.01;  // z of T_C_scale = -0.5: a negative thrust scale
   EXPECT_FALSE(p.residuals(&bad, r.data(), 1));
@@ -463,7 +452,7 @@ TEST(Fit, DoglegForwardAndRiddersAlsoRecoverTheSled) {
   for (const Variant& v : variants) {
     const fit::FitSpec spec =
         make_spec("sled_schemes", {&rec}, std::string(sled_params_30pct) + "optimizer: " + v.optimizer + "\n");
-    const fit::FitRun run = fit::run_fit(spec, load_tests(spec), fit::Progress());
+    const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
     ASSERT_TRUE(run.result.usable) << v.optimizer << ": " << run.result.termination;
     for (const auto& [id, val] : sled_truth) {
       const double est = estimate_of(run, std::string(param_info(id).name));
@@ -502,7 +491,7 @@ channels:
   events: {weight: 0}
 )";
   const fit::FitSpec fs_ = fit::load_fit_spec(sp.string());
-  const fit::FitRun run = fit::run_fit(fs_, load_tests(fs_), fit::Progress());
+  const fit::FitRun run = fit::run_fit(fs_, fit::load_tests(fs_), fit::Progress());
   EXPECT_NEAR(estimate_of(run, "scale.seat_az[gain]"), 1.04, 1e-4);
   EXPECT_NEAR(estimate_of(run, "bias.seat_az[gain]"), 0.07, 1e-4);
   EXPECT_NEAR(estimate_of(run, "F_ADART"), 500.0, 0.05);

@@ -10,12 +10,13 @@
 #include "fit/record.hpp"
 #include "fit/synth.hpp"
 #include "sim/config/loader.hpp"
+#include "tests/test_util.hpp"
 
 using namespace icarus;
 namespace fs = std::filesystem;
 
 namespace {
-std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+using test::src;
 
 const char* good_yaml = R"(schema: icarus-record/1
 id: t1
