@@ -498,3 +498,27 @@ channels:
   fs::remove_all(dir);
   fs::remove(sp);
 }
+
+// The bounds remedy (docs/fitting.md FIT-2): Ceres' own bounds run a projected line
+// search (each step a Jacobian here); the box manifold runs none and reaches the same cost.
+TEST(Fit, BoxManifoldAvoidsTheProjectedLineSearch) {
+  const SynthRecord rec("sled_bounds", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
+  const fit::FitSpec spec = make_spec("sled_bounds", {&rec}, R"(parameters:
+  - {id: T_C_scale, initial: 0.9, lower: 0.6, upper: 1.4, scale: 0.01}
+  - {id: F_ADART, initial: 450, lower: 200, upper: 900, scale: 10}
+channels:
+  default: {window_s: [0.0, 0.3]}
+  events: {window_s: [0.0, 0.3]}
+)");
+  const auto tests = fit::load_tests(spec);
+  const fit::FitProblem a(spec, tests), b(spec, tests);
+  const fit::SolveResult box =
+      fit::solve_ceres(a, a.initial_z(), fit::Method::levenberg_marquardt, 2, fit::Progress(), fit::BoundsMode::box_manifold);
+  const fit::SolveResult cb =
+      fit::solve_ceres(b, b.initial_z(), fit::Method::levenberg_marquardt, 2, fit::Progress(), fit::BoundsMode::ceres_bounds);
+  EXPECT_EQ(box.line_search_steps, 0);
+  EXPECT_GT(cb.line_search_steps, 0);
+  EXPECT_LT(a.simulations(), b.simulations());
+  // the same minimum, to the stopping tolerance of the two runs (parameter tolerance)
+  EXPECT_NEAR(box.final_cost, cb.final_cost, 1e-5 * cb.final_cost);
+}
