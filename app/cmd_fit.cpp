@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 #include <yaml-cpp/yaml.h>
 
 #include "app/commands.hpp"
@@ -61,6 +62,14 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       ok = false;
     }
   }
+  // each test's outputs go into a folder named by its record id
+  for (std::size_t i = 0; i < tests.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (tests[i].first.id == tests[k].first.id) {
+        std::cerr << fmt::format("{}: tests[{}]: record id '{}' is also the id of tests[{}] ({}); each test of a fit needs "
+                                 "its own id\n", a.spec, i, tests[i].first.id, k, tests[k].first.dir);
+        ok = false;
+      }
   // every per-channel setting must name a channel of some test
   for (const auto& [name, s] : spec.channels) {
     bool any = false;
@@ -81,6 +90,16 @@ int run_fit_cmd(const FitArgs& a) {
   std::vector<std::pair<fit::TestRecord, Model>> tests;
   std::vector<std::string> inputs;
   if (!load_fit_inputs(a, spec, tests, inputs)) return exit_bad_input;
+  // the output folder is claimed before any work: a folder that may not be replaced is
+  // refused now, not after a long fit
+  const std::string out_dir = a.out.empty() ? (fs::path("out") / ("fit-" + spec.name)).string() : a.out;
+  std::optional<fit::OutputTarget> target;
+  try {
+    target.emplace(fit::OutputTarget::claim(out_dir, "fit"));
+  } catch (const fit::OutputError& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return exit_bad_input;
+  }
   const fit::Progress progress = show_progress(a) ? fit::Progress([](const std::string& s) { std::cerr << s << "\n"; })
                                                   : fit::Progress();
   const int threads = fit::resolve_threads(spec.optimizer.threads);
@@ -117,7 +136,6 @@ int run_fit_cmd(const FitArgs& a) {
                                                spec.profile_points, threads, progress));
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::string out_dir = a.out.empty() ? (fs::path("out") / ("fit-" + spec.name)).string() : a.out;
   std::string cmd;
   for (const auto& w : a.words) cmd += (cmd.empty() ? "" : " ") + w;
   nlohmann::json fj;
@@ -125,9 +143,16 @@ int run_fit_cmd(const FitArgs& a) {
     FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads);
     fj = outs.fit_json;
     outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
-    write_folder_atomic(out_dir, outs.files);
+    target->publish(outs.files);
+  } catch (const fit::OutputError& e) {
+    std::cerr << fmt::format("icarus: {}\n", e.what());
+    return exit_bad_input;
   } catch (const std::exception& e) {
-    std::cerr << fmt::format("icarus: {}: {}\n", out_dir, e.what());
+    // a finished fit is not thrown away: the estimates are printed even when the
+    // per-test files could not be built (out of memory, say)
+    std::cerr << fmt::format("icarus: {}: could not build the outputs ({}); the estimates follow\n", out_dir, e.what());
+    for (int j = 0; j < p.num_params(); ++j)
+      std::cerr << fmt::format("  {} = {:.10g} +- {:.4g}\n", p.free_params()[j].label, u.estimate[j], u.std_error[j]);
     return exit_bad_input;
   }
   if (!a.quiet) {
@@ -168,6 +193,17 @@ struct JacArgs {
 };
 
 int run_jaccheck(const JacArgs& a) {
+  // at least two steps, each finite and positive, largest first (a column is compared
+  // between successive steps)
+  bool steps_ok = a.steps.size() >= 2;
+  for (std::size_t s = 0; s < a.steps.size(); ++s)
+    steps_ok = steps_ok && std::isfinite(a.steps[s]) && a.steps[s] > 0 && a.steps[s] < 1 &&
+               (s == 0 || a.steps[s] < a.steps[s - 1]);
+  if (!steps_ok) {
+    std::cerr << "icarus: jaccheck --steps: expected two or more relative steps in (0, 1), largest first (for example "
+                 "1e-2,1e-3,1e-4)\n";
+    return exit_bad_input;
+  }
   fit::FitSpec spec;
   std::vector<std::pair<fit::TestRecord, Model>> tests;
   std::vector<std::string> inputs;
@@ -239,7 +275,8 @@ int run_jaccheck(const JacArgs& a) {
 void add_common(CLI::App* c, FitArgs& a) {
   c->add_option("SPEC", a.spec, "fit specification (schema icarus-fit/1)")->required()->check(CLI::ExistingFile);
   c->add_option("--set", a.sets, "hold a parameter at VALUE, or start a fitted one there: ID=VALUE (repeatable)");
-  c->add_option("--threads", a.threads, "worker threads (default: the spec's, else all cores)");
+  c->add_option("--threads", a.threads, "worker threads, 0 for all cores (default: the spec's, else all cores)")
+      ->check(CLI::Range(0, 1024));
 }
 
 }  // namespace
@@ -251,7 +288,7 @@ Runner add_fit(CLI::App& app) {
   c->add_option("-o,--output", a->out, "output folder (default: out/fit-<spec name>), replaced atomically");
   c->add_flag("--progress", a->progress, "print a line per iteration even when stderr is not a terminal");
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");
-  c->footer("Example:\n  icarus fit configs/fits/sled-300kt.yaml -o out/fit-sled\n"
+  c->footer("Example:\n  icarus fit configs/fits/sled-300kt-catapult.yaml -o out/fit-catapult\n"
             "Exit status: 0 success, 1 no usable fit, 2 bad input.");
   return [a]() {
     a->words = {"icarus", "fit", a->spec};
@@ -266,7 +303,7 @@ Runner add_jaccheck(CLI::App& app) {
   auto* c = app.add_subcommand("jaccheck", "Compare numeric Jacobian columns at several relative steps");
   add_common(c, a->fit);
   c->add_option("--steps", a->steps, "relative steps, largest first")->delimiter(',');
-  c->footer("Example:\n  icarus jaccheck configs/fits/sled-300kt.yaml --steps 1e-2,1e-3,1e-4,1e-5,1e-6\n"
+  c->footer("Example:\n  icarus jaccheck configs/fits/sled-300kt-catapult.yaml --steps 1e-2,1e-3,1e-4,1e-5,1e-6\n"
             "Exit status: 0 printed, 1 the initial point does not simulate, 2 bad input.");
   return [a]() { return run_jaccheck(*a); };
 }

@@ -1,5 +1,7 @@
 // icarus synth: a synthetic test record from a case and a record (or channel spec).
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <fmt/format.h>
 #include <iostream>
 
@@ -35,7 +37,25 @@ int run_synth(const SynthArgs& a, const std::vector<std::string>& argv_words) {
     return exit_bad_input;
   }
   tmpl.case_path = a.case_path;
-  if (!a.id.empty()) tmpl.id = a.id;
+  if (!a.id.empty()) {
+    std::string why;
+    if (!fit::is_plain_name(a.id, &why)) {
+      std::cerr << fmt::format("icarus: --id '{}': {}\n", a.id, why);
+      return exit_bad_input;
+    }
+    tmpl.id = a.id;
+  }
+  if (!std::isfinite(a.time_offset_s) || std::abs(a.time_offset_s) > 10.0) {
+    std::cerr << fmt::format("icarus: --time-offset {}: must be a finite number of seconds within +-10\n", a.time_offset_s);
+    return exit_bad_input;
+  }
+  std::optional<fit::OutputTarget> target;
+  try {
+    target.emplace(fit::OutputTarget::claim(a.out, "synth"));
+  } catch (const fit::OutputError& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return exit_bad_input;
+  }
   fit::SynthRequest req;
   req.seed = a.seed;
   req.time_offset_s = a.time_offset_s;
@@ -63,7 +83,7 @@ int run_synth(const SynthArgs& a, const std::vector<std::string>& argv_words) {
     if (params[info.id] != nominal[info.id])
       prov.push_back({fmt::format("set.{}", info.name), fmt::format("{:.12g}", params[info.id])});
   try {
-    fit::write_record(rec, a.out, prov);
+    target->publish(fit::record_files(rec, target->path(), prov));
   } catch (const std::exception& e) {
     std::cerr << fmt::format("icarus: {}: {}\n", a.out, e.what());
     return exit_bad_input;

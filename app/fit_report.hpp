@@ -25,6 +25,4 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
 // FNV-1a 64 of a file's bytes, hex; "missing" when it cannot be read.
 std::string file_hash(const std::string& path);
 
-using fit::write_folder_atomic;
-
 }  // namespace icarus::app

@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <iostream>
+#include <optional>
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "fit/files.hpp"
 #include "fit/record.hpp"
 #include "fit/spec.hpp"
 #include "sim/config/loader.hpp"
@@ -108,6 +110,14 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
   Model model;
   ParameterSet params;
   if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(path).stem()).string();
+  std::optional<fit::OutputTarget> target;
+  try {
+    target.emplace(fit::OutputTarget::claim(out_dir, "sim"));
+  } catch (const fit::OutputError& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return exit_bad_input;
+  }
   Trajectory traj;
   try {
     traj = simulate(model, params);
@@ -121,21 +131,11 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
     std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
     return exit_bad_input;
   }
-  if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(path).stem()).string();
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) {
-    std::cerr << fmt::format("icarus: {}: cannot create output folder: {}\n", out_dir, ec.message());
-    return exit_bad_input;
-  }
   try {
-    // everything is computed before anything is written
-    const std::string traj_csv = io::trajectory_csv(traj);
-    const std::string ev_csv = io::events_csv(traj);
-    const std::string summary = io::summary_json(model, params, traj).dump(2) + "\n";
-    io::write_file_atomic((fs::path(out_dir) / "trajectory.csv").string(), traj_csv);
-    io::write_file_atomic((fs::path(out_dir) / "events.csv").string(), ev_csv);
-    io::write_file_atomic((fs::path(out_dir) / "summary.json").string(), summary);
+    // everything is computed before anything is written, then published as one folder
+    target->publish({{"trajectory.csv", io::trajectory_csv(traj)},
+                     {"events.csv", io::events_csv(traj)},
+                     {"summary.json", io::summary_json(model, params, traj).dump(2) + "\n"}});
   } catch (const std::exception& e) {
     std::cerr << "icarus: " << e.what() << "\n";
     return exit_bad_input;

@@ -1,6 +1,6 @@
 #pragma once
-// Writers for simulation outputs. Each file is written to a temporary name in the
-// target folder and renamed into place, so an interrupted run leaves no half file.
+// The contents of simulation outputs; `icarus sim` publishes them as one folder
+// through fit::OutputTarget (fit/files.hpp).
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -8,9 +8,6 @@
 #include "sim/simulate.hpp"
 
 namespace icarus::io {
-
-// Writes content to path atomically (temporary file + rename). Throws on failure.
-void write_file_atomic(const std::string& path, const std::string& content);
 
 std::string trajectory_csv(const Trajectory& t);
 std::string events_csv(const Trajectory& t);

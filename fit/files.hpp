@@ -1,14 +1,67 @@
 #pragma once
-// Writing a folder of outputs all at once: a record from `icarus synth`, a fit's DIR.
+// The output policy shared by every command that writes a folder (sim, synth, fit):
+//
+// 1. claim() before any work: the target is resolved (a trailing slash, `.`, symlinks),
+//    locked against a second icarus run, and checked. An existing target is replaced
+//    only when it is provably an earlier icarus output: it holds the marker file
+//    `.icarus-output.json` and nothing the marker does not list (so a file a user put
+//    there is never deleted). A regular file, a symlink, the current folder or one of
+//    its ancestors, or a folder of someone else's is refused (OutputError, exit 2).
+// 2. publish(): every file is written into a temporary sibling `.NAME.icarus-tmp-PID`,
+//    flushed to disk with the marker, and swapped in with one renameat2 call
+//    (RENAME_NOREPLACE for a new target, RENAME_EXCHANGE for a replacement), so the
+//    target is at every instant either the old complete output or the new one.
+// 3. SIGINT, SIGTERM and SIGHUP remove the temporary folder and the lock before the
+//    process ends; temporary folders of killed runs (SIGKILL, power loss) are swept by
+//    the next run into the same target.
+#include <memory>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 namespace icarus::fit {
 
-// Writes files (relative path -> content) into a temporary folder next to dir, then
-// renames it into place (replacing dir): an interrupted or failed run leaves dir as it
-// was. Throws std::runtime_error or std::filesystem::filesystem_error.
-void write_folder_atomic(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+// A refused output target or a failed write; the message names the path.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
+using FileList = std::vector<std::pair<std::string, std::string>>;  // relative path -> content
+
+// The marker's name inside every folder icarus writes.
+inline constexpr const char* output_marker = ".icarus-output.json";
+
+class OutputTarget {
+ public:
+  // Checks and locks dir for `command` (sim, synth, fit); throws OutputError.
+  static OutputTarget claim(const std::string& dir, std::string_view command);
+  OutputTarget(OutputTarget&&) noexcept;
+  OutputTarget& operator=(OutputTarget&&) noexcept;
+  ~OutputTarget();  // releases the lock; removes the temporary folder if still there
+
+  // Writes files and swaps them in atomically; throws OutputError (the target is then
+  // unchanged). Relative paths must be plain names joined by '/'.
+  void publish(const FileList& files);
+  const std::string& path() const;
+
+  struct State;
+
+ private:
+  explicit OutputTarget(std::unique_ptr<State> s);
+  std::unique_ptr<State> s_;
+};
+
+// One call: claim and publish (for callers that have everything in hand already).
+void write_folder_atomic(const std::string& dir, const FileList& files, std::string_view command);
+
+// True when s may be used as one path component taken from input (a record id, a test
+// name): 1 to 100 of [A-Za-z0-9._-], not starting with '.' or '-'. why gets the reason.
+bool is_plain_name(std::string_view s, std::string* why = nullptr);
+
+// Test hook for the fault-injection tests: when the environment variable
+// ICARUS_FAULT_AT names a publish step (see files.cpp), the process raises the signal
+// ICARUS_FAULT_SIGNAL (default SIGKILL) at that step. Never set in normal use.
 }  // namespace icarus::fit

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -19,6 +20,11 @@ RecordPredictor::RecordPredictor(const TestRecord& record, const Model& model) :
 }
 
 namespace {
+// Resource guard: model rows the filter grid may ask for (20 million rows of ~150
+// channels is ~24 GB; 2 million, the limit, ~2.4 GB). A 100 Hz filter over 60 s takes
+// ~150,000.
+constexpr double max_filter_nodes = 2e6;
+
 // First-order low-pass y' = (u - y) / tau, exact for u linear between its nodes (the
 // fine grid and the event rows); a jump (two nodes at one time) leaves y continuous.
 // A record sample between two nodes takes the exact solution there for the input
@@ -86,6 +92,11 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
   if (filtered) {
     // the filter starts at rest at t = 0; the grid runs from 0 to the last filtered sample
     const double dt = tau_min / 4.0;
+    if (span_hi / dt > max_filter_nodes)
+      throw std::invalid_argument(fmt::format(
+          "record {}: the anti-aliasing filter at {:g} Hz needs {:.3g} model rows over {:g} s (a row every tau/4); "
+          "the limit is {:g}: lower lowpass_hz",
+          rec.id, 1.0 / (2.0 * 3.14159265358979323846 * tau_min), span_hi / dt, span_hi, max_filter_nodes));
     const long nf = static_cast<long>(std::ceil(span_hi / dt));
     std::size_t i = 0;
     for (long k = 0; k <= nf; ++k) {
@@ -100,7 +111,9 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
     for (std::size_t i = 0; i < nrec; ++i) rec_row.push_back(static_cast<long>(i));
   }
   SimOptions o = base;
-  o.record = true;
+  // no requested time (a window that holds no sample): events only. An empty
+  // sample_times would mean the case's regular grid, whose rows nothing here expects.
+  o.record = !times.empty();
   if (!needed.empty()) {
     // through the last requested time: a filter node after the last sample resolves it
     const double last = times.empty() ? 0.0 : times.back();

@@ -101,6 +101,13 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
       free_.push_back({i, -1, ps.id, initial_for(0), ps.lower, ps.upper, ps.scale});
     }
   }
+  for (const auto& f : free_)
+    if (!(f.initial >= f.lower && f.initial <= f.upper))
+      throw std::invalid_argument(fmt::format(
+          "parameter {} starts at {:g} ({}), outside its bounds [{:g}, {:g}]: give an initial value inside them or "
+          "widen them",
+          f.label, f.initial, spec.parameters[static_cast<std::size_t>(f.spec_index)].has_initial ? "the spec's initial" : "the case's nominal value or --set",
+          f.lower, f.upper));
   for (const auto& ps : spec.parameters)
     if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale)) {
       bool any = false;

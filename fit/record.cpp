@@ -1,5 +1,7 @@
 #include "fit/record.hpp"
 
+#include "fit/files.hpp"
+
 // fast-cpp-csv-parser copies file names with strncpy, which g++ 12 flags when inlined.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
@@ -8,6 +10,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fmt/format.h>
 #include <limits>
@@ -16,6 +19,13 @@
 #include "sim/dynamics.hpp"
 
 namespace icarus::fit {
+
+namespace {
+// Resource guards of a test record (docs/fitting.md, "Limits"): two million rows is
+// 11 minutes at 3 kHz; with its model prediction a fit holds a few times its size.
+constexpr std::size_t max_telemetry_rows = 2'000'000;
+constexpr std::uintmax_t max_telemetry_bytes = 512ull << 20;
+}  // namespace
 
 namespace fs = std::filesystem;
 using config::ErrorList;
@@ -95,7 +105,8 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
   else if (!c.unit.empty())
     r.error("unit", fmt::format("unknown unit '{}' for {} (one of: {})", c.unit, qs, unit_names(*q)));
   c.sigma = r.number("sigma", config::positive());
-  c.lowpass_hz = r.number_or("lowpass_hz", 0.0, config::non_negative());
+  // a sensor's anti-aliasing corner; the model is resolved every tau/4 under it
+  c.lowpass_hz = r.number_or("lowpass_hz", 0.0, config::between(0.0, 1e5));
   if (auto n = r.optional_map("noise")) {
     c.noise.bias = n->number_or("bias", 0.0);
     c.noise.gain = n->number_or("gain", 1.0, config::positive());
@@ -105,10 +116,14 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
     n->finish();
   }
   if (auto s = r.optional_map("sampling")) {
-    c.sampling.rate_hz = s->number("rate_hz", config::positive());
-    c.sampling.t_start_s = s->number("t_start_s");
-    c.sampling.t_end_s = s->number("t_end_s");
+    c.sampling.rate_hz = s->number("rate_hz", config::Range{0.0, 1e5, true, false});
+    c.sampling.t_start_s = s->number("t_start_s", config::between(-3600.0, 86400.0));
+    c.sampling.t_end_s = s->number("t_end_s", config::between(-3600.0, 86400.0));
     if (c.sampling.t_end_s <= c.sampling.t_start_s) s->error("t_end_s", "must be after t_start_s");
+    else if ((c.sampling.t_end_s - c.sampling.t_start_s) * c.sampling.rate_hz > static_cast<double>(max_telemetry_rows))
+      s->error("rate_hz", fmt::format("{:g} Hz over {:g} s is {:.3g} samples; a record holds at most {}", c.sampling.rate_hz,
+                                      c.sampling.t_end_s - c.sampling.t_start_s,
+                                      (c.sampling.t_end_s - c.sampling.t_start_s) * c.sampling.rate_hz, max_telemetry_rows));
     s->finish();
   }
   r.finish();
@@ -167,6 +182,11 @@ TestRecord load_record_spec(const std::string& yaml_path) {
   if (!schema.empty() && schema != "icarus-record/1")
     r.error("schema", fmt::format("expected 'icarus-record/1', found '{}'", schema));
   rec.id = r.string("id");
+  if (r.has("id")) {
+    // the id names this test's folder in a fit's outputs: a plain name, never a path
+    std::string why;
+    if (!is_plain_name(rec.id, &why)) r.error("id", fmt::format("'{}' {}", rec.id, why));
+  }
   const std::string kind = r.string("kind");
   if (kind == "sled") rec.kind = RecordKind::sled;
   else if (kind == "flight") rec.kind = RecordKind::flight;
@@ -225,7 +245,22 @@ TestRecord load_record_spec(const std::string& yaml_path) {
 
 void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& errors) {
   rec.csv_path = csv_path;
+  constexpr std::size_t max_errors = 25;
+  const std::size_t errors_before = errors.size();
+  bool capped = false;
   auto err = [&](int line, int col, const std::string& key, const std::string& msg) {
+    if (capped) return;
+    if (errors.size() - errors_before >= max_errors) {
+      capped = true;
+      config::ConfigError e;
+      e.file = csv_path;
+      e.line = line;
+      e.column = 1;
+      e.key_path = "(file)";
+      e.message = fmt::format("more than {} errors; reading stopped here", max_errors);
+      errors.add(e);
+      return;
+    }
     config::ConfigError e;
     e.file = csv_path;
     e.line = line;
@@ -234,7 +269,19 @@ void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& err
     e.message = msg;
     errors.add(e);
   };
-  constexpr std::size_t max_errors = 25;
+  std::error_code ec;
+  if (fs::is_directory(csv_path, ec)) {
+    err(0, 0, "(file)", "is a folder; expected the telemetry CSV file");
+    return;
+  }
+  const std::uintmax_t bytes = fs::file_size(csv_path, ec);
+  if (!ec && bytes > max_telemetry_bytes) {
+    err(0, 0, "(file)", fmt::format("is {:.0f} MB; a telemetry file is at most {:.0f} MB (about {} million rows of ten "
+                                    "channels): cut the record to the test's span, or split it",
+                                    static_cast<double>(bytes) / 1e6, static_cast<double>(max_telemetry_bytes) / 1e6,
+                                    max_telemetry_rows / 1000000));
+    return;
+  }
   std::unique_ptr<io::LineReader> in;
   try {
     in = std::make_unique<io::LineReader>(csv_path);
@@ -255,6 +302,11 @@ void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& err
   }
   if (!line) {
     err(1, 1, "(header)", "the file is empty: expected a header t[s],channel[unit],...");
+    return;
+  }
+  if (const char* cr = std::strchr(line, '\r'); cr && cr[1] != '\0') {
+    err(1, static_cast<int>(cr - line) + 1, "(file)",
+        "lines end in a bare carriage return (CR, old Mac style); convert the file to LF or CRLF line endings");
     return;
   }
   // header: t[s] then channel[unit]; each against record.yaml
@@ -301,8 +353,10 @@ void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& err
   try {
     while ((line = in->next_line()) != nullptr) {
       const int ln = static_cast<int>(in->get_file_line());
-      if (errors.size() >= max_errors) {
-        err(ln, 1, "(file)", "too many errors; reading stopped here");
+      if (capped) return;
+      if (rec.t_s.size() >= max_telemetry_rows) {
+        err(ln, 1, "(file)", fmt::format("more than {} data rows; cut the record to the test's span, or split it",
+                                         max_telemetry_rows));
         return;
       }
       if (line[0] == '\0') continue;  // a blank line (e.g. at the end)

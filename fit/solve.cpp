@@ -126,7 +126,7 @@ SolveResult evaluate_only(const FitProblem& p, std::vector<double> z, Method met
 }  // namespace
 
 SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method method, int threads,
-                        const Progress& progress, BoundsMode bounds) {
+                        const Progress& progress, BoundsMode bounds, double deadline_s) {
   if (p.num_params() == 0) return evaluate_only(p, std::move(z), method, threads);
   SolveResult out;
   out.method = to_string(method);
@@ -153,7 +153,7 @@ SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method metho
   so.function_tolerance = o.function_tolerance;
   so.parameter_tolerance = o.parameter_tolerance;
   so.gradient_tolerance = o.gradient_tolerance;
-  if (o.max_time_s > 0) so.max_solver_time_in_seconds = o.max_time_s;
+  if (deadline_s > 0) so.max_solver_time_in_seconds = std::max(1e-3, deadline_s - now_s());
   so.num_threads = 1;  // one residual block; the parallelism is inside FitCost
   so.logging_type = ceres::SILENT;
   so.minimizer_progress_to_stdout = false;
@@ -175,7 +175,7 @@ SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method metho
 }
 
 SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method method, int threads,
-                        const Progress& progress) {
+                        const Progress& progress, double deadline_s) {
   if (p.num_params() == 0) return evaluate_only(p, std::move(z), method, threads);
   SolveResult out;
   out.method = to_string(method);
@@ -211,7 +211,7 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   opt.set_maxeval(o.max_evaluations);
-  if (o.max_time_s > 0) opt.set_maxtime(o.max_time_s);
+  if (deadline_s > 0) opt.set_maxtime(std::max(1e-3, deadline_s - now_s()));
   if (!is_global(method)) opt.set_xtol_rel(o.parameter_tolerance > 1e-8 ? o.parameter_tolerance : 1e-8);
   std::vector<double> step(n);
   for (unsigned i = 0; i < n; ++i) step[i] = std::min(1.0, 0.25 * (hi[i] - lo[i]));
@@ -263,7 +263,9 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
   return out;
 }
 
-SolveResult solve(const FitProblem& p, const Progress& progress) {
+double steady_seconds() { return now_s(); }
+
+SolveResult solve(const FitProblem& p, const Progress& progress, double deadline_s) {
   const OptimizerSettings& o = p.spec().optimizer;
   const int threads = resolve_threads(o.threads);
   const int starts = std::max(1, o.multistart);
@@ -277,10 +279,18 @@ SolveResult solve(const FitProblem& p, const Progress& progress) {
       z0[s][j] = (std::isfinite(lo) && std::isfinite(hi) && hi - lo < 1e200) ? lo + (hi - lo) * u(rng) : z0[0][j];
     }
   auto one = [&](const std::vector<double>& start, int jac_threads, const Progress& prog) {
-    if (is_ceres(o.method)) return solve_ceres(p, start, o.method, jac_threads, prog);
-    SolveResult r = solve_nlopt(p, start, o.method, jac_threads, prog);
+    if (deadline_s > 0 && now_s() >= deadline_s) {
+      SolveResult skipped;
+      skipped.z = start;
+      skipped.method = to_string(o.method);
+      skipped.termination = "not run: the fit's time budget (optimizer.max_time_s) was spent";
+      return skipped;
+    }
+    if (is_ceres(o.method)) return solve_ceres(p, start, o.method, jac_threads, prog, BoundsMode::box_manifold, deadline_s);
+    SolveResult r = solve_nlopt(p, start, o.method, jac_threads, prog, deadline_s);
     if (o.polish && r.usable) {
-      SolveResult pol = solve_ceres(p, r.z, Method::levenberg_marquardt, jac_threads, prog);
+      SolveResult pol = solve_ceres(p, r.z, Method::levenberg_marquardt, jac_threads, prog, BoundsMode::box_manifold,
+                                    deadline_s);
       pol.initial_cost = r.initial_cost;
       pol.history.insert(pol.history.begin(), r.history.begin(), r.history.end());
       pol.cost_evaluations += r.cost_evaluations;
@@ -312,6 +322,20 @@ SolveResult solve(const FitProblem& p, const Progress& progress) {
 }
 
 FitRun run_fit(const FitSpec& spec, const std::vector<std::pair<TestRecord, Model>>& tests, const Progress& progress) {
+  // resource guard before any work: optimizer runs = discrete combinations x starts
+  double runs = std::max(1, spec.optimizer.multistart);
+  std::string why = fmt::format("{} start(s)", std::max(1, spec.optimizer.multistart));
+  for (const auto& ps : spec.parameters)
+    if (!ps.discrete.empty()) {
+      runs *= static_cast<double>(ps.discrete.size());
+      why += fmt::format(" x {} values of {}", ps.discrete.size(), ps.id);
+    }
+  if (runs > spec.optimizer.max_runs)
+    throw std::invalid_argument(fmt::format(
+        "the fit would make {:.4g} optimizer runs ({}); the limit is optimizer.max_runs = {}: take fewer discrete "
+        "values or starts, or raise max_runs",
+        runs, why, spec.optimizer.max_runs));
+  const double deadline = spec.optimizer.max_time_s > 0 ? now_s() + spec.optimizer.max_time_s : 0.0;
   // every combination of the discrete parameters' values
   std::vector<std::vector<std::pair<std::string, double>>> combos = {{}};
   for (const auto& ps : spec.parameters) {
@@ -327,13 +351,17 @@ FitRun run_fit(const FitSpec& spec, const std::vector<std::pair<TestRecord, Mode
   }
   FitRun best;
   for (const auto& combo : combos) {
+    if (best.problem && deadline > 0 && now_s() >= deadline) {
+      if (progress) progress("time budget (optimizer.max_time_s) spent: the remaining discrete combinations are not tried");
+      break;
+    }
     auto problem = std::make_unique<FitProblem>(spec, tests, combo);
     if (progress && !combo.empty()) {
       std::string s;
       for (const auto& [id, v] : combo) s += fmt::format(" {}={}", id, v);
       progress("discrete:" + s);
     }
-    SolveResult r = solve(*problem, progress);
+    SolveResult r = solve(*problem, progress, deadline);
     best.discrete_costs.push_back({combo, r.usable ? r.final_cost : std::numeric_limits<double>::infinity()});
     if (!best.problem || (r.usable && (!best.result.usable || r.final_cost < best.result.final_cost))) {
       best.problem = std::move(problem);

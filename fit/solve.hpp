@@ -38,14 +38,20 @@ using Progress = std::function<void(const std::string&)>;
 // x + delta (no projected line search), or Ceres' own parameter bounds.
 enum class BoundsMode { box_manifold, ceres_bounds };
 
+// deadline_s: a time on steady_seconds()'s clock after which the optimizer stops with
+// its best point so far (0: none). optimizer.max_time_s is a budget for the whole fit
+// (every start and discrete combination), turned into one deadline by run_fit().
+double steady_seconds();
 SolveResult solve_ceres(const FitProblem& p, std::vector<double> z0, Method method, int threads,
-                        const Progress& progress, BoundsMode bounds = BoundsMode::box_manifold);
+                        const Progress& progress, BoundsMode bounds = BoundsMode::box_manifold, double deadline_s = 0.0);
 SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z0, Method method, int threads,
-                        const Progress& progress);
+                        const Progress& progress, double deadline_s = 0.0);
 
 // The spec's optimizer: NLopt then a Ceres polish when asked, multi-start (start 0 is
-// the initial point, the others uniform in the bounds from the seed), best kept.
-SolveResult solve(const FitProblem& p, const Progress& progress);
+// the initial point, the others uniform in the bounds from the seed), best kept. A
+// start that would begin after the deadline is not run.
+SolveResult solve(const FitProblem& p, const Progress& progress, double deadline_s = 0.0);
+
 
 // A fit with every discrete parameter chosen: one FitProblem per combination, best kept.
 struct FitRun {

@@ -151,6 +151,19 @@ FitSpec load_fit_spec(const std::string& path) {
         ps.lower = need_bounds ? p.number("lower") : p.number_or("lower", -1e300);
         ps.upper = need_bounds ? p.number("upper") : p.number_or("upper", 1e300);
         if (need_bounds && !(ps.upper > ps.lower)) p.error("upper", "must be greater than lower");
+        if (ps.kind == ParamKind::model && !ps.id.empty() && find_param(ps.id)) {
+          // bounds, start and discrete values inside the parameter's own range
+          const ParamInfo& info = param_info(ps.model_param);
+          for (const char* key : {"lower", "upper", "initial"})
+            if (p.has(key)) {
+              const double v = std::string(key) == "lower" ? ps.lower : std::string(key) == "upper" ? ps.upper : ps.initial;
+              if (!info.contains(v))
+                p.error(key, fmt::format("{:g} is outside the range of {}, {} {}", v, ps.id, describe_range(info), info.unit));
+            }
+          for (double v : ps.discrete)
+            if (!info.contains(v))
+              p.error("discrete", fmt::format("{:g} is outside the range of {}, {} {}", v, ps.id, describe_range(info), info.unit));
+        }
         if (ps.has_initial && need_bounds && (ps.initial < ps.lower || ps.initial > ps.upper))
           p.error("initial", fmt::format("{} is outside [{}, {}]", ps.initial, ps.lower, ps.upper));
         ps.scale = p.number_or("scale", need_bounds ? (ps.upper - ps.lower) / 10.0 : 1.0, config::positive());
@@ -207,6 +220,7 @@ FitSpec load_fit_spec(const std::string& path) {
     s.max_time_s = o->number_or("max_time_s", 0.0, config::non_negative());
     s.seed = static_cast<std::uint64_t>(o->number_or("seed", 1.0, config::Range{0, 1.8e19}));
     s.multistart = static_cast<int>(o->number_or("multistart", 1.0, config::Range{1, 1e4}));
+    s.max_runs = static_cast<int>(o->number_or("max_runs", 1000.0, config::Range{1, 1e6}));
     s.threads = static_cast<int>(o->number_or("threads", 0.0, config::Range{0, 1024}));
     const std::string polish = o->string_or("polish", "true");
     if (polish != "true" && polish != "false") o->error("polish", fmt::format("expected true or false, found '{}'", polish));

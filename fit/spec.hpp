@@ -53,7 +53,8 @@ struct OptimizerSettings {
   Method method = Method::levenberg_marquardt;
   int max_iterations = 100;        // Ceres
   int max_evaluations = 2000;      // NLopt
-  double max_time_s = 0.0;         // 0: no limit
+  double max_time_s = 0.0;         // the whole fit's time budget, s (0: no limit)
+  int max_runs = 1000;             // resource guard: discrete combinations x starts
   std::uint64_t seed = 1;
   int multistart = 1;              // starts (the first is the spec's initial point)
   int threads = 0;                 // 0: hardware concurrency

@@ -153,12 +153,18 @@ std::string telemetry_csv(const TestRecord& rec) {
 
 }  // namespace
 
-void write_record(const TestRecord& rec, const std::string& dir,
-                  const std::vector<std::pair<std::string, std::string>>& provenance) {
+FileList record_files(const TestRecord& rec, const std::string& dir,
+                      const std::vector<std::pair<std::string, std::string>>& provenance) {
   const fs::path target = fs::absolute(dir).lexically_normal();
   const std::string case_rel =
       rec.case_path.empty() ? "" : fs::relative(fs::absolute(rec.case_path), target).generic_string();
-  write_folder_atomic(dir, {{"record.yaml", record_yaml(rec, case_rel, provenance)}, {"telemetry.csv", telemetry_csv(rec)}});
+  return {{"record.yaml", record_yaml(rec, case_rel, provenance)}, {"telemetry.csv", telemetry_csv(rec)}};
+}
+
+void write_record(const TestRecord& rec, const std::string& dir,
+                  const std::vector<std::pair<std::string, std::string>>& provenance) {
+  OutputTarget target = OutputTarget::claim(dir, "synth");
+  target.publish(record_files(rec, target.path(), provenance));
 }
 
 }  // namespace icarus::fit

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "fit/files.hpp"
 #include "fit/record.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
@@ -24,9 +25,12 @@ struct SynthRequest {
 TestRecord synthesize(const TestRecord& template_record, const Model& model, const ParameterSet& p,
                       const SynthRequest& req);
 
-// Writes DIR/record.yaml and DIR/telemetry.csv into a temporary folder next to DIR and
-// renames it into place, so DIR is never half-written. case_path is written relative
-// to DIR. provenance lands under the record's `synth:` key (free form, key: value).
+// The files of a record folder DIR: record.yaml (case_path written relative to DIR,
+// provenance under its `synth:` key, free form key: value) and telemetry.csv.
+FileList record_files(const TestRecord& rec, const std::string& dir,
+                      const std::vector<std::pair<std::string, std::string>>& provenance);
+// Claims DIR for `synth` and publishes record_files() there (fit/files.hpp: never
+// half-written, never replacing a folder that is not an earlier synth output).
 void write_record(const TestRecord& rec, const std::string& dir,
                   const std::vector<std::pair<std::string, std::string>>& provenance);
 

@@ -8,31 +8,31 @@ namespace icarus {
 
 namespace {
 constexpr std::array<ParamInfo, param_count> registry{{
-    {Param::k_x, "k_x", "lbf/ft", "slider block spring rate along x_C", "k_x", true},
-    {Param::k_z, "k_z", "lbf/ft", "slider block spring rate along z_C", "k_z", true},
-    {Param::mu_f, "mu_f", "-", "rail/slider block friction coefficient", "mu_f", false},
-    {Param::F_ADART, "F_ADART", "lbf", "average DART brake force in both lines", "F_ADART", false},
-    {Param::T_C_scale, "T_C_scale", "-", "catapult thrust scale factor (T_RC, T_LC tables)", "-", true},
-    {Param::T_R_scale, "T_R_scale", "-", "sustainer rocket thrust scale factor (T_RR, T_LR tables)", "-", true},
-    {Param::CF_S_scale, "CF_S_scale", "-", "seat/man aero force coefficient scale (C_XS, C_YS, C_ZS)", "-", true},
-    {Param::CM_S_scale, "CM_S_scale", "-", "seat/man aero moment coefficient scale (C_lS, C_mS, C_nS)", "-", true},
-    {Param::t_CU, "t_CU", "s", "catapult unlock time after handle pull", "t_CU", false},
-    {Param::t_RI, "t_RI", "s", "sustainer rocket ignition time after handle pull", "t_RI", false},
-    {Param::k_SRC, "k_SRC", "lbf/ft", "recovery chute suspension line + riser spring rate, each riser", "k_SRC", true},
-    {Param::k_RC, "k_RC", "ft", "recovery chute filling distance (t_fRC = k_RC / V at spreader-gun fire)", "k_RC", true},
-    {Param::n_RC, "n", "-", "recovery chute drag-area exponent: S C_D grows as tau^n", "n", true},
-    {Param::CF_M_scale, "CF_M_scale", "-", "man-alone aero force coefficient scale (C_XM, C_YM, C_ZM)", "-", true},
-    {Param::CM_M_scale, "CM_M_scale", "-", "man-alone aero moment coefficient scale (C_lM, C_mM, C_nM)", "-", true},
-    {Param::k_DC, "k_DC", "ft", "drogue chute filling distance (t_fDC = k_DC / V_AS at line stretch)", "k_DC", true},
-    {Param::k_SDC, "k_SDC", "lbf/ft", "drogue bridle + suspension line spring rate", "k_SDC", true},
-    {Param::k_SWRD, "k_SWRD", "lbf/ft", "WORD lanyard spring rate", "k_SWRD", true},
-    {Param::t_DP, "t_DP", "s", "drogue container projection time after handle pull", "t_DP", false},
-    {Param::delay_short, "delay_short", "s", "WORD release delay after SBR ignition, short (sequencer)", "-", false},
-    {Param::delay_intermediate, "delay_intermediate", "s", "WORD release delay after SBR ignition, intermediate", "-", false},
-    {Param::delay_long, "delay_long", "s", "WORD release delay after SBR ignition, long", "-", false},
-    {Param::dt_WRDI, "dt_WRDI", "s", "WORD ignition after release (firing-pin pull)", "-", false},
-    {Param::CF_SA_scale, "CF_SA_scale", "-", "seat-alone aero force coefficient scale (C_XSA, C_YSA, C_ZSA)", "-", true},
-    {Param::CM_SA_scale, "CM_SA_scale", "-", "seat-alone aero moment coefficient scale (C_lSA, C_mSA, C_nSA)", "-", true},
+    {Param::k_x, "k_x", "lbf/ft", "slider block spring rate along x_C", "k_x", 0, 1e8, true},
+    {Param::k_z, "k_z", "lbf/ft", "slider block spring rate along z_C", "k_z", 0, 1e8, true},
+    {Param::mu_f, "mu_f", "-", "rail/slider block friction coefficient", "mu_f", 0, 2, false},
+    {Param::F_ADART, "F_ADART", "lbf", "average DART brake force in both lines", "F_ADART", 0, 1e5, false},
+    {Param::T_C_scale, "T_C_scale", "-", "catapult thrust scale factor (T_RC, T_LC tables)", "-", 0, 10, true},
+    {Param::T_R_scale, "T_R_scale", "-", "sustainer rocket thrust scale factor (T_RR, T_LR tables)", "-", 0, 10, true},
+    {Param::CF_S_scale, "CF_S_scale", "-", "seat/man aero force coefficient scale (C_XS, C_YS, C_ZS)", "-", 0, 10, true},
+    {Param::CM_S_scale, "CM_S_scale", "-", "seat/man aero moment coefficient scale (C_lS, C_mS, C_nS)", "-", 0, 10, true},
+    {Param::t_CU, "t_CU", "s", "catapult unlock time after handle pull", "t_CU", 0, 1e4, false},
+    {Param::t_RI, "t_RI", "s", "sustainer rocket ignition time after handle pull", "t_RI", 0, 1e4, false},
+    {Param::k_SRC, "k_SRC", "lbf/ft", "recovery chute suspension line + riser spring rate, each riser", "k_SRC", 0, 1e7, true},
+    {Param::k_RC, "k_RC", "ft", "recovery chute filling distance (t_fRC = k_RC / V at spreader-gun fire)", "k_RC", 0, 1e5, true},
+    {Param::n_RC, "n", "-", "recovery chute drag-area exponent: S C_D grows as tau^n", "n", 0.25, 8, false},
+    {Param::CF_M_scale, "CF_M_scale", "-", "man-alone aero force coefficient scale (C_XM, C_YM, C_ZM)", "-", 0, 10, true},
+    {Param::CM_M_scale, "CM_M_scale", "-", "man-alone aero moment coefficient scale (C_lM, C_mM, C_nM)", "-", 0, 10, true},
+    {Param::k_DC, "k_DC", "ft", "drogue chute filling distance (t_fDC = k_DC / V_AS at line stretch)", "k_DC", 0, 1e5, true},
+    {Param::k_SDC, "k_SDC", "lbf/ft", "drogue bridle + suspension line spring rate", "k_SDC", 0, 1e7, true},
+    {Param::k_SWRD, "k_SWRD", "lbf/ft", "WORD lanyard spring rate", "k_SWRD", 0, 1e7, true},
+    {Param::t_DP, "t_DP", "s", "drogue container projection time after handle pull", "t_DP", 0, 1e4, false},
+    {Param::delay_short, "delay_short", "s", "WORD release delay after SBR ignition, short (sequencer)", "-", 0, 1e4, false},
+    {Param::delay_intermediate, "delay_intermediate", "s", "WORD release delay after SBR ignition, intermediate", "-", 0, 1e4, false},
+    {Param::delay_long, "delay_long", "s", "WORD release delay after SBR ignition, long", "-", 0, 1e4, false},
+    {Param::dt_WRDI, "dt_WRDI", "s", "WORD ignition after release (firing-pin pull)", "-", 0, 1e4, false},
+    {Param::CF_SA_scale, "CF_SA_scale", "-", "seat-alone aero force coefficient scale (C_XSA, C_YSA, C_ZSA)", "-", 0, 10, true},
+    {Param::CM_SA_scale, "CM_SA_scale", "-", "seat-alone aero moment coefficient scale (C_lSA, C_mSA, C_nSA)", "-", 0, 10, true},
 }};
 }  // namespace
 
@@ -45,10 +45,14 @@ std::optional<Param> find_param(std::string_view name) {
   return std::nullopt;
 }
 
+std::string describe_range(const ParamInfo& info) {
+  return fmt::format("{}{:g}, {:g}]", info.lo_open ? "(" : "[", info.lo, info.hi);
+}
+
 std::string check_value(const ParamInfo& info, double v) {
   if (!std::isfinite(v)) return fmt::format("{} = {} is not finite", info.name, v);
-  if (info.positive && !(v > 0.0)) return fmt::format("{} = {} must be > 0", info.name, v);
-  if (v < 0.0) return fmt::format("{} = {} must be >= 0", info.name, v);
+  if (!info.contains(v))
+    return fmt::format("{} = {:g} is outside its range {} {}", info.name, v, describe_range(info), info.unit);
   return {};
 }
 

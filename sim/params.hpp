@@ -44,7 +44,13 @@ struct ParamInfo {
   std::string_view unit;
   std::string_view meaning;
   std::string_view symbol;   // TR-3098 symbol or "-" when the report has none
-  bool positive;             // must be > 0 (spring rates, scale factors)
+  // The range every value must lie in, from the system file, --set or a fit: wide
+  // around any physical seat (10x to 1000x the SEU-3/A nominal; times up to 1e4 s, so
+  // that "never" can be typed), narrow enough to
+  // keep a typing slip (k_x=1e15, n=100, mu_f=5) out of the integrator.
+  double lo, hi;
+  bool lo_open;              // true: lo itself is excluded (spring rates, scale factors)
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
 };
 
 const ParamInfo& param_info(Param p);
@@ -57,9 +63,10 @@ struct ParameterSet {
   double& operator[](Param p) { return value[static_cast<int>(p)]; }
 };
 
-// Checks a value against its parameter's rule (finite; > 0 or >= 0); returns the
-// problem, or empty when the value is allowed.
+// Checks a value against its parameter's range; returns the problem, or empty when
+// the value is allowed.
 std::string check_value(const ParamInfo& info, double value);
+std::string describe_range(const ParamInfo& info);  // "(0, 1e8]"
 
 // Parses "ID=VALUE" and applies it; returns an error message or empty on success.
 std::string apply_override(ParameterSet& ps, std::string_view assignment);

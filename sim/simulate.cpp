@@ -241,6 +241,57 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const Phase& ph) {
   }
 }
 
+// The name of state y[i] for messages: body and component.
+std::string state_name(const StateLayout& L, int i) {
+  static const char* rigid[13] = {"u (body x velocity)", "v (body y velocity)", "w (body z velocity)", "p (roll rate)",
+                                  "q (pitch rate)", "r (yaw rate)", "lambda0", "lambda1", "lambda2", "lambda3",
+                                  "x (EFCS)", "y (EFCS, altitude)", "z (EFCS)"};
+  static const char* point[6] = {"x", "y (altitude)", "z", "x velocity", "y velocity", "z velocity"};
+  if (i < L.seat) return fmt::format("carrier state {}", i);
+  if (i < L.chute) return fmt::format("seat/man {}", rigid[i - L.seat]);
+  if (i < L.man) return fmt::format("recovery chute {}", point[i - L.chute]);
+  if (i < L.drogue) return fmt::format("man alone {}", rigid[i - L.man]);
+  if (i < L.word) return fmt::format("drogue chute {}", point[i - L.drogue]);
+  if (i < L.seat_alone) return fmt::format("WORD rocket {}", point[i - L.word]);
+  return fmt::format("seat alone {}", rigid[i - L.seat_alone]);
+}
+
+// After each accepted step: every state finite, and no body faster than any escape
+// system body can be (a diverging run is stopped where it diverges).
+void check_state(const StateLayout& L, const Phase& ph, const std::vector<double>& y) {
+  for (int i = 0; i < static_cast<int>(y.size()); ++i)
+    if (!std::isfinite(y[i]))
+      throw SimulationError(fmt::format("the state {} became {} (first non-finite quantity)", state_name(L, i), y[i]));
+  // Mach 18: an ejected seat reaches a few hundred ft/s, a WORD rocket or a canopy
+  // snatched on its lines a few thousand
+  constexpr double max_speed_ft_s = 2e4;
+  auto check = [&](bool active, int at, bool rigid, const char* body) {
+    if (!active) return;
+    // rigid body: u v w in body axes (a rotation keeps the norm); point mass: xdot ydot zdot
+    const double* v = y.data() + at + (rigid ? 0 : 3);
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (speed > max_speed_ft_s)
+      throw SimulationError(fmt::format("the {} reached {:.4g} ft/s (more than {:g} ft/s): the run diverged", body,
+                                        speed, max_speed_ft_s));
+  };
+  check(ph.seat_active, L.seat, true, "seat/man");
+  check(ph.man_active, L.man, true, "man alone");
+  check(ph.seat_alone_active, L.seat_alone, true, "seat alone");
+  check(ph.chute_active, L.chute, false, "recovery chute");
+  check(ph.drogue_active, L.drogue, false, "drogue chute");
+  check(ph.word_active, L.word, false, "WORD rocket");
+}
+
+// "parameters away from nominal: k_SRC = 1e+07 (nominal 400)", or "all parameters nominal".
+std::string describe_overrides(const Model& model, const ParameterSet& p) {
+  const ParameterSet nominal = model.nominal();
+  std::string s;
+  for (const auto& info : all_params())
+    if (p[info.id] != nominal[info.id])
+      s += fmt::format("{}{} = {:g} (nominal {:g})", s.empty() ? "" : ", ", info.name, p[info.id], nominal[info.id]);
+  return s.empty() ? "all parameters nominal" : "parameters away from nominal: " + s;
+}
+
 void check_parameters(const ParameterSet& p) {
   for (const auto& info : all_params())
     if (const std::string err = check_value(info, p[info.id]); !err.empty()) throw SimulationError("parameter " + err);
@@ -324,8 +375,12 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   Trajectory traj;
   traj.channels = trajectory_channels();
   const std::size_t ncol = traj.channels.size();
+  // reserve at most 64k rows: the end time is an upper bound (an end event or ground
+  // impact usually comes first), so a long one must not allocate up front
   if (opt.record)
-    traj.data.reserve((opt.sample_times.empty() ? static_cast<std::size_t>(t_end * rate + 8) : opt.sample_times.size()) * ncol);
+    traj.data.reserve(std::min<std::size_t>(
+        opt.sample_times.empty() ? static_cast<std::size_t>(std::min(t_end * rate, 1e9) + 8) : opt.sample_times.size(),
+        std::size_t{1} << 16) * ncol);
 
   const StateLayout L = ode.layout();
   std::vector<double> y(n, 0.0), row, dy(n);
@@ -386,6 +441,11 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     fill_row(t, diag, row);
     // make_channels() and fill_row() must list the same channels in the same order
     if (row.size() != ncol) throw std::logic_error("trajectory row does not match its channel list");
+    if ((traj.data.size() + ncol) * sizeof(double) > opt.max_output_bytes)
+      throw SimulationError(fmt::format(
+          "the trajectory reached the output limit of {} MiB at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
+          "time {:g} s); lower output.rate_hz or end.time_s, or raise the limit (--max-output-mb)",
+          opt.max_output_bytes >> 20, t, traj.data.size() / ncol, ncol, rate, t_end));
     traj.data.insert(traj.data.end(), row.begin(), row.end());
     if (opt.rows_at_events) traj.event_row.push_back(event_row ? 1 : 0);
   };
@@ -705,7 +765,9 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   // the tolerance for any line of the model.
   constexpr double aim_past_s = 1e-7;
   const long max_steps = 20'000'000;
+  std::string last_trial_failure;
 
+  try {
   while (!stop && t < t_stop) {
     const double t_target = next_timed < timed.size() ? std::min(timed[next_timed].t, t_stop) : t_stop;
     if (t_target <= t) {  // a timed event is due now
@@ -716,7 +778,19 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     bool snapped = false;
     double hs = std::min({h, sc.h_max});
     if (t + hs >= t_target - 1e-13) { hs = t_target - t; snapped = true; }
-    const double err = dp.attempt(ode, t, y.data(), hs, sc);
+    // A trial stage far outside the model's range (an extrapolated altitude below the
+    // atmosphere table, say) is a rejected step, not the end of the run: the step is
+    // shrunk, and the message is kept in case the step collapses.
+    double err;
+    try {
+      err = dp.attempt(ode, t, y.data(), hs, sc);
+    } catch (const TableRangeError& e) {
+      err = std::numeric_limits<double>::infinity();
+      last_trial_failure = e.what();
+    } catch (const std::domain_error& e) {
+      err = std::numeric_limits<double>::infinity();
+      last_trial_failure = e.what();
+    }
     if (!std::isfinite(err) || err > 1.0) {
       ++traj.stats.steps_rejected;
       last_rejected = true;
@@ -741,7 +815,8 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
         }
       }
       if (h < sc.h_min)
-        throw SimulationError(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s", h, t));
+        throw SimulationError(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s{}", h, t,
+                                          last_trial_failure.empty() ? "" : " (a trial step: " + last_trial_failure + ")"));
       continue;
     }
     aimed_tries = 0;
@@ -830,8 +905,12 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     // grow-reject cycle at a line snatch
     h = hs * (last_rejected ? std::min(1.0, DormandPrince::step_factor(err)) : DormandPrince::step_factor(err));
     last_rejected = false;
-    for (double v : y)
-      if (!std::isfinite(v)) throw SimulationError(fmt::format("state is not finite at t = {:.9g} s", t));
+    check_state(L, ode.phase, y);
+  }
+  } catch (const std::exception& e) {
+    // the first failure, with when it happened and what was set away from nominal (a
+    // blow-up is reported where it starts, not as its downstream symptom)
+    throw SimulationError(fmt::format("at t = {:.6g} s: {}; {}", t, e.what(), describe_overrides(model, params)));
   }
 
   // A last row at the end time when it is off the output grid.

@@ -110,6 +110,10 @@ struct SimOptions {
   // Also a row on each side of every event (Trajectory::event_row marks them), so a
   // jump is in the rows exactly (sensor filters, fit/prediction.cpp).
   bool rows_at_events = false;
+  // Resource guard: the recorded rows may not exceed this many bytes (SimulationError,
+  // naming the rate and end time). 2 GiB by default: the 300 KEAS case at 1 kHz takes
+  // about 7 MB.
+  std::size_t max_output_bytes = std::size_t{2} << 30;
 };
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});

@@ -417,7 +417,7 @@ optimizer: {max_evaluations: 120, seed: 2, threads: 2, method: )") + method + "}
 TEST(Fit, AFailedSimulationIsAFailedEvaluationNotAnAbort) {
   const SynthRecord rec("sled_fail", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
   const fit::FitSpec spec = make_spec("sled_fail", {&rec}, R"(parameters:
-  - {id: T_C_scale, initial: 1.0, lower: -1, upper: 1.4, scale: 0.01}
+  - {id: T_C_scale, initial: 1.0, lower: 0.5, upper: 1.4, scale: 0.01}
 channels:
   default: {window_s: [0.0, 0.3]}
   events: {window_s: [0.0, 0.3]}

@@ -11,6 +11,14 @@
 namespace icarus::config {
 
 namespace {
+
+// The range of a fittable parameter (sim/params.cpp), the same for the system file,
+// --set and a fit's start and bounds.
+Range param_range(Param p) {
+  const ParamInfo& info = param_info(p);
+  return Range{info.lo, info.hi, info.lo_open, false};
+}
+
 using units::deg;
 
 // A 1-D table {time_s: [...], <column>: [...]}: strictly increasing time.
@@ -142,8 +150,8 @@ void read_aero_table(MapReader& m, BodyAero& out) {
 
 void read_aero(MapReader m, SeatSystem& s) {
   read_aero_table(m, s.seat_man_aero);
-  s.nominal[Param::CF_S_scale] = m.number_or("force_scale", 1.0, positive());
-  s.nominal[Param::CM_S_scale] = m.number_or("moment_scale", 1.0, positive());
+  s.nominal[Param::CF_S_scale] = m.number_or("force_scale", 1.0, param_range(Param::CF_S_scale));
+  s.nominal[Param::CM_S_scale] = m.number_or("moment_scale", 1.0, param_range(Param::CM_S_scale));
   const Vec3 r_CSCG = m.vec3("reference_point_ccs_ft");
   const Vec3 r_CRC = m.vec3("headbox_point_ccs_ft");
   s.seat_man_aero.r_ref = s.D_SC0 * (r_CSCG - s.r_CS0_ft);
@@ -278,9 +286,9 @@ void read_system(MapReader root, SeatSystem& s) {
   }
   {
     MapReader sb = root.map("slider_blocks");
-    s.nominal[Param::k_x] = sb.number("k_x_lbf_ft", positive());
-    s.nominal[Param::k_z] = sb.number("k_z_lbf_ft", positive());
-    s.nominal[Param::mu_f] = sb.number("mu_f", between(0, 2));
+    s.nominal[Param::k_x] = sb.number("k_x_lbf_ft", param_range(Param::k_x));
+    s.nominal[Param::k_z] = sb.number("k_z_lbf_ft", param_range(Param::k_z));
+    s.nominal[Param::mu_f] = sb.number("mu_f", param_range(Param::mu_f));
     s.friction_velocity_ft_s = sb.number_or("friction_velocity_ft_s", 0.05, positive());
     YAML::Node blocks = sb.node("positions_ccs_ft");
     if (blocks.IsDefined()) {
@@ -324,8 +332,8 @@ void read_system(MapReader root, SeatSystem& s) {
     MapReader c = root.map("catapult");
     s.catapult_stroke_ft = c.number("stroke_ft", positive());
     s.t_CI_s = c.number("ignition_time_s", non_negative());
-    s.nominal[Param::t_CU] = c.number("unlock_time_s", non_negative());
-    s.nominal[Param::T_C_scale] = c.number_or("thrust_scale", 1.0, positive());
+    s.nominal[Param::t_CU] = c.number("unlock_time_s", param_range(Param::t_CU));
+    s.nominal[Param::T_C_scale] = c.number_or("thrust_scale", 1.0, param_range(Param::T_C_scale));
     MapReader r = c.map("right");
     s.r_SRCMA = to_smcs(r.vec3("tube_point_ccs_ft"));
     s.catapult_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
@@ -340,8 +348,8 @@ void read_system(MapReader root, SeatSystem& s) {
   }
   {
     MapReader c = root.map("sustainer_rocket");
-    s.nominal[Param::t_RI] = c.number("ignition_time_s", non_negative());
-    s.nominal[Param::T_R_scale] = c.number_or("thrust_scale", 1.0, positive());
+    s.nominal[Param::t_RI] = c.number("ignition_time_s", param_range(Param::t_RI));
+    s.nominal[Param::T_R_scale] = c.number_or("thrust_scale", 1.0, param_range(Param::T_R_scale));
     MapReader r = c.map("right");
     s.r_SRSBR = to_smcs(r.vec3("nozzle_ccs_ft"));
     s.u_RR = s.D_SC0 * direction_from_angles(r, "thrust_direction_angles_deg");  // eq. (6)
@@ -363,7 +371,7 @@ void read_system(MapReader root, SeatSystem& s) {
   }
   {
     MapReader d = root.map("dart");
-    s.nominal[Param::F_ADART] = d.number("average_force_lbf", non_negative());
+    s.nominal[Param::F_ADART] = d.number("average_force_lbf", param_range(Param::F_ADART));
     s.dart_l_DLO_ft = d.number("line_stretch_length_ft", positive());
     s.dart_l_DLI_ft = d.number("line_break_length_ft", positive());
     MapReader r = d.map("right");
@@ -388,8 +396,8 @@ void read_system(MapReader root, SeatSystem& s) {
     s.man.r_MLR = to_macs(m.vec3("riser_attach_left_ccs_ft"));
     MapReader a = m.map("aerodynamics");
     read_aero_table(a, s.man.aero);
-    s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, positive());
-    s.nominal[Param::CM_M_scale] = a.number_or("moment_scale", 1.0, positive());
+    s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_M_scale));
+    s.nominal[Param::CM_M_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_M_scale));
     s.man.aero.r_ref = to_macs(a.vec3("reference_point_ccs_ft"));  // r_MMCG
     a.finish();
     m.finish();
@@ -403,9 +411,9 @@ void read_system(MapReader root, SeatSystem& s) {
     rc.k_SQ = c.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
     rc.l_SL_ft = c.number("suspension_line_to_canopy_cg_ft", positive());
     rc.l_riser_ft = c.number("riser_length_ft", positive());
-    s.nominal[Param::k_SRC] = c.number("riser_stiffness_lbf_ft", positive());
-    s.nominal[Param::k_RC] = c.number("fill_distance_ft", positive());
-    s.nominal[Param::n_RC] = c.number("fill_exponent", between(0.25, 8.0));
+    s.nominal[Param::k_SRC] = c.number("riser_stiffness_lbf_ft", param_range(Param::k_SRC));
+    s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
+    s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
     rc.coefficients = read_canopy_table(c.map("coefficients"));
     rc.r_SRC_ft = to_smcs(c.vec3("container_point_ccs_ft"));
     rc.l_RECOV_ft = c.number("canopy_length_ft", positive());
@@ -426,8 +434,8 @@ void read_system(MapReader root, SeatSystem& s) {
     s.seat_alone.r_SSA = to_smcs(r_CSA);
     MapReader a = m.map("aerodynamics");
     read_aero_table(a, s.seat_alone.aero);
-    s.nominal[Param::CF_SA_scale] = a.number_or("force_scale", 1.0, positive());
-    s.nominal[Param::CM_SA_scale] = a.number_or("moment_scale", 1.0, positive());
+    s.nominal[Param::CF_SA_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_SA_scale));
+    s.nominal[Param::CM_SA_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_SA_scale));
     s.seat_alone.aero.r_ref = s.D_SC0 * (a.vec3("reference_point_ccs_ft") - r_CSA);
     a.finish();
     if (s.weight_lbf > 0 && std::abs(s.seat_alone.weight_lbf + s.man.weight_lbf - s.weight_lbf) > 1.0)
@@ -442,7 +450,7 @@ void read_system(MapReader root, SeatSystem& s) {
     MapReader d = root.map("drogue");
     auto& dr = s.drogue;
     dr.r_SDC = to_smcs(d.vec3("container_point_ccs_ft"));
-    s.nominal[Param::t_DP] = d.number("projection_time_s", non_negative());
+    s.nominal[Param::t_DP] = d.number("projection_time_s", param_range(Param::t_DP));
     dr.V_DP = d.vec3("projection_velocity_smcs_ft_s");
     {
       MapReader c = d.map("container");
@@ -453,10 +461,10 @@ void read_system(MapReader root, SeatSystem& s) {
     }
     dr.l_DCL_ft = d.number("lanyard_length_ft", positive());
     dr.l_SLDC_ft = d.number("suspension_line_to_canopy_cg_ft", non_negative());
-    s.nominal[Param::k_SDC] = d.number("bridle_stiffness_lbf_ft", positive());
+    s.nominal[Param::k_SDC] = d.number("bridle_stiffness_lbf_ft", param_range(Param::k_SDC));
     dr.D0_ft = d.number("nominal_diameter_ft", positive());
     dr.mass_slug = d.number("weight_lbf", positive()) / units::g0_ft_s2;
-    s.nominal[Param::k_DC] = d.number("fill_distance_ft", positive());
+    s.nominal[Param::k_DC] = d.number("fill_distance_ft", param_range(Param::k_DC));
     dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
     dr.coefficients = read_canopy_table(d.map("coefficients"));
     d.finish();
@@ -471,18 +479,18 @@ void read_system(MapReader root, SeatSystem& s) {
     wd.area_ft2 = w.number("reference_area_ft2", positive());
     wd.cd = read_mach_table(w.map("drag_coefficient"));
     wd.d_cg_ft = w.number("cg_offset_ft", non_negative());
-    s.nominal[Param::dt_WRDI] = w.number("ignition_delay_s", non_negative());
+    s.nominal[Param::dt_WRDI] = w.number("ignition_delay_s", param_range(Param::dt_WRDI));
     wd.l_WRDL_ft = w.number("lanyard_length_ft", positive());
-    s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", positive());
+    s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", param_range(Param::k_SWRD));
     wd.thrust_lbf = read_time_table(w, "thrust_lbf", "lbf", Extrapolation::zero);
     w.finish();
   }
   {
     MapReader q = root.map("sequencer");
     MapReader dl = q.map("delays_s");
-    s.nominal[Param::delay_short] = dl.number("short", non_negative());
-    s.nominal[Param::delay_intermediate] = dl.number("intermediate", non_negative());
-    s.nominal[Param::delay_long] = dl.number("long", non_negative());
+    s.nominal[Param::delay_short] = dl.number("short", param_range(Param::delay_short));
+    s.nominal[Param::delay_intermediate] = dl.number("intermediate", param_range(Param::delay_intermediate));
+    s.nominal[Param::delay_long] = dl.number("long", param_range(Param::delay_long));
     dl.finish();
     YAML::Node rows = q.node("rows");
     if (rows.IsDefined()) {
@@ -607,6 +615,7 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
   model.settings.name = root.string("name");
   root.string_or("notes", "");
   const std::string sys_rel = root.string("system");
+  if (root.has("system") && sys_rel.empty()) root.error("system", "is empty: name the system file (icarus-system/1)");
   if (root.has("start") == root.has("carrier")) {
     errors.add(file, root.mark(), "carrier",
                "expected exactly one of 'carrier' (a run from handle pull) or 'start' (a later stage)");

@@ -1,6 +1,10 @@
 #include "sim/config/yaml_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <fmt/format.h>
 
 namespace icarus::config {
@@ -27,19 +31,94 @@ std::string ErrorList::format() const {
   return s;
 }
 
+namespace {
+
+constexpr std::uintmax_t max_yaml_bytes = 16u << 20;  // the largest bundled file is ~40 kB
+constexpr std::size_t max_yaml_nodes = 2'000'000;      // aliases can multiply a small file
+
+const char* kind_name(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Null: return "an empty value";
+    default: return "a scalar";
+  }
+}
+
+// Duplicate keys (yaml-cpp keeps the first silently) and non-scalar keys, everywhere.
+void check_keys(const YAML::Node& n, const std::string& path, const std::string& file, ErrorList& errors,
+                std::size_t& visited) {
+  if (++visited > max_yaml_nodes) {
+    if (visited == max_yaml_nodes + 1)
+      errors.add(file, n.Mark(), path.empty() ? "(file)" : path,
+                 fmt::format("more than {} nodes (aliases expanding?); a configuration file is smaller", max_yaml_nodes));
+    return;
+  }
+  if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_keys(n[i], fmt::format("{}[{}]", path, i), file, errors, visited);
+  } else if (n.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        errors.add(file, it->first.Mark(), path.empty() ? "(top level)" : path,
+                   fmt::format("a key must be a plain name, found {} as a key", kind_name(it->first)));
+        continue;
+      }
+      const std::string k = it->first.Scalar();
+      const std::string kp = path.empty() ? k : path + "." + k;
+      auto [pos, fresh] = seen.emplace(k, it->first.Mark());
+      if (!fresh)
+        errors.add(file, it->first.Mark(), kp,
+                   fmt::format("duplicate key '{}' (first at line {}); each key may appear once", k, pos->second.line + 1));
+      check_keys(it->second, kp, file, errors, visited);
+    }
+  }
+}
+
+}  // namespace
+
 std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& errors) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
+  auto file_error = [&](const std::string& message) {
     ConfigError e;
     e.file = path;
     e.key_path = "(file)";
-    e.message = "cannot open file";
+    e.message = message;
     errors.add(e);
+    return std::nullopt;
+  };
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) return file_error("cannot open file: no such file");
+  if (ec) return file_error(fmt::format("cannot open file: {}", ec.message()));
+  if (st.type() == fs::file_type::directory) return file_error("is a folder; expected a YAML file");
+  if (st.type() != fs::file_type::regular) return file_error("is not a regular file; expected a YAML file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return file_error(fmt::format("cannot open file: {}", ec.message()));
+  if (size > max_yaml_bytes)
+    return file_error(fmt::format("is {} bytes; a configuration file is at most {} bytes", size, max_yaml_bytes));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return file_error("cannot open file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.find('\0') != std::string::npos) return file_error("holds a NUL byte: not a YAML text file");
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& ex) {
     errors.add(path, ex.mark, "(syntax)", ex.msg);
+    return std::nullopt;
   }
-  return std::nullopt;
+  if (docs.empty()) return YAML::Node(YAML::NodeType::Null);  // an empty file, as YAML::LoadFile gives
+  if (docs.size() > 1) {
+    errors.add(path, docs[1].Mark(), "(file)",
+               fmt::format("holds {} YAML documents (separated by '---'); a configuration file holds one", docs.size()));
+    return std::nullopt;
+  }
+  const std::size_t before = errors.size();
+  std::size_t visited = 0;
+  check_keys(docs[0], "", path, errors, visited);
+  if (errors.size() != before) return std::nullopt;
+  return docs[0];
 }
 
 std::string Range::describe() const {

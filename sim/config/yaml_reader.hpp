@@ -47,7 +47,9 @@ class ConfigException : public std::runtime_error {
   ErrorList errors_;
 };
 
-// Loads a YAML file; a syntax error becomes a ConfigError with its position.
+// Loads a YAML file strictly: a syntax error, a folder or special file, a file over 16 MiB,
+// a second document, a duplicate key or a non-scalar key each become a ConfigError with
+// its position (yaml-cpp itself keeps the first of duplicate keys silently).
 std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& errors);
 
 struct Range {
