@@ -106,7 +106,8 @@ int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
   return exit_ok;
 }
 
-int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std::string>& sets, bool quiet) {
+int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std::string>& sets, bool quiet,
+            double max_output_mb) {
   Model model;
   ParameterSet params;
   if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
@@ -120,7 +121,9 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
   }
   Trajectory traj;
   try {
-    traj = simulate(model, params);
+    SimOptions opt;
+    opt.max_output_bytes = static_cast<std::size_t>(max_output_mb * 1048576.0);
+    traj = simulate(model, params, opt);
   } catch (const SimulationError& e) {
     std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
     return exit_bad_input;
@@ -193,11 +196,14 @@ int main(int argc, char** argv) {
   std::string sim_case, sim_out;
   std::vector<std::string> sim_sets;
   bool sim_quiet = false;
+  double sim_max_output_mb = 2048;
   auto* sim = app.add_subcommand("sim", "Simulate a case; write trajectory.csv, events.csv, summary.json");
   sim->add_option("CASE", sim_case, "case file")->required()->check(CLI::ExistingFile);
   sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)");
   sim->add_option("--set", sim_sets, "override a parameter: ID=VALUE (repeatable; see 'icarus params')");
   sim->add_flag("-q,--quiet", sim_quiet, "print nothing on success");
+  sim->add_option("--max-output-mb", sim_max_output_mb, "resource guard: stop a run whose trajectory outgrows this")
+      ->default_val(2048)->check(CLI::Range(1.0, 1048576.0));
   sim->footer("Example:\n  icarus sim configs/cases/zero-zero.yaml -o out/zz --set T_C_scale=1.05\n"
               "Exit status: 0 success, 2 bad input (configuration, --set, or a run the inputs make impossible).");
 
@@ -212,7 +218,7 @@ int main(int argc, char** argv) {
   }
   if (*check) return cmd_check(check_files);
   if (*params) return cmd_params(params_case, params_sets);
-  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet);
+  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet, sim_max_output_mb);
   if (app.got_subcommand("synth")) return synth();
   if (app.got_subcommand("fit")) return fit();
   if (app.got_subcommand("jaccheck")) return jaccheck();

@@ -12,4 +12,5 @@ add_library(icarus_fit
   uncertainty.cpp
 )
 target_include_directories(icarus_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icarus_fit PUBLIC icarus_sim yaml-cpp fmt::fmt Ceres::ceres NLopt::nlopt Threads::Threads)
+target_link_libraries(icarus_fit PUBLIC icarus_sim yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Ceres::ceres NLopt::nlopt
+  Threads::Threads)

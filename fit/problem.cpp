@@ -154,6 +154,10 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
     needed_.push_back(std::move(needed));
     stop_record_s_.push_back(stop);
   }
+  if (info_.empty())
+    throw std::invalid_argument(
+        "the fit has no residuals: no sample of any channel and no event marker falls inside the windows "
+        "(channels.*.window_s, channels.events.window_s are in record time, s) or every weight is 0");
 }
 
 std::vector<double> FitProblem::initial_z() const {

@@ -197,8 +197,17 @@ TestRecord load_record_spec(const std::string& yaml_path) {
   if (!case_rel.empty()) {
     const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(rec.dir) / case_rel;
     rec.case_path = p.lexically_normal().string();
-    if (!fs::is_regular_file(rec.case_path))
+    if (!fs::is_regular_file(rec.case_path)) {
       r.error("case", fmt::format("no case file '{}' (resolved against the record folder)", rec.case_path));
+    } else {
+      // the file named must be a case (a system file or a fit spec is a common slip)
+      ErrorList case_errors;
+      const auto c = config::load_yaml_file(rec.case_path, case_errors);
+      const std::string schema = c && c->IsMap() && (*c)["schema"].IsScalar() ? (*c)["schema"].Scalar() : "";
+      if (!c) r.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path, case_errors.errors().front().message));
+      else if (schema != "icarus-case/1")
+        r.error("case", fmt::format("'{}' is not a case file (schema '{}', expected 'icarus-case/1')", rec.case_path, schema));
+    }
   }
   rec.description = r.string_or("description", "");
   rec.time_zero_s = r.number_or("time_zero_s", 0.0);

@@ -16,6 +16,8 @@ add_executable(icarus_tests
   test_cli.cpp
   test_record.cpp
   test_fit.cpp
+  test_safety.cpp
+  test_bad_input.cpp
 )
 target_link_libraries(icarus_tests PRIVATE icarus_io GTest::gtest_main)
 target_compile_definitions(icarus_tests PRIVATE

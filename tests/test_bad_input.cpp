@@ -1,0 +1,249 @@
+// Bad input as a hostile new user gives it (issue 8): every case once crashed, ran
+// away or was accepted silently. Each must exit 2 (or run) with a message that names
+// the file, the key and the problem, and never end on a signal.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <fmt/format.h>
+#include <functional>
+#include <sstream>
+
+#include "fit/solve.hpp"
+#include "sim/config/loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+struct CmdResult {
+  int status = -1;  // -1: ended by a signal
+  std::string out;
+};
+CmdResult run(const std::string& args) {
+  const std::string cmd = std::string(ICARUS_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+void write(const fs::path& p, const std::string& s) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << s;
+}
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::runtime_error("test setup: '" + from + "' not found");
+  return s.replace(at, from.size(), to);
+}
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+
+// A scratch folder holding the zero-zero case (its system path made absolute) and a
+// copy of the sled-300kt record (its case path made absolute).
+struct Scratch {
+  fs::path d;
+  std::string zz_case, rec_yaml, rec_csv;
+  explicit Scratch(const std::string& name) {
+    d = fs::temp_directory_path() / ("icarus-bad-" + std::to_string(::getpid()) + "-" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    zz_case = replaced(slurp(src("configs/cases/zero-zero.yaml")), "system: ../systems/seu3a.yaml",
+                       "system: " + src("configs/systems/seu3a.yaml"));
+    rec_yaml = replaced(slurp(src("testdata/records/sled-300kt/record.yaml")), "case: ../../../configs/cases/sled-300kt.yaml",
+                        "case: " + src("configs/cases/sled-300kt.yaml"));
+    rec_csv = slurp(src("testdata/records/sled-300kt/telemetry.csv"));
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(d, ec);
+  }
+  Scratch(const Scratch&) = delete;
+  std::string path(const std::string& rel) const { return (d / rel).string(); }
+  std::string record(const std::string& name, const std::string& yaml, const std::string& csv) const {
+    write(d / name / "record.yaml", yaml);
+    write(d / name / "telemetry.csv", csv);
+    return path(name);
+  }
+  // a fit spec of the copied record with the given parameters and extra text
+  std::string spec(const std::string& name, const std::string& body) const {
+    const std::string rec = record(name + "-rec", rec_yaml, rec_csv);
+    write(d / (name + ".yaml"), "schema: icarus-fit/1\nname: " + name + "\ntests:\n  - record: " + rec + "\n" + body);
+    return path(name + ".yaml");
+  }
+};
+
+void expect_refused(const CmdResult& r, const std::vector<std::string>& parts, const std::string& what) {
+  EXPECT_EQ(r.status, 2) << what << "\n" << r.out;
+  for (const auto& p : parts) EXPECT_NE(r.out.find(p), std::string::npos) << what << ": expected '" << p << "' in\n" << r.out;
+  EXPECT_EQ(r.out.find("Sanitizer"), std::string::npos) << r.out;
+}
+}  // namespace
+
+TEST(BadInput, AFolderWhereAFileIsExpected) {
+  const Scratch s("folder");
+  write(s.d / "c.yaml", replaced(s.zz_case, "system: " + src("configs/systems/seu3a.yaml"), "system: ."));
+  expect_refused(run("check " + s.path("c.yaml")), {"is a folder; expected a YAML file", "c.yaml"}, "system: .");
+  expect_refused(run("sim " + s.path("c.yaml") + " -o " + s.path("o")), {"is a folder"}, "sim system: .");
+  fs::create_directories(s.d / "rec" / "record.yaml");
+  write(s.d / "rec" / "telemetry.csv", s.rec_csv);
+  expect_refused(run("check " + s.path("rec")), {"record.yaml: (file): is a folder"}, "record.yaml a folder");
+  write(s.d / "c2.yaml", replaced(s.zz_case, "system: " + src("configs/systems/seu3a.yaml"), "system: ''"));
+  expect_refused(run("check " + s.path("c2.yaml")), {"c2.yaml:", "system: is empty"}, "system: ''");
+}
+
+TEST(BadInput, StrictYaml) {
+  const Scratch s("yaml");
+  write(s.d / "dup.yaml", s.zz_case + "name: again\n");
+  expect_refused(run("check " + s.path("dup.yaml")), {"dup.yaml:14:1: name: duplicate key 'name' (first at line 3)"},
+                 "duplicate key");
+  write(s.d / "nonscalar.yaml", s.zz_case + "? [a, b]\n: 1\n");
+  expect_refused(run("check " + s.path("nonscalar.yaml")), {"nonscalar.yaml:14:", "a key must be a plain name"},
+                 "non-scalar key");
+  write(s.d / "two.yaml", s.zz_case + "---\nschema: icarus-case/1\n");
+  expect_refused(run("check " + s.path("two.yaml")), {"two.yaml:", "holds 2 YAML documents"}, "second document");
+  // a nested duplicate, and an alias bomb that would expand to 10^9 nodes
+  write(s.d / "nested.yaml", replaced(s.zz_case, "    pitch_deg: 0.0", "    pitch_deg: 0.0\n    pitch_deg: 1.0"));
+  expect_refused(run("check " + s.path("nested.yaml")), {"carrier.stand.pitch_deg: duplicate key"}, "nested duplicate");
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'j'; ++c)
+    bomb += fmt::format("{0}: &{0} [*{1}, *{1}, *{1}, *{1}, *{1}, *{1}, *{1}, *{1}, *{1}, *{1}]\n", c, static_cast<char>(c - 1));
+  write(s.d / "bomb.yaml", bomb);
+  expect_refused(run("check " + s.path("bomb.yaml")), {"aliases expanding"}, "alias bomb");
+}
+
+TEST(BadInput, ParameterValuesOutsideTheirRange) {
+  const Scratch s("ranges");
+  expect_refused(run("sim " + src("configs/cases/zero-zero.yaml") + " --set n=100 -o " + s.path("o")),
+                 {"--set n=100: n = 100 is outside its range [0.25, 8]"}, "--set n");
+  expect_refused(run("params " + src("configs/cases/zero-zero.yaml") + " --set mu_f=5"), {"mu_f = 5 is outside"}, "--set mu_f");
+  expect_refused(run("params " + src("configs/cases/zero-zero.yaml") + " --set k_x=1e15"), {"k_x = 1e+15 is outside"}, "k_x");
+  EXPECT_FALSE(fs::exists(s.d / "o"));
+  // the system file is held to the same ranges
+  write(s.d / "sys.yaml", replaced(slurp(src("configs/systems/seu3a.yaml")), "mu_f: 0.10", "mu_f: 5"));
+  expect_refused(run("check " + s.path("sys.yaml")), {"slider_blocks.mu_f: value 5 is out of range: must be in [0, 2]"},
+                 "system mu_f");
+  // a fit's bounds, and a start outside the bounds
+  expect_refused(run("fit " + s.spec("below", "parameters:\n  - {id: n, lower: 0, upper: 3}\n") + " -o " + s.path("f1")),
+                 {"parameters[0].lower: 0 is outside the range of n"}, "fit bound");
+  expect_refused(run("fit " + s.spec("start", "parameters:\n  - {id: k_DC, lower: 50, upper: 80}\n") + " -o " + s.path("f2")),
+                 {"parameter k_DC starts at 40 (the case's nominal value or --set), outside its bounds [50, 80]"},
+                 "fit start");
+  expect_refused(run("fit " + s.spec("thr", "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\n") + " --threads -5"),
+                 {"--threads"}, "--threads -5");
+  EXPECT_FALSE(fs::exists(s.d / "f1"));
+  EXPECT_FALSE(fs::exists(s.d / "f2"));
+}
+
+TEST(BadInput, SynthOptions) {
+  const Scratch s("synth");
+  for (const std::string v : {"nan", "inf", "100"})
+    expect_refused(run("synth " + src("configs/cases/zero-zero.yaml") + " --like " + src("testdata/specs/stand.yaml") +
+                       " --time-offset " + v + " -o " + s.path("o")),
+                   {"--time-offset"}, "--time-offset " + v);
+  EXPECT_FALSE(fs::exists(s.d / "o"));
+}
+
+TEST(BadInput, RecordsThatAreNotWhatTheySay) {
+  const Scratch s("records");
+  const std::string sys_case = s.record(
+      "syscase", replaced(s.rec_yaml, "case: " + src("configs/cases/sled-300kt.yaml"), "case: " + src("configs/systems/seu3a.yaml")),
+      s.rec_csv);
+  expect_refused(run("check " + sys_case), {"record.yaml:", "case: ", "is not a case file (schema 'icarus-system/1'"},
+                 "case: a system file");
+  // CR-only line endings: one message, not one per field
+  std::string cr = s.rec_csv;
+  std::replace(cr.begin(), cr.end(), '\n', '\r');
+  const CmdResult r = run("check " + s.record("cr", s.rec_yaml, cr));
+  expect_refused(r, {"telemetry.csv:1:", "bare carriage return"}, "CR-only");
+  EXPECT_LT(lines(r.out), 5u) << r.out;
+  // a record with thousands of bad cells: at most 25 errors and a last line saying so
+  std::string bad = s.rec_csv;
+  for (std::size_t at = bad.find(",0."); at != std::string::npos && at < 400000; at = bad.find(",0.", at + 3)) bad[at + 1] = 'x';
+  const CmdResult many = run("check " + s.record("many", s.rec_yaml, bad));
+  EXPECT_EQ(many.status, 2);
+  EXPECT_LE(lines(many.out), 27u);
+  EXPECT_NE(many.out.find("more than 25 errors; reading stopped here"), std::string::npos) << many.out;
+}
+
+TEST(BadInput, ResourceGuardsRefuseRunawayWork) {
+  const Scratch s("guards");
+  // filters and sampling far beyond any sensor: refused by check, with the key
+  const std::string lp = s.record("lp", replaced(s.rec_yaml, "lowpass_hz: 100", "lowpass_hz: 1e12"), s.rec_csv);
+  expect_refused(run("check " + lp), {"channels.seat_ax.lowpass_hz: value 1e+12 is out of range"}, "lowpass_hz");
+  write(s.d / "spec.yaml",
+        replaced(slurp(src("testdata/specs/stand.yaml")), "sampling: {rate_hz: 1000, t_start_s: 0.0, t_end_s: 0.7}}",
+                 "sampling: {rate_hz: 1e9, t_start_s: 0.0, t_end_s: 0.7}}"));
+  expect_refused(run("check " + s.path("spec.yaml")), {"sampling.rate_hz: value 1e+09 is out of range"}, "rate_hz 1e9");
+  // 100^4 discrete combinations: refused before the first simulation
+  std::string disc = "parameters:\n";
+  for (const char* id : {"n", "k_RC", "k_DC", "F_ADART"}) {
+    disc += fmt::format("  - {{id: {}, discrete: [", id);
+    for (int i = 0; i < 100; ++i) disc += fmt::format("{}{}", i ? ", " : "", std::string(id) == "n" ? 1.0 + 0.01 * i : 100.0 + i);
+    disc += "]}\n";
+  }
+  const CmdResult d = run("fit " + s.spec("disc", disc) + " --progress -o " + s.path("fd"));
+  expect_refused(d, {"the fit would make 1e+08 optimizer runs", "optimizer.max_runs = 1000"}, "discrete");
+  EXPECT_EQ(d.out.find("cost"), std::string::npos) << d.out;
+  // a trajectory that outgrows its memory limit stops with a message naming rate and time
+  write(s.d / "fast.yaml", replaced(s.zz_case, "rate_hz: 1000", "rate_hz: 100000"));
+  expect_refused(run("sim " + s.path("fast.yaml") + " --max-output-mb 8 -o " + s.path("fast")),
+                 {"reached the output limit of 8 MiB", "100000 Hz", "output.rate_hz"}, "output guard");
+  EXPECT_FALSE(fs::exists(s.d / "fast"));
+  // an end time far past the run's real end: no up-front allocation, the run ends on impact
+  write(s.d / "long.yaml", replaced(s.zz_case, "time_s: 30.0", "time_s: 30000"));
+  const CmdResult l = run("sim " + s.path("long.yaml") + " -q -o " + s.path("long"));
+  EXPECT_EQ(l.status, 0) << l.out;
+}
+
+TEST(BadInput, FitEdgeCasesEndInAnExitCodeNotASignal) {
+  const Scratch s("fitedge");
+  // a window that holds no sample of any channel (once a segfault)
+  const CmdResult w = run("fit " +
+                          s.spec("empty", "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\nchannels:\n  default: "
+                                          "{window_s: [100, 101]}\n  events: {window_s: [100, 101]}\n") +
+                          " -q -o " + s.path("fw"));
+  expect_refused(w, {"the fit has no residuals"}, "empty window");
+  // jaccheck with one step (once a heap overflow), a negative step, steps out of order
+  const std::string spec = s.spec("jac", "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\nchannels:\n  default: "
+                                         "{window_s: [0, 0.3]}\n  events: {window_s: [0, 0.3]}\n");
+  for (const std::string steps : {"1e-3", "-1e-3,1e-4", "1e-4,1e-3"})
+    expect_refused(run("jaccheck " + spec + " --steps " + steps), {"--steps"}, "jaccheck --steps " + steps);
+}
+
+// A run that leaves the model's range in a trial stage is a rejected step, not an
+// abort (a stiff riser once ended the run with "altitude ... outside the atmosphere").
+TEST(BadInput, AStiffLineIsIntegratedNotReportedAsAnAtmosphereError) {
+  const Scratch s("stiff");
+  const CmdResult r = run("sim " + src("configs/cases/sled-300kt.yaml") + " --set k_SRC=1e7 -q -o " + s.path("o"));
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+TEST(BadInput, TheWholeFitTimeBudgetSkipsStartsPastTheDeadline) {
+  using namespace icarus;
+  const Scratch s("budget");
+  const fit::FitSpec spec = fit::load_fit_spec(s.spec("b", "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\n"
+                                                           "channels:\n  default: {window_s: [0, 0.3]}\n"
+                                                           "  events: {window_s: [0, 0.3]}\noptimizer: {multistart: 4}\n"));
+  std::vector<std::pair<fit::TestRecord, Model>> tests;
+  for (const auto& t : spec.tests) {
+    fit::TestRecord rec = fit::load_record(t.record_dir);
+    Model m = config::load_case(rec.case_path);
+    tests.push_back({std::move(rec), std::move(m)});
+  }
+  const fit::FitProblem p(spec, tests);
+  const fit::SolveResult r = fit::solve(p, fit::Progress(), fit::steady_seconds() - 1.0);  // already spent
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.termination.find("time budget"), std::string::npos) << r.termination;
+  EXPECT_EQ(p.simulations(), 0);
+}

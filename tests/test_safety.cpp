@@ -1,0 +1,337 @@
+// Never lose a user's data (issue 8): the output policy of fit/files.hpp as the
+// command line applies it, fault injection at every publish step, two runs into one
+// folder, and paths taken from input.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "fit/files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+
+struct CmdResult {
+  int status = -1;  // exit status, or -1 when killed
+  int signal = 0;   // the signal that ended it
+  std::string out;  // stdout + stderr
+};
+
+// Runs icarus with args (no shell), extra environment, in cwd; waits unless stop_ok and
+// the child stops (SIGSTOP), then pid is returned in out.
+CmdResult run_env(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
+                  const fs::path& cwd = {}) {
+  int pipefd[2];
+  if (::pipe(pipefd) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(pipefd[1], 1);
+    ::dup2(pipefd[1], 2);
+    ::close(pipefd[0]);
+    ::close(pipefd[1]);
+    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(127);
+    for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
+    std::vector<char*> argv;
+    std::string bin = ICARUS_BINARY;
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(bin.c_str(), argv.data());
+    ::_exit(127);
+  }
+  ::close(pipefd[1]);
+  CmdResult r;
+  std::array<char, 4096> buf;
+  ssize_t n;
+  while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) r.out.append(buf.data(), static_cast<std::size_t>(n));
+  ::close(pipefd[0]);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
+  if (WIFSIGNALED(st)) r.signal = WTERMSIG(st);
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path temp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("icarus-safety-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Every file below dir (relative path -> bytes), hidden ones included.
+std::map<std::string, std::string> tree(const fs::path& dir) {
+  std::map<std::string, std::string> t;
+  if (!fs::exists(dir)) return t;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) t[fs::relative(e.path(), dir).generic_string()] = slurp(e.path());
+  return t;
+}
+
+// Names in dir's parent that a run into dir leaves behind (temporary folders, locks).
+std::vector<std::string> litter(const fs::path& dir) {
+  std::vector<std::string> l;
+  const std::string prefix = "." + dir.filename().string() + ".";
+  for (const auto& e : fs::directory_iterator(dir.parent_path()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) l.push_back(e.path().filename().string());
+  return l;
+}
+
+const std::string zz = src("configs/cases/zero-zero.yaml");
+}  // namespace
+
+TEST(OutputPolicy, AFileInThePlaceOfTheOutputFolderIsNeverReplaced) {
+  const fs::path d = temp("file");
+  std::ofstream(d / "f.txt") << "my thesis\n";
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"sim", zz, "-o", (d / "f.txt").string()},
+           {"synth", zz, "--like", src("testdata/specs/stand.yaml"), "-o", (d / "f.txt").string()},
+           {"fit", src("configs/fits/sled-300kt-catapult.yaml"), "--progress", "-o", (d / "f.txt").string()}}) {
+    const CmdResult r = run_env(args);
+    EXPECT_EQ(r.status, 2) << args[0] << ": " << r.out;
+    EXPECT_NE(r.out.find("f.txt: exists and is not a folder"), std::string::npos) << r.out;
+    // refused before any work: no iteration line of the fit was printed
+    EXPECT_EQ(r.out.find("cost"), std::string::npos) << r.out;
+    EXPECT_EQ(slurp(d / "f.txt"), "my thesis\n");
+    EXPECT_TRUE(litter(d / "f.txt").empty());
+  }
+}
+
+TEST(OutputPolicy, AFolderOfSomeoneElsesIsNeverEmptied) {
+  const fs::path d = temp("foreign");
+  fs::create_directories(d / "results" / "sub");
+  std::ofstream(d / "results" / "thesis.tex") << "chapter 1\n";
+  std::ofstream(d / "results" / "sub" / "data.csv") << "1,2\n";
+  const auto before = tree(d / "results");
+  const CmdResult r = run_env({"sim", zz, "-o", (d / "results").string()});
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("no .icarus-output.json marker"), std::string::npos) << r.out;
+  EXPECT_EQ(tree(d / "results"), before);
+  EXPECT_TRUE(litter(d / "results").empty());
+}
+
+TEST(OutputPolicy, AnEarlierOutputIsReplacedWholeButNotWhenAUserAddedAFile) {
+  const fs::path d = temp("replace");
+  const fs::path out = d / "run";
+  ASSERT_EQ(run_env({"sim", zz, "-o", out.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
+  const auto first = tree(out);
+  ASSERT_EQ(first.count(".icarus-output.json"), 1u);
+  ASSERT_EQ(run_env({"sim", zz, "-o", out.string() + "/", "-q"}).status, 0);  // a trailing slash names the same folder
+  const auto second = tree(out);
+  EXPECT_NE(second.at("summary.json"), first.at("summary.json"));
+  EXPECT_TRUE(litter(out).empty());
+  // a file the user put into the output folder: the whole folder is refused
+  std::ofstream(out / "notes.txt") << "keep me\n";
+  const CmdResult r = run_env({"sim", zz, "-o", out.string(), "-q"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("notes.txt"), std::string::npos) << r.out;
+  EXPECT_EQ(slurp(out / "notes.txt"), "keep me\n");
+  // another command's output (a synthetic record) is not a sim's to replace
+  const fs::path rec = d / "rec";
+  ASSERT_EQ(run_env({"synth", zz, "--like", src("testdata/specs/stand.yaml"), "-o", rec.string(), "-q"}).status, 0);
+  const CmdResult s = run_env({"sim", zz, "-o", rec.string(), "-q"});
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.out.find("is the output of 'icarus synth'"), std::string::npos) << s.out;
+}
+
+TEST(OutputPolicy, TheCurrentFolderAndItsParentsAreRefused) {
+  const fs::path d = temp("cwd");
+  fs::create_directories(d / "work");
+  std::ofstream(d / "work" / "keep.txt") << "x";
+  for (const std::string& o : std::vector<std::string>{".", "./", "..", (d / "work").string()}) {
+    const CmdResult r = run_env({"sim", zz, "-o", o}, {}, d / "work");
+    EXPECT_EQ(r.status, 2) << o << r.out;
+    EXPECT_NE(r.out.find("current folder"), std::string::npos) << o << r.out;
+  }
+  EXPECT_EQ(slurp(d / "work" / "keep.txt"), "x");
+  EXPECT_EQ(run_env({"sim", zz, "-o", "/"}).status, 2);
+}
+
+TEST(OutputPolicy, TemporaryFoldersOfKilledRunsAreSweptByTheNextRun) {
+  const fs::path d = temp("sweep");
+  fs::create_directories(d / ".run.icarus-tmp-999999" / "x");
+  std::ofstream(d / ".run.icarus-tmp-999999" / "x" / "trajectory.csv") << "half";
+  ASSERT_EQ(run_env({"sim", zz, "-o", (d / "run").string(), "-q"}).status, 0);
+  EXPECT_TRUE(litter(d / "run").empty());
+}
+
+// Kill a run at each step of its publish (the test hook of fit/files.hpp) over an
+// earlier complete output: the folder is always the old output or the new one, whole.
+TEST(FaultInjection, AKilledSimLeavesTheOldOutputOrTheNewOneWhole) {
+  const fs::path d = temp("kill-sim");
+  const fs::path ref_new = d / "ref-new", target = d / "target";
+  ASSERT_EQ(run_env({"sim", zz, "-o", ref_new.string(), "-q"}).status, 0);
+  const auto new_tree = tree(ref_new);
+  for (const std::string step :
+       {"tmp-created", "file-0", "file-1", "file-2", "marker", "before-swap", "after-swap", "done"}) {
+    fs::remove_all(target);
+    ASSERT_EQ(run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
+    const auto old_tree = tree(target);
+    ASSERT_NE(old_tree, new_tree);
+    const CmdResult k = run_env({"sim", zz, "-o", target.string(), "-q"}, {{"ICARUS_FAULT_AT", step}});
+    EXPECT_EQ(k.signal, SIGKILL) << step << k.out;
+    const auto after = tree(target);
+    const bool before_swap = step == "tmp-created" || step.rfind("file-", 0) == 0 || step == "marker" || step == "before-swap";
+    EXPECT_EQ(after, before_swap ? old_tree : new_tree) << "killed at " << step;
+    // the next run sweeps what the killed one left and publishes normally
+    ASSERT_EQ(run_env({"sim", zz, "-o", target.string(), "-q"}).status, 0) << step;
+    EXPECT_EQ(tree(target), new_tree) << step;
+    EXPECT_TRUE(litter(target).empty()) << step;
+  }
+}
+
+TEST(FaultInjection, SigtermRemovesTheTemporaryFolderAndTheLock) {
+  const fs::path d = temp("term-sim");
+  const fs::path target = d / "target";
+  ASSERT_EQ(run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
+  const auto old_tree = tree(target);
+  for (const std::string step : {"tmp-created", "file-1", "marker"}) {
+    const CmdResult k = run_env({"sim", zz, "-o", target.string(), "-q"},
+                                {{"ICARUS_FAULT_AT", step}, {"ICARUS_FAULT_SIGNAL", std::to_string(SIGTERM)}});
+    EXPECT_EQ(k.signal, SIGTERM) << step << k.out;
+    EXPECT_EQ(tree(target), old_tree) << step;
+    EXPECT_TRUE(litter(target).empty()) << step << ": " << (litter(target).empty() ? "" : litter(target)[0]);
+  }
+}
+
+TEST(FaultInjection, AKilledFitLeavesTheOldFitOrTheNewOneWhole) {
+  const fs::path d = temp("kill-fit");
+  // two quick fits told apart by their names; all but fit.json (wall time) is deterministic
+  auto spec = [&](const std::string& name) {
+    const fs::path p = d / (name + ".yaml");
+    std::ofstream(p) << "schema: icarus-fit/1\nname: " << name << "\ntests:\n  - record: "
+                     << src("testdata/records/sled-300kt") << R"(
+parameters:
+  - {id: T_C_scale, lower: 0.6, upper: 1.4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 0.3]}
+  events: {window_s: [0.0, 0.3]}
+optimizer: {max_iterations: 2}
+)";
+    return p.string();
+  };
+  const std::string old_spec = spec("old"), new_spec = spec("new");
+  const fs::path ref_new = d / "ref-new", target = d / "target";
+  ASSERT_EQ(run_env({"fit", new_spec, "-q", "-o", ref_new.string()}).status, 0);
+  auto files_but_json = [](std::map<std::string, std::string> t) {
+    t.erase("fit.json");
+    return t;
+  };
+  auto fit_name = [](const fs::path& dir) {
+    const std::string s = slurp(dir / "fit.json");
+    return s.empty() ? std::string() : nlohmann::json::parse(s).value("spec", "");
+  };
+  const auto new_files = files_but_json(tree(ref_new));
+  for (const std::string step : {"tmp-created", "file-0", "file-2", "marker", "before-swap", "after-swap"}) {
+    fs::remove_all(target);
+    ASSERT_EQ(run_env({"fit", old_spec, "-q", "-o", target.string()}).status, 0);
+    const auto old_files = files_but_json(tree(target));
+    const CmdResult k = run_env({"fit", new_spec, "-q", "-o", target.string()}, {{"ICARUS_FAULT_AT", step}});
+    EXPECT_EQ(k.signal, SIGKILL) << step << k.out;
+    const bool before_swap = step != "after-swap";
+    EXPECT_EQ(fit_name(target), before_swap ? "old" : "new") << step;
+    EXPECT_EQ(files_but_json(tree(target)), before_swap ? old_files : new_files) << step;
+  }
+}
+
+TEST(Concurrency, TwoRunsIntoOneFolderOneWinsWholeTheOtherFailsCleanly) {
+  const fs::path d = temp("two");
+  const fs::path target = d / "target", ref = d / "ref";
+  ASSERT_EQ(run_env({"sim", zz, "-o", ref.string(), "-q"}).status, 0);
+  // run A stops (SIGSTOP) holding the folder, with its files written but not swapped in
+  int pipefd[2];
+  ASSERT_EQ(::pipe(pipefd), 0);
+  const pid_t a = ::fork();
+  if (a == 0) {
+    ::dup2(pipefd[1], 1);
+    ::dup2(pipefd[1], 2);
+    ::setenv("ICARUS_FAULT_AT", "marker", 1);
+    ::setenv("ICARUS_FAULT_SIGNAL", std::to_string(SIGSTOP).c_str(), 1);
+    std::string bin = ICARUS_BINARY, sub = "sim", c = zz, o = "-o", t = target.string(), q = "-q";
+    char* argv[] = {bin.data(), sub.data(), c.data(), o.data(), t.data(), q.data(), nullptr};
+    ::execv(bin.c_str(), argv);
+    ::_exit(127);
+  }
+  ::close(pipefd[1]);
+  int st = 0;
+  ASSERT_EQ(::waitpid(a, &st, WUNTRACED), a);
+  ASSERT_TRUE(WIFSTOPPED(st));
+  // run B meanwhile: refused at once, nothing of its own written
+  const CmdResult b = run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"});
+  EXPECT_EQ(b.status, 2) << b.out;
+  EXPECT_NE(b.out.find("another icarus run (pid " + std::to_string(a) + ") is writing this folder"), std::string::npos)
+      << b.out;
+  EXPECT_FALSE(fs::exists(target));
+  ::kill(a, SIGCONT);
+  ASSERT_EQ(::waitpid(a, &st, 0), a);
+  ::close(pipefd[0]);
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  EXPECT_EQ(tree(target), tree(ref));  // A's output, whole
+  EXPECT_TRUE(litter(target).empty());
+}
+
+TEST(DerivedPaths, ARecordIdIsAPlainNameNeverAPath) {
+  const fs::path d = temp("ids");
+  std::string yaml = slurp(src("testdata/records/sled-300kt/record.yaml"));
+  const std::string csv = slurp(src("testdata/records/sled-300kt/telemetry.csv"));
+  const auto at = yaml.find("id: sled-300kt-synth");
+  ASSERT_NE(at, std::string::npos);
+  // the case path is relative to the record: point it at the source tree
+  const auto cp = yaml.find("case: ");
+  const auto ce = yaml.find('\n', cp);
+  yaml.replace(cp, ce - cp, "case: " + src("configs/cases/sled-300kt.yaml"));
+  for (const std::string bad : {"''", "../..", "/tmp/evil", ".hidden", "a/b", "\"x y\""}) {
+    std::string y = yaml;
+    y.replace(y.find("id: sled-300kt-synth"), std::string("id: sled-300kt-synth").size(), "id: " + bad);
+    const fs::path rec = d / "rec";
+    fs::create_directories(rec);
+    std::ofstream(rec / "record.yaml") << y;
+    std::ofstream(rec / "telemetry.csv") << csv;
+    const CmdResult r = run_env({"check", rec.string()});
+    EXPECT_EQ(r.status, 2) << bad << r.out;
+    EXPECT_NE(r.out.find("record.yaml:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(": id: "), std::string::npos) << bad << r.out;
+  }
+  std::string why;
+  EXPECT_TRUE(icarus::fit::is_plain_name("sled-300kt-synth"));
+  EXPECT_FALSE(icarus::fit::is_plain_name("..", &why));
+  EXPECT_FALSE(icarus::fit::is_plain_name("a/b", &why));
+  EXPECT_FALSE(icarus::fit::is_plain_name(std::string(101, 'a'), &why));
+  const CmdResult s = run_env({"synth", zz, "--like", src("testdata/specs/stand.yaml"), "--id", "../x", "-o",
+                               (d / "out").string()});
+  EXPECT_EQ(s.status, 2) << s.out;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+TEST(OutputPolicy, PublishIsAtomicInProcessAndRejectsBadNames) {
+  const fs::path d = temp("lib");
+  using icarus::fit::OutputTarget;
+  {
+    OutputTarget t = OutputTarget::claim((d / "x").string(), "test");
+    EXPECT_THROW(t.publish({{"../escape", "1"}}), icarus::fit::OutputError);
+    EXPECT_THROW(t.publish({{"a", "1"}, {"a", "2"}}), icarus::fit::OutputError);
+    t.publish({{"a.txt", "1"}, {"sub/b.txt", "2"}});
+  }
+  EXPECT_EQ(slurp(d / "x" / "sub" / "b.txt"), "2");
+  // a second claim while the first is held fails, in the same process too
+  OutputTarget held = OutputTarget::claim((d / "y").string(), "test");
+  EXPECT_THROW(OutputTarget::claim((d / "y").string(), "test"), icarus::fit::OutputError);
+}
