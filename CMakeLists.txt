@@ -12,6 +12,7 @@ option(ICARUS_WERROR "Treat warnings as errors" OFF)
 option(ICARUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ICARUS_BUILD_TESTS "Build the test suite" ON)
 option(ICARUS_BUILD_BENCH "Build the benchmarks" ON)
+option(ICARUS_FUZZ "Build the libFuzzer harnesses (clang; implies ASan + UBSan)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # errno is never read: without it libm calls are pure, so sin/cos pairs fuse into sincos
@@ -25,6 +26,15 @@ if(ICARUS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   # the slowest statistical tests (20 fits each) skip themselves under the sanitizers
   add_compile_definitions(ICARUS_SANITIZED)
+endif()
+
+if(ICARUS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ICARUS_FUZZ needs clang++ (libFuzzer): CXX=clang++ cmake -DICARUS_FUZZ=ON ...")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -49,6 +59,9 @@ add_subdirectory(sim)
 add_subdirectory(fit)
 add_subdirectory(app)
 
+if(ICARUS_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(ICARUS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

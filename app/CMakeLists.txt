@@ -7,5 +7,9 @@ target_link_libraries(icarus_io PUBLIC icarus_sim icarus_fit nlohmann_json::nloh
 target_compile_definitions(icarus_io PRIVATE
   ICARUS_VERSION="${PROJECT_VERSION}" ICARUS_GIT_REVISION="${ICARUS_GIT_REVISION}")
 
-add_executable(icarus main.cpp cmd_synth.cpp cmd_fit.cpp)
-target_link_libraries(icarus PRIVATE icarus_io CLI11::CLI11)
+# the command line as a library: the icarus executable and the CLI fuzz harness
+add_library(icarus_cli cli.cpp cmd_synth.cpp cmd_fit.cpp)
+target_link_libraries(icarus_cli PUBLIC icarus_io CLI11::CLI11)
+
+add_executable(icarus main.cpp)
+target_link_libraries(icarus PRIVATE icarus_cli)

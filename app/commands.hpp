@@ -18,6 +18,10 @@ constexpr int exit_bad_input = 2;
 bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
                          ParameterSet& params);
 
+// The whole command line: parses argv and runs the subcommand; parse_only stops after
+// parsing (and the --set syntax checks) for the fuzz harness. Returns the exit status.
+int run_cli(int argc, char** argv, bool parse_only);
+
 // Each add_* registers a subcommand and returns the function that runs it once parsed.
 using Runner = std::function<int()>;
 Runner add_synth(CLI::App& app);

@@ -18,8 +18,10 @@ add_executable(icarus_tests
   test_fit.cpp
   test_safety.cpp
   test_bad_input.cpp
+  test_fuzz_regressions.cpp
+  fuzz/harnesses.cpp
 )
-target_link_libraries(icarus_tests PRIVATE icarus_io GTest::gtest_main)
+target_link_libraries(icarus_tests PRIVATE icarus_cli GTest::gtest_main)
 target_compile_definitions(icarus_tests PRIVATE
   ICARUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ICARUS_BINARY="$<TARGET_FILE:icarus>")

@@ -111,7 +111,7 @@ TEST(BadInput, StrictYaml) {
   expect_refused(run("check " + s.path("nonscalar.yaml")), {"nonscalar.yaml:14:", "a key must be a plain name"},
                  "non-scalar key");
   write(s.d / "two.yaml", s.zz_case + "---\nschema: icarus-case/1\n");
-  expect_refused(run("check " + s.path("two.yaml")), {"two.yaml:", "holds 2 YAML documents"}, "second document");
+  expect_refused(run("check " + s.path("two.yaml")), {"two.yaml:", "holds more than one YAML document"}, "second document");
   // a nested duplicate, and an alias bomb that would expand to 10^9 nodes
   write(s.d / "nested.yaml", replaced(s.zz_case, "    pitch_deg: 0.0", "    pitch_deg: 0.0\n    pitch_deg: 1.0"));
   expect_refused(run("check " + s.path("nested.yaml")), {"carrier.stand.pitch_deg: duplicate key"}, "nested duplicate");

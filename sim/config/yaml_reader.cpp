@@ -1,10 +1,13 @@
 #include "sim/config/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <sstream>
 #include <fmt/format.h>
 
 namespace icarus::config {
@@ -35,6 +38,7 @@ namespace {
 
 constexpr std::uintmax_t max_yaml_bytes = 16u << 20;  // the largest bundled file is ~40 kB
 constexpr std::size_t max_yaml_nodes = 2'000'000;      // aliases can multiply a small file
+constexpr int max_yaml_depth = 64;                     // the bundled files nest 5 deep
 
 const char* kind_name(const YAML::Node& n) {
   switch (n.Type()) {
@@ -47,7 +51,13 @@ const char* kind_name(const YAML::Node& n) {
 
 // Duplicate keys (yaml-cpp keeps the first silently) and non-scalar keys, everywhere.
 void check_keys(const YAML::Node& n, const std::string& path, const std::string& file, ErrorList& errors,
-                std::size_t& visited) {
+                std::size_t& visited, int depth = 0) {
+  if (depth > max_yaml_depth) {
+    errors.add(file, n.Mark(), path.size() > 60 ? path.substr(0, 60) + "..." : path,
+               fmt::format("nested more than {} levels deep (or an alias refers to itself)", max_yaml_depth));
+    visited = max_yaml_nodes + 1;  // one message is enough
+    return;
+  }
   if (++visited > max_yaml_nodes) {
     if (visited == max_yaml_nodes + 1)
       errors.add(file, n.Mark(), path.empty() ? "(file)" : path,
@@ -55,7 +65,10 @@ void check_keys(const YAML::Node& n, const std::string& path, const std::string&
     return;
   }
   if (n.IsSequence()) {
-    for (std::size_t i = 0; i < n.size(); ++i) check_keys(n[i], fmt::format("{}[{}]", path, i), file, errors, visited);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      check_keys(n[i], fmt::format("{}[{}]", path, i), file, errors, visited, depth + 1);
+      if (visited > max_yaml_nodes) return;
+    }
   } else if (n.IsMap()) {
     std::map<std::string, YAML::Mark> seen;
     for (auto it = n.begin(); it != n.end(); ++it) {
@@ -70,10 +83,43 @@ void check_keys(const YAML::Node& n, const std::string& path, const std::string&
       if (!fresh)
         errors.add(file, it->first.Mark(), kp,
                    fmt::format("duplicate key '{}' (first at line {}); each key may appear once", k, pos->second.line + 1));
-      check_keys(it->second, kp, file, errors, visited);
+      check_keys(it->second, kp, file, errors, visited, depth + 1);
+      if (visited > max_yaml_nodes) return;
     }
   }
 }
+
+// Events of the documents in a stream: where the second begins and whether it holds
+// anything. yaml-cpp 0.7 reports an empty second document after a token it could not
+// place; with no '---' in the text that is a syntax error, not a second document.
+struct DocumentCounter : YAML::EventHandler {
+  int document = 0;
+  bool second_has_content = false, second_has_mark = false;
+  YAML::Mark second_mark;
+  void event(const YAML::Mark& m, bool content) {
+    if (document != 2) return;
+    if (!second_has_mark) {
+      second_mark = m;
+      second_has_mark = true;
+    }
+    second_has_content = second_has_content || content;
+  }
+  void OnDocumentStart(const YAML::Mark& m) override {
+    if (++document == 2) second_mark = m;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { event(m, false); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { event(m, true); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { event(m, true); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    event(m, true);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    event(m, true);
+  }
+  void OnMapEnd() override {}
+};
 
 }  // namespace
 
@@ -101,24 +147,36 @@ std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& err
   if (!in) return file_error("cannot open file");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (text.find('\0') != std::string::npos) return file_error("holds a NUL byte: not a YAML text file");
-  std::vector<YAML::Node> docs;
+  // Count the documents with the event parser, never YAML::LoadAll: yaml-cpp 0.7's
+  // LoadAll loops for ever on some malformed input (a stray ',' gives an endless run of
+  // empty documents; fixed upstream in jbeder/yaml-cpp#1319), found by fuzz_config_file.
+  DocumentCounter counter;
+  int documents = 0;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream in_text(text);
+    YAML::Parser parser(in_text);
+    while (documents < 2 && parser.HandleNextDocument(counter)) ++documents;
+    if (documents == 0) return YAML::Node(YAML::NodeType::Null);  // an empty file, as YAML::LoadFile gives
+    if (documents == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& ex) {
     errors.add(path, ex.mark, "(syntax)", ex.msg);
     return std::nullopt;
   }
-  if (docs.empty()) return YAML::Node(YAML::NodeType::Null);  // an empty file, as YAML::LoadFile gives
-  if (docs.size() > 1) {
-    errors.add(path, docs[1].Mark(), "(file)",
-               fmt::format("holds {} YAML documents (separated by '---'); a configuration file holds one", docs.size()));
+  if (documents > 1) {
+    const bool marker = text.rfind("---", 0) == 0 || text.find("\n---") != std::string::npos;
+    if (!counter.second_has_content && !marker)
+      errors.add(path, counter.second_mark, "(syntax)", "unexpected token here (a stray ',', ']' or '}'?)");
+    else
+      errors.add(path, counter.second_mark, "(file)",
+                 "holds more than one YAML document (separated by '---'); a configuration file holds one");
     return std::nullopt;
   }
   const std::size_t before = errors.size();
   std::size_t visited = 0;
-  check_keys(docs[0], "", path, errors, visited);
+  check_keys(root, "", path, errors, visited);
   if (errors.size() != before) return std::nullopt;
-  return docs[0];
+  return root;
 }
 
 std::string Range::describe() const {

@@ -1,0 +1,246 @@
+// The `icarus` command line: check, params, sim here; synth, fit, jaccheck in
+// app/cmd_*.cpp; main() in app/main.cpp (the fuzz harness tests/fuzz/fuzz_cli.cpp
+// calls run_cli too).
+#include <CLI/CLI.hpp>
+#include <glog/logging.h>
+#include <yaml-cpp/yaml.h>
+#include <filesystem>
+#include <fmt/format.h>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "fit/files.hpp"
+#include "fit/record.hpp"
+#include "fit/spec.hpp"
+#include "sim/config/loader.hpp"
+#include "sim/simulate.hpp"
+
+namespace fs = std::filesystem;
+using namespace icarus;
+
+namespace icarus::app {
+bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
+                         ParameterSet& params) {
+  try {
+    model = config::load_case(path);
+  } catch (const config::ConfigException& e) {
+    std::cerr << e.errors().format();
+    std::cerr << fmt::format("icarus: {} error(s) in configuration\n", e.errors().size());
+    return false;
+  }
+  params = model.nominal();
+  bool ok = true;
+  for (const auto& s : sets) {
+    const std::string err = apply_override(params, s);
+    if (!err.empty()) {
+      std::cerr << "icarus: " << err << "\n";
+      ok = false;
+    }
+  }
+  return ok;
+}
+}  // namespace icarus::app
+
+namespace {
+using app::exit_bad_input;
+using app::exit_ok;
+using app::load_with_overrides;
+
+// A system or case file, a fit spec, or a record (its record.yaml, or the folder).
+config::ErrorList check_any_file(const std::string& f, std::string& what) {
+  std::string path = f;
+  if (fs::is_directory(f)) path = (fs::path(f) / "record.yaml").string();
+  std::string schema;
+  try {
+    const YAML::Node n = YAML::LoadFile(path);
+    if (n.IsMap() && n["schema"].IsScalar()) schema = n["schema"].Scalar();
+  } catch (const std::exception&) {  // reported by the loaders below, with the position
+  }
+  try {
+    if (schema == "icarus-fit/1") {
+      what = "fit specification";
+      fit::load_fit_spec(path);
+      return {};
+    }
+    if (schema == "icarus-record/1") {
+      const fs::path dir = fs::path(path).parent_path();
+      if (fs::exists(dir / "telemetry.csv")) {
+        what = "test record";
+        fit::load_record(dir.string());
+      } else {
+        what = "channel spec";
+        fit::load_record_spec(path);
+      }
+      return {};
+    }
+  } catch (const config::ConfigException& e) {
+    return e.errors();
+  }
+  return config::check_file(path, &what);
+}
+
+int cmd_check(const std::vector<std::string>& files) {
+  int status = exit_ok;
+  for (const auto& f : files) {
+    std::string what;
+    const config::ErrorList errors = check_any_file(f, what);
+    if (errors.empty()) {
+      std::cout << fmt::format("{}: ok ({})\n", f, what);
+    } else {
+      std::cerr << errors.format();
+      std::cerr << fmt::format("{}: {} error(s)\n", f, errors.size());
+      status = exit_bad_input;
+    }
+  }
+  return status;
+}
+
+int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
+  Model model;
+  ParameterSet params;
+  if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  const ParameterSet nominal = model.nominal();
+  std::cout << fmt::format("{:<18} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
+  for (const auto& info : all_params())
+    std::cout << fmt::format("{:<18} {:>14.6g} {:>14.6g} {:<8} {}\n", info.name, nominal[info.id], params[info.id],
+                             info.unit, info.meaning);
+  return exit_ok;
+}
+
+int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std::string>& sets, bool quiet,
+            double max_output_mb) {
+  Model model;
+  ParameterSet params;
+  if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(path).stem()).string();
+  std::optional<fit::OutputTarget> target;
+  try {
+    target.emplace(fit::OutputTarget::claim(out_dir, "sim"));
+  } catch (const fit::OutputError& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  Trajectory traj;
+  try {
+    SimOptions opt;
+    opt.max_output_bytes = static_cast<std::size_t>(max_output_mb * 1048576.0);
+    traj = simulate(model, params, opt);
+  } catch (const SimulationError& e) {
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
+  } catch (const TableRangeError& e) {
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
+  } catch (const std::domain_error& e) {
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
+  }
+  try {
+    // everything is computed before anything is written, then published as one folder
+    target->publish({{"trajectory.csv", io::trajectory_csv(traj)},
+                     {"events.csv", io::events_csv(traj)},
+                     {"summary.json", io::summary_json(model, params, traj).dump(2) + "\n"}});
+  } catch (const std::exception& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return exit_bad_input;
+  }
+  if (!quiet) {
+    std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, model.system.name);
+    std::cout << io::event_table(traj);
+    const auto& s = traj.summary;
+    std::cout << fmt::format("end: {} at {:.6f} s\n", s.end_reason, s.t_end_s);
+    if (!s.mode.empty())
+      std::cout << fmt::format("sequencer row: {} ({:.1f} KEAS, {:.0f} ft pressure altitude at SBR ignition), {}\n",
+                               s.mode, s.mode_keas, s.mode_pressure_altitude_ft, s.word_mode.empty() ? "WORD not fired" : s.word_mode);
+    if (s.seat_man.seen)
+      std::cout << fmt::format("seat/man: peak |a| {:.2f} g at {:.4f} s, DRI {:.2f}\n", s.seat_man.magnitude.value,
+                               s.seat_man.magnitude.t_s, s.dri);
+    if (s.man_alone.seen)
+      std::cout << fmt::format("man alone: peak |a| {:.2f} g at {:.4f} s; peak riser tension {:.0f} / {:.0f} lbf\n",
+                               s.man_alone.magnitude.value, s.man_alone.magnitude.t_s, s.riser_tension_lbf[0].value,
+                               s.riser_tension_lbf[1].value);
+    if (s.full_inflation)
+      std::cout << fmt::format("full inflation: t {:.4f} s at {:.0f} ft; final descent rate {:.2f} ft/s\n",
+                               s.full_inflation_t_s, s.full_inflation_altitude_ft, s.final_descent_rate_ft_s);
+    if (s.rail_exit.valid)
+      std::cout << fmt::format("rail exit: t {:.4f} s, speed relative to carrier {:.2f} ft/s\n", s.rail_exit.t_s,
+                               s.rail_exit.velocity_rel_carrier_ft_s.norm());
+    std::cout << fmt::format("wrote {}/trajectory.csv ({} rows), events.csv, summary.json\n", out_dir, traj.rows());
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+namespace icarus::app {
+
+int run_cli(int argc, char** argv, bool parse_only) {
+  // Ceres logs through glog; its warnings ("Terminating: ...") repeat what the fit
+  // reports in its own words, so only fatal ones are printed unless GLOG_minloglevel
+  // asks for more.
+  if (!std::getenv("GLOG_minloglevel")) FLAGS_minloglevel = google::GLOG_FATAL;
+  CLI::App app{"icarus: TR-3098 (ICARUS) aircrew escape system simulation and test-data fitting"};
+  app.set_version_flag("--version", fmt::format("icarus {} ({})", io::version(), io::git_revision()));
+  app.require_subcommand(1);
+  app.footer("Run 'icarus SUBCOMMAND --help' for the options of one subcommand.");
+
+  std::vector<std::string> check_files;
+  auto* check = app.add_subcommand("check", "Validate system or case files without running them");
+  check->add_option("FILE", check_files,
+                    "YAML files (icarus-system/1, icarus-case/1, icarus-fit/1, icarus-record/1) or record folders")
+      ->required()->check(CLI::ExistingPath);
+  check->footer("Example:\n  icarus check configs/systems/seu3a.yaml configs/cases/zero-zero.yaml \\\n"
+                "      configs/fits/sled-joint.yaml testdata/records/sled-300kt\n"
+                "Exit status: 0 all valid, 2 any error (each printed as file:line:column: key: message).");
+
+  std::string params_case;
+  std::vector<std::string> params_sets;
+  auto* params = app.add_subcommand("params", "List the fittable parameters of a case with nominal values");
+  params->add_option("CASE", params_case, "case file")->required()->check(CLI::ExistingFile);
+  params->add_option("--set", params_sets, "override a parameter: ID=VALUE (repeatable)");
+  params->footer("Example:\n  icarus params configs/cases/sled-300kt.yaml --set k_x=2e5");
+
+  std::string sim_case, sim_out;
+  std::vector<std::string> sim_sets;
+  bool sim_quiet = false;
+  double sim_max_output_mb = 2048;
+  auto* sim = app.add_subcommand("sim", "Simulate a case; write trajectory.csv, events.csv, summary.json");
+  sim->add_option("CASE", sim_case, "case file")->required()->check(CLI::ExistingFile);
+  sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)");
+  sim->add_option("--set", sim_sets, "override a parameter: ID=VALUE (repeatable; see 'icarus params')");
+  sim->add_flag("-q,--quiet", sim_quiet, "print nothing on success");
+  sim->add_option("--max-output-mb", sim_max_output_mb, "resource guard: stop a run whose trajectory outgrows this")
+      ->default_val(2048)->check(CLI::Range(1.0, 1048576.0));
+  sim->footer("Example:\n  icarus sim configs/cases/zero-zero.yaml -o out/zz --set T_C_scale=1.05\n"
+              "Exit status: 0 success, 2 bad input (configuration, --set, or a run the inputs make impossible).");
+
+  const app::Runner synth = app::add_synth(app);
+  const app::Runner fit = app::add_fit(app);
+  const app::Runner jaccheck = app::add_jaccheck(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : exit_bad_input;
+  }
+  if (parse_only) {
+    // the cheap checks of every --set value, with no file read and no work done
+    ParameterSet ps{};
+    for (const auto* sets : {&params_sets, &sim_sets})
+      for (const auto& s : *sets)
+        if (!apply_override(ps, s).empty()) return exit_bad_input;
+    return exit_ok;
+  }
+  if (*check) return cmd_check(check_files);
+  if (*params) return cmd_params(params_case, params_sets);
+  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet, sim_max_output_mb);
+  if (app.got_subcommand("synth")) return synth();
+  if (app.got_subcommand("fit")) return fit();
+  if (app.got_subcommand("jaccheck")) return jaccheck();
+  return exit_bad_input;
+}
+
+}  // namespace icarus::app

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (clang, ASan + UBSan), seeds each from the bundled
+# files and runs it. Usage: bash scripts/fuzz.sh [SECONDS_PER_HARNESS] [HARNESS ...]
+# (default 30 s each, all four: config_file fit_spec record cli). CI runs the default;
+# a longer run: bash scripts/fuzz.sh 3600. Exit 1 when a fuzzer finds a crash: its input
+# is in build-fuzz/artifacts/HARNESS/; fix the cause, then move the input into
+# tests/fuzz/regressions/<config|fit_spec|record|cli>/ so the suite replays it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-30}
+shift || true
+harnesses=("$@")
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(config_file fit_spec record cli)
+if ! command -v clang++ >/dev/null; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
+fi
+# -O1: a quicker build, and sanitizer reports that point at the right line
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g" -DICARUS_FUZZ=ON \
+  -DICARUS_BUILD_TESTS=OFF -DICARUS_BUILD_BENCH=OFF >/dev/null
+cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
+
+# seed corpora from the bundled files (kept out of git: they are made anew each run)
+corpus=build-fuzz/corpus
+rm -rf "$corpus"
+mkdir -p "$corpus"/{config_file,fit_spec,record,cli}
+cp configs/systems/*.yaml configs/cases/*.yaml "$corpus/config_file/"
+cp configs/fits/*.yaml "$corpus/fit_spec/"
+for r in testdata/records/*/; do
+  n=$(basename "$r")
+  head -c 60000 "$r/telemetry.csv" > "$corpus/record/$n.csv"   # the csv under the fixed record.yaml
+  { cat "$r/record.yaml"; printf '\0'; head -n 50 "$r/telemetry.csv"; } > "$corpus/record/$n.pair"
+done
+i=0
+while IFS= read -r line; do  # the README's examples, one word per NUL
+  i=$((i + 1))
+  printf '%s' "${line#build/bin/icarus }" | tr ' ' '\0' > "$corpus/cli/example-$i"
+done < <(grep -h '^build/bin/icarus ' README.md)
+declare -A regress=([config_file]=config [fit_spec]=fit_spec [record]=record [cli]=cli)
+
+status=0
+for h in "${harnesses[@]}"; do
+  art="build-fuzz/artifacts/$h/"
+  mkdir -p "$art"
+  echo "== fuzz_$h: ${seconds} s, seeds $(ls "$corpus/$h" | wc -l), regressions $(ls tests/fuzz/regressions/${regress[$h]} | grep -vc README || true)"
+  if ! build-fuzz/bin/fuzz_"$h" "$corpus/$h" "tests/fuzz/regressions/${regress[$h]}" \
+      -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=65536 -close_fd_mask=3 \
+      -artifact_prefix="$art" -print_final_stats=1 2>&1 | grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" ; then
+    :
+  fi
+  if ls "$art" | grep -q .; then
+    echo "fuzz_$h found a crash: $(ls "$art")"; status=1
+  fi
+done
+exit $status

@@ -1,0 +1,116 @@
+#include "tests/fuzz/harnesses.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string_view>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "fit/files.hpp"
+#include "fit/record.hpp"
+#include "fit/spec.hpp"
+#include "sim/config/loader.hpp"
+#include "sim/params.hpp"
+
+namespace fs = std::filesystem;
+
+namespace icarus::fuzz {
+
+const std::string& scratch_dir() {
+  static const std::string d = [] {
+    const fs::path p = fs::temp_directory_path() / ("icarus-fuzz-" + std::to_string(::getpid()));
+    fs::create_directories(p);
+    return p.string();
+  }();
+  return d;
+}
+
+namespace {
+void write_file(const fs::path& p, std::string_view s) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+}
+std::string_view view(const std::uint8_t* data, std::size_t size) {
+  return {reinterpret_cast<const char*>(data), size};
+}
+}  // namespace
+
+void config_file(const std::uint8_t* data, std::size_t size) {
+  const fs::path p = fs::path(scratch_dir()) / "config.yaml";
+  write_file(p, view(data, size));
+  (void)config::check_file(p.string());  // collects errors; throws nothing
+}
+
+void fit_spec(const std::uint8_t* data, std::size_t size) {
+  const fs::path p = fs::path(scratch_dir()) / "spec.yaml";
+  write_file(p, view(data, size));
+  try {
+    (void)fit::load_fit_spec(p.string());
+  } catch (const config::ConfigException&) {
+  }
+}
+
+void record(const std::uint8_t* data, std::size_t size) {
+  const fs::path dir = fs::path(scratch_dir()) / "record";
+  fs::create_directories(dir);
+  const std::string_view in = view(data, size);
+  const auto nul = in.find('\0');
+  if (nul != std::string_view::npos) {
+    write_file(dir / "record.yaml", in.substr(0, nul));
+    write_file(dir / "telemetry.csv", in.substr(nul + 1));
+  } else {
+    static const std::string yaml = [] {
+      std::ifstream f(std::string(ICARUS_SOURCE_DIR) + "/testdata/records/sled-300kt/record.yaml");
+      std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+      const std::string from = "case: ../../../configs/cases/sled-300kt.yaml";
+      if (const auto at = s.find(from); at != std::string::npos)
+        s.replace(at, from.size(), "case: " + std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
+      return s;
+    }();
+    write_file(dir / "record.yaml", yaml);
+    write_file(dir / "telemetry.csv", in);
+  }
+  try {
+    (void)fit::load_record(dir.string());
+  } catch (const config::ConfigException&) {
+  }
+}
+
+void cli(const std::uint8_t* data, std::size_t size) {
+  std::vector<std::string> words = {"icarus"};
+  std::string w;
+  for (char c : view(data, size)) {
+    if (c == '\0') {
+      words.push_back(w);
+      w.clear();
+      if (words.size() > 32) break;
+    } else {
+      w += c;
+    }
+  }
+  if (!w.empty() && words.size() <= 32) words.push_back(w);
+  std::vector<char*> argv;
+  for (auto& s : words) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  (void)app::run_cli(static_cast<int>(words.size()), argv.data(), true);
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    const std::string& s = words[i];
+    ParameterSet ps{};
+    (void)apply_override(ps, s);
+    (void)fit::is_plain_name(s);
+    // the output folder's resolution and checks, on relative paths inside the sandbox
+    if ((words[i - 1] == "-o" || words[i - 1] == "--output") && !s.empty() && s[0] != '/' &&
+        s.find("..") == std::string::npos && s.size() < 200) {
+      try {
+        // (no chdir into the sandbox: libFuzzer reads its corpus relative to the cwd)
+        fit::OutputTarget t = fit::OutputTarget::claim((fs::path(scratch_dir()) / "out" / s).string(), "fuzz");
+      } catch (const fit::OutputError&) {
+      } catch (const fs::filesystem_error&) {
+      }
+    }
+  }
+}
+
+}  // namespace icarus::fuzz
