@@ -104,7 +104,7 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
   if (const auto u = find_unit(*q, c.unit)) c.to_model = u->to_model;
   else if (!c.unit.empty())
     r.error("unit", fmt::format("unknown unit '{}' for {} (one of: {})", c.unit, qs, unit_names(*q)));
-  c.sigma = r.number("sigma", config::positive());
+  c.sigma = r.number("sigma", config::Range{0.0, 1e9, true, false});
   // a sensor's anti-aliasing corner; the model is resolved every tau/4 under it
   c.lowpass_hz = r.number_or("lowpass_hz", 0.0, config::between(0.0, 1e5));
   if (auto n = r.optional_map("noise")) {
@@ -210,7 +210,7 @@ TestRecord load_record_spec(const std::string& yaml_path) {
     }
   }
   rec.description = r.string_or("description", "");
-  rec.time_zero_s = r.number_or("time_zero_s", 0.0);
+  rec.time_zero_s = r.number_or("time_zero_s", 0.0, config::between(-3600.0, 86400.0));
   if (const auto ch = r.optional_node("channels")) {
     if (!ch->IsMap() || ch->size() == 0) {
       r.error_at(*ch, "channels", "expected a mapping of channel name to its description");

@@ -546,8 +546,8 @@ double read_true_airspeed_ft_s(MapReader& m, double altitude_ft) {
     m.optional_node("speed_ktas");
     return 0.0;
   }
-  if (ktas) return m.number("speed_ktas", positive()) * units::ft_per_s_per_kt;
-  const double ve = m.number("speed_keas", positive());
+  if (ktas) return m.number("speed_ktas", Range{0, 2000, true, false}) * units::ft_per_s_per_kt;
+  const double ve = m.number("speed_keas", Range{0, 2000, true, false});
   const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
   double rho = rho0;
   try {
@@ -569,14 +569,14 @@ Carrier read_carrier(MapReader c, ErrorList& errors, const std::string& file) {
   Carrier out;
   if (has_stand) {
     MapReader m = c.map("stand");
-    StandSetup st{m.number("elevation_ft"), m.number_or("pitch_deg", 0.0, between(-90, 90)) * deg};
+    StandSetup st{m.number("elevation_ft", between(-1500, 100000)), m.number_or("pitch_deg", 0.0, between(-90, 90)) * deg};
     m.finish();
     out = Carrier::make_stand(st);
   } else if (has_sled) {
     MapReader m = c.map("sled");
     SledSetup st;
-    st.speed_ft_s = read_schedule(m, "speed_kt", units::ft_per_s_per_kt, non_negative());
-    st.elevation_ft = m.number("elevation_ft");
+    st.speed_ft_s = read_schedule(m, "speed_kt", units::ft_per_s_per_kt, between(0, 2000));
+    st.elevation_ft = m.number("elevation_ft", between(-1500, 100000));
     st.pitch_rad = m.number_or("pitch_deg", 0.0, between(-90, 90)) * deg;
     m.finish();
     out = Carrier::make_sled(std::move(st));
@@ -638,13 +638,13 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     model.carrier = Carrier::make_stand({0.0, 0.0});  // no carrier: nothing is installed
   }
   if (auto w = root.optional_map("wind_ft_s")) {
-    model.settings.wind_efcs_ft_s = Vec3(w->number_or("x", 0.0), 0.0, w->number_or("z", 0.0));
+    model.settings.wind_efcs_ft_s = Vec3(w->number_or("x", 0.0, between(-500, 500)), 0.0, w->number_or("z", 0.0, between(-500, 500)));
     w->finish();
   }
-  model.settings.terrain_elevation_ft = root.number_or("terrain_elevation_ft", 0.0);
+  model.settings.terrain_elevation_ft = root.number_or("terrain_elevation_ft", 0.0, between(-1500, 100000));
   {
     MapReader e = root.map("end");
-    model.settings.end_time_s = e.number("time_s", positive());
+    model.settings.end_time_s = e.number("time_s", Range{0, 1e5, true, false});
     if (auto ev = e.optional_node("event")) {
       const auto& names = known_event_names();
       if (!ev->IsScalar() || std::find(names.begin(), names.end(), ev->Scalar()) == names.end()) {

@@ -239,6 +239,12 @@ std::optional<double> read_number(const YAML::Node& n, const std::string& path, 
       errors.add(file, n.Mark(), path, fmt::format("'{}' is not a finite number", s));
       return std::nullopt;
     }
+    // no quantity of an escape system or its test reaches 1e12 in these units: a value
+    // beyond is a slip (a missing decimal point, an exponent typed twice)
+    if (std::abs(v) > 1e12) {
+      errors.add(file, n.Mark(), path, fmt::format("{} is implausibly large (|value| > 1e12)", s));
+      return std::nullopt;
+    }
     return v;
   } catch (const std::exception&) {
     errors.add(file, n.Mark(), path, fmt::format("expected a number, found '{}'", s));
