@@ -102,6 +102,40 @@ void fsync_path(const fs::path& p, bool directory) {
   ::close(fd);
 }
 
+bool file_contains(const fs::path& p, const std::string& needle) {
+  std::ifstream in(p, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head.find(needle) != std::string::npos;
+}
+
+// An output of an icarus from before the marker: exactly the files that command
+// writes, and the one that proves who wrote it (summary.json's program name, fit.json's
+// schema, record.yaml's synth provenance). Anything more and it is not replaced.
+bool is_legacy_output(const fs::path& target, const std::vector<std::string>& entries, const std::string& command) {
+  auto all_in = [&](const std::set<std::string>& names, bool per_test_folders) {
+    for (const auto& e : entries) {
+      const fs::path p(e);
+      const auto depth = std::distance(p.begin(), p.end());
+      if (depth == 1 && names.count(e)) continue;
+      if (per_test_folders && depth == 1 && fs::is_directory(target / e)) continue;
+      if (per_test_folders && depth == 2 && names.count("<test>/" + p.filename().string())) continue;
+      return false;
+    }
+    return true;
+  };
+  if (command == "sim")
+    return all_in({"trajectory.csv", "events.csv", "summary.json"}, false) &&
+           file_contains(target / "summary.json", "\"name\": \"icarus\"");
+  if (command == "fit")
+    return all_in({"fit.json", "<test>/trajectory.csv", "<test>/events.csv", "<test>/residuals.csv"}, true) &&
+           file_contains(target / "fit.json", "\"icarus-fit-result/1\"");
+  if (command == "synth")
+    return all_in({"record.yaml", "telemetry.csv"}, false) && file_contains(target / "record.yaml", "\nsynth:");
+  return false;
+}
+
 // Why target may not be replaced, or "" when it may (absent, empty, or an earlier icarus
 // output holding only what its marker lists).
 std::string why_not_replaceable(const fs::path& target, const std::string& command) {
@@ -119,6 +153,7 @@ std::string why_not_replaceable(const fs::path& target, const std::string& comma
   if (ec) return fmt::format("cannot be read ({}); icarus will not replace it", ec.message());
   if (entries.empty()) return {};
   const fs::path marker = target / output_marker;
+  if (!fs::is_regular_file(marker) && is_legacy_output(target, entries, command)) return {};
   if (!fs::is_regular_file(marker))
     return fmt::format("holds {} entr{} and no {} marker: it is not an icarus output folder, and icarus will "
                        "not replace it (choose a new folder, or move its contents away)",

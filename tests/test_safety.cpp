@@ -335,3 +335,22 @@ TEST(OutputPolicy, PublishIsAtomicInProcessAndRejectsBadNames) {
   OutputTarget held = OutputTarget::claim((d / "y").string(), "test");
   EXPECT_THROW(OutputTarget::claim((d / "y").string(), "test"), icarus::fit::OutputError);
 }
+
+// Outputs written before the marker existed are recognised by their own files (the
+// program name in summary.json, fit.json's schema, record.yaml's synth provenance),
+// and replaced only when they hold nothing else.
+TEST(OutputPolicy, AnOutputFromBeforeTheMarkerIsRecognisedByItsOwnFiles) {
+  const fs::path d = temp("legacy");
+  const fs::path out = d / "run";
+  ASSERT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 0);
+  fs::remove(out / ".icarus-output.json");
+  EXPECT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 0);
+  fs::remove(out / ".icarus-output.json");
+  std::ofstream(out / "mine.txt") << "x";
+  EXPECT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 2);
+  // a summary.json of someone else's program is no proof
+  fs::remove(out / "mine.txt");
+  std::ofstream(out / "summary.json") << "{\"name\": \"other\"}";
+  EXPECT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 2);
+  EXPECT_EQ(slurp(out / "summary.json"), "{\"name\": \"other\"}");
+}
