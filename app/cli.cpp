@@ -22,6 +22,15 @@ namespace fs = std::filesystem;
 using namespace icarus;
 
 namespace icarus::app {
+std::optional<fit::OutputTarget> claim_output(const std::string& dir, std::string_view command) {
+  try {
+    return fit::OutputTarget::claim(dir, command);
+  } catch (const fit::OutputError& e) {
+    std::cerr << "icarus: " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
 bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
                          ParameterSet& params) {
   try {
@@ -116,13 +125,8 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
   ParameterSet params;
   if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
   if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(path).stem()).string();
-  std::optional<fit::OutputTarget> target;
-  try {
-    target.emplace(fit::OutputTarget::claim(out_dir, "sim"));
-  } catch (const fit::OutputError& e) {
-    std::cerr << "icarus: " << e.what() << "\n";
-    return exit_bad_input;
-  }
+  std::optional<fit::OutputTarget> target = app::claim_output(out_dir, "sim");
+  if (!target) return exit_bad_input;
   Trajectory traj;
   try {
     SimOptions opt;

@@ -93,13 +93,8 @@ int run_fit_cmd(const FitArgs& a) {
   // the output folder is claimed before any work: a folder that may not be replaced is
   // refused now, not after a long fit
   const std::string out_dir = a.out.empty() ? (fs::path("out") / ("fit-" + spec.name)).string() : a.out;
-  std::optional<fit::OutputTarget> target;
-  try {
-    target.emplace(fit::OutputTarget::claim(out_dir, "fit"));
-  } catch (const fit::OutputError& e) {
-    std::cerr << "icarus: " << e.what() << "\n";
-    return exit_bad_input;
-  }
+  std::optional<fit::OutputTarget> target = claim_output(out_dir, "fit");
+  if (!target) return exit_bad_input;
   const fit::Progress progress = show_progress(a) ? fit::Progress([](const std::string& s) { std::cerr << s << "\n"; })
                                                   : fit::Progress();
   const int threads = fit::resolve_threads(spec.optimizer.threads);

@@ -49,13 +49,8 @@ int run_synth(const SynthArgs& a, const std::vector<std::string>& argv_words) {
     std::cerr << fmt::format("icarus: --time-offset {}: must be a finite number of seconds within +-10\n", a.time_offset_s);
     return exit_bad_input;
   }
-  std::optional<fit::OutputTarget> target;
-  try {
-    target.emplace(fit::OutputTarget::claim(a.out, "synth"));
-  } catch (const fit::OutputError& e) {
-    std::cerr << "icarus: " << e.what() << "\n";
-    return exit_bad_input;
-  }
+  std::optional<fit::OutputTarget> target = claim_output(a.out, "synth");
+  if (!target) return exit_bad_input;
   fit::SynthRequest req;
   req.seed = a.seed;
   req.time_offset_s = a.time_offset_s;

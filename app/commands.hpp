@@ -2,9 +2,12 @@
 // Subcommands of `icarus` beyond check, params and sim, each in its own file.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
+#include "fit/files.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
 
@@ -17,6 +20,10 @@ constexpr int exit_bad_input = 2;
 // Loads a case and applies --set overrides; prints errors and returns false on failure.
 bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
                          ParameterSet& params);
+
+// Claims an output folder before any work (fit/files.hpp); prints why and returns
+// nothing when it may not be written.
+std::optional<fit::OutputTarget> claim_output(const std::string& dir, std::string_view command);
 
 // The whole command line: parses argv and runs the subcommand; parse_only stops after
 // parsing (and the --set syntax checks) for the fuzz harness. Returns the exit status.

@@ -2,6 +2,8 @@
 // away or was accepted silently. Each must exit 2 (or run) with a message that names
 // the file, the key and the problem, and never end on a signal.
 #include <gtest/gtest.h>
+
+#include "tests/test_util.hpp"
 #include <sys/wait.h>
 
 #include <array>
@@ -18,26 +20,10 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
-struct CmdResult {
-  int status = -1;  // -1: ended by a signal
-  std::string out;
-};
-CmdResult run(const std::string& args) {
-  const std::string cmd = std::string(ICARUS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using icarus::test::CmdResult;
+using icarus::test::slurp;
+using icarus::test::src;
+CmdResult run(const std::string& args) { return icarus::test::run_icarus(args); }
 void write(const fs::path& p, const std::string& s) {
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << s;

@@ -1,6 +1,8 @@
 // The command line as an engineer uses it: exit codes, messages, outputs.
 #include <gtest/gtest.h>
 
+#include "tests/test_util.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -11,26 +13,10 @@
 namespace fs = std::filesystem;
 
 namespace {
-std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
-struct CmdResult {
-  int status;
-  std::string out;
-};
-CmdResult run(const std::string& args) {
-  const std::string cmd = std::string(ICARUS_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using icarus::test::CmdResult;
+using icarus::test::slurp;
+using icarus::test::src;
+CmdResult run(const std::string& args) { return icarus::test::run_icarus(args); }
 fs::path temp(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("icarus-cli-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(d);

@@ -15,11 +15,12 @@
 #include <sstream>
 
 #include "fit/files.hpp"
+#include "tests/test_util.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+using icarus::test::src;
 
 struct CmdResult {
   int status = -1;  // exit status, or -1 when killed
@@ -63,12 +64,7 @@ CmdResult run_env(const std::vector<std::string>& args, const std::map<std::stri
   return r;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using icarus::test::slurp;
 
 fs::path temp(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("icarus-safety-" + std::to_string(::getpid()) + "-" + name);

@@ -1,6 +1,13 @@
 #pragma once
 // Helpers shared by the test files.
+#include <sys/wait.h>
+
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "sim/carriers/carrier.hpp"
@@ -8,6 +15,28 @@
 namespace icarus::test {
 
 inline std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
+
+// The icarus command run through the shell (args as typed), stdout and stderr together.
+struct CmdResult {
+  int status = -1;  // exit status; -1 when a signal ended it
+  std::string out;
+};
+inline CmdResult run_icarus(const std::string& args) {
+  const std::string cmd = std::string(ICARUS_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 // Level coordinated flight at true airspeed V (ft/s), bank mu, angle of attack alpha.
 inline AircraftSetup level_flight(double V, double mu, double alpha, double altitude_ft = 10000.0) {
