@@ -63,10 +63,12 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
   std::string path = f;
   if (fs::is_directory(f)) path = (fs::path(f) / "record.yaml").string();
   std::string schema;
-  try {
-    const YAML::Node n = YAML::LoadFile(path);
-    if (n.IsMap() && n["schema"].IsScalar()) schema = n["schema"].Scalar();
-  } catch (const std::exception&) {  // reported by the loaders below, with the position
+  {
+    // the strict loader (a folder or a bad file never reaches yaml-cpp, which leaks on
+    // one); its errors are reported again by the loaders below, with the position
+    config::ErrorList ignored;
+    if (const auto n = config::load_yaml_file(path, ignored); n && n->IsMap() && (*n)["schema"].IsScalar())
+      schema = (*n)["schema"].Scalar();
   }
   try {
     if (schema == "icarus-fit/1") {

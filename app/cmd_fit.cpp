@@ -116,6 +116,7 @@ int run_fit_cmd(const FitArgs& a) {
   p.residuals(run.result.z.data(), r.data(), threads);
   p.jacobian(run.result.z.data(), r.data(), J.data(), threads);
   const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J);
+  const fit::Adequacy adequacy = fit::assess_adequacy(p, r, u.dof);
 
   // profile likelihood: refit the others with the parameter held on a grid of +-3 se
   std::vector<Profile> profiles;
@@ -136,6 +137,7 @@ int run_fit_cmd(const FitArgs& a) {
   nlohmann::json fj;
   try {
     FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads);
+    outs.fit_json["adequacy"] = adequacy_json(adequacy, p);
     fj = outs.fit_json;
     outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
     target->publish(outs.files);
@@ -177,6 +179,10 @@ int run_fit_cmd(const FitArgs& a) {
       if (!ev.empty()) std::cout << fmt::format("  {}: markers (t_sim - t_record)/sigma{}\n", id, ev);
     }
     for (const auto& f : u.flags) std::cout << "  warning: " << f << "\n";
+    for (const auto& w : adequacy.warnings) std::cout << "  warning: " << w << "\n";
+    if (!adequacy.adequate())
+      std::cout << "  the fit is flagged NOT ADEQUATE (fit.json adequacy): read its intervals as lower bounds on the "
+                   "uncertainty\n";
     std::cout << fmt::format("wrote {}/fit.json and per-test trajectory.csv, events.csv, residuals.csv\n", out_dir);
   }
   return exit_ok;

@@ -34,6 +34,23 @@ nlohmann::json num(double v) {
 }
 }  // namespace
 
+nlohmann::json adequacy_json(const fit::Adequacy& a, const fit::FitProblem& p) {
+  nlohmann::json chans = nlohmann::json::array();
+  for (const auto& c : a.channels) {
+    const auto& t = p.tests()[static_cast<std::size_t>(c.test)];
+    chans.push_back({{"test", t.record.id}, {"channel", t.record.channels[static_cast<std::size_t>(c.channel)].name},
+                     {"n", c.n}, {"rms_over_sigma", num(c.rms_over_sigma)},
+                     {"lag1_autocorrelation", num(c.lag1_autocorrelation)}, {"durbin_watson", num(c.durbin_watson)},
+                     {"runs_z", num(c.runs_z)}, {"n_effective", num(c.n_effective)}, {"white", c.white}});
+  }
+  return {{"adequate", a.adequate()},
+          {"chi_square", {{"ssr", num(a.ssr)}, {"dof", a.dof}, {"s2", num(a.s2)}, {"p_upper", num(a.p_upper)},
+                          {"p_lower", num(a.p_lower)}, {"passes", a.chi_square_passes}}},
+          {"test_level", "each test fails below 0.001 (two-sided |z| > 3.29 for the whiteness tests)"},
+          {"channels", chans},
+          {"warnings", a.warnings}};
+}
+
 FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, const std::vector<double>& r,
                              const std::vector<Profile>& profiles, double wall_s, const std::string& command_line,
                              const std::vector<std::string>& input_files, int threads) {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "fit/adequacy.hpp"
 #include "fit/files.hpp"
 #include "fit/solve.hpp"
 #include "fit/uncertainty.hpp"
@@ -21,6 +22,9 @@ struct FitOutputs {
 FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, const std::vector<double>& r,
                              const std::vector<Profile>& profiles, double wall_s, const std::string& command_line,
                              const std::vector<std::string>& input_files, int threads);
+
+// fit.json's "adequacy": the chi-square test and each channel's whiteness tests.
+nlohmann::json adequacy_json(const fit::Adequacy& a, const fit::FitProblem& p);
 
 // FNV-1a 64 of a file's bytes, hex; "missing" when it cannot be read.
 std::string file_hash(const std::string& path);

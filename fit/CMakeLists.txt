@@ -10,7 +10,8 @@ add_library(icarus_fit
   problem.cpp
   solve.cpp
   uncertainty.cpp
+  adequacy.cpp
 )
 target_include_directories(icarus_fit PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icarus_fit PUBLIC icarus_sim yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Ceres::ceres NLopt::nlopt
+target_link_libraries(icarus_fit PUBLIC icarus_sim Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Ceres::ceres NLopt::nlopt
   Threads::Threads)

@@ -16,7 +16,7 @@ if ! command -v clang++ >/dev/null; then
   $SUDO apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
 fi
 # -O1: a quicker build, and sanitizer reports that point at the right line
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -g" -DICARUS_FUZZ=ON \
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DICARUS_FUZZ=ON \
   -DICARUS_BUILD_TESTS=OFF -DICARUS_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 

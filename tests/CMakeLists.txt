@@ -19,6 +19,7 @@ add_executable(icarus_tests
   test_safety.cpp
   test_bad_input.cpp
   test_fuzz_regressions.cpp
+  test_adequacy.cpp
   fuzz/harnesses.cpp
 )
 target_link_libraries(icarus_tests PRIVATE icarus_cli GTest::gtest_main)

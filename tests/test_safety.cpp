@@ -176,8 +176,14 @@ TEST(FaultInjection, AKilledSimLeavesTheOldOutputOrTheNewOneWhole) {
   const fs::path ref_new = d / "ref-new", target = d / "target";
   ASSERT_EQ(run_env({"sim", zz, "-o", ref_new.string(), "-q"}).status, 0);
   const auto new_tree = tree(ref_new);
-  for (const std::string step :
-       {"tmp-created", "file-0", "file-1", "file-2", "marker", "before-swap", "after-swap", "done"}) {
+#ifdef ICARUS_SANITIZED
+  // under the sanitizers one step of each kind (every step runs in the optimized build)
+  const std::vector<std::string> steps = {"file-1", "before-swap", "after-swap"};
+#else
+  const std::vector<std::string> steps = {"tmp-created", "file-0", "file-1", "file-2", "marker", "before-swap",
+                                          "after-swap",  "done"};
+#endif
+  for (const std::string& step : steps) {
     fs::remove_all(target);
     ASSERT_EQ(run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
     const auto old_tree = tree(target);
@@ -236,7 +242,12 @@ optimizer: {max_iterations: 2}
     return s.empty() ? std::string() : nlohmann::json::parse(s).value("spec", "");
   };
   const auto new_files = files_but_json(tree(ref_new));
-  for (const std::string step : {"tmp-created", "file-0", "file-2", "marker", "before-swap", "after-swap"}) {
+#ifdef ICARUS_SANITIZED
+  const std::vector<std::string> steps = {"file-2", "after-swap"};
+#else
+  const std::vector<std::string> steps = {"tmp-created", "file-0", "file-2", "marker", "before-swap", "after-swap"};
+#endif
+  for (const std::string& step : steps) {
     fs::remove_all(target);
     ASSERT_EQ(run_env({"fit", old_spec, "-q", "-o", target.string()}).status, 0);
     const auto old_files = files_but_json(tree(target));

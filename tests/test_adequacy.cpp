@@ -1,0 +1,107 @@
+// Fit adequacy (fit/adequacy.hpp): the chi-square test of SSR against its degrees of
+// freedom and the whiteness tests per channel, on residual vectors of known law laid
+// out as a real fit's (the bundled sled-300kt record, escape phase).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <unsupported/Eigen/SpecialFunctions>
+
+#include "fit/adequacy.hpp"
+#include "fit/solve.hpp"
+#include "sim/config/loader.hpp"
+#include "tests/test_util.hpp"
+
+namespace {
+using namespace icarus;
+
+struct Layout {
+  fit::FitSpec spec;
+  std::unique_ptr<fit::FitProblem> problem;
+  Layout() {
+    spec = fit::load_fit_spec(test::src("configs/fits/sled-300kt-catapult.yaml"));
+    std::vector<std::pair<fit::TestRecord, Model>> tests;
+    for (const auto& t : spec.tests) {
+      fit::TestRecord rec = fit::load_record(t.record_dir);
+      Model m = config::load_case(rec.case_path);
+      tests.push_back({std::move(rec), std::move(m)});
+    }
+    problem = std::make_unique<fit::FitProblem>(spec, tests);
+  }
+  int n() const { return problem->num_residuals(); }
+  int dof() const { return n() - problem->num_params(); }
+};
+
+// AR(1) with unit marginal variance, restarted for each channel: r_i = phi r_{i-1} + e
+std::vector<double> ar1(const fit::FitProblem& p, double phi, double scale, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  const auto& info = p.residual_info();
+  double prev = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const bool restart = i == 0 || info[i].channel != info[i - 1].channel || info[i].test != info[i - 1].test;
+    prev = restart ? z(rng) : phi * prev + std::sqrt(1.0 - phi * phi) * z(rng);
+    r[i] = scale * prev;
+  }
+  return r;
+}
+}  // namespace
+
+TEST(Adequacy, WhiteNoiseOfTheStatedSigmaPassesEveryTest) {
+  const Layout L;
+  // 0.1 % tests on ~10 channels and the chi-square: a false alarm has probability ~1 %
+  // per seed; two fixed seeds
+  for (unsigned seed : {11u, 12u}) {
+    const fit::Adequacy a = fit::assess_adequacy(*L.problem, ar1(*L.problem, 0.0, 1.0, seed), L.dof());
+    EXPECT_NEAR(a.s2, 1.0, 5.0 * std::sqrt(2.0 / L.dof())) << seed;
+    EXPECT_TRUE(a.chi_square_passes) << a.p_upper;
+    EXPECT_TRUE(a.adequate()) << (a.warnings.empty() ? "" : a.warnings.front());
+    for (const auto& c : a.channels) {
+      EXPECT_NEAR(c.durbin_watson, 2.0 * (1.0 - c.lag1_autocorrelation), 4.0 / c.n + 0.05);
+      EXPECT_NEAR(c.rms_over_sigma, 1.0, 5.0 / std::sqrt(2.0 * c.n));
+    }
+  }
+}
+
+TEST(Adequacy, ChiSquareFlagsAnS2Of700ButNotOf1) {
+  const Layout L;
+  const fit::Adequacy bad = fit::assess_adequacy(*L.problem, ar1(*L.problem, 0.0, std::sqrt(700.0), 3), L.dof());
+  EXPECT_NEAR(bad.s2, 700.0, 50.0);
+  EXPECT_FALSE(bad.chi_square_passes);
+  EXPECT_LT(bad.p_upper, 1e-100);
+  ASSERT_FALSE(bad.warnings.empty());
+  EXPECT_NE(bad.warnings.front().find("far above"), std::string::npos);
+  EXPECT_FALSE(bad.adequate());
+  // sigmas overstated fourfold: the lower tail
+  const fit::Adequacy low = fit::assess_adequacy(*L.problem, ar1(*L.problem, 0.0, 0.25, 3), L.dof());
+  EXPECT_FALSE(low.chi_square_passes);
+  EXPECT_NE(low.warnings.front().find("far below"), std::string::npos);
+}
+
+// Chi-square tail against a textbook value: P(chi^2_10 >= 18.307) = 0.05.
+TEST(Adequacy, ChiSquareTailMatchesTheTable) {
+  EXPECT_NEAR(Eigen::numext::igammac(5.0, 18.307 / 2.0), 0.05, 1e-4);
+}
+
+TEST(Adequacy, CorrelatedResidualsAreFlaggedWithTheirEffectiveSampleSize) {
+  const Layout L;
+  const double phi = 0.8;  // an AR(1) of correlation time 4.5 samples
+  const fit::Adequacy a = fit::assess_adequacy(*L.problem, ar1(*L.problem, phi, 1.0, 5), L.dof());
+  EXPECT_FALSE(a.adequate());
+  int flagged = 0;
+  for (const auto& c : a.channels) {
+    if (c.n < 300) continue;
+    // rho_1 estimates phi within 4 standard errors sqrt((1 - phi^2) / n) (plus its
+    // small-sample bias, ~(1 + 4 phi) / n); n_eff / n = (1 - rho) / (1 + rho) moves by
+    // 2 / (1 + phi)^2 per unit of rho
+    const double se_rho = std::sqrt((1 - phi * phi) / c.n);
+    EXPECT_NEAR(c.lag1_autocorrelation, phi, 4.0 * se_rho + (1 + 4 * phi) / c.n);
+    EXPECT_NEAR(c.n_effective / c.n, (1 - phi) / (1 + phi),
+                2.0 / ((1 + phi) * (1 + phi)) * (4.0 * se_rho + (1 + 4 * phi) / c.n));
+    flagged += !c.white;
+  }
+  EXPECT_GT(flagged, 0);
+  EXPECT_NE(a.warnings.back().find("not white noise"), std::string::npos);
+}
