@@ -141,13 +141,14 @@ int run_fit_cmd(const FitArgs& a) {
     fj = outs.fit_json;
     outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
     target->publish(outs.files);
-  } catch (const fit::OutputError& e) {
-    std::cerr << fmt::format("icarus: {}\n", e.what());
-    return exit_bad_input;
   } catch (const std::exception& e) {
-    // a finished fit is not thrown away: the estimates are printed even when the
-    // per-test files could not be built (out of memory, say)
-    std::cerr << fmt::format("icarus: {}: could not build the outputs ({}); the estimates follow\n", out_dir, e.what());
+    // a finished fit is not thrown away: when its folder cannot be written (a file a
+    // user dropped into it meanwhile, a full disk) or its outputs cannot be built (out
+    // of memory), the estimates are printed before the exit
+    const bool output_error = dynamic_cast<const fit::OutputError*>(&e) != nullptr;
+    std::cerr << fmt::format("icarus: {}{}; the fit's estimates follow\n",
+                             output_error ? "" : out_dir + ": could not build the outputs: ", e.what());
+    for (const auto& [id, v] : run.fixed) std::cerr << fmt::format("  {} = {} (discrete, best)\n", id, v);
     for (int j = 0; j < p.num_params(); ++j)
       std::cerr << fmt::format("  {} = {:.10g} +- {:.4g}\n", p.free_params()[j].label, u.estimate[j], u.std_error[j]);
     return exit_bad_input;

@@ -5,9 +5,10 @@ add_library(icarus_core
   core/table.cpp
   core/atmosphere.cpp
   core/ode.cpp
+  core/hybrid.cpp
 )
 target_include_directories(icarus_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icarus_core PUBLIC Eigen3::Eigen)
+target_link_libraries(icarus_core PUBLIC Eigen3::Eigen fmt::fmt)
 
 # icarus_sim: the TR-3098 model: bodies, force elements, carriers, events,
 # configuration loading and simulate().

@@ -361,3 +361,49 @@ TEST(OutputPolicy, AnOutputFromBeforeTheMarkerIsRecognisedByItsOwnFiles) {
   EXPECT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 2);
   EXPECT_EQ(slurp(out / "summary.json"), "{\"name\": \"other\"}");
 }
+
+// A file a user drops into an earlier fit's folder while a new fit runs: the new fit
+// may not replace the folder at the end, says so, and prints its estimates rather than
+// throwing the finished fit away.
+TEST(OutputPolicy, AFitThatCannotPublishPrintsItsEstimates) {
+  const fs::path d = temp("late");
+  const fs::path spec = d / "s.yaml", target = d / "target";
+  std::ofstream(spec) << "schema: icarus-fit/1\nname: late\ntests:\n  - record: " << src("testdata/records/sled-300kt")
+                      << "\nparameters:\n  - {id: T_C_scale, lower: 0.6, upper: 1.4, scale: 0.01}\nchannels:\n"
+                         "  default: {window_s: [0.0, 0.3]}\n  events: {window_s: [0.0, 0.3]}\noptimizer: "
+                         "{max_iterations: 2}\n";
+  ASSERT_EQ(run_env({"fit", spec.string(), "-q", "-o", target.string()}).status, 0);
+  // the second fit stops (SIGSTOP) with its files written, before its last check
+  int pipefd[2];
+  ASSERT_EQ(::pipe(pipefd), 0);
+  const pid_t a = ::fork();
+  if (a == 0) {
+    ::dup2(pipefd[1], 1);
+    ::dup2(pipefd[1], 2);
+    ::close(pipefd[0]);
+    ::setenv("ICARUS_FAULT_AT", "marker", 1);
+    ::setenv("ICARUS_FAULT_SIGNAL", std::to_string(SIGSTOP).c_str(), 1);
+    std::string bin = ICARUS_BINARY, sub = "fit", s = spec.string(), q = "-q", o = "-o", t = target.string();
+    char* argv[] = {bin.data(), sub.data(), s.data(), q.data(), o.data(), t.data(), nullptr};
+    ::execv(bin.c_str(), argv);
+    ::_exit(127);
+  }
+  ::close(pipefd[1]);
+  int st = 0;
+  ASSERT_EQ(::waitpid(a, &st, WUNTRACED), a);
+  ASSERT_TRUE(WIFSTOPPED(st));
+  std::ofstream(target / "notes.txt") << "my notes\n";
+  ::kill(a, SIGCONT);
+  std::string out;
+  std::array<char, 4096> buf;
+  ssize_t n;
+  while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) out.append(buf.data(), static_cast<std::size_t>(n));
+  ::close(pipefd[0]);
+  ASSERT_EQ(::waitpid(a, &st, 0), a);
+  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 2) << out;
+  EXPECT_NE(out.find("notes.txt"), std::string::npos) << out;
+  EXPECT_NE(out.find("the fit's estimates follow"), std::string::npos) << out;
+  EXPECT_NE(out.find("  T_C_scale = "), std::string::npos) << out;
+  EXPECT_EQ(slurp(target / "notes.txt"), "my notes\n");
+  EXPECT_TRUE(litter(target).empty());
+}
