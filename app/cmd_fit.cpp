@@ -115,8 +115,14 @@ int run_fit_cmd(const FitArgs& a) {
   std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
   p.residuals(run.result.z.data(), r.data(), threads);
   p.jacobian(run.result.z.data(), r.data(), J.data(), threads);
-  const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J);
-  const fit::Adequacy adequacy = fit::assess_adequacy(p, r, u.dof);
+  const fit::Adequacy adequacy =
+      fit::assess_adequacy(p, r, fit::informative_residuals(r, J, p.num_params()) - p.num_params());
+  bool any_correlated = false;
+  for (const auto& c : adequacy.channels) any_correlated |= !c.white;
+  const fit::IntervalMethod method = spec.interval_method == "classic"      ? fit::IntervalMethod::classic
+                                     : spec.interval_method == "newey_west" ? fit::IntervalMethod::newey_west
+                                                                            : fit::IntervalMethod::automatic;
+  const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated);
 
   // profile likelihood: refit the others with the parameter held on a grid of +-3 se
   std::vector<Profile> profiles;
@@ -159,6 +165,7 @@ int run_fit_cmd(const FitArgs& a) {
     for (const auto& [id, v] : run.fixed) std::cout << fmt::format("  {} = {} (discrete, best)\n", id, v);
     std::size_t w = 9;
     for (const auto& f : p.free_params()) w = std::max(w, f.label.size());
+    std::cout << fmt::format("  intervals: {} ({})\n", fit::to_string(u.method), u.method_reason);
     std::cout << fmt::format("  {:<{}} {:>14} {:>12} {:>27}\n", "parameter", w, "estimate", "std error", "95% interval");
     for (int j = 0; j < p.num_params(); ++j)
       std::cout << fmt::format("  {:<{}} {:>14.7g} {:>12.4g}   [{:>11.6g}, {:>11.6g}]{}\n", p.free_params()[j].label, w,

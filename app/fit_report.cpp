@@ -84,6 +84,8 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   }
   if (run.discrete_costs.size() > 1) j["discrete"] = disc;
   j["correlation"] = u.correlation;
+  j["interval_method"] = {{"method", fit::to_string(u.method)}, {"why", u.method_reason},
+                         {"hac_bandwidths", u.hac_bandwidths}};
   j["uncertainty"] = {{"n_residuals", u.n_residuals}, {"n_params", u.n_params}, {"dof", u.dof}, {"ssr", u.ssr},
                       {"s2", num(u.s2)}, {"t95", num(u.t95)}, {"rank", u.rank},
                       {"singular_values", u.singular_values}, {"flags", u.flags},

@@ -40,7 +40,8 @@ Adequacy assess_adequacy(const FitProblem& p, const std::vector<double>& r, int 
   std::map<std::pair<int, int>, std::vector<double>> by_channel;
   const auto& info = p.residual_info();
   for (std::size_t i = 0; i < info.size() && i < r.size(); ++i)
-    if (info[i].channel >= 0) by_channel[{info[i].test, info[i].channel}].push_back(r[i]);
+    // r = 0 exactly: a sample where the model has no value (an absent body), no datum
+    if (info[i].channel >= 0 && r[i] != 0.0) by_channel[{info[i].test, info[i].channel}].push_back(r[i]);
   for (const auto& [key, v] : by_channel) {
     ChannelAdequacy c;
     c.test = key.first;

@@ -247,6 +247,12 @@ FitSpec load_fit_spec(const std::string& path) {
     spec.integrator = sc;
     i->finish();
   }
+  if (auto un = r.optional_map("uncertainty")) {
+    spec.interval_method = un->string_or("method", "auto");
+    if (spec.interval_method != "auto" && spec.interval_method != "classic" && spec.interval_method != "newey_west")
+      un->error("method", fmt::format("expected auto, classic or newey_west, found '{}'", spec.interval_method));
+    un->finish();
+  }
   if (const auto pr = r.optional_node("profiles")) {
     if (!pr->IsSequence()) r.error_at(*pr, "profiles", "expected a list of parameter ids");
     else

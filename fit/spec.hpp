@@ -87,6 +87,8 @@ struct FitSpec {
   // The fit's simulations: tighter than a plain run (1e-10), so that integration noise
   // stays far below the numeric-difference steps (docs/fitting.md, jaccheck).
   StepControl integrator = fit_step_control();
+  // uncertainty.method: classic, newey_west or auto (the default; fit/uncertainty.hpp)
+  std::string interval_method = "auto";
   std::vector<std::string> profiles;      // parameter ids to profile
   int profile_points = 7;
   const ChannelSettings& channel(const std::string& name) const;

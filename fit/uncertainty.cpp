@@ -64,17 +64,68 @@ double student_t_quantile(double p, double dof) {
   return p > 0.5 ? t : -t;
 }
 
+int informative_residuals(const std::vector<double>& r, const std::vector<double>& J, int n_params) {
+  int n = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    bool row = false;
+    for (int j = 0; j < n_params && !row; ++j) row = J[i * static_cast<std::size_t>(n_params) + j] != 0.0;
+    if (r[i] != 0.0 || row) ++n;
+  }
+  return n;
+}
+
+const char* to_string(IntervalMethod m) {
+  switch (m) {
+    case IntervalMethod::newey_west: return "newey_west";
+    case IntervalMethod::automatic: return "auto";
+    default: return "classic";
+  }
+}
+
+Eigen::MatrixXd hac_middle(const Eigen::Ref<const Eigen::MatrixXd>& J, const std::vector<double>& r,
+                           const std::vector<std::pair<int, int>>& blocks, std::vector<int>* bandwidths) {
+  const int np = static_cast<int>(J.cols());
+  Eigen::MatrixXd omega = Eigen::MatrixXd::Zero(np, np);
+  for (const auto& [b0, b1] : blocks) {
+    const int n = b1 - b0;
+    if (n <= 0) continue;
+    double s0 = 0, s1 = 0;
+    for (int i = b0; i < b1; ++i) {
+      s0 += r[i] * r[i];
+      if (i > b0) s1 += r[i] * r[i - 1];
+    }
+    const double rho = std::clamp(s0 > 0 ? s1 / s0 : 0.0, 0.0, 0.97);
+    const double alpha = 4.0 * rho * rho / ((1 - rho) * (1 - rho) * (1 + rho) * (1 + rho));
+    const int L = std::min(n - 1, static_cast<int>(std::floor(1.1447 * std::cbrt(alpha * n))));
+    if (bandwidths) bandwidths->push_back(L);
+    Eigen::MatrixXd S(n, np);  // scores s_i = J_i r_i
+    for (int i = 0; i < n; ++i) S.row(i) = J.row(b0 + i) * r[b0 + i];
+    omega += S.transpose() * S;
+    for (int l = 1; l <= L; ++l) {
+      const double w = 1.0 - static_cast<double>(l) / (L + 1);
+      const Eigen::MatrixXd G = S.topRows(n - l).transpose() * S.bottomRows(n - l);
+      omega += w * (G + G.transpose());
+    }
+  }
+  return omega;
+}
+
 Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>& z, const std::vector<double>& r,
-                                 const std::vector<double>& Jv) {
+                                 const std::vector<double>& Jv, IntervalMethod method, bool any_correlated) {
   Uncertainty u;
+  if (method == IntervalMethod::automatic) {
+    u.method = any_correlated ? IntervalMethod::newey_west : IntervalMethod::classic;
+    u.method_reason = any_correlated ? "auto: a channel's residuals are not white (fit.json adequacy)"
+                                     : "auto: every channel's residuals pass the whiteness tests";
+  } else {
+    u.method = method;
+    u.method_reason = "the spec's uncertainty.method";
+  }
   const int N = p.num_residuals(), np = p.num_params();
   u.n_params = np;
   Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> J(Jv.data(), N, np);
-  for (int i = 0; i < N; ++i) {
-    u.ssr += r[i] * r[i];
-    // a sample where the model has no value gives r = 0 and a zero row: no information
-    if (r[i] != 0.0 || J.row(i).squaredNorm() > 0.0) ++u.n_residuals;
-  }
+  for (int i = 0; i < N; ++i) u.ssr += r[i] * r[i];
+  u.n_residuals = informative_residuals(r, Jv, np);
   u.dof = u.n_residuals - np;
   u.s2 = u.dof > 0 ? u.ssr / u.dof : std::numeric_limits<double>::quiet_NaN();
   u.t95 = u.dof > 0 ? student_t_quantile(0.975, u.dof) : std::numeric_limits<double>::quiet_NaN();
@@ -110,7 +161,23 @@ Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>&
     u.flags.push_back(fmt::format("rank deficient: rank {} of {}; unidentifiable direction(s): {}", u.rank, np,
                                   fmt::join(u.null_directions, "; ")));
   // back to z (undo the column scaling), then to x (z = x / scale)
-  const Eigen::MatrixXd cov_z = cn.cwiseInverse().asDiagonal() * inv * cn.cwiseInverse().asDiagonal() * u.s2;
+  const Eigen::MatrixXd inv_z = cn.cwiseInverse().asDiagonal() * inv * cn.cwiseInverse().asDiagonal();
+  Eigen::MatrixXd cov_z = inv_z * u.s2;
+  if (u.method == IntervalMethod::newey_west) {
+    // blocks: each test's channels in time order; each event marker alone
+    std::vector<std::pair<int, int>> blocks;
+    const auto& info = p.residual_info();
+    for (int i = 0; i < N;) {
+      int j = i + 1;
+      if (info[i].channel >= 0)
+        while (j < N && info[j].channel == info[i].channel && info[j].test == info[i].test) ++j;
+      blocks.push_back({i, j});
+      i = j;
+    }
+    const Eigen::MatrixXd omega = hac_middle(J, r, blocks, &u.hac_bandwidths);
+    // the sandwich, with the small-sample factor N / (N - p) of the classic s^2
+    cov_z = inv_z * omega * inv_z * (u.dof > 0 ? static_cast<double>(u.n_residuals) / u.dof : 1.0);
+  }
   const std::vector<double> x = p.to_x(z.data());
   u.estimate = x;
   u.covariance.assign(np, std::vector<double>(np, 0.0));

@@ -3,6 +3,7 @@
 // pseudo-inverse of J^T J scaled by s^2 = SSR / (N - p), standard errors, 95 %
 // Student-t intervals, correlations, and flags (|rho| > 0.95, at a bound, rank
 // deficiency with the unidentifiable direction named).
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
@@ -10,7 +11,19 @@
 
 namespace icarus::fit {
 
+// How the covariance is estimated (docs/fitting.md, "Uncertainty").
+enum class IntervalMethod {
+  classic,     // s^2 (J^T J)^-1: residuals white, of the stated sigma up to s^2
+  newey_west,  // sandwich (J^T J)^-1 Omega (J^T J)^-1, Omega a Bartlett-kernel HAC
+               // estimate within each test and channel, bandwidth from each block's rho_1
+  automatic    // newey_west when a channel fails the whiteness tests, else classic
+};
+const char* to_string(IntervalMethod m);
+
 struct Uncertainty {
+  IntervalMethod method = IntervalMethod::classic;  // the method that produced the intervals
+  std::string method_reason;
+  std::vector<int> hac_bandwidths;  // newey_west: the bandwidth of each block
   int n_residuals = 0;    // residuals that carry information (a model value or an event)
   int n_params = 0;
   int dof = 0;
@@ -26,8 +39,23 @@ struct Uncertainty {
 };
 
 // J: row-major N x p Jacobian dr/dz at z (z = x / scale); r the residuals there.
+// method automatic takes any_correlated: whether a channel failed the whiteness tests.
 Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>& z, const std::vector<double>& r,
-                                 const std::vector<double>& J);
+                                 const std::vector<double>& J, IntervalMethod method = IntervalMethod::classic,
+                                 bool any_correlated = false);
+
+// Residuals that carry information: a sample where the model has no value gives r = 0
+// and a zero Jacobian row.
+int informative_residuals(const std::vector<double>& r, const std::vector<double>& J, int n_params);
+
+// The HAC middle of the sandwich: Omega = sum over blocks of sum_{|l| <= L_b}
+// w_l sum_i s_i s_{i+l}^T, s_i = J_i r_i (row i of J times r_i), Bartlett weights
+// w_l = 1 - |l| / (L_b + 1). blocks: [begin, end) index ranges of residuals in time
+// order; the bandwidth of each is Andrews' (1991) AR(1) plug-in for the Bartlett kernel,
+// L = 1.1447 (alpha n)^(1/3), alpha = 4 rho^2 / ((1 - rho)^2 (1 + rho)^2), rho the
+// block's lag-1 autocorrelation of r (clamped to [0, 0.97]). bandwidths gets each L.
+Eigen::MatrixXd hac_middle(const Eigen::Ref<const Eigen::MatrixXd>& J, const std::vector<double>& r,
+                           const std::vector<std::pair<int, int>>& blocks, std::vector<int>* bandwidths = nullptr);
 
 // Student t quantile (inverse CDF) for dof > 0; p in (0, 1).
 double student_t_quantile(double p, double dof);

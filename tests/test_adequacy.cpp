@@ -9,6 +9,7 @@
 #include <unsupported/Eigen/SpecialFunctions>
 
 #include "fit/adequacy.hpp"
+#include "fit/uncertainty.hpp"
 #include "fit/solve.hpp"
 #include "sim/config/loader.hpp"
 #include "tests/test_util.hpp"
@@ -104,4 +105,63 @@ TEST(Adequacy, CorrelatedResidualsAreFlaggedWithTheirEffectiveSampleSize) {
   }
   EXPECT_GT(flagged, 0);
   EXPECT_NE(a.warnings.back().find("not white noise"), std::string::npos);
+}
+
+// The Newey-West sandwich on the mean of an AR(1) series (J a column of ones): the
+// variance of the sample mean is (1/n) (1 + phi) / (1 - phi) for unit marginal variance
+// (to O(1/n^2)). Over 200 series the HAC estimate finds it (the Bartlett kernel is
+// biased low by a few percent at this n); the classic s^2 (J^T J)^-1 = s^2 / n misses
+// it by the factor (1 + phi) / (1 - phi) = 9.
+TEST(Sandwich, NeweyWestFindsTheVarianceOfAnAutocorrelatedMean) {
+  const int n = 2000, series = 200;
+  const double phi = 0.8;
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> z(0.0, 1.0);
+  const Eigen::MatrixXd J = Eigen::MatrixXd::Ones(n, 1);
+  double hac = 0, classic = 0, means2 = 0;
+  for (int s = 0; s < series; ++s) {
+    std::vector<double> r(n);
+    double prev = z(rng), mean = 0;
+    for (int i = 0; i < n; ++i) {
+      prev = i == 0 ? prev : phi * prev + std::sqrt(1 - phi * phi) * z(rng);
+      r[i] = prev;
+      mean += prev / n;
+    }
+    means2 += mean * mean / series;
+    // residuals about the fitted mean, as a fit sees them
+    for (double& v : r) v -= mean;
+    double ssr = 0;
+    for (double v : r) ssr += v * v;
+    classic += ssr / (n - 1) / n / series;
+    hac += fit::hac_middle(J, r, {{0, n}})(0, 0) / (double(n) * n) / series;
+  }
+  const double truth = (1 + phi) / (1 - phi) / n;
+  EXPECT_NEAR(means2 / truth, 1.0, 0.3);  // the Monte Carlo itself: 3 standard errors sqrt(2 / 200)
+  // HAC: 0.87 of the truth here (the Bartlett kernel at phi = 0.8); 0.8 to 1.0 allowed
+  EXPECT_NEAR(hac / truth, 0.9, 0.1);
+  EXPECT_NEAR(classic / truth, 1.0 / 9.0, 0.02);
+}
+
+// On white residuals the sandwich agrees with the classic estimate within 15 %.
+TEST(Sandwich, AgreesWithTheClassicIntervalOnWhiteResiduals) {
+  const int n = 3000;
+  std::mt19937_64 rng(22);
+  std::normal_distribution<double> z(0.0, 1.0);
+  Eigen::MatrixXd J(n, 2);
+  std::vector<double> r(n);
+  for (int i = 0; i < n; ++i) {
+    J(i, 0) = 1.0;
+    J(i, 1) = std::sin(0.01 * i);
+    r[i] = z(rng);
+  }
+  std::vector<int> bw;
+  const Eigen::MatrixXd omega = fit::hac_middle(J, r, {{0, n / 2}, {n / 2, n}}, &bw);
+  const Eigen::MatrixXd inv = (J.transpose() * J).inverse();
+  const Eigen::MatrixXd sandwich = inv * omega * inv;
+  double ssr = 0;
+  for (double v : r) ssr += v * v;
+  const Eigen::MatrixXd classic = inv * (ssr / (n - 2));
+  for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::sqrt(sandwich(k, k) / classic(k, k)), 1.0, 0.15) << k;
+  ASSERT_EQ(bw.size(), 2u);
+  for (int L : bw) EXPECT_LE(L, 3);  // rho_1 ~ 0: the plug-in bandwidth is a lag or two
 }
