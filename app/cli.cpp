@@ -67,8 +67,7 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
     // the strict loader (a folder or a bad file never reaches yaml-cpp, which leaks on
     // one); its errors are reported again by the loaders below, with the position
     config::ErrorList ignored;
-    if (const auto n = config::load_yaml_file(path, ignored); n && n->IsMap() && (*n)["schema"].IsScalar())
-      schema = (*n)["schema"].Scalar();
+    if (const auto n = config::load_yaml_file(path, ignored)) schema = config::scalar_at(*n, "schema");
   }
   try {
     if (schema == "icarus-fit/1") {

@@ -170,7 +170,7 @@ bool split_header(std::string_view h, std::string& name, std::string& unit) {
 
 }  // namespace
 
-TestRecord load_record_spec(const std::string& yaml_path) {
+static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   ErrorList errors;
   TestRecord rec;
   rec.yaml_path = yaml_path;
@@ -203,7 +203,7 @@ TestRecord load_record_spec(const std::string& yaml_path) {
       // the file named must be a case (a system file or a fit spec is a common slip)
       ErrorList case_errors;
       const auto c = config::load_yaml_file(rec.case_path, case_errors);
-      const std::string schema = c && c->IsMap() && (*c)["schema"].IsScalar() ? (*c)["schema"].Scalar() : "";
+      const std::string schema = c ? config::scalar_at(*c, "schema") : "";
       if (!c) r.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path, case_errors.errors().front().message));
       else if (schema != "icarus-case/1")
         r.error("case", fmt::format("'{}' is not a case file (schema '{}', expected 'icarus-case/1')", rec.case_path, schema));
@@ -250,6 +250,10 @@ TestRecord load_record_spec(const std::string& yaml_path) {
   r.finish();
   if (!errors.empty()) throw config::ConfigException(errors);
   return rec;
+}
+
+TestRecord load_record_spec(const std::string& yaml_path) {
+  return config::with_yaml_errors(yaml_path, [&] { return load_record_spec_unguarded(yaml_path); });
 }
 
 void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& errors) {

@@ -75,7 +75,7 @@ ChannelSettings read_channel_settings(MapReader r, const ChannelSettings& base) 
 }
 }  // namespace
 
-FitSpec load_fit_spec(const std::string& path) {
+static FitSpec load_fit_spec_unguarded(const std::string& path) {
   config::ErrorList errors;
   FitSpec spec;
   spec.path = path;
@@ -257,7 +257,11 @@ FitSpec load_fit_spec(const std::string& path) {
     if (!pr->IsSequence()) r.error_at(*pr, "profiles", "expected a list of parameter ids");
     else
       for (const auto& n : *pr) {
-        const std::string id = n.as<std::string>();
+        if (!n.IsScalar()) {
+          errors.add(path, n.Mark(), "profiles", "expected a parameter id");
+          continue;
+        }
+        const std::string id = n.Scalar();
         if (!seen.count(id)) errors.add(path, n.Mark(), "profiles", fmt::format("'{}' is not a fitted parameter", id));
         spec.profiles.push_back(id);
       }
@@ -266,6 +270,10 @@ FitSpec load_fit_spec(const std::string& path) {
   r.finish();
   if (!errors.empty()) throw config::ConfigException(errors);
   return spec;
+}
+
+FitSpec load_fit_spec(const std::string& path) {
+  return config::with_yaml_errors(path, [&] { return load_fit_spec_unguarded(path); });
 }
 
 }  // namespace icarus::fit

@@ -4,7 +4,8 @@
 # (default 30 s each, all four: config_file fit_spec record cli). CI runs the default;
 # a longer run: bash scripts/fuzz.sh 3600. Exit 1 when a fuzzer finds a crash: its input
 # is in build-fuzz/artifacts/HARNESS/; fix the cause, then move the input into
-# tests/fuzz/regressions/<config|fit_spec|record|cli>/ so the suite replays it.
+# tests/fuzz/regressions/<config|fit_spec|record|cli>/ so the suite replays it. The libFuzzer
+# seed is 1 (a CI run is repeatable); FUZZ_SEED=0 draws a random one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -43,11 +44,12 @@ for h in "${harnesses[@]}"; do
   art="build-fuzz/artifacts/$h/"
   mkdir -p "$art"
   echo "== fuzz_$h: ${seconds} s, seeds $(ls "$corpus/$h" | wc -l), regressions $(ls tests/fuzz/regressions/${regress[$h]} | grep -vc README || true)"
-  if ! build-fuzz/bin/fuzz_"$h" "$corpus/$h" "tests/fuzz/regressions/${regress[$h]}" \
-      -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=65536 -close_fd_mask=3 \
-      -artifact_prefix="$art" -print_final_stats=1 2>&1 | grep -E "^(#[0-9]+ *DONE|stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY|artifact_prefix|Test unit written)" ; then
-    :
-  fi
+  log="build-fuzz/fuzz_$h.log"
+  build-fuzz/bin/fuzz_"$h" "$corpus/$h" "tests/fuzz/regressions/${regress[$h]}" \
+    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len=65536 -close_fd_mask=3 \
+    -artifact_prefix="$art" -print_final_stats=1 -seed="${FUZZ_SEED:-1}" >"$log" 2>&1 || true
+  grep -E "stat::number_of_executed_units|stat::new_units_added|ERROR|SUMMARY|Test unit written" "$log" || tail -n 3 "$log"
+  echo "   corpus now $(ls "$corpus/$h" | wc -l) inputs"
   if ls "$art" | grep -q .; then
     echo "fuzz_$h found a crash: $(ls "$art")"; status=1
   fi

@@ -10,10 +10,11 @@ echo "== Release build, -Werror =="
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DICARUS_WERROR=ON
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
-echo "== AddressSanitizer + UndefinedBehaviorSanitizer build =="
+echo "== ${SECONDS} s: AddressSanitizer + UndefinedBehaviorSanitizer build =="
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON \
   -DICARUS_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
-echo "== libFuzzer harnesses, 20 s each (a longer run: bash scripts/fuzz.sh 3600) =="
+echo "== ${SECONDS} s: libFuzzer harnesses, 20 s each (a longer run: bash scripts/fuzz.sh 3600) =="
 bash scripts/fuzz.sh 20
+echo "== ${SECONDS} s: done"

@@ -690,30 +690,34 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
 }  // namespace
 
 SeatSystem load_system(const std::string& path) {
-  ErrorList errors;
-  SeatSystem s;
-  auto node = load_yaml_file(path, errors);
-  if (node) read_system(MapReader(*node, "", path, errors), s);
-  if (!errors.empty()) throw ConfigException(std::move(errors));
-  return s;
+  return with_yaml_errors(path, [&] {
+    ErrorList errors;
+    SeatSystem s;
+    auto node = load_yaml_file(path, errors);
+    if (node) read_system(MapReader(*node, "", path, errors), s);
+    if (!errors.empty()) throw ConfigException(std::move(errors));
+    return s;
+  });
 }
 
 Model load_case(const std::string& path) {
-  ErrorList errors;
-  Model m;
-  m.case_file = path;
-  auto node = load_yaml_file(path, errors);
-  if (node) read_case(MapReader(*node, "", path, errors), m, path, errors);
-  if (!errors.empty()) throw ConfigException(std::move(errors));
-  return m;
+  return with_yaml_errors(path, [&] {
+    ErrorList errors;
+    Model m;
+    m.case_file = path;
+    auto node = load_yaml_file(path, errors);
+    if (node) read_case(MapReader(*node, "", path, errors), m, path, errors);
+    if (!errors.empty()) throw ConfigException(std::move(errors));
+    return m;
+  });
 }
 
-ErrorList check_file(const std::string& path, std::string* what) {
+namespace {
+ErrorList check_file_unguarded(const std::string& path, std::string* what) {
   ErrorList errors;
   auto node = load_yaml_file(path, errors);
   if (!node) return errors;
-  std::string schema;
-  if (node->IsMap() && (*node)["schema"].IsScalar()) schema = (*node)["schema"].Scalar();
+  const std::string schema = scalar_at(*node, "schema");
   if (schema == system_schema) {
     if (what) *what = "system";
     SeatSystem s;
@@ -727,6 +731,18 @@ ErrorList check_file(const std::string& path, std::string* what) {
                fmt::format("expected 'schema: {}' or 'schema: {}'", system_schema, case_schema));
   }
   return errors;
+}
+
+}  // namespace
+
+ErrorList check_file(const std::string& path, std::string* what) {
+  try {
+    return check_file_unguarded(path, what);
+  } catch (const YAML::Exception& e) {
+    ErrorList errors;
+    errors.add(path, e.mark, "(file)", e.msg);
+    return errors;
+  }
 }
 
 }  // namespace icarus::config

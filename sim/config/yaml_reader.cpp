@@ -179,6 +179,13 @@ std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& err
   return root;
 }
 
+std::string scalar_at(const YAML::Node& map, const std::string& key) {
+  if (!map.IsDefined() || !map.IsMap()) return {};
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->second.IsScalar() ? it->second.Scalar() : "";
+  return {};
+}
+
 std::string Range::describe() const {
   auto num = [](double v) { return fmt::format("{:g}", v); };
   if (hi >= 1e300) return fmt::format("{} {}", lo_open ? ">" : ">=", num(lo));

@@ -47,10 +47,27 @@ class ConfigException : public std::runtime_error {
   ErrorList errors_;
 };
 
+// Runs a loader; a yaml-cpp exception that escapes it (a conversion the loader did not
+// guard) becomes a ConfigError at its position instead of an abort.
+template <class F>
+auto with_yaml_errors(const std::string& path, F&& load) {
+  try {
+    return load();
+  } catch (const YAML::Exception& e) {
+    ErrorList errors;
+    errors.add(path, e.mark, "(file)", e.msg);
+    throw ConfigException(std::move(errors));
+  }
+}
+
 // Loads a YAML file strictly: a syntax error, a folder or special file, a file over 16 MiB,
 // a second document, a duplicate key or a non-scalar key each become a ConfigError with
 // its position (yaml-cpp itself keeps the first of duplicate keys silently).
 std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& errors);
+
+// The scalar at key of a mapping, or "" (a const yaml-cpp node throws InvalidNode when
+// a missing key is asked for its type: this never does).
+std::string scalar_at(const YAML::Node& map, const std::string& key);
 
 struct Range {
   double lo = -1e300, hi = 1e300;
