@@ -42,6 +42,7 @@ declare -A regress=([config_file]=config [fit_spec]=fit_spec [record]=record [cl
 status=0
 for h in "${harnesses[@]}"; do
   art="build-fuzz/artifacts/$h/"
+  rm -rf "$art"  # this run's findings only
   mkdir -p "$art"
   echo "== fuzz_$h: ${seconds} s, seeds $(ls "$corpus/$h" | wc -l), regressions $(ls tests/fuzz/regressions/${regress[$h]} | grep -vc README || true)"
   log="build-fuzz/fuzz_$h.log"
