@@ -25,7 +25,7 @@ namespace icarus::app {
 std::optional<fit::OutputTarget> claim_output(const std::string& dir, std::string_view command) {
   try {
     return fit::OutputTarget::claim(dir, command);
-  } catch (const fit::OutputError& e) {
+  } catch (const std::exception& e) {  // OutputError, or a path the filesystem refuses
     std::cerr << "icarus: " << e.what() << "\n";
     return std::nullopt;
   }
@@ -61,7 +61,8 @@ using app::load_with_overrides;
 // A system or case file, a fit spec, or a record (its record.yaml, or the folder).
 config::ErrorList check_any_file(const std::string& f, std::string& what) {
   std::string path = f;
-  if (fs::is_directory(f)) path = (fs::path(f) / "record.yaml").string();
+  std::error_code ec;
+  if (fs::is_directory(f, ec)) path = (fs::path(f) / "record.yaml").string();
   std::string schema;
   {
     // the strict loader (a folder or a bad file never reaches yaml-cpp, which leaks on
@@ -77,7 +78,7 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
     }
     if (schema == "icarus-record/1") {
       const fs::path dir = fs::path(path).parent_path();
-      if (fs::exists(dir / "telemetry.csv")) {
+      if (fs::exists(dir / "telemetry.csv", ec)) {
         what = "test record";
         fit::load_record(dir.string());
       } else {

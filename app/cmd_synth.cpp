@@ -30,7 +30,8 @@ int run_synth(const SynthArgs& a, const std::vector<std::string>& argv_words) {
   if (!load_with_overrides(a.case_path, a.sets, model, params)) return exit_bad_input;
   fit::TestRecord tmpl;
   try {
-    tmpl = fs::is_directory(a.like) ? fit::load_record(a.like) : fit::load_record_spec(a.like);
+    std::error_code ec;
+    tmpl = fs::is_directory(a.like, ec) ? fit::load_record(a.like) : fit::load_record_spec(a.like);
   } catch (const config::ConfigException& e) {
     std::cerr << e.errors().format();
     std::cerr << fmt::format("icarus: {} error(s) in {}\n", e.errors().size(), a.like);

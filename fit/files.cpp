@@ -119,7 +119,8 @@ bool is_legacy_output(const fs::path& target, const std::vector<std::string>& en
       const fs::path p(e);
       const auto depth = std::distance(p.begin(), p.end());
       if (depth == 1 && names.count(e)) continue;
-      if (per_test_folders && depth == 1 && fs::is_directory(target / e)) continue;
+      std::error_code ec;
+      if (per_test_folders && depth == 1 && fs::is_directory(target / e, ec)) continue;
       if (per_test_folders && depth == 2 && names.count("<test>/" + p.filename().string())) continue;
       return false;
     }
@@ -149,12 +150,13 @@ std::string why_not_replaceable(const fs::path& target, const std::string& comma
   std::vector<std::string> entries;
   for (auto it = fs::recursive_directory_iterator(target, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec))
-    entries.push_back(fs::relative(it->path(), target).generic_string());
+    entries.push_back(it->path().lexically_relative(target).generic_string());
   if (ec) return fmt::format("cannot be read ({}); icarus will not replace it", ec.message());
   if (entries.empty()) return {};
   const fs::path marker = target / output_marker;
-  if (!fs::is_regular_file(marker) && is_legacy_output(target, entries, command)) return {};
-  if (!fs::is_regular_file(marker))
+  const bool has_marker = fs::is_regular_file(marker, ec);
+  if (!has_marker && is_legacy_output(target, entries, command)) return {};
+  if (!has_marker)
     return fmt::format("holds {} entr{} and no {} marker: it is not an icarus output folder, and icarus will "
                        "not replace it (choose a new folder, or move its contents away)",
                        entries.size(), entries.size() == 1 ? "y" : "ies", output_marker);
@@ -262,12 +264,12 @@ OutputTarget OutputTarget::claim(const std::string& dir, std::string_view comman
     throw OutputError(fmt::format("{}: {}", dir, why));
 
   // parents: made now (the lock lives there), removed again if the run fails
-  for (fs::path a = s->parent; !a.empty() && !fs::exists(a); a = a.parent_path()) s->created_ancestors.push_back(a);
+  for (fs::path a = s->parent; !a.empty() && !fs::exists(a, ec); a = a.parent_path()) s->created_ancestors.push_back(a);
   std::reverse(s->created_ancestors.begin(), s->created_ancestors.end());
   for (const auto& a : s->created_ancestors)
     if (::mkdir(a.c_str(), 0777) != 0 && errno != EEXIST)
       throw OutputError(fmt::format("{}: cannot create folder {}: {}", dir, a.string(), errno_text(errno)));
-  if (!fs::is_directory(s->parent))
+  if (!fs::is_directory(s->parent, ec))
     throw OutputError(fmt::format("{}: its parent {} is not a folder", dir, s->parent.string()));
 
   install_handlers_once();

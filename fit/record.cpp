@@ -197,7 +197,8 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   if (!case_rel.empty()) {
     const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(rec.dir) / case_rel;
     rec.case_path = p.lexically_normal().string();
-    if (!fs::is_regular_file(rec.case_path)) {
+    std::error_code ec;
+    if (!fs::is_regular_file(rec.case_path, ec)) {
       r.error("case", fmt::format("no case file '{}' (resolved against the record folder)", rec.case_path));
     } else {
       // the file named must be a case (a system file or a fit spec is a common slip)
@@ -411,7 +412,8 @@ void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& err
 
 TestRecord load_record(const std::string& dir) {
   const fs::path d(dir);
-  if (!fs::is_directory(d)) {
+  std::error_code ec;
+  if (!fs::is_directory(d, ec)) {
     ErrorList errors;
     config::ConfigError e;
     e.file = dir;

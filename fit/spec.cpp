@@ -99,7 +99,8 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
         const std::string rec = t.string("record");
         if (!rec.empty()) {
           ts.record_dir = (fs::path(rec).is_absolute() ? fs::path(rec) : dir / rec).lexically_normal().string();
-          if (!fs::is_directory(ts.record_dir))
+          std::error_code ec;
+          if (!fs::is_directory(ts.record_dir, ec))
             t.error("record", fmt::format("no record folder '{}' (resolved against the spec's folder)", ts.record_dir));
         }
         t.finish();
