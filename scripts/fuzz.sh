@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, ASan + UBSan), seeds each from the bundled
 # files and runs it. Usage: bash scripts/fuzz.sh [SECONDS_PER_HARNESS] [HARNESS ...]
-# (default 30 s each, all four: config_file fit_spec record cli). CI runs the default;
+# (default 30 s each, all four: config_file fit_spec record cli). CI runs 10 s at -O0;
 # a longer run: bash scripts/fuzz.sh 3600. Exit 1 when a fuzzer finds a crash: its input
 # is in build-fuzz/artifacts/HARNESS/; fix the cause, then move the input into
 # tests/fuzz/regressions/<config|fit_spec|record|cli>/ so the suite replays it. The libFuzzer
@@ -16,8 +16,8 @@ if ! command -v clang++ >/dev/null; then
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
 fi
-# -O1: a quicker build, and sanitizer reports that point at the right line
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" -DICARUS_FUZZ=ON \
+# -O1 by default (FUZZ_OPT=-O0 builds faster and fuzzes slower: CI's short run)
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="${FUZZ_OPT:--O1} -gline-tables-only" -DICARUS_FUZZ=ON \
   -DICARUS_BUILD_TESTS=OFF -DICARUS_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 
@@ -38,6 +38,8 @@ while IFS= read -r line; do  # the README's examples, one word per NUL
   printf '%s' "${line#build/bin/icarus }" | tr ' ' '\0' > "$corpus/cli/example-$i"
 done < <(grep -h '^build/bin/icarus ' README.md)
 declare -A regress=([config_file]=config [fit_spec]=fit_spec [record]=record [cli]=cli)
+# git keeps no empty folder: a harness with no regression input yet still gets one
+mkdir -p tests/fuzz/regressions/{config,fit_spec,record,cli}
 
 status=0
 for h in "${harnesses[@]}"; do

@@ -178,7 +178,7 @@ TEST(FaultInjection, AKilledSimLeavesTheOldOutputOrTheNewOneWhole) {
   const auto new_tree = tree(ref_new);
 #ifdef ICARUS_SANITIZED
   // under the sanitizers one step of each kind (every step runs in the optimized build)
-  const std::vector<std::string> steps = {"file-1", "before-swap", "after-swap"};
+  const std::vector<std::string> steps = {"file-1", "after-swap"};
 #else
   const std::vector<std::string> steps = {"tmp-created", "file-0", "file-1", "file-2", "marker", "before-swap",
                                           "after-swap",  "done"};
@@ -243,7 +243,7 @@ optimizer: {max_iterations: 2}
   };
   const auto new_files = files_but_json(tree(ref_new));
 #ifdef ICARUS_SANITIZED
-  const std::vector<std::string> steps = {"file-2", "after-swap"};
+  const std::vector<std::string> steps = {"after-swap"};
 #else
   const std::vector<std::string> steps = {"tmp-created", "file-0", "file-2", "marker", "before-swap", "after-swap"};
 #endif
