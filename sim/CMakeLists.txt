@@ -24,6 +24,7 @@ add_library(icarus_sim
   config/yaml_reader.cpp
   config/loader.cpp
   params.cpp
+  escape_sequence.cpp
   simulate.cpp
 )
 target_include_directories(icarus_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -24,10 +24,9 @@ struct BouncingBall : HybridSystem {
   }
   const std::vector<Witness>& witnesses() const override { return w; }
   void witness_values(double, const double* y, double* g) override { g[0] = y[0]; }
-  bool on_witness(int, double, double* y, std::vector<TimedEventSpec>&) override {
+  void on_witness(int, double* y, EventControl&) override {
     y[0] = 0.0;
     y[1] = -e * y[1];
-    return true;
   }
 };
 
@@ -44,9 +43,20 @@ struct Relay : HybridSystem {
     g[1] = y[0] + 1.0;
   }
   bool witness_active(int i) const override { return i == 0 ? s > 0 : s < 0; }
-  bool on_witness(int i, double, double*, std::vector<TimedEventSpec>&) override {
-    s = i == 0 ? -1.0 : 1.0;
-    return true;
+  void on_witness(int i, double*, EventControl&) override { s = i == 0 ? -1.0 : 1.0; }
+};
+// Records what the integrator shows an observer.
+struct Watcher : HybridObserver {
+  std::vector<std::pair<double, double>> samples;  // (t, y[0])
+  int before = 0, after = 0;
+  std::vector<std::vector<std::string>> batches;  // event names per event time
+  void on_sample(double t, const double* y) override { samples.push_back({t, y[0]}); }
+  void on_before_events(double, const double*) override { ++before; }
+  void on_after_events(double, const double*, const std::vector<HybridEvent>& now) override {
+    ++after;
+    std::vector<std::string> names;
+    for (const auto& e : now) names.push_back(e.name);
+    batches.push_back(names);
   }
 };
 }  // namespace
@@ -82,9 +92,9 @@ TEST(Hybrid, RelayOscillatorIsATriangleWaveOfPeriodFour) {
   HybridOptions opt;
   opt.t_end_s = 20.5;
   for (int k = 0; k <= 40; ++k) opt.sample_times.push_back(0.5 * k);
-  std::vector<std::pair<double, double>> samples;
-  const HybridResult r = integrate_hybrid(relay, 0.0, {0.0}, {}, opt,
-                                          [&](double t, const double* y, bool) { samples.push_back({t, y[0]}); });
+  Watcher watch;
+  const HybridResult r = integrate_hybrid(relay, 0.0, {0.0}, {}, opt, &watch);
+  const auto& samples = watch.samples;
   ASSERT_EQ(r.events.size(), 10u);  // t = 1, 3, ..., 19
   for (std::size_t k = 0; k < r.events.size(); ++k) {
     EXPECT_NEAR(r.events[k].t_s, 1.0 + 2.0 * k, 1e-10);
@@ -121,14 +131,13 @@ struct Scripted : HybridSystem {
     g[3] = y[0] - 3.0;
     g[4] = y[0] - 2.0;  // crossed rising only: never fires
   }
-  bool on_witness(int i, double t, double*, std::vector<TimedEventSpec>& schedule) override {
+  void on_witness(int i, double*, EventControl& ctl) override {
     order.push_back(w[i].name);
-    if (i == 0) schedule.push_back({t + 0.5, 7, "double_rate"});
-    return i != 3;
+    if (i == 0) ctl.schedule(ctl.t_s() + 0.5, 7, "double_rate");
+    if (i == 3) ctl.stop("stopped at x = 3");
   }
-  bool on_timed(int id, double, double*, std::vector<TimedEventSpec>&) override {
+  void on_timed(int id, double*, EventControl&) override {
     if (id == 7) rate = 2.0;
-    return true;
   }
 };
 }  // namespace
@@ -138,9 +147,8 @@ TEST(Hybrid, SimultaneousSilentDirectionalScheduledAndTerminalEvents) {
   HybridOptions opt;
   opt.t_end_s = 10.0;
   opt.observe_events = true;
-  int before = 0, after = 0;
-  const HybridResult r = integrate_hybrid(s, 0.0, {0.0}, {{0.25, 1, ""}}, opt,
-                                          [&](double, const double*, bool a) { (a ? after : before)++; });
+  Watcher watch;
+  const HybridResult r = integrate_hybrid(s, 0.0, {0.0}, {{0.25, 1, ""}}, opt, &watch);
   // logged: a and b together at t = 1 (declaration order), the timed event, stop
   ASSERT_EQ(r.events.size(), 4u);
   EXPECT_EQ(r.events[0].name, "a");
@@ -151,14 +159,16 @@ TEST(Hybrid, SimultaneousSilentDirectionalScheduledAndTerminalEvents) {
   EXPECT_NEAR(r.events[2].t_s, 1.5, 1e-12);
   EXPECT_EQ(r.events[3].name, "stop");
   EXPECT_NEAR(r.events[3].t_s, 2.25, 1e-11);
-  EXPECT_EQ(r.end_reason, "stop");
+  EXPECT_EQ(r.end_reason, "stopped at x = 3");
   EXPECT_NEAR(r.t_s, 2.25, 1e-11);
   // the silent witness reacted but was not logged; down_only never fired
   EXPECT_EQ(s.order, (std::vector<std::string>{"quiet", "a", "b", "stop"}));
-  // observe_events: a row on each side of every event and reaction (the silent timed
-  // event at 0.25 included)
-  EXPECT_EQ(before, 6);
-  EXPECT_EQ(after, 6);
+  // observe_events: a row on each side of every event time (the silent timed event at
+  // 0.25 and the silent witness at 0.5 included; a and b share one time)
+  EXPECT_EQ(watch.before, 5);
+  EXPECT_EQ(watch.after, 5);
+  ASSERT_EQ(watch.batches.size(), 5u);
+  EXPECT_EQ(watch.batches[2], (std::vector<std::string>{"a", "b"}));
 }
 
 TEST(Hybrid, AStepCollapseIsReportedNotLooped) {
@@ -205,4 +215,69 @@ TEST(Hybrid, AStraddledWitnessRootIsAimedAtAndFewerStepsAreRejected) {
   const double exact = 2.0 + std::sin(1000.0 * 0.0005) / 1000.0;
   EXPECT_NEAR(a.y[0], exact, 1e-7);
   EXPECT_NEAR(b.y[0], exact, 1e-7);
+}
+
+namespace {
+// x' = 1 from 0. A witness at x = 1 whose reaction logs what it found under its own
+// name; a timed event at 0.5 that the system names. A stage that looks beyond x = 2.5
+// throws a domain error (a table's range, say), and after_step clamps a second state.
+struct Reactive : HybridSystem {
+  std::vector<Witness> w = {{"x_one", Crossing::rising, false}};
+  int normalised = 0;
+  int size() const override { return 2; }
+  void derivatives(double, const double* y, double* dy) override {
+    if (y[0] > 2.5) throw std::domain_error("x beyond 2.5");
+    dy[0] = 1.0;
+    dy[1] = 1.0;
+  }
+  const std::vector<Witness>& witnesses() const override { return w; }
+  void witness_values(double, const double* y, double* g) override { g[0] = y[0] - 1.0; }
+  void on_witness(int, double*, EventControl& ctl) override { ctl.log("reached_one"); }
+  void on_timed(int, double*, EventControl& ctl) override { ctl.log("half_way_named_by_the_system"); }
+  bool after_step(double, double* y) override {
+    if (y[1] <= 0.75) return false;
+    y[1] = 0.75;  // a constraint the system keeps (a quaternion's norm, say)
+    ++normalised;
+    return true;
+  }
+};
+}  // namespace
+
+TEST(Hybrid, ReactionsLogTheirOwnEventsAndAnEndEventEndsTheRunAfterItsDelay) {
+  Reactive s;
+  HybridOptions opt;
+  opt.t_end_s = 2.0;
+  opt.end_event = "reached_one";
+  opt.end_delay_s = 0.25;
+  opt.step.h_max = 0.1;
+  const HybridResult r = integrate_hybrid(s, 0.0, {0.0, 0.0}, {{0.5, 3, ""}}, opt);
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0].name, "half_way_named_by_the_system");
+  EXPECT_NEAR(r.events[0].t_s, 0.5, 1e-12);
+  EXPECT_EQ(r.events[1].name, "reached_one");
+  EXPECT_NEAR(r.events[1].t_s, 1.0, 1e-11);
+  EXPECT_EQ(r.end_reason, "end_event");
+  EXPECT_NEAR(r.t_s, 1.25, 1e-11);
+  // after_step held y[1] at its limit from the step that first passed it
+  EXPECT_GT(s.normalised, 0);
+  EXPECT_DOUBLE_EQ(r.y[1], 0.75);
+}
+
+TEST(Hybrid, ATrialStageOutsideTheModelsRangeIsARejectedStepAndAFailureNamesItsTime) {
+  Reactive s;
+  HybridOptions opt;
+  opt.t_end_s = 2.45;  // every stage stays below 2.5 when the last step is snapped to the end
+  opt.step.h_max = 0.5;
+  opt.step.h_init = 0.5;
+  const HybridResult r = integrate_hybrid(s, 0.0, {0.0, 0.0}, {}, opt);
+  EXPECT_NEAR(r.y[0], 2.45, 1e-12);
+  // to 3: the run cannot pass 2.5, the step collapses there and the error says when
+  opt.t_end_s = 3.0;
+  try {
+    integrate_hybrid(s, 0.0, {0.0, 0.0}, {}, opt);
+    FAIL() << "expected a step collapse";
+  } catch (const HybridError& e) {
+    EXPECT_NEAR(e.t_s, 2.5, 1e-6);
+    EXPECT_NE(std::string(e.what()).find("x beyond 2.5"), std::string::npos) << e.what();
+  }
 }

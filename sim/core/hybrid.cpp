@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "sim/core/table.hpp"
+
 namespace icarus {
 
 namespace {
@@ -28,7 +30,7 @@ void insert_timed(std::vector<TimedEventSpec>& queue, std::size_t from, const Ti
 }  // namespace
 
 HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> y0, std::vector<TimedEventSpec> timed,
-                              const HybridOptions& opt, const std::function<void(double, const double*, bool)>& observe) {
+                              const HybridOptions& opt, HybridObserver* observer) {
   const int n = sys.size();
   if (static_cast<int>(y0.size()) != n) throw std::invalid_argument("integrate_hybrid: initial state of the wrong size");
   const std::vector<Witness>& W = sys.witnesses();
@@ -37,6 +39,8 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
 
   HybridResult res;
   double t = t0;
+  try {
+  double t_end = opt.t_end_s;
   std::vector<double>& y = y0;
   std::vector<double> g0(static_cast<std::size_t>(nw)), g1(g0), gtmp(g0), ytmp(static_cast<std::size_t>(n));
   std::vector<double> roots(static_cast<std::size_t>(nw));
@@ -48,21 +52,28 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
     std::fill(g0.begin(), g0.end(), 0.0);
     sys.witness_values(t, y.data(), g0.data());
   };
-  std::size_t next_timed = 0, next_sample = 0;
-  while (next_sample < opt.sample_times.size() && opt.sample_times[next_sample] < t0) ++next_sample;
-  auto observe_at = [&](double tt, const double* yy, bool after) {
-    if (observe) observe(tt, yy, after);
+  const bool sides = observer && opt.observe_events;
+  std::size_t next_timed = 0;
+  long next_sample = 0;
+  const long n_listed = static_cast<long>(opt.sample_times.size());
+  const bool on_grid = n_listed == 0 && opt.sample_interval_s > 0.0;
+  auto sample_time = [&](long k) {
+    if (on_grid) return t0 + static_cast<double>(k) * opt.sample_interval_s;
+    return k < n_listed ? opt.sample_times[static_cast<std::size_t>(k)] : std::numeric_limits<double>::infinity();
   };
-  // samples in [t, t_hi] (through t_hi when inclusive) from the last attempt's dense output
-  auto emit_samples = [&](double t_lo, double h, double t_hi, bool inclusive, const double* y_hi) {
-    while (next_sample < opt.sample_times.size()) {
-      const double ts = opt.sample_times[next_sample];
-      if (inclusive ? ts > t_hi : ts >= t_hi) break;
-      if (ts == t_hi && y_hi) {
-        observe_at(ts, y_hi, false);
-      } else {
-        dp.dense(h > 0 ? (ts - t_lo) / h : 0.0, ytmp.data());
-        observe_at(ts, ytmp.data(), false);
+  while (sample_time(next_sample) < t0) ++next_sample;
+  // samples in (t_lo, t_hi] from the last attempt's dense output (y_hi: the state at t_hi)
+  auto emit_samples = [&](double t_lo, double h, double t_hi, const double* y_hi) {
+    while (true) {
+      const double ts = sample_time(next_sample);
+      if (!(ts <= t_hi)) break;
+      if (observer) {
+        if (ts == t_hi && y_hi) {
+          observer->on_sample(ts, y_hi);
+        } else {
+          dp.dense(h > 0 ? (ts - t_lo) / h : 0.0, ytmp.data());
+          observer->on_sample(ts, ytmp.data());
+        }
       }
       ++next_sample;
     }
@@ -70,45 +81,68 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
   bool stop = false;
   int events_at_one_time = 0;
   double last_event_t = -std::numeric_limits<double>::infinity();
-  auto note_event_time = [&](double te) {
-    events_at_one_time = te == last_event_t ? events_at_one_time + 1 : 0;
-    last_event_t = te;
-    if (events_at_one_time > 1000)
-      throw std::runtime_error(fmt::format("more than 1000 events at t = {:.9g} s (an event storm)", te));
+  auto note_event_time = [&]() {
+    events_at_one_time = t == last_event_t ? events_at_one_time + 1 : 0;
+    last_event_t = t;
+    if (events_at_one_time > 1000) throw std::runtime_error("more than 1000 events at one time (an event storm)");
   };
-  std::vector<TimedEventSpec> scheduled;
-  auto merge_scheduled = [&]() {
-    for (const auto& e : scheduled) insert_timed(timed, next_timed, TimedEventSpec{std::max(e.t_s, t), e.id, e.name});
-    scheduled.clear();
+  bool ended_by_event = false;
+  std::vector<HybridEvent> now;  // the events of the time being processed
+  auto log_now = [&](const std::string& name) {
+    now.push_back({name, t});
+    res.events.push_back({name, t});
+    ++res.stats.events;
+    if (!opt.end_event.empty() && name == opt.end_event && t + opt.end_delay_s < t_end) {
+      t_end = t + opt.end_delay_s;
+      ended_by_event = true;
+    }
+  };
+  auto absorb = [&](EventControl& ctl) {
+    for (const auto& e : ctl.scheduled_) insert_timed(timed, next_timed, TimedEventSpec{std::max(e.t_s, t), e.id, e.name});
+    for (const auto& name : ctl.logged_) log_now(name);
+    if (ctl.stopped_ && !stop) {
+      stop = true;
+      res.end_reason = ctl.reason_;
+    }
+    if (ctl.end_s_ < t_end) t_end = std::max(ctl.end_s_, t);
+  };
+  // every timed event due now, in order (a reaction may schedule more at this time)
+  auto timed_events_now = [&]() {
+    if (sides) observer->on_before_events(t, y.data());
+    now.clear();
+    while (!stop && next_timed < timed.size() && timed[next_timed].t_s <= t) {
+      const TimedEventSpec e = timed[next_timed++];
+      note_event_time();
+      if (!e.name.empty()) log_now(e.name);
+      EventControl ctl(t);
+      sys.on_timed(e.id, y.data(), ctl);
+      absorb(ctl);
+    }
+    if (sides) observer->on_after_events(t, y.data(), now);
+    ++res.stats.restarts;
   };
 
-  // samples at the start time, then any timed event due at t0
-  while (next_sample < opt.sample_times.size() && opt.sample_times[next_sample] <= t0) {
-    observe_at(t0, y.data(), false);
+  res.end_reason = "end_time";
+  {
+    EventControl ctl(t);
+    sys.on_start(t, y.data(), ctl);
+    absorb(ctl);
+  }
+  // events due at the start are part of the initial state: then the samples at t0
+  if (next_timed < timed.size() && timed[next_timed].t_s <= t0) timed_events_now();
+  while (sample_time(next_sample) <= t0) {
+    if (observer) observer->on_sample(t0, y.data());
     ++next_sample;
   }
   restart();
   double h = opt.step.h_init;
   bool last_rejected = false;
   int aimed_tries = 0;
-  res.end_reason = "end_time";
-  while (!stop && t < opt.t_end_s) {
-    const double t_target = next_timed < timed.size() ? std::min(timed[next_timed].t_s, opt.t_end_s) : opt.t_end_s;
-    if (t_target <= t && next_timed < timed.size() && timed[next_timed].t_s <= t) {
-      // timed events due now, in order (a reaction may schedule more at this time)
-      while (!stop && next_timed < timed.size() && timed[next_timed].t_s <= t) {
-        const TimedEventSpec e = timed[next_timed++];
-        note_event_time(t);
-        if (!e.name.empty()) res.events.push_back({e.name, t});
-        if (opt.observe_events) observe_at(t, y.data(), false);
-        if (!sys.on_timed(e.id, t, y.data(), scheduled)) {
-          stop = true;
-          res.end_reason = e.name.empty() ? fmt::format("timed event {}", e.id) : e.name;
-        }
-        if (opt.observe_events) observe_at(t, y.data(), true);
-        merge_scheduled();
-      }
-      ++res.stats.restarts;
+  std::string last_trial_failure;
+  while (!stop && t < t_end) {
+    const double t_target = next_timed < timed.size() ? std::min(timed[next_timed].t_s, t_end) : t_end;
+    if (next_timed < timed.size() && timed[next_timed].t_s <= t) {
+      timed_events_now();
       restart();
       continue;
     }
@@ -118,7 +152,19 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
       hs = t_target - t;
       snapped = true;
     }
-    const double err = dp.attempt(rhs, t, y.data(), hs, opt.step);
+    // a trial stage far outside the model's range (an extrapolated altitude below the
+    // atmosphere table, say) is a rejected step, not the end of the run; the message is
+    // kept in case the step collapses
+    double err;
+    try {
+      err = dp.attempt(rhs, t, y.data(), hs, opt.step);
+    } catch (const TableRangeError& e) {
+      err = std::numeric_limits<double>::infinity();
+      last_trial_failure = e.what();
+    } catch (const std::domain_error& e) {
+      err = std::numeric_limits<double>::infinity();
+      last_trial_failure = e.what();
+    }
     if (!(err <= 1.0)) {
       ++res.stats.steps_rejected;
       last_rejected = true;
@@ -140,7 +186,8 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
         }
       }
       if (h < opt.step.h_min)
-        throw std::runtime_error(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s", h, t));
+        throw std::runtime_error(fmt::format("step size collapsed to {:.3g} s at t = {:.9g} s{}", h, t,
+                                             last_trial_failure.empty() ? "" : " (a trial step: " + last_trial_failure + ")"));
       continue;
     }
     aimed_tries = 0;
@@ -175,24 +222,23 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
       t_ev = std::min(t_ev, roots[i]);
     }
     if (std::isfinite(t_ev)) {
-      emit_samples(t, hs, t_ev, true, nullptr);
+      emit_samples(t, hs, t_ev, t_ev >= t1 ? dp.y_new() : nullptr);
       if (t_ev >= t1) std::copy(dp.y_new(), dp.y_new() + n, y.begin());
       else dp.dense((t_ev - t) / hs, y.data());
       t = t_ev;
+      if (sides) observer->on_before_events(t, y.data());
+      now.clear();
       // every witness whose root is at this time (within the location accuracy) fires,
       // in declaration order
       for (int i = 0; i < nw && !stop; ++i) {
         if (!(roots[i] <= t_ev + 4.0 * opt.event_tolerance_s)) continue;
-        note_event_time(t);
-        if (W[i].logged) res.events.push_back({W[i].name, t});
-        if (opt.observe_events) observe_at(t, y.data(), false);
-        if (!sys.on_witness(i, t, y.data(), scheduled)) {
-          stop = true;
-          res.end_reason = W[i].name;
-        }
-        if (opt.observe_events) observe_at(t, y.data(), true);
+        note_event_time();
+        if (W[i].logged) log_now(W[i].name);
+        EventControl ctl(t);
+        sys.on_witness(i, y.data(), ctl);
+        absorb(ctl);
       }
-      merge_scheduled();
+      if (sides) observer->on_after_events(t, y.data(), now);
       ++res.stats.restarts;
       restart();
       // past a discontinuity the step starts afresh: the old one was sized for the
@@ -201,19 +247,26 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
       last_rejected = false;
       continue;
     }
-    emit_samples(t, hs, t1, true, dp.y_new());
+    emit_samples(t, hs, t1, dp.y_new());
     std::copy(dp.y_new(), dp.y_new() + n, y.begin());
     t = t1;
     dp.accept_fsal();
+    if (sys.after_step(t, y.data())) sys.derivatives(t, y.data(), dp.k_first());
     std::swap(g0, g1);
     // no growth right after a rejection (Hairer, Norsett & Wanner II.4)
     h = hs * (last_rejected ? std::min(1.0, DormandPrince::step_factor(err)) : DormandPrince::step_factor(err));
     last_rejected = false;
     for (int i = 0; i < n; ++i)
-      if (!std::isfinite(y[i])) throw std::runtime_error(fmt::format("state {} is not finite at t = {:.9g} s", i, t));
+      if (!std::isfinite(y[i])) throw std::runtime_error(fmt::format("state {} is not finite", i));
   }
+  if (!stop && ended_by_event && t_end < opt.t_end_s) res.end_reason = "end_event";
   res.t_s = t;
   res.y = y;
+  } catch (const HybridError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw HybridError(t, e.what());
+  }
   return res;
 }
 

@@ -7,8 +7,9 @@
 // past it. It knows nothing about seats: a HybridSystem gives it a state size, a
 // right-hand side, witnesses and event reactions (see tests/test_hybrid.cpp for a
 // bouncing ball and a relay oscillator).
-#include <functional>
+#include <algorithm>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -29,10 +30,41 @@ struct HybridEvent {
   double t_s = 0.0;
 };
 
+struct HybridOptions;
+struct HybridResult;
+class HybridSystem;
+class HybridObserver;
+
 struct TimedEventSpec {
   double t_s = 0.0;
   int id = 0;
   std::string name;  // logged under this name; empty: silent
+};
+
+// What a reaction may do besides changing the state in place: schedule timed events,
+// log events under its own names (a reaction that finds out what happened: the last
+// slider block leaving its rail is a rail exit), end the run, or move its end earlier.
+class EventControl {
+ public:
+  explicit EventControl(double t_s) : t_(t_s) {}
+  double t_s() const { return t_; }
+  void schedule(double t_s, int id, std::string name = {}) { scheduled_.push_back({t_s, id, std::move(name)}); }
+  void log(std::string name) { logged_.push_back(std::move(name)); }
+  void stop(std::string reason) {
+    stopped_ = true;
+    reason_ = std::move(reason);
+  }
+  void end_no_later_than(double t_s) { end_s_ = std::min(end_s_, t_s); }
+
+ private:
+  friend HybridResult integrate_hybrid(HybridSystem&, double, std::vector<double>, std::vector<TimedEventSpec>,
+                                       const HybridOptions&, HybridObserver*);
+  double t_;
+  std::vector<TimedEventSpec> scheduled_;
+  std::vector<std::string> logged_;
+  bool stopped_ = false;
+  std::string reason_;
+  double end_s_ = std::numeric_limits<double>::infinity();
 };
 
 // What a system gives the integrator. Every call is with the system's own state; the
@@ -49,24 +81,44 @@ class HybridSystem {
   virtual bool witness_active(int /*i*/) const { return true; }
   // Index ranges to integrate (the rest have zero derivative), as DormandPrince takes.
   virtual std::vector<std::pair<int, int>> active_ranges() const { return {{0, size()}}; }
-  // Reactions: the state may be changed in place and timed events scheduled (appended
-  // to `schedule`, at or after t). Return false to end the run here.
-  virtual bool on_witness(int /*i*/, double /*t*/, double* /*y*/, std::vector<TimedEventSpec>& /*schedule*/) {
-    return true;
-  }
-  virtual bool on_timed(int /*id*/, double /*t*/, double* /*y*/, std::vector<TimedEventSpec>& /*schedule*/) {
-    return true;
-  }
+  // Called once before anything else: the initial reactions (a run that starts at a
+  // later stage logs the event that stage begins with, schedules what follows it).
+  virtual void on_start(double /*t0*/, double* /*y*/, EventControl& /*ctl*/) {}
+  // Reactions: the state may be changed in place; anything else through ctl.
+  virtual void on_witness(int /*i*/, double* /*y*/, EventControl& /*ctl*/) {}
+  virtual void on_timed(int /*id*/, double* /*y*/, EventControl& /*ctl*/) {}
+  // After every accepted step: may normalise the state in place (return true when it
+  // changed it: the first stage is then re-evaluated) or throw to end the run with an
+  // error (a diverged state).
+  virtual bool after_step(double /*t*/, double* /*y*/) { return false; }
+};
+
+// Watches a run without changing it (the trajectory recorder, the summary).
+class HybridObserver {
+ public:
+  virtual ~HybridObserver() = default;
+  // At each of HybridOptions::sample_times the run reaches, from the dense output. A
+  // sample at an event time sees the state before the event (after it at the start
+  // time: events due at t0 are part of the initial state).
+  virtual void on_sample(double /*t*/, const double* /*y*/) {}
+  // With observe_events: the state just before the events of one time, and just after
+  // the reactions of all of them, with the events logged there.
+  virtual void on_before_events(double /*t*/, const double* /*y*/) {}
+  virtual void on_after_events(double /*t*/, const double* /*y*/, const std::vector<HybridEvent>& /*now*/) {}
 };
 
 struct HybridOptions {
   StepControl step;
   double t_end_s = 1.0;
-  // Times (non-decreasing) at which observe() is called with the dense-output state;
-  // empty: none. An event time also calls observe() before and after its reaction
-  // when observe_events is set.
+  // Times (non-decreasing) at which the observer's on_sample is called; when empty,
+  // the regular grid t0 + k sample_interval_s if that is > 0 (no list to allocate for a
+  // long run), else none.
   std::vector<double> sample_times;
+  double sample_interval_s = 0.0;
   bool observe_events = false;
+  // The run ends end_delay_s after the first logged event of this name (empty: none).
+  std::string end_event;
+  double end_delay_s = 0.0;
   long max_steps = 20'000'000;
   double event_tolerance_s = 1e-12;  // Brent location accuracy
   // How far past a witness root's linear estimate an aimed retry ends. Tiny: the
@@ -76,22 +128,31 @@ struct HybridOptions {
 };
 
 struct HybridStats {
-  long steps_accepted = 0, steps_rejected = 0, aimed_retries = 0, restarts = 0;
+  long steps_accepted = 0, steps_rejected = 0, aimed_retries = 0, restarts = 0, events = 0;
 };
 
 struct HybridResult {
   double t_s = 0.0;
   std::vector<double> y;
-  std::vector<HybridEvent> events;  // logged witnesses and named timed events, in time order
-  std::string end_reason;           // "end_time", or the name of the event whose reaction ended it
+  std::vector<HybridEvent> events;  // logged witnesses, named timed events and reactions' logs, in time order
+  // "end_time", "end_event" (HybridOptions::end_event), or the reason a reaction gave
+  std::string end_reason;
   HybridStats stats;
 };
 
-// Integrates sys from (t0, y0) to opt.t_end_s. observe(t, y, after_event) is called at
-// each sample time and, with observe_events, on both sides of every event. Throws
-// std::runtime_error when the step collapses below step.h_min or max_steps is passed.
+// Anything that ends a run with an error (a step collapse, a system's own exception),
+// with the time it happened.
+class HybridError : public std::runtime_error {
+ public:
+  HybridError(double t_s, const std::string& what) : std::runtime_error(what), t_s(t_s) {}
+  double t_s;
+};
+
+// Integrates sys from (t0, y0) to opt.t_end_s. A trial step whose stages throw
+// TableRangeError or std::domain_error (a stage far outside the model's range) is a
+// rejected step; every other failure is a HybridError.
 HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> y0,
                               std::vector<TimedEventSpec> timed, const HybridOptions& opt,
-                              const std::function<void(double, const double*, bool)>& observe = {});
+                              HybridObserver* observer = nullptr);
 
 }  // namespace icarus

@@ -1,0 +1,421 @@
+#include "sim/escape_sequence.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "sim/forces/parachute.hpp"
+#include "sim/core/units.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus {
+
+namespace {
+
+// The timed events of the sequence (their ids in the integrator's queue).
+enum class Timed : int {
+  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, full_inflation,
+  drogue_projection, word_release, word_ignition, drogue_full_inflation
+};
+
+const char* timed_event_name(Timed w) {
+  switch (w) {
+    case Timed::catapult_ignition: return "catapult_ignition";
+    case Timed::catapult_unlock: return "catapult_unlock";
+    case Timed::sbr_ignition: return "sbr_ignition";
+    case Timed::sbr_burnout: return "sbr_burnout";
+    case Timed::full_inflation: return "full_inflation";
+    case Timed::drogue_projection: return "drogue_projection";
+    case Timed::word_release: return "word_release";
+    case Timed::word_ignition: return "word_ignition";
+    case Timed::drogue_full_inflation: return "drogue_full_inflation";
+  }
+  return "?";
+}
+
+TimedEventSpec timed(double t, Timed w) { return {t, static_cast<int>(w), timed_event_name(w)}; }
+
+// A rigid body released upright in straight flight (body x along the flight path, z
+// down: rot_x(90 deg) of the wind axes), at rest in rotation. Writes its 13 states and
+// returns its A_BE; v_E is the release velocity (EFCS).
+Mat3 release_upright(const DropStart& d, double* b, Vec3& v_E) {
+  const Mat3 A_WE = modified_euler_dcm(d.heading_rad, d.flight_path_rad, 0.0);
+  const Mat3 A_BE = rot_x(90.0 * units::deg) * A_WE;
+  v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
+  const Vec3 V = A_BE * v_E;
+  const Quat4 q = quaternion_from_dcm(A_BE);
+  b[0] = V.x(); b[1] = V.y(); b[2] = V.z();
+  b[3] = b[4] = b[5] = 0.0;
+  b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
+  b[10] = 0.0; b[11] = d.altitude_ft; b[12] = 0.0;
+  return A_BE;
+}
+// A point mass trailing `len` behind `anchor` at the release velocity.
+void trail(double* p, const Vec3& anchor, double len, const Vec3& v_E) {
+  const Vec3 r = anchor - len * v_E.normalized();
+  p[0] = r.x(); p[1] = r.y(); p[2] = r.z();
+  p[3] = v_E.x(); p[4] = v_E.y(); p[5] = v_E.z();
+}
+
+// The name of state y[i] for messages: body and component.
+std::string state_name(const StateLayout& L, int i) {
+  static const char* rigid[13] = {"u (body x velocity)", "v (body y velocity)", "w (body z velocity)", "p (roll rate)",
+                                  "q (pitch rate)", "r (yaw rate)", "lambda0", "lambda1", "lambda2", "lambda3",
+                                  "x (EFCS)", "y (EFCS, altitude)", "z (EFCS)"};
+  static const char* point[6] = {"x", "y (altitude)", "z", "x velocity", "y velocity", "z velocity"};
+  if (i < L.seat) return fmt::format("carrier state {}", i);
+  if (i < L.chute) return fmt::format("seat/man {}", rigid[i - L.seat]);
+  if (i < L.man) return fmt::format("recovery chute {}", point[i - L.chute]);
+  if (i < L.drogue) return fmt::format("man alone {}", rigid[i - L.man]);
+  if (i < L.word) return fmt::format("drogue chute {}", point[i - L.drogue]);
+  if (i < L.seat_alone) return fmt::format("WORD rocket {}", point[i - L.word]);
+  return fmt::format("seat alone {}", rigid[i - L.seat_alone]);
+}
+
+}  // namespace
+
+EscapeSequence::EscapeSequence(const Model& m, const ParameterSet& p)
+    : model_(m), sys_(m.system), p_(p), ode_(m, p), L_(ode_.layout()) {
+  for (int i = 0; i < n_guards; ++i) {
+    const Crossing dir = SeatManDynamics::either_direction(i) ? Crossing::either
+                         : SeatManDynamics::rising(i)        ? Crossing::rising
+                                                             : Crossing::falling;
+    // silent: the tension-only lines (a kink: a restart only), and the three guards
+    // whose reactions log their own event (they may be reached another way too)
+    const bool logged = !SeatManDynamics::silent(i) && i != g_container_altitude && i != g_recovery_line_stretch &&
+                        i != g_spreader_gun;
+    witnesses_.push_back({SeatManDynamics::silent(i) ? fmt::format("line_{}", i) : guard_event_name(i), dir, logged});
+  }
+}
+
+std::vector<double> EscapeSequence::initial_state() {
+  std::vector<double> y(static_cast<std::size_t>(ode_.size()), 0.0);
+  model_.carrier.initial_state(y.data());
+  Phase& ph = ode_.phase;
+  const DropStart& d = model_.settings.drop;
+  switch (model_.settings.start) {
+    case StartStage::handle_pull:
+      locked_seat_state(sys_, model_.carrier.kinematics(0.0, y.data()), y.data() + L_.seat);
+      if (p_[Param::t_CU] < sys_.t_CI_s)
+        throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s", p_[Param::t_CU],
+                                          sys_.t_CI_s));
+      break;
+    case StartStage::man_chute: {
+      // a drop or sled test of the recovery subsystem: the man upright, the canopy
+      // trailing on straight risers at line stretch, both at the start velocity
+      ph.seat_active = false;
+      ph.locked = false;
+      ph.engaged = 0u;
+      ph.rc_stage = 4;
+      Vec3 v_E;
+      const Mat3 A_ME = release_upright(d, y.data() + L_.man, v_E);
+      const Vec3 r_M(0.0, d.altitude_ft, 0.0);
+      const Vec3 mid = r_M + A_ME.transpose() * (0.5 * (sys_.man.r_MRR + sys_.man.r_MLR));
+      trail(y.data() + L_.chute, mid, sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft, v_E);
+      break;
+    }
+    case StartStage::seat_drogue: {
+      // a drogue test: the seat/man in free flight, out of the cockpit, its drogue
+      // trailing at line stretch (|r_WRDDC| = l_DCL)
+      ph.locked = false;
+      ph.engaged = 0u;
+      ph.rail_exit = true;
+      ph.dart_started = true;
+      ph.drogue_active = true;
+      Vec3 v_E;
+      const Mat3 A_SE = release_upright(d, y.data() + L_.seat, v_E);
+      const Vec3 r_S(0.0, d.altitude_ft, 0.0);
+      trail(y.data() + L_.drogue, r_S + A_SE.transpose() * sys_.word.r_SWRDR, sys_.drogue.l_DCL_ft, v_E);
+      break;
+    }
+  }
+  return y;
+}
+
+std::vector<TimedEventSpec> EscapeSequence::initial_timed_events() const {
+  if (model_.settings.start != StartStage::handle_pull) return {};
+  return {timed(sys_.t_CI_s, Timed::catapult_ignition), timed(p_[Param::t_CU], Timed::catapult_unlock),
+          timed(p_[Param::t_RI], Timed::sbr_ignition), timed(p_[Param::t_RI] + sys_.sbr_burn_time_s, Timed::sbr_burnout),
+          timed(p_[Param::t_DP], Timed::drogue_projection)};
+}
+
+std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
+  // integrate only the bodies present (their slices of the state vector)
+  const Phase& ph = ode_.phase;
+  std::vector<std::pair<int, int>> r;
+  if (L_.seat > 0) r.push_back({0, L_.seat});
+  if (ph.seat_active && !ph.locked) r.push_back({L_.seat, L_.seat + 13});
+  if (ph.chute_active) r.push_back({L_.chute, L_.chute + 6});
+  if (ph.man_active) r.push_back({L_.man, L_.man + 13});
+  if (ph.drogue_active) r.push_back({L_.drogue, L_.drogue + 6});
+  if (ph.word_active) r.push_back({L_.word, L_.word + 6});
+  if (ph.seat_alone_active) r.push_back({L_.seat_alone, L_.seat_alone + 13});
+  return r;
+}
+
+Mat3 EscapeSequence::seat_A(const double* y) const {
+  const double* st = y + L_.seat;
+  return dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
+}
+
+// A seat/man body point in EFCS (sec. III.A-G initial values of every body deployed
+// from it): r_S + A^T rho, A^T (V_S + w_S x rho + v_rel).
+void EscapeSequence::seat_point(const double* y, const Vec3& rho, const Vec3& v_rel, double* out6) const {
+  const double* st = y + L_.seat;
+  const Mat3 A = seat_A(y);
+  const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+  const Vec3 rp = r + A.transpose() * rho, vp = A.transpose() * (V + w.cross(rho) + v_rel);
+  for (int i = 0; i < 3; ++i) {
+    out6[i] = rp[i];
+    out6[3 + i] = vp[i];
+  }
+}
+
+// The seat/man airspeed (the V_S / V_AS of the filling times and the sequencer).
+double EscapeSequence::seat_airspeed(const double* y) const {
+  const double* st = y + L_.seat;
+  return (Vec3(st[0], st[1], st[2]) - seat_A(y) * model_.settings.wind_efcs_ft_s).norm();
+}
+
+// The canopy leaves its pack when the WORD lanyard stretches with the container open
+// (sec. III.G): r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S + w x r_SRC).
+void EscapeSequence::recovery_line_stretch(double* y, EventControl& ctl) {
+  seat_point(y, sys_.recovery_chute.r_SRC_ft, Vec3::Zero(), y + L_.chute);
+  ode_.phase.chute_active = true;
+  ode_.phase.rc_stage = 1;
+  ctl.log("recovery_line_stretch");
+}
+
+void EscapeSequence::container_open_now(double* y, EventControl& ctl) {
+  ode_.phase.container_open = true;
+  ctl.log("recovery_container_open");
+  if (ode_.phase.word_active) {  // a lanyard already taut (held by the head box) pulls the canopy at once
+    const double* st = y + L_.seat;
+    const Vec3 box = Vec3(st[10], st[11], st[12]) + seat_A(y).transpose() * sys_.word.r_SRCC;
+    if ((Vec3(y[L_.word], y[L_.word + 1], y[L_.word + 2]) - box).norm() >= sys_.word.l_WRDL_ft)
+      recovery_line_stretch(y, ctl);
+  }
+}
+
+// Spreader-gun fire starts the fill: t_fRC = k_RC / V with the speed of the body
+// carrying the risers (sec. III.G phase 3).
+void EscapeSequence::spreader_gun_fire(double speed_ft_s, EventControl& ctl) {
+  Phase& ph = ode_.phase;
+  ph.chute_active = true;
+  ph.t_SG_s = ctl.t_s();
+  ph.t_fill_s = parachute::fill_time_s(p_[Param::k_RC], std::max(speed_ft_s, 1.0));
+  ctl.log("spreader_gun_fire");
+  ctl.schedule(ctl.t_s() + ph.t_fill_s, static_cast<int>(Timed::full_inflation), timed_event_name(Timed::full_inflation));
+}
+
+// Seat/man separation at riser stretch (sec. III.H-I): MACS and SACS start equal to
+// SMCS; r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S (same for the seat alone).
+void EscapeSequence::separate(double* y) {
+  const double* st = y + L_.seat;
+  const Mat3 A = seat_A(y);
+  const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+  auto place = [&](int off, const Vec3& rho) {
+    double* b = y + off;
+    const Vec3 Vb = V + w.cross(rho), rb = r + A.transpose() * rho;
+    for (int i = 0; i < 3; ++i) {
+      b[i] = Vb[i];
+      b[3 + i] = w[i];
+      b[10 + i] = rb[i];
+    }
+    for (int i = 0; i < 4; ++i) b[6 + i] = st[6 + i];
+  };
+  place(L_.man, sys_.man.r_SM);
+  place(L_.seat_alone, sys_.seat_alone.r_SSA);
+  ode_.phase.seat_active = false;
+  ode_.phase.man_active = true;
+  ode_.phase.seat_alone_active = true;
+  ode_.phase.rc_stage = 4;
+}
+
+void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
+  Phase& ph = ode_.phase;
+  if (model_.settings.start == StartStage::seat_drogue) {
+    // the drogue at line stretch: t_fDC = k_DC / V_AS (sec. III.E)
+    ph.drogue_deployed = true;
+    ph.t_LSDC_s = t0;
+    ph.t_fDC_s = parachute::fill_time_s(p_[Param::k_DC], std::max(seat_airspeed(y), 1.0));
+    ctl.log("drogue_line_stretch");
+    ctl.schedule(t0 + ph.t_fDC_s, static_cast<int>(Timed::drogue_full_inflation),
+                 timed_event_name(Timed::drogue_full_inflation));
+  }
+  if (model_.settings.start == StartStage::man_chute) {
+    ph.man_active = true;
+    const double* m = y + L_.man;
+    const Vec3 V_M(m[0], m[1], m[2]);
+    const Vec3 wind_M = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9])) * model_.settings.wind_efcs_ft_s;
+    spreader_gun_fire((V_M - wind_M).norm(), ctl);
+  }
+}
+
+void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
+  Phase& ph = ode_.phase;
+  const double t = ctl.t_s();
+  if (i == g_catapult_separation) {
+    ph.catapult_on = false;
+  } else if (i >= g_block_first && i < g_block_first + 6) {
+    ph.engaged &= ~(1u << (i - g_block_first));
+    if (ph.engaged == 0u) {
+      ph.rail_exit = true;
+      ctl.log("rail_exit");
+    }
+  } else if (i == g_dart_start) {
+    ph.dart_started = true;
+    ph.dart_on = true;
+  } else if (i == g_dart_end) {
+    ph.dart_on = false;
+  } else if (i == g_ground || i == g_ground_man) {
+    ctl.stop("ground_impact");
+  } else if (i == g_drogue_line_stretch) {
+    // Drogue-WORD mode: t_fDC = k_DC / V_AS with the seat airspeed now (sec. III.E)
+    ph.drogue_deployed = true;
+    ph.t_LSDC_s = t;
+    ph.t_fDC_s = parachute::fill_time_s(p_[Param::k_DC], std::max(seat_airspeed(y), 1.0));
+    ctl.schedule(t + ph.t_fDC_s, static_cast<int>(Timed::drogue_full_inflation),
+                 timed_event_name(Timed::drogue_full_inflation));
+  } else if (i == g_container_altitude) {
+    container_open_now(y, ctl);
+  } else if (i == g_recovery_line_stretch) {
+    recovery_line_stretch(y, ctl);
+  } else if (i == g_canopy_extracted) {
+    ph.rc_stage = 2;
+  } else if (i == g_spreader_gun) {
+    ph.rc_stage = 3;
+    ph.word_lanyard_cut = true;
+    spreader_gun_fire(seat_airspeed(y), ctl);  // t_fRC = k_RC / V_S
+  } else if (i == g_separation) {
+    separate(y);
+  } else if (i == g_ground_seat_alone) {
+    ph.seat_alone_active = false;  // it stops; the run goes on
+  }
+  // the tension-only lines (taut or slack): a restart only
+}
+
+void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
+  Phase& ph = ode_.phase;
+  const double t = ctl.t_s();
+  switch (static_cast<Timed>(id)) {
+    case Timed::catapult_ignition: break;  // thrust builds against the lock
+    case Timed::catapult_unlock:
+      ph.locked = false;
+      ph.catapult_on = true;
+      locked_seat_state(sys_, model_.carrier.kinematics(t, y), y + L_.seat);
+      break;
+    case Timed::sbr_ignition: {
+      ph.sbr_on = true;
+      // The sequencer senses the seat's equivalent airspeed and pressure altitude now
+      // and picks its decision-table row (sec. II; docs S-1).
+      const double* st = y + L_.seat;
+      const Vec3 V_air = Vec3(st[0], st[1], st[2]) - seat_A(y) * model_.settings.wind_efcs_ft_s;
+      const AirState air = atmosphere(model_.settings.atmosphere, st[11]);
+      const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
+      const double keas = units::ft_s_to_kt(V_air.norm() * std::sqrt(air.density_slug_ft3 / rho0));
+      const double alt_p = pressure_altitude_ft(air.pressure_psf);
+      int row = -1;
+      for (std::size_t i = 0; i < sys_.sequencer.rows.size(); ++i) {
+        const auto& r = sys_.sequencer.rows[i];
+        if (keas >= r.keas_lo && keas < r.keas_hi && alt_p >= r.alt_lo_ft && alt_p < r.alt_hi_ft) {
+          row = static_cast<int>(i);
+          break;
+        }
+      }
+      if (row < 0)
+        throw SimulationError(fmt::format("no sequencer row covers {:.1f} KEAS at {:.0f} ft pressure altitude "
+                                          "(sbr_ignition, t = {:.4f} s)", keas, alt_p, t));
+      const auto& r = sys_.sequencer.rows[row];
+      ph.row = row;
+      ph.Y_RCO_psf = atmosphere(AtmosphereModel::us1976, r.Y_RCO_ft).pressure_psf;
+      choice_.mode = r.name;
+      choice_.keas = keas;
+      choice_.pressure_altitude_ft = alt_p;
+      const Param delays[3] = {Param::delay_short, Param::delay_intermediate, Param::delay_long};
+      ctl.schedule(t + p_[delays[r.delay]], static_cast<int>(Timed::word_release), timed_event_name(Timed::word_release));
+      break;
+    }
+    case Timed::drogue_projection:
+      // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
+      seat_point(y, sys_.drogue.r_SDC, sys_.drogue.V_DP, y + L_.drogue);
+      ph.drogue_active = true;
+      break;
+    case Timed::drogue_full_inflation: break;  // tau_DC reaches 1: m_a_dot drops to 0 (a restart)
+    case Timed::word_release: {
+      ph.word_released = true;
+      ctl.schedule(t + p_[Param::dt_WRDI], static_cast<int>(Timed::word_ignition), timed_event_name(Timed::word_ignition));
+      const double p_seat = atmosphere(model_.settings.atmosphere, y[L_.seat + 11]).pressure_psf;
+      if (p_seat >= ph.Y_RCO_psf) container_open_now(y, ctl);  // below Y_RCO: the container opens
+      break;
+    }
+    case Timed::word_ignition: {
+      // sec. III.F: r_WRD = r_S + A^T r_SWRDA + d_WRDCG u_WRD, rdot = A^T (V_S + w x r_SWRDA)
+      const double* st = y + L_.seat;
+      const Mat3 A = seat_A(y);
+      const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+      Vec3 u;
+      if (ph.drogue_deployed) {
+        // Drogue-WORD: along the line to the drogue chute
+        const Vec3 r_DC(y[L_.drogue], y[L_.drogue + 1], y[L_.drogue + 2]);
+        u = (r_DC - r - A.transpose() * sys_.word.r_SWRDR).normalized();
+        ph.word_drogue_mode = true;
+      } else {
+        // Inertia-WORD: opposite the sustainer thrust, u_WRD = -A^T (u_RR + u_LR)/|..|
+        u = -(A.transpose() * (sys_.u_RR + sys_.u_LR)).normalized();
+        ph.u_WRD_inertia = u;  // the drogue stays on its line to the WORD (docs E-3)
+      }
+      const Vec3 rw = r + A.transpose() * sys_.word.r_SWRDA + sys_.word.d_cg_ft * u;
+      const Vec3 vw = A.transpose() * (V + w.cross(sys_.word.r_SWRDA));
+      double* wd = y + L_.word;
+      for (int i = 0; i < 3; ++i) {
+        wd[i] = rw[i];
+        wd[3 + i] = vw[i];
+      }
+      ph.word_active = true;
+      ph.t_WRDI_s = t;
+      choice_.word_mode = ph.word_drogue_mode ? "drogue-word" : "inertia-word";
+      break;
+    }
+    case Timed::sbr_burnout: ph.sbr_on = false; break;
+    case Timed::full_inflation: ph.chute_full = true; break;
+  }
+}
+
+bool EscapeSequence::after_step(double, double* y) {
+  // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
+  bool renormalised = false;
+  for (const int body : {L_.seat, L_.man, L_.seat_alone}) {
+    double* q = y + body + RigidBodyState::lambda;
+    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {
+      for (int i = 0; i < 4; ++i) q[i] /= qn;
+      renormalised = true;
+    }
+  }
+  const int n = ode_.size();
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(y[i]))
+      throw SimulationError(fmt::format("the state {} became {} (first non-finite quantity)", state_name(L_, i), y[i]));
+  // Mach 18: an ejected seat reaches a few hundred ft/s, a WORD rocket or a canopy
+  // snatched on its lines a few thousand
+  constexpr double max_speed_ft_s = 2e4;
+  const Phase& ph = ode_.phase;
+  auto check = [&](bool active, int at, bool rigid, const char* body) {
+    if (!active) return;
+    // rigid body: u v w in body axes (a rotation keeps the norm); point mass: xdot ydot zdot
+    const double* v = y + at + (rigid ? 0 : 3);
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (speed > max_speed_ft_s)
+      throw SimulationError(fmt::format("the {} reached {:.4g} ft/s (more than {:g} ft/s): the run diverged", body,
+                                        speed, max_speed_ft_s));
+  };
+  check(ph.seat_active, L_.seat, true, "seat/man");
+  check(ph.man_active, L_.man, true, "man alone");
+  check(ph.seat_alone_active, L_.seat_alone, true, "seat alone");
+  check(ph.chute_active, L_.chute, false, "recovery chute");
+  check(ph.drogue_active, L_.drogue, false, "drogue chute");
+  check(ph.word_active, L_.word, false, "WORD rocket");
+  return renormalised;
+}
+
+}  // namespace icarus

@@ -1,0 +1,67 @@
+#pragma once
+// The SEU-3/A escape sequence as a hybrid system (sim/core/hybrid.hpp): the right-hand
+// side and guards of SeatManDynamics, the event reactions of sec. II-III (the catapult
+// unlock, the decision table at SBR ignition, the drogue, WORD and recovery-chute
+// deployments, seat/man separation), and the start of a run at a later stage.
+// integrate_hybrid() drives it; simulate() composes it with its recorders.
+#include <string>
+#include <vector>
+
+#include "sim/core/hybrid.hpp"
+#include "sim/dynamics.hpp"
+
+namespace icarus {
+
+// The decision-table row the sequencer took at SBR ignition and what it sensed (sec. II).
+struct SequencerChoice {
+  std::string mode;
+  double keas = 0.0, pressure_altitude_ft = 0.0;
+  std::string word_mode;  // "inertia-word" or "drogue-word", at WORD ignition
+};
+
+class EscapeSequence : public HybridSystem {
+ public:
+  EscapeSequence(const Model& m, const ParameterSet& p);
+
+  // The initial state (carrier, then the bodies of the start stage) and, from handle
+  // pull, the sequencer's timed events (appendix B times and the fitted delays).
+  std::vector<double> initial_state();
+  std::vector<TimedEventSpec> initial_timed_events() const;
+
+  int size() const override { return ode_.size(); }
+  void derivatives(double t, const double* y, double* dy) override { ode_(t, y, dy); }
+  const std::vector<Witness>& witnesses() const override { return witnesses_; }
+  void witness_values(double t, const double* y, double* g) override { ode_.guards(t, y, g); }
+  bool witness_active(int i) const override { return ode_.guard_active(i); }
+  std::vector<std::pair<int, int>> active_ranges() const override;
+  void on_start(double t0, double* y, EventControl& ctl) override;
+  void on_witness(int i, double* y, EventControl& ctl) override;
+  void on_timed(int id, double* y, EventControl& ctl) override;
+  // Quaternion normalisation (sec. III.B) and the divergence check (finite states, no
+  // body faster than any escape-system body can be).
+  bool after_step(double t, double* y) override;
+
+  SeatManDynamics& dynamics() { return ode_; }
+  const Phase& phase() const { return ode_.phase; }
+  const StateLayout& layout() const { return L_; }
+  const SequencerChoice& sequencer_choice() const { return choice_; }
+
+ private:
+  Mat3 seat_A(const double* y) const;
+  void seat_point(const double* y, const Vec3& rho, const Vec3& v_rel, double* out6) const;
+  double seat_airspeed(const double* y) const;
+  void recovery_line_stretch(double* y, EventControl& ctl);
+  void container_open_now(double* y, EventControl& ctl);
+  void spreader_gun_fire(double speed_ft_s, EventControl& ctl);
+  void separate(double* y);
+
+  const Model& model_;
+  const SeatSystem& sys_;
+  const ParameterSet& p_;
+  SeatManDynamics ode_;
+  StateLayout L_;
+  std::vector<Witness> witnesses_;
+  SequencerChoice choice_;
+};
+
+}  // namespace icarus
