@@ -154,7 +154,7 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
     return exit_bad_input;
   }
   if (!quiet) {
-    std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, model.system.name);
+    std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, model.assembly ? model.assembly->name : model.system.name);
     std::cout << io::event_table(traj);
     const auto& s = traj.summary;
     std::cout << fmt::format("end: {} at {:.6f} s\n", s.end_reason, s.t_end_s);
@@ -168,6 +168,10 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
       std::cout << fmt::format("man alone: peak |a| {:.2f} g at {:.4f} s; peak riser tension {:.0f} / {:.0f} lbf\n",
                                s.man_alone.magnitude.value, s.man_alone.magnitude.t_s, s.riser_tension_lbf[0].value,
                                s.riser_tension_lbf[1].value);
+    for (const auto& [name, p] : s.body_peaks)
+      if (p.seen) std::cout << fmt::format("{}: peak |a| {:.2f} g at {:.4f} s\n", name, p.magnitude.value, p.magnitude.t_s);
+    for (const auto& [name, v] : s.line_peaks)
+      std::cout << fmt::format("line {}: peak tension {:.0f} lbf at {:.4f} s\n", name, v.value, v.t_s);
     if (s.full_inflation)
       std::cout << fmt::format("full inflation: t {:.4f} s at {:.0f} ft; final descent rate {:.2f} ft/s\n",
                                s.full_inflation_t_s, s.full_inflation_altitude_ft, s.final_descent_rate_ft_s);

@@ -67,10 +67,11 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   nlohmann::json j;
   j["program"] = {{"name", "icarus"}, {"version", version()}, {"git_revision", git_revision()}};
   j["case"] = {{"name", m.settings.name}, {"file", m.case_file}, {"system_file", m.system_file},
-               {"system", m.system.name},
+               {"system", m.assembly ? m.assembly->name : m.system.name},
                {"carrier", m.settings.start == StartStage::handle_pull ? to_string(m.carrier.kind()) : "none"},
                {"start", m.settings.start == StartStage::handle_pull ? "handle_pull"
-                         : m.settings.start == StartStage::man_chute ? "man_chute" : "seat_drogue"},
+                         : m.settings.start == StartStage::man_chute ? "man_chute"
+                         : m.settings.start == StartStage::seat_drogue ? "seat_drogue" : "line_stretch"},
                {"atmosphere", to_string(m.settings.atmosphere)}};
   nlohmann::json params = nlohmann::json::object();
   for (const auto& info : all_params()) params[std::string(info.name)] = p[info.id];
@@ -115,6 +116,16 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   j["rail_exit"] = snap(s.rail_exit);
   j["final_state"] = snap(s.final_state);
   j["end"] = {{"reason", s.end_reason}, {"t_s", s.t_end_s}};
+  if (!s.body_peaks.empty() || !s.line_peaks.empty()) {
+    // a system of components: its own bodies and lines, under their names
+    nlohmann::json pk = nlohmann::json::object(), ln = nlohmann::json::object();
+    for (const auto& [name, p] : s.body_peaks) pk[name] = peaks(p);
+    for (const auto& [name, v] : s.line_peaks) ln[name] = {{"max_lbf", v.value}, {"t_s", v.t_s}};
+    j["peak_acceleration_cg_body_axes"] = pk;
+    j["peak_line_tension_lbf"] = ln;
+    for (const char* k : {"dri", "mode", "mode_sensed", "word_mode", "seat_man_separation", "rail_exit", "final_state"})
+      j.erase(k);
+  }
   j["run"] = {{"steps_accepted", t.stats.steps_accepted}, {"steps_rejected", t.stats.steps_rejected},
               {"rhs_evaluations", t.stats.rhs_evaluations}, {"output_rows", t.rows()}};
   return j;

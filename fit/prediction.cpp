@@ -10,9 +10,10 @@
 namespace icarus::fit {
 
 RecordPredictor::RecordPredictor(const TestRecord& record, const Model& model) : record_(&record), model_(&model) {
+  const std::vector<Channel> channels = model_channels(model);
   for (const auto& c : record.channels) {
     try {
-      sensors_.emplace_back(c.sensor, trajectory_channels());
+      sensors_.emplace_back(c.sensor, channels);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("channel " + c.name + ": " + e.what());
     }

@@ -25,6 +25,10 @@ add_library(icarus_sim
   config/loader.cpp
   params.cpp
   escape_sequence.cpp
+  components/assembly.cpp
+  components/rigid_body.cpp
+  components/canopy.cpp
+  components/line.cpp
   simulate.cpp
 )
 target_include_directories(icarus_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -113,6 +113,8 @@ std::vector<double> EscapeSequence::initial_state() {
       trail(y.data() + L_.chute, mid, sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft, v_E);
       break;
     }
+    case StartStage::line_stretch:
+      throw std::logic_error("a seat system does not start at line_stretch (the loader refuses it)");
     case StartStage::seat_drogue: {
       // a drogue test: the seat/man in free flight, out of the cockpit, its drogue
       // trailing at line stretch (|r_WRDDC| = l_DCL)

@@ -8,6 +8,7 @@
 
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/carriers/carrier.hpp"
+#include "sim/components/assembly.hpp"
 #include "sim/core/atmosphere.hpp"
 #include "sim/core/frames.hpp"
 #include "sim/core/ode.hpp"
@@ -161,6 +162,7 @@ enum class StartStage {
   handle_pull,  // the escape sequence from t = 0 on its carrier
   man_chute,    // man alone + recovery chute from spreader-gun fire (drop or sled test)
   seat_drogue,  // seat/man in free flight with its drogue chute at line stretch (drogue test)
+  line_stretch, // a system of components released at line stretch (drop test: payload under its canopy)
 };
 
 struct DropStart {
@@ -185,11 +187,13 @@ struct CaseSettings {
 };
 
 struct Model {
-  SeatSystem system;
+  SeatSystem system;  // a seat system file (the SEU-3/A layout)
+  // or a system file of components (sim/components/): the assembly simulate() builds
+  std::shared_ptr<const AssemblySpec> assembly;
   Carrier carrier;
   CaseSettings settings;
   std::string system_file, case_file;
-  ParameterSet nominal() const { return system.nominal; }
+  ParameterSet nominal() const { return assembly ? assembly->nominal : system.nominal; }
 };
 
 }  // namespace icarus

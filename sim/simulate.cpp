@@ -8,6 +8,9 @@
 #include "sim/analysis/dri.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/escape_sequence.hpp"
+#include "sim/components/canopy.hpp"
+#include "sim/components/line.hpp"
+#include "sim/components/rigid_body.hpp"
 #include "sim/forces/parachute.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/core/units.hpp"
@@ -362,41 +365,190 @@ class RunRecorder : public HybridObserver {
 
 }  // namespace
 
-// A short composition: the escape sequence as a hybrid system, its recorder as the
-// integrator's observer, the general event integrator between them.
-Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
-  check_parameters(params);
-  const StepControl sc = opt.step.value_or(model.settings.step);
-  const double t_end = opt.end_time_s.value_or(model.settings.end_time_s);
-  const double rate = opt.output_rate_hz > 0 ? opt.output_rate_hz : model.settings.output_rate_hz;
+namespace {
+
+// Watches a run of an assembly: rows from the channels its components declare, the
+// peaks of each rigid body's specific force and of each line's tension, the apex, the
+// first canopy's full inflation.
+class AssemblyRecorder : public HybridObserver {
+ public:
+  AssemblyRecorder(Assembly& a, const SimOptions& opt, Trajectory& traj, double rate, double t_end)
+      : a_(a), opt_(opt), traj_(traj), rate_(rate), t_end_(t_end) {
+    for (const auto& c : a.components()) {
+      if (auto* rb = dynamic_cast<const RigidBodyComponent*>(c.get())) {
+        bodies_.push_back(rb);
+        traj.summary.body_peaks.push_back({rb->name(), PeakSet{}});
+      }
+      if (auto* l = dynamic_cast<const LineComponent*>(c.get())) {
+        lines_.push_back(l);
+        traj.summary.line_peaks.push_back({l->name(), PeakValue{}});
+      }
+      if (auto* cn = dynamic_cast<const CanopyComponent*>(c.get()); cn && first_canopy_.empty()) {
+        first_canopy_ = cn->name();
+        canopy_body_ = a.find_body(cn->name());
+      }
+    }
+    for (const auto& ch : a.channels()) traj.channels.push_back({ch.name, ch.unit});
+  }
+  void on_sample(double t, const double* y) override {
+    observe(t, y);
+    if (opt_.record) push_row(t, false);
+  }
+  void on_before_events(double t, const double* y) override {
+    observe(t, y);
+    if (opt_.rows_at_events && opt_.record) push_row(t, true);
+  }
+  void on_after_events(double t, const double* y, const std::vector<HybridEvent>& now) override {
+    observe(t, y);
+    for (const auto& e : now)
+      if (!first_canopy_.empty() && e.name == first_canopy_ + ".full_inflation" && !traj_.summary.full_inflation) {
+        traj_.summary.full_inflation = true;
+        traj_.summary.full_inflation_t_s = t;
+        traj_.summary.full_inflation_altitude_ft = canopy_body_->r_E.y();
+      }
+    if (opt_.rows_at_events && opt_.record) push_row(t, true);
+  }
+  void finish(double t, const double* y, bool on_grid, const std::string& end_reason) {
+    if (opt_.record && !on_grid) {
+      const std::size_t nr = traj_.rows();
+      if (nr == 0 || std::abs(traj_.at(nr - 1, 0) - t) > 1e-12) on_sample(t, y);
+    }
+    a_.evaluate(t, y);
+    Summary& sm = traj_.summary;
+    if (!bodies_.empty()) sm.final_descent_rate_ft_s = -bodies_.front()->body().v_E.y();
+    sm.t_end_s = t;
+    sm.end_reason = end_reason;
+  }
+
+ private:
+  void observe(double t, const double* y) {
+    a_.evaluate(t, y);
+    Summary& sm = traj_.summary;
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const Body& b = bodies_[i]->body();
+      if (!b.active) continue;
+      sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, b.r_E.y());
+      sm.body_peaks[i].second.update(t, bodies_[i]->specific_force_g());
+    }
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      const double T = lines_[i]->tension_lbf();
+      if (T > sm.line_peaks[i].second.value) sm.line_peaks[i].second = {T, t};
+    }
+  }
+  void push_row(double t, bool event_row) {
+    const std::size_t ncol = traj_.channels.size();
+    if ((traj_.data.size() + ncol) * sizeof(double) > opt_.max_output_bytes)
+      throw SimulationError(fmt::format(
+          "the trajectory reached the output limit of {} MiB at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
+          "time {:g} s); lower output.rate_hz or end.time_s, or raise the limit (--max-output-mb)",
+          opt_.max_output_bytes >> 20, t, traj_.data.size() / ncol, ncol, rate_, t_end_));
+    for (const auto& ch : a_.channels()) traj_.data.push_back(ch.value());
+    if (opt_.rows_at_events) traj_.event_row.push_back(event_row ? 1 : 0);
+  }
+
+  Assembly& a_;
+  const SimOptions& opt_;
+  Trajectory& traj_;
+  double rate_, t_end_;
+  std::vector<const RigidBodyComponent*> bodies_;
+  std::vector<const LineComponent*> lines_;
+  std::string first_canopy_;
+  const Body* canopy_body_ = nullptr;
+};
+
+struct RunSetup {
+  StepControl step;
+  double t_end, rate;
+  HybridOptions hybrid;
+};
+RunSetup run_setup(const Model& model, const SimOptions& opt) {
+  RunSetup r;
+  r.step = opt.step.value_or(model.settings.step);
+  r.t_end = opt.end_time_s.value_or(model.settings.end_time_s);
+  r.rate = opt.output_rate_hz > 0 ? opt.output_rate_hz : model.settings.output_rate_hz;
   for (std::size_t i = 0; i < opt.sample_times.size(); ++i)
     if (!(opt.sample_times[i] >= 0.0) || (i > 0 && opt.sample_times[i] < opt.sample_times[i - 1]))
       throw std::invalid_argument("SimOptions::sample_times must be non-negative and non-decreasing");
-
-  Trajectory traj;
-  traj.channels = trajectory_channels();
-  // reserve at most 64k rows: the end time is an upper bound (an end event or ground
-  // impact usually comes first), so a long one must not allocate up front
-  if (opt.record)
-    traj.data.reserve(std::min<std::size_t>(
-        opt.sample_times.empty() ? static_cast<std::size_t>(std::min(t_end * rate, 1e9) + 8) : opt.sample_times.size(),
-        std::size_t{1} << 16) * traj.channels.size());
-
-  EscapeSequence seq(model, params);
-  std::vector<double> y0 = seq.initial_state();
-  HybridOptions ho;
-  ho.step = sc;
-  ho.t_end_s = t_end;
+  HybridOptions& ho = r.hybrid;
+  ho.step = r.step;
+  ho.t_end_s = r.t_end;
   ho.sample_times = opt.sample_times;  // empty: the regular grid k / rate
-  ho.sample_interval_s = 1.0 / rate;
+  ho.sample_interval_s = 1.0 / r.rate;
   ho.observe_events = true;            // the peaks see both sides of every event
   ho.end_event = model.settings.end_event;
   ho.end_delay_s = model.settings.end_delay_s;
   ho.event_tolerance_s = 1e-13;
-  RunRecorder recorder(seq, opt, traj, rate, t_end);
+  return r;
+}
+
+// reserve at most 64k rows: the end time is an upper bound (an end event or ground
+// impact usually comes first), so a long one must not allocate up front
+void reserve_rows(Trajectory& traj, const SimOptions& opt, const RunSetup& r) {
+  if (opt.record)
+    traj.data.reserve(std::min<std::size_t>(opt.sample_times.empty()
+                                                ? static_cast<std::size_t>(std::min(r.t_end * r.rate, 1e9) + 8)
+                                                : opt.sample_times.size(),
+                                            std::size_t{1} << 16) *
+                      traj.channels.size());
+}
+
+// A system of components (sim/components/): its assembly released at line stretch.
+Trajectory simulate_assembly(const Model& model, const ParameterSet& params, const SimOptions& opt) {
+  const RunSetup setup = run_setup(model, opt);
+  const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft};
+  Assembly assembly(*model.assembly, params, env);
+  const DropStart& d = model.settings.drop;
+  std::vector<double> y0 = assembly.release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad});
+  Trajectory traj;
+  AssemblyRecorder recorder(assembly, opt, traj, setup.rate, setup.t_end);
+  reserve_rows(traj, opt, setup);
   HybridResult res;
   try {
-    res = integrate_hybrid(seq, 0.0, std::move(y0), seq.initial_timed_events(), ho, &recorder);
+    res = integrate_hybrid(assembly, 0.0, std::move(y0), {}, setup.hybrid, &recorder);
+  } catch (const HybridError& e) {
+    throw SimulationError(fmt::format("at t = {:.6g} s: {}; {}", e.t_s, e.what(), describe_overrides(model, params)));
+  }
+  recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
+  for (const auto& e : res.events) traj.events.push_back({e.name, e.t_s});
+  traj.stats.steps_accepted = res.stats.steps_accepted;
+  traj.stats.steps_rejected = res.stats.steps_rejected;
+  traj.stats.events = res.stats.events;
+  traj.stats.rhs_evaluations = assembly.evaluations();
+  traj.state_at_end = std::move(res.y);
+  return traj;
+}
+
+}  // namespace
+
+std::vector<Channel> model_channels(const Model& model) {
+  if (!model.assembly) return trajectory_channels();
+  const Assembly a(*model.assembly, model.nominal(), Environment{});
+  std::vector<Channel> out;
+  for (const auto& ch : a.channels()) out.push_back({ch.name, ch.unit});
+  return out;
+}
+
+std::vector<std::string> model_event_names(const Model& model) {
+  if (!model.assembly) return known_event_names();
+  return Assembly(*model.assembly, model.nominal(), Environment{}).event_names();
+}
+
+// A short composition: the escape sequence as a hybrid system, its recorder as the
+// integrator's observer, the general event integrator between them.
+Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
+  check_parameters(params);
+  if (model.assembly) return simulate_assembly(model, params, opt);
+  const RunSetup setup = run_setup(model, opt);
+  Trajectory traj;
+  traj.channels = trajectory_channels();
+  reserve_rows(traj, opt, setup);
+
+  EscapeSequence seq(model, params);
+  std::vector<double> y0 = seq.initial_state();
+  RunRecorder recorder(seq, opt, traj, setup.rate, setup.t_end);
+  HybridResult res;
+  try {
+    res = integrate_hybrid(seq, 0.0, std::move(y0), seq.initial_timed_events(), setup.hybrid, &recorder);
   } catch (const HybridError& e) {
     // the first failure, with when it happened and what was set away from nominal (a
     // blow-up is reported where it starts, not as its downstream symptom)

@@ -80,6 +80,10 @@ struct Summary {
   PeakValue bridle_tension_lbf, lanyard_tension_lbf;
   StateSnapshot rail_exit;
   StateSnapshot final_state;
+  // A system of components: the peaks of each body and line under its own name (the
+  // fixed fields above stay empty).
+  std::vector<std::pair<std::string, PeakSet>> body_peaks;
+  std::vector<std::pair<std::string, PeakValue>> line_peaks;
 };
 
 struct Trajectory {
@@ -118,8 +122,13 @@ struct SimOptions {
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});
 
-// The channels of every trajectory, in column order (the same for every model).
+// The channels of every trajectory of a seat system, in column order.
 const std::vector<Channel>& trajectory_channels();
+// The channels of this model's trajectories: the seat system's, or those its
+// components declare.
+std::vector<Channel> model_channels(const Model& model);
+// Every event a run of this model can log (for validating cases and records).
+std::vector<std::string> model_event_names(const Model& model);
 
 // Exposed for tests and benchmarks: the seat/man state locked to the carrier (the
 // initial conditions of sec. III.A) and the full right-hand side in the on-rails phase.

@@ -6,7 +6,13 @@
 #include <fmt/format.h>
 
 #include "sim/core/units.hpp"
+#include "sim/components/canopy.hpp"
+#include "sim/components/line.hpp"
+#include "sim/components/rigid_body.hpp"
 #include "sim/dynamics.hpp"
+#include "sim/simulate.hpp"
+#include <map>
+#include <set>
 
 namespace icarus::config {
 
@@ -529,6 +535,148 @@ void read_system(MapReader root, SeatSystem& s) {
   root.finish();
 }
 
+// ---- A system of components (sim/components/; docs/configuration.md "Systems of
+// components"): `components:` lists them, each a one-key map {kind: block}, and each
+// kind reads its own block here.
+
+// A fit parameter a component binds: its nominal value is the one the block gives.
+struct Binder {
+  AssemblySpec& spec;
+  std::map<Param, std::string> bound_by;
+  void bind(MapReader& m, const std::string& key, Param p, double value, const std::string& who) {
+    auto it = bound_by.find(p);
+    if (it != bound_by.end() && spec.nominal[p] != value) {
+      m.error(key, fmt::format("parameter {} is already bound by '{}' with nominal {:g}: one parameter has one "
+                               "nominal value (use the same value, or leave this one unbound)",
+                               param_info(p).name, it->second, spec.nominal[p]));
+      return;
+    }
+    spec.nominal[p] = value;
+    if (it == bound_by.end()) {
+      bound_by[p] = who;
+      spec.bound.push_back(p);
+    }
+  }
+  std::optional<Param> param_key(MapReader& m, const std::string& key) {
+    const std::string name = m.string_or(key, "");
+    if (name.empty()) return std::nullopt;
+    auto p = find_param(name);
+    if (!p) m.error(key, fmt::format("unknown parameter '{}' (icarus params lists them)", name));
+    return p;
+  }
+};
+
+std::string read_component_name(MapReader& m, const std::set<std::string>& taken) {
+  const std::string name = m.string("name");
+  if (m.has("name")) {
+    if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+      m.error("name", fmt::format("'{}' is not a component name: lower-case letters, digits and _", name));
+    else if (taken.count(name))
+      m.error("name", fmt::format("two components are named '{}'", name));
+  }
+  return name;
+}
+
+std::shared_ptr<RigidBodySpec> read_rigid_body(MapReader m, Binder& binder, const std::set<std::string>& taken) {
+  auto b = std::make_shared<RigidBodySpec>(read_component_name(m, taken));
+  b->mass = read_mass(m, b->weight_lbf);
+  if (auto pts = m.optional_map("attach_points_ft")) {
+    for (const std::string& pn : pts->keys()) b->points_ft[pn] = pts->vec3(pn);
+    pts->finish();
+  }
+  MapReader a = m.map("aerodynamics");
+  if (a.has("drag_area_ft2")) {
+    b->drag_area_ft2 = a.number("drag_area_ft2", positive());
+  } else if (a.valid()) {
+    read_aero_table(a, b->aero);
+    b->aero.r_ref = a.has("reference_point_ft") ? a.vec3("reference_point_ft") : Vec3::Zero();
+    b->force_scale = binder.param_key(a, "force_scale_param");
+    b->moment_scale = binder.param_key(a, "moment_scale_param");
+    if (b->force_scale)
+      binder.bind(a, "force_scale", *b->force_scale, a.number_or("force_scale", 1.0, param_range(*b->force_scale)), b->name);
+    if (b->moment_scale)
+      binder.bind(a, "moment_scale", *b->moment_scale, a.number_or("moment_scale", 1.0, param_range(*b->moment_scale)),
+                  b->name);
+  }
+  a.finish();
+  m.finish();
+  return b;
+}
+
+std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::set<std::string>& taken) {
+  auto cs = std::make_shared<CanopySpec>(read_component_name(c, taken));
+  cs->D0_ft = c.number("nominal_diameter_ft", positive());
+  cs->weight_lbf = c.number("weight_lbf", positive());
+  cs->mass_slug = cs->weight_lbf / units::g0_ft_s2;
+  cs->k_SQ = c.number_or("collapsed_drag_factor", 16.0, Range{1.0, 1e300, true, false});
+  binder.bind(c, "fill_distance_ft", cs->fill_distance, c.number("fill_distance_ft", param_range(Param::k_RC)), cs->name);
+  binder.bind(c, "fill_exponent", cs->fill_exponent, c.number("fill_exponent", param_range(Param::n_RC)), cs->name);
+  cs->coefficients = read_canopy_table(c.map("coefficients"));
+  c.finish();
+  return cs;
+}
+
+std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<std::string>& taken) {
+  auto ls = std::make_shared<LineSpec>(read_component_name(l, taken));
+  ls->from = l.string("from");
+  ls->to = l.string("to");
+  ls->free_length_ft = l.number("length_ft", positive());
+  ls->stiffness_param = binder.param_key(l, "stiffness_param");
+  const Range r = ls->stiffness_param ? param_range(*ls->stiffness_param) : positive();
+  ls->stiffness_lbf_ft = l.number("stiffness_lbf_ft", r);
+  if (ls->stiffness_param) binder.bind(l, "stiffness_lbf_ft", *ls->stiffness_param, ls->stiffness_lbf_ft, ls->name);
+  l.finish();
+  return ls;
+}
+
+void read_components(MapReader root, AssemblySpec& spec) {
+  const std::string schema = root.string("schema");
+  if (!schema.empty() && schema != system_schema)
+    root.error("schema", fmt::format("expected '{}', found '{}'", system_schema, schema));
+  spec.name = root.string("name");
+  root.string_or("notes", "");
+  for (auto& v : spec.nominal.value) v = 1.0;  // a parameter no component binds has no effect
+  Binder binder{spec, {}};
+  const YAML::Node list = root.node("components");
+  std::set<std::string> taken;
+  // bodies first, then canopies, then lines: each pass reads what the one before made
+  std::vector<std::shared_ptr<const ComponentSpec>> bodies, canopies, lines;
+  if (list.IsDefined() && (!list.IsSequence() || list.size() == 0)) {
+    root.error_at(list, "components", "expected a list of components, each {rigid_body|canopy|line: {...}}");
+  } else if (list.IsDefined()) {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node item = list[i];
+      const std::string where = fmt::format("components[{}]", i);
+      if (!item.IsMap() || item.size() != 1) {
+        root.errors().add(root.file(), item.Mark(), where, "expected one key: rigid_body, canopy or line");
+        continue;
+      }
+      const std::string kind = item.begin()->first.as<std::string>();
+      MapReader block(item.begin()->second, where + "." + kind, root.file(), root.errors());
+      std::shared_ptr<const ComponentSpec> c;
+      if (kind == "rigid_body") bodies.push_back(c = read_rigid_body(block, binder, taken));
+      else if (kind == "canopy") canopies.push_back(c = read_canopy(block, binder, taken));
+      else if (kind == "line") lines.push_back(c = read_line(block, binder, taken));
+      else {
+        root.errors().add(root.file(), item.begin()->first.Mark(), where,
+                          fmt::format("unknown component kind '{}' (known: rigid_body, canopy, line)", kind));
+        continue;
+      }
+      taken.insert(c->name);
+    }
+  }
+  root.finish();
+  for (auto* group : {&bodies, &canopies, &lines}) spec.components.insert(spec.components.end(), group->begin(), group->end());
+  if (!root.errors().empty()) return;
+  // connect once now, so a line to a body or point that does not exist is an error of
+  // the file, not of a run
+  try {
+    const Assembly probe(spec, spec.nominal, Environment{});
+  } catch (const std::invalid_argument& e) {
+    root.error_at(list, "components", e.what());
+  }
+}
+
 std::string resolve(const std::string& base_file, const std::string& rel) {
   namespace fs = std::filesystem;
   const fs::path p(rel);
@@ -608,7 +756,15 @@ Carrier read_carrier(MapReader c, ErrorList& errors, const std::string& file) {
   return out;
 }
 
+bool has_key(const YAML::Node& n, const char* key) {
+  if (!n.IsMap()) return false;
+  for (const auto& kv : n)
+    if (kv.first.IsScalar() && kv.first.Scalar() == key) return true;
+  return false;
+}
+
 void read_case(MapReader root, Model& model, const std::string& file, ErrorList& errors) {
+  std::optional<YAML::Node> end_event_node;
   const std::string schema = root.string("schema");
   if (!schema.empty() && schema != case_schema)
     root.error("schema", fmt::format("expected '{}', found '{}'", case_schema, schema));
@@ -628,7 +784,8 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     const std::string stage = st.string("stage");
     if (stage == "man_chute") model.settings.start = StartStage::man_chute;
     else if (stage == "seat_drogue") model.settings.start = StartStage::seat_drogue;
-    else st.error("stage", fmt::format("expected 'man_chute' or 'seat_drogue', found '{}'", stage));
+    else if (stage == "line_stretch") model.settings.start = StartStage::line_stretch;
+    else st.error("stage", fmt::format("expected 'man_chute', 'seat_drogue' or 'line_stretch', found '{}'", stage));
     DropStart& d = model.settings.drop;
     d.altitude_ft = st.number("altitude_ft", between(-1000, 100000));
     d.true_airspeed_ft_s = read_true_airspeed_ft_s(st, d.altitude_ft);
@@ -646,14 +803,8 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     MapReader e = root.map("end");
     model.settings.end_time_s = e.number("time_s", Range{0, 1e5, true, false});
     if (auto ev = e.optional_node("event")) {
-      const auto& names = known_event_names();
-      if (!ev->IsScalar() || std::find(names.begin(), names.end(), ev->Scalar()) == names.end()) {
-        std::string list;
-        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-        e.error_at(*ev, "event", fmt::format("unknown event '{}' (known: {})", ev->IsScalar() ? ev->Scalar() : "?", list));
-      } else {
-        model.settings.end_event = ev->Scalar();
-      }
+      end_event_node = *ev;  // checked against the model's events once its system is read
+      model.settings.end_event = ev->IsScalar() ? ev->Scalar() : "?";
     }
     model.settings.end_delay_s = e.number_or("delay_s", 0.0, non_negative());
     if (e.has("delay_s") && !e.has("event")) e.error("delay_s", "delay_s needs an 'event' to count from");
@@ -679,8 +830,33 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     model.system_file = resolve(file, sys_rel);
     auto sys_node = load_yaml_file(model.system_file, errors);
     if (sys_node) {
-      read_system(MapReader(*sys_node, "", model.system_file, errors), model.system);
+      if (has_key(*sys_node, "components")) {
+        auto spec = std::make_shared<AssemblySpec>();
+        read_components(MapReader(*sys_node, "", model.system_file, errors), *spec);
+        model.assembly = spec;
+      } else {
+        read_system(MapReader(*sys_node, "", model.system_file, errors), model.system);
+      }
       if (!errors.empty()) return;
+      const bool components = model.assembly != nullptr;
+      if (components && model.settings.start != StartStage::line_stretch)
+        errors.add(file, root.mark(), root.has("start") ? "start.stage" : "carrier",
+                   fmt::format("the system '{}' is a system of components: a case starts it with 'start: {{stage: "
+                               "line_stretch, ...}}'", model.system_file));
+      else if (!components && model.settings.start == StartStage::line_stretch)
+        errors.add(file, root.mark(), "start.stage",
+                   fmt::format("stage 'line_stretch' starts a system of components; '{}' is a seat system (use "
+                               "man_chute or seat_drogue)", model.system_file));
+      if (end_event_node) {
+        const YAML::Node& ev = *end_event_node;
+        const auto names = model_event_names(model);
+        if (!ev.IsScalar() || std::find(names.begin(), names.end(), ev.Scalar()) == names.end()) {
+          std::string list;
+          for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+          errors.add(file, ev.Mark(), "end.event",
+                     fmt::format("unknown event '{}' (known: {})", ev.IsScalar() ? ev.Scalar() : "?", list));
+        }
+      }
     } else {
       errors.add(file, root.mark(), "system", fmt::format("cannot load system file '{}'", model.system_file));
     }
@@ -720,8 +896,13 @@ ErrorList check_file_unguarded(const std::string& path, std::string* what) {
   const std::string schema = scalar_at(*node, "schema");
   if (schema == system_schema) {
     if (what) *what = "system";
-    SeatSystem s;
-    read_system(MapReader(*node, "", path, errors), s);
+    if (has_key(*node, "components")) {
+      AssemblySpec spec;
+      read_components(MapReader(*node, "", path, errors), spec);
+    } else {
+      SeatSystem s;
+      read_system(MapReader(*node, "", path, errors), s);
+    }
   } else if (schema == case_schema) {
     if (what) *what = "case";
     Model m;

@@ -204,6 +204,14 @@ MapReader::MapReader(YAML::Node node, std::string path, const std::string& file,
   }
 }
 
+std::vector<std::string> MapReader::keys() const {
+  std::vector<std::string> out;
+  if (!valid_) return out;
+  for (const auto& kv : node_)
+    if (kv.first.IsScalar()) out.push_back(kv.first.Scalar());
+  return out;
+}
+
 bool MapReader::has(const std::string& key) const { return valid_ && node_[key].IsDefined(); }
 
 void MapReader::error(const std::string& key, const std::string& message) const {

@@ -110,6 +110,10 @@ class MapReader {
   YAML::Node node(const std::string& key);
   std::optional<YAML::Node> optional_node(const std::string& key);
 
+  // Every key of the mapping, in file order (a block whose keys are names: attachment
+  // points, say).
+  std::vector<std::string> keys() const;
+
   void error(const std::string& key, const std::string& message) const;
   void error_at(const YAML::Node& n, const std::string& key, const std::string& message) const;
   void finish();  // unknown keys

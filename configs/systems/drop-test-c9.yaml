@@ -1,0 +1,46 @@
+# Drop test of a parachute with a ballast payload: a rigid payload under a C-9 canopy
+# on two risers (a system of components, sim/components/; docs/configuration.md). No
+# seat, no sequencer: the case releases it at line stretch.
+schema: icarus-system/1
+name: ballast payload under a C-9 canopy (representative)
+components:
+  - rigid_body:
+      name: payload
+      weight_lbf: 200.0              # assumed: a torso dummy with its harness
+      inertia_slug_ft2:              # assumed, of published size for a man-sized dummy
+        Ixx: 6.0
+        Iyy: 7.0
+        Izz: 2.5
+        Ixy: 0.0
+        Ixz: 0.0
+        Iyz: 0.0
+      attach_points_ft:              # riser attachments from the C.G., body axes (z down)
+        riser_right: [0.0, 0.45, -1.0]
+        riser_left: [0.0, -0.45, -1.0]
+      aerodynamics:
+        drag_area_ft2: 6.0           # assumed: a falling man-sized body, C_D S ~ 6 ft^2
+  - canopy:
+      name: canopy
+      nominal_diameter_ft: 28.0      # C-9, flat circular (REFERENCE_DATA.md)
+      weight_lbf: 14.5               # assumed: canopy and lines
+      collapsed_drag_factor: 16.0    # k_SQ, TR-3098's suggestion (ref. 12)
+      fill_distance_ft: 150.0        # k_RC: t_f = k / V at line stretch; assumed
+      fill_exponent: 2.0             # n; TR-3098 allows 1-4
+      coefficients:                  # on the projected area D0^2/pi (as configs/systems/seu3a.yaml)
+        alpha_deg: [0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 90.0]
+        C_TP: [1.974, 1.944, 1.859, 1.727, 1.480, 1.234, 1.053, 0.987]
+        C_NP: [0.000, 0.103, 0.193, 0.260, 0.300, 0.260, 0.150, 0.000]
+  - line:
+      name: riser_right
+      from: payload.riser_right
+      to: canopy
+      length_ft: 27.0                # suspension lines to the canopy C.G. plus riser; assumed
+      stiffness_lbf_ft: 400.0        # each riser; assumed
+      stiffness_param: k_SRC         # fitted as k_SRC
+  - line:
+      name: riser_left
+      from: payload.riser_left
+      to: canopy
+      length_ft: 27.0
+      stiffness_lbf_ft: 400.0
+      stiffness_param: k_SRC

@@ -1,0 +1,154 @@
+#include "sim/components/assembly.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace icarus {
+
+Assembly::Assembly(const AssemblySpec& spec, const ParameterSet& p, const Environment& env) : env_(env) {
+  for (const auto& cs : spec.components) components_.push_back(cs->make(p, env_));
+  for (auto& c : components_)
+    for (Body* b : c->bodies()) {
+      if (find_body(b->name)) throw std::invalid_argument(fmt::format("two bodies are named '{}'", b->name));
+      bodies_.push_back(b);
+    }
+  for (auto& c : components_) c->connect(*this);
+  // state slices end to end, witnesses and timed ids per component, channels in order
+  channels_.push_back({"t", "s", [this] { return t_now_; }});
+  for (std::size_t ci = 0; ci < components_.size(); ++ci) {
+    Component& c = *components_[ci];
+    for (std::size_t s = 0; s < c.slices().size(); ++s) {
+      c.set_offset(static_cast<int>(s), size_);
+      size_ += c.slices()[s].size;
+    }
+    c.place(static_cast<int>(witnesses_.size()), static_cast<int>(ci) * timed_ids_per_component);
+    for (std::size_t w = 0; w < c.witnesses().size(); ++w) {
+      witnesses_.push_back(c.witnesses()[w]);
+      witness_owner_.push_back({static_cast<int>(ci), static_cast<int>(w)});
+    }
+    for (const auto& ch : c.channels()) {
+      for (const auto& other : channels_)
+        if (other.name == ch.name) throw std::invalid_argument(fmt::format("two channels are named '{}'", ch.name));
+      channels_.push_back(ch);
+    }
+  }
+  scratch_dy_.assign(static_cast<std::size_t>(size_), 0.0);
+}
+
+Body* Assembly::find_body(const std::string& name) {
+  for (Body* b : bodies_)
+    if (b->name == name) return b;
+  return nullptr;
+}
+
+std::pair<Body*, Vec3> Assembly::attachment(const std::string& ref) {
+  const auto dot = ref.find('.');
+  const std::string body = ref.substr(0, dot);
+  Body* b = find_body(body);
+  if (!b) {
+    std::string known;
+    for (const Body* x : bodies_) known += (known.empty() ? "" : ", ") + x->name;
+    throw std::invalid_argument(fmt::format("no body named '{}' (bodies: {})", body, known));
+  }
+  if (dot == std::string::npos) return {b, Vec3::Zero()};
+  const std::string point = ref.substr(dot + 1);
+  auto it = b->points_ft.find(point);
+  if (it == b->points_ft.end()) {
+    std::string known;
+    for (const auto& [n, v] : b->points_ft) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument(
+        fmt::format("body '{}' has no attachment point '{}' (points: {})", body, point, known.empty() ? "none" : known));
+  }
+  return {b, it->second};
+}
+
+std::vector<std::string> Assembly::event_names() const {
+  std::vector<std::string> out;
+  for (const auto& c : components_) out.insert(out.end(), c->event_names().begin(), c->event_names().end());
+  return out;
+}
+
+std::vector<double> Assembly::release_state(const Release& r) {
+  std::vector<double> y(static_cast<std::size_t>(size_), 0.0);
+  // in order: a canopy trails behind the bodies released before it (their poses published)
+  for (auto& c : components_) {
+    c->release(r, y.data());
+    c->kinematics(0.0, y.data());
+  }
+  return y;
+}
+
+void Assembly::derivatives(double t, const double* y, double* dy) {
+  ++evaluations_;
+  t_now_ = t;
+  std::fill(dy, dy + size_, 0.0);  // absent bodies stand still
+  for (Body* b : bodies_) b->clear_loads();
+  for (auto& c : components_) c->kinematics(t, y);
+  for (auto& c : components_) c->forces(t, y);
+  for (auto& c : components_) c->derivatives(t, y, dy);
+}
+
+void Assembly::evaluate(double t, const double* y) { derivatives(t, y, scratch_dy_.data()); }
+
+void Assembly::witness_values(double t, const double* y, double* g) {
+  // witnesses read the kinematics the bodies publish
+  for (auto& c : components_) c->kinematics(t, y);
+  for (std::size_t ci = 0, base = 0; ci < components_.size(); ++ci) {
+    components_[ci]->witness_values(t, y, g + base);
+    base += components_[ci]->witnesses().size();
+  }
+}
+
+bool Assembly::witness_active(int i) const {
+  const auto [ci, w] = witness_owner_[static_cast<std::size_t>(i)];
+  return components_[static_cast<std::size_t>(ci)]->witness_active(w);
+}
+
+std::vector<std::pair<int, int>> Assembly::active_ranges() const {
+  std::vector<std::pair<int, int>> r;
+  for (const auto& c : components_)
+    for (std::size_t s = 0; s < c->slices().size(); ++s)
+      if (c->slice_active(static_cast<int>(s))) {
+        const auto& sl = c->slices()[s];
+        if (!r.empty() && r.back().second == sl.offset) r.back().second += sl.size;
+        else r.push_back({sl.offset, sl.offset + sl.size});
+      }
+  return r;
+}
+
+void Assembly::on_start(double t0, double* y, EventControl& ctl) {
+  // the reactions read the bodies' kinematics at the start
+  for (auto& c : components_) c->kinematics(t0, y);
+  for (auto& c : components_) c->on_start(t0, y, ctl);
+}
+
+void Assembly::on_witness(int i, double* y, EventControl& ctl) {
+  const auto [ci, w] = witness_owner_[static_cast<std::size_t>(i)];
+  for (auto& c : components_) c->kinematics(ctl.t_s(), y);
+  components_[static_cast<std::size_t>(ci)]->on_witness(w, y, ctl);
+}
+
+void Assembly::on_timed(int id, double* y, EventControl& ctl) {
+  const std::size_t ci = static_cast<std::size_t>(id / timed_ids_per_component);
+  if (ci >= components_.size()) throw std::logic_error("a timed event of no component");
+  for (auto& c : components_) c->kinematics(ctl.t_s(), y);
+  components_[ci]->on_timed(id % timed_ids_per_component, y, ctl);
+}
+
+bool Assembly::after_step(double t, double* y) {
+  bool changed = false;
+  for (auto& c : components_) changed = c->after_step(t, y) || changed;
+  for (int i = 0; i < size_; ++i)
+    if (!std::isfinite(y[i])) {
+      for (const auto& c : components_)
+        for (const auto& s : c->slices())
+          if (i >= s.offset && i < s.offset + s.size)
+            throw std::runtime_error(fmt::format("the state {}[{}] of {} became {} (first non-finite quantity)", s.name,
+                                                 i - s.offset, c->name(), y[i]));
+      throw std::runtime_error(fmt::format("state {} became {}", i, y[i]));
+    }
+  return changed;
+}
+
+}  // namespace icarus

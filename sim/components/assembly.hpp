@@ -1,0 +1,69 @@
+#pragma once
+// An assembly: the components a system file names, composed into one hybrid system
+// (sim/core/hybrid.hpp). It lays their state slices end to end, concatenates their
+// witnesses and channels, routes reactions back to the component that declared them,
+// and runs the three evaluation passes (kinematics, forces, derivatives).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/components/component.hpp"
+
+namespace icarus {
+
+// What a system file of components describes (immutable; shared by every run).
+struct AssemblySpec {
+  std::string name;
+  std::vector<std::shared_ptr<const ComponentSpec>> components;
+  ParameterSet nominal;     // nominal values of the fit parameters its components bind
+  std::vector<Param> bound;  // those parameters (the others have no effect: 1.0)
+};
+
+class Assembly : public HybridSystem {
+ public:
+  Assembly(const AssemblySpec& spec, const ParameterSet& p, const Environment& env);
+  Assembly(const Assembly&) = delete;  // channels and components point into it
+  Assembly& operator=(const Assembly&) = delete;
+
+  Body* find_body(const std::string& name);  // nullptr when absent
+  // "body" or "body.point": the body and the point's offset from its C.G. (body axes);
+  // throws std::invalid_argument naming what is missing.
+  std::pair<Body*, Vec3> attachment(const std::string& ref);
+  const std::vector<std::unique_ptr<Component>>& components() const { return components_; }
+  const std::vector<Body*>& bodies() const { return bodies_; }
+  // channels[0] is t[s]
+  const std::vector<ChannelSpec>& channels() const { return channels_; }
+  std::vector<std::string> event_names() const;
+
+  std::vector<double> release_state(const Release& r);
+  // Every pass for (t, y): the channel getters then read this instant.
+  void evaluate(double t, const double* y);
+  long evaluations() const { return evaluations_; }
+
+  int size() const override { return size_; }
+  void derivatives(double t, const double* y, double* dy) override;
+  const std::vector<Witness>& witnesses() const override { return witnesses_; }
+  void witness_values(double t, const double* y, double* g) override;
+  bool witness_active(int i) const override;
+  std::vector<std::pair<int, int>> active_ranges() const override;
+  void on_start(double t0, double* y, EventControl& ctl) override;
+  void on_witness(int i, double* y, EventControl& ctl) override;
+  void on_timed(int id, double* y, EventControl& ctl) override;
+  bool after_step(double t, double* y) override;
+
+  static constexpr int timed_ids_per_component = 1000;
+
+ private:
+  Environment env_;  // before the components: they keep a reference to it
+  std::vector<std::unique_ptr<Component>> components_;
+  std::vector<Body*> bodies_;
+  std::vector<ChannelSpec> channels_;
+  std::vector<Witness> witnesses_;
+  std::vector<std::pair<int, int>> witness_owner_;  // global witness -> (component, local)
+  std::vector<double> scratch_dy_;
+  double t_now_ = 0.0;
+  int size_ = 0;
+  long evaluations_ = 0;
+};
+
+}  // namespace icarus

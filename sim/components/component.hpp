@@ -1,0 +1,186 @@
+#pragma once
+// The pieces an assembly is built from (issue 9; docs/architecture.md). A component
+// declares, where its physics is and once, what it owns: its state slices, its output
+// channels (name, unit, getter: the channel list, the CSV columns and the sensors'
+// lookup are this one list), its witnesses and timed events with their reactions, and
+// its own stage. Each evaluation the assembly runs three passes over its components
+// in order: kinematics (bodies publish their pose and velocity), forces (force
+// elements add into the bodies they act on, Drake's ForceElement pattern), derivatives
+// (bodies integrate their totals).
+//
+// A component is built for one run from its immutable spec (ComponentSpec::make), so
+// its stage and the outputs of its last evaluation belong to that run: simulate()
+// stays pure and safe in parallel.
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/core/atmosphere.hpp"
+#include "sim/core/frames.hpp"
+#include "sim/core/hybrid.hpp"
+#include "sim/params.hpp"
+
+namespace icarus {
+
+// What every component sees of the world: the case's atmosphere, wind and terrain.
+struct Environment {
+  AtmosphereModel atmosphere = AtmosphereModel::us1976;
+  Vec3 wind_efcs_ft_s = Vec3::Zero();
+  double terrain_elevation_ft = 0.0;
+};
+
+// How a run starts when it does not start from handle pull: the release of a test
+// article in straight flight (the case's `start:` block).
+struct Release {
+  double true_airspeed_ft_s = 0.0, altitude_ft = 0.0, flight_path_rad = 0.0, heading_rad = 0.0;
+};
+
+// A body as force elements see it: its pose and velocity, published by its component
+// in the kinematics pass, and the loads force elements add into it in the forces pass.
+struct Body {
+  std::string name;
+  bool rigid = true;    // false: a point mass (no attitude; every point is its C.G.)
+  bool active = false;  // present in the run now
+  std::map<std::string, Vec3> points_ft;  // named attachment points from the C.G., body axes
+
+  // kinematics of this evaluation
+  Vec3 r_E = Vec3::Zero(), v_E = Vec3::Zero();  // C.G., EFCS
+  Mat3 A_BE = Mat3::Identity();                 // EFCS -> body axes
+  Vec3 V_B = Vec3::Zero(), w_B = Vec3::Zero();  // body-axis velocity, rates (rad/s)
+  AirState air{};                               // at this body (or its principal body: docs G-3)
+
+  // loads of this evaluation
+  Vec3 force_E = Vec3::Zero();   // lbf, EFCS
+  Vec3 moment_B = Vec3::Zero();  // ft lbf about the C.G., body axes
+  // where the lines tied to this body lead (their other ends): a canopy's suspension
+  // point is their mean (the r_RRC of sec. III.G runs from it to the canopy)
+  Vec3 line_anchor_sum = Vec3::Zero();
+  int line_anchors = 0;
+  const Body* anchor_body = nullptr;  // the body at the first line's other end
+
+  Vec3 point_position(const Vec3& rho_B) const { return rigid ? Vec3(r_E + A_BE.transpose() * rho_B) : r_E; }
+  Vec3 point_velocity(const Vec3& rho_B) const {
+    return rigid ? Vec3(A_BE.transpose() * (V_B + w_B.cross(rho_B))) : v_E;
+  }
+  // A force F (EFCS) applied at body point rho (body axes): moment rho x (A_BE F).
+  void add_force_at(const Vec3& rho_B, const Vec3& F_E) {
+    force_E += F_E;
+    if (rigid) moment_B += rho_B.cross(A_BE * F_E);
+  }
+  void clear_loads() {
+    force_E = moment_B = line_anchor_sum = Vec3::Zero();
+    line_anchors = 0;
+  }
+};
+
+// One output channel: declared once by the component that computes it.
+struct ChannelSpec {
+  std::string name, unit;
+  std::function<double()> value;  // of the last evaluation; NaN when absent
+};
+
+class Assembly;
+
+class Component {
+ public:
+  explicit Component(std::string name) : name_(std::move(name)) {}
+  virtual ~Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+  const std::string& name() const { return name_; }
+
+  // Declarations (made in the constructor and in connect()).
+  struct Slice {
+    std::string name;
+    int size = 0;
+    int offset = -1;  // in the assembly's state vector, set by the assembly
+  };
+  const std::vector<Slice>& slices() const { return slices_; }
+  const std::vector<ChannelSpec>& channels() const { return channels_; }
+  const std::vector<Witness>& witnesses() const { return witnesses_; }
+  const std::vector<std::string>& event_names() const { return event_names_; }  // every event it can log
+
+  // The bodies it owns (registered in the assembly under their names).
+  virtual std::vector<Body*> bodies() { return {}; }
+  // Finds the bodies it acts on (after every component has registered its bodies).
+  virtual void connect(Assembly& /*assembly*/) {}
+
+  // A run: the initial state of its slices at a release, then the start reactions.
+  virtual void release(const Release& /*r*/, double* /*y*/) {}
+  virtual void on_start(double /*t0*/, double* /*y*/, EventControl& /*ctl*/) {}
+  // The three evaluation passes (y: the whole state; dy: the whole derivative).
+  virtual void kinematics(double /*t*/, const double* /*y*/) {}
+  virtual void forces(double /*t*/, const double* /*y*/) {}
+  virtual void derivatives(double /*t*/, const double* /*y*/, double* /*dy*/) {}
+  // Its witnesses (g: its own slice of the witness vector) and reactions.
+  virtual void witness_values(double /*t*/, const double* /*y*/, double* /*g*/) const {}
+  virtual bool witness_active(int /*i*/) const { return true; }
+  virtual void on_witness(int /*i*/, double* /*y*/, EventControl& /*ctl*/) {}
+  virtual void on_timed(int /*id*/, double* /*y*/, EventControl& /*ctl*/) {}
+  virtual bool slice_active(int /*slice*/) const { return true; }
+  virtual bool after_step(double /*t*/, double* /*y*/) { return false; }
+
+  // Set by the assembly.
+  void place(int witness_base, int timed_base) {
+    witness_base_ = witness_base;
+    timed_base_ = timed_base;
+  }
+  void set_offset(int slice, int offset) { slices_[static_cast<std::size_t>(slice)].offset = offset; }
+  int timed_base() const { return timed_base_; }
+
+ protected:
+  int declare_state(std::string what, int size) {
+    slices_.push_back({std::move(what), size, -1});
+    return static_cast<int>(slices_.size()) - 1;
+  }
+  void declare_channel(std::string channel, std::string unit, std::function<double()> value) {
+    channels_.push_back({std::move(channel), std::move(unit), std::move(value)});
+  }
+  // Three channels base+a, base+b, base+c from one vector getter.
+  void declare_channel3(const std::string& base, const char* a, const char* b, const char* c, const std::string& unit,
+                        const std::function<Vec3()>& value) {
+    const char* sfx[3] = {a, b, c};
+    for (int i = 0; i < 3; ++i) declare_channel(base + sfx[i], unit, [value, i] { return value()[i]; });
+  }
+  // A witness (its event is logged as "<component>.<name>" unless silent).
+  int declare_witness(const std::string& what, Crossing direction, bool logged) {
+    witnesses_.push_back({logged ? event_name(what) : name_ + "." + what, direction, logged});
+    if (logged) event_names_.push_back(event_name(what));
+    return static_cast<int>(witnesses_.size()) - 1;
+  }
+  // An event it logs itself (a timed event or a reaction's log).
+  std::string declare_event(const std::string& what) {
+    event_names_.push_back(event_name(what));
+    return event_names_.back();
+  }
+  std::string event_name(const std::string& what) const { return name_ + "." + what; }
+  void schedule(EventControl& ctl, double t_s, int local_id, const std::string& logged_as) const {
+    ctl.schedule(t_s, timed_base_ + local_id, logged_as);
+  }
+  double* slice(double* y, int s) const { return y + slices_[static_cast<std::size_t>(s)].offset; }
+  const double* slice(const double* y, int s) const { return y + slices_[static_cast<std::size_t>(s)].offset; }
+  static double nan() { return std::numeric_limits<double>::quiet_NaN(); }
+
+ private:
+  std::string name_;
+  std::vector<Slice> slices_;
+  std::vector<ChannelSpec> channels_;
+  std::vector<Witness> witnesses_;
+  std::vector<std::string> event_names_;
+  int witness_base_ = 0, timed_base_ = 0;
+};
+
+// The immutable description of a component (read from its block of the system file);
+// make() builds the component for one run.
+class ComponentSpec {
+ public:
+  explicit ComponentSpec(std::string name) : name(std::move(name)) {}
+  virtual ~ComponentSpec() = default;
+  virtual std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const = 0;
+  std::string name;
+};
+
+}  // namespace icarus

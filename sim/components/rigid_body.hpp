@@ -1,0 +1,55 @@
+#pragma once
+// A free rigid body (TR-3098 sec. III.B equations; the man alone of III.H, a drop-test
+// payload): 13 states, its own static aerodynamics, named attachment points for lines,
+// and a ground-impact witness that ends the run.
+#include <optional>
+
+#include "sim/bodies/rigid_body.hpp"
+#include "sim/components/component.hpp"
+#include "sim/forces/seat_forces.hpp"
+#include "sim/model.hpp"
+
+namespace icarus {
+
+struct RigidBodySpec : ComponentSpec {
+  using ComponentSpec::ComponentSpec;
+  double weight_lbf = 0.0;
+  MassProperties mass;
+  std::map<std::string, Vec3> points_ft;  // from the C.G., body axes
+  // Aerodynamics: a coefficient table (sec. III.H form, C_X .. C_n against alpha, beta,
+  // Mach) or, for a payload, a drag area along the relative wind (no moment).
+  BodyAero aero;
+  double drag_area_ft2 = 0.0;
+  // fit parameters that scale the table's force and moment coefficients (the man
+  // alone's CF_M_scale, CM_M_scale); none: 1
+  std::optional<Param> force_scale, moment_scale;
+  std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
+};
+
+class RigidBodyComponent : public Component {
+ public:
+  RigidBodyComponent(const RigidBodySpec& spec, const ParameterSet& p, const Environment& env);
+  std::vector<Body*> bodies() override { return {&body_}; }
+  void release(const Release& r, double* y) override;
+  void kinematics(double t, const double* y) override;
+  void derivatives(double t, const double* y, double* dy) override;
+  void witness_values(double t, const double* y, double* g) const override;
+  bool witness_active(int) const override { return body_.active; }
+  void on_witness(int i, double* y, EventControl& ctl) override;
+  bool slice_active(int) const override { return body_.active; }
+  bool after_step(double t, double* y) override;
+  const Body& body() const { return body_; }
+  const Vec3& specific_force_g() const { return accel_g_; }  // at the C.G., body axes, last evaluation
+
+ private:
+  const RigidBodySpec& spec_;
+  const Environment& env_;
+  double kF_ = 1.0, kM_ = 1.0;
+  Body body_;
+  int state_ = 0, ground_ = 0;
+  // outputs of the last evaluation
+  AeroState aero_state_{};
+  Vec3 accel_g_ = Vec3::Zero(), w_dot_ = Vec3::Zero();
+};
+
+}  // namespace icarus

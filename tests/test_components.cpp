@@ -1,0 +1,211 @@
+// Systems of components (sim/components/; issue "One architecture for any escape
+// system"): the same man and recovery chute built as components reproduce the SEU-3/A
+// path's drop test; a drop-test system of a payload, a canopy and two risers
+// simulates with the physics of sec. III.G; the loader names what is wrong.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/config/loader.hpp"
+#include "sim/core/units.hpp"
+#include "sim/forces/parachute.hpp"
+#include "sim/simulate.hpp"
+#include "tests/test_util.hpp"
+
+using namespace icarus;
+using icarus::test::src;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("icarus_components_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+YAML::Node vec(const Vec3& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (int i = 0; i < 3; ++i) n.push_back(v[i]);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+// The SEU-3/A man alone and recovery chute (configs/systems/seu3a.yaml) written as a
+// system of components: the man a rigid body with the same mass, inertia, aero table
+// and riser points (in MACS, as the seat loader derives them), the canopy, two risers.
+std::string man_and_chute_as_components(const fs::path& dir) {
+  const Model seat = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  const SeatSystem& sys = seat.system;
+  const YAML::Node file = YAML::LoadFile(src("configs/systems/seu3a.yaml"));
+  const YAML::Node man = file["man_alone"], rc = file["recovery_chute"];
+  YAML::Node body;
+  body["name"] = "man";
+  body["weight_lbf"] = man["weight_lbf"];
+  body["inertia_slug_ft2"] = man["inertia_slug_ft2"];
+  body["attach_points_ft"]["riser_right"] = vec(sys.man.r_MRR);
+  body["attach_points_ft"]["riser_left"] = vec(sys.man.r_MLR);
+  YAML::Node aero;
+  for (const auto& kv : man["aerodynamics"])
+    if (kv.first.as<std::string>() != "reference_point_ccs_ft") aero[kv.first.as<std::string>()] = kv.second;
+  aero["reference_point_ft"] = vec(sys.man.aero.r_ref);
+  aero["force_scale_param"] = "CF_M_scale";
+  aero["moment_scale_param"] = "CM_M_scale";
+  body["aerodynamics"] = aero;
+  YAML::Node canopy;
+  canopy["name"] = "chute";
+  for (const char* k : {"nominal_diameter_ft", "weight_lbf", "collapsed_drag_factor", "fill_distance_ft", "fill_exponent",
+                        "coefficients"})
+    canopy[k] = rc[k];
+  YAML::Node root;
+  root["schema"] = "icarus-system/1";
+  root["name"] = "the SEU-3/A man alone and recovery chute as components";
+  YAML::Node item;
+  item["rigid_body"] = body;
+  root["components"].push_back(item);
+  YAML::Node ci;
+  ci["canopy"] = canopy;
+  root["components"].push_back(ci);
+  for (const char* side : {"right", "left"}) {
+    YAML::Node line;
+    line["name"] = std::string("riser_") + side;
+    line["from"] = std::string("man.riser_") + side;
+    line["to"] = "chute";
+    line["length_ft"] = sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft;
+    line["stiffness_lbf_ft"] = rc["riser_stiffness_lbf_ft"];
+    line["stiffness_param"] = "k_SRC";
+    YAML::Node li;
+    li["line"] = line;
+    root["components"].push_back(li);
+  }
+  const fs::path sys_file = dir / "man-chute-components.yaml";
+  std::ofstream(sys_file) << YAML::Dump(root) << "\n";
+  YAML::Node c = YAML::LoadFile(src("configs/cases/drop-man-chute.yaml"));
+  c["system"] = sys_file.string();
+  c["start"]["stage"] = "line_stretch";
+  const fs::path case_file = dir / "drop-man-chute-components.yaml";
+  std::ofstream(case_file) << YAML::Dump(c) << "\n";
+  return case_file.string();
+}
+
+double max_abs(const Trajectory& t, int col) {
+  double m = 0.0;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (std::isfinite(t.at(r, col))) m = std::max(m, std::abs(t.at(r, col)));
+  return m;
+}
+
+}  // namespace
+
+// The same bodies, lines and equations through two architectures: the SEU-3/A path's
+// man_chute start (EscapeSequence) and the assembly of components. Same integrator and
+// tolerance; only the order of some sums differs, so every channel agrees to the
+// integration tolerance and the events to the location accuracy.
+TEST(Components, ManAndChuteAsComponentsReproduceTheSeatPathDropTest) {
+  const fs::path dir = temp_dir("equivalence");
+  const Model seat = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  const Model comp = config::load_case(man_and_chute_as_components(dir));
+  ASSERT_TRUE(comp.assembly);
+  const ParameterSet p_seat = seat.nominal(), p_comp = comp.nominal();
+  for (Param p : {Param::k_RC, Param::n_RC, Param::k_SRC, Param::CF_M_scale, Param::CM_M_scale})
+    EXPECT_EQ(p_seat[p], p_comp[p]) << param_info(p).name;
+  const Trajectory a = simulate(seat, p_seat), b = simulate(comp, p_comp);
+  // events: spreader_gun_fire / full_inflation are the canopy's fill_start / full_inflation
+  ASSERT_TRUE(a.event_time("full_inflation") && b.event_time("chute.full_inflation"));
+  EXPECT_NEAR(*a.event_time("full_inflation"), *b.event_time("chute.full_inflation"), 1e-12);
+  EXPECT_EQ(*b.event_time("chute.fill_start"), 0.0);
+  ASSERT_EQ(a.rows(), b.rows());
+  int compared = 0;
+  for (std::size_t cb = 1; cb < b.channels.size(); ++cb) {
+    const int ca = a.column(b.channels[cb].name);
+    if (ca < 0) continue;
+    ++compared;
+    EXPECT_EQ(a.channels[static_cast<std::size_t>(ca)].unit, b.channels[cb].unit) << b.channels[cb].name;
+    // 1e-6 of the channel's range: the rtol of 1e-8 grown through a snatch and a
+    // tumbling descent (measured: 4e-9 at most)
+    const double scale = std::max(max_abs(a, ca), 1.0);
+    const bool angle = b.channels[cb].unit == "deg";
+    double worst = 0.0;
+    for (std::size_t r = 0; r < a.rows(); ++r) {
+      double d = std::abs(a.at(r, ca) - b.at(r, static_cast<int>(cb)));
+      if (angle) d = std::min(d, std::abs(d - 360.0));  // psi and phi wrap at +-180 deg
+      worst = std::max(worst, d);
+    }
+    EXPECT_LT(worst / scale, 1e-6) << b.channels[cb].name << ": worst difference " << worst << " of " << scale;
+  }
+  // every channel of the components (man 24, chute 11, risers 2) has its seat-path twin
+  EXPECT_EQ(compared, static_cast<int>(b.channels.size()) - 1);
+  EXPECT_EQ(compared, 37);
+  // summaries: the same peaks under the components' names
+  ASSERT_EQ(b.summary.body_peaks.size(), 1u);
+  EXPECT_NEAR(b.summary.body_peaks[0].second.magnitude.value, a.summary.man_alone.magnitude.value,
+              1e-6 * a.summary.man_alone.magnitude.value);
+  EXPECT_NEAR(b.summary.line_peaks[0].second.value, a.summary.riser_tension_lbf[0].value,
+              1e-6 * a.summary.riser_tension_lbf[0].value);
+  EXPECT_NEAR(b.summary.final_descent_rate_ft_s, a.summary.final_descent_rate_ft_s, 1e-6);
+  fs::remove_all(dir);
+}
+
+// The bundled drop-test system: under 60 lines, a payload, a canopy and two risers.
+// Its run has the physics of sec. III.G: the fill ends at k/V after line stretch, and
+// the descent settles at the rate where weight and drag balance.
+TEST(Components, DropTestSystemFillsInKOverVAndSettlesAtItsEquilibriumDescentRate) {
+  std::ifstream in(src("configs/systems/drop-test-c9.yaml"));
+  int lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  EXPECT_LT(lines, 60);
+  Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  m.settings.end_time_s = 40.0;
+  const ParameterSet p = m.nominal();
+  const Trajectory t = simulate(m, p);
+  const double V0 = t.at(0, t.column("payload.airspeed"));  // at line stretch: 80 KTAS
+  EXPECT_NEAR(V0, 80.0 * 1852.0 / 3600.0 / 0.3048, 1e-3);
+  ASSERT_TRUE(t.event_time("canopy.full_inflation"));
+  EXPECT_NEAR(*t.event_time("canopy.full_inflation"), p[Param::k_RC] / V0, 1e-9);
+  // steady descent: W = 1/2 rho V^2 (C_D S_canopy + C_D S_payload), C_D S of the canopy
+  // C_TP(0) D0^2 / pi; the air at the payload's altitude then
+  const int cy = t.column("payload.y"), cv = t.column("payload.ydot");
+  const std::size_t last = t.rows() - 1;
+  const double rho = atmosphere(AtmosphereModel::us1976, t.at(last, cy)).density_slug_ft3;
+  const double W = 200.0 + 14.5, CdS = 1.974 * 28.0 * 28.0 / parachute::pi + 6.0;
+  const double v_eq = std::sqrt(2.0 * W / (rho * CdS));
+  EXPECT_NEAR(-t.at(last, cv), v_eq, 0.01 * v_eq);  // 1 %: the pendulum has damped out by 40 s
+  // both risers carry the payload: each about half the weight at the end
+  const double T_r = t.at(last, t.column("line.riser_right.tension")), T_l = t.at(last, t.column("line.riser_left.tension"));
+  EXPECT_NEAR(T_r + T_l, 200.0, 0.05 * 200.0);  // the payload's weight less its own small drag
+  EXPECT_EQ(t.summary.end_reason, "end_time");
+}
+
+// Bad component files are errors of the file, with the key named.
+TEST(Components, TheLoaderNamesAMissingBodyPointAndAnUnknownKind) {
+  const fs::path dir = temp_dir("bad");
+  std::string sys;
+  {
+    std::ifstream in(src("configs/systems/drop-test-c9.yaml"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    sys = ss.str();
+  }
+  auto check = [&](const std::string& text, const std::string& expect) {
+    const fs::path f = dir / "sys.yaml";
+    std::ofstream(f) << text;
+    std::string what;
+    const auto errors = config::check_file(f.string(), &what);
+    ASSERT_FALSE(errors.empty()) << expect;
+    const std::string all = errors.format();
+    EXPECT_NE(all.find(expect), std::string::npos) << all;
+  };
+  std::string s1 = sys;
+  s1.replace(s1.find("from: payload.riser_left"), 24, "from: payload.harness");
+  check(s1, "body 'payload' has no attachment point 'harness' (points: riser_left, riser_right)");
+  std::string s2 = sys;
+  s2.replace(s2.find("  - canopy:"), 11, "  - balloon:");
+  check(s2, "unknown component kind 'balloon'");
+  std::string s3 = sys;
+  s3.replace(s3.rfind("stiffness_lbf_ft: 400.0"), 23, "stiffness_lbf_ft: 500.0");
+  check(s3, "parameter k_SRC is already bound");
+  fs::remove_all(dir);
+}
