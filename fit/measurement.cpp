@@ -4,7 +4,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sim/components/canopy.hpp"
+#include "sim/components/line.hpp"
+#include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
+#include <algorithm>
 
 namespace icarus::fit {
 
@@ -64,11 +69,32 @@ std::string unit_names(Quantity q) {
   for (const auto& u : row_of(q).units) v.push_back(u.name);
   return join(v);
 }
-bool is_rigid_body(const std::string& b) { return std::find(rigid.begin(), rigid.end(), b) != rigid.end(); }
-bool is_particle(const std::string& b) { return std::find(particles.begin(), particles.end(), b) != particles.end(); }
-bool is_line(const std::string& n) { return std::find(lines.begin(), lines.end(), n) != lines.end(); }
-std::string body_names() { return join(rigid) + ", " + join(particles); }
-std::string line_names() { return join(lines); }
+namespace {
+bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+}  // namespace
+bool ModelNames::is_rigid_body(const std::string& b) const { return contains(rigid_bodies, b); }
+bool ModelNames::is_particle(const std::string& b) const { return contains(particles, b); }
+bool ModelNames::is_line(const std::string& n) const { return contains(lines, n); }
+bool ModelNames::has_event(const std::string& e) const { return contains(events, e); }
+std::string ModelNames::body_names() const {
+  return particles.empty() ? join(rigid_bodies) : join(rigid_bodies) + ", " + join(particles);
+}
+std::string ModelNames::line_names() const { return lines.empty() ? "none" : join(lines); }
+
+ModelNames seat_system_names() { return {rigid, particles, lines, known_event_names()}; }
+
+ModelNames model_names(const Model& model) {
+  if (!model.assembly) return seat_system_names();
+  ModelNames n;
+  const Assembly a(*model.assembly, model.nominal(), Environment{});
+  for (const auto& c : a.components()) {
+    if (dynamic_cast<const RigidBodyComponent*>(c.get())) n.rigid_bodies.push_back(c->name());
+    else if (dynamic_cast<const CanopyComponent*>(c.get())) n.particles.push_back(c->name());
+    else if (dynamic_cast<const LineComponent*>(c.get())) n.lines.push_back(c->name());
+  }
+  n.events = a.event_names();
+  return n;
+}
 
 SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels) : spec_(spec) {
   auto col = [&](const std::string& name) {

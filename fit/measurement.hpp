@@ -36,12 +36,19 @@ struct SensorSpec {
   bool relative_to_carrier = false; // position: from the carrier reference point, in carrier axes (APCS)
 };
 
-// The bodies and lines a spec may name; a rigid body has attitude and rates.
-bool is_rigid_body(const std::string& body);
-bool is_particle(const std::string& body);
-bool is_line(const std::string& name);
-std::string body_names();
-std::string line_names();
+// The bodies, lines and events a record may name: the model's own (a seat system's
+// fixed SEU-3/A names, or what a system of components declares).
+struct ModelNames {
+  std::vector<std::string> rigid_bodies, particles, lines, events;
+  bool is_rigid_body(const std::string& b) const;
+  bool is_particle(const std::string& b) const;
+  bool is_line(const std::string& n) const;
+  bool has_event(const std::string& e) const;
+  std::string body_names() const;  // for messages
+  std::string line_names() const;
+};
+ModelNames seat_system_names();
+ModelNames model_names(const Model& model);
 
 // Column indices of the trajectory channels a sensor reads, resolved once.
 class SensorModel {

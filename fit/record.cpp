@@ -1,5 +1,7 @@
 #include "fit/record.hpp"
 
+#include "sim/config/loader.hpp"
+
 #include "fit/files.hpp"
 
 // fast-cpp-csv-parser copies file names with strncpy, which g++ 12 flags when inlined.
@@ -58,7 +60,7 @@ int parse_axis(Quantity q, const std::string& s) {
   return -1;
 }
 
-ChannelSpec read_channel(const std::string& name, MapReader r) {
+ChannelSpec read_channel(const std::string& name, MapReader r, const ModelNames& names) {
   ChannelSpec c;
   c.name = name;
   const std::string qs = r.string("quantity");
@@ -71,16 +73,16 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
   c.sensor.quantity = *q;
   if (*q == Quantity::line_tension) {
     c.sensor.body = r.string("line");
-    if (!c.sensor.body.empty() && !is_line(c.sensor.body))
-      r.error("line", fmt::format("unknown line '{}' (one of: {})", c.sensor.body, line_names()));
+    if (!c.sensor.body.empty() && !names.is_line(c.sensor.body))
+      r.error("line", fmt::format("the model has no line '{}' (its lines: {})", c.sensor.body, names.line_names()));
   } else {
     c.sensor.body = r.string("body");
     const std::string& b = c.sensor.body;
     const bool rotational = *q == Quantity::angular_rate || *q == Quantity::angular_acceleration ||
                             *q == Quantity::attitude;
-    if (!b.empty() && !is_rigid_body(b) && !is_particle(b))
-      r.error("body", fmt::format("unknown body '{}' (one of: {})", b, body_names()));
-    else if (!b.empty() && is_particle(b) && (rotational || *q == Quantity::specific_force))
+    if (!b.empty() && !names.is_rigid_body(b) && !names.is_particle(b))
+      r.error("body", fmt::format("the model has no body '{}' (its bodies: {})", b, names.body_names()));
+    else if (!b.empty() && names.is_particle(b) && (rotational || *q == Quantity::specific_force))
       r.error("body", fmt::format("'{}' is a point mass: it has no {} in the model", b, to_string(*q)));
     const std::string ax = r.string("axis");
     c.sensor.axis = parse_axis(*q, ax);
@@ -89,7 +91,7 @@ ChannelSpec read_channel(const std::string& name, MapReader r) {
     if (r.has("location_ft")) {
       c.sensor.location_ft = r.vec3("location_ft");
       if (rotational) r.error("location_ft", "a rotational quantity is the same at every point of a body");
-      else if (is_particle(b) && c.sensor.location_ft.squaredNorm() > 0.0)
+      else if (names.is_particle(b) && c.sensor.location_ft.squaredNorm() > 0.0)
         r.error("location_ft", fmt::format("'{}' is a point mass: the sensor is at its centre", b));
     }
     if (*q == Quantity::position || *q == Quantity::velocity) {
@@ -193,6 +195,7 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   else if (kind == "drop") rec.kind = RecordKind::drop;
   else if (kind == "stand") rec.kind = RecordKind::stand;
   else if (!kind.empty()) r.error("kind", fmt::format("unknown kind '{}' (one of: sled, flight, drop, stand)", kind));
+  ModelNames names = seat_system_names();  // until the case is read
   const std::string case_rel = r.string("case");
   if (!case_rel.empty()) {
     const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(rec.dir) / case_rel;
@@ -208,6 +211,17 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
       if (!c) r.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path, case_errors.errors().front().message));
       else if (schema != "icarus-case/1")
         r.error("case", fmt::format("'{}' is not a case file (schema '{}', expected 'icarus-case/1')", rec.case_path, schema));
+      else {
+        // the bodies, lines and events the record may name are its model's
+        try {
+          names = model_names(config::load_case(rec.case_path));
+        } catch (const config::ConfigException& e) {
+          r.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path,
+                                      e.errors().errors().empty() ? e.what() : e.errors().errors().front().format()));
+        } catch (const std::exception& e) {
+          r.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path, e.what()));
+        }
+      }
     }
   }
   rec.description = r.string_or("description", "");
@@ -221,7 +235,7 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
         if (name.empty() || name.find_first_of(",[]\" ") != std::string::npos)
           errors.add(yaml_path, kv.first.Mark(), "channels." + name,
                      "a channel name may not be empty or hold commas, brackets, quotes or spaces");
-        rec.channels.push_back(read_channel(name, MapReader(kv.second, "channels." + name, yaml_path, errors)));
+        rec.channels.push_back(read_channel(name, MapReader(kv.second, "channels." + name, yaml_path, errors), names));
       }
     }
   } else {
@@ -231,14 +245,16 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
     if (!ev->IsMap()) {
       r.error_at(*ev, "events", "expected a mapping of event name to {t_s, sigma_s}");
     } else {
-      const auto& known = known_event_names();
       for (const auto& kv : *ev) {
         EventMarker e;
         e.name = kv.first.as<std::string>();
         MapReader er(kv.second, "events." + e.name, yaml_path, errors);
-        if (std::find(known.begin(), known.end(), e.name) == known.end())
+        if (!names.has_event(e.name)) {
+          std::string list;
+          for (const auto& n : names.events) list += (list.empty() ? "" : ", ") + n;
           errors.add(yaml_path, kv.first.Mark(), "events." + e.name,
-                     fmt::format("the model has no event '{}' (see docs/configuration.md for the list)", e.name));
+                     fmt::format("the model has no event '{}' (its events: {})", e.name, list));
+        }
         // a channel spec for `icarus synth` may leave t_s out; load_record requires it
         e.t_s = er.has("t_s") ? er.number("t_s") : std::numeric_limits<double>::quiet_NaN();
         e.sigma_s = er.number("sigma_s", config::positive());

@@ -17,7 +17,8 @@ if ! command -v clang++ >/dev/null; then
   $SUDO apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
 fi
 # -O1 by default (FUZZ_OPT=-O0 builds faster and fuzzes slower: CI's short run)
-CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="${FUZZ_OPT:--O1} -gline-tables-only" -DICARUS_FUZZ=ON \
+source scripts/configure.sh
+CC=clang CXX=clang++ configure build-fuzz -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="${FUZZ_OPT:--O1} -gline-tables-only" -DICARUS_FUZZ=ON \
   -DICARUS_BUILD_TESTS=OFF -DICARUS_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 

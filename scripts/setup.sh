@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+source scripts/configure.sh
+configure build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ./build/bin/icarus sim configs/cases/zero-zero.yaml -o out/zero-zero
 ./build/bin/icarus fit configs/fits/sled-joint.yaml -o out/fit-sled-joint

@@ -8,12 +8,14 @@ cd "$(dirname "$0")/.."
 jobs="$(nproc)"
 bash scripts/install-deps.sh
 echo "== Release build, -Werror =="
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DICARUS_WERROR=ON
+source scripts/configure.sh
+configure build -DCMAKE_BUILD_TYPE=Release -DICARUS_WERROR=ON
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
 echo "== ${SECONDS} s: AddressSanitizer + UndefinedBehaviorSanitizer build =="
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON \
-  -DICARUS_BUILD_BENCH=OFF
+# -g1: line tables and function names, all a sanitizer report needs, at less compile time
+configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+  -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON -DICARUS_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
 echo "== ${SECONDS} s: libFuzzer harnesses, 10 s each (a longer run: bash scripts/fuzz.sh 3600) =="

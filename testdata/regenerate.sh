@@ -24,3 +24,4 @@ synth flight-200kt-20000ft flight-high 108
 synth flight-300kt-25000ft flight-high 109
 synth drop-man-chute drop 110
 synth drogue-seat-250kt drogue 111
+synth drop-test-c9 drop-c9 112

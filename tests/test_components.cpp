@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fit/record.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/parachute.hpp"
@@ -207,5 +208,45 @@ TEST(Components, TheLoaderNamesAMissingBodyPointAndAnUnknownKind) {
   std::string s3 = sys;
   s3.replace(s3.rfind("stiffness_lbf_ft: 400.0"), 23, "stiffness_lbf_ft: 500.0");
   check(s3, "parameter k_SRC is already bound");
+  fs::remove_all(dir);
+}
+
+// A record names what its model has: for a system of components, its own bodies,
+// lines and events (the seat path's names are refused there, with the model's listed).
+TEST(Components, ARecordIsCheckedAgainstTheBodiesLinesAndEventsOfItsModel) {
+  const fs::path dir = temp_dir("record");
+  std::string spec;
+  {
+    std::ifstream in(src("testdata/specs/drop-c9.yaml"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    spec = ss.str();
+  }
+  const std::string case_line = "case: ../../configs/cases/drop-test-c9.yaml";
+  spec.replace(spec.find(case_line), case_line.size(), "case: " + src("configs/cases/drop-test-c9.yaml"));
+  EXPECT_NO_THROW(fit::load_record_spec([&] {
+    std::ofstream(dir / "good.yaml") << spec;
+    return (dir / "good.yaml").string();
+  }()));
+  auto error_of = [&](std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir / "bad.yaml") << text;
+    try {
+      fit::load_record_spec((dir / "bad.yaml").string());
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("(loaded)");
+  };
+  EXPECT_NE(error_of(spec, "body: payload, axis: x", "body: man, axis: x")
+                .find("the model has no body 'man' (its bodies: payload, canopy)"),
+            std::string::npos);
+  EXPECT_NE(error_of(spec, "line: riser_right", "line: drogue_bridle")
+                .find("the model has no line 'drogue_bridle' (its lines: riser_right, riser_left)"),
+            std::string::npos);
+  EXPECT_NE(error_of(spec, "canopy.full_inflation:", "full_inflation:")
+                .find("the model has no event 'full_inflation' (its events: payload.ground_impact, canopy.fill_start, "
+                      "canopy.full_inflation)"),
+            std::string::npos);
   fs::remove_all(dir);
 }

@@ -115,6 +115,29 @@ optimizer: {threads: 2}
   }
 }
 
+// A system of components (configs/systems/drop-test-c9.yaml: a payload, a C-9 canopy,
+// two risers) fits like the seat path: its record names the components' bodies, lines
+// and events, and the fit from the nominal start (k_RC 150, n 2, k_SRC 400) recovers
+// a truth 20 % away exactly (noise-free record).
+TEST(Fit, RecoversTheCanopyOfADropTestBuiltFromComponents) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 120.0}, {Param::n_RC, 2.5}, {Param::k_SRC, 480.0}};
+  const SynthRecord rec("drop_c9", "configs/cases/drop-test-c9.yaml", "testdata/specs/drop-c9.yaml", truth, 0.0, false);
+  const fit::FitSpec spec = make_spec("drop_c9", {&rec}, R"(parameters:
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+  - {id: k_SRC, lower: 100, upper: 1000, scale: 10}
+channels:
+  default: {window_s: [0.0, 3.0]}
+optimizer: {threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  for (const auto& [id, v] : truth) {
+    const double est = estimate_of(run, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+}
+
 // With the riser spring rate also unknown, the ringing of the risers makes the cost
 // multi-modal: Levenberg-Marquardt from 30 % off stalls in a local minimum, CRS2-LM
 // followed by the Ceres polish finds the truth.
