@@ -340,6 +340,26 @@ optimizer: {threads: 2}
 )", {{"k_RC", 135.0}, {"n", 2.0}});
 }
 
+// The main job (configs/fits/sled-joint.yaml on the bundled sled records, from its 30 %
+// perturbed start): every shared parameter and the 2.13 ms clock offset of the 300 kt
+// record lie within their 95 % intervals of the documented truth (testdata/README.md).
+// One realisation: a 95 % interval misses 1 time in 20, so the check is on the six
+// shared parameters and the offset (not the nine biases). The intervals are the
+// classic ones, which `auto` takes here: every channel passes the whiteness tests.
+TEST(FitCoverage, TheMainJobsIntervalsHoldTheDocumentedTruth) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a 13 s fit: the optimized build runs it";
+#endif
+  const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/sled-joint.yaml"));
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable);
+  const fit::Uncertainty u = uncertainty_of(run);
+  const std::vector<std::pair<std::string, double>> truth = {
+      {"T_C_scale", 1.03}, {"T_R_scale", 0.96}, {"F_ADART", 560.0}, {"CF_S_scale", 1.05},
+      {"k_DC", 46.0},      {"k_SDC", 850.0},    {"time_offset[sled-300kt-synth]", 0.00213}};
+  for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
+}
+
 // discrete: [1, 2, 3] fits k_RC for each exponent and keeps the best: the truth, n = 2.
 TEST(Fit, DiscreteExponentKeepsTheBestValue) {
   const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
