@@ -115,6 +115,13 @@ ChannelSpec read_channel(const std::string& name, MapReader r, const ModelNames&
     c.noise.dropout_fraction = n->number_or("dropout_fraction", 0.0, config::Range{0.0, 1.0, false, true});
     c.noise.spike_fraction = n->number_or("spike_fraction", 0.0, config::Range{0.0, 1.0, false, true});
     c.noise.spike_sigma = n->number_or("spike_sigma", 10.0, config::positive());
+    c.noise.correlation_time_s = n->number_or("correlation_time_s", 0.0, config::between(0.0, 1e4));
+    c.noise.vibration_hz = n->number_or("vibration_hz", 0.0, config::between(0.0, 1e5));
+    c.noise.vibration_amplitude = n->number_or("vibration_amplitude", 0.0, config::between(0.0, 1e9));
+    if (c.noise.vibration_amplitude > 0.0 && !(c.noise.vibration_hz > 0.0))
+      n->error("vibration_hz", "a vibration_amplitude needs its vibration_hz (> 0)");
+    c.noise.drift_per_s = n->number_or("drift_per_s", 0.0, config::between(-1e9, 1e9));
+    c.noise.quantisation = n->number_or("quantisation", 0.0, config::between(0.0, 1e9));
     n->finish();
   }
   if (auto s = r.optional_map("sampling")) {

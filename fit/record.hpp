@@ -21,6 +21,14 @@ struct SynthNoise {
   double dropout_fraction = 0.0; // share of samples left empty
   double spike_fraction = 0.0;   // share of samples with a spike
   double spike_sigma = 10.0;     // spike size in multiples of sigma
+  // Correlated errors (issue "Honest uncertainty"): the white term sigma n becomes an
+  // AR(1) process of the same standard deviation with this correlation time (0: white);
+  // a vibration (a sinusoid of this frequency and amplitude, random phase); a linear
+  // drift from the channel's first sample; a quantisation step (0: none) applied last.
+  double correlation_time_s = 0.0;
+  double vibration_hz = 0.0, vibration_amplitude = 0.0;
+  double drift_per_s = 0.0;
+  double quantisation = 0.0;
 };
 
 // A regular time base for a channel spec without telemetry (synth from a spec file).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <limits>
 #include <random>
 
 #include "fit/files.hpp"
@@ -35,21 +36,45 @@ TestRecord synthesize(const TestRecord& tmpl, const Model& model, const Paramete
   const Prediction pred = predictor.predict(p, req.time_offset_s);
   for (std::size_t c = 0; c < rec.channels.size(); ++c) {
     const ChannelSpec& ch = rec.channels[c];
+    const SynthNoise& nz = ch.noise;
     std::mt19937_64 rng = stream(req.seed, "channel:" + ch.name);
     std::normal_distribution<double> normal(0.0, 1.0);
     std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    // the vibration's phase from its own stream: a record without vibration keeps its bytes
+    std::mt19937_64 vrng = stream(req.seed, "vibration:" + ch.name);
+    const double phase = 2.0 * 3.14159265358979323846 * std::uniform_real_distribution<double>(0.0, 1.0)(vrng);
+    double ar = 0.0, t_prev = std::numeric_limits<double>::quiet_NaN(), t_first = t_prev;
     for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
       // draw the same numbers for every cell, sampled or not, so that one cell's
       // fate does not shift the noise of the others
       const double n = normal(rng), u_drop = uniform(rng), u_spike = uniform(rng), u_sign = uniform(rng);
       double& cell = rec.values[c][i];
       if (std::isnan(cell)) continue;  // not sampled at this row
+      const double t = rec.t_s[i];
+      // the error term: white, or AR(1) e_k = phi e_(k-1) + sqrt(1 - phi^2) n_k with
+      // phi = exp(-dt / tau) over the time since this channel's previous sample
+      double e = n;
+      if (nz.correlation_time_s > 0.0) {
+        if (std::isnan(t_prev)) {
+          ar = n;  // stationary from the start
+        } else {
+          const double phi = std::exp(-(t - t_prev) / nz.correlation_time_s);
+          ar = phi * ar + std::sqrt(std::max(0.0, 1.0 - phi * phi)) * n;
+        }
+        e = ar;
+      }
+      if (std::isnan(t_first)) t_first = t;
+      t_prev = t;
       double v = pred.value[c][i];
       if (req.noise && !std::isnan(v)) {
-        if (u_drop < ch.noise.dropout_fraction) v = std::numeric_limits<double>::quiet_NaN();
+        if (u_drop < nz.dropout_fraction) v = std::numeric_limits<double>::quiet_NaN();
         else {
-          v = ch.noise.gain * v + ch.noise.bias + ch.sigma * n;
-          if (u_spike < ch.noise.spike_fraction) v += (u_sign < 0.5 ? -1.0 : 1.0) * ch.noise.spike_sigma * ch.sigma;
+          v = nz.gain * v + nz.bias + ch.sigma * e;
+          if (nz.vibration_amplitude > 0.0)
+            v += nz.vibration_amplitude * std::sin(2.0 * 3.14159265358979323846 * nz.vibration_hz * t + phase);
+          v += nz.drift_per_s * (t - t_first);
+          if (u_spike < nz.spike_fraction) v += (u_sign < 0.5 ? -1.0 : 1.0) * nz.spike_sigma * ch.sigma;
+          if (nz.quantisation > 0.0) v = nz.quantisation * std::round(v / nz.quantisation);
         }
       }
       cell = v;
@@ -104,13 +129,22 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
     y << YAML::Key << "sigma" << YAML::Value << num(c.sigma);
     if (c.lowpass_hz > 0.0) y << YAML::Key << "lowpass_hz" << YAML::Value << num(c.lowpass_hz);
     const SynthNoise& n = c.noise;
-    if (n.bias != 0.0 || n.gain != 1.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0) {
+    const bool correlated = n.correlation_time_s > 0.0 || n.vibration_amplitude > 0.0 || n.drift_per_s != 0.0 ||
+                            n.quantisation > 0.0;
+    if (n.bias != 0.0 || n.gain != 1.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0 || correlated) {
       y << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
       y << YAML::Key << "bias" << YAML::Value << num(n.bias);
       if (n.gain != 1.0) y << YAML::Key << "gain" << YAML::Value << num(n.gain);
       y << YAML::Key << "dropout_fraction" << YAML::Value << num(n.dropout_fraction);
       y << YAML::Key << "spike_fraction" << YAML::Value << num(n.spike_fraction);
       y << YAML::Key << "spike_sigma" << YAML::Value << num(n.spike_sigma);
+      if (n.correlation_time_s > 0.0) y << YAML::Key << "correlation_time_s" << YAML::Value << num(n.correlation_time_s);
+      if (n.vibration_amplitude > 0.0) {
+        y << YAML::Key << "vibration_hz" << YAML::Value << num(n.vibration_hz);
+        y << YAML::Key << "vibration_amplitude" << YAML::Value << num(n.vibration_amplitude);
+      }
+      if (n.drift_per_s != 0.0) y << YAML::Key << "drift_per_s" << YAML::Value << num(n.drift_per_s);
+      if (n.quantisation > 0.0) y << YAML::Key << "quantisation" << YAML::Value << num(n.quantisation);
       y << YAML::EndMap;
     }
     y << YAML::EndMap;

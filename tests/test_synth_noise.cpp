@@ -1,0 +1,218 @@
+// Synthetic records that look real (issue "Honest uncertainty"): correlated errors in
+// `icarus synth`, each per channel in the channel spec. Each is checked on the
+// difference between a noisy and a noise-free record of the same model, against the
+// statistic that defines it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <numeric>
+
+#include "fit/problem.hpp"
+#include "fit/record.hpp"
+#include "fit/solve.hpp"
+#include "fit/spec.hpp"
+#include "fit/uncertainty.hpp"
+#include "fit/synth.hpp"
+#include "sim/config/loader.hpp"
+#include "tests/test_util.hpp"
+
+using namespace icarus;
+using icarus::test::src;
+
+namespace {
+
+// The errors synth adds to one channel of the C-9 drop record (500 Hz, 0-6 s) with
+// this noise: noisy minus exact, at the channel's sampled rows.
+struct Errors {
+  std::vector<double> t, e;
+};
+Errors errors_of(const fit::SynthNoise& noise, double sigma, std::uint64_t seed = 7) {
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/drop-c9.yaml"));
+  spec.case_path = src("configs/cases/drop-test-c9.yaml");
+  std::size_t c = 0;
+  while (spec.channels[c].name != "payload_az") ++c;
+  spec.channels[c].noise = noise;
+  spec.channels[c].sigma = sigma;
+  fit::SynthRequest req;
+  req.seed = seed;
+  const fit::TestRecord noisy = fit::synthesize(spec, m, m.nominal(), req);
+  req.noise = false;
+  const fit::TestRecord exact = fit::synthesize(spec, m, m.nominal(), req);
+  Errors out;
+  for (std::size_t i = 0; i < noisy.t_s.size(); ++i) {
+    const double a = noisy.values[c][i], b = exact.values[c][i];
+    if (std::isnan(a) || std::isnan(b)) continue;
+    out.t.push_back(noisy.t_s[i]);
+    out.e.push_back(a - b);
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double stdev(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / (v.size() - 1));
+}
+double lag1(const std::vector<double>& v) {
+  const double m = mean(v);
+  double num = 0, den = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    den += (v[i] - m) * (v[i] - m);
+    if (i) num += (v[i] - m) * (v[i - 1] - m);
+  }
+  return num / den;
+}
+
+}  // namespace
+
+TEST(SynthNoise, Ar1ErrorsHaveTheirSigmaAndTheLagOneCorrelationOfTheirCorrelationTime) {
+  fit::SynthNoise n;
+  n.correlation_time_s = 0.01;  // at 500 Hz: phi = exp(-0.002 / 0.01) = 0.819
+  const Errors er = errors_of(n, 0.5);
+  ASSERT_EQ(er.e.size(), 3001u);
+  const double phi = std::exp(-0.002 / 0.01);
+  // n = 3001 samples of an AR(1) with phi 0.82: the effective sample size is
+  // n (1 - phi) / (1 + phi) = 300, so the sample sd is within ~3 / sqrt(2 * 300) = 12 %
+  // and the lag-1 estimate within ~3 sqrt((1 - phi^2) / n) = 3 %
+  EXPECT_NEAR(stdev(er.e), 0.5, 0.12 * 0.5);
+  EXPECT_NEAR(lag1(er.e), phi, 0.03);
+  // white (the default): lag-1 near 0 (3 / sqrt(n) = 0.055)
+  const Errors w = errors_of(fit::SynthNoise{}, 0.5);
+  EXPECT_NEAR(lag1(w.e), 0.0, 0.055);
+  EXPECT_NEAR(stdev(w.e), 0.5, 0.04 * 0.5);
+}
+
+TEST(SynthNoise, VibrationDriftAndQuantisationAreWhatTheSpecSays) {
+  fit::SynthNoise n;
+  n.vibration_hz = 37.0;
+  n.vibration_amplitude = 0.8;
+  n.drift_per_s = 0.05;
+  const Errors er = errors_of(n, 0.1);
+  // least squares of e on [1, t, sin(w t), cos(w t)]: drift slope and vibration amplitude
+  const double w = 2.0 * 3.14159265358979323846 * 37.0;
+  Eigen::MatrixXd X(er.e.size(), 4);
+  Eigen::VectorXd y(er.e.size());
+  for (std::size_t i = 0; i < er.e.size(); ++i) {
+    X.row(i) << 1.0, er.t[i], std::sin(w * er.t[i]), std::cos(w * er.t[i]);
+    y(i) = er.e[i];
+  }
+  const Eigen::VectorXd b = X.colPivHouseholderQr().solve(y);
+  // white noise 0.1 over 3001 samples over 6 s: slope se 0.1 / (6 sqrt(3001 / 12)) = 0.001
+  EXPECT_NEAR(b(1), 0.05, 0.005);
+  EXPECT_NEAR(std::hypot(b(2), b(3)), 0.8, 0.02);  // amplitude se 0.1 sqrt(2 / 3001) = 0.003
+  EXPECT_NEAR(b(0), 0.0, 0.02);                    // the drift starts at the first sample
+  // quantisation: every noisy value is a multiple of the step
+  fit::SynthNoise q;
+  q.quantisation = 0.25;
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/drop-c9.yaml"));
+  spec.case_path = src("configs/cases/drop-test-c9.yaml");
+  spec.channels[0].noise = q;
+  const fit::TestRecord r = fit::synthesize(spec, m, m.nominal(), fit::SynthRequest{});
+  int checked = 0;
+  for (double v : r.values[0])
+    if (!std::isnan(v)) {
+      EXPECT_NEAR(std::remainder(v, 0.25), 0.0, 1e-12) << v;
+      ++checked;
+    }
+  EXPECT_EQ(checked, 3001);
+}
+
+TEST(SynthNoise, TheSpecReadsTheKeysAndARecordWritesThemBack) {
+  const std::string yaml = R"(noise: {correlation_time_s: 0.02, vibration_hz: 50, vibration_amplitude: 0.3, drift_per_s: -0.01, quantisation: 0.05})";
+  // through the file: a spec whose payload_az carries the block
+  std::string text = test::slurp(src("testdata/specs/drop-c9.yaml"));
+  const std::string key = "sigma: 0.2, lowpass_hz: 100, sampling: {rate_hz: 500, t_start_s: 0.0, t_end_s: 6.0}}\n  payload_q";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + std::string("sigma: 0.2, lowpass_hz: 100, ").size(), yaml + ", ");
+  const std::string case_line = "case: ../../configs/cases/drop-test-c9.yaml";
+  text.replace(text.find(case_line), case_line.size(), "case: " + src("configs/cases/drop-test-c9.yaml"));
+  const auto dir = std::filesystem::temp_directory_path() / ("icarus_synthnoise_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "spec.yaml") << text;
+  const fit::TestRecord spec = fit::load_record_spec((dir / "spec.yaml").string());
+  const fit::SynthNoise* got = nullptr;
+  for (const auto& c : spec.channels)
+    if (c.name == "payload_az") got = &c.noise;
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->correlation_time_s, 0.02);
+  EXPECT_EQ(got->vibration_hz, 50.0);
+  EXPECT_EQ(got->vibration_amplitude, 0.3);
+  EXPECT_EQ(got->drift_per_s, -0.01);
+  EXPECT_EQ(got->quantisation, 0.05);
+  // an amplitude without its frequency is an error of the file
+  std::string bad = text;
+  bad.replace(bad.find("vibration_hz: 50, "), 18, "");
+  std::ofstream(dir / "bad.yaml") << bad;
+  EXPECT_THROW(fit::load_record_spec((dir / "bad.yaml").string()), std::exception);
+  std::filesystem::remove_all(dir);
+}
+
+// Coverage under correlated errors: 20 drop records of the C-9 system with AR(1)
+// errors (correlation time 0.02 s: phi = 0.90 at the 500 Hz channels) fitted for k_RC
+// and n. The classic s^2 (J^T J)^-1 intervals assume white residuals: with phi = 0.9 the
+// variance of a mean is (1 + phi) / (1 - phi) = 19 times the white one, so they are
+// about 4 times too narrow and cover the truth about 1 time in 3. The Newey-West
+// sandwich covers it near the nominal 95 % (the Bartlett kernel's small bias at high
+// phi aside). Both from the same fits.
+TEST(SynthNoise, NeweyWestIntervalsCoverUnderAr1ErrorsWhereTheClassicOnesDoNot) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "20 fits: the optimized build runs it";
+#endif
+  namespace fs = std::filesystem;
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  ParameterSet truth = m.nominal();
+  truth[Param::k_RC] = 135.0;
+  truth[Param::n_RC] = 2.2;
+  int classic = 0, hac = 0, fits = 0;
+  const fs::path dir = fs::temp_directory_path() / ("icarus_ar1_" + std::to_string(::getpid()));
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/drop-c9.yaml"));
+    spec.case_path = src("configs/cases/drop-test-c9.yaml");
+    spec.id = "ar1";
+    for (auto& c : spec.channels) c.noise.correlation_time_s = 0.02;
+    fit::SynthRequest req;
+    req.seed = seed;
+    fs::remove_all(dir);
+    fit::write_record(fit::synthesize(spec, m, truth, req), (dir / "rec").string(), {});
+    std::ofstream(dir / "fit.yaml") << "schema: icarus-fit/1\nname: ar1\ntests:\n  - record: " << (dir / "rec").string()
+                                    << R"(
+parameters:
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 3.0]}
+optimizer: {threads: 2}
+)";
+    const fit::FitSpec fs_spec = fit::load_fit_spec((dir / "fit.yaml").string());
+    const fit::FitRun run = fit::run_fit(fs_spec, fit::load_tests(fs_spec), fit::Progress());
+    ASSERT_TRUE(run.result.usable) << "seed " << seed;
+    const fit::FitProblem& p = *run.problem;
+    std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+    p.residuals(run.result.z.data(), r.data(), 2);
+    std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
+    p.jacobian(run.result.z.data(), r.data(), J.data(), 2);
+    const fit::Uncertainty uc = fit::estimate_uncertainty(p, run.result.z, r, J, fit::IntervalMethod::classic);
+    const fit::Uncertainty un = fit::estimate_uncertainty(p, run.result.z, r, J, fit::IntervalMethod::newey_west);
+    for (int j = 0; j < p.num_params(); ++j) {
+      const double v = p.free_params()[j].label == "k_RC" ? 135.0 : 2.2;
+      classic += uc.ci95[j].first <= v && v <= uc.ci95[j].second;
+      hac += un.ci95[j].first <= v && v <= un.ci95[j].second;
+      ++fits;
+    }
+  }
+  fs::remove_all(dir);
+  std::cout << "coverage under AR(1) errors: classic " << classic << "/" << fits << ", newey_west " << hac << "/" << fits
+            << "\n";
+  // 40 intervals: at a true coverage of 0.9, 30 or fewer has probability < 2 %; at the
+  // classic's ~1/3, 26 or more has probability < 1e-4
+  EXPECT_GE(hac, 31);
+  EXPECT_LE(classic, 25);
+}
