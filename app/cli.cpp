@@ -115,9 +115,14 @@ int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
   if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
   const ParameterSet nominal = model.nominal();
   std::cout << fmt::format("{:<18} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
-  for (const auto& info : all_params())
+  for (const auto& info : all_params()) {
+    // a system of components: only the parameters its components bind
+    if (model.assembly && std::find(model.assembly->bound.begin(), model.assembly->bound.end(), info.id) ==
+                              model.assembly->bound.end())
+      continue;
     std::cout << fmt::format("{:<18} {:>14.6g} {:>14.6g} {:<8} {}\n", info.name, nominal[info.id], params[info.id],
                              info.unit, info.meaning);
+  }
   return exit_ok;
 }
 

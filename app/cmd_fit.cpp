@@ -1,4 +1,5 @@
 // icarus fit and icarus jaccheck.
+#include <algorithm>
 #include <unistd.h>
 
 #include <chrono>
@@ -45,18 +46,34 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
     try {
       fit::TestRecord rec = fit::load_record(t.record_dir);
       Model m = config::load_case(rec.case_path);
+      ParameterSet nominal = m.nominal();
       for (const auto& s : a.sets) {
-        const std::string err = apply_override(m.system.nominal, s);
+        const std::string err = apply_override(nominal, s);
         if (!err.empty()) {
           std::cerr << "icarus: " << err << "\n";
           return false;
         }
       }
+      m.set_nominal(nominal);
       inputs.push_back(rec.yaml_path);
       inputs.push_back(rec.csv_path);
       inputs.push_back(m.case_file);
       inputs.push_back(m.system_file);
       tests.push_back({std::move(rec), std::move(m)});
+      // a system of components binds only some parameters: fitting another would move
+      // nothing (a singular Jacobian column) and is a slip in the spec
+      const Model& tm = tests.back().second;
+      if (tm.assembly)
+        for (const auto& ps : spec.parameters) {
+          if (ps.kind != fit::ParamKind::model) continue;
+          const auto& b = tm.assembly->bound;
+          if (std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
+          std::string list;
+          for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
+          std::cerr << fmt::format("{}: parameters: {} has no effect on the system of test {} ({}; its parameters: {})\n",
+                                   a.spec, ps.id, tests.back().first.id, tm.system_file, list.empty() ? "none" : list);
+          ok = false;
+        }
     } catch (const config::ConfigException& e) {
       std::cerr << e.errors().format() << fmt::format("icarus: {} error(s) in test record {}\n", e.errors().size(), t.record_dir);
       ok = false;

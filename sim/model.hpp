@@ -194,6 +194,17 @@ struct Model {
   CaseSettings settings;
   std::string system_file, case_file;
   ParameterSet nominal() const { return assembly ? assembly->nominal : system.nominal; }
+  // Replaces the nominal values (`icarus fit --set`): a system of components gets its
+  // own copy of the spec (the component specs stay shared).
+  void set_nominal(const ParameterSet& p) {
+    if (!assembly) {
+      system.nominal = p;
+      return;
+    }
+    auto copy = std::make_shared<AssemblySpec>(*assembly);
+    copy->nominal = p;
+    assembly = std::move(copy);
+  }
 };
 
 }  // namespace icarus

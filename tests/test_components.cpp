@@ -250,3 +250,37 @@ TEST(Components, ARecordIsCheckedAgainstTheBodiesLinesAndEventsOfItsModel) {
             std::string::npos);
   fs::remove_all(dir);
 }
+
+// The command line on a system of components: `params` lists the parameters its
+// components bind, a fit of one they do not bind is refused before any run (it would
+// move nothing), and --set moves the fit's start.
+TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
+  const auto p = test::run_icarus("params " + src("configs/cases/drop-test-c9.yaml"));
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_NE(p.out.find("k_RC"), std::string::npos);
+  EXPECT_NE(p.out.find("k_SRC"), std::string::npos);
+  EXPECT_EQ(p.out.find("F_ADART"), std::string::npos) << p.out;
+  const fs::path dir = temp_dir("unbound");
+  std::string spec = test::slurp(src("configs/fits/drop-test-c9.yaml"));
+  spec.replace(spec.find("../../testdata"), 14, src("testdata"));
+  spec.replace(spec.find("{id: k_SRC, lower: 100"), 22, "{id: F_ADART, initial: 500, lower: 100");
+  std::ofstream(dir / "fit.yaml") << spec;
+  const auto f = test::run_icarus("fit " + (dir / "fit.yaml").string() + " -o " + (dir / "out").string());
+  EXPECT_EQ(f.status, 2) << f.out;
+  EXPECT_NE(f.out.find("F_ADART has no effect on the system of test drop-test-c9-synth"), std::string::npos) << f.out;
+  EXPECT_NE(f.out.find("its parameters: k_RC, n, k_SRC"), std::string::npos) << f.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // --set reaches a system of components: the start moves, so the first cost does
+  const fs::path spec2 = dir / "fit2.yaml";
+  std::string s2 = test::slurp(src("configs/fits/drop-test-c9.yaml"));
+  s2.replace(s2.find("../../testdata"), 14, src("testdata"));
+  s2.replace(s2.find("max_iterations: 50"), 18, "max_iterations: 1");
+  std::ofstream(spec2) << s2;
+  const auto a = test::run_icarus("fit " + spec2.string() + " -o " + (dir / "a").string());
+  const auto b = test::run_icarus("fit " + spec2.string() + " --set k_RC=120 -o " + (dir / "b").string());
+  ASSERT_EQ(a.status, 0) << a.out;
+  ASSERT_EQ(b.status, 0) << b.out;
+  auto first_cost = [](const std::string& out) { return out.substr(out.find("cost "), 20); };
+  EXPECT_NE(first_cost(a.out), first_cost(b.out));
+  fs::remove_all(dir);
+}
