@@ -13,6 +13,7 @@
 #include "app/commands.hpp"
 #include "app/fit_report.hpp"
 #include "fit/solve.hpp"
+#include "fit/bootstrap.hpp"
 #include "fit/uncertainty.hpp"
 #include "sim/config/loader.hpp"
 
@@ -138,8 +139,34 @@ int run_fit_cmd(const FitArgs& a) {
   for (const auto& c : adequacy.channels) any_correlated |= !c.white;
   const fit::IntervalMethod method = spec.interval_method == "classic"      ? fit::IntervalMethod::classic
                                      : spec.interval_method == "newey_west" ? fit::IntervalMethod::newey_west
+                                     : spec.interval_method == "bootstrap"  ? fit::IntervalMethod::bootstrap
                                                                             : fit::IntervalMethod::automatic;
-  const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated);
+  fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated);
+  if (method == fit::IntervalMethod::bootstrap) {
+    // percentile intervals and standard errors from refits of resampled residuals
+    try {
+      const fit::BootstrapResult b =
+          fit::moving_block_bootstrap(run, r, spec.bootstrap_replicates, spec.bootstrap_seed, threads, progress);
+      const int good = b.replicates - b.failed;
+      if (good < 20) {
+        std::cerr << fmt::format("icarus: {}: the bootstrap has {} usable refits of {} (20 needed)\n", a.spec, good,
+                                 b.replicates);
+        return exit_check_failed;
+      }
+      u.ci95 = b.ci95;
+      u.std_error = b.std_error;
+      const auto [lo, hi] = std::minmax_element(b.block_lengths.begin(), b.block_lengths.end());
+      u.method_reason = fmt::format("moving-block bootstrap: {} refits ({} failed), seed {}, block lengths {} to {} samples",
+                                    b.replicates, b.failed, spec.bootstrap_seed, b.block_lengths.empty() ? 0 : *lo,
+                                    b.block_lengths.empty() ? 0 : *hi);
+      if (b.failed > 0)
+        u.flags.push_back(fmt::format("{} of {} bootstrap refits failed: the intervals come from the others", b.failed,
+                                      b.replicates));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << fmt::format("icarus: {}: {}\n", a.spec, e.what());
+      return exit_bad_input;
+    }
+  }
 
   // profile likelihood: refit the others with the parameter held on a grid of +-3 se
   std::vector<Profile> profiles;

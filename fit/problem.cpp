@@ -258,6 +258,37 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   return true;
 }
 
+std::vector<std::pair<TestRecord, Model>> FitProblem::pseudo_tests(const std::vector<double>& r,
+                                                                   const std::vector<double>& r_star) const {
+  std::vector<std::pair<TestRecord, Model>> out;
+  for (std::size_t k = 0; k < tests_.size(); ++k) {
+    const Test& t = tests_[k];
+    TestRecord rec = t.record;
+    std::size_t n = t.offset;
+    for (std::size_t c = 0; c < rec.channels.size(); ++c) {
+      const ChannelUse& u = use_[k][c];
+      if (!u.rows.empty() && u.settings.loss != Loss::none && u.settings.weight > 0.0)
+        throw std::invalid_argument(fmt::format(
+            "the bootstrap resamples plain residuals: channel {} of test {} has loss {} (use loss: none)",
+            rec.channels[c].name, rec.id, to_string(u.settings.loss)));
+      const double w = std::sqrt(u.settings.weight);
+      for (int i : u.rows) {
+        if (w > 0.0) rec.values[c][static_cast<std::size_t>(i)] += rec.channels[c].sigma * (r[n] - r_star[n]) / w;
+        ++n;
+      }
+    }
+    if (spec_->event_weight > 0.0) {
+      const double w = std::sqrt(spec_->event_weight);
+      for (const int e : events_used_[k]) {
+        rec.events[static_cast<std::size_t>(e)].t_s += rec.events[static_cast<std::size_t>(e)].sigma_s * (r[n] - r_star[n]) / w;
+        ++n;
+      }
+    }
+    out.push_back({std::move(rec), t.model});
+  }
+  return out;
+}
+
 bool FitProblem::residuals(const double* z, double* r, int threads) const {
   const std::vector<double> x = to_x(z);
   std::vector<char> ok(tests_.size(), 0);

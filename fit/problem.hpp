@@ -77,6 +77,13 @@ class FitProblem {
   // CPU seconds spent inside the simulations and their sensor models (all threads).
   double simulation_seconds() const { return static_cast<double>(sim_ns_.load()) * 1e-9; }
 
+  // The tests with pseudo-measurements for a residual bootstrap: each used sample and
+  // event marker moved so that its residual at the same point becomes r_star[i] instead
+  // of r[i] (meas* = meas + sigma (r - r*) / sqrt(weight)). Throws std::invalid_argument
+  // for a channel with a robust loss (the bootstrap resamples plain residuals).
+  std::vector<std::pair<TestRecord, Model>> pseudo_tests(const std::vector<double>& r,
+                                                         const std::vector<double>& r_star) const;
+
   // Test k's parameter set, time offset and channel bias / scale at x.
   void test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset, std::vector<double>& bias,
                    std::vector<double>& scale) const;

@@ -250,8 +250,26 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
   }
   if (auto un = r.optional_map("uncertainty")) {
     spec.interval_method = un->string_or("method", "auto");
-    if (spec.interval_method != "auto" && spec.interval_method != "classic" && spec.interval_method != "newey_west")
-      un->error("method", fmt::format("expected auto, classic or newey_west, found '{}'", spec.interval_method));
+    if (spec.interval_method != "auto" && spec.interval_method != "classic" && spec.interval_method != "newey_west" &&
+        spec.interval_method != "bootstrap")
+      un->error("method", fmt::format("expected auto, classic, newey_west or bootstrap, found '{}'", spec.interval_method));
+    if (un->has("replicates") || un->has("seed")) {
+      if (spec.interval_method != "bootstrap") un->error(un->has("replicates") ? "replicates" : "seed", "only for method: bootstrap");
+      // each replicate is a whole refit: 20 is the least a 95 % percentile interval
+      // can be read from, 10,000 a day of refits for a fit of seconds
+      spec.bootstrap_replicates = static_cast<int>(un->number_or("replicates", 200, config::between(20, 10000)));
+      spec.bootstrap_seed = static_cast<std::uint64_t>(un->number_or("seed", 1, config::between(0, 4294967295.0)));
+    }
+    if (spec.interval_method == "bootstrap") {
+      // the bootstrap resamples plain residuals: a robust loss has none to resample
+      if (spec.default_channel.loss != Loss::none)
+        un->error("method", fmt::format("the bootstrap resamples plain residuals: channels.default has loss {} (use loss: none)",
+                                        to_string(spec.default_channel.loss)));
+      for (const auto& [name, cs] : spec.channels)
+        if (cs.loss != Loss::none)
+          un->error("method", fmt::format("the bootstrap resamples plain residuals: channel {} has loss {} (use loss: none)",
+                                          name, to_string(cs.loss)));
+    }
     un->finish();
   }
   if (const auto pr = r.optional_node("profiles")) {

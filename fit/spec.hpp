@@ -2,6 +2,7 @@
 // A fit specification (schema icarus-fit/1): which test records, which parameters
 // (model parameters from the registry and per-test nuisances), channel weights,
 // windows and robust losses, and the optimizer. See docs/fitting.md.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +90,9 @@ struct FitSpec {
   StepControl integrator = fit_step_control();
   // uncertainty.method: classic, newey_west or auto (the default; fit/uncertainty.hpp)
   std::string interval_method = "auto";
+  // method bootstrap: refits and their seed (fit/bootstrap.hpp)
+  int bootstrap_replicates = 200;
+  std::uint64_t bootstrap_seed = 1;
   std::vector<std::string> profiles;      // parameter ids to profile
   int profile_points = 7;
   const ChannelSettings& channel(const std::string& name) const;

@@ -78,6 +78,7 @@ const char* to_string(IntervalMethod m) {
   switch (m) {
     case IntervalMethod::newey_west: return "newey_west";
     case IntervalMethod::automatic: return "auto";
+    case IntervalMethod::bootstrap: return "bootstrap";
     default: return "classic";
   }
 }

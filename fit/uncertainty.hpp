@@ -16,7 +16,9 @@ enum class IntervalMethod {
   classic,     // s^2 (J^T J)^-1: residuals white, of the stated sigma up to s^2
   newey_west,  // sandwich (J^T J)^-1 Omega (J^T J)^-1, Omega a Bartlett-kernel HAC
                // estimate within each test and channel, bandwidth from each block's rho_1
-  automatic    // newey_west when a channel fails the whiteness tests, else classic
+  automatic,   // newey_west when a channel fails the whiteness tests, else classic
+  bootstrap    // moving-block bootstrap percentiles (fit/bootstrap.hpp); the covariance
+               // and correlations stay the classic ones
 };
 const char* to_string(IntervalMethod m);
 

@@ -4,12 +4,14 @@
 // statistic that defines it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <numeric>
 
+#include "fit/bootstrap.hpp"
 #include "fit/problem.hpp"
 #include "fit/record.hpp"
 #include "fit/solve.hpp"
@@ -215,4 +217,99 @@ optimizer: {threads: 2}
   // classic's ~1/3, 26 or more has probability < 1e-4
   EXPECT_GE(hac, 31);
   EXPECT_LE(classic, 25);
+}
+
+namespace {
+// A fitted C-9 drop record (k_RC and n over the opening) with white or AR(1) errors.
+struct FittedDrop {
+  std::filesystem::path dir;
+  fit::FitSpec spec;
+  std::vector<std::pair<fit::TestRecord, Model>> tests;
+  fit::FitRun run;
+  std::vector<double> r, J;
+  FittedDrop(const std::string& name, double correlation_time_s) {
+    namespace fs = std::filesystem;
+    dir = fs::temp_directory_path() / ("icarus_boot_" + name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+    ParameterSet truth = m.nominal();
+    truth[Param::k_RC] = 135.0;
+    fit::TestRecord s = fit::load_record_spec(src("testdata/specs/drop-c9.yaml"));
+    s.case_path = src("configs/cases/drop-test-c9.yaml");
+    s.id = name;
+    for (auto& c : s.channels) c.noise.correlation_time_s = correlation_time_s;
+    fit::SynthRequest req;
+    req.seed = 11;
+    fit::write_record(fit::synthesize(s, m, truth, req), (dir / "rec").string(), {});
+    std::ofstream(dir / "fit.yaml") << "schema: icarus-fit/1\nname: " << name << "\ntests:\n  - record: "
+                                    << (dir / "rec").string() << R"(
+parameters:
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 2.0]}
+optimizer: {threads: 1}
+)";
+    spec = fit::load_fit_spec((dir / "fit.yaml").string());
+    tests = fit::load_tests(spec);
+    run = fit::run_fit(spec, tests, fit::Progress());
+    const fit::FitProblem& p = *run.problem;
+    r.assign(static_cast<std::size_t>(p.num_residuals()), 0.0);
+    p.residuals(run.result.z.data(), r.data(), 1);
+    J.assign(r.size() * static_cast<std::size_t>(p.num_params()), 0.0);
+    p.jacobian(run.result.z.data(), r.data(), J.data(), 1);
+  }
+  ~FittedDrop() { std::filesystem::remove_all(dir); }
+  fit::Uncertainty classic() const {
+    return fit::estimate_uncertainty(*run.problem, run.result.z, r, J, fit::IntervalMethod::classic);
+  }
+};
+}  // namespace
+
+TEST(Bootstrap, BlockLengthsFollowTheCorrelationAndTheResultDoesNotDependOnTheThreads) {
+  EXPECT_EQ(fit::bootstrap_block_length(3000, 0.0), 1);
+  EXPECT_EQ(fit::bootstrap_block_length(3000, -0.3), 1);
+  // rho 0.9: alpha = 4 0.81 / (0.01 3.61) = 89.75, l = 1.1447 (89.75 3000)^(1/3) = 73.8
+  EXPECT_EQ(fit::bootstrap_block_length(3000, 0.9), 74);
+  EXPECT_EQ(fit::bootstrap_block_length(10, 0.97), 10);  // at most the block
+  const FittedDrop d("threads", 0.0);
+  ASSERT_TRUE(d.run.result.usable);
+#ifdef ICARUS_SANITIZED
+  const int n = 4;  // the same code paths, a few refits
+#else
+  const int n = 20;
+#endif
+  const fit::BootstrapResult a = fit::moving_block_bootstrap(d.run, d.r, n, 5, 1, fit::Progress());
+  const fit::BootstrapResult b = fit::moving_block_bootstrap(d.run, d.r, n, 5, 2, fit::Progress());
+  EXPECT_EQ(a.failed, 0);
+  ASSERT_EQ(a.samples.size(), 2u);
+  EXPECT_EQ(a.samples, b.samples);  // bitwise: replicate b draws from its own stream
+  const fit::BootstrapResult c = fit::moving_block_bootstrap(d.run, d.r, n, 6, 2, fit::Progress());
+  EXPECT_NE(a.samples, c.samples);  // another seed, other replicates
+}
+
+// On white errors the bootstrap's standard errors agree with the classic ones; on AR(1)
+// errors (phi 0.82 at 500 Hz) its blocks carry the correlation and its standard errors
+// grow with it, as the classic ones do not.
+TEST(Bootstrap, StandardErrorsMatchTheClassicOnWhiteErrorsAndGrowUnderCorrelatedOnes) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "80 refits: the optimized build runs it";
+#endif
+  const FittedDrop white("white", 0.0), ar1("ar1", 0.01);
+  ASSERT_TRUE(white.run.result.usable && ar1.run.result.usable);
+  const fit::Uncertainty uw = white.classic(), ua = ar1.classic();
+  const fit::BootstrapResult bw = fit::moving_block_bootstrap(white.run, white.r, 40, 1, 2, fit::Progress());
+  const fit::BootstrapResult ba = fit::moving_block_bootstrap(ar1.run, ar1.r, 40, 1, 2, fit::Progress());
+  for (int j = 0; j < 2; ++j) {
+    std::cout << "bootstrap / classic se, white " << bw.std_error[j] / uw.std_error[j] << ", AR(1) "
+              << ba.std_error[j] / ua.std_error[j] << "\n";
+    // 40 replicates: the sample sd is within ~3 / sqrt(80) = 34 % of its expectation
+    EXPECT_NEAR(bw.std_error[j] / uw.std_error[j], 1.0, 0.35) << j;
+    // (1 + phi) / (1 - phi) = 10 for phi 0.82: the se of a mean grows ~3 times; the
+    // Bartlett-rate blocks catch most of it
+    EXPECT_GT(ba.std_error[j] / ua.std_error[j], 1.8) << j;
+    EXPECT_LT(ba.ci95[j].first, ba.ci95[j].second);
+  }
+  EXPECT_GT(*std::max_element(ba.block_lengths.begin(), ba.block_lengths.end()), 10);
+  EXPECT_EQ(*std::max_element(bw.block_lengths.begin(), bw.block_lengths.end()) <= 3, true);
 }
