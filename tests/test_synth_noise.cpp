@@ -11,6 +11,7 @@
 #include <iostream>
 #include <numeric>
 
+#include "fit/adequacy.hpp"
 #include "fit/bootstrap.hpp"
 #include "fit/problem.hpp"
 #include "fit/record.hpp"
@@ -158,13 +159,14 @@ TEST(SynthNoise, TheSpecReadsTheKeysAndARecordWritesThemBack) {
 }
 
 // Coverage under correlated errors: 20 drop records of the C-9 system with AR(1)
-// errors (correlation time 0.02 s: phi = 0.90 at the 500 Hz channels) fitted for k_RC
-// and n. The classic s^2 (J^T J)^-1 intervals assume white residuals: with phi = 0.9 the
+// errors (correlation time 0.02 s: phi = 0.90 at the 500 Hz channels, several samples)
+// and small accelerometer biases the spec does not fit (0.02 g against sigma 0.2 g),
+// fitted for k_RC and n. The default method (`auto`) sees the residuals fail the
+// whiteness tests and takes the Newey-West sandwich; the classic s^2 (J^T J)^-1
+// intervals, computed from the same fits, assume white residuals: with phi = 0.9 the
 // variance of a mean is (1 + phi) / (1 - phi) = 19 times the white one, so they are
-// about 4 times too narrow and cover the truth about 1 time in 3. The Newey-West
-// sandwich covers it near the nominal 95 % (the Bartlett kernel's small bias at high
-// phi aside). Both from the same fits.
-TEST(SynthNoise, NeweyWestIntervalsCoverUnderAr1ErrorsWhereTheClassicOnesDoNot) {
+// about 4 times too narrow and cover the truth about 1 time in 3.
+TEST(SynthNoise, TheDefaultIntervalsCoverUnderAr1ErrorsWhereTheClassicOnesDoNot) {
 #ifdef ICARUS_SANITIZED
   GTEST_SKIP() << "20 fits: the optimized build runs it";
 #endif
@@ -173,13 +175,17 @@ TEST(SynthNoise, NeweyWestIntervalsCoverUnderAr1ErrorsWhereTheClassicOnesDoNot) 
   ParameterSet truth = m.nominal();
   truth[Param::k_RC] = 135.0;
   truth[Param::n_RC] = 2.2;
-  int classic = 0, hac = 0, fits = 0;
+  int classic[2] = {0, 0}, chosen[2] = {0, 0}, newey_west_chosen = 0;
+  double width_ratio = 0.0;
   const fs::path dir = fs::temp_directory_path() / ("icarus_ar1_" + std::to_string(::getpid()));
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/drop-c9.yaml"));
     spec.case_path = src("configs/cases/drop-test-c9.yaml");
     spec.id = "ar1";
-    for (auto& c : spec.channels) c.noise.correlation_time_s = 0.02;
+    for (auto& c : spec.channels) {
+      c.noise.correlation_time_s = 0.02;
+      if (c.sensor.quantity == fit::Quantity::specific_force) c.noise.bias = 0.02;
+    }
     fit::SynthRequest req;
     req.seed = seed;
     fs::remove_all(dir);
@@ -201,22 +207,32 @@ optimizer: {threads: 2}
     p.residuals(run.result.z.data(), r.data(), 2);
     std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
     p.jacobian(run.result.z.data(), r.data(), J.data(), 2);
+    // the default method, decided as `icarus fit` decides it
+    const fit::Adequacy ad = fit::assess_adequacy(p, r, fit::informative_residuals(r, J, p.num_params()) - p.num_params());
+    bool any_correlated = false;
+    for (const auto& c : ad.channels) any_correlated |= !c.white;
     const fit::Uncertainty uc = fit::estimate_uncertainty(p, run.result.z, r, J, fit::IntervalMethod::classic);
-    const fit::Uncertainty un = fit::estimate_uncertainty(p, run.result.z, r, J, fit::IntervalMethod::newey_west);
+    const fit::Uncertainty ud =
+        fit::estimate_uncertainty(p, run.result.z, r, J, fit::IntervalMethod::automatic, any_correlated);
+    newey_west_chosen += ud.method == fit::IntervalMethod::newey_west;
     for (int j = 0; j < p.num_params(); ++j) {
       const double v = p.free_params()[j].label == "k_RC" ? 135.0 : 2.2;
-      classic += uc.ci95[j].first <= v && v <= uc.ci95[j].second;
-      hac += un.ci95[j].first <= v && v <= un.ci95[j].second;
-      ++fits;
+      classic[j] += uc.ci95[j].first <= v && v <= uc.ci95[j].second;
+      chosen[j] += ud.ci95[j].first <= v && v <= ud.ci95[j].second;
+      width_ratio += ud.std_error[j] / uc.std_error[j] / 40.0;
     }
   }
   fs::remove_all(dir);
-  std::cout << "coverage under AR(1) errors: classic " << classic << "/" << fits << ", newey_west " << hac << "/" << fits
-            << "\n";
-  // 40 intervals: at a true coverage of 0.9, 30 or fewer has probability < 2 %; at the
-  // classic's ~1/3, 26 or more has probability < 1e-4
-  EXPECT_GE(hac, 31);
-  EXPECT_LE(classic, 25);
+  std::cout << "coverage under AR(1) errors and unfitted biases: default (newey_west " << newey_west_chosen
+            << "/20) k_RC " << chosen[0] << "/20, n " << chosen[1] << "/20; classic k_RC " << classic[0] << "/20, n "
+            << classic[1] << "/20; mean width ratio " << width_ratio << "\n";
+  EXPECT_EQ(newey_west_chosen, 20);
+  for (int j = 0; j < 2; ++j) {
+    // at a true coverage of 0.95, 16 or fewer of 20 has probability 1.6 %
+    EXPECT_GE(chosen[j], 17) << j;
+    // at the classic's ~1/3, 12 or more of 20 has probability 1.3 %
+    EXPECT_LE(classic[j], 11) << j;
+  }
 }
 
 namespace {
