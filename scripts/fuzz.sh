@@ -26,7 +26,9 @@ cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 corpus=build-fuzz/corpus
 rm -rf "$corpus"
 mkdir -p "$corpus"/{config_file,fit_spec,record,cli}
-cp configs/systems/*.yaml configs/cases/*.yaml "$corpus/config_file/"
+# a system and a case may share a name (drop-test-c9.yaml): prefix them
+for f in configs/systems/*.yaml; do cp "$f" "$corpus/config_file/system-$(basename "$f")"; done
+for f in configs/cases/*.yaml; do cp "$f" "$corpus/config_file/case-$(basename "$f")"; done
 cp configs/fits/*.yaml "$corpus/fit_spec/"
 for r in testdata/records/*/; do
   n=$(basename "$r")

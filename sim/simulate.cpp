@@ -47,8 +47,6 @@ void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double
 
 namespace {
 
-constexpr double g = units::g0_ft_s2;
-
 std::vector<Channel> make_channels_impl() {
   std::vector<Channel> c = {{"t", "s"}};
   auto add3 = [&](const std::string& base, const char* a, const char* b, const char* cc,
