@@ -394,8 +394,14 @@ TEST(Fit, MultiStartIsDeterministicAcrossThreadCounts) {
 channels:
   default: {window_s: [0.0, 1.5]}
 )";
-  const fit::FitSpec one = make_spec("drop_ms1", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 1}\n");
-  const fit::FitSpec two = make_spec("drop_ms2", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 2}\n");
+#ifdef ICARUS_SANITIZED
+  // the same property on fewer iterations: determinism does not need convergence
+  const std::string limit = ", max_iterations: 3";
+#else
+  const std::string limit;
+#endif
+  const fit::FitSpec one = make_spec("drop_ms1", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 1" + limit + "}\n");
+  const fit::FitSpec two = make_spec("drop_ms2", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 2" + limit + "}\n");
   const fit::FitRun a = fit::run_fit(one, fit::load_tests(one), fit::Progress());
   const fit::FitRun b = fit::run_fit(two, fit::load_tests(two), fit::Progress());
   ASSERT_TRUE(a.result.usable && b.result.usable);
@@ -485,8 +491,11 @@ TEST(Fit, DoglegForwardAndRiddersAlsoRecoverTheSled) {
     double tol;  // forward differences are first order: a looser bound
   };
 #ifdef ICARUS_SANITIZED
-  // under the sanitizers only Ridders, the one variant with code of its own in FitProblem
-  const std::vector<Variant> variants = {Variant{"{threads: 2, diff: {method: ridders, relative_step: 1e-4}}", 1e-4}};
+  // under the sanitizers only Ridders, the one variant with code of its own in FitProblem,
+  // for two iterations: its code path, not its convergence (the optimized build checks
+  // that; a whole Ridders fit takes two minutes here). tol < 0: no accuracy check.
+  const std::vector<Variant> variants = {
+      Variant{"{threads: 2, max_iterations: 2, diff: {method: ridders, relative_step: 1e-4}}", -1.0}};
 #else
   const std::vector<Variant> variants = {Variant{"{method: dogleg, threads: 2}", 1e-4},
                                          Variant{"{threads: 2, diff: {method: forward, relative_step: 1e-6}}", 1e-3},
@@ -497,6 +506,7 @@ TEST(Fit, DoglegForwardAndRiddersAlsoRecoverTheSled) {
         make_spec("sled_schemes", {&rec}, std::string(sled_params_30pct) + "optimizer: " + v.optimizer + "\n");
     const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
     ASSERT_TRUE(run.result.usable) << v.optimizer << ": " << run.result.termination;
+    if (v.tol < 0.0) continue;
     for (const auto& [id, val] : sled_truth) {
       const double est = estimate_of(run, std::string(param_info(id).name));
       EXPECT_LE(std::abs(est / val - 1.0), v.tol) << v.optimizer << " " << param_info(id).name << " = " << est;
