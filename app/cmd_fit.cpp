@@ -61,20 +61,11 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       inputs.push_back(m.case_file);
       inputs.push_back(m.system_file);
       tests.push_back({std::move(rec), std::move(m)});
-      // a system of components binds only some parameters: fitting another would move
-      // nothing (a singular Jacobian column) and is a slip in the spec
-      const Model& tm = tests.back().second;
-      if (tm.assembly)
-        for (const auto& ps : spec.parameters) {
-          if (ps.kind != fit::ParamKind::model) continue;
-          const auto& b = tm.assembly->bound;
-          if (std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
-          std::string list;
-          for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
-          std::cerr << fmt::format("{}: parameters: {} has no effect on the system of test {} ({}; its parameters: {})\n",
-                                   a.spec, ps.id, tests.back().first.id, tm.system_file, list.empty() ? "none" : list);
-          ok = false;
-        }
+      if (const std::string err = fit::unbound_parameter_error(spec, tests.back().first, tests.back().second);
+          !err.empty()) {
+        std::cerr << a.spec << ": " << err << "\n";
+        ok = false;
+      }
     } catch (const config::ConfigException& e) {
       std::cerr << e.errors().format() << fmt::format("icarus: {} error(s) in test record {}\n", e.errors().size(), t.record_dir);
       ok = false;

@@ -12,24 +12,26 @@
 
 namespace icarus::fit {
 
+std::string unbound_parameter_error(const FitSpec& spec, const TestRecord& record, const Model& model) {
+  if (!model.assembly) return "";
+  const auto& b = model.assembly->bound;
+  for (const auto& ps : spec.parameters) {
+    if (ps.kind != ParamKind::model || std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
+    std::string list;
+    for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
+    return fmt::format("parameters: {} has no effect on the system of test {} ({}; its parameters: {})", ps.id, record.id,
+                       model.system_file, list.empty() ? "none" : list);
+  }
+  return "";
+}
+
 std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec) {
   std::vector<std::pair<TestRecord, Model>> t;
   for (const auto& ts : spec.tests) {
     TestRecord r = load_record(ts.record_dir);
     Model m = config::load_case(r.case_path);
-    // a system of components binds only some parameters: fitting another would move
-    // nothing (a singular Jacobian column) and is a slip in the spec
-    if (m.assembly)
-      for (const auto& ps : spec.parameters) {
-        if (ps.kind != ParamKind::model) continue;
-        const auto& b = m.assembly->bound;
-        if (std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
-        std::string list;
-        for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
-        throw std::invalid_argument(fmt::format(
-            "{}: parameter {} has no effect on the system of test {} ({}: its parameters are {})", spec.path, ps.id, r.id,
-            m.system_file, list.empty() ? "none" : list));
-      }
+    if (const std::string err = unbound_parameter_error(spec, r, m); !err.empty())
+      throw std::invalid_argument(spec.path + ": " + err);
     t.push_back({std::move(r), std::move(m)});
   }
   return t;

@@ -110,6 +110,11 @@ class FitProblem {
   mutable std::atomic<long long> sim_ns_{0};
 };
 
+// A model parameter the spec fits that the test's system of components does not bind
+// (fitting it would move nothing: a singular Jacobian column): the message naming it
+// and the system's parameters, or empty when every fitted parameter acts.
+std::string unbound_parameter_error(const FitSpec& spec, const TestRecord& record, const Model& model);
+
 // The records of a spec with their case models (throws config::ConfigException on the
 // first bad record; `icarus fit` collects every record's errors itself).
 std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec);

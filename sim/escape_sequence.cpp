@@ -34,20 +34,8 @@ const char* timed_event_name(Timed w) {
 
 TimedEventSpec timed(double t, Timed w) { return {t, static_cast<int>(w), timed_event_name(w)}; }
 
-// A rigid body released upright in straight flight (body x along the flight path, z
-// down: rot_x(90 deg) of the wind axes), at rest in rotation. Writes its 13 states and
-// returns its A_BE; v_E is the release velocity (EFCS).
 Mat3 release_upright(const DropStart& d, double* b, Vec3& v_E) {
-  const Mat3 A_WE = modified_euler_dcm(d.heading_rad, d.flight_path_rad, 0.0);
-  const Mat3 A_BE = rot_x(90.0 * units::deg) * A_WE;
-  v_E = A_WE.transpose() * Vec3(d.true_airspeed_ft_s, 0.0, 0.0);
-  const Vec3 V = A_BE * v_E;
-  const Quat4 q = quaternion_from_dcm(A_BE);
-  b[0] = V.x(); b[1] = V.y(); b[2] = V.z();
-  b[3] = b[4] = b[5] = 0.0;
-  b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
-  b[10] = 0.0; b[11] = d.altitude_ft; b[12] = 0.0;
-  return A_BE;
+  return icarus::release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, b, v_E);
 }
 // A point mass trailing `len` behind `anchor` at the release velocity.
 void trail(double* p, const Vec3& anchor, double len, const Vec3& v_E) {

@@ -113,14 +113,6 @@ std::vector<Channel> make_channels_impl() {
   return c;
 }
 
-// Output convention for psi and phi: (-180, 180] deg, so a seat at zero heading does
-// not jump between 0 and 360 (the report's [0, 360) range is kept internally).
-Vec3 euler_out_deg(const Mat3& A) {
-  const ModifiedEuler e = modified_euler_angles(A);
-  auto wrap = [](double a) { return a > units::pi ? a - 2.0 * units::pi : a; };
-  return Vec3(wrap(e.psi), e.theta, wrap(e.phi)) / units::deg;
-}
-
 void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.clear();
   auto push3 = [&](const Vec3& v) { row.push_back(v.x()); row.push_back(v.y()); row.push_back(v.z()); };
@@ -129,7 +121,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   push3(d.v_E);
   push3(d.V_S);
   push3(d.w_S / units::deg);
-  push3(euler_out_deg(d.A_SE));
+  push3(euler_output_deg(d.A_SE));
   push3(d.accel_g);
   push3(d.w_dot_S / units::deg);
   row.push_back(d.aero.airspeed_ft_s);
@@ -141,14 +133,14 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   row.push_back(d.rail_travel);
   push3(d.kin.r_A);
   row.push_back(d.carrier_speed);
-  push3(euler_out_deg(d.kin.A_AE));
+  push3(euler_output_deg(d.kin.A_AE));
   for (const Wrench* w : {&d.catapult, &d.sbr, &d.slider, &d.aero_w, &d.dart, &d.aps}) push3(w->force);
   push3(d.total.moment);
   push3(d.man_r);
   push3(d.man_v_E);
   push3(d.man_V);
   push3(d.man_w / units::deg);
-  push3(euler_out_deg(d.A_ME));
+  push3(euler_output_deg(d.A_ME));
   push3(d.man_accel_g);
   push3(d.man_w_dot / units::deg);
   row.push_back(d.man_aero.airspeed_ft_s);
@@ -176,7 +168,7 @@ void fill_row(double t, const Outputs& d, std::vector<double>& row) {
   push3(d.sa_r);
   push3(d.sa_v_E);
   push3(d.sa_w / units::deg);
-  push3(euler_out_deg(d.A_SAE));
+  push3(euler_output_deg(d.A_SAE));
   push3(d.sa_accel_g);
   push3(d.sa_w_dot / units::deg);
 }
@@ -193,7 +185,7 @@ StateSnapshot snapshot(double t, const Outputs& d) {
   s.velocity_rel_carrier_ft_s = d.v_E - v_point;
   s.body_velocity_ft_s = d.V_S;
   s.rates_deg_s = d.w_S / units::deg;
-  s.euler_deg = euler_out_deg(d.A_SE);
+  s.euler_deg = euler_output_deg(d.A_SE);
   s.airspeed_ft_s = d.aero.airspeed_ft_s;
   s.alpha_deg = d.aero.alpha_rad / units::deg;
   s.beta_deg = d.aero.beta_rad / units::deg;
@@ -256,6 +248,16 @@ const std::vector<Channel>& trajectory_channels() {
 }
 
 namespace {
+
+// Resource guard: one more row may not take the trajectory past SimOptions::max_output_bytes.
+void check_output_limit(const Trajectory& traj, const SimOptions& opt, double t, double rate, double t_end) {
+  const std::size_t ncol = traj.channels.size();
+  if ((traj.data.size() + ncol) * sizeof(double) > opt.max_output_bytes)
+    throw SimulationError(fmt::format(
+        "the trajectory reached the output limit of {} MiB at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
+        "time {:g} s); lower output.rate_hz or end.time_s, or raise the limit (--max-output-mb)",
+        opt.max_output_bytes >> 20, t, traj.data.size() / ncol, ncol, rate, t_end));
+}
 
 // Watches a run (a HybridObserver): one evaluation of the outputs per instant feeds the
 // trajectory rows, the peaks, the DRI and the snapshots the summary takes at named
@@ -340,11 +342,7 @@ class RunRecorder : public HybridObserver {
     fill_row(t, diag_, row_);
     // make_channels() and fill_row() must list the same channels in the same order
     if (row_.size() != ncol_) throw std::logic_error("trajectory row does not match its channel list");
-    if ((traj_.data.size() + ncol_) * sizeof(double) > opt_.max_output_bytes)
-      throw SimulationError(fmt::format(
-          "the trajectory reached the output limit of {} MiB at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
-          "time {:g} s); lower output.rate_hz or end.time_s, or raise the limit (--max-output-mb)",
-          opt_.max_output_bytes >> 20, t, traj_.data.size() / ncol_, ncol_, rate_, t_end_));
+    check_output_limit(traj_, opt_, t, rate_, t_end_);
     traj_.data.insert(traj_.data.end(), row_.begin(), row_.end());
     if (opt_.rows_at_events) traj_.event_row.push_back(event_row ? 1 : 0);
   }
@@ -434,12 +432,7 @@ class AssemblyRecorder : public HybridObserver {
     }
   }
   void push_row(double t, bool event_row) {
-    const std::size_t ncol = traj_.channels.size();
-    if ((traj_.data.size() + ncol) * sizeof(double) > opt_.max_output_bytes)
-      throw SimulationError(fmt::format(
-          "the trajectory reached the output limit of {} MiB at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
-          "time {:g} s); lower output.rate_hz or end.time_s, or raise the limit (--max-output-mb)",
-          opt_.max_output_bytes >> 20, t, traj_.data.size() / ncol, ncol, rate_, t_end_));
+    check_output_limit(traj_, opt_, t, rate_, t_end_);
     for (const auto& ch : a_.channels()) traj_.data.push_back(ch.value());
     if (opt_.rows_at_events) traj_.event_row.push_back(event_row ? 1 : 0);
   }
@@ -490,6 +483,28 @@ void reserve_rows(Trajectory& traj, const SimOptions& opt, const RunSetup& r) {
                       traj.channels.size());
 }
 
+// The general integrator on one run; a failure is reported where it happened, with
+// what was set away from nominal (a blow-up is reported where it starts, not as its
+// downstream symptom).
+HybridResult run_hybrid(HybridSystem& sys, std::vector<double> y0, std::vector<TimedEventSpec> timed,
+                        const RunSetup& setup, HybridObserver& observer, const Model& model, const ParameterSet& params) {
+  try {
+    return integrate_hybrid(sys, 0.0, std::move(y0), std::move(timed), setup.hybrid, &observer);
+  } catch (const HybridError& e) {
+    throw SimulationError(fmt::format("at t = {:.6g} s: {}; {}", e.t_s, e.what(), describe_overrides(model, params)));
+  }
+}
+
+// The integrator's events, counts and final state into the trajectory.
+void take_result(Trajectory& traj, HybridResult& res, long rhs_evaluations) {
+  for (const auto& e : res.events) traj.events.push_back({e.name, e.t_s});
+  traj.stats.steps_accepted = res.stats.steps_accepted;
+  traj.stats.steps_rejected = res.stats.steps_rejected;
+  traj.stats.events = res.stats.events;
+  traj.stats.rhs_evaluations = rhs_evaluations;
+  traj.state_at_end = std::move(res.y);
+}
+
 // A system of components (sim/components/): its assembly released at line stretch.
 Trajectory simulate_assembly(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   const RunSetup setup = run_setup(model, opt);
@@ -500,19 +515,9 @@ Trajectory simulate_assembly(const Model& model, const ParameterSet& params, con
   Trajectory traj;
   AssemblyRecorder recorder(assembly, opt, traj, setup.rate, setup.t_end);
   reserve_rows(traj, opt, setup);
-  HybridResult res;
-  try {
-    res = integrate_hybrid(assembly, 0.0, std::move(y0), {}, setup.hybrid, &recorder);
-  } catch (const HybridError& e) {
-    throw SimulationError(fmt::format("at t = {:.6g} s: {}; {}", e.t_s, e.what(), describe_overrides(model, params)));
-  }
+  HybridResult res = run_hybrid(assembly, std::move(y0), {}, setup, recorder, model, params);
   recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
-  for (const auto& e : res.events) traj.events.push_back({e.name, e.t_s});
-  traj.stats.steps_accepted = res.stats.steps_accepted;
-  traj.stats.steps_rejected = res.stats.steps_rejected;
-  traj.stats.events = res.stats.events;
-  traj.stats.rhs_evaluations = assembly.evaluations();
-  traj.state_at_end = std::move(res.y);
+  take_result(traj, res, assembly.evaluations());
   return traj;
 }
 
@@ -544,21 +549,9 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   EscapeSequence seq(model, params);
   std::vector<double> y0 = seq.initial_state();
   RunRecorder recorder(seq, opt, traj, setup.rate, setup.t_end);
-  HybridResult res;
-  try {
-    res = integrate_hybrid(seq, 0.0, std::move(y0), seq.initial_timed_events(), setup.hybrid, &recorder);
-  } catch (const HybridError& e) {
-    // the first failure, with when it happened and what was set away from nominal (a
-    // blow-up is reported where it starts, not as its downstream symptom)
-    throw SimulationError(fmt::format("at t = {:.6g} s: {}; {}", e.t_s, e.what(), describe_overrides(model, params)));
-  }
+  HybridResult res = run_hybrid(seq, std::move(y0), seq.initial_timed_events(), setup, recorder, model, params);
   recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
-  for (const auto& e : res.events) traj.events.push_back({e.name, e.t_s});
-  traj.stats.steps_accepted = res.stats.steps_accepted;
-  traj.stats.steps_rejected = res.stats.steps_rejected;
-  traj.stats.events = res.stats.events;
-  traj.stats.rhs_evaluations = seq.dynamics().evaluations;
-  traj.state_at_end = std::move(res.y);
+  take_result(traj, res, seq.dynamics().evaluations);
   traj.phase_at_end = seq.phase();
   return traj;
 }

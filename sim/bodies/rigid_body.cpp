@@ -1,5 +1,7 @@
 #include "sim/bodies/rigid_body.hpp"
 
+#include "sim/core/units.hpp"
+
 #include <stdexcept>
 
 namespace icarus {
@@ -45,6 +47,20 @@ void point_mass_derivative(double m, const double* s, const Vec3& F, double g, d
   ds[3] = F.x() / m;
   ds[4] = F.y() / m - g;
   ds[5] = F.z() / m;
+}
+
+Mat3 release_upright(double true_airspeed_ft_s, double altitude_ft, double flight_path_rad, double heading_rad,
+                     double* b, Vec3& v_E) {
+  const Mat3 A_WE = modified_euler_dcm(heading_rad, flight_path_rad, 0.0);
+  const Mat3 A_BE = rot_x(90.0 * units::deg) * A_WE;
+  v_E = A_WE.transpose() * Vec3(true_airspeed_ft_s, 0.0, 0.0);
+  const Vec3 V = A_BE * v_E;
+  const Quat4 q = quaternion_from_dcm(A_BE);
+  b[0] = V.x(); b[1] = V.y(); b[2] = V.z();
+  b[3] = b[4] = b[5] = 0.0;
+  b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
+  b[10] = 0.0; b[11] = altitude_ft; b[12] = 0.0;
+  return A_BE;
 }
 
 }  // namespace icarus

@@ -43,6 +43,12 @@ void rigid_body_derivative(const MassProperties& mp, const double* state, const 
                            const Vec3& force_body, const Vec3& moment_body, double g,
                            double* dstate);
 
+// A rigid body released upright in straight flight (a drop or drogue test): body x
+// along the flight path, z down (rot_x(90 deg) of the wind axes), at rest in rotation,
+// at (0, altitude, 0). Writes its 13 states; returns A_BE, and v_E the release velocity.
+Mat3 release_upright(double true_airspeed_ft_s, double altitude_ft, double flight_path_rad, double heading_rad,
+                     double* state13, Vec3& v_E);
+
 // Point mass: x y z xdot ydot zdot in EFCS.
 struct PointMassState {
   static constexpr int size = 6;

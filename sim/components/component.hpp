@@ -59,7 +59,6 @@ struct Body {
   // point is their mean (the r_RRC of sec. III.G runs from it to the canopy)
   Vec3 line_anchor_sum = Vec3::Zero();
   int line_anchors = 0;
-  const Body* anchor_body = nullptr;  // the body at the first line's other end
 
   Vec3 point_position(const Vec3& rho_B) const { return rigid ? Vec3(r_E + A_BE.transpose() * rho_B) : r_E; }
   Vec3 point_velocity(const Vec3& rho_B) const {

@@ -11,15 +11,6 @@ std::unique_ptr<Component> RigidBodySpec::make(const ParameterSet& p, const Envi
   return std::make_unique<RigidBodyComponent>(*this, p, env);
 }
 
-namespace {
-// Output convention for psi and phi: (-180, 180] deg (as the seat's channels).
-Vec3 euler_out_deg(const Mat3& A) {
-  const ModifiedEuler e = modified_euler_angles(A);
-  auto wrap = [](double a) { return a > units::pi ? a - 2.0 * units::pi : a; };
-  return Vec3(wrap(e.psi), e.theta, wrap(e.phi)) / units::deg;
-}
-}  // namespace
-
 RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const ParameterSet& p, const Environment& env)
     : Component(spec.name), spec_(spec), env_(env) {
   if (spec.force_scale) kF_ = p[*spec.force_scale];
@@ -38,7 +29,7 @@ RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const Paramete
   declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", on([&b] { return b.v_E; }));
   declare_channel3(n, "u", "v", "w", "ft/s", on([&b] { return b.V_B; }));
   declare_channel3(n, "p", "q", "r", "deg/s", on([&b] { return Vec3(b.w_B / units::deg); }));
-  declare_channel3(n, "psi", "theta", "phi", "deg", on([&b] { return euler_out_deg(b.A_BE); }));
+  declare_channel3(n, "psi", "theta", "phi", "deg", on([&b] { return euler_output_deg(b.A_BE); }));
   declare_channel3(n, "ax", "ay", "az", "g", on([this] { return accel_g_; }));
   declare_channel3(n, "pdot", "qdot", "rdot", "deg/s^2", on([this] { return Vec3(w_dot_ / units::deg); }));
   declare_channel(n + "airspeed", "ft/s", on1([this] { return aero_state_.airspeed_ft_s; }));
@@ -46,19 +37,10 @@ RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const Paramete
   declare_channel(n + "beta", "deg", on1([this] { return aero_state_.beta_rad / units::deg; }));
 }
 
-// Released upright in straight flight: body x along the flight path, z down
-// (rot_x(90 deg) of the wind axes), at rest in rotation, at the release point.
+// Released upright in straight flight at the release point (sim/bodies/rigid_body.hpp).
 void RigidBodyComponent::release(const Release& r, double* y) {
-  double* b = slice(y, state_);
-  const Mat3 A_WE = modified_euler_dcm(r.heading_rad, r.flight_path_rad, 0.0);
-  const Mat3 A_BE = rot_x(90.0 * units::deg) * A_WE;
-  const Vec3 v_E = A_WE.transpose() * Vec3(r.true_airspeed_ft_s, 0.0, 0.0);
-  const Vec3 V = A_BE * v_E;
-  const Quat4 q = quaternion_from_dcm(A_BE);
-  b[0] = V.x(); b[1] = V.y(); b[2] = V.z();
-  b[3] = b[4] = b[5] = 0.0;
-  b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
-  b[10] = 0.0; b[11] = r.altitude_ft; b[12] = 0.0;
+  Vec3 v_E;
+  release_upright(r.true_airspeed_ft_s, r.altitude_ft, r.flight_path_rad, r.heading_rad, slice(y, state_), v_E);
   body_.active = true;
 }
 

@@ -1,5 +1,7 @@
 #include "sim/core/frames.hpp"
 
+#include "sim/core/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -79,6 +81,12 @@ Quat4 quaternion_rate(const Quat4& q, const Vec3& w) {
       -qq, r, 0, -p,
       -r, -qq, p, 0;
   return -0.5 * omega * q;
+}
+
+Vec3 euler_output_deg(const Mat3& a) {
+  const ModifiedEuler e = modified_euler_angles(a);
+  auto wrap = [](double x) { return x > units::pi ? x - 2.0 * units::pi : x; };
+  return Vec3(wrap(e.psi), e.theta, wrap(e.phi)) / units::deg;
 }
 
 }  // namespace icarus

@@ -24,6 +24,10 @@ struct ModifiedEuler {
 // Inverse of modified_euler_dcm (sec. III.B, corrected copy: theta = asin(a12),
 // phi = atan2(-a32, a22), psi = atan2(a13, a11)).
 ModifiedEuler modified_euler_angles(const Mat3& a);
+// The output channels' convention (psi, theta, phi in deg): psi and phi in (-180, 180],
+// so a body at zero heading does not jump between 0 and 360 (the report's [0, 360)
+// range is kept internally).
+Vec3 euler_output_deg(const Mat3& a);
 
 // A_SE(lambda) of sec. III.B. The quaternion need not be unit: the matrix is built
 // from lambda/|lambda| so a drifting norm never scales vectors.
