@@ -25,10 +25,12 @@ add_library(icarus_sim
   config/loader.cpp
   params.cpp
   escape_sequence.cpp
+  seat_recorder.cpp
   components/assembly.cpp
   components/rigid_body.cpp
   components/canopy.cpp
   components/line.cpp
+  components/ejection_seat.cpp
   simulate.cpp
 )
 target_include_directories(icarus_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -63,6 +63,7 @@ struct PeakSet {
 };
 
 struct Summary {
+  std::string component;   // in Summary::seats: the ejection-seat component it describes
   std::string end_reason;  // "end_time", "end_event" or "ground_impact"
   double t_end_s = 0.0;
   PeakSet seat_man, man_alone;
@@ -84,6 +85,9 @@ struct Summary {
   // fixed fields above stay empty).
   std::vector<std::pair<std::string, PeakSet>> body_peaks;
   std::vector<std::pair<std::string, PeakValue>> line_peaks;
+  // A system of components with ejection seats: each seat's own summary (the fields
+  // above, for that seat), in the order of the system file.
+  std::vector<Summary> seats;
 };
 
 struct Trajectory {

@@ -17,6 +17,7 @@ struct AssemblySpec {
   std::vector<std::shared_ptr<const ComponentSpec>> components;
   ParameterSet nominal;     // nominal values of the fit parameters its components bind
   std::vector<Param> bound;  // those parameters (the others have no effect: 1.0)
+  bool seats = false;        // it holds ejection seats: a case starts it in a carrier (or at a seat's stage)
 };
 
 class Assembly : public HybridSystem {

@@ -25,11 +25,18 @@
 
 namespace icarus {
 
-// What every component sees of the world: the case's atmosphere, wind and terrain.
+class Carrier;
+struct CaseSettings;
+
+// What every component sees of the world: the case's atmosphere, wind and terrain, and
+// for a component installed in a carrier (an ejection seat) the carrier and the case
+// (both null when only the channel and event lists are asked for).
 struct Environment {
   AtmosphereModel atmosphere = AtmosphereModel::us1976;
   Vec3 wind_efcs_ft_s = Vec3::Zero();
   double terrain_elevation_ft = 0.0;
+  const Carrier* carrier = nullptr;
+  const CaseSettings* settings = nullptr;
 };
 
 // How a run starts when it does not start from handle pull: the release of a test

@@ -7,6 +7,7 @@
 
 #include "sim/core/units.hpp"
 #include "sim/components/canopy.hpp"
+#include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/dynamics.hpp"
@@ -629,6 +630,39 @@ std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<
   return ls;
 }
 
+std::string resolve(const std::string& base_file, const std::string& rel);
+bool has_key(const YAML::Node& n, const char* key);
+
+// An ejection seat: a seat system file (the whole escape sequence) installed at its
+// own place in the case's carrier.
+std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder, const std::set<std::string>& taken) {
+  auto es = std::make_shared<EjectionSeatSpec>(read_component_name(m, taken));
+  const std::string rel = m.string("system");
+  std::optional<Vec3> r_AC;
+  if (m.has("r_AC_ft")) r_AC = m.vec3("r_AC_ft");
+  m.finish();
+  if (rel.empty()) return es;
+  const std::string path = resolve(m.file(), rel);
+  const std::size_t errors_before = m.errors().size();
+  auto node = load_yaml_file(path, m.errors());
+  if (!node) {
+    if (m.errors().size() == errors_before) m.error("system", fmt::format("cannot load seat system file '{}'", path));
+    return es;
+  }
+  if (has_key(*node, "components")) {
+    m.error("system", fmt::format("'{}' is a system of components; an ejection seat names a seat system file", path));
+    return es;
+  }
+  read_system(MapReader(*node, "", path, m.errors()), es->system);
+  if (r_AC) {  // this seat's cockpit: APCS, aircraft C.G. to catapult base (sec. III.A)
+    es->system.r_AC_ft = *r_AC;
+    es->system.r_CA_ft = -es->system.D_CA * *r_AC;
+  }
+  // its seat system binds every parameter of the escape sequence
+  for (const auto& info : all_params()) binder.bind(m, "system", info.id, es->system.nominal[info.id], es->name);
+  return es;
+}
+
 void read_components(MapReader root, AssemblySpec& spec) {
   const std::string schema = root.string("schema");
   if (!schema.empty() && schema != system_schema)
@@ -640,33 +674,40 @@ void read_components(MapReader root, AssemblySpec& spec) {
   const YAML::Node list = root.node("components");
   std::set<std::string> taken;
   // bodies first, then canopies, then lines: each pass reads what the one before made
-  std::vector<std::shared_ptr<const ComponentSpec>> bodies, canopies, lines;
+  std::vector<std::shared_ptr<const ComponentSpec>> seats, bodies, canopies, lines;
   if (list.IsDefined() && (!list.IsSequence() || list.size() == 0)) {
-    root.error_at(list, "components", "expected a list of components, each {rigid_body|canopy|line: {...}}");
+    root.error_at(list, "components", "expected a list of components, each {ejection_seat|rigid_body|canopy|line: {...}}");
   } else if (list.IsDefined()) {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node item = list[i];
       const std::string where = fmt::format("components[{}]", i);
       if (!item.IsMap() || item.size() != 1) {
-        root.errors().add(root.file(), item.Mark(), where, "expected one key: rigid_body, canopy or line");
+        root.errors().add(root.file(), item.Mark(), where, "expected one key: ejection_seat, rigid_body, canopy or line");
         continue;
       }
       const std::string kind = item.begin()->first.as<std::string>();
       MapReader block(item.begin()->second, where + "." + kind, root.file(), root.errors());
       std::shared_ptr<const ComponentSpec> c;
-      if (kind == "rigid_body") bodies.push_back(c = read_rigid_body(block, binder, taken));
+      if (kind == "ejection_seat") seats.push_back(c = read_ejection_seat(block, binder, taken));
+      else if (kind == "rigid_body") bodies.push_back(c = read_rigid_body(block, binder, taken));
       else if (kind == "canopy") canopies.push_back(c = read_canopy(block, binder, taken));
       else if (kind == "line") lines.push_back(c = read_line(block, binder, taken));
       else {
         root.errors().add(root.file(), item.begin()->first.Mark(), where,
-                          fmt::format("unknown component kind '{}' (known: rigid_body, canopy, line)", kind));
+                          fmt::format("unknown component kind '{}' (known: ejection_seat, rigid_body, canopy, line)", kind));
         continue;
       }
       taken.insert(c->name);
     }
   }
   root.finish();
-  for (auto* group : {&bodies, &canopies, &lines}) spec.components.insert(spec.components.end(), group->begin(), group->end());
+  spec.seats = !seats.empty();
+  if (spec.seats && seats.size() != list.size())
+    root.error_at(list, "components",
+                  "a system with ejection seats holds only ejection seats for now (their bodies are not yet "
+                  "published to lines and canopies of other components)");
+  for (auto* group : {&seats, &bodies, &canopies, &lines})
+    spec.components.insert(spec.components.end(), group->begin(), group->end());
   if (!root.errors().empty()) return;
   // connect once now, so a line to a body or point that does not exist is an error of
   // the file, not of a run
@@ -839,11 +880,12 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
       }
       if (!errors.empty()) return;
       const bool components = model.assembly != nullptr;
-      if (components && model.settings.start != StartStage::line_stretch)
+      const bool seats = components && model.assembly->seats;
+      if (components && !seats && model.settings.start != StartStage::line_stretch)
         errors.add(file, root.mark(), root.has("start") ? "start.stage" : "carrier",
                    fmt::format("the system '{}' is a system of components: a case starts it with 'start: {{stage: "
                                "line_stretch, ...}}'", model.system_file));
-      else if (!components && model.settings.start == StartStage::line_stretch)
+      else if ((!components || seats) && model.settings.start == StartStage::line_stretch)
         errors.add(file, root.mark(), "start.stage",
                    fmt::format("stage 'line_stretch' starts a system of components; '{}' is a seat system (use "
                                "man_chute or seat_drogue)", model.system_file));

@@ -1,0 +1,128 @@
+#include "sim/components/ejection_seat.hpp"
+
+#include <fmt/format.h>
+
+namespace icarus {
+
+namespace {
+// A carrier for the channel and event lists alone (no case: Environment::carrier null).
+const Carrier& no_carrier() {
+  static const Carrier c = Carrier::make_stand({0.0, 0.0});
+  return c;
+}
+}  // namespace
+
+std::unique_ptr<Component> EjectionSeatSpec::make(const ParameterSet& p, const Environment& env) const {
+  return std::make_unique<EjectionSeatComponent>(*this, p, env);
+}
+
+EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p,
+                                             const Environment& env)
+    : Component(spec.name),
+      model_{spec.system, nullptr, env.carrier ? *env.carrier : no_carrier(),
+             env.settings ? *env.settings : CaseSettings{}, {}, {}},
+      params_(p),
+      seq_(model_, params_),
+      recorder_(seq_, summary_, spec.name + "."),
+      row_(trajectory_channels().size(), nan()) {
+  summary_.component = spec.name;
+  // The sequence's state in its own layout (StateLayout), one slice per body, so the
+  // integrator moves only the bodies present.
+  const StateLayout& L = seq_.layout();
+  layout_slices_.assign(7, -1);
+  if (L.seat > 0) layout_slices_[0] = declare_state("carrier", L.seat);
+  layout_slices_[1] = declare_state("seat/man (u v w p q r lambda0-3 x y z)", 13);
+  layout_slices_[2] = declare_state("recovery chute (x y z xdot ydot zdot)", 6);
+  layout_slices_[3] = declare_state("man alone (u v w p q r lambda0-3 x y z)", 13);
+  layout_slices_[4] = declare_state("drogue chute (x y z xdot ydot zdot)", 6);
+  layout_slices_[5] = declare_state("WORD rocket (x y z xdot ydot zdot)", 6);
+  layout_slices_[6] = declare_state("seat alone (u v w p q r lambda0-3 x y z)", 13);
+  // witnesses in the sequence's guard order (its reactions are found by index)
+  for (const Witness& w : seq_.witnesses()) declare_witness(w.name, w.direction, w.logged);
+  // every event it can log, under its name (the witnesses' are declared with them)
+  const auto& declared = event_names();
+  for (const std::string& e : known_event_names())
+    if (std::find(declared.begin(), declared.end(), event_name(e)) == declared.end()) declare_event(e);
+  // channels: the seat system's, under its name ("pilot.seat.ax"), read from the row
+  // its recorder fills at each instant the run records
+  const auto& ch = trajectory_channels();
+  for (std::size_t i = 1; i < ch.size(); ++i)
+    declare_channel(spec.name + "." + ch[i].name, ch[i].unit, [this, i] { return row_[i]; });
+}
+
+void EjectionSeatComponent::release(const Release&, double* y) {
+  const std::vector<double> y0 = seq_.initial_state();
+  std::copy(y0.begin(), y0.end(), own(y));
+}
+
+// The sequence's reactions run on its own state and control; what they log or schedule
+// is passed on under the component's name and timed ids.
+template <class F>
+void EjectionSeatComponent::react(double* y, EventControl& ctl, F&& f) {
+  EventControl inner(ctl.t_s());
+  f(own(y), inner);
+  ctl.forward(inner, name() + ".", timed_base());
+}
+
+void EjectionSeatComponent::on_start(double t0, double* y, EventControl& ctl) {
+  react(y, ctl, [&](double* s, EventControl& c) {
+    for (const TimedEventSpec& e : seq_.initial_timed_events()) c.schedule(e.t_s, e.id, e.name);
+    seq_.on_start(t0, s, c);
+  });
+}
+
+void EjectionSeatComponent::on_witness(int i, double* y, EventControl& ctl) {
+  react(y, ctl, [&](double* s, EventControl& c) { seq_.on_witness(i, s, c); });
+}
+
+void EjectionSeatComponent::on_timed(int id, double* y, EventControl& ctl) {
+  react(y, ctl, [&](double* s, EventControl& c) { seq_.on_timed(id, s, c); });
+}
+
+void EjectionSeatComponent::derivatives(double t, const double* y, double* dy) {
+  seq_.derivatives(t, own(y), dy + base_offset());
+}
+
+void EjectionSeatComponent::witness_values(double t, const double* y, double* g) const {
+  seq_.witness_values(t, own(y), g);
+}
+
+bool EjectionSeatComponent::slice_active(int slice) const {
+  const Phase& ph = seq_.phase();
+  const auto is = [&](int k) { return slice == layout_slices_[static_cast<std::size_t>(k)]; };
+  if (is(0)) return true;
+  if (is(1)) return ph.seat_active && !ph.locked;
+  if (is(2)) return ph.chute_active;
+  if (is(3)) return ph.man_active;
+  if (is(4)) return ph.drogue_active;
+  if (is(5)) return ph.word_active;
+  if (is(6)) return ph.seat_alone_active;
+  return false;
+}
+
+bool EjectionSeatComponent::after_step(double t, double* y) {
+  try {
+    return seq_.after_step(t, own(y));
+  } catch (const SimulationError& e) {
+    throw SimulationError(fmt::format("{}: {}", name(), e.what()));
+  }
+}
+
+void EjectionSeatComponent::sample(double t, const double* y) {
+  recorder_.sample(t, own(y));
+  recorder_.fill_row(t, row_);
+}
+void EjectionSeatComponent::before_events(double t, const double* y) {
+  recorder_.before_events(t, own(y));
+  recorder_.fill_row(t, row_);
+}
+void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
+  recorder_.after_events(t, own(y), now);
+  recorder_.fill_row(t, row_);
+}
+void EjectionSeatComponent::finish(double t, const double* y, const std::string& end_reason) {
+  recorder_.finish(t, own(y), end_reason);
+  recorder_.fill_row(t, row_);
+}
+
+}  // namespace icarus

@@ -1,0 +1,71 @@
+#pragma once
+// An ejection seat as one component of an assembly (issue 9): the whole SEU-3/A escape
+// sequence of a seat system file (sim/escape_sequence.hpp: the seat/man on its rails
+// and free, drogue, WORD, recovery chute, man alone, seat alone and the sequencer) in
+// its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
+// events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
+// them in one system file, each at its own cockpit position in the case's carrier.
+//
+// What it is not yet: its bodies are not published to the assembly, so no line or
+// canopy of another component can attach to them, and the sequence inside it is the
+// one hybrid system of sec. II-III rather than a component per subsystem.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/components/component.hpp"
+#include "sim/escape_sequence.hpp"
+#include "sim/model.hpp"
+#include "sim/seat_recorder.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus {
+
+struct EjectionSeatSpec : ComponentSpec {
+  using ComponentSpec::ComponentSpec;
+  SeatSystem system;  // the seat system file, with this seat's installation
+  std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
+};
+
+class EjectionSeatComponent : public Component {
+ public:
+  EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p, const Environment& env);
+
+  // Its initial state for the case's start stage (the release of a test article does
+  // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
+  void release(const Release& r, double* y) override;
+  void on_start(double t0, double* y, EventControl& ctl) override;
+  void derivatives(double t, const double* y, double* dy) override;
+  void witness_values(double t, const double* y, double* g) const override;
+  bool witness_active(int i) const override { return seq_.witness_active(i); }
+  void on_witness(int i, double* y, EventControl& ctl) override;
+  void on_timed(int id, double* y, EventControl& ctl) override;
+  bool slice_active(int slice) const override;
+  bool after_step(double t, double* y) override;
+
+  // Watching a run (the assembly's recorder, after it evaluated the instant): its
+  // outputs for the channel getters, and its own summary.
+  void sample(double t, const double* y);
+  void before_events(double t, const double* y);
+  void after_events(double t, const double* y, const std::vector<HybridEvent>& now);
+  void finish(double t, const double* y, const std::string& end_reason);
+  const Summary& summary() const { return summary_; }
+  const Phase& phase() const { return seq_.phase(); }
+
+ private:
+  const double* own(const double* y) const { return y + base_offset(); }
+  double* own(double* y) const { return y + base_offset(); }
+  int base_offset() const { return slices().front().offset; }
+  template <class F>
+  void react(double* y, EventControl& ctl, F&& f);
+
+  Model model_;  // its seat system, the case's carrier and settings
+  ParameterSet params_;
+  mutable EscapeSequence seq_;  // its guards are const; the HybridSystem interface is not
+  Summary summary_;
+  SeatRecorder recorder_;
+  std::vector<double> row_;
+  std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD, seat alone (-1: none)
+};
+
+}  // namespace icarus

@@ -1,0 +1,255 @@
+#include "sim/seat_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/analysis/dri.hpp"
+#include "sim/core/units.hpp"
+
+namespace icarus {
+
+namespace {
+
+std::vector<Channel> make_channels_impl() {
+  std::vector<Channel> c = {{"t", "s"}};
+  auto add3 = [&](const std::string& base, const char* a, const char* b, const char* cc,
+                  const char* unit) {
+    c.push_back({base + a, unit});
+    c.push_back({base + b, unit});
+    c.push_back({base + cc, unit});
+  };
+  add3("seat.", "x", "y", "z", "ft");
+  add3("seat.", "xdot", "ydot", "zdot", "ft/s");
+  add3("seat.", "u", "v", "w", "ft/s");
+  add3("seat.", "p", "q", "r", "deg/s");
+  add3("seat.", "psi", "theta", "phi", "deg");
+  add3("seat.", "ax", "ay", "az", "g");
+  add3("seat.", "pdot", "qdot", "rdot", "deg/s^2");
+  c.push_back({"seat.airspeed", "ft/s"});
+  c.push_back({"seat.mach", "-"});
+  c.push_back({"seat.qbar", "psf"});
+  c.push_back({"seat.alpha", "deg"});
+  c.push_back({"seat.beta", "deg"});
+  c.push_back({"seat.exposure", "-"});
+  c.push_back({"seat.rail_travel", "ft"});
+  add3("carrier.", "x", "y", "z", "ft");
+  c.push_back({"carrier.speed", "ft/s"});
+  add3("carrier.", "psi", "theta", "phi", "deg");  // APCS attitude (A_AE)
+  for (const char* f : {"catapult", "sbr", "slider", "aero", "dart", "aps"})
+    add3(std::string("force.") + f + ".", "x", "y", "z", "lbf");
+  add3("moment.total.", "l", "m", "n", "ft*lbf");
+  add3("man.", "x", "y", "z", "ft");
+  add3("man.", "xdot", "ydot", "zdot", "ft/s");
+  add3("man.", "u", "v", "w", "ft/s");
+  add3("man.", "p", "q", "r", "deg/s");
+  add3("man.", "psi", "theta", "phi", "deg");
+  add3("man.", "ax", "ay", "az", "g");
+  add3("man.", "pdot", "qdot", "rdot", "deg/s^2");
+  c.push_back({"man.airspeed", "ft/s"});
+  c.push_back({"man.alpha", "deg"});
+  c.push_back({"man.beta", "deg"});
+  add3("force.man_aero.", "x", "y", "z", "lbf");
+  add3("force.risers.", "x", "y", "z", "lbf");
+  add3("chute.", "x", "y", "z", "ft");
+  add3("chute.", "xdot", "ydot", "zdot", "ft/s");
+  c.push_back({"chute.airspeed", "ft/s"});
+  c.push_back({"chute.tau", "-"});
+  c.push_back({"chute.drag_area", "ft^2"});
+  c.push_back({"chute.alpha", "deg"});
+  c.push_back({"chute.added_mass", "slug"});
+  c.push_back({"line.riser_right.tension", "lbf"});
+  c.push_back({"line.riser_left.tension", "lbf"});
+  add3("drogue.", "x", "y", "z", "ft");
+  add3("drogue.", "xdot", "ydot", "zdot", "ft/s");
+  c.push_back({"drogue.tau", "-"});
+  c.push_back({"line.drogue_bridle.tension", "lbf"});
+  add3("word.", "x", "y", "z", "ft");
+  add3("word.", "xdot", "ydot", "zdot", "ft/s");
+  c.push_back({"word.thrust", "lbf"});
+  c.push_back({"line.word_lanyard.tension", "lbf"});
+  add3("seat_alone.", "x", "y", "z", "ft");
+  add3("seat_alone.", "xdot", "ydot", "zdot", "ft/s");
+  add3("seat_alone.", "p", "q", "r", "deg/s");
+  add3("seat_alone.", "psi", "theta", "phi", "deg");
+  add3("seat_alone.", "ax", "ay", "az", "g");
+  add3("seat_alone.", "pdot", "qdot", "rdot", "deg/s^2");
+  return c;
+}
+
+void fill_outputs_row(double t, const Outputs& d, std::vector<double>& row) {
+  row.clear();
+  auto push3 = [&](const Vec3& v) { row.push_back(v.x()); row.push_back(v.y()); row.push_back(v.z()); };
+  row.push_back(t);
+  push3(d.r_S);
+  push3(d.v_E);
+  push3(d.V_S);
+  push3(d.w_S / units::deg);
+  push3(euler_output_deg(d.A_SE));
+  push3(d.accel_g);
+  push3(d.w_dot_S / units::deg);
+  row.push_back(d.aero.airspeed_ft_s);
+  row.push_back(d.aero.mach);
+  row.push_back(d.aero.qbar_psf);
+  row.push_back(d.aero.alpha_rad / units::deg);
+  row.push_back(d.aero.beta_rad / units::deg);
+  row.push_back(d.aero.exposure);
+  row.push_back(d.rail_travel);
+  push3(d.kin.r_A);
+  row.push_back(d.carrier_speed);
+  push3(euler_output_deg(d.kin.A_AE));
+  for (const Wrench* w : {&d.catapult, &d.sbr, &d.slider, &d.aero_w, &d.dart, &d.aps}) push3(w->force);
+  push3(d.total.moment);
+  push3(d.man_r);
+  push3(d.man_v_E);
+  push3(d.man_V);
+  push3(d.man_w / units::deg);
+  push3(euler_output_deg(d.A_ME));
+  push3(d.man_accel_g);
+  push3(d.man_w_dot / units::deg);
+  row.push_back(d.man_aero.airspeed_ft_s);
+  row.push_back(d.man_aero.alpha_rad / units::deg);
+  row.push_back(d.man_aero.beta_rad / units::deg);
+  push3(d.man_aero_w.force);
+  push3(d.man_risers.force);
+  push3(d.chute_r);
+  push3(d.chute_v_E);
+  row.push_back(d.chute_airspeed);
+  row.push_back(d.chute_tau);
+  row.push_back(d.chute_drag_area_ft2);
+  row.push_back(d.chute_alpha_rad / units::deg);
+  row.push_back(d.chute_added_mass_slug);
+  row.push_back(d.riser_tension_lbf[0]);
+  row.push_back(d.riser_tension_lbf[1]);
+  push3(d.drogue_r);
+  push3(d.drogue_v_E);
+  row.push_back(d.drogue_tau);
+  row.push_back(d.bridle_tension_lbf);
+  push3(d.word_r);
+  push3(d.word_v_E);
+  row.push_back(d.word_thrust_lbf);
+  row.push_back(d.lanyard_tension_lbf);
+  push3(d.sa_r);
+  push3(d.sa_v_E);
+  push3(d.sa_w / units::deg);
+  push3(euler_output_deg(d.A_SAE));
+  push3(d.sa_accel_g);
+  push3(d.sa_w_dot / units::deg);
+}
+
+StateSnapshot snapshot(double t, const Outputs& d) {
+  StateSnapshot s;
+  s.valid = true;
+  s.t_s = t;
+  s.position_ft = d.r_S;
+  s.velocity_efcs_ft_s = d.v_E;
+  // velocity of the carrier point coincident with the seat/man C.G.
+  const Vec3 r_AS = d.kin.A_AE * (d.r_S - d.kin.r_A);
+  const Vec3 v_point = d.kin.A_AE.transpose() * (d.kin.V_A + d.kin.omega_A.cross(r_AS));
+  s.velocity_rel_carrier_ft_s = d.v_E - v_point;
+  s.body_velocity_ft_s = d.V_S;
+  s.rates_deg_s = d.w_S / units::deg;
+  s.euler_deg = euler_output_deg(d.A_SE);
+  s.airspeed_ft_s = d.aero.airspeed_ft_s;
+  s.alpha_deg = d.aero.alpha_rad / units::deg;
+  s.beta_deg = d.aero.beta_rad / units::deg;
+  s.mach = d.aero.mach;
+  return s;
+}
+
+// Peaks of every active body and line from one evaluated instant.
+void update_peaks(Summary& sm, double t, const Outputs& d, const Phase& ph) {
+  if (ph.seat_active) {
+    sm.seat_man.update(t, d.accel_g);
+    sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
+  }
+  if (ph.man_active) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
+  if (ph.seat_alone_active) sm.seat_alone.update(t, d.sa_accel_g);
+  if (ph.drogue_deployed && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
+  if (ph.word_active && !ph.word_lanyard_cut && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
+    sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
+  if (ph.man_active) {
+    sm.man_alone.update(t, d.man_accel_g);
+    for (int i = 0; i < 2; ++i)
+      if (d.riser_tension_lbf[i] > sm.riser_tension_lbf[i].value) sm.riser_tension_lbf[i] = {d.riser_tension_lbf[i], t};
+  }
+}
+
+
+}  // namespace
+
+const std::vector<Channel>& trajectory_channels() {
+  static const std::vector<Channel> c = make_channels_impl();
+  return c;
+}
+
+SeatRecorder::SeatRecorder(EscapeSequence& seq, Summary& summary, std::string event_prefix)
+    : seq_(seq), ode_(seq.dynamics()), L_(seq.layout()), sm_(summary), prefix_(std::move(event_prefix)),
+      dy_(static_cast<std::size_t>(ode_.size())) {}
+
+// The outputs at t under the phase in force now, with the angular accelerations from
+// the derivative (zero for the seat while locked to the carrier).
+void SeatRecorder::evaluate(double t, const double* y) {
+  ode_.evaluate(t, y, dy_.data(), &diag_);
+  const Phase& ph = seq_.phase();
+  auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
+  if (ph.seat_active) diag_.w_dot_S = ph.locked ? Vec3::Zero() : rates(dy_.data(), L_.seat);
+  if (ph.man_active) diag_.man_w_dot = rates(dy_.data(), L_.man);
+  if (ph.seat_alone_active) {
+    diag_.sa_w = rates(y, L_.seat_alone);
+    diag_.sa_w_dot = rates(dy_.data(), L_.seat_alone);
+  }
+}
+
+void SeatRecorder::sample(double t, const double* y) {
+  evaluate(t, y);
+  update_peaks(sm_, t, diag_, seq_.phase());
+  if (seq_.phase().seat_active) {
+    dri_t_.push_back(t);
+    dri_a_.push_back(-diag_.accel_g.z());
+  }
+}
+
+void SeatRecorder::before_events(double t, const double* y) {
+  evaluate(t, y);
+  update_peaks(sm_, t, diag_, seq_.phase());
+  before_ = diag_;
+}
+
+void SeatRecorder::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
+  evaluate(t, y);
+  update_peaks(sm_, t, diag_, seq_.phase());
+  for (const auto& e : now) {
+    if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
+    const std::string what = e.name.substr(prefix_.size());
+    if (what == "rail_exit") sm_.rail_exit = snapshot(t, diag_);
+    if (what == "seat_man_separation") sm_.separation_state = snapshot(t, before_);  // the seat/man as it separates
+    if (what == "full_inflation") {
+      sm_.full_inflation = true;
+      sm_.full_inflation_t_s = t;
+      sm_.full_inflation_altitude_ft = diag_.man_r.y();
+    }
+  }
+}
+
+void SeatRecorder::finish(double t, const double* y, const std::string& end_reason) {
+  evaluate(t, y);
+  const Phase& ph = seq_.phase();
+  if (ph.seat_active) sm_.final_state = snapshot(t, diag_);
+  sm_.final_descent_rate_ft_s = ph.man_active ? -diag_.man_v_E.y() : -diag_.v_E.y();
+  if (dri_t_.size() >= 2) {
+    const DriResult dri = dynamic_response_index(dri_t_, dri_a_);
+    sm_.dri = dri.dri;
+    sm_.dri_t_s = dri.t_peak_s;
+  }
+  const SequencerChoice& c = seq_.sequencer_choice();
+  sm_.mode = c.mode;
+  sm_.mode_keas = c.keas;
+  sm_.mode_pressure_altitude_ft = c.pressure_altitude_ft;
+  sm_.word_mode = c.word_mode;
+  sm_.t_end_s = t;
+  sm_.end_reason = end_reason;
+}
+
+void SeatRecorder::fill_row(double t, std::vector<double>& row) const { fill_outputs_row(t, diag_, row); }
+
+}  // namespace icarus

@@ -1,0 +1,47 @@
+#pragma once
+// What a run records of one SEU-3/A escape sequence (sim/escape_sequence.hpp): its
+// outputs at an instant (one evaluation with the angular accelerations from the
+// derivative), the channel row of them (trajectory_channels() lists its columns), and
+// the summary's peaks, DRI and snapshots at named events. simulate()'s recorder of a
+// seat system and an ejection-seat component of an assembly both use it.
+#include <string>
+#include <vector>
+
+#include "sim/escape_sequence.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus {
+
+class SeatRecorder {
+ public:
+  // `event_prefix`: how the sequence's events are named in the run ("" alone, or
+  // "pilot." as a component of an assembly).
+  SeatRecorder(EscapeSequence& seq, Summary& summary, std::string event_prefix = {});
+
+  // An instant of the output grid: outputs, peaks, the DRI's sample.
+  void sample(double t, const double* y);
+  // The two sides of one event time (the state just before; just after, with the
+  // events logged there).
+  void before_events(double t, const double* y);
+  void after_events(double t, const double* y, const std::vector<HybridEvent>& now);
+  // The end of the run: the summary's last fields.
+  void finish(double t, const double* y, const std::string& end_reason);
+
+  const Outputs& outputs() const { return diag_; }
+  // The row of the last evaluated instant, in trajectory_channels() order.
+  void fill_row(double t, std::vector<double>& row) const;
+
+ private:
+  void evaluate(double t, const double* y);
+
+  EscapeSequence& seq_;
+  SeatManDynamics& ode_;
+  const StateLayout L_;
+  Summary& sm_;
+  std::string prefix_;
+  std::vector<double> dy_;
+  Outputs diag_, before_;
+  std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
+};
+
+}  // namespace icarus
