@@ -173,6 +173,18 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
       std::cout << fmt::format("man alone: peak |a| {:.2f} g at {:.4f} s; peak riser tension {:.0f} / {:.0f} lbf\n",
                                s.man_alone.magnitude.value, s.man_alone.magnitude.t_s, s.riser_tension_lbf[0].value,
                                s.riser_tension_lbf[1].value);
+    for (const Summary& seat : s.seats) {
+      if (seat.seat_man.seen)
+        std::cout << fmt::format("{}: seat/man peak |a| {:.2f} g at {:.4f} s, DRI {:.2f}\n", seat.component,
+                                 seat.seat_man.magnitude.value, seat.seat_man.magnitude.t_s, seat.dri);
+      if (seat.man_alone.seen)
+        std::cout << fmt::format("{}: man alone peak |a| {:.2f} g at {:.4f} s; peak riser tension {:.0f} / {:.0f} lbf\n",
+                                 seat.component, seat.man_alone.magnitude.value, seat.man_alone.magnitude.t_s,
+                                 seat.riser_tension_lbf[0].value, seat.riser_tension_lbf[1].value);
+      if (seat.full_inflation)
+        std::cout << fmt::format("{}: full inflation t {:.4f} s at {:.0f} ft\n", seat.component,
+                                 seat.full_inflation_t_s, seat.full_inflation_altitude_ft);
+    }
     for (const auto& [name, p] : s.body_peaks)
       if (p.seen) std::cout << fmt::format("{}: peak |a| {:.2f} g at {:.4f} s\n", name, p.magnitude.value, p.magnitude.t_s);
     for (const auto& [name, v] : s.line_peaks)

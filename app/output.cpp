@@ -1,5 +1,6 @@
 #include "app/output.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -79,7 +80,6 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : t.events) ev.push_back({{"event", e.name}, {"t_s", e.t_s}});
   j["events"] = ev;
-  const auto& s = t.summary;
   auto peaks = [](const PeakSet& p) -> nlohmann::json {
     if (!p.seen) return nullptr;
     const char* ax[3] = {"ax", "ay", "az"};
@@ -90,34 +90,42 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
     j["magnitude"] = {{"max_g", p.magnitude.value}, {"t_s", p.magnitude.t_s}};
     return j;
   };
-  j["peak_acceleration_cg_body_axes"] = {{"seat_man", peaks(s.seat_man)}, {"man_alone", peaks(s.man_alone)}};
-  j["peak_line_tension_lbf"] = {
-      {"riser_right", {{"max_lbf", s.riser_tension_lbf[0].value}, {"t_s", s.riser_tension_lbf[0].t_s}}},
-      {"riser_left", {{"max_lbf", s.riser_tension_lbf[1].value}, {"t_s", s.riser_tension_lbf[1].t_s}}}};
-  if (s.seat_man.seen) j["dri"] = {{"seat_man", s.dri}, {"t_peak_s", s.dri_t_s}};
-  else j["dri"] = nullptr;
-  if (s.full_inflation)
-    j["full_inflation"] = {{"t_s", s.full_inflation_t_s}, {"altitude_ft", s.full_inflation_altitude_ft},
-                           {"height_above_terrain_ft", s.full_inflation_altitude_ft - m.settings.terrain_elevation_ft}};
-  else
-    j["full_inflation"] = nullptr;
-  j["final_descent_rate_ft_s"] = s.final_descent_rate_ft_s;
-  j["mode"] = s.mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.mode);
-  j["mode_sensed"] = s.mode.empty() ? nlohmann::json(nullptr)
-                                    : nlohmann::json{{"keas", s.mode_keas}, {"pressure_altitude_ft", s.mode_pressure_altitude_ft}};
-  j["word_mode"] = s.word_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.word_mode);
-  j["apex_altitude_ft"] = s.apex_altitude_ft > -1e299 ? nlohmann::json(s.apex_altitude_ft) : nlohmann::json(nullptr);
-  j["seat_man_separation"] = snap(s.separation_state);
-  j["terrain_clearance_at_full_inflation_ft"] =
-      s.full_inflation ? nlohmann::json(s.full_inflation_altitude_ft - m.settings.terrain_elevation_ft) : nlohmann::json(nullptr);
-  j["peak_acceleration_cg_body_axes"]["seat_alone"] = peaks(s.seat_alone);
-  j["peak_line_tension_lbf"]["drogue_bridle"] = {{"max_lbf", s.bridle_tension_lbf.value}, {"t_s", s.bridle_tension_lbf.t_s}};
-  j["peak_line_tension_lbf"]["word_lanyard"] = {{"max_lbf", s.lanyard_tension_lbf.value}, {"t_s", s.lanyard_tension_lbf.t_s}};
-  j["rail_exit"] = snap(s.rail_exit);
-  j["final_state"] = snap(s.final_state);
+  const double terrain = m.settings.terrain_elevation_ft;
+  // What a seat's escape sequence sums up (the whole run of a seat system, or one
+  // ejection seat of a system of components).
+  auto seat_fields = [&](const Summary& s, nlohmann::json& j) {
+    j["peak_acceleration_cg_body_axes"] = {{"seat_man", peaks(s.seat_man)}, {"man_alone", peaks(s.man_alone)},
+                                           {"seat_alone", peaks(s.seat_alone)}};
+    j["peak_line_tension_lbf"] = {
+        {"riser_right", {{"max_lbf", s.riser_tension_lbf[0].value}, {"t_s", s.riser_tension_lbf[0].t_s}}},
+        {"riser_left", {{"max_lbf", s.riser_tension_lbf[1].value}, {"t_s", s.riser_tension_lbf[1].t_s}}},
+        {"drogue_bridle", {{"max_lbf", s.bridle_tension_lbf.value}, {"t_s", s.bridle_tension_lbf.t_s}}},
+        {"word_lanyard", {{"max_lbf", s.lanyard_tension_lbf.value}, {"t_s", s.lanyard_tension_lbf.t_s}}}};
+    if (s.seat_man.seen) j["dri"] = {{"seat_man", s.dri}, {"t_peak_s", s.dri_t_s}};
+    else j["dri"] = nullptr;
+    if (s.full_inflation)
+      j["full_inflation"] = {{"t_s", s.full_inflation_t_s}, {"altitude_ft", s.full_inflation_altitude_ft},
+                             {"height_above_terrain_ft", s.full_inflation_altitude_ft - terrain}};
+    else
+      j["full_inflation"] = nullptr;
+    j["final_descent_rate_ft_s"] = s.final_descent_rate_ft_s;
+    j["mode"] = s.mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.mode);
+    j["mode_sensed"] = s.mode.empty() ? nlohmann::json(nullptr)
+                                      : nlohmann::json{{"keas", s.mode_keas}, {"pressure_altitude_ft", s.mode_pressure_altitude_ft}};
+    j["word_mode"] = s.word_mode.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.word_mode);
+    j["apex_altitude_ft"] = s.apex_altitude_ft > -1e299 ? nlohmann::json(s.apex_altitude_ft) : nlohmann::json(nullptr);
+    j["seat_man_separation"] = snap(s.separation_state);
+    j["terrain_clearance_at_full_inflation_ft"] =
+        s.full_inflation ? nlohmann::json(s.full_inflation_altitude_ft - terrain) : nlohmann::json(nullptr);
+    j["rail_exit"] = snap(s.rail_exit);
+    j["final_state"] = snap(s.final_state);
+  };
+  const auto& s = t.summary;
+  seat_fields(s, j);
   j["end"] = {{"reason", s.end_reason}, {"t_s", s.t_end_s}};
-  if (!s.body_peaks.empty() || !s.line_peaks.empty()) {
-    // a system of components: its own bodies and lines, under their names
+  if (m.assembly) {
+    // a system of components: its own bodies and lines under their names, and each
+    // ejection seat's own summary under its name
     nlohmann::json pk = nlohmann::json::object(), ln = nlohmann::json::object();
     for (const auto& [name, p] : s.body_peaks) pk[name] = peaks(p);
     for (const auto& [name, v] : s.line_peaks) ln[name] = {{"max_lbf", v.value}, {"t_s", v.t_s}};
@@ -125,6 +133,11 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
     j["peak_line_tension_lbf"] = ln;
     for (const char* k : {"dri", "mode", "mode_sensed", "word_mode", "seat_man_separation", "rail_exit", "final_state"})
       j.erase(k);
+    if (!s.seats.empty()) {
+      nlohmann::json seats = nlohmann::json::object();
+      for (const Summary& seat : s.seats) seat_fields(seat, seats[seat.component]);
+      j["seats"] = seats;
+    }
   }
   j["run"] = {{"steps_accepted", t.stats.steps_accepted}, {"steps_rejected", t.stats.steps_rejected},
               {"rhs_evaluations", t.stats.rhs_evaluations}, {"output_rows", t.rows()}};
@@ -132,8 +145,10 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
 }
 
 std::string event_table(const Trajectory& t) {
-  std::string s = fmt::format("{:<24} {:>12}\n", "event", "t [s]");
-  for (const auto& e : t.events) s += fmt::format("{:<24} {:>12.6f}\n", e.name, e.t_s);
+  std::size_t w = 24;  // wide enough for the names of a system of components ("copilot.recovery_line_stretch")
+  for (const auto& e : t.events) w = std::max(w, e.name.size());
+  std::string s = fmt::format("{:<{}} {:>12}\n", "event", w, "t [s]");
+  for (const auto& e : t.events) s += fmt::format("{:<{}} {:>12.6f}\n", e.name, w, e.t_s);
   return s;
 }
 

@@ -1,0 +1,182 @@
+// Ejection seats as components of an assembly (sim/components/ejection_seat; issue
+// "One architecture for any escape system"): one seat as a component runs the seat
+// system's sequence; two crew side by side are two components whose events and
+// channels carry their names, and in straight flight fly the same escape one seat
+// width apart; the loader names what is wrong with such a system.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "sim/config/loader.hpp"
+#include "sim/simulate.hpp"
+#include "tests/test_util.hpp"
+
+using namespace icarus;
+using icarus::test::src;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("icarus_seat_" + name + "_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+// A case of flight-250kt-10000ft.yaml's carrier and end with another system file.
+std::string case_for(const fs::path& dir, const std::string& system_text, const std::string& end = "time_s: 6.0") {
+  std::ofstream(dir / "sys.yaml") << system_text;
+  std::ifstream in(src("configs/cases/flight-250kt-10000ft.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string c = ss.str();
+  c.replace(c.find("system: ../systems/seu3a.yaml"), 29, "system: sys.yaml");
+  c.replace(c.find("end:\n  time_s: 60.0"), 19, "end:\n  " + end);
+  std::ofstream(dir / "case.yaml") << c;
+  return (dir / "case.yaml").string();
+}
+
+std::string seat_block(const std::string& name, const std::string& extra = "") {
+  return "  - ejection_seat:\n      name: " + name + "\n      system: " + src("configs/systems/seu3a.yaml") + "\n" + extra;
+}
+
+const std::string header = "schema: icarus-system/1\nname: test seats\ncomponents:\n";
+
+double rel_diff(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+}  // namespace
+
+// The same seat, once as the seat system and once as the one component of an
+// assembly: the same events at the same times and the same summary figures. The
+// assembly's state is the sequence's own layout, so the integrator takes the same
+// steps: the bound is the issue's 1e-6 s and 1e-6 relative, far below what a
+// different physics (or an event missed) would give.
+TEST(EjectionSeat, OneSeatAsAComponentRunsTheSeatSystemsSequence) {
+  const fs::path dir = temp_dir("one");
+  const Model alone = config::load_case(src("configs/cases/flight-250kt-10000ft.yaml"));
+  const Model comp = config::load_case(case_for(dir, header + seat_block("pilot")));
+  ASSERT_TRUE(comp.assembly);
+  SimOptions opt;
+  opt.end_time_s = 6.0;
+  const Trajectory a = simulate(alone, alone.nominal(), opt);
+  const Trajectory b = simulate(comp, comp.nominal(), opt);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ("pilot." + a.events[i].name, b.events[i].name);
+    EXPECT_NEAR(a.events[i].t_s, b.events[i].t_s, 1e-6) << a.events[i].name;
+  }
+  ASSERT_EQ(b.summary.seats.size(), 1u);
+  const Summary& sa = a.summary;
+  const Summary& sb = b.summary.seats[0];
+  EXPECT_EQ(sb.component, "pilot");
+  EXPECT_LT(rel_diff(sb.dri, sa.dri), 1e-6);
+  EXPECT_LT(rel_diff(sb.seat_man.magnitude.value, sa.seat_man.magnitude.value), 1e-6);
+  EXPECT_LT(rel_diff(sb.man_alone.magnitude.value, sa.man_alone.magnitude.value), 1e-6);
+  EXPECT_LT(rel_diff(sb.riser_tension_lbf[0].value, sa.riser_tension_lbf[0].value), 1e-6);
+  EXPECT_LT(rel_diff(sb.apex_altitude_ft, sa.apex_altitude_ft), 1e-9);
+  EXPECT_EQ(sb.mode, sa.mode);
+  EXPECT_EQ(sb.word_mode, sa.word_mode);
+  ASSERT_TRUE(sb.full_inflation);
+  EXPECT_NEAR(sb.full_inflation_t_s, sa.full_inflation_t_s, 1e-6);
+  // the channels, under the component's name, hold the same numbers
+  ASSERT_EQ(a.rows(), b.rows());
+  for (const char* ch : {"seat.az", "man.q", "chute.tau", "line.riser_right.tension"}) {
+    const int ca = a.column(ch), cb = b.column(std::string("pilot.") + ch);
+    ASSERT_GE(ca, 0) << ch;
+    ASSERT_GE(cb, 0) << ch;
+    for (std::size_t r = 0; r < a.rows(); r += 50) {
+      const double va = a.at(r, ca), vb = b.at(r, cb);
+      if (std::isnan(va)) {
+        EXPECT_TRUE(std::isnan(vb)) << ch << " row " << r;
+      } else {
+        EXPECT_NEAR(vb, va, 1e-6 * std::max(1.0, std::abs(va))) << ch << " row " << r;
+      }
+    }
+  }
+  fs::remove_all(dir);
+}
+
+// Two crew side by side (configs/systems/two-crew-seu3a.yaml): every event is named by
+// its seat, both complete their sequence, and in straight level flight (no carrier
+// rotation: a lateral offset changes nothing but the position) the two seats fly the
+// same escape 2.5 ft apart: the same event times, the same altitudes, z apart by the
+// installation offset.
+TEST(EjectionSeat, TwoCrewSideBySideAreTwoComponentsOneSeatWidthApart) {
+  const Model m = config::load_case(src("configs/cases/two-crew-250kt.yaml"));
+  const Trajectory t = simulate(m, m.nominal());
+  std::map<std::string, double> pilot, copilot;
+  for (const auto& e : t.events) {
+    if (e.name.rfind("pilot.", 0) == 0) pilot[e.name.substr(6)] = e.t_s;
+    else if (e.name.rfind("copilot.", 0) == 0) copilot[e.name.substr(8)] = e.t_s;
+    else ADD_FAILURE() << "event of no seat: " << e.name;
+  }
+  for (const char* e : {"rail_exit", "word_ignition", "seat_man_separation", "full_inflation"}) {
+    ASSERT_TRUE(pilot.count(e)) << e;
+    ASSERT_TRUE(copilot.count(e)) << e;
+  }
+  ASSERT_EQ(pilot.size(), copilot.size());
+  // the end event is the pilot's full inflation, 2 s after it
+  EXPECT_EQ(t.summary.end_reason, "end_event");
+  EXPECT_NEAR(t.summary.t_end_s, pilot["full_inflation"] + 2.0, 1e-9);
+  // Each seat's step control sees the other's states too, so event times agree to the
+  // integrator's tolerance (rtol 1e-8 on 0.1-s event scales), not to round-off.
+  for (const auto& [name, ts] : pilot) EXPECT_NEAR(copilot.at(name), ts, 1e-5) << name;
+  const int pz = t.column("pilot.seat.z"), cz = t.column("copilot.seat.z");
+  const int py = t.column("pilot.man.y"), cy = t.column("copilot.man.y");
+  ASSERT_GE(pz, 0);
+  ASSERT_GE(cz, 0);
+  ASSERT_GE(py, 0);
+  ASSERT_GE(cy, 0);
+  int compared = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (!std::isnan(t.at(r, pz))) {
+      EXPECT_NEAR(t.at(r, cz) - t.at(r, pz), 2.5, 1e-6) << "row " << r;
+      ++compared;
+    }
+    if (!std::isnan(t.at(r, py))) {
+      EXPECT_NEAR(t.at(r, cy), t.at(r, py), 1e-3) << "row " << r;
+    }
+  }
+  EXPECT_GT(compared, 300);
+  ASSERT_EQ(t.summary.seats.size(), 2u);
+  EXPECT_EQ(t.summary.seats[0].component, "pilot");
+  EXPECT_EQ(t.summary.seats[1].component, "copilot");
+  EXPECT_NEAR(t.summary.seats[1].dri, t.summary.seats[0].dri, 1e-4);
+  EXPECT_TRUE(t.summary.full_inflation);
+  // the fit's sensors find each seat's channels under its name
+  const auto names = model_channels(m);
+  std::set<std::string> set;
+  for (const auto& c : names) set.insert(c.name);
+  for (const char* c : {"pilot.seat.az", "copilot.seat.az", "copilot.man.ax", "pilot.line.riser_left.tension"})
+    EXPECT_TRUE(set.count(c)) << c;
+}
+
+TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
+  const fs::path dir = temp_dir("bad");
+  auto expect_error = [&](const std::string& system_text, const std::string& expect, const std::string& end = "time_s: 6.0") {
+    const std::string c = case_for(dir, system_text, end);
+    try {
+      config::load_case(c);
+      ADD_FAILURE() << "loaded: " << expect;
+    } catch (const config::ConfigException& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+  };
+  // a seat system file that is not there: the error names the file
+  expect_error(header + "  - ejection_seat:\n      name: pilot\n      system: nowhere.yaml\n", "nowhere.yaml");
+  // seats with bodies of other kinds are refused for now, with the reason
+  expect_error(header + seat_block("pilot") +
+                   "  - rigid_body:\n      name: ballast\n      weight_lbf: 100\n      inertia_slug_ft2: {Ixx: 1, Iyy: 1, "
+                   "Izz: 1, Ixy: 0, Ixz: 0, Iyz: 0}\n      aerodynamics: {drag_area_ft2: 2}\n",
+               "holds only ejection seats");
+  // an end event of the seat system's names: the seats' names are required
+  expect_error(header + seat_block("pilot"), "unknown event 'full_inflation'", "time_s: 6.0\n  event: full_inflation");
+  // two seats of one name
+  expect_error(header + seat_block("pilot") + seat_block("pilot"), "two components are named 'pilot'");
+  fs::remove_all(dir);
+}
