@@ -195,8 +195,9 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     const Mat3 A = dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9]));
     const AirState air_sa = atmosphere(atm, b[11]);  // the seat alone falls away: its own air
     const auto& sa = sys_.seat_alone;
-    const Wrench w = body_aero_wrench(sa.aero, sa.aero.r_ref, A, b, wind, air_sa, 1.0, p_[Param::CF_SA_scale],
-                                      p_[Param::CM_SA_scale]);
+    Wrench w = body_aero_wrench(sa.aero, sa.aero.r_ref, A, b, wind, air_sa, 1.0, p_[Param::CF_SA_scale],
+                                p_[Param::CM_SA_scale]);
+    w.moment += rate_damping_moment(sa.aero, A, b, wind, air_sa.density_slug_ft3, p_[Param::damp_SA_scale]);
     rigid_body_derivative(sa.mass, b, A, w.force, w.moment, g, dy + layout_.seat_alone);
     if (d) {
       d->sa_r = Vec3(b[10], b[11], b[12]);

@@ -108,7 +108,7 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
     sbr = sbr_wrench(sys_, k * sys_.sbr_right_lbf.eval1(tr), k * sys_.sbr_left_lbf.eval1(tr));
   }
   if (phase.engaged)
-    slide = slider_wrench(sys_, pose, kin, s, p_[Param::k_x], p_[Param::k_z], p_[Param::mu_f],
+    slide = slider_wrench(sys_, pose, kin, s, p_[Param::k_x], p_[Param::k_z], p_[Param::mu_f], p_[Param::c_SB],
                           phase.engaged);
   const double f = phase.rail_exit ? 1.0 : exposure_fraction(sys_, pose);
   AeroState ast;
@@ -282,7 +282,9 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   const Vec3 r_RC(c[0], c[1], c[2]), v_RC(c[3], c[4], c[5]);
 
   // Risers: r_RRRC = r_RC - A_ME^T r_MRR - r_M; F_MRR = -k_SRC (|r| - l_SLRC - l_RISER) r/|r|.
-  const ElasticLine riser{p_[Param::k_SRC], rc.l_SL_ft + rc.l_riser_ft, 0.0};
+  // with the hysteresis of docs P-1 (eta_RC = 0: the printed law)
+  const ElasticLine riser{p_[Param::k_SRC], rc.l_SL_ft + rc.l_riser_ft, 0.0, p_[Param::eta_RC],
+                          rc.riser_hysteresis_velocity_ft_s};
   const Vec3 pR = r_M + A_ME.transpose() * man.r_MRR, pL = r_M + A_ME.transpose() * man.r_MLR;
   const Vec3 vR = A_ME.transpose() * (V_M + w_M.cross(man.r_MRR));
   const Vec3 vL = A_ME.transpose() * (V_M + w_M.cross(man.r_MLR));
@@ -314,6 +316,7 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
                                        p_[Param::CM_M_scale], d ? &ast : nullptr);
   Wrench total = aero;
   total += risers;
+  total.moment += rate_damping_moment(man.aero, A_ME, m, wind, air_m.density_slug_ft3, p_[Param::damp_M_scale]);
   rigid_body_derivative(man.mass, m, A_ME, total.force, total.moment, g, dy + layout_.man);
 
   if (d) {

@@ -25,6 +25,7 @@ struct BodyAero {
   double area_ft2 = 0.0;
   double length_ft = 0.0;
   Vec3 r_ref = Vec3::Zero();
+  Vec3 rate_damping = Vec3::Zero();  // C_lp, C_mq, C_nr magnitudes (>= 0; docs P-3), per rad on b / 2V
 };
 
 // A slider block fixed in the aircraft (CCS). Blocks 1-3 ride the right rail (1 the
@@ -50,6 +51,7 @@ struct RecoveryChute {
   double k_SQ = 16.0;          // k_SQRC collapsed-canopy factor
   double l_SL_ft = 0.0;        // l_SLRC: suspension-line confluence to canopy C.G.
   double l_riser_ft = 0.0;     // l_RISER
+  double riser_hysteresis_velocity_ft_s = 1.0;  // v_h of the riser hysteresis (docs P-1)
   Table coefficients;          // C_TP, C_NP (projected area) vs alpha [deg]
   // Deployment (phases 1-2)
   Vec3 r_SRC_ft = Vec3::Zero(); // seat/man C.G. to the canopy in its container, SMCS

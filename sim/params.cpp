@@ -33,6 +33,10 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::dt_WRDI, "dt_WRDI", "s", "WORD ignition after release (firing-pin pull)", "-", 0, 1e4, false},
     {Param::CF_SA_scale, "CF_SA_scale", "-", "seat-alone aero force coefficient scale (C_XSA, C_YSA, C_ZSA)", "-", 0, 10, true},
     {Param::CM_SA_scale, "CM_SA_scale", "-", "seat-alone aero moment coefficient scale (C_lSA, C_mSA, C_nSA)", "-", 0, 10, true},
+    {Param::eta_RC, "eta_RC", "-", "riser hysteresis: energy lost per stretch cycle eta k A^2 (not in TR-3098; P-1)", "-", 0, 0.95, false},
+    {Param::c_SB, "c_SB", "lbf s/ft", "slider block damping along x_C and z_C, each block (not in TR-3098; P-2)", "-", 0, 1e6, false},
+    {Param::damp_M_scale, "damp_M_scale", "-", "man-alone rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
+    {Param::damp_SA_scale, "damp_SA_scale", "-", "seat-alone rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
 }};
 }  // namespace
 

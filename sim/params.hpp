@@ -34,6 +34,13 @@ enum class Param : int {
   dt_WRDI,     // WORD ignition after release (firing-pin pull)
   CF_SA_scale, // seat-alone aero force coefficient scale
   CM_SA_scale, // seat-alone aero moment coefficient scale
+  // Deviations from the printed model (issue "Physics a test engineer believes";
+  // docs/formulation.md P-1..P-3); each is zero or its printed value in seu3a.yaml's
+  // printed-model form, so the report's model can still be run.
+  eta_RC,      // riser hysteresis: energy lost per stretch cycle, eta k A^2 (P-1)
+  c_SB,        // slider block damping, each block, along x_C and z_C (P-2)
+  damp_M_scale,   // man-alone rate-damping coefficient scale (P-3)
+  damp_SA_scale,  // seat-alone rate-damping coefficient scale (P-3)
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

@@ -50,13 +50,13 @@ TEST(SliderBlocks, SpringForceOpposesDisplacementAndActsAtTheContactPoint) {
   locked_seat_state(s, k, st);
   SeatPose pose = seat_pose(s, k, st);
   Vec3 per_block[6];
-  Wrench w = slider_wrench(s, pose, k, st, 2e5, 3e5, 0.0, 0x3Fu, per_block);
+  Wrench w = slider_wrench(s, pose, k, st, 2e5, 3e5, 0.0, 0.0, 0x3Fu, per_block);
   EXPECT_LT(w.force.norm(), 1e-6);  // installed aligned: no force
   // displace the seat 0.001 ft along x_C (forward): every engaged block pushes it back
   const Vec3 dx_E = (s.D_CA * k.A_AE).transpose() * Vec3(0.001, 0, 0);
   st[10] += dx_E.x(); st[11] += dx_E.y(); st[12] += dx_E.z();
   pose = seat_pose(s, k, st);
-  w = slider_wrench(s, pose, k, st, 2e5, 3e5, 0.0, 0x3Fu, per_block);
+  w = slider_wrench(s, pose, k, st, 2e5, 3e5, 0.0, 0.0, 0x3Fu, per_block);
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(per_block[i].x(), -2e5 * 0.001, 1e-6) << i;
     EXPECT_NEAR(per_block[i].z(), 0.0, 1e-6) << i;
@@ -64,7 +64,7 @@ TEST(SliderBlocks, SpringForceOpposesDisplacementAndActsAtTheContactPoint) {
   const Vec3 F_C = pose.D_SC.transpose() * w.force;
   EXPECT_NEAR(F_C.x(), -6 * 200.0, 1e-5);
   // only two blocks engaged -> a third of the force
-  w = slider_wrench(s, pose, k, st, 2e5, 3e5, 0.0, 0x24u, per_block);
+  w = slider_wrench(s, pose, k, st, 2e5, 3e5, 0.0, 0.0, 0x24u, per_block);
   EXPECT_NEAR((pose.D_SC.transpose() * w.force).x(), -400.0, 1e-5);
 }
 
@@ -81,7 +81,7 @@ TEST(SliderBlocks, FrictionOpposesUpwardSlidingWithMuTimesNormal) {
   const Vec3 V = pose.D_SC * Vec3(0, 10.0, 0);
   st[0] = V.x(); st[1] = V.y(); st[2] = V.z();
   Vec3 per_block[6];
-  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.1, 0x3Fu, per_block);
+  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.1, 0.0, 0x3Fu, per_block);
   for (int i = 0; i < 6; ++i) {
     const double N = std::hypot(per_block[i].x(), per_block[i].z());
     EXPECT_NEAR(N, 400.0, 1e-3);
@@ -89,7 +89,7 @@ TEST(SliderBlocks, FrictionOpposesUpwardSlidingWithMuTimesNormal) {
   }
   // sliding down: friction reverses
   st[0] = -V.x(); st[1] = -V.y(); st[2] = -V.z();
-  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.1, 0x3Fu, per_block);
+  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.1, 0.0, 0x3Fu, per_block);
   EXPECT_GT(per_block[0].y(), 39.0);
 }
 
@@ -109,7 +109,7 @@ TEST(SliderBlocks, NoSlidingOfASeatRidingATurningAircraft) {
   st[10] += dz_E.x(); st[11] += dz_E.y(); st[12] += dz_E.z();
   const SeatPose pose = seat_pose(s, k, st);
   Vec3 per_block[6];
-  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.1, 0x3Fu, per_block);
+  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.1, 0.0, 0x3Fu, per_block);
   for (int i = 0; i < 6; ++i) {
     const double N = std::hypot(per_block[i].x(), per_block[i].z());
     EXPECT_GT(N, 100.0);

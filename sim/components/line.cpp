@@ -14,7 +14,8 @@ std::unique_ptr<Component> LineSpec::make(const ParameterSet& p, const Environme
 
 LineComponent::LineComponent(const LineSpec& spec, const ParameterSet& p)
     : Component(spec.name), spec_(spec),
-      line_{spec.stiffness_param ? p[*spec.stiffness_param] : spec.stiffness_lbf_ft, spec.free_length_ft, 0.0} {
+      line_{spec.stiffness_param ? p[*spec.stiffness_param] : spec.stiffness_lbf_ft, spec.free_length_ft, 0.0,
+            spec.hysteresis_param ? p[*spec.hysteresis_param] : spec.hysteresis, spec.hysteresis_velocity_ft_s} {
   declare_witness("taut", Crossing::either, false);
   declare_channel("line." + spec.name + ".tension", "lbf", [this] { return present() ? tension_lbf_ : nan(); });
 }

@@ -17,6 +17,9 @@ struct LineSpec : ComponentSpec {
   double free_length_ft = 0.0;
   double stiffness_lbf_ft = 0.0;           // used when no parameter is bound
   std::optional<Param> stiffness_param;    // a fit parameter (the risers' k_SRC)
+  double hysteresis = 0.0;                 // eta (docs P-1; 0: the printed spring)
+  std::optional<Param> hysteresis_param;   // a fit parameter (the risers' eta_RC)
+  double hysteresis_velocity_ft_s = 1.0;   // v_h
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 

@@ -15,6 +15,7 @@ RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const Paramete
     : Component(spec.name), spec_(spec), env_(env) {
   if (spec.force_scale) kF_ = p[*spec.force_scale];
   if (spec.moment_scale) kM_ = p[*spec.moment_scale];
+  if (spec.damping_scale) kD_ = p[*spec.damping_scale];
   body_.name = spec.name;
   body_.rigid = true;
   body_.points_ft = spec.points_ft;
@@ -66,6 +67,7 @@ void RigidBodyComponent::derivatives(double, const double* y, double* dy) {
     const Vec3 V_air = body_.V_B - body_.A_BE * env_.wind_efcs_ft_s;
     total.force -= aero_state_.qbar_psf * spec_.drag_area_ft2 * V_air / aero_state_.airspeed_ft_s;
   }
+  total.moment += rate_damping_moment(spec_.aero, body_.A_BE, s, env_.wind_efcs_ft_s, body_.air.density_slug_ft3, kD_);
   total.force += body_.A_BE * body_.force_E;  // the lines, at their attachment points
   total.moment += body_.moment_B;
   double* d = slice(dy, state_);

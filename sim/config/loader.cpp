@@ -155,6 +155,16 @@ void read_aero_table(MapReader& m, BodyAero& out) {
   out.coefficients = Table(m.path(), axes, {"C_X", "C_Y", "C_Z", "C_l", "C_m", "C_n"}, inter);
 }
 
+// Optional rate damping of a tumbling body (docs P-3): {C_lp, C_mq, C_nr}, each >= 0,
+// per rad on b / 2V; absent: none, as printed.
+void read_rate_damping(MapReader& a, BodyAero& out) {
+  if (auto d = a.optional_map("rate_damping")) {
+    out.rate_damping = Vec3(d->number_or("C_lp", 0.0, between(0, 100)), d->number_or("C_mq", 0.0, between(0, 100)),
+                            d->number_or("C_nr", 0.0, between(0, 100)));
+    d->finish();
+  }
+}
+
 void read_aero(MapReader m, SeatSystem& s) {
   read_aero_table(m, s.seat_man_aero);
   s.nominal[Param::CF_S_scale] = m.number_or("force_scale", 1.0, param_range(Param::CF_S_scale));
@@ -297,6 +307,7 @@ void read_system(MapReader root, SeatSystem& s) {
     s.nominal[Param::k_z] = sb.number("k_z_lbf_ft", param_range(Param::k_z));
     s.nominal[Param::mu_f] = sb.number("mu_f", param_range(Param::mu_f));
     s.friction_velocity_ft_s = sb.number_or("friction_velocity_ft_s", 0.05, positive());
+    s.nominal[Param::c_SB] = sb.number_or("damping_lbf_s_ft", 0.0, param_range(Param::c_SB));  // docs P-2
     YAML::Node blocks = sb.node("positions_ccs_ft");
     if (blocks.IsDefined()) {
       if (!blocks.IsSequence() || blocks.size() != 6) {
@@ -406,6 +417,8 @@ void read_system(MapReader root, SeatSystem& s) {
     s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_M_scale));
     s.nominal[Param::CM_M_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_M_scale));
     s.man.aero.r_ref = to_macs(a.vec3("reference_point_ccs_ft"));  // r_MMCG
+    read_rate_damping(a, s.man.aero);
+    s.nominal[Param::damp_M_scale] = a.number_or("rate_damping_scale", 1.0, param_range(Param::damp_M_scale));
     a.finish();
     m.finish();
   }
@@ -419,6 +432,9 @@ void read_system(MapReader root, SeatSystem& s) {
     rc.l_SL_ft = c.number("suspension_line_to_canopy_cg_ft", positive());
     rc.l_riser_ft = c.number("riser_length_ft", positive());
     s.nominal[Param::k_SRC] = c.number("riser_stiffness_lbf_ft", param_range(Param::k_SRC));
+    // docs P-1: the risers' hysteresis (0: the printed linear spring)
+    s.nominal[Param::eta_RC] = c.number_or("riser_hysteresis", 0.0, param_range(Param::eta_RC));
+    rc.riser_hysteresis_velocity_ft_s = c.number_or("riser_hysteresis_velocity_ft_s", 1.0, positive());
     s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
     s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
     rc.coefficients = read_canopy_table(c.map("coefficients"));
@@ -444,6 +460,8 @@ void read_system(MapReader root, SeatSystem& s) {
     s.nominal[Param::CF_SA_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_SA_scale));
     s.nominal[Param::CM_SA_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_SA_scale));
     s.seat_alone.aero.r_ref = s.D_SC0 * (a.vec3("reference_point_ccs_ft") - r_CSA);
+    read_rate_damping(a, s.seat_alone.aero);
+    s.nominal[Param::damp_SA_scale] = a.number_or("rate_damping_scale", 1.0, param_range(Param::damp_SA_scale));
     a.finish();
     if (s.weight_lbf > 0 && std::abs(s.seat_alone.weight_lbf + s.man.weight_lbf - s.weight_lbf) > 1.0)
       m.error("weight_lbf", fmt::format("seat alone ({:g}) + man alone ({:g}) must weigh what the seat/man weighs ({:g}) to 1 lbf",
@@ -598,6 +616,11 @@ std::shared_ptr<RigidBodySpec> read_rigid_body(MapReader m, Binder& binder, cons
     if (b->moment_scale)
       binder.bind(a, "moment_scale", *b->moment_scale, a.number_or("moment_scale", 1.0, param_range(*b->moment_scale)),
                   b->name);
+    read_rate_damping(a, b->aero);  // docs P-3
+    b->damping_scale = binder.param_key(a, "rate_damping_scale_param");
+    if (b->damping_scale)
+      binder.bind(a, "rate_damping_scale", *b->damping_scale,
+                  a.number_or("rate_damping_scale", 1.0, param_range(*b->damping_scale)), b->name);
   }
   a.finish();
   m.finish();
@@ -626,6 +649,11 @@ std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<
   const Range r = ls->stiffness_param ? param_range(*ls->stiffness_param) : positive();
   ls->stiffness_lbf_ft = l.number("stiffness_lbf_ft", r);
   if (ls->stiffness_param) binder.bind(l, "stiffness_lbf_ft", *ls->stiffness_param, ls->stiffness_lbf_ft, ls->name);
+  // docs P-1: hysteresis eta (0: the printed linear spring), optionally a fit parameter
+  ls->hysteresis_param = binder.param_key(l, "hysteresis_param");
+  ls->hysteresis = l.number_or("hysteresis", 0.0, ls->hysteresis_param ? param_range(*ls->hysteresis_param) : between(0, 0.95));
+  if (ls->hysteresis_param) binder.bind(l, "hysteresis", *ls->hysteresis_param, ls->hysteresis, ls->name);
+  ls->hysteresis_velocity_ft_s = l.number_or("hysteresis_velocity_ft_s", 1.0, positive());
   l.finish();
   return ls;
 }
@@ -669,7 +697,9 @@ void read_components(MapReader root, AssemblySpec& spec) {
     root.error("schema", fmt::format("expected '{}', found '{}'", system_schema, schema));
   spec.name = root.string("name");
   root.string_or("notes", "");
-  for (auto& v : spec.nominal.value) v = 1.0;  // a parameter no component binds has no effect
+  // a parameter no component binds has no effect: 1.0, or its range's lower end when
+  // 1.0 is outside it (eta_RC)
+  for (const auto& info : all_params()) spec.nominal[info.id] = info.contains(1.0) ? 1.0 : info.lo;
   Binder binder{spec, {}};
   const YAML::Node list = root.node("components");
   std::set<std::string> taken;

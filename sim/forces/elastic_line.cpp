@@ -1,6 +1,7 @@
 #include "sim/forces/elastic_line.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace icarus {
 
@@ -12,7 +13,9 @@ LineState evaluate_line(const ElasticLine& line, const Vec3& pA, const Vec3& pB,
   if (stretch <= 0.0 || s.length_ft == 0.0) return s;
   const Vec3 u = d / s.length_ft;
   const double rate = u.dot(vB - vA);
-  s.tension_lbf = std::max(0.0, line.stiffness_lbf_ft * stretch + line.damping_lbf_s_ft * rate);
+  double elastic = line.stiffness_lbf_ft * stretch;
+  if (line.hysteresis > 0.0) elastic *= 1.0 + line.hysteresis * std::tanh(rate / line.hysteresis_velocity_ft_s);
+  s.tension_lbf = std::max(0.0, elastic + line.damping_lbf_s_ft * rate);
   s.force_on_B = -s.tension_lbf * u;
   s.stored_energy_ftlbf = 0.5 * line.stiffness_lbf_ft * stretch * stretch;
   s.power_ftlbf_s = s.force_on_B.dot(vB) - s.force_on_B.dot(vA);

@@ -3,6 +3,14 @@
 // linear spring between attach point A and attach point B, with free length and
 // stiffness (TR-3098 sec. III.E-G; erratum 6: the force is along the unit vector and
 // zero while slack). Optional linear damping acts only while taut and never pushes.
+//
+// Hysteresis (docs/formulation.md P-1, not in TR-3098): nylon suspension lines and
+// risers unload along a lower curve than they load (Poole, NASA TM-X-2592, the
+// report's ref. 13). The law T = k x (1 + eta tanh(xdot / v_h)) for stretch x > 0
+// loads along k (1 + eta) x and unloads along k (1 - eta) x: it starts from zero at
+// stretch whatever the closing speed (a dashpot jumps to c xdot there), never pushes
+// (eta < 1), and a slow cycle to amplitude A loses eta k A^2 of the k A^2 / 2 it
+// stored. v_h only rounds the switch at the turning points. eta = 0 is the printed law.
 #include "sim/core/frames.hpp"
 
 namespace icarus {
@@ -11,6 +19,8 @@ struct ElasticLine {
   double stiffness_lbf_ft = 0.0;
   double free_length_ft = 0.0;
   double damping_lbf_s_ft = 0.0;
+  double hysteresis = 0.0;                 // eta, 0 <= eta < 1
+  double hysteresis_velocity_ft_s = 1.0;   // v_h
 };
 
 struct LineState {

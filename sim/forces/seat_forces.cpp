@@ -36,7 +36,7 @@ Wrench sbr_wrench(const SeatSystem& sys, double TR, double TL) {
 }
 
 Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierKinematics& k,
-                     const double* s, double k_x, double k_z, double mu_f, unsigned engaged,
+                     const double* s, double k_x, double k_z, double mu_f, double c_SB, unsigned engaged,
                      Vec3* block_force_C) {
   Vec3 F_C = Vec3::Zero(), M_C = Vec3::Zero();
   // For friction: the sliding velocity of the rail past each block along y_C is the
@@ -44,7 +44,7 @@ Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierK
   // v_rel = (V_S - V_A) + w_S x (P - r_CS) - w_A x (P - r_CA), with the C.G.
   // velocities and rates rotated into CCS once per evaluation.
   Vec3 dV_C = Vec3::Zero(), wS_C = Vec3::Zero(), wA_C = Vec3::Zero();
-  if (mu_f > 0.0) {
+  if (mu_f > 0.0 || c_SB > 0.0) {
     const Vec3 V_S(s[0], s[1], s[2]), w_S(s[3], s[4], s[5]);
     dV_C = pose.D_SC.transpose() * V_S - sys.D_CA * k.V_A;
     wS_C = pose.D_SC.transpose() * w_S;
@@ -60,15 +60,22 @@ Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierK
     const double along = (b.r_CSB_ft.y() - re.y()) / pose.rail_dir.y();
     const Vec3 contact = re + along * pose.rail_dir;
     const Vec3 d = contact - b.r_CSB_ft;  // Delta r_SBi = (dx, 0, dz)
-    const double Fx = -k_x * d.x(), Fz = -k_z * d.z();
+    double Fx = -k_x * d.x(), Fz = -k_z * d.z();
     double fr = 0.0;
-    if (mu_f > 0.0) {
+    if (mu_f > 0.0 || c_SB > 0.0) {
+      // velocity of the seat's contact point relative to the block (CCS):
+      // (V_S - V_A) + w_S x (P - r_CS) - w_A x (P - r_CA)
+      const Vec3 rS = contact - pose.r_CS, rA = contact - sys.r_CA_ft;
+      const Vec3 v_rel = dV_C + wS_C.cross(rS) - wA_C.cross(rA);
+      if (c_SB > 0.0) {
+        // docs P-2 (not in TR-3098): a dashpot beside each block's springs, so the
+        // seat does not ring on its rails at the blocks' natural frequency
+        Fx -= c_SB * v_rel.x();
+        Fz -= c_SB * v_rel.z();
+      }
       // The report's fr = -mu sqrt(Fx^2 + Fz^2) assumes upward sliding; tanh keeps
       // its sign right at rest and the right-hand side smooth (docs C-4).
-      const Vec3 rS = contact - pose.r_CS, rA = contact - sys.r_CA_ft;
-      const double slide = dV_C.y() + (wS_C.z() * rS.x() - wS_C.x() * rS.z()) -
-                           (wA_C.z() * rA.x() - wA_C.x() * rA.z());
-      fr = -mu_f * std::sqrt(Fx * Fx + Fz * Fz) * std::tanh(slide / sys.friction_velocity_ft_s);
+      if (mu_f > 0.0) fr = -mu_f * std::sqrt(Fx * Fx + Fz * Fz) * std::tanh(v_rel.y() / sys.friction_velocity_ft_s);
     }
     const Vec3 Fi(Fx, fr, Fz);
     if (block_force_C) block_force_C[i] = Fi;
@@ -119,6 +126,16 @@ Wrench body_aero_wrench(const BodyAero& aero, const Vec3& r_first_exposure, cons
   }
   if (out) *out = st;
   return w;
+}
+
+Vec3 rate_damping_moment(const BodyAero& aero, const Mat3& A_BE, const double* s, const Vec3& wind, double rho,
+                         double scale) {
+  if (scale == 0.0 || aero.rate_damping.isZero()) return Vec3::Zero();
+  // M_i = -qbar S b (b / 2V) C_i w_i = -(rho / 4) V S b^2 C_i w_i (docs P-3)
+  const double V = (Vec3(s[0], s[1], s[2]) - A_BE * wind).norm();
+  const Vec3 w(s[3], s[4], s[5]);
+  return -0.25 * rho * V * aero.area_ft2 * aero.length_ft * aero.length_ft * scale *
+         aero.rate_damping.cwiseProduct(w);
 }
 
 Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* s, const Vec3& wind,

@@ -39,9 +39,10 @@ Wrench catapult_wrench(const SeatSystem& sys, double T_right_lbf, double T_left_
 Wrench sbr_wrench(const SeatSystem& sys, double T_right_lbf, double T_left_lbf);
 
 // Slider blocks (sec. III.C.4, eq. 16). engaged: bit i set while block i+1 holds its
-// rail. block_force_C (optional, 6 entries) receives each block's force in CCS.
+// rail. block_force_C (optional, 6 entries) receives each block's force in CCS. c_SB:
+// a dashpot along x_C and z_C beside each block's springs (docs P-2; 0 as printed).
 Wrench slider_wrench(const SeatSystem& sys, const SeatPose& pose, const CarrierKinematics& k,
-                     const double* seat_state, double k_x, double k_z, double mu_f,
+                     const double* seat_state, double k_x, double k_z, double mu_f, double c_SB,
                      unsigned engaged, Vec3* block_force_C = nullptr);
 
 // Aerodynamics (sec. III.C.5) with the partial-exposure scaling while the seat is in
@@ -56,6 +57,11 @@ struct AeroState {
 Wrench body_aero_wrench(const BodyAero& aero, const Vec3& r_first_exposure, const Mat3& A_BE,
                         const double* body_state, const Vec3& wind_efcs, const AirState& air,
                         double exposure, double force_scale, double moment_scale, AeroState* out = nullptr);
+// Rate damping of a tumbling body (docs P-3, not in TR-3098, whose coefficients are
+// static): M = -qbar S b (b / 2V) (C_lp p, C_mq q, C_nr r) with the body's reference
+// area and length, body axes; zero when its coefficients are (the printed model).
+Vec3 rate_damping_moment(const BodyAero& aero, const Mat3& A_BE, const double* body_state, const Vec3& wind_efcs,
+                         double density_slug_ft3, double scale);
 Wrench seat_aero_wrench(const SeatSystem& sys, const Mat3& A_SE, const double* seat_state,
                         const Vec3& wind_efcs, const AirState& air, double exposure,
                         double force_scale, double moment_scale, AeroState* out = nullptr);

@@ -1,0 +1,130 @@
+// The deviations from the printed model that issue "Physics a test engineer believes"
+// asks for (docs/formulation.md P-1..P-3), each alone: what the law says it does, and
+// the printed model recovered when it is switched off.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/config/loader.hpp"
+#include "sim/core/units.hpp"
+#include "sim/forces/elastic_line.hpp"
+#include "sim/forces/seat_forces.hpp"
+#include "sim/simulate.hpp"
+#include "tests/test_util.hpp"
+
+using namespace icarus;
+using icarus::test::src;
+
+namespace {
+
+// A line from the origin along x, its far end at free length + x moving at xdot.
+LineState pull(const ElasticLine& l, double x, double xdot) {
+  return evaluate_line(l, Vec3::Zero(), Vec3(l.free_length_ft + x, 0, 0), Vec3::Zero(), Vec3(xdot, 0, 0));
+}
+
+// Energy the line takes from its ends over one cycle x = A (1 - cos w t) / 2, by the
+// trapezoid rule on the power (the line's work on the ends, negated).
+double loss_per_cycle(const ElasticLine& l, double A, double omega, int steps) {
+  const double T = 2.0 * units::pi / omega, h = T / steps;
+  double lost = 0.0, prev = 0.0;
+  for (int i = 0; i <= steps; ++i) {
+    const double t = i * h;
+    const double x = 0.5 * A * (1.0 - std::cos(omega * t)), xdot = 0.5 * A * omega * std::sin(omega * t);
+    const double p = -pull(l, x, xdot).power_ftlbf_s;
+    if (i > 0) lost += 0.5 * h * (p + prev);
+    prev = p;
+  }
+  return lost;
+}
+
+}  // namespace
+
+// P-1: the tension starts from zero at stretch whatever the closing speed (a dashpot
+// c xdot jumps there), it never pushes, and loading/unloading follow k (1 +- eta) x.
+TEST(LineHysteresis, StartsFromZeroAtStretchAndFollowsItsTwoCurves) {
+  const ElasticLine hyst{400.0, 27.0, 0.0, 0.3, 0.5};
+  const ElasticLine dashpot{400.0, 27.0, 20.0};
+  EXPECT_LT(pull(hyst, 1e-9, 80.0).tension_lbf, 1e-6);
+  EXPECT_NEAR(pull(dashpot, 1e-9, 80.0).tension_lbf, 1600.0, 1e-3);  // c xdot at once
+  // far from the turning points (|xdot| >> v_h): the two curves
+  EXPECT_NEAR(pull(hyst, 2.0, 40.0).tension_lbf, 400.0 * 2.0 * 1.3, 1e-9);
+  EXPECT_NEAR(pull(hyst, 2.0, -40.0).tension_lbf, 400.0 * 2.0 * 0.7, 1e-9);
+  EXPECT_GE(pull(hyst, 0.5, -1e4).tension_lbf, 0.0);
+  EXPECT_EQ(pull(hyst, -0.1, 50.0).tension_lbf, 0.0);  // slack
+}
+
+// P-1: a slow cycle to amplitude A loses eta k A^2 (the area between the two curves);
+// tanh's rounding at the turning points costs a fraction of order v_h / (A w / 2),
+// here 1e-3 / 1.6: the 1 % bound holds it with room. eta = 0 loses nothing and is the
+// printed spring bit for bit.
+TEST(LineHysteresis, LosesEtaKASquaredPerCycleAndNothingWhenOff) {
+  const double k = 400.0, A = 0.5, omega = 2.0 * units::pi, eta = 0.3;
+  const ElasticLine hyst{k, 27.0, 0.0, eta, 1e-3};
+  const double lost = loss_per_cycle(hyst, A, omega, 200000);
+  EXPECT_NEAR(lost / (eta * k * A * A), 1.0, 0.01);
+  const ElasticLine printed{k, 27.0, 0.0};
+  const ElasticLine off{k, 27.0, 0.0, 0.0, 1e-3};
+  EXPECT_NEAR(loss_per_cycle(off, A, omega, 20000), 0.0, 1e-9 * k * A * A);
+  for (double x : {0.01, 0.3, 2.0})
+    for (double v : {-30.0, 0.0, 12.0}) EXPECT_EQ(pull(off, x, v).tension_lbf, pull(printed, x, v).tension_lbf);
+}
+
+// P-2: the slider-block dashpot adds -c_SB times the seat point's velocity relative to
+// the block along x_C and z_C, nothing along the rail, and nothing when c_SB = 0.
+TEST(SliderDamping, OpposesTheSeatsVelocityAcrossTheRails) {
+  const SeatSystem s = config::load_system(src("configs/systems/seu3a.yaml"));
+  const Carrier c = Carrier::make_stand({5.0, 0.0});
+  const CarrierKinematics k = c.kinematics(0, nullptr);
+  double st[13];
+  locked_seat_state(s, k, st);
+  // the seat moving forward along x_C at 2 ft/s (no displacement yet)
+  const Mat3 D_SC0_from_C = s.D_SC0;  // CCS -> SMCS at install
+  const Vec3 V_S = D_SC0_from_C * Vec3(2.0, 0.0, 0.0);
+  st[0] = V_S.x(); st[1] = V_S.y(); st[2] = V_S.z();
+  const SeatPose pose = seat_pose(s, k, st);
+  Vec3 blocks[6];
+  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.0, 0.0, 0x3Fu, blocks);
+  for (int i = 0; i < 6; ++i) EXPECT_LT(blocks[i].norm(), 1e-6) << i;
+  slider_wrench(s, pose, k, st, 2e5, 2e5, 0.0, 300.0, 0x3Fu, blocks);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(blocks[i].x(), -600.0, 1e-6) << i;
+    EXPECT_NEAR(blocks[i].y(), 0.0, 1e-9) << i;
+    EXPECT_NEAR(blocks[i].z(), 0.0, 1e-6) << i;
+  }
+}
+
+// P-3: the rate-damping moment is -(rho/4) V S b^2 C_i w_i per axis: it opposes each
+// rate (M . w < 0), scales with its factor, and is zero without coefficients.
+TEST(RateDamping, OpposesEachRateAsTheDerivativesSay) {
+  BodyAero a;
+  a.area_ft2 = 6.0;
+  a.length_ft = 5.0;
+  a.rate_damping = Vec3(0.5, 1.5, 0.8);
+  double s[13] = {200.0, 0.0, 30.0, 2.0, -3.0, 1.0, 1, 0, 0, 0, 0, 5000, 0};
+  const double rho = 0.002, V = std::hypot(200.0, 30.0);
+  const Vec3 M = rate_damping_moment(a, Mat3::Identity(), s, Vec3::Zero(), rho, 2.0);
+  const Vec3 w(2.0, -3.0, 1.0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(M[i], -0.25 * rho * V * 6.0 * 25.0 * 2.0 * a.rate_damping[i] * w[i], 1e-9);
+  EXPECT_LT(M.dot(w), 0.0);
+  a.rate_damping.setZero();
+  EXPECT_EQ(rate_damping_moment(a, Mat3::Identity(), s, Vec3::Zero(), rho, 2.0), Vec3::Zero());
+}
+
+// The printed model is what runs when the new terms are off: the SEU-3/A file's
+// nominal values switch them off, and setting them to zero explicitly changes no bit.
+TEST(PrintedModel, TheNewTermsOffGiveTheSameRunBitForBit) {
+  const Model m = config::load_case(src("configs/cases/sled-150kt.yaml"));
+  ParameterSet p = m.nominal();
+  EXPECT_EQ(p[Param::eta_RC], 0.0);
+  EXPECT_EQ(p[Param::c_SB], 0.0);
+  SimOptions opt;
+  opt.end_time_s = 3.0;
+  const Trajectory a = simulate(m, p, opt);
+  p[Param::damp_M_scale] = 0.0;  // with no coefficients in the file, the scale does nothing
+  p[Param::damp_SA_scale] = 0.0;
+  const Trajectory b = simulate(m, p, opt);
+  ASSERT_EQ(a.data.size(), b.data.size());
+  EXPECT_TRUE(a.data == b.data || std::equal(a.data.begin(), a.data.end(), b.data.begin(), [](double x, double y) {
+                return x == y || (std::isnan(x) && std::isnan(y));
+              }));
+}
