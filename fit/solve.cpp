@@ -174,6 +174,36 @@ SolveResult solve_ceres(const FitProblem& p, std::vector<double> z, Method metho
   return out;
 }
 
+namespace {
+// Keeps the best point of each separate region a search visits, at most 3, best first:
+// a point within 0.1 of the box (max norm) of a kept one replaces it when better.
+void keep_elite(std::vector<std::pair<double, std::vector<double>>>& elite, double cost, const double* x,
+                const std::vector<double>& lo, const std::vector<double>& hi) {
+  constexpr std::size_t keep = 3;
+  constexpr double radius = 0.1;
+  if (!(cost < 1e299)) return;
+  const std::size_t n = lo.size();
+  auto dist = [&](const std::vector<double>& e) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < n; ++i) m = std::max(m, std::abs(e[i] - x[i]) / std::max(hi[i] - lo[i], 1e-300));
+    return m;
+  };
+  for (auto& [c, e] : elite)
+    if (dist(e) <= radius) {
+      if (cost < c) {
+        c = cost;
+        e.assign(x, x + n);
+      }
+      std::stable_sort(elite.begin(), elite.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      return;
+    }
+  if (elite.size() < keep) elite.push_back({cost, std::vector<double>(x, x + n)});
+  else if (cost < elite.back().first) elite.back() = {cost, std::vector<double>(x, x + n)};
+  else return;
+  std::stable_sort(elite.begin(), elite.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+}  // namespace
+
 SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method method, int threads,
                         const Progress& progress, double deadline_s) {
   if (p.num_params() == 0) return evaluate_only(p, std::move(z), method, threads);
@@ -227,8 +257,11 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
     double t0;
     const Progress* progress;
     SolveResult* out;
+    // the best points of separate regions (max-norm distance > 0.1 of the box)
+    std::vector<std::pair<double, std::vector<double>>> elite;
+    std::vector<double> lo, hi;
   } d{&p, threads, std::vector<double>(static_cast<std::size_t>(p.num_residuals())),
-      std::numeric_limits<double>::infinity(), z, 0, now_s(), &progress, &out};
+      std::numeric_limits<double>::infinity(), z, 0, now_s(), &progress, &out, {}, lo, hi};
   auto f = [](unsigned, const double* x, double*, void* data) -> double {
     Data& dd = *static_cast<Data*>(data);
     ++dd.evals;
@@ -236,6 +269,7 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
     if (!dd.p->residuals(x, dd.r.data(), dd.threads)) return 1e300;
     const double c = cost_of(dd.r);
     if (dd.evals == 1) dd.out->initial_cost = c;
+    keep_elite(dd.elite, c, x, dd.lo, dd.hi);
     if (c < dd.best) {
       dd.best = c;
       dd.best_z.assign(x, x + dd.p->num_params());
@@ -257,6 +291,8 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
   }
   out.z = d.best_z;
   out.final_cost = d.best;
+  if (is_global(method))
+    for (const auto& [c, x] : d.elite) out.candidates.push_back(x);
   out.cost_evaluations = d.evals;
   out.iterations = d.evals;
   out.usable = std::isfinite(d.best) && d.best < 1e299;
@@ -289,13 +325,37 @@ SolveResult solve(const FitProblem& p, const Progress& progress, double deadline
     if (is_ceres(o.method)) return solve_ceres(p, start, o.method, jac_threads, prog, BoundsMode::box_manifold, deadline_s);
     SolveResult r = solve_nlopt(p, start, o.method, jac_threads, prog, deadline_s);
     if (o.polish && r.usable) {
-      SolveResult pol = solve_ceres(p, r.z, Method::levenberg_marquardt, jac_threads, prog, BoundsMode::box_manifold,
-                                    deadline_s);
+      // polish the search's best point; after a global search also the best points of
+      // its other regions and the start itself (so the result is never worse than a
+      // local fit from the start), keeping the lowest
+      std::vector<std::vector<double>> from{r.z};
+      if (is_global(o.method)) {
+        for (std::size_t i = 1; i < r.candidates.size(); ++i) from.push_back(r.candidates[i]);
+        from.push_back(start);
+      }
+      SolveResult pol;
+      std::size_t chosen = 0;
+      for (std::size_t i = 0; i < from.size(); ++i) {
+        SolveResult one_polish = solve_ceres(p, from[i], Method::levenberg_marquardt, jac_threads, prog,
+                                             BoundsMode::box_manifold, deadline_s);
+        if (i == 0 || (one_polish.usable && (!pol.usable || one_polish.final_cost < pol.final_cost))) {
+          pol = std::move(one_polish);
+          chosen = i;
+        }
+      }
       pol.initial_cost = r.initial_cost;
       pol.history.insert(pol.history.begin(), r.history.begin(), r.history.end());
       pol.cost_evaluations += r.cost_evaluations;
       pol.method = r.method + "+lm";
-      pol.termination = r.termination + "; polish: " + pol.termination;
+      const std::string from_what = chosen == 0 ? std::string("its best point")
+                                    : chosen + 1 == from.size() && is_global(o.method)
+                                        ? std::string("the start")
+                                        : fmt::format("the best point of its region {}", chosen + 1);
+      pol.termination = r.termination +
+                        (from.size() > 1 ? fmt::format("; polish from {} of {} points, lowest from {}: ", from.size(),
+                                                       from.size(), from_what)
+                                         : std::string("; polish: ")) +
+                        pol.termination;
       if (pol.usable && pol.final_cost <= r.final_cost) return pol;
       // at the noise floor of the simulation the polish may not improve: keep NLopt's point
       r.termination += fmt::format("; polish did not improve (cost {:.6e}): {}", pol.final_cost, pol.termination);

@@ -29,6 +29,10 @@ struct SolveResult {
   std::string termination;
   bool usable = false;  // a finite cost at z
   std::string method;
+  // A global NLopt search: the best points of separate regions it visited (best
+  // first, z[0] = z), each polished in turn (a search that ends in a side valley
+  // still hands its other basins to the polish).
+  std::vector<std::vector<double>> candidates;
 };
 
 // Progress lines (a line per iteration); empty function: silent.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "sim/forces/elastic_line.hpp"
 #include "sim/forces/parachute.hpp"
 #include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
@@ -97,8 +98,11 @@ std::vector<double> EscapeSequence::initial_state() {
       Vec3 v_E;
       const Mat3 A_ME = release_upright(d, y.data() + L_.man, v_E);
       const Vec3 r_M(0.0, d.altitude_ft, 0.0);
-      const Vec3 mid = r_M + A_ME.transpose() * (0.5 * (sys_.man.r_MRR + sys_.man.r_MLR));
-      trail(y.data() + L_.chute, mid, sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft, v_E);
+      // at line stretch behind the riser midpoint, neither riser stretched (docs P-4)
+      const Vec3 pR = r_M + A_ME.transpose() * sys_.man.r_MRR, pL = r_M + A_ME.transpose() * sys_.man.r_MLR;
+      const Vec3 mid = 0.5 * (pR + pL);
+      const double len = sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft;
+      trail(y.data() + L_.chute, mid, trail_at_line_stretch_ft(mid, v_E.normalized(), {pR, pL}, {len, len}), v_E);
       break;
     }
     case StartStage::line_stretch:

@@ -141,6 +141,11 @@ optimizer: {threads: 2}
 // With the riser spring rate also unknown, the ringing of the risers makes the cost
 // multi-modal: Levenberg-Marquardt from 30 % off stalls in a local minimum, CRS2-LM
 // followed by the Ceres polish finds the truth.
+// MLSL (low-discrepancy starts, each a local BOBYQA search): on this three-parameter
+// drop fit it reached the truth for each of seeds 1, 2, 5 and 6 tried; CRS2 at the
+// same budget for seeds 2 and 5 only (its population settles in the k_RC-n valley),
+// and DIRECT-L for none. The polish then runs from each separate region's best point
+// and from the start too, so the answer is never worse than the local fit's.
 TEST(Fit, GlobalSearchWithPolishFindsWhatLevenbergMarquardtMisses) {
 #ifdef ICARUS_SANITIZED
   GTEST_SKIP() << "a numerical property, 3 minutes under the sanitizers: the optimized build runs it "
@@ -160,7 +165,7 @@ channels:
   ASSERT_TRUE(a.result.usable);
   EXPECT_GT(std::abs(estimate_of(a, "k_RC") / 135.0 - 1.0), 0.01) << "LM found the truth: the case no longer tests the global search";
   const fit::FitSpec gl =
-      make_spec("drop_multi_gl", {&rec}, params + "optimizer: {method: crs2_lm, max_evaluations: 500, seed: 1, threads: 2}\n");
+      make_spec("drop_multi_gl", {&rec}, params + "optimizer: {method: mlsl, max_evaluations: 500, seed: 1, threads: 2}\n");
   const fit::FitRun b = fit::run_fit(gl, fit::load_tests(gl), fit::Progress());
   ASSERT_TRUE(b.result.usable) << b.result.termination;
   for (const auto& [id, v] : truth) {

@@ -128,3 +128,35 @@ TEST(PrintedModel, TheNewTermsOffGiveTheSameRunBitForBit) {
                 return x == y || (std::isnan(x) && std::isnan(y));
               }));
 }
+
+// P-4 (a bug of the printed start, fixed): at line stretch the canopy trails at the
+// distance that puts the tightest riser exactly at its length and none beyond. Two
+// risers spread +-h across the flight path: s = sqrt(L^2 - h^2), both at length.
+TEST(LineStretchStart, NeitherRiserStartsStretched) {
+  const Vec3 m(0, 100, 0), u(1, 0, 0);
+  const double h = 0.45, L = 27.0;
+  const double s = trail_at_line_stretch_ft(m, u, {m + Vec3(0, 0, h), m - Vec3(0, 0, h)}, {L, L});
+  EXPECT_NEAR(s, std::sqrt(L * L - h * h), 1e-12);
+  // uneven lines: the shorter one is the tight one
+  const double s2 = trail_at_line_stretch_ft(m, u, {m + Vec3(0, 0, h), m - Vec3(0, 0, h)}, {L, L - 1.0});
+  EXPECT_NEAR((m - s2 * u - (m - Vec3(0, 0, h))).norm(), L - 1.0, 1e-12);
+  EXPECT_LT((m - s2 * u - (m + Vec3(0, 0, h))).norm(), L);
+  EXPECT_THROW(trail_at_line_stretch_ft(m, u, {m + Vec3(0, 0, 30.0)}, {L}), std::invalid_argument);
+  // both start stages: zero riser tension at release (the printed placement gave
+  // k_SRC (sqrt(L^2 + h^2) - L), 1.6 lbf at 430 lbf/ft; a stiff k_SRC made it 45 N)
+  for (const char* c : {"configs/cases/drop-man-chute.yaml", "configs/cases/drop-test-c9.yaml"}) {
+    const Model model = config::load_case(src(c));
+    ParameterSet p = model.nominal();
+    p[Param::k_SRC] = 1e5;
+    SimOptions opt;
+    opt.end_time_s = 0.01;
+    const Trajectory t = simulate(model, p, opt);
+    int found = 0;
+    for (std::size_t i = 0; i < t.channels.size(); ++i)
+      if (t.channels[i].name.find("riser_") != std::string::npos && t.channels[i].name.find("tension") != std::string::npos) {
+        EXPECT_LT(t.at(0, static_cast<int>(i)), 1e-6) << c << " " << t.channels[i].name;
+        ++found;
+      }
+    EXPECT_EQ(found, 2) << c;
+  }
+}

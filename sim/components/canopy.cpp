@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sim/core/units.hpp"
+#include "sim/forces/elastic_line.hpp"
 #include "sim/forces/parachute.hpp"
 
 namespace icarus {
@@ -42,21 +43,23 @@ void CanopyComponent::tie(const Body* other, const Vec3& other_point_ft, double 
 }
 
 // At line stretch: trailing its lines behind the mean of their far ends, at the
-// release velocity. (As the man_chute start of the SEU-3/A path: at the longest line's
-// free length from that mean point, so lines tied to spread points start slightly
-// stretched; issue "Physics a test engineer believes" corrects both.)
+// release velocity, the tightest line exactly at its length and none stretched
+// (docs P-4; as the man_chute start of the SEU-3/A path).
 void CanopyComponent::release(const Release&, double* y) {
   if (ties_.empty()) throw std::invalid_argument(fmt::format("canopy '{}' has no lines", name()));
   Vec3 anchor = Vec3::Zero();
-  double len = 0.0;
+  std::vector<Vec3> ends;
+  std::vector<double> lengths;
   for (const Tie& t : ties_) {
     if (!t.other->active) throw std::invalid_argument(fmt::format("canopy '{}' hangs from a body not released", name()));
-    anchor += t.other->point_position(t.point_ft);
-    len = std::max(len, t.free_length_ft);
+    ends.push_back(t.other->point_position(t.point_ft));
+    lengths.push_back(t.free_length_ft);
+    anchor += ends.back();
   }
   anchor /= static_cast<double>(ties_.size());
   const Vec3 v_E = ties_.front().other->v_E;
-  const Vec3 pos = anchor - len * v_E.normalized();
+  const Vec3 u = v_E.normalized();
+  const Vec3 pos = anchor - trail_at_line_stretch_ft(anchor, u, ends, lengths) * u;
   double* c = slice(y, state_);
   for (int i = 0; i < 3; ++i) {
     c[i] = pos[i];

@@ -11,6 +11,8 @@
 // stretch whatever the closing speed (a dashpot jumps to c xdot there), never pushes
 // (eta < 1), and a slow cycle to amplitude A loses eta k A^2 of the k A^2 / 2 it
 // stored. v_h only rounds the switch at the turning points. eta = 0 is the printed law.
+#include <vector>
+
 #include "sim/core/frames.hpp"
 
 namespace icarus {
@@ -30,6 +32,13 @@ struct LineState {
   double stored_energy_ftlbf = 0.0;  // 1/2 k (L - L0)^2 while taut
   double power_ftlbf_s = 0.0;        // power delivered to the two ends together (<= 0 with damping)
 };
+
+// Line stretch of a body hanging on lines from points a_i (free lengths L_i), trailing
+// behind the anchor m along -u: the largest s with every |m - s u - a_i| <= L_i, so
+// that no line starts stretched and the tightest is exactly at its length (docs P-4:
+// the printed start put the canopy at L from the midpoint of two spread risers, each
+// then stretched). Throws std::invalid_argument when a point is out of reach.
+double trail_at_line_stretch_ft(const Vec3& m, const Vec3& u, const std::vector<Vec3>& a, const std::vector<double>& L);
 
 // pA, pB: attach points (EFCS); vA, vB their velocities.
 LineState evaluate_line(const ElasticLine& line, const Vec3& pA, const Vec3& pB, const Vec3& vA,
