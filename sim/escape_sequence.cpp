@@ -355,7 +355,9 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
         ph.word_drogue_mode = true;
       } else {
         // Inertia-WORD: opposite the sustainer thrust, u_WRD = -A^T (u_RR + u_LR)/|..|
-        u = -(A.transpose() * (sys_.u_RR + sys_.u_LR)).normalized();
+        // as printed (F-1), or along the configured axis (docs P-5)
+        u = sys_.word.inertia_axis_smcs ? Vec3(A.transpose() * *sys_.word.inertia_axis_smcs)
+                                        : Vec3(-(A.transpose() * (sys_.u_RR + sys_.u_LR)).normalized());
         ph.u_WRD_inertia = u;  // the drogue stays on its line to the WORD (docs E-3)
       }
       const Vec3 rw = r + A.transpose() * sys_.word.r_SWRDA + sys_.word.d_cg_ft * u;

@@ -3,6 +3,7 @@
 // every derived quantity (body-fixed points in SMCS, unit vectors) computed once.
 // simulate() reads it; it holds no state (docs/DESIGN: Drake's System/Context split).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,9 @@ struct Word {
   double mass_slug = 0.0, area_ft2 = 0.0, d_cg_ft = 0.0, l_WRDL_ft = 0.0;
   Table cd;                    // C_DWRD vs Mach
   Table thrust_lbf;            // T_WRD vs time since ignition
+  // Inertia-WORD thrust axis, SMCS unit vector (docs P-5): absent, the printed F-1
+  // direction opposite the sustainer thrust, down the spine
+  std::optional<Vec3> inertia_axis_smcs;
 };
 
 // The SEU-3/A decision table (sec. II) as data: the row whose speed and altitude

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
@@ -14,6 +17,7 @@
 
 using namespace icarus;
 using icarus::test::src;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -159,4 +163,40 @@ TEST(LineStretchStart, NeitherRiserStartsStretched) {
       }
     EXPECT_EQ(found, 2) << c;
   }
+}
+
+// P-5: the Inertia-WORD's thrust axis as configuration. As printed (F-1) it fires
+// opposite the sustainer thrust, down the seat's spine; along the rails (y_C, up the
+// spine) the rocket climbs away above the seat at zero/zero, where the printed one
+// stays below it.
+TEST(WordAxis, ConfiguredUpTheSpineTheWordClimbsAboveTheSeat) {
+  const fs::path dir = fs::temp_directory_path() / ("icarus_word_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(src("configs/systems/seu3a.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string sys = ss.str();
+  const auto at = sys.find("\nword:");
+  ASSERT_NE(at, std::string::npos);
+  sys.insert(sys.find('\n', at + 1) + 1, "  inertia_thrust_axis_ccs: [0.0, 1.0, 0.0]\n");
+  std::ofstream(dir / "seu3a.yaml") << sys;
+  std::ifstream cin_(src("configs/cases/zero-zero.yaml"));
+  std::stringstream cs;
+  cs << cin_.rdbuf();
+  std::string c = cs.str();
+  c.replace(c.find("system: ../systems/seu3a.yaml"), 29, "system: seu3a.yaml");
+  std::ofstream(dir / "case.yaml") << c;
+  auto word_above_seat = [](const Model& m) {
+    const Trajectory t = simulate(m, m.nominal());
+    const double ti = t.event_time("word_ignition").value();
+    const int wy = t.column("word.y"), sy = t.column("seat.y");
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (t.at(r, 0) >= ti + 0.1) return t.at(r, wy) - t.at(r, sy);
+    return std::nan("");
+  };
+  const double printed = word_above_seat(config::load_case(src("configs/cases/zero-zero.yaml")));
+  const double up = word_above_seat(config::load_case((dir / "case.yaml").string()));
+  EXPECT_LT(printed, 0.0);
+  EXPECT_GT(up, 5.0);
+  fs::remove_all(dir);
 }

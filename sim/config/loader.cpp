@@ -508,6 +508,11 @@ void read_system(MapReader root, SeatSystem& s) {
     wd.l_WRDL_ft = w.number("lanyard_length_ft", positive());
     s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", param_range(Param::k_SWRD));
     wd.thrust_lbf = read_time_table(w, "thrust_lbf", "lbf", Extrapolation::zero);
+    if (w.has("inertia_thrust_axis_ccs")) {  // docs P-5: a direction in CCS, as installed
+      const Vec3 a = w.vec3("inertia_thrust_axis_ccs");
+      if (!(a.norm() > 1e-9)) w.error("inertia_thrust_axis_ccs", "expected a non-zero direction [x, y, z]");
+      else wd.inertia_axis_smcs = Vec3(s.D_SC0 * a.normalized());
+    }
     w.finish();
   }
   {
