@@ -20,6 +20,7 @@ add_library(icarus_sim
   deployment.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
+  forces/harness.cpp
   analysis/dri.cpp
   config/yaml_reader.cpp
   config/loader.cpp

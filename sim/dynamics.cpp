@@ -6,6 +6,7 @@
 
 #include "sim/core/units.hpp"
 #include "sim/forces/elastic_line.hpp"
+#include "sim/forces/harness.hpp"
 #include "sim/forces/parachute.hpp"
 #include "sim/simulate.hpp"
 
@@ -290,10 +291,20 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   const Vec3 vL = A_ME.transpose() * (V_M + w_M.cross(man.r_MLR));
   const LineState lr = evaluate_line(riser, pR, r_RC, vR, v_RC);
   const LineState ll = evaluate_line(riser, pL, r_RC, vL, v_RC);
-  const Vec3 F_on_chute = lr.force_on_B + ll.force_on_B;  // F_MRC
   // F_RCRR = -A_ME F_MRR: the chute pulls the man at the attach points.
   const Vec3 F_RCRR = -(A_ME * lr.force_on_B), F_RCLR = -(A_ME * ll.force_on_B);
-  const Wrench risers{F_RCRR + F_RCLR, man.r_MRR.cross(F_RCRR) + man.r_MLR.cross(F_RCLR)};
+  Wrench risers{F_RCRR + F_RCLR, man.r_MRR.cross(F_RCRR) + man.r_MLR.cross(F_RCLR)};
+  Vec3 F_on_chute = lr.force_on_B + ll.force_on_B;  // F_MRC
+  if (p_[Param::c_H] > 0.0) {
+    // the harness damper about the riser midpoint (docs P-6), reacted by the canopy
+    const Vec3 conf_B = 0.5 * (man.r_MRR + man.r_MLR);
+    const HarnessLoad h = harness_load(p_[Param::c_H], A_ME.transpose() * w_M, 0.5 * (pR + pL), 0.5 * (vR + vL), r_RC,
+                                       v_RC, lr.tension_lbf + ll.tension_lbf, man.weight_lbf);
+    F_on_chute += h.force_on_canopy_E;
+    const Vec3 F_B = -(A_ME * h.force_on_canopy_E);
+    risers.force += F_B;
+    risers.moment += A_ME * h.moment_E + conf_B.cross(F_B);
+  }
 
   // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
   // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the

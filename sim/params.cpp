@@ -37,6 +37,7 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::c_SB, "c_SB", "lbf s/ft", "slider block damping along x_C and z_C, each block (not in TR-3098; P-2)", "-", 0, 1e6, false},
     {Param::damp_M_scale, "damp_M_scale", "-", "man-alone rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
     {Param::damp_SA_scale, "damp_SA_scale", "-", "seat-alone rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
+    {Param::c_H, "c_H", "ft lbf s/rad", "harness rotational damping about the riser confluence (not in TR-3098; P-6)", "-", 0, 1e5, false},
 }};
 }  // namespace
 

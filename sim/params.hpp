@@ -41,6 +41,7 @@ enum class Param : int {
   c_SB,        // slider block damping, each block, along x_C and z_C (P-2)
   damp_M_scale,   // man-alone rate-damping coefficient scale (P-3)
   damp_SA_scale,  // seat-alone rate-damping coefficient scale (P-3)
+  c_H,         // harness rotational damping about the riser confluence (P-6)
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

@@ -11,6 +11,7 @@
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/elastic_line.hpp"
+#include "sim/forces/harness.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
@@ -199,4 +200,47 @@ TEST(WordAxis, ConfiguredUpTheSpineTheWordClimbsAboveTheSeat) {
   EXPECT_LT(printed, 0.0);
   EXPECT_GT(up, 5.0);
   fs::remove_all(dir);
+}
+
+// P-6: the harness damper. Its moment is across the riser line, the canopy's reaction
+// cancels it in the pair's angular momentum (M + r x F = 0, and F - F = 0), and its
+// power is -c s |(w_B - w_L)_perp|^2: it only dissipates. Slack or c = 0: nothing.
+TEST(HarnessDamper, ConservesMomentumAndOnlyDissipates) {
+  const Vec3 w_body(0.3, -2.0, 1.1), p(0, 100, 0), vp(150, -20, 3), rc(-25, 108, 2), vc(140, -25, 1);
+  const double c = 80.0, T = 900.0, W = 220.0;
+  const HarnessLoad h = harness_load(c, w_body, p, vp, rc, vc, T, W);
+  const Vec3 r = rc - p;
+  EXPECT_NEAR(h.moment_E.dot(r), 0.0, 1e-9 * h.moment_E.norm() * r.norm());
+  EXPECT_LT((h.moment_E + r.cross(h.force_on_canopy_E)).norm(), 1e-9 * h.moment_E.norm());
+  const Vec3 w_line = r.cross(vc - vp) / r.squaredNorm();
+  Vec3 rel = w_body - w_line;
+  rel -= r * (r.dot(rel) / r.squaredNorm());
+  EXPECT_NEAR(h.power_ftlbf_s, -c * T / (T + W) * rel.squaredNorm(), 1e-9 * std::abs(h.power_ftlbf_s));
+  EXPECT_LT(h.power_ftlbf_s, 0.0);
+  // the power from the loads themselves: M . w_B + F . v_C - F . v_P
+  EXPECT_NEAR(h.moment_E.dot(w_body) + h.force_on_canopy_E.dot(vc - vp), h.power_ftlbf_s, 1e-9 * std::abs(h.power_ftlbf_s));
+  EXPECT_EQ(harness_load(c, w_body, p, vp, rc, vc, 0.0, W).moment_E, Vec3::Zero());
+  EXPECT_EQ(harness_load(0.0, w_body, p, vp, rc, vc, T, W).moment_E, Vec3::Zero());
+}
+
+// P-6 in a run: at the bundled sled-300kt case the man alone still pitches at about
+// 2,300 deg/s two seconds after seat/man separation in the printed model (issue
+// "Physics a test engineer believes"); with a harness damper of 50 ft lbf s/rad it is
+// under the 200 deg/s of real drop telemetry (measured 112 deg/s).
+TEST(HarnessDamper, TheManStopsTumblingTwoSecondsAfterTheSnatch) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  auto late_rate = [&](double c_H) {
+    ParameterSet p = m.nominal();
+    p[Param::c_H] = c_H;
+    const Trajectory t = simulate(m, p);
+    const double ts = t.event_time("seat_man_separation").value();
+    const int q = t.column("man.q"), pr = t.column("man.p"), rr = t.column("man.r");
+    double worst = 0.0;
+    for (std::size_t i = 0; i < t.rows(); ++i)
+      if (t.at(i, 0) >= ts + 2.0)
+        worst = std::max({worst, std::abs(t.at(i, q)), std::abs(t.at(i, pr)), std::abs(t.at(i, rr))});
+    return worst;
+  };
+  EXPECT_GT(late_rate(0.0), 1000.0);
+  EXPECT_LT(late_rate(50.0), 200.0);
 }

@@ -435,6 +435,7 @@ void read_system(MapReader root, SeatSystem& s) {
     // docs P-1: the risers' hysteresis (0: the printed linear spring)
     s.nominal[Param::eta_RC] = c.number_or("riser_hysteresis", 0.0, param_range(Param::eta_RC));
     rc.riser_hysteresis_velocity_ft_s = c.number_or("riser_hysteresis_velocity_ft_s", 1.0, positive());
+    s.nominal[Param::c_H] = c.number_or("harness_damping_ftlbf_s", 0.0, param_range(Param::c_H));  // docs P-6
     s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
     s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
     rc.coefficients = read_canopy_table(c.map("coefficients"));
