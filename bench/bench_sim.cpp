@@ -123,6 +123,25 @@ void BM_ToFullInflationPlus2s_ZeroZero_Tol(benchmark::State& s) {
 }
 BENCHMARK(BM_ToFullInflationPlus2s_ZeroZero_Tol)->Arg(9)->Arg(10)->Unit(benchmark::kMillisecond);
 
+// Systems of components (sim/components/): the drop test of a payload under a C-9
+// to 10 s, and two crew side by side from handle pull to 1.5 s (twice one seat's
+// work, each seat in its own slices: the assembly's cost over two plain seat runs).
+void BM_Components_DropTestC9_10s(benchmark::State& state) {
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  SimOptions o;
+  o.end_time_s = 10.0;
+  long rhs = 0;
+  for (auto _ : state) {
+    Trajectory t = simulate(m, m.nominal(), o);
+    rhs = t.stats.rhs_evaluations;
+    benchmark::DoNotOptimize(t.data.data());
+  }
+  state.counters["rhs_evals"] = static_cast<double>(rhs);
+}
+BENCHMARK(BM_Components_DropTestC9_10s)->Unit(benchmark::kMillisecond);
+void BM_Components_TwoCrewTo1p5s(benchmark::State& s) { run_case(s, "configs/cases/two-crew-250kt.yaml", true); }
+BENCHMARK(BM_Components_TwoCrewTo1p5s)->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_HandlePullTo1p5s_Sled300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_Flight250)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_ZeroZero)->Unit(benchmark::kMillisecond);
