@@ -104,6 +104,10 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
   };
   const std::string& b = spec.body;
   const bool point = spec.location_ft.squaredNorm() > 0.0;
+  if (spec.mounted()) {
+    const Vec3 m = spec.mounting_deg * units::deg;
+    mount_ = modified_euler_dcm(m.x(), m.y(), m.z());  // body axes -> the box's axes
+  }
   switch (spec.quantity) {
     case Quantity::specific_force:
       accel_ = col(b + ".ax");
@@ -139,6 +143,11 @@ double SensorModel::value(const Trajectory& t, std::size_t r) const {
     const Vec3 e = v3(euler_) * deg;
     return modified_euler_dcm(e.x(), e.y(), e.z());
   };
+  // a body-axis vector as the sensor reads it: in its box's axes, one axis or |v|
+  auto read = [&](Vec3 v) {
+    if (spec_.mounted()) v = mount_ * v;
+    return a == SensorSpec::magnitude ? v.norm() : v[a];
+  };
   switch (spec_.quantity) {
     case Quantity::specific_force: {
       // f_P = f_CG + (wdot x rho + w x (w x rho)) / g: an accelerometer off the C.G.
@@ -147,10 +156,10 @@ double SensorModel::value(const Trajectory& t, std::size_t r) const {
         const Vec3 w = v3(rate_) * deg, wd = v3(rate_dot_) * deg;
         f += (wd.cross(rho) + w.cross(w.cross(rho))) / units::g0_ft_s2;
       }
-      return f[a];
+      return read(f);
     }
-    case Quantity::angular_rate: return t.at(r, rate_ + a);
-    case Quantity::angular_acceleration: return t.at(r, rate_dot_ + a);
+    case Quantity::angular_rate: return read(v3(rate_));
+    case Quantity::angular_acceleration: return read(v3(rate_dot_));
     case Quantity::position: {
       Vec3 p = v3(pos_);
       if (euler_ >= 0) p += A_BE().transpose() * rho;

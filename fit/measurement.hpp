@@ -29,11 +29,17 @@ std::string unit_names(Quantity q);  // for messages
 
 // Where the channel sits: which body or line, which axis, which point.
 struct SensorSpec {
+  static constexpr int magnitude = 3;  // axis: the vector's length (orientation-free)
   Quantity quantity = Quantity::specific_force;
   std::string body;           // seat (the seat/man), man, seat_alone, chute, drogue, word; or a line
-  int axis = 0;               // x y z (0 1 2); psi theta phi for attitude
+  int axis = 0;               // x y z (0 1 2), or magnitude (3); psi theta phi for attitude
   Vec3 location_ft = Vec3::Zero();  // sensor point from the body C.G., body axes
   bool relative_to_carrier = false; // position: from the carrier reference point, in carrier axes (APCS)
+  // A sensor box mounted rotated in the body: its axes from the body's by the modified
+  // Euler angles (psi, theta, phi), deg, as a body's from earth axes (sec. III.B);
+  // specific force, angular rate and angular acceleration are read in its axes.
+  Vec3 mounting_deg = Vec3::Zero();
+  bool mounted() const { return mounting_deg.squaredNorm() > 0.0; }
 };
 
 // The bodies, lines and events a record may name: the model's own (a seat system's
@@ -64,6 +70,7 @@ class SensorModel {
   SensorSpec spec_;
   int pos_ = -1, vel_ = -1, euler_ = -1, rate_ = -1, accel_ = -1, rate_dot_ = -1, carrier_ = -1, carrier_euler_ = -1,
       direct_ = -1;
+  Mat3 mount_ = Mat3::Identity();
 };
 
 }  // namespace icarus::fit

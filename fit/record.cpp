@@ -51,12 +51,18 @@ int TestRecord::channel_index(const std::string& name) const {
 
 namespace {
 
+// A vector quantity a box of sensors reads in its own axes (mounting_deg, magnitude).
+bool box_quantity(Quantity q) {
+  return q == Quantity::specific_force || q == Quantity::angular_rate || q == Quantity::angular_acceleration;
+}
+
 int parse_axis(Quantity q, const std::string& s) {
   static const char* vec[] = {"x", "y", "z"};
   static const char* ang[] = {"psi", "theta", "phi"};
   const char** names = q == Quantity::attitude ? ang : vec;
   for (int i = 0; i < 3; ++i)
     if (s == names[i]) return i;
+  if (s == "magnitude" && box_quantity(q)) return SensorSpec::magnitude;
   return -1;
 }
 
@@ -87,7 +93,19 @@ ChannelSpec read_channel(const std::string& name, MapReader r, const ModelNames&
     const std::string ax = r.string("axis");
     c.sensor.axis = parse_axis(*q, ax);
     if (!ax.empty() && c.sensor.axis < 0)
-      r.error("axis", *q == Quantity::attitude ? "expected psi, theta or phi" : "expected x, y or z");
+      r.error("axis", *q == Quantity::attitude ? "expected psi, theta or phi"
+                      : box_quantity(*q)       ? "expected x, y, z or magnitude"
+                                               : "expected x, y or z");
+    if (auto m = r.optional_map("mounting_deg")) {
+      // the sensor box's axes from the body's (modified Euler, as sec. III.B)
+      c.sensor.mounting_deg = Vec3(m->number_or("psi", 0.0, config::between(-360, 360)),
+                                   m->number_or("theta", 0.0, config::between(-90, 90)),
+                                   m->number_or("phi", 0.0, config::between(-360, 360)));
+      m->finish();
+      if (!box_quantity(*q))
+        r.error("mounting_deg", fmt::format("a {} is not read in a sensor box's axes (specific_force, angular_rate "
+                                            "and angular_acceleration are)", to_string(*q)));
+    }
     if (r.has("location_ft")) {
       c.sensor.location_ft = r.vec3("location_ft");
       if (rotational) r.error("location_ft", "a rotational quantity is the same at every point of a body");

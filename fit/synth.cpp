@@ -118,7 +118,12 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
       y << YAML::Key << "line" << YAML::Value << s.body;
     } else {
       y << YAML::Key << "body" << YAML::Value << s.body;
-      y << YAML::Key << "axis" << YAML::Value << (s.quantity == Quantity::attitude ? ang : vec)[s.axis];
+      y << YAML::Key << "axis" << YAML::Value
+        << (s.axis == SensorSpec::magnitude ? "magnitude" : (s.quantity == Quantity::attitude ? ang : vec)[s.axis]);
+      if (s.mounted())
+        y << YAML::Key << "mounting_deg" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "psi"
+          << YAML::Value << num(s.mounting_deg.x()) << YAML::Key << "theta" << YAML::Value << num(s.mounting_deg.y())
+          << YAML::Key << "phi" << YAML::Value << num(s.mounting_deg.z()) << YAML::EndMap;
       if (s.location_ft.squaredNorm() > 0.0)
         y << YAML::Key << "location_ft" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(s.location_ft.x())
           << num(s.location_ft.y()) << num(s.location_ft.z()) << YAML::EndSeq;

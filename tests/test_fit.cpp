@@ -138,6 +138,34 @@ optimizer: {threads: 2}
   }
 }
 
+// A 20 Hz sensor box strapped to the payload in an orientation nobody measured
+// (testdata/specs/drop-c9-box.yaml): its |f| and |w| channels, with the payload's
+// tracked altitude, constrain the canopy. From the nominal start (k_RC 150, n 2) the
+// fit of |f|, |w| and altitude alone recovers a truth 20 % away (noise-free record;
+// the record is written by synth and read back, so `axis: magnitude` and
+// `mounting_deg` round-trip). Its box-axis channel (box_ax, in the rotated axes) is
+// held out (weight 0), as a real box's would be until its mounting is known.
+TEST(Fit, RecoversTheCanopyFromTheMagnitudeChannelsOfABoxInUnknownOrientation) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 120.0}, {Param::n_RC, 2.5}};
+  const SynthRecord rec("drop_box", "configs/cases/drop-test-c9.yaml", "testdata/specs/drop-c9-box.yaml", truth, 0.0,
+                        false);
+  const fit::FitSpec spec = make_spec("drop_box", {&rec}, R"(parameters:
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 8.0]}
+  box_ax: {weight: 0}
+optimizer: {threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  for (const auto& [id, v] : truth) {
+    const double est = estimate_of(run, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+  EXPECT_LT(run.result.final_cost, 1e-6);
+}
+
 // With the riser spring rate also unknown, the ringing of the risers makes the cost
 // multi-modal: Levenberg-Marquardt from 30 % off stalls in a local minimum, CRS2-LM
 // followed by the Ceres polish finds the truth.

@@ -10,6 +10,7 @@
 #include "fit/record.hpp"
 #include "fit/synth.hpp"
 #include "sim/config/loader.hpp"
+#include "sim/core/units.hpp"
 #include "tests/test_util.hpp"
 
 using namespace icarus;
@@ -265,4 +266,58 @@ TEST(Sensors, PredictingNeededRowsOnlyMatchesTheFullPrediction) {
       ++compared;
     }
   EXPECT_GT(compared, 1000);
+}
+
+// A sensor box in unknown orientation (issue "Real test articles"): `axis: magnitude`
+// reads |f| (or |w|), which no mounting changes; `mounting_deg` reads the vector in
+// the box's axes, R(psi, theta, phi) f_body; both are refused where they mean nothing.
+TEST(Record, MagnitudeAndMountingOfASensorBox) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  SimOptions opt;
+  opt.end_time_s = 0.3;
+  opt.output_rate_hz = 500;
+  const Trajectory t = simulate(m, m.nominal(), opt);
+  auto sensor = [&](fit::Quantity q, int axis, const Vec3& mount_deg) {
+    fit::SensorSpec s;
+    s.quantity = q;
+    s.body = "seat";
+    s.axis = axis;
+    s.location_ft = q == fit::Quantity::specific_force ? Vec3(0.6, -0.9, 0.0) : Vec3::Zero();
+    s.mounting_deg = mount_deg;
+    return fit::SensorModel(s, t.channels);
+  };
+  const Vec3 mount(35.0, -20.0, 110.0);
+  const Mat3 R = modified_euler_dcm(mount.x() * units::deg, mount.y() * units::deg, mount.z() * units::deg);
+  for (const auto q : {fit::Quantity::specific_force, fit::Quantity::angular_rate}) {
+    const auto mag = sensor(q, fit::SensorSpec::magnitude, Vec3::Zero());
+    const auto mag_mounted = sensor(q, fit::SensorSpec::magnitude, mount);
+    int compared = 0;
+    for (std::size_t r = 0; r < t.rows(); r += 7) {
+      Vec3 body, box;
+      for (int a = 0; a < 3; ++a) {
+        body[a] = sensor(q, a, Vec3::Zero()).value(t, r);
+        box[a] = sensor(q, a, mount).value(t, r);
+      }
+      if (std::isnan(body.x())) continue;
+      EXPECT_NEAR(mag.value(t, r), body.norm(), 1e-12 * (1.0 + body.norm()));
+      EXPECT_NEAR(mag_mounted.value(t, r), body.norm(), 1e-12 * (1.0 + body.norm()));
+      EXPECT_LT((box - R * body).norm(), 1e-12 * (1.0 + body.norm()));
+      ++compared;
+    }
+    EXPECT_GT(compared, 10);
+  }
+  std::string y = good_yaml;
+  y.replace(y.find("axis: z"), 7, "axis: magnitude, mounting_deg: {psi: 10, theta: 5, phi: 0}");
+  EXPECT_EQ(first_error(y, good_csv), "");
+  std::string bad = R"(schema: icarus-record/1
+id: t1
+kind: sled
+case: CASE
+time_zero_s: 0.0
+channels:
+  acc_z: {quantity: attitude, body: seat, axis: magnitude, unit: deg, sigma: 0.1}
+  q: {quantity: position, body: seat, axis: y, unit: ft, sigma: 0.02, mounting_deg: {psi: 10}}
+)";
+  const std::string e = first_error(bad, "t[s],acc_z[deg],q[ft]\n0.0,1.0,0.0\n");
+  EXPECT_NE(e.find("expected psi, theta or phi"), std::string::npos) << e;
 }
