@@ -133,7 +133,7 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
   }
 }
 
-double SensorModel::value(const Trajectory& t, std::size_t r) const {
+double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount) const {
   using units::deg;
   const int a = spec_.axis;
   const Vec3& rho = spec_.location_ft;
@@ -145,7 +145,8 @@ double SensorModel::value(const Trajectory& t, std::size_t r) const {
   };
   // a body-axis vector as the sensor reads it: in its box's axes, one axis or |v|
   auto read = [&](Vec3 v) {
-    if (spec_.mounted()) v = mount_ * v;
+    if (mount) v = *mount * v;
+    else if (spec_.mounted()) v = mount_ * v;
     return a == SensorSpec::magnitude ? v.norm() : v[a];
   };
   switch (spec_.quantity) {

@@ -40,6 +40,8 @@ struct SensorSpec {
   // specific force, angular rate and angular acceleration are read in its axes.
   Vec3 mounting_deg = Vec3::Zero();
   bool mounted() const { return mounting_deg.squaredNorm() > 0.0; }
+  // The box it is in (its mounting a fit may free: parameters mount.BOX.psi ...).
+  std::string box = {};
 };
 
 // The bodies, lines and events a record may name: the model's own (a seat system's
@@ -63,7 +65,8 @@ class SensorModel {
   // Throws std::invalid_argument when the trajectory lacks a needed channel.
   SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels);
   // The model value at trajectory row r in model units; NaN when the body is absent.
-  double value(const Trajectory& t, std::size_t r) const;
+  // mount: the box's rotation from body axes, instead of the spec's mounting_deg.
+  double value(const Trajectory& t, std::size_t r, const Mat3* mount = nullptr) const;
   const SensorSpec& spec() const { return spec_; }
 
  private:

@@ -1,5 +1,7 @@
 #include "fit/prediction.hpp"
 
+#include "sim/core/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -61,9 +63,17 @@ struct LowPass {
 }  // namespace
 
 Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s, const SimOptions& base,
-                                     const std::vector<char>& needed, double stop_record_s) const {
+                                     const std::vector<char>& needed, double stop_record_s,
+                                     const std::vector<Vec3>& mounting_deg) const {
   const TestRecord& rec = *record_;
   const std::size_t nch = rec.channels.size();
+  // the boxes' rotations, once per prediction, when a fit frees a mounting
+  std::vector<Mat3> mounts;
+  if (!mounting_deg.empty()) {
+    if (mounting_deg.size() != nch) throw std::invalid_argument("predict: one mounting per channel");
+    for (const Vec3& m : mounting_deg)
+      mounts.push_back(modified_euler_dcm(m.x() * units::deg, m.y() * units::deg, m.z() * units::deg));
+  }
   // record sample times in simulation time (before handle pull: the t = 0 state)
   std::vector<std::size_t> rows_used;
   for (std::size_t i = 0; i < rec.t_s.size(); ++i)
@@ -143,7 +153,7 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
       const bool f = filters[c].tau > 0.0;
       if (f && !node) continue;  // resolved at the next node
       if (!f && rr < 0) continue;
-      const double u = sensors_[c].value(t, r);
+      const double u = sensors_[c].value(t, r, mounts.empty() ? nullptr : &mounts[c]);
       if (!f) {
         out.value[c][rows_used[static_cast<std::size_t>(rr)]] = u / rec.channels[c].to_model;
         continue;

@@ -29,8 +29,11 @@ class RecordPredictor {
   // needed: record rows to predict (empty: all); the run stops after the last needed
   // row or at stop_record_s (record time), whichever is later, when that is before
   // the case's end. Rows not needed stay NaN.
+  // mounting_deg: per channel, the mounting of its box (deg) when a fit frees it
+  // (empty: each channel's record.yaml mounting).
   Prediction predict(const ParameterSet& p, double time_offset_s, const SimOptions& base = {},
-                     const std::vector<char>& needed = {}, double stop_record_s = -1e300) const;
+                     const std::vector<char>& needed = {}, double stop_record_s = -1e300,
+                     const std::vector<Vec3>& mounting_deg = {}) const;
   const TestRecord& record() const { return *record_; }
   const Model& model() const { return *model_; }
 

@@ -103,6 +103,10 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
     auto initial_for = [&](int k) {
       if (ps.has_initial) return ps.initial;
       if (ps.kind == ParamKind::model) return tests_[static_cast<std::size_t>(std::max(k, 0))].model.nominal()[ps.model_param];
+      if (ps.kind == ParamKind::mounting) {  // the record's own mounting of the box
+        const auto& rec = tests_[static_cast<std::size_t>(std::max(k, 0))].record;
+        return rec.channels[static_cast<std::size_t>(rec.box_channel(ps.channel))].sensor.mounting_deg[ps.angle];
+      }
       return ps.kind == ParamKind::channel_scale ? 1.0 : 0.0;
     };
     if (ps.per_test) {
@@ -110,6 +114,7 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
         if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale) &&
             tests_[k].record.channel_index(ps.channel) < 0)
           continue;  // this test has no such channel
+        if (ps.kind == ParamKind::mounting && tests_[k].record.box_channel(ps.channel) < 0) continue;  // nor box
         free_.push_back({i, k, fmt::format("{}[{}]", ps.id, tests_[k].record.id), initial_for(k), ps.lower, ps.upper, ps.scale});
       }
     } else {
@@ -128,6 +133,12 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
       bool any = false;
       for (const auto& t : tests_) any |= t.record.channel_index(ps.channel) >= 0;
       if (!any) throw std::invalid_argument(fmt::format("{}: no test has a channel '{}'", ps.id, ps.channel));
+    } else if (ps.kind == ParamKind::mounting) {
+      bool any = false;
+      for (const auto& t : tests_) any |= t.record.box_channel(ps.channel) >= 0;
+      if (!any)
+        throw std::invalid_argument(fmt::format("{}: no test has a sensor box '{}' (a channel's 'box:' in record.yaml)",
+                                                ps.id, ps.channel));
     }
 
   // The residual layout depends on the records only: it is fixed for the whole fit.
@@ -188,8 +199,10 @@ std::vector<double> FitProblem::to_x(const double* z) const {
 }
 
 void FitProblem::test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset,
-                             std::vector<double>& bias, std::vector<double>& scale) const {
+                             std::vector<double>& bias, std::vector<double>& scale,
+                             std::vector<Vec3>* mounting_deg) const {
   const Test& t = tests_[k];
+  if (mounting_deg) mounting_deg->clear();
   p = t.model.nominal();
   offset = 0.0;
   bias.assign(t.record.channels.size(), 0.0);
@@ -205,6 +218,13 @@ void FitProblem::test_inputs(int k, const std::vector<double>& x, ParameterSet& 
       case ParamKind::time_offset: offset = x[j]; break;
       case ParamKind::channel_bias: bias[t.record.channel_index(ps.channel)] = x[j]; break;
       case ParamKind::channel_scale: scale[t.record.channel_index(ps.channel)] = x[j]; break;
+      case ParamKind::mounting:
+        if (!mounting_deg) break;
+        if (mounting_deg->empty())
+          for (const auto& ch : t.record.channels) mounting_deg->push_back(ch.sensor.mounting_deg);
+        for (std::size_t c = 0; c < t.record.channels.size(); ++c)
+          if (t.record.channels[c].sensor.box == ps.channel) (*mounting_deg)[c][ps.angle] = x[j];
+        break;
     }
   }
 }
@@ -214,7 +234,8 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   ParameterSet p;
   double offset;
   std::vector<double> bias, scale;
-  test_inputs(k, x, p, offset, bias, scale);
+  std::vector<Vec3> mounting;
+  test_inputs(k, x, p, offset, bias, scale, &mounting);
   ++sims_;
   Prediction pred;
   const auto t0 = std::chrono::steady_clock::now();
@@ -222,7 +243,7 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
     sim_ns_ += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
   };
   try {
-    pred = t.predictor->predict(p, offset, {}, needed_[k], stop_record_s_[k]);
+    pred = t.predictor->predict(p, offset, {}, needed_[k], stop_record_s_[k], mounting);
   } catch (const std::exception&) {  // SimulationError, TableRangeError, a bad parameter value
     account();
     ++failed_;
@@ -405,10 +426,11 @@ FitProblem::Detail FitProblem::detail(const double* z) const {
     ParameterSet p;
     double offset;
     std::vector<double> bias, scale;
-    test_inputs(k, x, p, offset, bias, scale);
+    std::vector<Vec3> mounting;
+    test_inputs(k, x, p, offset, bias, scale, &mounting);
     d.params.push_back(p);
     d.time_offset.push_back(offset);
-    d.predictions.push_back(tests_[k].predictor->predict(p, offset));
+    d.predictions.push_back(tests_[k].predictor->predict(p, offset, {}, {}, -1e300, mounting));
   }
   return d;
 }

@@ -84,9 +84,10 @@ class FitProblem {
   std::vector<std::pair<TestRecord, Model>> pseudo_tests(const std::vector<double>& r,
                                                          const std::vector<double>& r_star) const;
 
-  // Test k's parameter set, time offset and channel bias / scale at x.
+  // Test k's parameter set, time offset and channel bias / scale at x; with
+  // mounting_deg, each channel's box mounting when the fit frees one (else left empty).
   void test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset, std::vector<double>& bias,
-                   std::vector<double>& scale) const;
+                   std::vector<double>& scale, std::vector<Vec3>* mounting_deg = nullptr) const;
 
  private:
   bool test_residuals(int k, const std::vector<double>& x, double* r) const;

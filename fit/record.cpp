@@ -43,6 +43,12 @@ const char* to_string(RecordKind k) {
   return "?";
 }
 
+int TestRecord::box_channel(const std::string& box) const {
+  for (std::size_t i = 0; i < channels.size(); ++i)
+    if (!box.empty() && channels[i].sensor.box == box) return static_cast<int>(i);
+  return -1;
+}
+
 int TestRecord::channel_index(const std::string& name) const {
   for (std::size_t i = 0; i < channels.size(); ++i)
     if (channels[i].name == name) return static_cast<int>(i);
@@ -105,6 +111,13 @@ ChannelSpec read_channel(const std::string& name, MapReader r, const ModelNames&
       if (!box_quantity(*q))
         r.error("mounting_deg", fmt::format("a {} is not read in a sensor box's axes (specific_force, angular_rate "
                                             "and angular_acceleration are)", to_string(*q)));
+    }
+    if (r.has("box")) {  // the box it is in: a fit may free its mounting (mount.BOX.psi ...)
+      c.sensor.box = r.string("box");
+      if (c.sensor.box.empty() || c.sensor.box.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        r.error("box", fmt::format("'{}' is not a box name: lower-case letters, digits and _", c.sensor.box));
+      else if (!box_quantity(*q))
+        r.error("box", fmt::format("a {} is not read in a sensor box's axes", to_string(*q)));
     }
     if (r.has("location_ft")) {
       c.sensor.location_ft = r.vec3("location_ft");

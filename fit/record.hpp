@@ -71,6 +71,8 @@ struct TestRecord {
   std::vector<std::vector<double>> values;
   bool has_telemetry() const { return !t_s.empty(); }
   int channel_index(const std::string& name) const;  // -1 when absent
+  // The first channel of a sensor box (SensorSpec::box), -1 when the record has none.
+  int box_channel(const std::string& box) const;
 };
 
 // record.yaml alone (its channels, events, sampling): the spec part of a record.

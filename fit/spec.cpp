@@ -128,6 +128,16 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
           ps.kind = ParamKind::channel_bias;
           ps.channel = ps.id.substr(5);
           ps.unit = "channel unit";
+        } else if (ps.id.rfind("mount.", 0) == 0) {
+          // mount.BOX.psi|theta|phi: the mounting of a sensor box (deg), a per-test nuisance
+          const auto dot = ps.id.rfind('.');
+          const std::string angle = ps.id.substr(dot + 1);
+          ps.kind = ParamKind::mounting;
+          ps.channel = dot > 6 ? ps.id.substr(6, dot - 6) : "";
+          ps.angle = angle == "psi" ? 0 : angle == "theta" ? 1 : angle == "phi" ? 2 : -1;
+          ps.unit = "deg";
+          if (ps.channel.empty() || ps.angle < 0)
+            p.error("id", fmt::format("'{}': expected mount.BOX.psi, mount.BOX.theta or mount.BOX.phi", ps.id));
         } else if (ps.id.rfind("scale.", 0) == 0 && ps.id.size() > 6) {
           ps.kind = ParamKind::channel_scale;
           ps.channel = ps.id.substr(6);
@@ -139,7 +149,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
             ps.unit = std::string(param_info(*mp).unit);
           } else if (!ps.id.empty()) {
             p.error("id", fmt::format("unknown parameter '{}' (a model parameter listed by 'icarus params', "
-                                      "time_offset, bias.CHANNEL or scale.CHANNEL)", ps.id));
+                                      "time_offset, bias.CHANNEL, scale.CHANNEL or mount.BOX.psi|theta|phi)", ps.id));
           }
         }
         ps.has_initial = p.has("initial");

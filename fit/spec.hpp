@@ -13,13 +13,14 @@
 namespace icarus::fit {
 
 // What a fitted parameter is: a model parameter, or a per-test nuisance.
-enum class ParamKind { model, time_offset, channel_bias, channel_scale };
+enum class ParamKind { model, time_offset, channel_bias, channel_scale, mounting };
 
 struct ParamSpec {
   std::string id;            // as written: "k_RC", "time_offset", "bias.seat_az", "scale.seat_az"
   ParamKind kind = ParamKind::model;
   Param model_param = Param::count;  // kind == model
-  std::string channel;       // kind == channel_bias / channel_scale
+  std::string channel;       // kind == channel_bias / channel_scale; the box of a mounting
+  int angle = -1;            // kind == mounting: psi, theta, phi (0 1 2) of the box's mounting_deg
   std::string unit;
   double initial = 0.0, lower = -1e300, upper = 1e300;
   double scale = 1.0;        // typical size of a change: the optimizer works on value / scale

@@ -120,6 +120,7 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
       y << YAML::Key << "body" << YAML::Value << s.body;
       y << YAML::Key << "axis" << YAML::Value
         << (s.axis == SensorSpec::magnitude ? "magnitude" : (s.quantity == Quantity::attitude ? ang : vec)[s.axis]);
+      if (!s.box.empty()) y << YAML::Key << "box" << YAML::Value << s.box;
       if (s.mounted())
         y << YAML::Key << "mounting_deg" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "psi"
           << YAML::Value << num(s.mounting_deg.x()) << YAML::Key << "theta" << YAML::Value << num(s.mounting_deg.y())

@@ -143,8 +143,8 @@ optimizer: {threads: 2}
 // tracked altitude, constrain the canopy. From the nominal start (k_RC 150, n 2) the
 // fit of |f|, |w| and altitude alone recovers a truth 20 % away (noise-free record;
 // the record is written by synth and read back, so `axis: magnitude` and
-// `mounting_deg` round-trip). Its box-axis channel (box_ax, in the rotated axes) is
-// held out (weight 0), as a real box's would be until its mounting is known.
+// `mounting_deg` round-trip). Its box-axis channels (in the rotated axes) are held out
+// (weight 0), as a real box's would be until its mounting is known.
 TEST(Fit, RecoversTheCanopyFromTheMagnitudeChannelsOfABoxInUnknownOrientation) {
   const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 120.0}, {Param::n_RC, 2.5}};
   const SynthRecord rec("drop_box", "configs/cases/drop-test-c9.yaml", "testdata/specs/drop-c9-box.yaml", truth, 0.0,
@@ -155,6 +155,11 @@ TEST(Fit, RecoversTheCanopyFromTheMagnitudeChannelsOfABoxInUnknownOrientation) {
 channels:
   default: {window_s: [0.0, 8.0]}
   box_ax: {weight: 0}
+  box_ay: {weight: 0}
+  box_az: {weight: 0}
+  box_p: {weight: 0}
+  box_q: {weight: 0}
+  box_r: {weight: 0}
 optimizer: {threads: 2}
 )");
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
@@ -164,6 +169,36 @@ optimizer: {threads: 2}
     EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
   }
   EXPECT_LT(run.result.final_cost, 1e-6);
+}
+
+// The same box with its mounting unknown: the fit frees mount.imu.psi, .theta, .phi
+// (per-test nuisances) beside k_RC and n and fits every channel of the box. Started
+// from a mounting guessed 25-30 deg off on each angle (a box strapped on by hand, its
+// orientation read off a photograph) and the canopy's nominal values, it recovers
+// the rotation and the canopy (noise-free record).
+TEST(Fit, RecoversTheMountingOfASensorBoxAndTheCanopy) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 120.0}, {Param::n_RC, 2.5}};
+  const SynthRecord rec("drop_box_mount", "configs/cases/drop-test-c9.yaml", "testdata/specs/drop-c9-box.yaml", truth,
+                        0.0, false);
+  const fit::FitSpec spec = make_spec("drop_box_mount", {&rec}, R"(parameters:
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+  - {id: mount.imu.psi, initial: 10, lower: -180, upper: 180}
+  - {id: mount.imu.theta, initial: 5, lower: -89, upper: 89}
+  - {id: mount.imu.phi, initial: 80, lower: -180, upper: 270}
+channels:
+  default: {window_s: [0.0, 8.0]}
+optimizer: {threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  for (const auto& [id, v] : truth) {
+    const double est = estimate_of(run, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+  EXPECT_NEAR(estimate_of(run, "mount.imu.psi[drop_box_mount]"), 35.0, 1e-3);
+  EXPECT_NEAR(estimate_of(run, "mount.imu.theta[drop_box_mount]"), -20.0, 1e-3);
+  EXPECT_NEAR(estimate_of(run, "mount.imu.phi[drop_box_mount]"), 110.0, 1e-3);
 }
 
 // With the riser spring rate also unknown, the ringing of the risers makes the cost
