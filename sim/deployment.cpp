@@ -77,7 +77,8 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       else if (seat) on_seat(-ls.force_on_B, sys_.word.r_SWRDR);  // F_DCS = -A_SE F_SDC
       const double tau = std::clamp((t - phase.t_LSDC_s) / phase.t_fDC_s, 0.0, 1.0);
       const parachute::CanopyLoad cl = parachute::canopy_load(dr.D0_ft, dr.k_SQ, dr.coefficients, 1.0, tau, tau >= 1.0,
-                                                              phase.t_fDC_s, rho, V_A, dc.r - anchor.r);
+                                                              phase.t_fDC_s, rho, V_A, dc.r - anchor.r,
+                                                              p_[Param::CDS_DC_scale]);
       a = (cl.force + ls.force_on_B - Vec3(0.0, dr.mass_slug * g, 0.0)) / (dr.mass_slug + cl.added_mass_slug);
       if (d) {
         d->drogue_tau = tau;
@@ -172,7 +173,8 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       // spreader-gun fire, free of the seat until riser stretch.
       tau = std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
       const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC],
-                                                              tau, false, phase.t_fill_s, rho, V_A, r_RRC);
+                                                              tau, false, phase.t_fill_s, rho, V_A, r_RRC,
+                                                              p_[Param::CDS_RC_scale]);
       drag_area = cl.drag_area_ft2;
       m_a = cl.added_mass_slug;
       a = (cl.force - Vec3(0.0, rc.mass_slug * g, 0.0)) / (rc.mass_slug + m_a);

@@ -314,7 +314,8 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
   const double tau = phase.chute_full ? 1.0 : std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
   const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
-                                                          phase.chute_full, phase.t_fill_s, rho, V_A, r_RRC);
+                                                          phase.chute_full, phase.t_fill_s, rho, V_A, r_RRC,
+                                                          p_[Param::CDS_RC_scale]);
   const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, rc.mass_slug * g, 0.0)) / (rc.mass_slug + cl.added_mass_slug);
   double* dc = dy + layout_.chute;
   dc[0] = v_RC.x(); dc[1] = v_RC.y(); dc[2] = v_RC.z();

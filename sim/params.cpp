@@ -38,6 +38,9 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::damp_M_scale, "damp_M_scale", "-", "man-alone rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
     {Param::damp_SA_scale, "damp_SA_scale", "-", "seat-alone rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
     {Param::c_H, "c_H", "ft lbf s/rad", "harness rotational damping about the riser confluence (not in TR-3098; P-6)", "-", 0, 1e5, false},
+    {Param::CDS_RC_scale, "CDS_RC_scale", "-", "recovery canopy drag-area scale: S C_D and S C_L of the table and the collapsed canopy", "-", 0, 10, true},
+    {Param::CDS_DC_scale, "CDS_DC_scale", "-", "drogue chute drag-area scale: S C_D and S C_L", "-", 0, 10, true},
+    {Param::m_P_scale, "m_P_scale", "-", "payload mass scale: mass and inertia of a rigid-body component that binds it", "-", 0, 10, true},
 }};
 }  // namespace
 

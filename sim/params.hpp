@@ -42,6 +42,10 @@ enum class Param : int {
   damp_M_scale,   // man-alone rate-damping coefficient scale (P-3)
   damp_SA_scale,  // seat-alone rate-damping coefficient scale (P-3)
   c_H,         // harness rotational damping about the riser confluence (P-6)
+  // Test-article unknowns (issue "Real test articles and real telemetry")
+  CDS_RC_scale,  // recovery canopy drag-area scale (S C_D and S C_L)
+  CDS_DC_scale,  // drogue drag-area scale
+  m_P_scale,     // payload mass scale (a rigid-body component's mass and inertia)
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

@@ -244,3 +244,47 @@ TEST(HarnessDamper, TheManStopsTumblingTwoSecondsAfterTheSnatch) {
   EXPECT_GT(late_rate(0.0), 1000.0);
   EXPECT_LT(late_rate(50.0), 200.0);
 }
+
+// Test-article unknowns: the canopy's drag-area scale and the payload's mass. At a
+// steady descent W = rho V^2 (s S_c + S_p) / 2, so V goes as sqrt(W / (s S_c + S_p)):
+// with the C-9 (S C_D 493 ft^2 on its table at alpha 0) over the payload's 6 ft^2,
+// s = 0.8 raises V by sqrt(499 / 400.4) (1.1164), and a payload 1.3 times heavier
+// (200 -> 260 lbf, canopy 14.5 lbf) by sqrt(274.5 / 214.5). 1 % holds the density
+// change between the two descents (a few hundred ft at the end) and the canopy's
+// breathing about alpha 0. The seat path's canopy takes the same scale.
+TEST(TestArticle, DragAreaAndMassScalesMoveTheSteadyDescentAsTheyShould) {
+  const fs::path dir = fs::temp_directory_path() / ("icarus_article_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ifstream in(src("configs/systems/drop-test-c9.yaml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string sys = ss.str();
+  sys.insert(sys.find("      weight_lbf: 200.0"), "      mass_scale_param: m_P_scale\n");
+  std::ofstream(dir / "sys.yaml") << sys;
+  std::ifstream cin_(src("configs/cases/drop-test-c9.yaml"));
+  std::stringstream cs;
+  cs << cin_.rdbuf();
+  std::string c = cs.str();
+  c.replace(c.find("system: ../systems/drop-test-c9.yaml"), 36, "system: sys.yaml");
+  std::ofstream(dir / "case.yaml") << c;
+  const Model m = config::load_case((dir / "case.yaml").string());
+  auto descent = [&](double cds, double mass) {
+    ParameterSet p = m.nominal();
+    p[Param::CDS_RC_scale] = cds;
+    p[Param::m_P_scale] = mass;
+    SimOptions o;
+    o.end_time_s = 40.0;
+    return simulate(m, p, o).summary.final_descent_rate_ft_s;
+  };
+  const double v0 = descent(1.0, 1.0);
+  EXPECT_NEAR(descent(0.8, 1.0) / v0, std::sqrt(499.0 / 400.4), 0.01);
+  EXPECT_NEAR(descent(1.0, 1.3) / v0, std::sqrt(274.5 / 214.5), 0.01);
+  const Model seat = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  ParameterSet p = seat.nominal();
+  SimOptions o;
+  o.end_time_s = 40.0;
+  const double s0 = simulate(seat, p, o).summary.final_descent_rate_ft_s;
+  p[Param::CDS_RC_scale] = 0.8;
+  EXPECT_NEAR(simulate(seat, p, o).summary.final_descent_rate_ft_s / s0, std::sqrt(1.0 / 0.8), 0.02);
+  fs::remove_all(dir);
+}

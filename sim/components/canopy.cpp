@@ -19,7 +19,8 @@ constexpr int timed_full_inflation = 0;
 }
 
 CanopyComponent::CanopyComponent(const CanopySpec& spec, const ParameterSet& p, const Environment& env)
-    : Component(spec.name), spec_(spec), env_(env), k_fill_ft_(p[spec.fill_distance]), n_fill_(p[spec.fill_exponent]) {
+    : Component(spec.name), spec_(spec), env_(env), k_fill_ft_(p[spec.fill_distance]), n_fill_(p[spec.fill_exponent]),
+      area_scale_(p[spec.drag_area_scale]) {
   body_.name = spec.name;
   body_.rigid = false;
   state_ = declare_state("point mass (x y z xdot ydot zdot)", 6);
@@ -103,7 +104,8 @@ void CanopyComponent::derivatives(double t, const double*, double* dy) {
   const bool full = stage_ == Stage::inflated;
   tau_ = full ? 1.0 : std::clamp((t - t_fill_start_s_) / t_fill_s_, 0.0, 1.0);
   const parachute::CanopyLoad cl = parachute::canopy_load(spec_.D0_ft, spec_.k_SQ, spec_.coefficients, n_fill_, tau_,
-                                                          full, t_fill_s_, body_.air.density_slug_ft3, V_A, r_line);
+                                                          full, t_fill_s_, body_.air.density_slug_ft3, V_A, r_line,
+                                                          area_scale_);
   const Vec3 a = (cl.force + body_.force_E - Vec3(0.0, spec_.mass_slug * units::g0_ft_s2, 0.0)) /
                  (spec_.mass_slug + cl.added_mass_slug);
   double* d = slice(dy, state_);

@@ -19,7 +19,7 @@ struct CanopySpec : ComponentSpec {
   Table coefficients;           // C_TP, C_NP on the projected area vs alpha [deg]
   // fit parameters of the fill: t_f = k / V and S C_D ~ tau^n (the recovery chute's
   // k_RC and n_RC)
-  Param fill_distance = Param::k_RC, fill_exponent = Param::n_RC;
+  Param fill_distance = Param::k_RC, fill_exponent = Param::n_RC, drag_area_scale = Param::CDS_RC_scale;
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 
@@ -42,7 +42,7 @@ class CanopyComponent : public Component {
  private:
   const CanopySpec& spec_;
   const Environment& env_;
-  double k_fill_ft_, n_fill_;
+  double k_fill_ft_, n_fill_, area_scale_;
   Body body_;
   int state_ = 0;
   Stage stage_ = Stage::packed;

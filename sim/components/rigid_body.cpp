@@ -16,6 +16,11 @@ RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const Paramete
   if (spec.force_scale) kF_ = p[*spec.force_scale];
   if (spec.moment_scale) kM_ = p[*spec.moment_scale];
   if (spec.damping_scale) kD_ = p[*spec.damping_scale];
+  mass_ = spec.mass;
+  if (spec.mass_scale) {  // mass and inertia together (a denser payload of the same shape)
+    const double k = p[*spec.mass_scale];
+    mass_ = MassProperties::make(k * spec.mass.mass_slug, k * spec.mass.inertia);
+  }
   body_.name = spec.name;
   body_.rigid = true;
   body_.points_ft = spec.points_ft;
@@ -72,8 +77,8 @@ void RigidBodyComponent::derivatives(double, const double* y, double* dy) {
   total.moment += body_.moment_B;
   double* d = slice(dy, state_);
   // eq. 9-12 with gravity -g (a12, a22, a32) (erratum 2 for the man alone)
-  rigid_body_derivative(spec_.mass, s, body_.A_BE, total.force, total.moment, units::g0_ft_s2, d);
-  accel_g_ = total.force / (spec_.mass.mass_slug * units::g0_ft_s2);
+  rigid_body_derivative(mass_, s, body_.A_BE, total.force, total.moment, units::g0_ft_s2, d);
+  accel_g_ = total.force / (mass_.mass_slug * units::g0_ft_s2);
   w_dot_ = Vec3(d[3], d[4], d[5]);
 }
 

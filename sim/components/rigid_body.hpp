@@ -22,7 +22,7 @@ struct RigidBodySpec : ComponentSpec {
   double drag_area_ft2 = 0.0;
   // fit parameters that scale the table's force and moment coefficients (the man
   // alone's CF_M_scale, CM_M_scale); none: 1
-  std::optional<Param> force_scale, moment_scale, damping_scale;
+  std::optional<Param> force_scale, moment_scale, damping_scale, mass_scale;
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 
@@ -43,6 +43,7 @@ class RigidBodyComponent : public Component {
 
  private:
   const RigidBodySpec& spec_;
+  MassProperties mass_;  // the spec's, times the mass scale of this run
   const Environment& env_;
   double kF_ = 1.0, kM_ = 1.0, kD_ = 1.0;
   Body body_;

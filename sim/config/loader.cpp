@@ -436,6 +436,8 @@ void read_system(MapReader root, SeatSystem& s) {
     s.nominal[Param::eta_RC] = c.number_or("riser_hysteresis", 0.0, param_range(Param::eta_RC));
     rc.riser_hysteresis_velocity_ft_s = c.number_or("riser_hysteresis_velocity_ft_s", 1.0, positive());
     s.nominal[Param::c_H] = c.number_or("harness_damping_ftlbf_s", 0.0, param_range(Param::c_H));  // docs P-6
+    s.nominal[Param::CDS_RC_scale] = c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale));
+    s.nominal[Param::m_P_scale] = 1.0;  // a component payload's; a seat system has none
     s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
     s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
     rc.coefficients = read_canopy_table(c.map("coefficients"));
@@ -491,6 +493,7 @@ void read_system(MapReader root, SeatSystem& s) {
     dr.D0_ft = d.number("nominal_diameter_ft", positive());
     dr.mass_slug = d.number("weight_lbf", positive()) / units::g0_ft_s2;
     s.nominal[Param::k_DC] = d.number("fill_distance_ft", param_range(Param::k_DC));
+    s.nominal[Param::CDS_DC_scale] = d.number_or("drag_area_scale", 1.0, param_range(Param::CDS_DC_scale));
     dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
     dr.coefficients = read_canopy_table(d.map("coefficients"));
     d.finish();
@@ -605,6 +608,10 @@ std::string read_component_name(MapReader& m, const std::set<std::string>& taken
 std::shared_ptr<RigidBodySpec> read_rigid_body(MapReader m, Binder& binder, const std::set<std::string>& taken) {
   auto b = std::make_shared<RigidBodySpec>(read_component_name(m, taken));
   b->mass = read_mass(m, b->weight_lbf);
+  // a payload's mass as a test's unknown: mass and inertia scaled together
+  b->mass_scale = binder.param_key(m, "mass_scale_param");
+  if (b->mass_scale)
+    binder.bind(m, "mass_scale", *b->mass_scale, m.number_or("mass_scale", 1.0, param_range(*b->mass_scale)), b->name);
   if (auto pts = m.optional_map("attach_points_ft")) {
     for (const std::string& pn : pts->keys()) b->points_ft[pn] = pts->vec3(pn);
     pts->finish();
@@ -641,6 +648,9 @@ std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::
   cs->k_SQ = c.number_or("collapsed_drag_factor", 16.0, Range{1.0, 1e300, true, false});
   binder.bind(c, "fill_distance_ft", cs->fill_distance, c.number("fill_distance_ft", param_range(Param::k_RC)), cs->name);
   binder.bind(c, "fill_exponent", cs->fill_exponent, c.number("fill_exponent", param_range(Param::n_RC)), cs->name);
+  // its drag-area scale, a test's unknown (parameter CDS_RC_scale, nominal 1)
+  binder.bind(c, "drag_area_scale", cs->drag_area_scale,
+              c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale)), cs->name);
   cs->coefficients = read_canopy_table(c.map("coefficients"));
   c.finish();
   return cs;

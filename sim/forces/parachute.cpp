@@ -50,7 +50,7 @@ double canopy_alpha_rad(const Vec3& V, const Vec3& r) {
 }
 
 CanopyLoad canopy_load(double D0, double k_SQ, const Table& coeffs, double n, double tau, bool full, double t_fill,
-                       double rho, const Vec3& V, const Vec3& r) {
+                       double rho, const Vec3& V, const Vec3& r, double area_scale) {
   CanopyLoad c;
   const double Vn = V.norm();
   c.alpha_rad = canopy_alpha_rad(V, r);
@@ -68,8 +68,8 @@ CanopyLoad canopy_load(double D0, double k_SQ, const Table& coeffs, double n, do
   const double grow = std::pow(std::clamp(tau, 0.0, 1.0), n) * projected_area_ft2(D0);
   double w = 0.0;  // weight of the collapsed state
   if (c.alpha_rad > alpha_max) w = std::min(1.0, (c.alpha_rad - alpha_max) / collapse_band_rad);
-  c.drag_area_ft2 = (1.0 - w) * grow * cf.CD + w * collapsed;
-  c.lift_area_ft2 = (1.0 - w) * grow * cf.CL;
+  c.drag_area_ft2 = area_scale * ((1.0 - w) * grow * cf.CD + w * collapsed);
+  c.lift_area_ft2 = area_scale * ((1.0 - w) * grow * cf.CL);
   c.added_mass_slug = added_mass_slug(rho, D0, full ? 1.0 : tau);
   c.added_mass_rate = full ? 0.0 : added_mass_rate_slug_s(rho, D0, tau, t_fill);
   const double E = 0.5 * rho * c.drag_area_ft2 * Vn, L = 0.5 * rho * c.lift_area_ft2 * Vn * Vn;

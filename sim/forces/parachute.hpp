@@ -58,7 +58,10 @@ struct CanopyLoad {
   double alpha_rad = 0, drag_area_ft2 = 0, lift_area_ft2 = 0, added_mass_slug = 0, added_mass_rate = 0;
   Vec3 force = Vec3::Zero();  // lbf, EFCS
 };
+// area_scale: the drag-area scale a test fits (CDS_RC_scale, CDS_DC_scale); it scales
+// the aerodynamic areas, not the added mass (a geometric property of D0).
 CanopyLoad canopy_load(double D0_ft, double k_SQ, const Table& coefficients, double exponent,
-                       double tau, bool full, double t_fill_s, double rho, const Vec3& V_air, const Vec3& r_line);
+                       double tau, bool full, double t_fill_s, double rho, const Vec3& V_air, const Vec3& r_line,
+                       double area_scale = 1.0);
 
 }  // namespace icarus::parachute
