@@ -258,10 +258,12 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
     const Progress* progress;
     SolveResult* out;
     // the best points of separate regions (max-norm distance > 0.1 of the box)
+    // (a global search only: a local one is polished from its end point alone)
+    bool global;
     std::vector<std::pair<double, std::vector<double>>> elite;
     std::vector<double> lo, hi;
   } d{&p, threads, std::vector<double>(static_cast<std::size_t>(p.num_residuals())),
-      std::numeric_limits<double>::infinity(), z, 0, now_s(), &progress, &out, {}, lo, hi};
+      std::numeric_limits<double>::infinity(), z, 0, now_s(), &progress, &out, is_global(method), {}, lo, hi};
   auto f = [](unsigned, const double* x, double*, void* data) -> double {
     Data& dd = *static_cast<Data*>(data);
     ++dd.evals;
@@ -269,7 +271,7 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
     if (!dd.p->residuals(x, dd.r.data(), dd.threads)) return 1e300;
     const double c = cost_of(dd.r);
     if (dd.evals == 1) dd.out->initial_cost = c;
-    keep_elite(dd.elite, c, x, dd.lo, dd.hi);
+    if (dd.global) keep_elite(dd.elite, c, x, dd.lo, dd.hi);
     if (c < dd.best) {
       dd.best = c;
       dd.best_z.assign(x, x + dd.p->num_params());
@@ -352,8 +354,7 @@ SolveResult solve(const FitProblem& p, const Progress& progress, double deadline
                                         ? std::string("the start")
                                         : fmt::format("the best point of its region {}", chosen + 1);
       pol.termination = r.termination +
-                        (from.size() > 1 ? fmt::format("; polish from {} of {} points, lowest from {}: ", from.size(),
-                                                       from.size(), from_what)
+                        (from.size() > 1 ? fmt::format("; polish from {} points, lowest from {}: ", from.size(), from_what)
                                          : std::string("; polish: ")) +
                         pol.termination;
       if (pol.usable && pol.final_cost <= r.final_cost) return pol;

@@ -22,11 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("icarus_components_" + name + "_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return icarus::test::temp_dir("components_" + name); }
 
 YAML::Node vec(const Vec3& v) {
   YAML::Node n(YAML::NodeType::Sequence);

@@ -22,23 +22,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("icarus_seat_" + name + "_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+using icarus::test::temp_dir;
 
 // A case of flight-250kt-10000ft.yaml's carrier and end with another system file.
 std::string case_for(const fs::path& dir, const std::string& system_text, const std::string& end = "time_s: 6.0") {
-  std::ofstream(dir / "sys.yaml") << system_text;
-  std::ifstream in(src("configs/cases/flight-250kt-10000ft.yaml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string c = ss.str();
-  c.replace(c.find("system: ../systems/seu3a.yaml"), 29, "system: sys.yaml");
+  const std::string path = test::case_with_system(dir, "configs/cases/flight-250kt-10000ft.yaml", system_text);
+  std::string c = test::slurp(path);
   c.replace(c.find("end:\n  time_s: 60.0"), 19, "end:\n  " + end);
-  std::ofstream(dir / "case.yaml") << c;
-  return (dir / "case.yaml").string();
+  std::ofstream(path) << c;
+  return path;
 }
 
 std::string seat_block(const std::string& name, const std::string& extra = "") {
@@ -57,7 +49,7 @@ double rel_diff(double a, double b) { return std::abs(a - b) / std::max(std::abs
 // steps: the bound is the 1e-6 s and 1e-6 relative, far below what a
 // different physics (or an event missed) would give.
 TEST(EjectionSeat, OneSeatAsAComponentRunsTheSeatSystemsSequence) {
-  const fs::path dir = temp_dir("one");
+  const fs::path dir = temp_dir("seat_one");
   const Model alone = config::load_case(src("configs/cases/flight-250kt-10000ft.yaml"));
   const Model comp = config::load_case(case_for(dir, header + seat_block("pilot")));
   ASSERT_TRUE(comp.assembly);
@@ -157,7 +149,7 @@ TEST(EjectionSeat, TwoCrewSideBySideAreTwoComponentsOneSeatWidthApart) {
 }
 
 TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
-  const fs::path dir = temp_dir("bad");
+  const fs::path dir = temp_dir("seat_bad");
   auto expect_error = [&](const std::string& system_text, const std::string& expect, const std::string& end = "time_s: 6.0") {
     const std::string c = case_for(dir, system_text, end);
     try {

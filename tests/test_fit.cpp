@@ -62,6 +62,14 @@ double estimate_of(const fit::FitRun& run, const std::string& label) {
   return NAN;
 }
 
+// Every parameter of `truth` estimated within `rel` of its true value.
+void expect_truth(const fit::FitRun& run, const std::vector<std::pair<Param, double>>& truth, double rel) {
+  for (const auto& [id, v] : truth) {
+    const double est = estimate_of(run, std::string(param_info(id).name));
+    EXPECT_LE(std::abs(est / v - 1.0), rel) << param_info(id).name << " = " << est << ", truth " << v;
+  }
+}
+
 // Noise-free sled record, escape phase: thrust scales, DART force, aero scale, drogue.
 const std::vector<std::pair<Param, double>> sled_truth = {
     {Param::T_C_scale, 1.03}, {Param::T_R_scale, 0.96}, {Param::F_ADART, 560.0},
@@ -109,10 +117,7 @@ optimizer: {threads: 2}
 )");
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
-  for (const auto& [id, v] : truth) {
-    const double est = estimate_of(run, std::string(param_info(id).name));
-    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
-  }
+  expect_truth(run, truth, 1e-4);
 }
 
 // A system of components (configs/systems/drop-test-c9.yaml: a payload, a C-9 canopy,
@@ -132,10 +137,7 @@ optimizer: {threads: 2}
 )");
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
-  for (const auto& [id, v] : truth) {
-    const double est = estimate_of(run, std::string(param_info(id).name));
-    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
-  }
+  expect_truth(run, truth, 1e-4);
 }
 
 // A 20 Hz sensor box strapped to the payload in an orientation nobody measured
@@ -164,10 +166,7 @@ optimizer: {threads: 2}
 )");
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
-  for (const auto& [id, v] : truth) {
-    const double est = estimate_of(run, std::string(param_info(id).name));
-    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
-  }
+  expect_truth(run, truth, 1e-4);
   EXPECT_LT(run.result.final_cost, 1e-6);
 }
 
@@ -192,10 +191,7 @@ optimizer: {threads: 2}
 )");
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
-  for (const auto& [id, v] : truth) {
-    const double est = estimate_of(run, std::string(param_info(id).name));
-    EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
-  }
+  expect_truth(run, truth, 1e-4);
   EXPECT_NEAR(estimate_of(run, "mount.imu.psi[drop_box_mount]"), 35.0, 1e-3);
   EXPECT_NEAR(estimate_of(run, "mount.imu.theta[drop_box_mount]"), -20.0, 1e-3);
   EXPECT_NEAR(estimate_of(run, "mount.imu.phi[drop_box_mount]"), 110.0, 1e-3);

@@ -171,22 +171,12 @@ TEST(LineStretchStart, NeitherRiserStartsStretched) {
 // spine) the rocket climbs away above the seat at zero/zero, where the printed one
 // stays below it.
 TEST(WordAxis, ConfiguredUpTheSpineTheWordClimbsAboveTheSeat) {
-  const fs::path dir = fs::temp_directory_path() / ("icarus_word_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ifstream in(src("configs/systems/seu3a.yaml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string sys = ss.str();
+  const fs::path dir = test::temp_dir("word_axis");
+  std::string sys = test::slurp(src("configs/systems/seu3a.yaml"));
   const auto at = sys.find("\nword:");
   ASSERT_NE(at, std::string::npos);
   sys.insert(sys.find('\n', at + 1) + 1, "  inertia_thrust_axis_ccs: [0.0, 1.0, 0.0]\n");
-  std::ofstream(dir / "seu3a.yaml") << sys;
-  std::ifstream cin_(src("configs/cases/zero-zero.yaml"));
-  std::stringstream cs;
-  cs << cin_.rdbuf();
-  std::string c = cs.str();
-  c.replace(c.find("system: ../systems/seu3a.yaml"), 29, "system: seu3a.yaml");
-  std::ofstream(dir / "case.yaml") << c;
+  const std::string up_case = test::case_with_system(dir, "configs/cases/zero-zero.yaml", sys);
   auto word_above_seat = [](const Model& m) {
     const Trajectory t = simulate(m, m.nominal());
     const double ti = t.event_time("word_ignition").value();
@@ -196,7 +186,7 @@ TEST(WordAxis, ConfiguredUpTheSpineTheWordClimbsAboveTheSeat) {
     return std::nan("");
   };
   const double printed = word_above_seat(config::load_case(src("configs/cases/zero-zero.yaml")));
-  const double up = word_above_seat(config::load_case((dir / "case.yaml").string()));
+  const double up = word_above_seat(config::load_case(up_case));
   EXPECT_LT(printed, 0.0);
   EXPECT_GT(up, 5.0);
   fs::remove_all(dir);
@@ -253,21 +243,10 @@ TEST(HarnessDamper, TheManStopsTumblingTwoSecondsAfterTheSnatch) {
 // change between the two descents (a few hundred ft at the end) and the canopy's
 // breathing about alpha 0. The seat path's canopy takes the same scale.
 TEST(TestArticle, DragAreaAndMassScalesMoveTheSteadyDescentAsTheyShould) {
-  const fs::path dir = fs::temp_directory_path() / ("icarus_article_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ifstream in(src("configs/systems/drop-test-c9.yaml"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string sys = ss.str();
+  const fs::path dir = test::temp_dir("test_article");
+  std::string sys = test::slurp(src("configs/systems/drop-test-c9.yaml"));
   sys.insert(sys.find("      weight_lbf: 200.0"), "      mass_scale_param: m_P_scale\n");
-  std::ofstream(dir / "sys.yaml") << sys;
-  std::ifstream cin_(src("configs/cases/drop-test-c9.yaml"));
-  std::stringstream cs;
-  cs << cin_.rdbuf();
-  std::string c = cs.str();
-  c.replace(c.find("system: ../systems/drop-test-c9.yaml"), 36, "system: sys.yaml");
-  std::ofstream(dir / "case.yaml") << c;
-  const Model m = config::load_case((dir / "case.yaml").string());
+  const Model m = config::load_case(test::case_with_system(dir, "configs/cases/drop-test-c9.yaml", sys));
   auto descent = [&](double cds, double mass) {
     ParameterSet p = m.nominal();
     p[Param::CDS_RC_scale] = cds;

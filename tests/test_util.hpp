@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the test files.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -36,6 +37,26 @@ inline std::string slurp(const std::filesystem::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A fresh folder under the temp directory, unique to this process.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("icarus_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+// A bundled case run on another system: writes dir/sys.yaml (system_text) and
+// dir/case.yaml (the bundled case with its `system:` line pointing there); returns the
+// case's path.
+inline std::string case_with_system(const std::filesystem::path& dir, const std::string& case_rel,
+                                    const std::string& system_text) {
+  std::ofstream(dir / "sys.yaml") << system_text;
+  std::string c = slurp(src(case_rel));
+  const auto at = c.find("\nsystem:");
+  c.replace(at + 1, c.find('\n', at + 1) - at - 1, "system: sys.yaml");
+  std::ofstream(dir / "case.yaml") << c;
+  return (dir / "case.yaml").string();
 }
 
 // Level coordinated flight at true airspeed V (ft/s), bank mu, angle of attack alpha.
