@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "sim/components/canopy.hpp"
+#include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
@@ -91,6 +92,13 @@ ModelNames model_names(const Model& model) {
     if (dynamic_cast<const RigidBodyComponent*>(c.get())) n.rigid_bodies.push_back(c->name());
     else if (dynamic_cast<const CanopyComponent*>(c.get())) n.particles.push_back(c->name());
     else if (dynamic_cast<const LineComponent*>(c.get())) n.lines.push_back(c->name());
+    else if (dynamic_cast<const EjectionSeatComponent*>(c.get())) {
+      // a seat's bodies and lines under its name: pilot.seat, pilot.chute, pilot.riser_right
+      const std::string pre = c->name() + ".";
+      for (const auto& b : rigid) n.rigid_bodies.push_back(pre + b);
+      for (const auto& b : particles) n.particles.push_back(pre + b);
+      for (const auto& l : lines) n.lines.push_back(pre + l);
+    }
   }
   n.events = a.event_names();
   return n;
@@ -129,7 +137,13 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
       if (spec.relative_to_carrier) throw std::invalid_argument("velocity relative to the carrier is not modelled");
       break;
     case Quantity::attitude: euler_ = col(b + ".psi"); break;
-    case Quantity::line_tension: direct_ = col("line." + b + ".tension"); break;
+    case Quantity::line_tension: {
+      // a line of an ejection seat ("pilot.riser_right") is its channel "pilot.line.riser_right.tension"
+      const auto dot = b.find('.');
+      direct_ = dot == std::string::npos ? col("line." + b + ".tension")
+                                         : col(b.substr(0, dot + 1) + "line." + b.substr(dot + 1) + ".tension");
+      break;
+    }
   }
 }
 

@@ -12,6 +12,9 @@
 #include <set>
 #include <sstream>
 
+#include "fit/prediction.hpp"
+#include "fit/record.hpp"
+#include "fit/synth.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
@@ -140,7 +143,7 @@ TEST(EjectionSeat, TwoCrewSideBySideAreTwoComponentsOneSeatWidthApart) {
   EXPECT_EQ(t.summary.seats[1].component, "copilot");
   EXPECT_NEAR(t.summary.seats[1].dri, t.summary.seats[0].dri, 1e-4);
   EXPECT_TRUE(t.summary.full_inflation);
-  // the fit's sensors find each seat's channels under its name
+  // the trajectory holds each seat's channels under its name
   const auto names = model_channels(m);
   std::set<std::string> set;
   for (const auto& c : names) set.insert(c.name);
@@ -170,5 +173,52 @@ TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
   expect_error(header + seat_block("pilot"), "unknown event 'full_inflation'", "time_s: 6.0\n  event: full_inflation");
   // two seats of one name
   expect_error(header + seat_block("pilot") + seat_block("pilot"), "two components are named 'pilot'");
+  fs::remove_all(dir);
+}
+
+// A record of a two-crew test names each seat's bodies and lines under the seat's name
+// (pilot.seat, copilot.riser_right) and its events (pilot.rail_exit); synthesised at
+// the nominal parameters it holds what the run holds: the pilot's seat pan
+// accelerometer during the catapult stroke (about 13 g up the spine), the copilot's
+// riser snatch (thousands of lbf), the rail exit at the run's time.
+TEST(EjectionSeat, ARecordOfTwoCrewNamesEachSeatsBodiesLinesAndEvents) {
+  const fs::path dir = temp_dir("seat_record");
+  std::ofstream(dir / "spec.yaml") << "schema: icarus-record/1\nid: two-crew\nkind: flight\ncase: "
+                                   << src("configs/cases/two-crew-250kt.yaml") << R"(
+time_zero_s: 0.0
+channels:
+  pilot_az: {quantity: specific_force, body: pilot.seat, axis: z, unit: g, sigma: 0.1, sampling: {rate_hz: 500, t_start_s: 0.0, t_end_s: 0.3}}
+  copilot_riser: {quantity: line_tension, line: copilot.riser_right, unit: lbf, sigma: 10, sampling: {rate_hz: 500, t_start_s: 1.9, t_end_s: 2.6}}
+events:
+  pilot.rail_exit: {sigma_s: 0.002}
+)";
+  const Model m = config::load_case(src("configs/cases/two-crew-250kt.yaml"));
+  fit::TestRecord spec = fit::load_record_spec((dir / "spec.yaml").string());
+  fit::SynthRequest req;
+  req.noise = false;
+  const fit::TestRecord rec = fit::synthesize(spec, m, m.nominal(), req);
+  double az_min = 0.0, riser_max = 0.0;
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+    if (!std::isnan(rec.values[0][i])) az_min = std::min(az_min, rec.values[0][i]);
+    if (!std::isnan(rec.values[1][i])) riser_max = std::max(riser_max, rec.values[1][i]);
+  }
+  EXPECT_LT(az_min, -10.0);
+  EXPECT_GT(riser_max, 1000.0);
+  const Trajectory t = simulate(m, m.nominal());
+  ASSERT_EQ(rec.events.size(), 1u);
+  EXPECT_NEAR(rec.events[0].t_s, t.event_time("pilot.rail_exit").value(), 1e-9);
+  // a seat path name is refused, with the system's names listed
+  std::ofstream(dir / "bad.yaml") << "schema: icarus-record/1\nid: bad\nkind: flight\ncase: "
+                                  << src("configs/cases/two-crew-250kt.yaml") << R"(
+time_zero_s: 0.0
+channels:
+  az: {quantity: specific_force, body: seat, axis: z, unit: g, sigma: 0.1, sampling: {rate_hz: 500, t_start_s: 0.0, t_end_s: 0.3}}
+)";
+  try {
+    fit::load_record_spec((dir / "bad.yaml").string());
+    ADD_FAILURE() << "a seat-path body loaded";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(std::string(e.what()).find("pilot.seat"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
