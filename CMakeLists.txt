@@ -57,6 +57,7 @@ endif()
 
 add_subdirectory(sim)
 add_subdirectory(fit)
+add_subdirectory(reports)
 add_subdirectory(app)
 
 if(ICARUS_FUZZ)

@@ -247,6 +247,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   const app::Runner synth = app::add_synth(app);
   const app::Runner fit = app::add_fit(app);
   const app::Runner jaccheck = app::add_jaccheck(app);
+  const app::Runner report = app::add_report(app);
 
   try {
     app.parse(argc, argv);
@@ -267,6 +268,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   if (app.got_subcommand("synth")) return synth();
   if (app.got_subcommand("fit")) return fit();
   if (app.got_subcommand("jaccheck")) return jaccheck();
+  if (app.got_subcommand("report")) return report();
   return exit_bad_input;
 }
 

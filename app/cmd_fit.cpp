@@ -12,6 +12,9 @@
 
 #include "app/commands.hpp"
 #include "app/fit_report.hpp"
+#include "reports/report.hpp"
+#include <fstream>
+#include <sstream>
 #include "fit/solve.hpp"
 #include "fit/bootstrap.hpp"
 #include "fit/uncertainty.hpp"
@@ -26,7 +29,7 @@ namespace {
 struct FitArgs {
   std::string spec, out;
   std::vector<std::string> sets;
-  bool quiet = false, progress = false;
+  bool quiet = false, progress = false, no_report = false;
   int threads = -1;
   std::vector<std::string> words;
 };
@@ -176,11 +179,33 @@ int run_fit_cmd(const FitArgs& a) {
   std::string cmd;
   for (const auto& w : a.words) cmd += (cmd.empty() ? "" : " ") + w;
   nlohmann::json fj;
+  double report_s = -1;
   try {
     FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads);
     outs.fit_json["adequacy"] = adequacy_json(adequacy, p);
     fj = outs.fit_json;
     outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
+    {
+      std::ifstream in(a.spec, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      outs.files.push_back({"spec.yaml", text.str()});  // the spec as run, for the report and a rerun
+    }
+    if (!a.no_report) {
+      // made from the very files about to be published: `icarus report` on the folder
+      // later gives the same bytes
+      const auto tr = std::chrono::steady_clock::now();
+      try {
+        const reports::Report rep =
+            reports::build_report(reports::load_fit_folder(reports::list_reader(outs.files), out_dir));
+        for (auto& f : report_files(rep, "plots")) outs.files.push_back(std::move(f));
+        report_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - tr).count();
+      } catch (const reports::ReportError& e) {
+        // the fit's own files matter more than its report: they are written regardless
+        std::cerr << fmt::format("icarus: warning: the report could not be made ({}); the fit's files are written\n",
+                                 e.what());
+      }
+    }
     target->publish(outs.files);
   } catch (const std::exception& e) {
     // a finished fit is not thrown away: when its folder cannot be written (a file a
@@ -227,6 +252,7 @@ int run_fit_cmd(const FitArgs& a) {
       std::cout << "  the fit is flagged NOT ADEQUATE (fit.json adequacy): read its intervals as lower bounds on the "
                    "uncertainty\n";
     std::cout << fmt::format("wrote {}/fit.json and per-test trajectory.csv, events.csv, residuals.csv\n", out_dir);
+    if (report_s >= 0) std::cout << fmt::format("wrote {}/report.html, report.md, plots/ ({:.2f} s)\n", out_dir, report_s);
   }
   return exit_ok;
 }
@@ -332,12 +358,14 @@ Runner add_fit(CLI::App& app) {
   c->add_option("-o,--output", a->out, "output folder (default: out/fit-<spec name>), replaced atomically");
   c->add_flag("--progress", a->progress, "print a line per iteration even when stderr is not a terminal");
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");
+  c->add_flag("--no-report", a->no_report, "skip report.html, report.md and plots/ (icarus report FITDIR makes them later)");
   c->footer("Example:\n  icarus fit configs/fits/sled-300kt-catapult.yaml -o out/fit-catapult\n"
             "Exit status: 0 success, 1 no usable fit, 2 bad input.");
   return [a]() {
     a->words = {"icarus", "fit", a->spec};
     if (!a->out.empty()) { a->words.push_back("-o"); a->words.push_back(a->out); }
     for (const auto& s : a->sets) { a->words.push_back("--set"); a->words.push_back(s); }
+    if (a->no_report) a->words.push_back("--no-report");
     return run_fit_cmd(*a);
   };
 }

@@ -29,10 +29,17 @@ std::optional<fit::OutputTarget> claim_output(const std::string& dir, std::strin
 // parsing (and the --set syntax checks) for the fuzz harness. Returns the exit status.
 int run_cli(int argc, char** argv, bool parse_only);
 
+// The report's files in a fit folder: report.html, report.md, PLOTS_DIR/NAME.svg.
+}  // namespace icarus::app
+namespace icarus::reports { struct Report; }
+namespace icarus::app {
+fit::FileList report_files(const reports::Report& r, const std::string& plots_dir);
+
 // Each add_* registers a subcommand and returns the function that runs it once parsed.
 using Runner = std::function<int()>;
 Runner add_synth(CLI::App& app);
 Runner add_fit(CLI::App& app);
 Runner add_jaccheck(CLI::App& app);
+Runner add_report(CLI::App& app);
 
 }  // namespace icarus::app

@@ -4,7 +4,11 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <thread>
+#include <sys/utsname.h>
+#include <unistd.h>
 
 #include "app/output.hpp"
 
@@ -67,7 +71,8 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   for (int a = 0; a < p.num_params(); ++a) {
     const auto& f = p.free_params()[a];
     const auto& ps = spec.parameters[f.spec_index];
-    params.push_back({{"id", f.label}, {"unit", ps.unit}, {"initial", f.initial}, {"estimate", u.estimate[a]},
+    params.push_back({{"id", f.label}, {"unit", ps.unit}, {"initial", f.initial}, {"nominal", p.nominal(a)},
+                      {"estimate", u.estimate[a]},
                       {"std_error", num(u.std_error[a])}, {"ci95", {num(u.ci95[a].first), num(u.ci95[a].second)}},
                       {"lower", num(f.lower)}, {"upper", num(f.upper)}, {"at_bound", static_cast<bool>(u.at_bound[a])},
                       {"test", f.test < 0 ? nlohmann::json(nullptr) : nlohmann::json(p.tests()[f.test].record.id)}});
@@ -93,8 +98,16 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                       {"method", "dense SVD of the column-scaled whitened Jacobian; covariance s^2 (J^T J)^+, "
                                  "singular values below 1e-7 of the largest dropped"}};
 
-  // per test and channel
+  // per test and channel; the model at the initial point too, for the report's overlay
   const fit::FitProblem::Detail d = p.detail(res.z.data());
+  const std::vector<double> z0 = p.initial_z();
+  std::optional<fit::FitProblem::Detail> d0;
+  try {
+    d0 = p.detail(z0.data());
+  } catch (const std::exception&) {
+    d0.reset();  // the initial point does not simulate: the report shows no initial model
+  }
+  const std::vector<double> x0 = p.to_x(z0.data());
   nlohmann::json tests = nlohmann::json::array();
   nlohmann::json events = nlohmann::json::array();
   const auto& info = p.residual_info();
@@ -103,7 +116,9 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
     const fit::Prediction& pred = d.predictions[k];
     nlohmann::json chans = nlohmann::json::array();
     std::ostringstream rcsv;
-    rcsv << "t[s],channel,unit,measured,model,whitened_residual\n";
+    // every sample of every channel: used 0 marks one outside the channel's windows (no
+    // residual), so that a report can grey it
+    rcsv << "t[s],channel,unit,measured,model_initial,model,whitened_residual,used\n";
     // residual index of each (channel,row) of this test
     std::vector<std::vector<std::pair<int, std::size_t>>> rows_of(t.record.channels.size());
     for (std::size_t i = t.offset; i < t.offset + t.count; ++i)
@@ -112,8 +127,30 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
     double offset;
     std::vector<double> bias, scale;
     p.test_inputs(k, p.to_x(res.z.data()), ps, offset, bias, scale);
+    ParameterSet ps0;
+    double offset0;
+    std::vector<double> bias0, scale0;
+    p.test_inputs(k, x0, ps0, offset0, bias0, scale0);
+    auto model_str = [](double m) { return std::isnan(m) ? std::string() : fmt::format("{:.10g}", m); };
     for (std::size_t c = 0; c < t.record.channels.size(); ++c) {
       const auto& ch = t.record.channels[c];
+      std::vector<std::ptrdiff_t> residual_of(t.record.t_s.size(), -1);
+      for (const auto& [row, ri] : rows_of[c]) residual_of[static_cast<std::size_t>(row)] = static_cast<std::ptrdiff_t>(ri);
+      for (std::size_t row = 0; row < t.record.t_s.size(); ++row) {
+        const double y = t.record.values[c][row];
+        if (std::isnan(y)) continue;  // no sample of this channel in this row
+        const double mf0 = pred.value[c][row];
+        const double mf = std::isnan(mf0) ? mf0 : scale[c] * mf0 + bias[c];
+        double mi = NAN;
+        if (d0) {
+          const double v = d0->predictions[k].value[c][row];
+          mi = std::isnan(v) ? v : scale0[c] * v + bias0[c];
+        }
+        const std::ptrdiff_t ri = residual_of[row];
+        rcsv << fmt::format("{:.9f},{},{},{:.10g},{},{},{},{}\n", t.record.t_s[row], ch.name, ch.unit, y, model_str(mi),
+                            model_str(mf), ri >= 0 ? fmt::format("{:.6g}", r[static_cast<std::size_t>(ri)]) : "",
+                            ri >= 0 ? 1 : 0);
+      }
       double se = 0, sy = 0, sm = 0, mean = 0, ymin = 1e300, ymax = -1e300;
       int n = 0;
       std::vector<double> ys;
@@ -121,8 +158,6 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
         const double y = t.record.values[c][static_cast<std::size_t>(row)];
         const double m0 = pred.value[c][static_cast<std::size_t>(row)];
         const double m = std::isnan(m0) ? m0 : scale[c] * m0 + bias[c];
-        rcsv << fmt::format("{:.9f},{},{},{:.10g},{},{:.6g}\n", t.record.t_s[static_cast<std::size_t>(row)], ch.name,
-                            ch.unit, y, std::isnan(m) ? std::string() : fmt::format("{:.10g}", m), r[ri]);
         if (std::isnan(m)) continue;
         se += (m - y) * (m - y);
         sy += y * y;
@@ -133,14 +168,14 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
         ys.push_back(y);
         ++n;
       }
-      nlohmann::json cj = {{"channel", ch.name}, {"unit", ch.unit}, {"n", n}};
+      nlohmann::json cj = {{"channel", ch.name}, {"unit", ch.unit}, {"n", n}, {"sigma", ch.sigma}};
       if (n > 0) {
         mean /= n;
         double sdev = 0;
         for (double y : ys) sdev += (y - mean) * (y - mean);
         const double rms = std::sqrt(se / n);
         cj["rms"] = rms;
-        cj["sigma"] = ch.sigma;
+        cj["rms_over_sigma"] = num(rms / ch.sigma);
         cj["theil_u"] = num(std::sqrt(se) / (std::sqrt(sy) + std::sqrt(sm)));
         cj["nrmse"] = num(ymax > ymin ? rms / (ymax - ymin) : NAN);
         cj["fit_percent"] = num(sdev > 0 ? 100.0 * (1.0 - std::sqrt(se / sdev)) : NAN);
@@ -158,7 +193,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                         {"dt", tp ? nlohmann::json(*tp - m.t_s) : nlohmann::json(nullptr)}});
     }
     tests.push_back({{"id", t.record.id}, {"record", t.record.dir}, {"case", t.model.case_file},
-                     {"time_offset_s", offset}, {"channels", chans}});
+                     {"time_zero_s", t.record.time_zero_s}, {"time_offset_s", offset}, {"channels", chans}});
     // the fitted run at the case's own output rate, and its residuals
     SimOptions so;
     const Trajectory full = simulate(t.model, ps, so);
@@ -197,7 +232,17 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   j["profiles"] = prof;
   nlohmann::json inputs = nlohmann::json::array();
   for (const auto& f : input_files) inputs.push_back({{"file", f}, {"hash", file_hash(f)}});
-  j["provenance"] = {{"command_line", command_line}, {"inputs", inputs}};
+  struct utsname un {};
+  char host[256] = {};
+  ::uname(&un);
+  ::gethostname(host, sizeof host - 1);
+  j["provenance"] = {{"command_line", command_line},
+                     {"inputs", inputs},
+                     {"spec_as_run", "spec.yaml"},
+                     {"machine", {{"hostname", host},
+                                  {"system", fmt::format("{} {} {}", un.sysname, un.release, un.machine)},
+                                  {"hardware_threads", std::thread::hardware_concurrency()},
+                                  {"threads", threads}}}};
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
 namespace icarus::fit {
 
@@ -407,6 +408,80 @@ void OutputTarget::publish(const FileList& files) {
 void write_folder_atomic(const std::string& dir, const FileList& files, std::string_view command) {
   OutputTarget t = OutputTarget::claim(dir, command);
   t.publish(files);
+}
+
+FileList read_output_files(const std::string& dir) {
+  const fs::path root(dir);
+  std::vector<std::string> names;
+  std::error_code ec;
+  if (fs::is_regular_file(root / output_marker, ec)) {
+    try {
+      std::ifstream in(root / output_marker, std::ios::binary);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      for (const auto& e : j.at("files")) names.push_back(e.get<std::string>());
+    } catch (const std::exception& e) {
+      throw OutputError(fmt::format("{}: cannot read {}: {}", dir, output_marker, e.what()));
+    }
+  } else {
+    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
+         it.increment(ec))
+      if (it->is_regular_file()) names.push_back(it->path().lexically_relative(root).generic_string());
+    if (ec) throw OutputError(fmt::format("{}: cannot be read: {}", dir, ec.message()));
+    std::sort(names.begin(), names.end());
+  }
+  FileList files;
+  for (const auto& n : names) {
+    if (!valid_relative(n)) throw OutputError(fmt::format("{}: its marker lists a bad file name '{}'", dir, n));
+    std::ifstream in(root / n, std::ios::binary);
+    if (!in) throw OutputError(fmt::format("{}: cannot read {}, which its marker lists", dir, (root / n).string()));
+    std::ostringstream s;
+    s << in.rdbuf();
+    files.push_back({n, s.str()});
+  }
+  return files;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content,
+                       bool (*replaceable)(const std::string& existing), const std::string& why_kept) {
+  const fs::path p = fs::absolute(path);
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(p, ec);
+  if (!ec && st.type() != fs::file_type::not_found) {
+    if (st.type() != fs::file_type::regular)
+      throw OutputError(fmt::format("{}: exists and is not a regular file; icarus will not replace it", path));
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (!replaceable || !replaceable(s.str())) throw OutputError(fmt::format("{}: {}", path, why_kept));
+  }
+  if (!fs::is_directory(p.parent_path(), ec))
+    throw OutputError(fmt::format("{}: its folder {} does not exist", path, p.parent_path().string()));
+  install_handlers_once();
+  const fs::path tmp = p.parent_path() / fmt::format(".{}.icarus-tmp-{}", p.filename().string(), ::getpid());
+  std::vector<int> slots = {register_cleanup(tmp)};
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    forget_cleanup(slots);
+    throw OutputError(fmt::format("{}: cannot create: {}", tmp.string(), errno_text(errno)));
+  }
+  try {
+    write_all(fd, content, tmp);
+    if (::fsync(fd) != 0) throw OutputError(fmt::format("{}: cannot write to disk: {}", tmp.string(), errno_text(errno)));
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    forget_cleanup(slots);
+    throw;
+  }
+  ::close(fd);
+  if (::rename(tmp.c_str(), p.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    forget_cleanup(slots);
+    throw OutputError(fmt::format("{}: cannot move the new file in: {}", path, errno_text(e)));
+  }
+  forget_cleanup(slots);
+  fsync_path(p.parent_path(), true);
 }
 
 bool is_plain_name(std::string_view s, std::string* why) {

@@ -57,6 +57,18 @@ class OutputTarget {
 // One call: claim and publish (for callers that have everything in hand already).
 void write_folder_atomic(const std::string& dir, const FileList& files, std::string_view command);
 
+// The files of an earlier icarus output folder and their contents: those its marker
+// lists (a folder from before the marker: every file in it). For a command that
+// rewrites an output in place (`icarus report` adds the report to a fit folder): read
+// after claim(), then publish the list with the changes. Throws OutputError.
+FileList read_output_files(const std::string& dir);
+
+// Writes one file atomically (a temporary sibling, flushed, then renamed over path).
+// An existing path is replaced only when replaceable(its content) says so; otherwise
+// OutputError names the path and why_kept.
+void write_file_atomic(const std::string& path, const std::string& content,
+                       bool (*replaceable)(const std::string& existing), const std::string& why_kept);
+
 // True when s may be used as one path component taken from input (a record id, a test
 // name): 1 to 100 of [A-Za-z0-9._-], not starting with '.' or '-'. why gets the reason.
 bool is_plain_name(std::string_view s, std::string* why = nullptr);

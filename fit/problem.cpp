@@ -100,15 +100,7 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
     if (is_fixed) continue;
     if (!ps.discrete.empty())
       throw std::invalid_argument(ps.id + ": a discrete parameter must be fixed for each sub-fit");
-    auto initial_for = [&](int k) {
-      if (ps.has_initial) return ps.initial;
-      if (ps.kind == ParamKind::model) return tests_[static_cast<std::size_t>(std::max(k, 0))].model.nominal()[ps.model_param];
-      if (ps.kind == ParamKind::mounting) {  // the record's own mounting of the box
-        const auto& rec = tests_[static_cast<std::size_t>(std::max(k, 0))].record;
-        return rec.channels[static_cast<std::size_t>(rec.box_channel(ps.channel))].sensor.mounting_deg[ps.angle];
-      }
-      return ps.kind == ParamKind::channel_scale ? 1.0 : 0.0;
-    };
+    auto initial_for = [&](int k) { return ps.has_initial ? ps.initial : nominal_of(i, k); };
     if (ps.per_test) {
       for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
         if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale) &&
@@ -184,6 +176,22 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
     throw std::invalid_argument(
         "the fit has no residuals: no sample of any channel and no event marker falls inside the windows "
         "(channels.*.window_s, channels.events.window_s are in record time, s) or every weight is 0");
+}
+
+double FitProblem::nominal_of(int spec_index, int test) const {
+  const ParamSpec& ps = spec_->parameters[static_cast<std::size_t>(spec_index)];
+  const std::size_t k = static_cast<std::size_t>(std::max(test, 0));
+  if (ps.kind == ParamKind::model) return tests_[k].model.nominal()[ps.model_param];
+  if (ps.kind == ParamKind::mounting) {  // the record's own mounting of the box
+    const auto& rec = tests_[k].record;
+    return rec.channels[static_cast<std::size_t>(rec.box_channel(ps.channel))].sensor.mounting_deg[ps.angle];
+  }
+  return ps.kind == ParamKind::channel_scale ? 1.0 : 0.0;
+}
+
+double FitProblem::nominal(int a) const {
+  const FreeParam& f = free_[static_cast<std::size_t>(a)];
+  return nominal_of(f.spec_index, f.test);
 }
 
 std::vector<double> FitProblem::initial_z() const {

@@ -56,6 +56,9 @@ class FitProblem {
   // Optimizer variables z = x / scale.
   std::vector<double> initial_z() const;
   std::vector<double> to_x(const double* z) const;
+  // Free parameter a's nominal value: the case's (with --set applied) for a model
+  // parameter, the record's mounting for a box angle, else 0 (offset, bias) or 1 (scale).
+  double nominal(int a) const;
 
   // Residuals at z; false when a simulation fails (the caller treats it as an
   // infinite cost). With threads > 1 the tests run in parallel.
@@ -90,6 +93,7 @@ class FitProblem {
                    std::vector<double>& scale, std::vector<Vec3>* mounting_deg = nullptr) const;
 
  private:
+  double nominal_of(int spec_index, int test) const;
   bool test_residuals(int k, const std::vector<double>& x, double* r) const;
   bool affects(int j, int k) const { return free_[j].test < 0 || free_[j].test == k; }
 

@@ -25,6 +25,7 @@ add_executable(icarus_tests
   test_bad_input.cpp
   test_fuzz_regressions.cpp
   test_adequacy.cpp
+  test_report.cpp
   fuzz/harnesses.cpp
 )
 target_link_libraries(icarus_tests PRIVATE icarus_cli GTest::gtest_main)

@@ -216,7 +216,8 @@ TEST(FaultInjection, SigtermRemovesTheTemporaryFolderAndTheLock) {
 
 TEST(FaultInjection, AKilledFitLeavesTheOldFitOrTheNewOneWhole) {
   const fs::path d = temp("kill-fit");
-  // two quick fits told apart by their names; all but fit.json (wall time) is deterministic
+  // two quick fits told apart by their names; all but fit.json and the report that shows
+  // it (wall time) is deterministic
   auto spec = [&](const std::string& name) {
     const fs::path p = d / (name + ".yaml");
     std::ofstream(p) << "schema: icarus-fit/1\nname: " << name << "\ntests:\n  - record: "
@@ -235,6 +236,8 @@ optimizer: {max_iterations: 2}
   ASSERT_EQ(run_env({"fit", new_spec, "-q", "-o", ref_new.string()}).status, 0);
   auto files_but_json = [](std::map<std::string, std::string> t) {
     t.erase("fit.json");
+    t.erase("report.html");
+    t.erase("report.md");
     return t;
   };
   auto fit_name = [](const fs::path& dir) {

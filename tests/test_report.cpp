@@ -1,0 +1,348 @@
+// The fit report (reports/): made from a fit folder alone, the same bytes from a copy,
+// every number of report.md equal to fit.json's, no reference a browser would load,
+// and in a real browser (headless Chromium, networking off) a plot with drawn data for
+// every channel of every test, no script error, and a screenshot that is not blank.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+#include "reports/report.hpp"
+#include "reports/svg.hpp"
+#include "test_util.hpp"
+
+namespace fs = std::filesystem;
+using icarus::test::run_icarus;
+using icarus::test::slurp;
+using icarus::test::src;
+using nlohmann::json;
+
+namespace {
+
+// A small fit (the bundled catapult-phase spec, a few iterations, a profile added),
+// made once per test process: what the report shows, not how well it fits, is tested.
+const fs::path& fit_folder() {
+  static const fs::path dir = [] {
+    const fs::path d = icarus::test::temp_dir("report");
+    std::string spec = slurp(src("configs/fits/sled-300kt-catapult.yaml"));
+    spec = std::regex_replace(spec, std::regex("record: \\.\\./\\.\\./"), "record: " + src(""));
+    spec = std::regex_replace(spec, std::regex("max_iterations: 50"), "max_iterations: 6");
+    spec += "profiles: [k_DC]\nprofile_points: 5\n";
+    std::ofstream(d / "spec.yaml") << spec;
+    const auto r = run_icarus("fit " + (d / "spec.yaml").string() + " --threads 2 -q -o " + (d / "fit").string());
+    EXPECT_EQ(r.status, 0) << r.out;
+    return d / "fit";
+  }();
+  return dir;
+}
+
+std::vector<std::string> split_row(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (line[i] == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+      cell += '|';
+      ++i;
+    } else if (line[i] == '|') {
+      const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+      cell.clear();
+    } else {
+      cell += line[i];
+    }
+  }
+  return cells;
+}
+
+// The rows of the Markdown table that follows the heading line `heading`, after the
+// `skip`-th table under it.
+std::vector<std::vector<std::string>> md_table(const std::string& md, const std::string& heading, int skip = 0) {
+  std::istringstream in(md.substr(md.find(heading)));
+  std::string line;
+  std::vector<std::vector<std::string>> rows;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("|", 0) == 0) {
+      in_table = true;
+      rows.push_back(split_row(line));
+    } else if (in_table) {
+      if (skip-- == 0) break;
+      rows.clear();
+      in_table = false;
+    }
+  }
+  if (rows.size() >= 2) rows.erase(rows.begin(), rows.begin() + 2);  // header and rule
+  return rows;
+}
+
+// A number printed to 7 significant digits equals the JSON value it came from.
+void expect_same_number(const std::string& cell, const json& value, const std::string& what) {
+  if (value.is_null()) {
+    EXPECT_EQ(cell, "-") << what;
+    return;
+  }
+  ASSERT_TRUE(value.is_number()) << what;
+  const double v = value.get<double>();
+  const double m = std::stod(cell);
+  EXPECT_LE(std::abs(m - v), 5e-7 * std::abs(v) + 1e-300) << what << ": report.md " << cell << ", fit.json " << v;
+}
+
+struct Chromium {
+  std::string out;  // stdout (the DOM) or empty
+  std::string err;  // its log
+  int status = -1;
+};
+
+std::string chromium_binary() {
+  if (const char* e = std::getenv("ICARUS_CHROMIUM")) return e;
+  return "/usr/bin/chromium";
+}
+
+// Headless Chromium with every network path closed: no proxy reachable, no host
+// resolves, no background traffic.
+Chromium chromium(const std::string& args, const fs::path& work) {
+  const std::string cmd = chromium_binary() +
+                          " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                          " --disable-background-networking --disable-component-update --disable-sync"
+                          " --proxy-server=127.0.0.1:9 --host-resolver-rules='MAP * ~NOTFOUND'"
+                          " --enable-logging=stderr --v=0 --user-data-dir=" +
+                          (work / "profile").string() + " " + args + " 2>" + (work / "chromium.log").string();
+  FILE* p = popen(cmd.c_str(), "r");
+  Chromium c;
+  char buf[65536];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) c.out.append(buf, n);
+  const int st = pclose(p);
+  c.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  c.err = slurp(work / "chromium.log");
+  return c;
+}
+
+}  // namespace
+
+TEST(ReportUnits, TicksAreRoundAndCoverTheRange) {
+  const auto t = icarus::reports::svg::nice_ticks(0.013, 0.487, 6);
+  ASSERT_GE(t.size(), 4u);
+  EXPECT_NEAR(t.front(), 0.1, 1e-12);  // steps of 0.1 from 0.1 to 0.4
+  EXPECT_NEAR(t[1] - t[0], 0.1, 1e-12);
+  EXPECT_LE(t.back(), 0.487);
+  const auto n = icarus::reports::svg::nice_ticks(-7.2, 12.9, 5);
+  for (double v : n) EXPECT_NEAR(v / 5.0, std::round(v / 5.0), 1e-9) << v;  // steps of 5
+}
+
+// Display decimation keeps every bucket's extremes: a single spike of a 20,000-sample
+// channel survives, and the count stays within the limit.
+TEST(ReportUnits, DecimationKeepsPeaksWithinTheLimit) {
+  std::vector<double> a(20000), b(20000, NAN);
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::sin(0.001 * static_cast<double>(i));
+  a[12345] = 50.0;
+  b[777] = -9.0;
+  const auto idx = icarus::reports::display_indices(a, b, 4000);
+  EXPECT_LE(idx.size(), 4000u);
+  EXPECT_GE(idx.size(), 1000u);
+  EXPECT_TRUE(std::is_sorted(idx.begin(), idx.end()));
+  EXPECT_NE(std::find(idx.begin(), idx.end(), 12345u), idx.end());
+  EXPECT_NE(std::find(idx.begin(), idx.end(), 777u), idx.end());
+  EXPECT_EQ(icarus::reports::display_indices(std::vector<double>(300, 1.0), {}, 4000).size(), 300u);
+}
+
+// A folder that is not a finished fit's: the missing file is named.
+TEST(ReportUnits, MissingFilesAreNamed) {
+  const fs::path d = icarus::test::temp_dir("report_bad");
+  try {
+    icarus::reports::load_fit_folder(icarus::reports::folder_reader(d.string()), d.string());
+    ADD_FAILURE() << "no error";
+  } catch (const icarus::reports::ReportError& e) {
+    EXPECT_NE(std::string(e.what()).find("fit.json: missing"), std::string::npos) << e.what();
+  }
+  const auto r = run_icarus("report " + d.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("fit.json"), std::string::npos) << r.out;
+  // a residuals.csv with a broken number: file, line and column named
+  fs::copy(fit_folder(), d / "fit", fs::copy_options::recursive);
+  const fs::path res = d / "fit" / "sled-300kt-synth" / "residuals.csv";
+  std::string text = slurp(res);
+  const auto line3 = text.find('\n', text.find('\n', text.find('\n') + 1) + 1);
+  text.replace(line3 + 1, text.find(',', line3 + 1) - line3 - 1, "0.0x1");
+  std::ofstream(res, std::ios::binary) << text;
+  const auto r2 = run_icarus("report " + (d / "fit").string() + " -o " + (d / "r.html").string());
+  EXPECT_EQ(r2.status, 2);
+  EXPECT_NE(r2.out.find("residuals.csv: line 4: column t[s]: '0.0x1' is not a number"), std::string::npos) << r2.out;
+  EXPECT_FALSE(fs::exists(d / "r.html"));
+  fs::remove_all(d);
+}
+
+TEST(Report, FitWritesTheReportAndACopiedFolderGivesTheSameBytes) {
+  const fs::path& f = fit_folder();
+  ASSERT_TRUE(fs::exists(f / "report.html"));
+  ASSERT_TRUE(fs::exists(f / "report.md"));
+  ASSERT_TRUE(fs::exists(f / "plots" / "correlation.svg"));
+  ASSERT_TRUE(fs::exists(f / "plots" / "events.svg"));
+  const json j = json::parse(slurp(f / "fit.json"));
+  for (const auto& t : j["tests"])
+    for (const auto& c : t["channels"]) {
+      const fs::path svg = f / "plots" / icarus::reports::plot_file_name(t["id"], c["channel"]);
+      ASSERT_TRUE(fs::exists(svg)) << svg;
+      const std::string s = slurp(svg);
+      // a real vector plot: axes labelled with the channel's unit, a legend, drawn paths
+      EXPECT_NE(s.find("record time t [s]"), std::string::npos);
+      EXPECT_NE(s.find(c["channel"].get<std::string>() + " [" + c["unit"].get<std::string>() + "]"), std::string::npos);
+      EXPECT_NE(s.find("fitted model"), std::string::npos);
+      EXPECT_NE(s.find("<path d=\"M"), std::string::npos);
+    }
+  // regenerated from a copy, elsewhere: the same bytes
+  const fs::path d = icarus::test::temp_dir("report_copy");
+  fs::copy(f, d / "fit", fs::copy_options::recursive);
+  const auto r = run_icarus("report " + (d / "fit").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(d / "fit" / "report.html"), slurp(f / "report.html"));
+  EXPECT_EQ(slurp(d / "fit" / "report.md"), slurp(f / "report.md"));
+  for (const auto& e : fs::directory_iterator(f / "plots"))
+    EXPECT_EQ(slurp(d / "fit" / "plots" / e.path().filename()), slurp(e.path())) << e.path();
+  // the folder stays a fit output: a later fit may replace it
+  EXPECT_NE(slurp(d / "fit" / ".icarus-output.json").find("report.html"), std::string::npos);
+  // -o: the HTML alone, same bytes; an existing file that is not a report is kept
+  ASSERT_EQ(run_icarus("report " + (d / "fit").string() + " -q -o " + (d / "one.html").string()).status, 0);
+  EXPECT_EQ(slurp(d / "one.html"), slurp(f / "report.html"));
+  std::ofstream(d / "notes.html") << "<p>mine</p>";
+  const auto kept = run_icarus("report " + (d / "fit").string() + " -o " + (d / "notes.html").string());
+  EXPECT_EQ(kept.status, 2);
+  EXPECT_NE(kept.out.find("is not an icarus report"), std::string::npos) << kept.out;
+  EXPECT_EQ(slurp(d / "notes.html"), "<p>mine</p>");
+  fs::remove_all(d);
+}
+
+// Every number in report.md is the one in fit.json (to the 7 digits it prints).
+TEST(Report, MarkdownNumbersEqualFitJson) {
+  const fs::path& f = fit_folder();
+  const json j = json::parse(slurp(f / "fit.json"));
+  const std::string md = slurp(f / "report.md");
+  const auto params = md_table(md, "## Parameters");
+  ASSERT_EQ(params.size(), j["parameters"].size());
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const json& p = j["parameters"][i];
+    const auto& c = params[i];
+    ASSERT_EQ(c.size(), 11u);
+    EXPECT_EQ(c[0], p["id"].get<std::string>());
+    expect_same_number(c[2], p["initial"], c[0] + " initial");
+    expect_same_number(c[3], p["nominal"], c[0] + " nominal");
+    expect_same_number(c[4], p["estimate"], c[0] + " estimate");
+    expect_same_number(c[5], p["std_error"], c[0] + " std error");
+    expect_same_number(c[6], p["ci95"][0], c[0] + " ci low");
+    expect_same_number(c[7], p["ci95"][1], c[0] + " ci high");
+    expect_same_number(c[8], p["lower"], c[0] + " lower");
+    expect_same_number(c[9], p["upper"], c[0] + " upper");
+  }
+  const auto head = md_table(md, "## Headline");
+  std::map<std::string, std::string> h;
+  for (const auto& r : head) h[r[0]] = r[1];
+  expect_same_number(h["initial cost"], j["result"]["initial_cost"], "initial cost");
+  expect_same_number(h["final cost"], j["result"]["final_cost"], "final cost");
+  expect_same_number(h["s^2"], j["uncertainty"]["s2"], "s2");
+  EXPECT_EQ(h["degrees of freedom"], std::to_string(j["uncertainty"]["dof"].get<int>()));
+  EXPECT_EQ(h["simulations"], std::to_string(j["result"]["simulations"].get<long>()));
+  expect_same_number(h["chi-square P(chance, upper tail)"], j["adequacy"]["chi_square"]["p_upper"], "p");
+  const auto events = md_table(md, "## Events");
+  ASSERT_EQ(events.size(), j["events"].size());
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const json& e = j["events"][i];
+    EXPECT_EQ(events[i][1], e["event"].get<std::string>());
+    expect_same_number(events[i][3], e["t_record"], "t_record");
+    expect_same_number(events[i][4], e["sigma"], "sigma");
+    expect_same_number(events[i][5], e["t_sim"], "t_sim");
+    expect_same_number(events[i][6], e["dt"], "dt");
+    if (e["dt"].is_number())
+      expect_same_number(events[i][7], e["dt"].get<double>() / e["sigma"].get<double>(), "dt/sigma");
+  }
+  for (const auto& t : j["tests"]) {
+    const auto rows = md_table(md, "## Test " + t["id"].get<std::string>());
+    ASSERT_EQ(rows.size(), t["channels"].size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const json& c = t["channels"][i];
+      EXPECT_EQ(rows[i][0], c["channel"].get<std::string>());
+      EXPECT_EQ(rows[i][2], std::to_string(c["n"].get<int>()));
+      if (c["n"].get<int>() == 0) continue;
+      expect_same_number(rows[i][3], c["rms"], "rms");
+      expect_same_number(rows[i][4], c["sigma"], "sigma");
+      expect_same_number(rows[i][5], c["rms_over_sigma"], "rms/sigma");
+      expect_same_number(rows[i][6], c["theil_u"], "theil u");
+      expect_same_number(rows[i][7], c["nrmse"], "nrmse");
+      expect_same_number(rows[i][8], c["fit_percent"], "fit %");
+    }
+  }
+  // the profile interval
+  const auto prof = md_table(md, "## Profile likelihood");
+  ASSERT_EQ(prof.size(), 1u);
+  expect_same_number(prof[0][1], j["profiles"][0]["ci95"][0], "profile low");
+  expect_same_number(prof[0][2], j["profiles"][0]["ci95"][1], "profile high");
+}
+
+// Nothing a browser would fetch: no src/href/url()/@import to a network address.
+TEST(Report, HtmlLoadsNothingFromTheNetwork) {
+  const std::string html = slurp(fit_folder() / "report.html");
+  const std::regex fetch(R"re((\b(src|href|srcset|action|poster|data|xlink:href)\s*=\s*["']?\s*(https?:)?//)|(url\(\s*["']?\s*(https?:)?//)|(@import)|(<link\b)|(<script[^>]*\bsrc\s*=))re",
+                         std::regex::icase);
+  std::smatch m;
+  EXPECT_FALSE(std::regex_search(html, m, fetch)) << "a browser would load: " << m.str();
+  // every http(s) text is in a comment of the inlined library (its licence address)
+  std::size_t n = 0;
+  for (std::size_t p = html.find("http"); p != std::string::npos; p = html.find("http", p + 4)) {
+    const std::string around = html.substr(p > 80 ? p - 80 : 0, 160);
+    if (html.compare(p, 7, "http://") != 0 && html.compare(p, 8, "https://") != 0) continue;
+    ++n;
+    EXPECT_TRUE(around.find("@license") != std::string::npos || around.find("LICENSE") != std::string::npos ||
+                around.find("MIT") != std::string::npos)
+        << around;
+  }
+  EXPECT_LE(n, 4u);
+}
+
+// In a real browser, offline: no script error, a plot with drawn data for every channel
+// of every test, a residual plot for every fitted channel, and a screenshot that holds
+// far more than a blank page.
+TEST(Report, ChromiumDrawsEveryChannelOffline) {
+  ASSERT_TRUE(fs::exists(chromium_binary()))
+      << chromium_binary() << " not found: install Debian's chromium (bash scripts/install-deps.sh does)";
+  const fs::path& f = fit_folder();
+  const fs::path w = icarus::test::temp_dir("report_chromium");
+  const std::string url = "file://" + fs::absolute(f / "report.html").string();
+  const Chromium dom = chromium("--dump-dom " + url, w);
+  ASSERT_EQ(dom.status, 0) << dom.err;
+  EXPECT_NE(dom.out.find("data-script-errors=\"0\""), std::string::npos) << dom.out.substr(0, 2000);
+  EXPECT_EQ(dom.err.find("Uncaught"), std::string::npos) << dom.err;
+  EXPECT_EQ(dom.err.find(":CONSOLE"), std::string::npos) << dom.err;  // no console message at all
+  const json j = json::parse(slurp(f / "fit.json"));
+  int plots = 0;
+  for (std::size_t k = 0; k < j["tests"].size(); ++k) {
+    const auto& t = j["tests"][k];
+    for (std::size_t c = 0; c < t["channels"].size(); ++c) {
+      for (const std::string kind : {"plot", "res"}) {
+        if (kind == "res" && t["channels"][c]["n"].get<int>() == 0) continue;  // nothing fitted: no residual
+        const std::string id = kind + "-" + std::to_string(k) + "-" + std::to_string(c);
+        std::smatch m;
+        const std::regex re("id=\"" + id + "\"[^>]*data-points=\"([0-9]+)\" data-ink=\"([0-9]+)\"");
+        ASSERT_TRUE(std::regex_search(dom.out, m, re)) << id << " not drawn";
+        EXPECT_GT(std::stoi(m[1]), 10) << id << ": data points drawn";
+        EXPECT_GT(std::stoi(m[2]), 500) << id << ": pixels drawn";
+        ++plots;
+      }
+    }
+  }
+  EXPECT_GT(plots, 10);
+  // a screenshot: a blank page of the same size compresses to far fewer bytes
+  std::ofstream(w / "blank.html") << "<!DOCTYPE html><html><body></body></html>";
+  ASSERT_EQ(chromium("--window-size=1280,2400 --screenshot=" + (w / "blank.png").string() + " file://" +
+                         (w / "blank.html").string(),
+                     w)
+                .status,
+            0);
+  ASSERT_EQ(chromium("--window-size=1280,2400 --screenshot=" + (w / "report.png").string() + " " + url, w).status, 0);
+  const auto blank = fs::file_size(w / "blank.png"), shot = fs::file_size(w / "report.png");
+  EXPECT_GT(shot, 20 * blank) << "screenshot " << shot << " bytes, blank page " << blank;
+  fs::remove_all(w);
+}
