@@ -31,6 +31,8 @@ const std::vector<QuantityRow>& quantities() {
       {Quantity::velocity, "velocity", {{"ft/s", 1.0}, {"m/s", 1.0 / 0.3048}, {"kt", 1852.0 / 3600.0 / 0.3048}}},
       {Quantity::attitude, "attitude", {{"deg", 1.0}, {"rad", 1.0 / deg}}},
       {Quantity::line_tension, "line_tension", {{"lbf", 1.0}, {"N", 1.0 / 4.4482216152605}, {"kN", 1000.0 / 4.4482216152605}}},
+      {Quantity::pressure_altitude, "pressure_altitude", {{"ft", 1.0}, {"m", 1.0 / 0.3048}}},
+      {Quantity::vertical_speed, "vertical_speed", {{"ft/s", 1.0}, {"m/s", 1.0 / 0.3048}, {"ft/min", 1.0 / 60.0}}},
   };
   return rows;
 }
@@ -104,7 +106,8 @@ ModelNames model_names(const Model& model) {
   return n;
 }
 
-SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels) : spec_(spec) {
+SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels, AtmosphereModel atmosphere)
+    : spec_(spec), atmosphere_(atmosphere) {
   auto col = [&](const std::string& name) {
     for (std::size_t i = 0; i < channels.size(); ++i)
       if (channels[i].name == name) return static_cast<int>(i);
@@ -137,6 +140,13 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
       if (spec.relative_to_carrier) throw std::invalid_argument("velocity relative to the carrier is not modelled");
       break;
     case Quantity::attitude: euler_ = col(b + ".psi"); break;
+    case Quantity::pressure_altitude:
+    case Quantity::vertical_speed:
+      pos_ = col(b + ".x");
+      vel_ = col(b + ".xdot");
+      if (point) { euler_ = col(b + ".psi"); rate_ = col(b + ".p"); }
+      if (spec.static_pressure_error != 0.0) airspeed_ = col(b + ".airspeed");
+      break;
     case Quantity::line_tension: {
       // a line of an ejection seat ("pilot.riser_right") is its channel "pilot.line.riser_right.tension"
       const auto dot = b.find('.');
@@ -191,6 +201,30 @@ double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount)
     }
     case Quantity::attitude: return t.at(r, euler_ + a);
     case Quantity::line_tension: return t.at(r, direct_);
+    case Quantity::pressure_altitude:
+    case Quantity::vertical_speed: {
+      // the port's height and climb rate (EFCS y is up)
+      double h = t.at(r, pos_ + 1), hdot = t.at(r, vel_ + 1);
+      if (std::isnan(h)) return h;
+      if (euler_ >= 0) {
+        const Mat3 A_EB = A_BE().transpose();
+        h += (A_EB * rho).y();
+        hdot += (A_EB * (v3(rate_) * deg).cross(rho)).y();
+      }
+      if (!(h > -16000.0 && h < 270000.0)) return std::numeric_limits<double>::quiet_NaN();
+      const AirState air = atmosphere(atmosphere_, h);
+      double p = air.pressure_psf;
+      if (airspeed_ >= 0) {
+        const double V = t.at(r, airspeed_);
+        p += spec_.static_pressure_error * 0.5 * air.density_slug_ft3 * V * V;
+      }
+      const double hp = pressure_altitude_ft(p);
+      if (spec_.quantity == Quantity::pressure_altitude) return hp;
+      // d hp/dt = (dp/dt) / (dp/dh)_std = hdot rho(h) / rho_std(hp): hydrostatic dp = -rho g dh
+      // on both sides (the rate of the static error term is neglected: qbar changes slowly
+      // against the climb term once the canopy is open)
+      return hdot * air.density_slug_ft3 / atmosphere(AtmosphereModel::us1976, hp).density_slug_ft3;
+    }
   }
   return std::numeric_limits<double>::quiet_NaN();
 }

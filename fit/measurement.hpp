@@ -8,18 +8,29 @@
 #include <string>
 #include <vector>
 
+#include "sim/core/atmosphere.hpp"
 #include "sim/core/frames.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus::fit {
 
-enum class Quantity { specific_force, angular_rate, angular_acceleration, position, velocity, attitude, line_tension };
+enum class Quantity {
+  specific_force,
+  angular_rate,
+  angular_acceleration,
+  position,
+  velocity,
+  attitude,
+  line_tension,
+  pressure_altitude,  // a barometric altimeter: the US1976 altitude of the static pressure it senses
+  vertical_speed      // a rate-of-climb sensor: the rate of that pressure altitude
+};
 const char* to_string(Quantity q);
 std::optional<Quantity> parse_quantity(const std::string& s);
 std::string quantity_names();  // for messages: "specific_force, angular_rate, ..."
 
 // A unit a record may use for a quantity: value_in_model_units = value * to_model.
-// Model units: g, deg/s, deg/s^2, ft, ft/s, deg, lbf.
+// Model units: g, deg/s, deg/s^2, ft, ft/s, deg, lbf (pressure altitude ft, vertical speed ft/s).
 struct UnitInfo {
   const char* name;
   double to_model;
@@ -42,6 +53,9 @@ struct SensorSpec {
   bool mounted() const { return mounting_deg.squaredNorm() > 0.0; }
   // The box it is in (its mounting a fit may free: parameters mount.BOX.psi ...).
   std::string box = {};
+  // pressure_altitude, vertical_speed: the static port's position error, as a fraction
+  // of the dynamic pressure: it senses p + static_pressure_error * qbar.
+  double static_pressure_error = 0.0;
 };
 
 // The bodies, lines and events a record may name: the model's own (a seat system's
@@ -62,8 +76,10 @@ ModelNames model_names(const Model& model);
 class SensorModel {
  public:
   SensorModel() = default;
-  // Throws std::invalid_argument when the trajectory lacks a needed channel.
-  SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels);
+  // Throws std::invalid_argument when the trajectory lacks a needed channel. atmosphere:
+  // the case's, from which a barometric sensor's static pressure comes.
+  SensorModel(const SensorSpec& spec, const std::vector<Channel>& channels,
+              AtmosphereModel atmosphere = AtmosphereModel::us1976);
   // The model value at trajectory row r in model units; NaN when the body is absent.
   // mount: the box's rotation from body axes, instead of the spec's mounting_deg.
   double value(const Trajectory& t, std::size_t r, const Mat3* mount = nullptr) const;
@@ -72,8 +88,9 @@ class SensorModel {
  private:
   SensorSpec spec_;
   int pos_ = -1, vel_ = -1, euler_ = -1, rate_ = -1, accel_ = -1, rate_dot_ = -1, carrier_ = -1, carrier_euler_ = -1,
-      direct_ = -1;
+      direct_ = -1, airspeed_ = -1;
   Mat3 mount_ = Mat3::Identity();
+  AtmosphereModel atmosphere_ = AtmosphereModel::us1976;
 };
 
 }  // namespace icarus::fit

@@ -15,7 +15,7 @@ RecordPredictor::RecordPredictor(const TestRecord& record, const Model& model) :
   const std::vector<Channel> channels = model_channels(model);
   for (const auto& c : record.channels) {
     try {
-      sensors_.emplace_back(c.sensor, channels);
+      sensors_.emplace_back(c.sensor, channels, model.settings.atmosphere);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("channel " + c.name + ": " + e.what());
     }

@@ -96,7 +96,17 @@ ChannelSpec read_channel(const std::string& name, MapReader r, const ModelNames&
       r.error("body", fmt::format("the model has no body '{}' (its bodies: {})", b, names.body_names()));
     else if (!b.empty() && names.is_particle(b) && (rotational || *q == Quantity::specific_force))
       r.error("body", fmt::format("'{}' is a point mass: it has no {} in the model", b, to_string(*q)));
-    const std::string ax = r.string("axis");
+    const bool baro = *q == Quantity::pressure_altitude || *q == Quantity::vertical_speed;
+    const std::string ax = baro ? std::string("z") : r.string("axis");
+    if (baro && r.has("axis")) r.error("axis", fmt::format("a {} has no axis: it is a scalar", to_string(*q)));
+    if (baro) {
+      // a static port reading p + C qbar: |C| up to 1 (a port facing the flow reads the
+      // total pressure at C = 1)
+      c.sensor.static_pressure_error = r.number_or("static_pressure_error", 0.0, config::between(-1.0, 1.0));
+      if (c.sensor.static_pressure_error != 0.0 && names.is_particle(b))
+        r.error("static_pressure_error",
+                fmt::format("'{}' is a point mass: the model gives its port no airspeed; use a rigid body", b));
+    }
     c.sensor.axis = parse_axis(*q, ax);
     if (!ax.empty() && c.sensor.axis < 0)
       r.error("axis", *q == Quantity::attitude ? "expected psi, theta or phi"
@@ -140,6 +150,12 @@ ChannelSpec read_channel(const std::string& name, MapReader r, const ModelNames&
   c.sigma = r.number("sigma", config::Range{0.0, 1e9, true, false});
   // a sensor's anti-aliasing corner; the model is resolved every tau/4 under it
   c.lowpass_hz = r.number_or("lowpass_hz", 0.0, config::between(0.0, 1e5));
+  // or the same first-order lag given by its time constant (a barometric sensor's lag)
+  if (r.has("lag_s")) {
+    const double tau = r.number("lag_s", config::Range{0.0, 1e4, true, true});
+    if (r.has("lowpass_hz")) r.error("lag_s", "give lag_s or lowpass_hz, not both: they are one first-order filter");
+    else if (tau > 0.0) c.lowpass_hz = 1.0 / (2.0 * 3.14159265358979323846 * tau);
+  }
   if (auto n = r.optional_map("noise")) {
     c.noise.bias = n->number_or("bias", 0.0);
     c.noise.gain = n->number_or("gain", 1.0, config::positive());

@@ -118,8 +118,12 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
       y << YAML::Key << "line" << YAML::Value << s.body;
     } else {
       y << YAML::Key << "body" << YAML::Value << s.body;
-      y << YAML::Key << "axis" << YAML::Value
-        << (s.axis == SensorSpec::magnitude ? "magnitude" : (s.quantity == Quantity::attitude ? ang : vec)[s.axis]);
+      const bool baro = s.quantity == Quantity::pressure_altitude || s.quantity == Quantity::vertical_speed;
+      if (!baro)
+        y << YAML::Key << "axis" << YAML::Value
+          << (s.axis == SensorSpec::magnitude ? "magnitude" : (s.quantity == Quantity::attitude ? ang : vec)[s.axis]);
+      if (baro && s.static_pressure_error != 0.0)
+        y << YAML::Key << "static_pressure_error" << YAML::Value << num(s.static_pressure_error);
       if (!s.box.empty()) y << YAML::Key << "box" << YAML::Value << s.box;
       if (s.mounted())
         y << YAML::Key << "mounting_deg" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "psi"

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "fit/prediction.hpp"
@@ -320,4 +321,89 @@ channels:
 )";
   const std::string e = first_error(bad, "t[s],acc_z[deg],q[ft]\n0.0,1.0,0.0\n");
   EXPECT_NE(e.find("expected psi, theta or phi"), std::string::npos) << e;
+}
+
+// Barometric altitude and vertical speed (issue "Real test articles", sensor models).
+// - In the US1976 atmosphere a perfect port reads the geometric height (the inverse of
+//   the model's own pressure), and the vertical speed is the climb rate.
+// - A static-source error C (the port senses p + C qbar) lowers the reading by
+//   C qbar / (rho g) to first order (hydrostatic dp = -rho g dh).
+// - In another atmosphere the reading is the standard altitude of the local pressure.
+// - lag_s is the first-order filter of lowpass_hz = 1 / (2 pi lag_s).
+TEST(Sensors, BarometricAltitudeAndVerticalSpeed) {
+  Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  SimOptions opt;
+  opt.end_time_s = 6.0;
+  opt.output_rate_hz = 50;
+  const Trajectory t = simulate(m, m.nominal(), opt);
+  auto sensor = [&](fit::Quantity q, double C, AtmosphereModel atm) {
+    fit::SensorSpec s;
+    s.quantity = q;
+    s.body = "payload";
+    s.static_pressure_error = C;
+    return fit::SensorModel(s, t.channels, atm);
+  };
+  const int y = t.column("payload.y"), yd = t.column("payload.ydot"), V = t.column("payload.airspeed");
+  ASSERT_GE(y, 0);
+  ASSERT_GE(yd, 0);
+  ASSERT_GE(V, 0);
+  const auto alt = sensor(fit::Quantity::pressure_altitude, 0.0, AtmosphereModel::us1976);
+  const auto vs = sensor(fit::Quantity::vertical_speed, 0.0, AtmosphereModel::us1976);
+  const double C = 0.05;
+  const auto alt_err = sensor(fit::Quantity::pressure_altitude, C, AtmosphereModel::us1976);
+  const auto alt_icao = sensor(fit::Quantity::pressure_altitude, 0.0, AtmosphereModel::tr3098_fit);
+  int n = 0;
+  for (std::size_t r = 0; r < t.rows(); r += 5) {
+    const double h = t.at(r, y), hdot = t.at(r, yd), v = t.at(r, V);
+    EXPECT_NEAR(alt.value(t, r), h, 0.05) << "t " << t.at(r, 0);
+    EXPECT_NEAR(vs.value(t, r), hdot, 1e-4 * (1.0 + std::abs(hdot))) << "t " << t.at(r, 0);
+    const AirState a = atmosphere(AtmosphereModel::us1976, h);
+    const double dh = C * 0.5 * a.density_slug_ft3 * v * v / (a.density_slug_ft3 * units::g0_ft_s2);
+    EXPECT_NEAR(alt.value(t, r) - alt_err.value(t, r), dh, 0.02 * dh + 0.05) << "t " << t.at(r, 0);
+    EXPECT_NEAR(alt_icao.value(t, r), pressure_altitude_ft(atmosphere(AtmosphereModel::tr3098_fit, h).pressure_psf),
+                1e-9 * h);
+    ++n;
+  }
+  EXPECT_GT(n, 40);
+  // record.yaml: no axis for a scalar, lag_s or lowpass_hz but not both
+  std::string yaml = R"(schema: icarus-record/1
+id: t1
+kind: drop
+case: CASE
+time_zero_s: 0.0
+channels:
+  baro: {quantity: pressure_altitude, body: payload, unit: m, sigma: 1.0, lag_s: 0.5, static_pressure_error: -0.02}
+  vs: {quantity: vertical_speed, body: payload, unit: ft/min, sigma: 30.0, lowpass_hz: 0.3183098861837907}
+)";
+  auto load = [&](const std::string& text) {
+    TempRecord r(text, "t[s],baro[m],vs[ft/min]\n0.0,100,0\n0.5,99,-20\n");
+    std::ofstream(r.dir / "record.yaml") << std::regex_replace(text, std::regex("CASE"), src("configs/cases/drop-test-c9.yaml"));
+    return fit::load_record(r.dir.string());
+  };
+  const fit::TestRecord rec = load(yaml);
+  EXPECT_NEAR(rec.channels[0].lowpass_hz, 1.0 / (2.0 * M_PI * 0.5), 1e-12);
+  EXPECT_NEAR(rec.channels[0].to_model, 1.0 / 0.3048, 1e-12);
+  EXPECT_NEAR(rec.channels[1].to_model, 1.0 / 60.0, 1e-12);
+  EXPECT_DOUBLE_EQ(rec.channels[0].sensor.static_pressure_error, -0.02);
+  // a lagged and a lowpass channel of the same corner give the same prediction
+  const fit::RecordPredictor pred(rec, m);
+  const fit::Prediction p = pred.predict(m.nominal(), 0.0);
+  ASSERT_FALSE(std::isnan(p.value[0][1]));
+  EXPECT_LT(p.value[1][1], 0.0);  // falling
+  std::string both = yaml;
+  both.replace(both.find("lag_s: 0.5"), 10, "lag_s: 0.5, lowpass_hz: 2");
+  try {
+    load(both);
+    ADD_FAILURE() << "both keys accepted";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(e.errors().format().find("give lag_s or lowpass_hz, not both"), std::string::npos) << e.errors().format();
+  }
+  std::string axis = yaml;
+  axis.replace(axis.find("body: payload, unit: m"), 22, "body: payload, axis: y, unit: m");
+  try {
+    load(axis);
+    ADD_FAILURE() << "axis accepted";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(e.errors().format().find("has no axis: it is a scalar"), std::string::npos) << e.errors().format();
+  }
 }
