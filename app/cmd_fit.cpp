@@ -85,9 +85,12 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
   // every per-channel setting must name a channel of some test
   for (const auto& [name, s] : spec.channels) {
     bool any = false;
-    for (const auto& [rec, m] : tests) any |= rec.channel_index(name) >= 0;
+    for (const auto& [rec, m] : tests) {
+      any |= rec.channel_index(name) >= 0;
+      for (const auto& o : rec.observations) any |= o.name == name;
+    }
     if (!any && ok) {
-      std::cerr << fmt::format("{}: channels.{}: no test record has this channel\n", a.spec, name);
+      std::cerr << fmt::format("{}: channels.{}: no test record has this channel or observation\n", a.spec, name);
       ok = false;
     }
   }
@@ -245,6 +248,13 @@ int run_fit_cmd(const FitArgs& a) {
           ev += fmt::format(" {} {:+.2f}", e["event"].get<std::string>(), e["dt"].get<double>() / e["sigma"].get<double>());
       std::cout << fmt::format("  {}: rms/sigma{}\n", id, line);
       if (!ev.empty()) std::cout << fmt::format("  {}: markers (t_sim - t_record)/sigma{}\n", id, ev);
+      std::string ob;
+      for (const auto& o : fj["observations"])
+        if (o["test"] == id && o["used"].get<bool>() && o["model"].is_number())
+          ob += fmt::format(" {} {:.6g} against {:.6g} {} ({:+.2f} sigma)", o["observation"].get<std::string>(),
+                            o["model"].get<double>(), o["value"].get<double>(), o["unit"].get<std::string>(),
+                            o["residual_over_sigma"].get<double>());
+      if (!ob.empty()) std::cout << fmt::format("  {}: observations{}\n", id, ob);
     }
     for (const auto& f : u.flags) std::cout << "  warning: " << f << "\n";
     for (const auto& w : adequacy.warnings) std::cout << "  warning: " << w << "\n";

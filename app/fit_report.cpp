@@ -110,6 +110,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   const std::vector<double> x0 = p.to_x(z0.data());
   nlohmann::json tests = nlohmann::json::array();
   nlohmann::json events = nlohmann::json::array();
+  nlohmann::json observations = nlohmann::json::array();
   const auto& info = p.residual_info();
   for (int k = 0; k < static_cast<int>(p.tests().size()); ++k) {
     const fit::Test& t = p.tests()[k];
@@ -184,13 +185,25 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
     }
     std::vector<char> used(t.record.events.size(), 0);
     for (std::size_t i = t.offset; i < t.offset + t.count; ++i)
-      if (info[i].channel < 0) used[static_cast<std::size_t>(info[i].row)] = 1;
+      if (info[i].channel == fit::ResidualInfo::event) used[static_cast<std::size_t>(info[i].row)] = 1;
     for (std::size_t e = 0; e < t.record.events.size(); ++e) {
       const auto& m = t.record.events[e];
       const auto tp = pred.event_t_s[e];
       events.push_back({{"test", t.record.id}, {"event", m.name}, {"used", used[e] != 0}, {"t_record", m.t_s}, {"sigma", m.sigma_s},
                         {"t_sim", tp ? nlohmann::json(*tp) : nlohmann::json(nullptr)},
                         {"dt", tp ? nlohmann::json(*tp - m.t_s) : nlohmann::json(nullptr)}});
+    }
+    for (std::size_t j = 0; j < t.record.observations.size(); ++j) {
+      const fit::Observation& ob = t.record.observations[j];
+      bool ob_used = false;
+      for (std::size_t i = t.offset; i < t.offset + t.count; ++i)
+        ob_used |= info[i].channel == fit::ResidualInfo::observation && info[i].row == static_cast<int>(j);
+      const double m = pred.observation[j];
+      observations.push_back({{"test", t.record.id}, {"observation", ob.name}, {"kind", fit::to_string(ob.kind)},
+                              {"unit", ob.sensor.unit}, {"used", ob_used}, {"value", ob.value},
+                              {"sigma", ob.sensor.sigma}, {"model", num(m)},
+                              {"model_initial", d0 ? num(d0->predictions[k].observation[j]) : nullptr},
+                              {"residual_over_sigma", num((m - ob.value) / ob.sensor.sigma)}});
     }
     tests.push_back({{"id", t.record.id}, {"record", t.record.dir}, {"case", t.model.case_file},
                      {"time_zero_s", t.record.time_zero_s}, {"time_offset_s", offset}, {"channels", chans}});
@@ -203,6 +216,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   }
   j["tests"] = tests;
   j["events"] = events;
+  j["observations"] = observations;
   nlohmann::json hist = nlohmann::json::array();
   for (const auto& h : res.history)
     hist.push_back({{"stage", h.stage}, {"iteration", h.iteration}, {"cost", h.cost},

@@ -20,6 +20,13 @@ RecordPredictor::RecordPredictor(const TestRecord& record, const Model& model) :
       throw std::invalid_argument("channel " + c.name + ": " + e.what());
     }
   }
+  for (const auto& o : record.observations) {
+    try {
+      observation_sensors_.emplace_back(o.sensor.sensor, channels, model.settings.atmosphere);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("observation " + o.name + ": " + e.what());
+    }
+  }
 }
 
 namespace {
@@ -62,6 +69,47 @@ struct LowPass {
 };
 }  // namespace
 
+namespace {
+// An observation's value from its samples (channel units), as record.hpp defines it.
+double reduce_observation(const Observation& ob, const std::vector<double>& v, double at_event_value) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (ob.kind == ObservationKind::at_event) return at_event_value;
+  if (ob.kind == ObservationKind::mean) {
+    // trapezoids over consecutive finite samples (equally spaced), over their span
+    double area = 0.0;
+    std::size_t spans = 0;
+    for (std::size_t k = 0; k + 1 < v.size(); ++k)
+      if (std::isfinite(v[k]) && std::isfinite(v[k + 1])) {
+        area += 0.5 * (v[k] + v[k + 1]);
+        ++spans;
+      }
+    if (spans == 0) {
+      for (double x : v)
+        if (std::isfinite(x)) return x;  // a single sample
+      return nan;
+    }
+    return area / static_cast<double>(spans);
+  }
+  const double sign = ob.kind == ObservationKind::peak ? 1.0 : -1.0;
+  std::size_t best = v.size();
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (std::isfinite(v[k]) && (best == v.size() || sign * v[k] > sign * v[best])) best = k;
+  if (best == v.size()) return nan;
+  double x = v[best];
+  // continuous: the vertex of the parabola through the extreme and its two neighbours
+  if (!(ob.rate_hz > 0.0) && best > 0 && best + 1 < v.size() && std::isfinite(v[best - 1]) &&
+      std::isfinite(v[best + 1])) {
+    const double a = v[best - 1], c = v[best + 1];
+    const double curv = a - 2.0 * x + c;
+    if (sign * curv < 0.0) {
+      const double d = 0.5 * (a - c) / curv;  // vertex offset in samples, |d| <= 1/2
+      if (std::abs(d) <= 1.0) x -= 0.25 * (a - c) * d;
+    }
+  }
+  return x;
+}
+}  // namespace
+
 Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s, const SimOptions& base,
                                      const std::vector<char>& needed, double stop_record_s,
                                      const std::vector<Vec3>& mounting_deg) const {
@@ -96,8 +144,42 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
         span_hi = std::max(span_hi, t_rec[i]);
       }
   }
+  // Observations: their sample times in simulation time (record time - time zero -
+  // offset), at their rate or every continuous_dt_s over their window; a filtered one
+  // widens the fine grid like a filtered channel.
+  const std::size_t nob = rec.observations.size();
+  constexpr double continuous_dt_s = 5e-4;
+  std::vector<std::vector<double>> ob_t(nob);
+  bool ob_at_event = false;
+  for (std::size_t j = 0; j < nob; ++j) {
+    const Observation& ob = rec.observations[j];
+    if (ob.kind == ObservationKind::at_event) {
+      ob_at_event = true;
+    } else if (ob.window_s) {
+      const double shift = rec.time_zero_s + time_offset_s;
+      const double a = ob.window_s->first - shift, b = ob.window_s->second - shift;
+      const double dt = ob.rate_hz > 0.0 ? 1.0 / ob.rate_hz : continuous_dt_s;
+      const double n = std::floor((b - a) / dt + 1e-9);
+      if (n > max_filter_nodes)
+        throw std::invalid_argument(fmt::format("record {}: observation {} needs {:.3g} samples over its window; the "
+                                                "limit is {:g}: shorten the window or give a lower rate_hz",
+                                                rec.id, ob.name, n, max_filter_nodes));
+      for (long k = 0; k <= static_cast<long>(n); ++k) {
+        const double ts = a + static_cast<double>(k) * dt;
+        if (ts >= 0.0) ob_t[j].push_back(ts);  // before handle pull there is no model
+      }
+    }
+    if (ob.sensor.lowpass_hz > 0.0 && !ob_t[j].empty()) {
+      const double tau = 1.0 / (2.0 * 3.14159265358979323846 * ob.sensor.lowpass_hz);
+      tau_min = tau_min > 0.0 ? std::min(tau_min, tau) : tau;
+      span_lo = std::min(span_lo, ob_t[j].front());
+      span_hi = std::max(span_hi, ob_t[j].back());
+    }
+  }
   std::vector<double> times;
-  std::vector<long> rec_row;  // the record row of each requested time, -1 for a fine-grid time
+  // the record row of each requested time, -1 for a fine-grid time, -2 - k for the k-th
+  // observation sample (ob_sample[k])
+  std::vector<long> rec_row;
   times.reserve(nrec);
   const bool filtered = tau_min > 0.0 && span_hi >= span_lo;
   if (filtered) {
@@ -121,6 +203,27 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
     times = t_rec;
     for (std::size_t i = 0; i < nrec; ++i) rec_row.push_back(static_cast<long>(i));
   }
+  // observation samples merged in time order (after record and grid rows at equal times)
+  std::vector<std::pair<std::size_t, std::size_t>> ob_sample;  // (observation, sample)
+  for (std::size_t j = 0; j < nob; ++j)
+    for (std::size_t k = 0; k < ob_t[j].size(); ++k) {
+      times.push_back(ob_t[j][k]);
+      rec_row.push_back(-2 - static_cast<long>(ob_sample.size()));
+      ob_sample.push_back({j, k});
+    }
+  if (!ob_sample.empty()) {
+    std::vector<std::size_t> order(times.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+    std::vector<double> t2;
+    std::vector<long> r2;
+    for (std::size_t i : order) {
+      t2.push_back(times[i]);
+      r2.push_back(rec_row[i]);
+    }
+    times = std::move(t2);
+    rec_row = std::move(r2);
+  }
   SimOptions o = base;
   // no requested time (a window that holds no sample): events only. An empty
   // sample_times would mean the case's regular grid, whose rows nothing here expects.
@@ -132,7 +235,9 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
     if (stop < model_->settings.end_time_s) o.end_time_s = std::max(stop, 1e-6);
   }
   o.sample_times = std::move(times);
-  o.rows_at_events = filtered;
+  // rows on both sides of each event: for the filters, and for a value just after an event
+  const bool event_rows = filtered || ob_at_event;
+  o.rows_at_events = event_rows;
   Prediction out;
   out.trajectory = simulate(*model_, p, o);
   const Trajectory& t = out.trajectory;
@@ -141,14 +246,41 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
   std::vector<LowPass> filters(nch);
   for (std::size_t c = 0; c < nch; ++c)
     if (rec.channels[c].lowpass_hz > 0.0) filters[c].tau = 1.0 / (2.0 * 3.14159265358979323846 * rec.channels[c].lowpass_hz);
+  std::vector<LowPass> ob_filters(nob);
+  for (std::size_t j = 0; j < nob; ++j)
+    if (rec.observations[j].sensor.lowpass_hz > 0.0)
+      ob_filters[j].tau = 1.0 / (2.0 * 3.14159265358979323846 * rec.observations[j].sensor.lowpass_hz);
+  std::vector<std::vector<double>> ob_v(nob);
+  for (std::size_t j = 0; j < nob; ++j) ob_v[j].assign(ob_t[j].size(), nan);
+  std::vector<double> ob_event_value(nob, nan);
+  std::vector<std::optional<double>> ob_event_t(nob);
+  for (std::size_t j = 0; j < nob; ++j)
+    if (rec.observations[j].kind == ObservationKind::at_event) ob_event_t[j] = t.event_time(rec.observations[j].event);
   // record rows of filtered channels waiting for the next filter node: (row, time)
   std::vector<std::pair<long, double>> pending;
   std::size_t g = 0;  // index into the requested times
   for (std::size_t r = 0; r < t.rows(); ++r) {
-    const bool ev = filtered && t.event_row[r];
+    const bool ev = event_rows && t.event_row[r];
     const double tr = t.at(r, 0);
     const long rr = ev ? -1 : rec_row[g++];
-    const bool node = ev || rr < 0;  // a fine-grid or event row
+    const bool node = ev || rr == -1;  // a fine-grid or event row
+    // observations: their filters step at every node and at their own samples
+    for (std::size_t j = 0; j < nob && (node || rr <= -2); ++j) {
+      const bool own = rr <= -2 && ob_sample[static_cast<std::size_t>(-2 - rr)].first == j;
+      const bool at_ev = ev && ob_event_t[j] && std::abs(tr - *ob_event_t[j]) <= 1e-12 * (1.0 + std::abs(tr));
+      const bool f = ob_filters[j].tau > 0.0;
+      if (!own && !at_ev && !(f && node)) continue;
+      const double u = observation_sensors_[j].value(t, r, nullptr);
+      double v = u;
+      if (f) {
+        ob_filters[j].node(tr, u);
+        v = ob_filters[j].started ? ob_filters[j].y : nan;
+      }
+      const double to_model = rec.observations[j].sensor.to_model;
+      if (own) ob_v[j][ob_sample[static_cast<std::size_t>(-2 - rr)].second] = v / to_model;
+      if (at_ev) ob_event_value[j] = v / to_model;  // the last row at the event: just after it
+    }
+    if (rr <= -2) continue;  // an observation's own sample: no channel reads it
     for (std::size_t c = 0; c < nch; ++c) {
       const bool f = filters[c].tau > 0.0;
       if (f && !node) continue;  // resolved at the next node
@@ -174,6 +306,8 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
     const auto ts = t.event_time(e.name);
     out.event_t_s.push_back(ts ? std::optional<double>(*ts + rec.time_zero_s + time_offset_s) : std::nullopt);
   }
+  for (std::size_t j = 0; j < nob; ++j) out.observation.push_back(reduce_observation(rec.observations[j], ob_v[j],
+                                                                                      ob_event_value[j]));
   return out;
 }
 

@@ -18,6 +18,9 @@ struct Prediction {
   std::vector<std::vector<double>> value;
   // predicted record time of each event marker; nullopt when the run has no such event
   std::vector<std::optional<double>> event_t_s;
+  // each observation's model value (channel units); NaN when the run gives none (no
+  // sample of the body in its window, its event not reached)
+  std::vector<double> observation;
 };
 
 class RecordPredictor {
@@ -41,6 +44,7 @@ class RecordPredictor {
   const TestRecord* record_;
   const Model* model_;
   std::vector<SensorModel> sensors_;
+  std::vector<SensorModel> observation_sensors_;
 };
 
 // The regular time base of a channel spec without telemetry: the union of every

@@ -163,12 +163,30 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
         // parameters move it: 20 sigma or 0.5 s, whichever is more
         stop = std::max(stop, m.t_s + std::max(20.0 * m.sigma_s, 0.5));
       }
+    // scalar observations: one residual each, weighted by the channel settings of their
+    // name (a window of those settings does not apply: an observation has its own)
+    std::vector<std::pair<int, double>> ob_used;
+    for (int j = 0; j < static_cast<int>(t.record.observations.size()); ++j) {
+      const Observation& ob = t.record.observations[static_cast<std::size_t>(j)];
+      const double w = spec.channel(ob.name).weight;
+      if (!(w > 0.0)) continue;
+      info_.push_back({k, ResidualInfo::observation, j});
+      ob_used.push_back({j, std::sqrt(w)});
+      if (ob.window_s) {
+        stop = std::max(stop, ob.window_s->second);
+      } else {  // at_event: past its marker when the record has one, else to the case's end
+        const auto m = std::find_if(t.record.events.begin(), t.record.events.end(),
+                                    [&](const EventMarker& e) { return e.name == ob.event; });
+        stop = std::max(stop, m != t.record.events.end() ? m->t_s + std::max(20.0 * m->sigma_s, 0.5) : 1e300);
+      }
+    }
     std::vector<char> needed(t.record.t_s.size(), 0);
     for (const auto& u : uses)
       for (int i : u.rows) needed[static_cast<std::size_t>(i)] = 1;
     t.count = info_.size() - t.offset;
     use_.push_back(std::move(uses));
     events_used_.push_back(std::move(ev_used));
+    observations_used_.push_back(std::move(ob_used));
     needed_.push_back(std::move(needed));
     stop_record_s_.push_back(stop);
   }
@@ -280,6 +298,12 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
       r[n++] = w * (tp - m.t_s) / m.sigma_s;
     }
   }
+  for (const auto& [j, w] : observations_used_[k]) {
+    const Observation& ob = t.record.observations[static_cast<std::size_t>(j)];
+    const double m = pred.observation[static_cast<std::size_t>(j)];
+    // none (its event not reached, no sample in its window): a failed evaluation below
+    r[n++] = w * (m - ob.value) / ob.sensor.sigma;
+  }
   if (n != t.count) throw std::logic_error("residual count changed");
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(r[i])) {
@@ -314,6 +338,11 @@ std::vector<std::pair<TestRecord, Model>> FitProblem::pseudo_tests(const std::ve
         rec.events[static_cast<std::size_t>(e)].t_s += rec.events[static_cast<std::size_t>(e)].sigma_s * (r[n] - r_star[n]) / w;
         ++n;
       }
+    }
+    for (const auto& [j, w] : observations_used_[k]) {
+      Observation& ob = rec.observations[static_cast<std::size_t>(j)];
+      ob.value += ob.sensor.sigma * (r[n] - r_star[n]) / w;
+      ++n;
     }
     out.push_back({std::move(rec), t.model});
   }

@@ -28,9 +28,10 @@ struct FreeParam {
 
 // Where a residual comes from (for reports).
 struct ResidualInfo {
+  static constexpr int event = -1, observation = -2;
   int test = 0;
-  int channel = -1;     // -1: an event marker
-  int row = 0;          // telemetry row, or the event's index in the record
+  int channel = event;  // a channel index, or event (a marker), or observation
+  int row = 0;          // telemetry row, or the event's or observation's index in the record
 };
 
 struct Test {
@@ -109,6 +110,7 @@ class FitProblem {
   };
   std::vector<std::vector<ChannelUse>> use_;
   std::vector<std::vector<int>> events_used_;  // per test: marker indices in the residuals
+  std::vector<std::vector<std::pair<int, double>>> observations_used_;  // per test: (index, sqrt weight)
   std::vector<std::vector<char>> needed_;      // per test: record rows any residual reads
   std::vector<double> stop_record_s_;          // per test: run at least to this record time
   mutable std::atomic<long> sims_{0}, failed_{0};

@@ -3,7 +3,9 @@
 // noise, the event markers) and telemetry.csv (t[s] then channel[unit] columns; an
 // empty cell is a missing sample). Loading checks both files against each other and
 // reports every problem as file:line:column: key: message (exit status 2).
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fit/measurement.hpp"
@@ -56,6 +58,29 @@ struct EventMarker {
   double sigma_s = 0.0;
 };
 
+// A scalar observation (issue "Real test articles", sensor models): one number a test
+// gives beside its time series, with its sigma, entering the fit as one residual. Its
+// sensor is described as a channel's (quantity, body or line, axis, location, mounting,
+// unit, lowpass_hz or lag_s); the model's value is reduced over the record-time window:
+// - peak / min: the largest / smallest value; sampled at rate_hz from the window's start
+//   (a logger's own rate), or, with rate_hz 0, "continuous": every 0.5 ms with a
+//   parabola through the extreme sample and its neighbours;
+// - at_event: the value just after the model's event (the row after it);
+// - mean: the time average over the window (trapezoids over the same samples); a mean
+//   vertical speed or velocity y over a window is a steady descent rate.
+enum class ObservationKind { peak, min, at_event, mean };
+const char* to_string(ObservationKind k);
+
+struct Observation {
+  std::string name;
+  ObservationKind kind = ObservationKind::peak;
+  ChannelSpec sensor;       // the sensor, unit, sigma and filter (its sampling and noise unused)
+  double value = 0.0;       // channel units; NaN in a channel spec for synth
+  std::optional<std::pair<double, double>> window_s;  // record time; none: from 0 to the run's end
+  double rate_hz = 0.0;     // 0: continuous
+  std::string event;        // at_event: a model event name
+};
+
 struct TestRecord {
   std::string dir;          // the folder (or the spec file for a channel spec)
   std::string yaml_path, csv_path;
@@ -66,6 +91,7 @@ struct TestRecord {
   double time_zero_s = 0.0; // record time of handle pull (or release): t_sim = t - time_zero_s
   std::vector<ChannelSpec> channels;  // in telemetry column order
   std::vector<EventMarker> events;
+  std::vector<Observation> observations;
   std::vector<double> t_s;  // record time of each telemetry row
   // values[c][i]: channel c at row i, channel units; NaN marks a missing sample
   std::vector<std::vector<double>> values;

@@ -91,11 +91,75 @@ TestRecord synthesize(const TestRecord& tmpl, const Model& model, const Paramete
     events.push_back(e);
   }
   rec.events = events;
+  // observations: the model's value with the observation's own noise (sigma, bias, gain);
+  // one that the run cannot give is dropped, as a marker is
+  std::vector<Observation> obs;
+  for (std::size_t j = 0; j < rec.observations.size(); ++j) {
+    Observation o = rec.observations[j];
+    std::mt19937_64 orng = stream(req.seed, "observation:" + o.name);
+    const double n = std::normal_distribution<double>(0.0, 1.0)(orng);
+    const double m = pred.observation[j];
+    if (std::isnan(m)) continue;
+    o.value = req.noise ? o.sensor.noise.gain * m + o.sensor.noise.bias + o.sensor.sigma * n : m;
+    obs.push_back(std::move(o));
+  }
+  rec.observations = obs;
   return rec;
 }
 
 namespace {
 std::string num(double v) { return fmt::format("{:.12g}", v); }
+
+// The keys of a channel (or of an observation's sensor) in record.yaml.
+void emit_channel_keys(YAML::Emitter& y, const ChannelSpec& c) {
+  static const char* vec[] = {"x", "y", "z"};
+  static const char* ang[] = {"psi", "theta", "phi"};
+  const SensorSpec& s = c.sensor;
+  y << YAML::Key << "quantity" << YAML::Value << to_string(s.quantity);
+  if (s.quantity == Quantity::line_tension) {
+    y << YAML::Key << "line" << YAML::Value << s.body;
+  } else {
+    y << YAML::Key << "body" << YAML::Value << s.body;
+    const bool baro = s.quantity == Quantity::pressure_altitude || s.quantity == Quantity::vertical_speed;
+    if (!baro)
+      y << YAML::Key << "axis" << YAML::Value
+        << (s.axis == SensorSpec::magnitude ? "magnitude" : (s.quantity == Quantity::attitude ? ang : vec)[s.axis]);
+    if (baro && s.static_pressure_error != 0.0)
+      y << YAML::Key << "static_pressure_error" << YAML::Value << num(s.static_pressure_error);
+    if (!s.box.empty()) y << YAML::Key << "box" << YAML::Value << s.box;
+    if (s.mounted())
+      y << YAML::Key << "mounting_deg" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "psi"
+        << YAML::Value << num(s.mounting_deg.x()) << YAML::Key << "theta" << YAML::Value << num(s.mounting_deg.y())
+        << YAML::Key << "phi" << YAML::Value << num(s.mounting_deg.z()) << YAML::EndMap;
+    if (s.location_ft.squaredNorm() > 0.0)
+      y << YAML::Key << "location_ft" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(s.location_ft.x())
+        << num(s.location_ft.y()) << num(s.location_ft.z()) << YAML::EndSeq;
+    if (s.quantity == Quantity::position || s.quantity == Quantity::velocity)
+      y << YAML::Key << "frame" << YAML::Value << (s.relative_to_carrier ? "carrier" : "earth");
+  }
+  y << YAML::Key << "unit" << YAML::Value << c.unit;
+  y << YAML::Key << "sigma" << YAML::Value << num(c.sigma);
+  if (c.lowpass_hz > 0.0) y << YAML::Key << "lowpass_hz" << YAML::Value << num(c.lowpass_hz);
+  const SynthNoise& n = c.noise;
+  const bool correlated = n.correlation_time_s > 0.0 || n.vibration_amplitude > 0.0 || n.drift_per_s != 0.0 ||
+                          n.quantisation > 0.0;
+  if (n.bias != 0.0 || n.gain != 1.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0 || correlated) {
+    y << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    y << YAML::Key << "bias" << YAML::Value << num(n.bias);
+    if (n.gain != 1.0) y << YAML::Key << "gain" << YAML::Value << num(n.gain);
+    y << YAML::Key << "dropout_fraction" << YAML::Value << num(n.dropout_fraction);
+    y << YAML::Key << "spike_fraction" << YAML::Value << num(n.spike_fraction);
+    y << YAML::Key << "spike_sigma" << YAML::Value << num(n.spike_sigma);
+    if (n.correlation_time_s > 0.0) y << YAML::Key << "correlation_time_s" << YAML::Value << num(n.correlation_time_s);
+    if (n.vibration_amplitude > 0.0) {
+      y << YAML::Key << "vibration_hz" << YAML::Value << num(n.vibration_hz);
+      y << YAML::Key << "vibration_amplitude" << YAML::Value << num(n.vibration_amplitude);
+    }
+    if (n.drift_per_s != 0.0) y << YAML::Key << "drift_per_s" << YAML::Value << num(n.drift_per_s);
+    if (n.quantisation > 0.0) y << YAML::Key << "quantisation" << YAML::Value << num(n.quantisation);
+    y << YAML::EndMap;
+  }
+}
 
 std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
                         const std::vector<std::pair<std::string, std::string>>& provenance) {
@@ -108,55 +172,9 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
   if (!rec.description.empty()) y << YAML::Key << "description" << YAML::Value << rec.description;
   y << YAML::Key << "time_zero_s" << YAML::Value << num(rec.time_zero_s);
   y << YAML::Key << "channels" << YAML::Value << YAML::BeginMap;
-  static const char* vec[] = {"x", "y", "z"};
-  static const char* ang[] = {"psi", "theta", "phi"};
   for (const auto& c : rec.channels) {
-    const SensorSpec& s = c.sensor;
     y << YAML::Key << c.name << YAML::Value << YAML::BeginMap;
-    y << YAML::Key << "quantity" << YAML::Value << to_string(s.quantity);
-    if (s.quantity == Quantity::line_tension) {
-      y << YAML::Key << "line" << YAML::Value << s.body;
-    } else {
-      y << YAML::Key << "body" << YAML::Value << s.body;
-      const bool baro = s.quantity == Quantity::pressure_altitude || s.quantity == Quantity::vertical_speed;
-      if (!baro)
-        y << YAML::Key << "axis" << YAML::Value
-          << (s.axis == SensorSpec::magnitude ? "magnitude" : (s.quantity == Quantity::attitude ? ang : vec)[s.axis]);
-      if (baro && s.static_pressure_error != 0.0)
-        y << YAML::Key << "static_pressure_error" << YAML::Value << num(s.static_pressure_error);
-      if (!s.box.empty()) y << YAML::Key << "box" << YAML::Value << s.box;
-      if (s.mounted())
-        y << YAML::Key << "mounting_deg" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "psi"
-          << YAML::Value << num(s.mounting_deg.x()) << YAML::Key << "theta" << YAML::Value << num(s.mounting_deg.y())
-          << YAML::Key << "phi" << YAML::Value << num(s.mounting_deg.z()) << YAML::EndMap;
-      if (s.location_ft.squaredNorm() > 0.0)
-        y << YAML::Key << "location_ft" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(s.location_ft.x())
-          << num(s.location_ft.y()) << num(s.location_ft.z()) << YAML::EndSeq;
-      if (s.quantity == Quantity::position || s.quantity == Quantity::velocity)
-        y << YAML::Key << "frame" << YAML::Value << (s.relative_to_carrier ? "carrier" : "earth");
-    }
-    y << YAML::Key << "unit" << YAML::Value << c.unit;
-    y << YAML::Key << "sigma" << YAML::Value << num(c.sigma);
-    if (c.lowpass_hz > 0.0) y << YAML::Key << "lowpass_hz" << YAML::Value << num(c.lowpass_hz);
-    const SynthNoise& n = c.noise;
-    const bool correlated = n.correlation_time_s > 0.0 || n.vibration_amplitude > 0.0 || n.drift_per_s != 0.0 ||
-                            n.quantisation > 0.0;
-    if (n.bias != 0.0 || n.gain != 1.0 || n.dropout_fraction > 0.0 || n.spike_fraction > 0.0 || correlated) {
-      y << YAML::Key << "noise" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      y << YAML::Key << "bias" << YAML::Value << num(n.bias);
-      if (n.gain != 1.0) y << YAML::Key << "gain" << YAML::Value << num(n.gain);
-      y << YAML::Key << "dropout_fraction" << YAML::Value << num(n.dropout_fraction);
-      y << YAML::Key << "spike_fraction" << YAML::Value << num(n.spike_fraction);
-      y << YAML::Key << "spike_sigma" << YAML::Value << num(n.spike_sigma);
-      if (n.correlation_time_s > 0.0) y << YAML::Key << "correlation_time_s" << YAML::Value << num(n.correlation_time_s);
-      if (n.vibration_amplitude > 0.0) {
-        y << YAML::Key << "vibration_hz" << YAML::Value << num(n.vibration_hz);
-        y << YAML::Key << "vibration_amplitude" << YAML::Value << num(n.vibration_amplitude);
-      }
-      if (n.drift_per_s != 0.0) y << YAML::Key << "drift_per_s" << YAML::Value << num(n.drift_per_s);
-      if (n.quantisation > 0.0) y << YAML::Key << "quantisation" << YAML::Value << num(n.quantisation);
-      y << YAML::EndMap;
-    }
+    emit_channel_keys(y, c);
     y << YAML::EndMap;
   }
   y << YAML::EndMap;
@@ -166,6 +184,22 @@ std::string record_yaml(const TestRecord& rec, const std::string& case_rel,
       y << YAML::Key << e.name << YAML::Value << YAML::Flow << YAML::BeginMap;
       y << YAML::Key << "t_s" << YAML::Value << num(e.t_s);
       y << YAML::Key << "sigma_s" << YAML::Value << num(e.sigma_s);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+  if (!rec.observations.empty()) {
+    y << YAML::Key << "observations" << YAML::Value << YAML::BeginMap;
+    for (const auto& o : rec.observations) {
+      y << YAML::Key << o.name << YAML::Value << YAML::BeginMap;
+      y << YAML::Key << "kind" << YAML::Value << to_string(o.kind);
+      y << YAML::Key << "value" << YAML::Value << num(o.value);
+      if (o.window_s)
+        y << YAML::Key << "window_s" << YAML::Value << YAML::Flow << YAML::BeginSeq << num(o.window_s->first)
+          << num(o.window_s->second) << YAML::EndSeq;
+      if (o.rate_hz > 0.0) y << YAML::Key << "rate_hz" << YAML::Value << num(o.rate_hz);
+      if (!o.event.empty()) y << YAML::Key << "event" << YAML::Value << o.event;
+      emit_channel_keys(y, o.sensor);
       y << YAML::EndMap;
     }
     y << YAML::EndMap;

@@ -464,6 +464,16 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
                           g7(jnum(e, "t_record")), g7(s), g7(jnum(e, "t_sim")), g7(dt), g7(z)},
                          std::isfinite(z) && std::abs(z) > 3 ? "warn" : ""});
     }
+    const std::vector<std::string> obs_h = {"test", "observation", "kind", "unit", "fitted", "observed", "sigma",
+                                            "model, initial", "model, fitted", "(model - observed)/sigma"};
+    std::vector<Row> obs_rows;
+    for (const auto& o : fit.value("observations", json::array())) {
+      const double z = jnum(o, "residual_over_sigma");
+      obs_rows.push_back({{jstr(o, "test"), jstr(o, "observation"), jstr(o, "kind"), jstr(o, "unit"),
+                           o.value("used", false) ? "yes" : "no", g7(jnum(o, "value")), g7(jnum(o, "sigma")),
+                           g7(jnum(o, "model_initial")), g7(jnum(o, "model")), g7(z)},
+                          std::isfinite(z) && std::abs(z) > 3 ? "warn" : ""});
+    }
     const std::vector<std::string> cost_h = {"#", "stage", "iteration", "cost", "gradient max norm", "step norm",
                                              "simulations", "time [s]"};
     std::vector<Row> cost_rows;
@@ -553,6 +563,9 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
     h += "<section id=\"events\"><h2>Events</h2>\n" + html_table(ev_h, ev_rows, "event-table");
     if (!rows.empty()) h += "<div class=\"figure\">" + inline_svg(events_svg) + "</div>";
     h += "</section>\n";
+    if (!obs_rows.empty())
+      h += "<section id=\"observations\"><h2>Observations</h2>\n" + html_table(obs_h, obs_rows, "observation-table") +
+           "</section>\n";
     h += "<p class=\"note\">" + esc(decimation_note) +
          " Drag to zoom (the time axes of a test are linked), shift-drag to pan, double-click to reset; hover to read "
          "values. Grey: samples outside the fit windows. Vertical lines: record markers (solid green), simulated "
@@ -611,6 +624,7 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
     m += "## Correlation\n\n![correlation](" + opt.plots_dir + "/correlation.svg)\n\n" + md_table(corr_h, corr_rows);
     m += "## Events\n\n" + md_table(ev_h, ev_rows);
     if (!rows.empty()) m += "![events](" + opt.plots_dir + "/events.svg)\n\n";
+    if (!obs_rows.empty()) m += "## Observations\n\n" + md_table(obs_h, obs_rows);
     m += decimation_note + "\n\n";
     for (std::size_t k = 0; k < folder.tests.size(); ++k) {
       const TestData& t = folder.tests[k];

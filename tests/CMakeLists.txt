@@ -33,4 +33,10 @@ target_compile_definitions(icarus_tests PRIVATE
   ICARUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   ICARUS_BINARY="$<TARGET_FILE:icarus>")
 add_dependencies(icarus_tests icarus)
-gtest_discover_tests(icarus_tests DISCOVERY_TIMEOUT 60)
+# the report tests read one fit folder, made once per ctest run by a fixture
+gtest_discover_tests(icarus_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-Report.*")
+gtest_discover_tests(icarus_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "Report.*"
+  PROPERTIES FIXTURES_REQUIRED report_fit ENVIRONMENT "ICARUS_REPORT_FIXTURE=${CMAKE_BINARY_DIR}/report-fixture")
+add_test(NAME ReportFixture.Fit
+  COMMAND icarus fit ${CMAKE_CURRENT_SOURCE_DIR}/report_fixture.yaml --threads 2 -q -o ${CMAKE_BINARY_DIR}/report-fixture)
+set_tests_properties(ReportFixture.Fit PROPERTIES FIXTURES_SETUP report_fit)

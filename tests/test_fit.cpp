@@ -639,3 +639,36 @@ channels:
   // the same minimum, to the stopping tolerance of the two runs (parameter tolerance)
   EXPECT_NEAR(box.final_cost, cb.final_cost, 1e-5 * cb.final_cost);
 }
+
+// A peak observation enters the fit: a drop logged by a 20 Hz box misses the opening
+// peak (its samples fall around it), and a 200 Hz logger gives only that peak. Fitted
+// from the peak and the tracked descent rate alone (the box's channels weighted 0),
+// from a filling distance 40 % short, the fitted model's 200 Hz peak lands on the
+// observed one within its sigma, where the start was many sigmas away, and the
+// descent rate sets the canopy's drag area: two observations, two parameters, both
+// recovered (noise-free record).
+TEST(Fit, APeakObservationMovesThePredictedPeakToTheObservedOne) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 150.0}, {Param::CDS_RC_scale, 1.08}};
+  const SynthRecord rec("drop_peak", "configs/cases/drop-test-c9.yaml", "testdata/specs/drop-c9-peak.yaml", truth, 0.0,
+                        false);
+  const fit::FitSpec spec = make_spec("drop_peak", {&rec}, R"(parameters:
+  - {id: k_RC, initial: 90, lower: 50, upper: 300, scale: 1}
+  - {id: CDS_RC_scale, initial: 1.0, lower: 0.5, upper: 1.5, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 20.0]}
+  box_a: {weight: 0}
+  baro: {weight: 0}
+optimizer: {threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  const fit::FitProblem& p = *run.problem;
+  const fit::Observation& peak = p.tests()[0].record.observations[0];
+  ASSERT_EQ(peak.name, "opening_peak");
+  const std::vector<double> z0 = p.initial_z();
+  const double start = p.detail(z0.data()).predictions[0].observation[0];
+  const double fitted = p.detail(run.result.z.data()).predictions[0].observation[0];
+  EXPECT_GT(std::abs(start - peak.value), 5.0 * peak.sensor.sigma) << "start " << start << ", observed " << peak.value;
+  EXPECT_LT(std::abs(fitted - peak.value), peak.sensor.sigma) << "fitted " << fitted << ", observed " << peak.value;
+  expect_truth(run, truth, 1e-3);
+}

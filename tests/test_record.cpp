@@ -407,3 +407,111 @@ channels:
     EXPECT_NE(e.errors().format().find("has no axis: it is a scalar"), std::string::npos) << e.errors().format();
   }
 }
+
+// Scalar observations reduce the model as record.hpp defines: a peak at 200 Hz is the
+// largest of the channel sampled at those times; the continuous peak is at least that
+// and within the curvature of the samples; a mean of velocity y is the height change
+// over the window; a value at an event is the model's there.
+TEST(Observations, ReduceTheModelAsDefined) {
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/drop-c9-peak.yaml"));
+  ASSERT_EQ(spec.observations.size(), 2u);
+  // the same sensors as channels sampled at 200 Hz: the observations' own sample times
+  fit::TestRecord dense = spec;
+  dense.observations.clear();
+  dense.channels = {spec.observations[0].sensor, spec.observations[1].sensor};
+  for (auto& c : dense.channels) c.sampling = {200.0, 0.0, 18.0};
+  fit::build_time_base(dense);
+  const fit::Prediction pd = fit::RecordPredictor(dense, m).predict(m.nominal(), 0.0);
+  double peak200 = -1e300, y12 = NAN, y18 = NAN;
+  fit::ChannelSpec ypos = spec.observations[1].sensor;
+  ypos.sensor.quantity = fit::Quantity::position;
+  ypos.unit = "m";
+  ypos.sampling = {200.0, 0.0, 18.0};
+  dense.channels.push_back(ypos);
+  fit::build_time_base(dense);
+  const fit::Prediction pp = fit::RecordPredictor(dense, m).predict(m.nominal(), 0.0);
+  for (std::size_t i = 0; i < dense.t_s.size(); ++i) {
+    const double t = dense.t_s[i];
+    if (t <= 3.0 + 1e-9) peak200 = std::max(peak200, pd.value[0][i]);
+    if (std::abs(t - 12.0) < 1e-9) y12 = pp.value[2][i];
+    if (std::abs(t - 18.0) < 1e-9) y18 = pp.value[2][i];
+  }
+  fit::TestRecord rec = spec;
+  fit::build_time_base(rec);
+  fit::Observation cont = rec.observations[0];
+  cont.name = "continuous_peak";
+  cont.rate_hz = 0.0;
+  rec.observations.push_back(cont);
+  fit::Observation at = rec.observations[1];
+  at.name = "speed_at_inflation";
+  at.kind = fit::ObservationKind::at_event;
+  at.window_s.reset();
+  const auto names = fit::model_names(m);
+  ASSERT_FALSE(names.events.empty());
+  const fit::Prediction p = fit::RecordPredictor(rec, m).predict(m.nominal(), 0.0);
+  std::string ev;
+  for (const auto& e : p.trajectory.events)
+    if (e.t_s > 0.2) {
+      ev = e.name;
+      break;
+    }
+  ASSERT_FALSE(ev.empty());
+  at.event = ev;
+  rec.observations.push_back(at);
+  const fit::Prediction q = fit::RecordPredictor(rec, m).predict(m.nominal(), 0.0);
+  ASSERT_EQ(q.observation.size(), 4u);
+  EXPECT_NEAR(q.observation[0], peak200, 1e-9 * peak200) << "the 200 Hz peak";
+  EXPECT_GE(q.observation[2], peak200 - 1e-9) << "continuous peak";
+  EXPECT_LT(q.observation[2], 1.2 * peak200);
+  EXPECT_NEAR(q.observation[1], (y18 - y12) / 6.0, 1e-4 * std::abs(q.observation[1])) << "mean descent rate";
+  // the velocity just after the event: the dense 200 Hz speeds around it bracket it
+  const double te = *q.trajectory.event_time(ev);
+  double before = NAN, after = NAN;
+  for (std::size_t i = 0; i + 1 < dense.t_s.size(); ++i)
+    if (dense.t_s[i] <= te && dense.t_s[i + 1] > te) {
+      before = pp.value[1][i];
+      after = pp.value[1][i + 1];
+    }
+  ASSERT_FALSE(std::isnan(before));
+  EXPECT_GE(q.observation[3], std::min(before, after) - 0.05);
+  EXPECT_LE(q.observation[3], std::max(before, after) + 0.05);
+  // errors: a peak without a window, an at_event with one, an unknown kind, a missing value
+  auto err = [&](const std::string& obs) {
+    const std::string yaml = std::string(R"(schema: icarus-record/1
+id: t1
+kind: drop
+case: CASE
+time_zero_s: 0.0
+channels:
+  baro: {quantity: pressure_altitude, body: payload, unit: m, sigma: 1.0}
+observations:
+)") + obs;
+    TempRecord r(yaml, "t[s],baro[m]\n0.0,100\n");
+    std::ofstream(r.dir / "record.yaml") << std::regex_replace(yaml, std::regex("CASE"), src("configs/cases/drop-test-c9.yaml"));
+    try {
+      fit::load_record(r.dir.string());
+    } catch (const config::ConfigException& e) {
+      return e.errors().format();
+    }
+    return std::string();
+  };
+  EXPECT_NE(err("  p: {kind: peak, value: 3, quantity: specific_force, body: payload, axis: magnitude, unit: g, sigma: 0.1}\n")
+                .find("observations.p.window_s: a peak observation needs its window_s"),
+            std::string::npos);
+  EXPECT_NE(err("  p: {kind: at_event, event: " + ev +
+                ", window_s: [0, 1], value: 3, quantity: velocity, body: payload, axis: y, unit: m/s, sigma: 0.1}\n")
+                .find("takes its time from its event"),
+            std::string::npos);
+  EXPECT_NE(err("  p: {kind: highest, value: 3, window_s: [0, 1], quantity: velocity, body: payload, axis: y, unit: m/s, "
+                "sigma: 0.1}\n")
+                .find("unknown kind 'highest'"),
+            std::string::npos);
+  EXPECT_NE(err("  p: {kind: mean, window_s: [0, 1], quantity: velocity, body: payload, axis: y, unit: m/s, sigma: 0.1}\n")
+                .find("observations.p.value: missing required key 'value'"),
+            std::string::npos);
+  EXPECT_NE(err("  p: {kind: mean, value: 1, window_s: [0, 1], quantity: velocity, body: payload, axis: y, unit: m/s, "
+                "sigma: 0.1, colour: red}\n")
+                .find("colour"),
+            std::string::npos);
+}

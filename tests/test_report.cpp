@@ -24,19 +24,19 @@ using nlohmann::json;
 
 namespace {
 
-// A small fit (the bundled catapult-phase spec, a few iterations, a profile added),
-// made once per test process: what the report shows, not how well it fits, is tested.
+// The fit folder these tests read: made by the CTest fixture report_fit (the test
+// ReportFixture.Fit runs tests/report_fixture.yaml once per ctest run and names the
+// folder in ICARUS_REPORT_FIXTURE); a test binary run by hand makes its own.
 const fs::path& fit_folder() {
   static const fs::path dir = [] {
-    const fs::path d = icarus::test::temp_dir("report");
-    std::string spec = slurp(src("configs/fits/sled-300kt-catapult.yaml"));
-    spec = std::regex_replace(spec, std::regex("record: \\.\\./\\.\\./"), "record: " + src(""));
-    spec = std::regex_replace(spec, std::regex("max_iterations: 50"), "max_iterations: 6");
-    spec += "profiles: [k_DC]\nprofile_points: 5\n";
-    std::ofstream(d / "spec.yaml") << spec;
-    const auto r = run_icarus("fit " + (d / "spec.yaml").string() + " --threads 2 -q -o " + (d / "fit").string());
+    if (const char* f = std::getenv("ICARUS_REPORT_FIXTURE")) {
+      EXPECT_TRUE(fs::exists(fs::path(f) / "fit.json")) << f << ": the fixture fit did not run";
+      return fs::path(f);
+    }
+    const fs::path d = icarus::test::temp_dir("report") / "fit";
+    const auto r = run_icarus("fit " + src("tests/report_fixture.yaml") + " --threads 2 -q -o " + d.string());
     EXPECT_EQ(r.status, 0) << r.out;
-    return d / "fit";
+    return d;
   }();
   return dir;
 }
@@ -152,7 +152,7 @@ TEST(ReportUnits, DecimationKeepsPeaksWithinTheLimit) {
 }
 
 // A folder that is not a finished fit's: the missing file is named.
-TEST(ReportUnits, MissingFilesAreNamed) {
+TEST(Report, MissingFilesAreNamed) {
   const fs::path d = icarus::test::temp_dir("report_bad");
   try {
     icarus::reports::load_fit_folder(icarus::reports::folder_reader(d.string()), d.string());
