@@ -248,6 +248,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   const app::Runner fit = app::add_fit(app);
   const app::Runner jaccheck = app::add_jaccheck(app);
   const app::Runner report = app::add_report(app);
+  const app::Runner import = app::add_import(app);
 
   try {
     app.parse(argc, argv);
@@ -269,6 +270,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   if (app.got_subcommand("fit")) return fit();
   if (app.got_subcommand("jaccheck")) return jaccheck();
   if (app.got_subcommand("report")) return report();
+  if (app.got_subcommand("import")) return import();
   return exit_bad_input;
 }
 

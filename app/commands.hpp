@@ -41,5 +41,6 @@ Runner add_synth(CLI::App& app);
 Runner add_fit(CLI::App& app);
 Runner add_jaccheck(CLI::App& app);
 Runner add_report(CLI::App& app);
+Runner add_import(CLI::App& app);
 
 }  // namespace icarus::app

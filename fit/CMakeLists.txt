@@ -12,6 +12,7 @@ add_library(icarus_fit
   uncertainty.cpp
   adequacy.cpp
   bootstrap.cpp
+  import.cpp
 )
 target_include_directories(icarus_fit PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icarus_fit PUBLIC icarus_sim Eigen3::Eigen yaml-cpp fmt::fmt nlohmann_json::nlohmann_json Ceres::ceres NLopt::nlopt

@@ -236,6 +236,49 @@ bool split_header(std::string_view h, std::string& name, std::string& unit) {
 
 }  // namespace
 
+ChannelSpec read_channel_spec(const std::string& name, MapReader r, const ModelNames& names) {
+  return read_channel(name, std::move(r), names);
+}
+
+Observation read_observation_spec(const std::string& name, MapReader orr, const ModelNames& names) {
+  Observation o;
+  o.name = name;
+  const std::string kind = orr.string("kind");
+  if (kind == "peak") o.kind = ObservationKind::peak;
+  else if (kind == "min") o.kind = ObservationKind::min;
+  else if (kind == "at_event") o.kind = ObservationKind::at_event;
+  else if (kind == "mean") o.kind = ObservationKind::mean;
+  else if (!kind.empty()) orr.error("kind", fmt::format("unknown kind '{}' (one of: peak, min, at_event, mean)", kind));
+  // a channel spec for `icarus synth` may leave the value out; load_record requires it
+  o.value = orr.has("value") ? orr.number("value") : std::numeric_limits<double>::quiet_NaN();
+  if (orr.has("window_s")) {
+    const std::vector<double> w = orr.numbers("window_s", 2);
+    if (w.size() != 2 || !(w[1] > w[0])) orr.error("window_s", "expected [start, end] in record time, end after start");
+    else o.window_s = std::make_pair(w[0], w[1]);
+  }
+  o.rate_hz = orr.number_or("rate_hz", 0.0, config::between(0.0, 1e5));
+  if (o.kind == ObservationKind::at_event) {
+    o.event = orr.string("event");
+    if (!o.event.empty() && !names.has_event(o.event)) {
+      std::string list;
+      for (const auto& n : names.events) list += (list.empty() ? "" : ", ") + n;
+      orr.error("event", fmt::format("the model has no event '{}' (its events: {})", o.event, list));
+    }
+    if (o.window_s) orr.error("window_s", "an at_event observation takes its time from its event, not a window");
+  } else {
+    if (orr.has("event")) orr.error("event", "only an at_event observation names an event");
+    if (!o.window_s && !orr.has("window_s"))
+      orr.error("window_s", fmt::format("a {} observation needs its window_s: [start, end] in record time, s",
+                                        to_string(o.kind)));
+  }
+  // the remaining keys describe the sensor, as a channel's do (read_channel finishes)
+  o.sensor = read_channel(o.name, orr, names);
+  if (o.sensor.sampling.rate_hz > 0.0)
+    orr.errors().add(orr.file(), orr.mark(), orr.key_path("sampling"),
+               "an observation has no sampling block: rate_hz and window_s say where it is sampled");
+  return o;
+}
+
 static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   ErrorList errors;
   TestRecord rec;
@@ -332,44 +375,10 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
       r.error_at(*ob, "observations", "expected a mapping of observation name to its description");
     } else {
       for (const auto& kv : *ob) {
-        Observation o;
-        o.name = kv.first.as<std::string>();
-        MapReader orr(kv.second, "observations." + o.name, yaml_path, errors);
+        const std::string name = kv.first.as<std::string>();
+        MapReader orr(kv.second, "observations." + name, yaml_path, errors);
         if (!orr.valid()) continue;
-        const std::string kind = orr.string("kind");
-        if (kind == "peak") o.kind = ObservationKind::peak;
-        else if (kind == "min") o.kind = ObservationKind::min;
-        else if (kind == "at_event") o.kind = ObservationKind::at_event;
-        else if (kind == "mean") o.kind = ObservationKind::mean;
-        else if (!kind.empty()) orr.error("kind", fmt::format("unknown kind '{}' (one of: peak, min, at_event, mean)", kind));
-        // a channel spec for `icarus synth` may leave the value out; load_record requires it
-        o.value = orr.has("value") ? orr.number("value") : std::numeric_limits<double>::quiet_NaN();
-        if (orr.has("window_s")) {
-          const std::vector<double> w = orr.numbers("window_s", 2);
-          if (w.size() != 2 || !(w[1] > w[0])) orr.error("window_s", "expected [start, end] in record time, end after start");
-          else o.window_s = std::make_pair(w[0], w[1]);
-        }
-        o.rate_hz = orr.number_or("rate_hz", 0.0, config::between(0.0, 1e5));
-        if (o.kind == ObservationKind::at_event) {
-          o.event = orr.string("event");
-          if (!o.event.empty() && !names.has_event(o.event)) {
-            std::string list;
-            for (const auto& n : names.events) list += (list.empty() ? "" : ", ") + n;
-            orr.error("event", fmt::format("the model has no event '{}' (its events: {})", o.event, list));
-          }
-          if (o.window_s) orr.error("window_s", "an at_event observation takes its time from its event, not a window");
-        } else {
-          if (orr.has("event")) orr.error("event", "only an at_event observation names an event");
-          if (!o.window_s && !orr.has("window_s"))
-            orr.error("window_s", fmt::format("a {} observation needs its window_s: [start, end] in record time, s",
-                                              to_string(o.kind)));
-        }
-        // the remaining keys describe the sensor, as a channel's do (read_channel finishes)
-        o.sensor = read_channel(o.name, orr, names);
-        if (o.sensor.sampling.rate_hz > 0.0)
-          errors.add(yaml_path, kv.second.Mark(), "observations." + o.name + ".sampling",
-                     "an observation has no sampling block: rate_hz and window_s say where it is sampled");
-        rec.observations.push_back(std::move(o));
+        rec.observations.push_back(read_observation_spec(name, orr, names));
       }
     }
   }

@@ -106,6 +106,12 @@ struct TestRecord {
 TestRecord load_record_spec(const std::string& yaml_path);
 // A whole record folder: DIR/record.yaml and DIR/telemetry.csv, checked together.
 TestRecord load_record(const std::string& dir);
+// One channel's keys of record.yaml (quantity, body or line, axis, unit, sigma, ...),
+// checked against the model's names; finishes r (unknown keys are errors). For a
+// reader of its own that consumed its extra keys first (`icarus import`'s map).
+ChannelSpec read_channel_spec(const std::string& name, config::MapReader r, const ModelNames& names);
+// One observation's keys (kind, value, window_s, rate_hz, event and the sensor's).
+Observation read_observation_spec(const std::string& name, config::MapReader r, const ModelNames& names);
 // Reads telemetry.csv into rec (which holds the spec); problems go to errors.
 void read_telemetry(const std::string& csv_path, TestRecord& rec, config::ErrorList& errors);
 

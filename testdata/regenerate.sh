@@ -25,3 +25,5 @@ synth flight-300kt-25000ft flight-high 109
 synth drop-man-chute drop 110
 synth drogue-seat-250kt drogue 111
 synth drop-test-c9 drop-c9 112
+# the drop campaign: its own truth, raw logger files and their import (docs/drop-campaign.md)
+ICARUS="$ICARUS" bash scripts/make-drop-campaign.sh

@@ -26,6 +26,7 @@ add_executable(icarus_tests
   test_fuzz_regressions.cpp
   test_adequacy.cpp
   test_report.cpp
+  test_import.cpp
   fuzz/harnesses.cpp
 )
 target_link_libraries(icarus_tests PRIVATE icarus_cli GTest::gtest_main)

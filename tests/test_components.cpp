@@ -264,7 +264,7 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   const auto f = test::run_icarus("fit " + (dir / "fit.yaml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(f.status, 2) << f.out;
   EXPECT_NE(f.out.find("F_ADART has no effect on the system of test drop-test-c9-synth"), std::string::npos) << f.out;
-  EXPECT_NE(f.out.find("its parameters: k_RC, n, CDS_RC_scale, k_SRC"), std::string::npos) << f.out;
+  EXPECT_NE(f.out.find("its parameters: m_P_scale, k_RC, n, CDS_RC_scale, k_SRC"), std::string::npos) << f.out;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // --set reaches a system of components: the start moves, so the first cost does
   const fs::path spec2 = dir / "fit2.yaml";

@@ -424,6 +424,33 @@ TEST(FitCoverage, TheMainJobsIntervalsHoldTheDocumentedTruth) {
   for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
 }
 
+// The worked example of docs/drop-campaign.md: the joint fit of the three imported
+// drops (configs/fits/drop-c9-campaign.yaml), from the canopy's nominal values and
+// nominal masses, holds every documented truth (testdata/README.md, "Drop campaign")
+// within its 95 % interval: the three shared canopy parameters, the three masses and
+// the three clock lags. One realisation of nine intervals: each misses 1 time in 20, so
+// this records the bundled data's outcome (all nine covered), checked as measured.
+TEST(FitCoverage, TheDropCampaignIntervalsHoldTheDocumentedTruth) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a 5 s fit: the optimized build runs it";
+#endif
+  const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/drop-c9-campaign.yaml"));
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable);
+  const fit::Uncertainty u = uncertainty_of(run);
+  const std::vector<std::pair<std::string, double>> truth = {
+      {"k_RC", 135.0},
+      {"n", 2.3},
+      {"CDS_RC_scale", 1.05},
+      {"m_P_scale[drop-c9-campaign-1]", 0.90},
+      {"m_P_scale[drop-c9-campaign-2]", 1.00},
+      {"m_P_scale[drop-c9-campaign-3]", 1.15},
+      {"time_offset[drop-c9-campaign-1]", 0.030},
+      {"time_offset[drop-c9-campaign-2]", -0.020},
+      {"time_offset[drop-c9-campaign-3]", 0.045}};
+  for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
+}
+
 // discrete: [1, 2, 3] fits k_RC for each exponent and keeps the best: the truth, n = 2.
 TEST(Fit, DiscreteExponentKeepsTheBestValue) {
   const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};

@@ -243,10 +243,8 @@ TEST(HarnessDamper, TheManStopsTumblingTwoSecondsAfterTheSnatch) {
 // change between the two descents (a few hundred ft at the end) and the canopy's
 // breathing about alpha 0. The seat path's canopy takes the same scale.
 TEST(TestArticle, DragAreaAndMassScalesMoveTheSteadyDescentAsTheyShould) {
-  const fs::path dir = test::temp_dir("test_article");
-  std::string sys = test::slurp(src("configs/systems/drop-test-c9.yaml"));
-  sys.insert(sys.find("      weight_lbf: 200.0"), "      mass_scale_param: m_P_scale\n");
-  const Model m = config::load_case(test::case_with_system(dir, "configs/cases/drop-test-c9.yaml", sys));
+  // the bundled drop system binds m_P_scale to its payload (mass_scale_param)
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
   auto descent = [&](double cds, double mass) {
     ParameterSet p = m.nominal();
     p[Param::CDS_RC_scale] = cds;
@@ -265,5 +263,4 @@ TEST(TestArticle, DragAreaAndMassScalesMoveTheSteadyDescentAsTheyShould) {
   const double s0 = simulate(seat, p, o).summary.final_descent_rate_ft_s;
   p[Param::CDS_RC_scale] = 0.8;
   EXPECT_NEAR(simulate(seat, p, o).summary.final_descent_rate_ft_s / s0, std::sqrt(1.0 / 0.8), 0.02);
-  fs::remove_all(dir);
 }

@@ -7,6 +7,7 @@ components:
   - rigid_body:
       name: payload
       weight_lbf: 200.0              # assumed: a torso dummy with its harness
+      mass_scale_param: m_P_scale    # a drop campaign's per-drop ballast: mass and inertia scaled
       inertia_slug_ft2:              # assumed, of published size for a man-sized dummy
         Ixx: 6.0
         Iyy: 7.0

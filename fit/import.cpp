@@ -1,0 +1,506 @@
+#include "fit/import.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+
+// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 flags when inlined.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
+#pragma GCC diagnostic pop
+
+#include "fit/files.hpp"
+#include "sim/config/loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace icarus::fit {
+
+using config::ErrorList;
+using config::MapReader;
+
+namespace {
+
+constexpr std::size_t max_rows = 2'000'000;  // as a record's telemetry
+constexpr std::size_t max_errors = 25;
+
+enum class TimeFormat { seconds, clock, epoch_counter };
+
+struct MapFile {
+  char separator = ',', decimal = '.';
+  int header_lines = 1, names_line = 1, units_line = 0;
+  bool latin1 = false;
+  std::string time_column, counter_column;
+  TimeFormat time_format = TimeFormat::seconds;
+  double time_scale = 1.0, counter_rate_hz = 0.0;
+  std::optional<std::pair<double, double>> window_s;
+  struct Column {
+    std::string name, column, raw_unit;
+    double scale = 1.0, offset = 0.0;
+  };
+  std::vector<Column> columns;  // one per channel, in map order
+  std::string release_channel;
+  double release_threshold_g = 0.3, release_hold_s = 0.2;
+};
+
+char separator_of(const std::string& s, bool& ok) {
+  ok = true;
+  if (s == "," || s == "comma") return ',';
+  if (s == ";" || s == "semicolon") return ';';
+  if (s == "tab" || s == "\t") return '\t';
+  if (s == "space" || s == " ") return ' ';
+  ok = false;
+  return ',';
+}
+
+// Latin-1 bytes to UTF-8 (a legacy units line: "\xb0/s" is "deg/s" written with a degree sign).
+std::string latin1_to_utf8(std::string_view s) {
+  std::string o;
+  for (unsigned char c : s) {
+    if (c < 0x80) {
+      o += static_cast<char>(c);
+    } else {
+      o += static_cast<char>(0xC0 | (c >> 6));
+      o += static_cast<char>(0x80 | (c & 0x3F));
+    }
+  }
+  return o;
+}
+
+struct Field {
+  std::string text;
+  int column;  // 1-based character column
+};
+
+// A line split at the separator; each field trimmed (and unquoted) with its column.
+std::vector<Field> split(std::string_view line, char sep) {
+  std::vector<Field> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = line.find(sep, start);
+    std::string_view f = line.substr(start, at == std::string_view::npos ? std::string_view::npos : at - start);
+    int col = static_cast<int>(start) + 1;
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\t') && sep != f.front()) { f.remove_prefix(1); ++col; }
+    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r')) f.remove_suffix(1);
+    if (f.size() >= 2 && f.front() == '"' && f.back() == '"') { f = f.substr(1, f.size() - 2); ++col; }
+    out.push_back({std::string(f), col});
+    if (at == std::string_view::npos) break;
+    start = at + 1;
+  }
+  return out;
+}
+
+bool parse_number(std::string s, char decimal, double& v) {
+  if (decimal == ',') std::replace(s.begin(), s.end(), ',', '.');
+  std::string_view f(s);
+  if (!f.empty() && f.front() == '+') f.remove_prefix(1);
+  const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+  return r.ec == std::errc() && r.ptr == f.data() + f.size() && std::isfinite(v);
+}
+
+// Days from 1970-01-01 of a proleptic Gregorian date (H. Hinnant's days_from_civil).
+long days_from_civil(long y, unsigned m, unsigned d) {
+  y -= m <= 2;
+  const long era = (y >= 0 ? y : y - 399) / 400;
+  const unsigned yoe = static_cast<unsigned>(y - era * 400);
+  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
+  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
+  return era * 146097 + static_cast<long>(doe) - 719468;
+}
+
+// "[YYYY-MM-DD[ |T]]HH:MM:SS[.|,fff]" -> days from 1970 (0 without a date) and seconds
+// from midnight; has_date says which. False when it is not such a time.
+bool parse_clock(const std::string& s, long& day, double& t, bool& has_date) {
+  std::string_view v(s);
+  long days = 0;
+  has_date = false;
+  if (v.size() >= 10 && v[4] == '-' && v[7] == '-') {
+    int y = 0, mo = 0, d = 0;
+    if (std::from_chars(v.data(), v.data() + 4, y).ec != std::errc() ||
+        std::from_chars(v.data() + 5, v.data() + 7, mo).ec != std::errc() ||
+        std::from_chars(v.data() + 8, v.data() + 10, d).ec != std::errc() || mo < 1 || mo > 12 || d < 1 || d > 31)
+      return false;
+    days = days_from_civil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d));
+    has_date = true;
+    v.remove_prefix(10);
+    if (v.empty() || (v.front() != ' ' && v.front() != 'T')) return false;
+    v.remove_prefix(1);
+  }
+  if (v.size() < 8 || v[2] != ':' || v[5] != ':') return false;
+  int h = 0, mi = 0;
+  if (std::from_chars(v.data(), v.data() + 2, h).ec != std::errc() ||
+      std::from_chars(v.data() + 3, v.data() + 5, mi).ec != std::errc() || h > 23 || mi > 59)
+    return false;
+  std::string sec(v.substr(6));
+  std::replace(sec.begin(), sec.end(), ',', '.');
+  double sc = 0.0;
+  const auto r = std::from_chars(sec.data(), sec.data() + sec.size(), sc);
+  if (r.ec != std::errc() || r.ptr != sec.data() + sec.size() || sc < 0.0 || sc >= 61.0) return false;
+  day = days;
+  t = h * 3600.0 + mi * 60.0 + sc;
+  return true;
+}
+
+MapFile read_map(MapReader& r, ErrorList& errors, const std::string& map_path, TestRecord& rec, ModelNames& names,
+                 std::vector<std::pair<std::string, YAML::Node>>& channel_nodes) {
+  MapFile m;
+  const std::string schema = r.string("schema");
+  if (!schema.empty() && schema != "icarus-import/1")
+    r.error("schema", fmt::format("expected 'icarus-import/1', found '{}'", schema));
+  if (auto f = r.optional_map("format")) {
+    bool ok = true;
+    const std::string sep = f->string_or("separator", ",");
+    m.separator = separator_of(sep, ok);
+    if (!ok) f->error("separator", fmt::format("'{}' is not a separator (one of: ',', ';', tab, space)", sep));
+    const std::string dec = f->string_or("decimal", ".");
+    if (dec == "." || dec == ",") m.decimal = dec[0];
+    else f->error("decimal", fmt::format("'{}' is not a decimal mark (one of: '.', ',')", dec));
+    if (m.decimal == ',' && m.separator == ',') f->error("decimal", "a decimal comma needs another separator (';' or tab)");
+    m.header_lines = static_cast<int>(f->number_or("header_lines", 1, config::between(0, 100)));
+    m.names_line = static_cast<int>(f->number_or("names_line", 1, config::between(1, 100)));
+    m.units_line = static_cast<int>(f->number_or("units_line", 0, config::between(0, 100)));
+    if (m.names_line > m.header_lines) f->error("names_line", "must be one of the header lines (1 to header_lines)");
+    if (m.units_line > m.header_lines) f->error("units_line", "must be one of the header lines (1 to header_lines)");
+    const std::string enc = f->string_or("encoding", "utf-8");
+    if (enc == "latin1" || enc == "iso-8859-1") m.latin1 = true;
+    else if (enc != "utf-8") f->error("encoding", fmt::format("'{}' is not an encoding this reads (utf-8, latin1)", enc));
+    f->finish();
+  }
+  {
+    MapReader t = r.map("time");
+    m.time_column = t.string("column");
+    const std::string fm = t.string_or("format", "seconds");
+    if (fm == "seconds") m.time_format = TimeFormat::seconds;
+    else if (fm == "clock") m.time_format = TimeFormat::clock;
+    else if (fm == "epoch_counter") m.time_format = TimeFormat::epoch_counter;
+    else t.error("format", fmt::format("unknown time format '{}' (one of: seconds, clock, epoch_counter)", fm));
+    if (m.time_format == TimeFormat::seconds) {
+      const std::string u = t.string_or("unit", "s");
+      if (u == "s") m.time_scale = 1.0;
+      else if (u == "ms") m.time_scale = 1e-3;
+      else if (u == "us") m.time_scale = 1e-6;
+      else t.error("unit", fmt::format("'{}' is not a time unit (one of: s, ms, us)", u));
+    }
+    if (m.time_format == TimeFormat::epoch_counter) {
+      m.counter_column = t.string("counter_column");
+      m.counter_rate_hz = t.number("counter_rate_hz", config::Range{0.0, 1e6, true, false});
+    }
+    t.finish();
+  }
+  if (r.has("window_s")) {
+    const std::vector<double> w = r.numbers("window_s", 2);
+    if (w.size() != 2 || !(w[1] > w[0])) r.error("window_s", "expected [start, end] in record time (s), end after start");
+    else m.window_s = std::make_pair(w[0], w[1]);
+  }
+  {
+    MapReader rr = r.map("record");
+    rec.id = rr.string("id");
+    std::string why;
+    if (!rec.id.empty() && !is_plain_name(rec.id, &why)) rr.error("id", fmt::format("'{}' {}", rec.id, why));
+    const std::string kind = rr.string("kind");
+    if (kind == "sled") rec.kind = RecordKind::sled;
+    else if (kind == "flight") rec.kind = RecordKind::flight;
+    else if (kind == "drop") rec.kind = RecordKind::drop;
+    else if (kind == "stand") rec.kind = RecordKind::stand;
+    else if (!kind.empty()) rr.error("kind", fmt::format("unknown kind '{}' (one of: sled, flight, drop, stand)", kind));
+    const std::string case_rel = rr.string("case");
+    rec.description = rr.string_or("description", "");
+    // record time of handle pull or release, when known (film, a break wire); a detected
+    // release (below) sets it instead
+    rec.time_zero_s = rr.number_or("time_zero_s", 0.0, config::between(-86400.0, 86400.0));
+    if (rr.has("time_zero_s") && r.has("release"))
+      rr.error("time_zero_s", "give time_zero_s or a release to detect, not both");
+    if (!case_rel.empty()) {
+      const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(map_path).parent_path() / case_rel;
+      rec.case_path = fs::absolute(p).lexically_normal().string();
+      try {
+        names = model_names(config::load_case(rec.case_path));
+      } catch (const config::ConfigException& e) {
+        rr.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path,
+                                     e.errors().errors().empty() ? e.what() : e.errors().errors().front().format()));
+      } catch (const std::exception& e) {
+        rr.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path, e.what()));
+      }
+    }
+    rr.finish();
+  }
+  if (auto rel = r.optional_map("release")) {
+    m.release_channel = rel->string("channel");
+    m.release_threshold_g = rel->number_or("threshold_g", 0.3, config::Range{0.0, 5.0, true, true});
+    m.release_hold_s = rel->number_or("hold_s", 0.2, config::Range{0.0, 60.0, true, true});
+    rel->finish();
+  }
+  if (const auto ch = r.optional_node("channels"); ch && ch->IsMap() && ch->size() > 0) {
+    for (const auto& kv : *ch) channel_nodes.push_back({kv.first.as<std::string>(), kv.second});
+  } else {
+    r.error("channels", "expected a mapping of channel name to {column, scale, offset, and the record's channel keys}");
+  }
+  (void)errors;
+  return m;
+}
+
+}  // namespace
+
+namespace {
+ImportResult import_unguarded(const std::string& log_path, const std::string& map_path) {
+  ErrorList errors;
+  ImportResult out;
+  TestRecord& rec = out.record;
+  const auto root = config::load_yaml_file(map_path, errors);
+  if (!root) throw config::ConfigException(errors);
+  MapReader r(*root, "", map_path, errors);
+  ModelNames names;
+  std::vector<std::pair<std::string, YAML::Node>> channel_nodes;
+  MapFile m = read_map(r, errors, map_path, rec, names, channel_nodes);
+  for (const auto& [name, node] : channel_nodes) {
+    MapReader cr(node, "channels." + name, map_path, errors);
+    if (!cr.valid()) continue;
+    MapFile::Column col;
+    col.name = name;
+    col.column = cr.string("column");
+    col.scale = cr.number_or("scale", 1.0, config::between(-1e12, 1e12));
+    col.offset = cr.number_or("offset", 0.0, config::between(-1e12, 1e12));
+    col.raw_unit = cr.string_or("raw_unit", "");
+    if (col.scale == 0.0) cr.error("scale", "a scale of 0 erases the channel");
+    m.columns.push_back(col);
+    ChannelSpec c = read_channel_spec(name, cr, names);  // the record's keys; finishes cr
+    if (c.sampling.rate_hz > 0.0)
+      errors.add(map_path, node.Mark(), "channels." + name + ".sampling", "an imported channel takes its samples from the log");
+    rec.channels.push_back(std::move(c));
+  }
+  // scalar observations from elsewhere (a peak logger's readout, tracking): as record.yaml's
+  if (const auto ob = r.optional_node("observations")) {
+    if (!ob->IsMap()) {
+      r.error_at(*ob, "observations", "expected a mapping of observation name to its description");
+    } else {
+      for (const auto& kv : *ob) {
+        const std::string name = kv.first.as<std::string>();
+        MapReader orr(kv.second, "observations." + name, map_path, errors);
+        if (!orr.valid()) continue;
+        rec.observations.push_back(read_observation_spec(name, orr, names));
+        if (std::isnan(rec.observations.back().value))
+          orr.error("value", "missing required key 'value'");
+      }
+    }
+  }
+  r.finish();
+  if (!m.release_channel.empty()) {
+    const int c = rec.channel_index(m.release_channel);
+    if (c < 0)
+      errors.add(map_path, r.mark(), "release.channel", fmt::format("'{}' is not a channel of the map", m.release_channel));
+    else if (rec.channels[static_cast<std::size_t>(c)].sensor.quantity != Quantity::specific_force)
+      errors.add(map_path, r.mark(), "release.channel",
+                 fmt::format("'{}' is not a specific force: the release is the free fall of |f|", m.release_channel));
+  }
+  if (!errors.empty()) throw config::ConfigException(errors);
+
+  // ---- the log file
+  auto log_error = [&](int line, int column, const std::string& key, const std::string& msg) {
+    config::ConfigError e;
+    e.file = log_path;
+    e.line = line;
+    e.column = column;
+    e.key_path = key;
+    e.message = msg;
+    errors.add(e);
+  };
+  std::unique_ptr<io::LineReader> in;
+  try {
+    in = std::make_unique<io::LineReader>(log_path);
+  } catch (const io::error::base& e) {
+    log_error(0, 0, "(log)", e.what());
+    throw config::ConfigException(errors);
+  }
+  std::vector<Field> header, units;
+  int line_no = 0;
+  char* line = nullptr;
+  for (; line_no < m.header_lines; ++line_no) {
+    line = in->next_line();
+    if (!line) {
+      log_error(line_no + 1, 0, "(header)", fmt::format("the file ends within its {} header lines", m.header_lines));
+      throw config::ConfigException(errors);
+    }
+    std::string text = line;
+    if (m.latin1) text = latin1_to_utf8(text);
+    if (line_no + 1 == m.names_line) header = split(text, m.separator);
+    if (line_no + 1 == m.units_line) units = split(text, m.separator);
+  }
+  auto column_of = [&](const std::string& name, const std::string& key) {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i].text == name) return static_cast<int>(i);
+    std::string list;
+    for (std::size_t i = 0; i < header.size() && i < 30; ++i) list += (i ? ", " : "") + header[i].text;
+    errors.add(map_path, r.mark(), key,
+               fmt::format("{} (line {}) has no column '{}' (its columns: {})", log_path, m.names_line, name, list));
+    return -1;
+  };
+  const int t_col = column_of(m.time_column, "time.column");
+  const int k_col = m.time_format == TimeFormat::epoch_counter ? column_of(m.counter_column, "time.counter_column") : -2;
+  std::vector<int> cols;
+  for (const auto& c : m.columns) {
+    const int i = column_of(c.column, "channels." + c.name + ".column");
+    cols.push_back(i);
+    if (i >= 0 && !c.raw_unit.empty() && m.units_line > 0) {
+      const std::string u = static_cast<std::size_t>(i) < units.size() ? units[static_cast<std::size_t>(i)].text : "";
+      if (u != c.raw_unit)
+        log_error(m.units_line, static_cast<std::size_t>(i) < units.size() ? units[static_cast<std::size_t>(i)].column : 0,
+                  "channels." + c.name + ".raw_unit",
+                  fmt::format("column '{}' is in '{}' here, the map says '{}'", c.column, u, c.raw_unit));
+    }
+  }
+  if (!errors.empty()) throw config::ConfigException(errors);
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> t_raw;
+  std::vector<std::vector<double>> vals(m.columns.size());
+  std::vector<int> line_of;
+  bool first_has_date = false;
+  double day_shift = 0.0, prev_clock = nan, epoch0 = nan;
+  long day0 = 0;
+  while ((line = in->next_line()) != nullptr) {
+    ++line_no;
+    std::string text = line;
+    if (text.empty() || text == "\r") continue;  // a blank line (often the last)
+    if (errors.size() >= max_errors) break;
+    const std::vector<Field> f = split(text, m.separator);
+    if (f.size() != header.size()) {
+      log_error(line_no, 1, "(row)", fmt::format("{} fields; the header (line {}) has {}", f.size(), m.names_line, header.size()));
+      continue;
+    }
+    double t = nan;
+    const Field& tf = f[static_cast<std::size_t>(t_col)];
+    if (m.time_format == TimeFormat::seconds) {
+      double v;
+      if (!parse_number(tf.text, m.decimal, v)) {
+        log_error(line_no, tf.column, "time", fmt::format("'{}' is not a time in seconds", tf.text));
+        continue;
+      }
+      t = v * m.time_scale;
+    } else if (m.time_format == TimeFormat::epoch_counter) {
+      double e, k;
+      const Field& kf = f[static_cast<std::size_t>(k_col)];
+      if (!parse_number(tf.text, m.decimal, e)) {
+        log_error(line_no, tf.column, "time", fmt::format("'{}' is not epoch seconds", tf.text));
+        continue;
+      }
+      if (!parse_number(kf.text, m.decimal, k) || k < 0) {
+        log_error(line_no, kf.column, "time.counter_column", fmt::format("'{}' is not a sample counter", kf.text));
+        continue;
+      }
+      // from the first row's epoch second: 1.7e9 s would keep only 0.2 us of the counter
+      if (std::isnan(epoch0)) epoch0 = e;
+      t = (e - epoch0) + k / m.counter_rate_hz;
+    } else {
+      bool has_date = false;
+      double c;
+      long day = 0;
+      if (!parse_clock(tf.text, day, c, has_date)) {
+        log_error(line_no, tf.column, "time",
+                  fmt::format("'{}' is not a clock time (HH:MM:SS.fff, or YYYY-MM-DD HH:MM:SS.fff)", tf.text));
+        continue;
+      }
+      if (t_raw.empty()) {
+        first_has_date = has_date;
+        day0 = day;
+      }
+      else if (has_date != first_has_date) {
+        log_error(line_no, tf.column, "time", "a clock time with a date among times without one, or the other way round");
+        continue;
+      }
+      // without a date, a time far below the previous one is the next day
+      if (has_date) day_shift = static_cast<double>(day - day0) * 86400.0;
+      else if (!std::isnan(prev_clock) && c + day_shift < prev_clock - 43200.0) day_shift += 86400.0;
+      t = c + day_shift;
+      prev_clock = t;
+    }
+    if (!t_raw.empty() && !(t > t_raw.back())) {
+      log_error(line_no, tf.column, "time",
+                fmt::format("time {:.9g} s does not increase (the row before is at {:.9g} s)", t - t_raw.front(),
+                            t_raw.back() - t_raw.front()));
+      continue;
+    }
+    bool bad = false;
+    std::vector<double> row(m.columns.size(), nan);
+    for (std::size_t c = 0; c < m.columns.size(); ++c) {
+      const Field& cf = f[static_cast<std::size_t>(cols[c])];
+      if (cf.text.empty()) continue;  // a missing sample
+      double v;
+      if (!parse_number(cf.text, m.decimal, v)) {
+        log_error(line_no, cf.column, "channels." + m.columns[c].name,
+                  fmt::format("column '{}': '{}' is not a number", m.columns[c].column, cf.text));
+        bad = true;
+        continue;
+      }
+      row[c] = v * m.columns[c].scale + m.columns[c].offset;
+    }
+    if (bad) continue;
+    t_raw.push_back(t);
+    line_of.push_back(line_no);
+    for (std::size_t c = 0; c < m.columns.size(); ++c) vals[c].push_back(row[c]);
+    if (t_raw.size() > max_rows) {
+      log_error(line_no, 1, "(rows)", fmt::format("more than {} rows: cut the file with window_s, or split it", max_rows));
+      break;
+    }
+  }
+  if (errors.empty() && t_raw.empty()) log_error(line_no, 0, "(rows)", "no data rows after the header");
+  if (!errors.empty()) throw config::ConfigException(errors);
+  out.rows_read = t_raw.size();
+
+  // record time: from the first row; the window keeps a part of it
+  const double t0 = t_raw.front();
+  rec.values.assign(m.columns.size(), {});
+  for (std::size_t i = 0; i < t_raw.size(); ++i) {
+    const double t = t_raw[i] - t0;
+    if (m.window_s && (t < m.window_s->first || t > m.window_s->second)) continue;
+    rec.t_s.push_back(t);
+    for (std::size_t c = 0; c < m.columns.size(); ++c) rec.values[c].push_back(vals[c][i]);
+  }
+  out.rows_kept = rec.t_s.size();
+  if (rec.t_s.empty()) {
+    errors.add(map_path, r.mark(), "window_s", fmt::format("keeps none of the {} rows (record time {:g} to {:g} s)",
+                                                           t_raw.size(), 0.0, t_raw.back() - t0));
+    throw config::ConfigException(errors);
+  }
+  for (std::size_t c = 0; c < rec.channels.size(); ++c)
+    if (std::none_of(rec.values[c].begin(), rec.values[c].end(), [](double v) { return !std::isnan(v); }))
+      errors.add(map_path, r.mark(), "channels." + rec.channels[c].name,
+                 fmt::format("column '{}' holds no sample in the rows kept", m.columns[c].column));
+
+  // the release: the first sample from which |f| stays under the threshold for hold_s
+  if (!m.release_channel.empty() && errors.empty()) {
+    const std::size_t c = static_cast<std::size_t>(rec.channel_index(m.release_channel));
+    const double to_g = rec.channels[c].to_model;
+    const std::vector<double>& v = rec.values[c];
+    for (std::size_t i = 0; i < v.size() && !out.release_s; ++i) {
+      if (std::isnan(v[i]) || std::abs(v[i] * to_g) >= m.release_threshold_g) continue;
+      bool holds = true;
+      std::size_t j = i;
+      for (; j < v.size() && rec.t_s[j] <= rec.t_s[i] + m.release_hold_s; ++j)
+        if (!std::isnan(v[j]) && std::abs(v[j] * to_g) >= m.release_threshold_g) {
+          holds = false;
+          break;
+        }
+      if (holds && j < v.size()) out.release_s = rec.t_s[i];
+    }
+    if (!out.release_s)
+      errors.add(map_path, r.mark(), "release",
+                 fmt::format("no release found: |{}| never stays below {:g} g for {:g} s", m.release_channel,
+                             m.release_threshold_g, m.release_hold_s));
+    else
+      rec.time_zero_s = *out.release_s;
+  }
+  if (!errors.empty()) throw config::ConfigException(errors);
+  return out;
+}
+}  // namespace
+
+ImportResult import_log(const std::string& log_path, const std::string& map_path) {
+  return config::with_yaml_errors(map_path, [&] { return import_unguarded(log_path, map_path); });
+}
+
+}  // namespace icarus::fit

@@ -1,0 +1,26 @@
+#pragma once
+// `icarus import LOGFILE --map MAP.yaml -o RECORD_DIR`: a test record from a data
+// logger's own file (issue "Real test articles and real telemetry"). The map (schema
+// icarus-import/1, docs/fitting.md "Importing a logger file") says how the file is laid
+// out (separator, decimal mark, header lines with the names and a units line, its
+// encoding), how its time is kept (seconds; epoch seconds plus a sample counter; clock
+// time with or without a date), which columns become which channels (with the record's
+// channel keys, a scale and an offset), a window to cut, and optionally how to find the
+// release (time_zero_s) from the free-fall drop of |specific force|. Every problem is
+// reported as file:line:column: key: message.
+#include <string>
+
+#include "fit/record.hpp"
+
+namespace icarus::fit {
+
+struct ImportResult {
+  TestRecord record;        // spec, telemetry and time_zero_s; case_path absolute
+  std::size_t rows_read = 0, rows_kept = 0;
+  std::optional<double> release_s;  // the detected release, record time, when asked for
+};
+
+// Throws config::ConfigException with every problem found (map or log file).
+ImportResult import_log(const std::string& log_path, const std::string& map_path);
+
+}  // namespace icarus::fit

@@ -1,0 +1,245 @@
+// icarus import (fit/import.cpp): a logger's own file to a test record. Each supported
+// layout round-trips a record to the same times and values; the release is found from
+// the free fall of |f|; every malformed log or map is refused with file, line, column.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+
+#include "fit/import.hpp"
+#include "fit/record.hpp"
+#include "fit/synth.hpp"
+#include "sim/config/loader.hpp"
+#include "tests/test_util.hpp"
+
+using namespace icarus;
+namespace fs = std::filesystem;
+using test::src;
+
+namespace {
+
+// A noise-free drop record: the 20 Hz box (|f|, one gyro) over 0-8 s and the 20 Hz
+// track over 0-20 s, so the box's cells are empty after 8 s.
+fit::TestRecord drop_record() {
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  fit::TestRecord spec = fit::load_record_spec(src("testdata/specs/drop-c9-box.yaml"));
+  std::vector<fit::ChannelSpec> keep;
+  for (const auto& c : spec.channels)
+    if (c.name == "box_a" || c.name == "box_p" || c.name == "payload_track_y") keep.push_back(c);
+  spec.channels = keep;
+  spec.case_path = src("configs/cases/drop-test-c9.yaml");
+  fit::SynthRequest req;
+  req.noise = false;
+  return fit::synthesize(spec, m, m.nominal(), req);
+}
+
+std::string map_text(const std::string& format, const std::string& time, const std::string& extra = "") {
+  return fmt::format(R"(schema: icarus-import/1
+format: {}
+time: {}
+record: {{id: drop-imported, kind: drop, case: {}}}
+channels:
+  box_a: {{column: AccAbs, quantity: specific_force, body: payload, axis: magnitude, location_ft: [0.3, 0.2, -0.4], unit: g, sigma: 0.05}}
+  box_p: {{column: GyroX, raw_unit: "°/s", quantity: angular_rate, body: payload, axis: x, unit: deg/s, sigma: 1.0}}
+  payload_track_y: {{column: Height, scale: 0.3048, quantity: position, body: payload, axis: y, unit: m, sigma: 0.6}}
+{})",
+                     format, time, src("configs/cases/drop-test-c9.yaml"), extra);
+}
+
+// the record's cell as the logger writes it (empty when not sampled)
+std::string cell(double v, char decimal) {
+  if (std::isnan(v)) return "";
+  std::string s = fmt::format("{:.10g}", v);
+  if (decimal == ',') std::replace(s.begin(), s.end(), '.', ',');
+  return s;
+}
+
+void expect_same(const fit::TestRecord& a, const fit::TestRecord& b, double time_tol) {
+  ASSERT_EQ(a.t_s.size(), b.t_s.size());
+  for (std::size_t i = 0; i < a.t_s.size(); ++i) ASSERT_NEAR(a.t_s[i], b.t_s[i], time_tol) << "row " << i;
+  ASSERT_EQ(a.channels.size(), b.channels.size());
+  for (std::size_t c = 0; c < a.channels.size(); ++c)
+    for (std::size_t i = 0; i < a.t_s.size(); ++i) {
+      const double x = a.values[c][i], y = b.values[c][i];
+      // the track is logged in ft and imported in m: compare in the record's own unit
+      const double yy = a.channels[c].unit == b.channels[c].unit ? y : y / 0.3048;
+      if (std::isnan(x)) {
+        EXPECT_TRUE(std::isnan(yy)) << a.channels[c].name << " row " << i;
+        continue;
+      }
+      EXPECT_NEAR(yy, x, 1e-8 * (1.0 + std::abs(x))) << a.channels[c].name << " row " << i;
+    }
+}
+
+struct Dir {
+  fs::path p;
+  explicit Dir(const std::string& name) : p(test::temp_dir("import_" + name)) {}
+  ~Dir() { fs::remove_all(p); }
+};
+
+std::string first_errors(const fs::path& log, const fs::path& map) {
+  try {
+    fit::import_log(log.string(), map.string());
+  } catch (const config::ConfigException& e) {
+    return e.errors().format();
+  }
+  return "";
+}
+
+}  // namespace
+
+// Seconds (in ms) with ';' and a decimal comma, a names line and a Latin-1 units line
+// ("\xb0/s"), a column the map does not use.
+TEST(Import, SemicolonDecimalCommaMillisecondsAndALatin1UnitsLine) {
+  const fit::TestRecord rec = drop_record();
+  Dir d("ms");
+  {
+    std::ofstream f(d.p / "log.csv", std::ios::binary);
+    f << "Time;AccAbs;GyroX;Temp;Height\n" << "ms;g;\xb0/s;\xb0" "C;ft\n";
+    for (std::size_t i = 0; i < rec.t_s.size(); ++i)
+      f << cell(rec.t_s[i] * 1000.0, ',') << ';' << cell(rec.values[0][i], ',') << ';' << cell(rec.values[1][i], ',')
+        << ";21,5;" << cell(rec.values[2][i], ',') << "\n";
+  }
+  std::ofstream(d.p / "map.yaml") << map_text(
+      "{separator: ';', decimal: ',', header_lines: 2, names_line: 1, units_line: 2, encoding: latin1}",
+      "{column: Time, format: seconds, unit: ms}");
+  const auto r = test::run_icarus("import " + (d.p / "log.csv").string() + " --map " + (d.p / "map.yaml").string() +
+                                  " -o " + (d.p / "rec").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const fit::TestRecord back = fit::load_record((d.p / "rec").string());
+  EXPECT_EQ(back.id, "drop-imported");
+  expect_same(rec, back, 1e-9);
+}
+
+// Tab separated, epoch seconds plus a 20 Hz sample counter.
+TEST(Import, TabSeparatedEpochSecondsAndASampleCounter) {
+  const fit::TestRecord rec = drop_record();
+  Dir d("epoch");
+  {
+    std::ofstream f(d.p / "log.tsv", std::ios::binary);
+    f << "Epoch\tCount\tAccAbs\tGyroX\tHeight\n";
+    for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+      const long k = std::lround(rec.t_s[i] * 20.0);
+      f << 1765000000L + k / 20 << '\t' << k % 20 << '\t' << cell(rec.values[0][i], '.') << '\t'
+        << cell(rec.values[1][i], '.') << '\t' << cell(rec.values[2][i], '.') << "\n";
+    }
+  }
+  std::ofstream(d.p / "map.yaml") << map_text("{separator: tab}",
+                                              "{column: Epoch, format: epoch_counter, counter_column: Count, "
+                                              "counter_rate_hz: 20}");
+  const fit::ImportResult res = fit::import_log((d.p / "log.tsv").string(), (d.p / "map.yaml").string());
+  expect_same(rec, res.record, 1e-9);
+}
+
+// Clock times with a date across midnight, and without one (the next day inferred).
+TEST(Import, ClockTimesAcrossMidnightWithAndWithoutADate) {
+  const fit::TestRecord rec = drop_record();
+  for (const bool with_date : {true, false}) {
+    Dir d(with_date ? "clock_date" : "clock");
+    {
+      std::ofstream f(d.p / "log.csv", std::ios::binary);
+      f << "Clock,AccAbs,GyroX,Height\n";
+      const double start = 23 * 3600.0 + 59 * 60.0 + 55.0;  // 23:59:55
+      for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+        const long ms = std::lround((start + rec.t_s[i]) * 1000.0);
+        const long day = ms / 86400000, in_day = ms % 86400000;
+        const std::string clock = fmt::format("{:02d}:{:02d}:{:02d}.{:03d}", in_day / 3600000, in_day / 60000 % 60,
+                                              in_day / 1000 % 60, in_day % 1000);
+        f << (with_date ? fmt::format("2026-12-{:02d} ", 15 + day) : "") << clock << ',' << cell(rec.values[0][i], '.')
+          << ',' << cell(rec.values[1][i], '.') << ',' << cell(rec.values[2][i], '.') << "\n";
+      }
+    }
+    std::ofstream(d.p / "map.yaml") << map_text("{separator: ','}", "{column: Clock, format: clock}");
+    const fit::ImportResult res = fit::import_log((d.p / "log.csv").string(), (d.p / "map.yaml").string());
+    expect_same(rec, res.record, 1e-9);
+  }
+}
+
+// The release: |f| about 1 g hanging under the aircraft, about 0 in free fall; the
+// first sample that stays under the threshold for hold_s is time_zero_s. A window cuts
+// the file first.
+TEST(Import, TheReleaseIsTheStartOfTheFreeFall) {
+  Dir d("release");
+  {
+    std::ofstream f(d.p / "log.csv", std::ios::binary);
+    f << "Time,AccAbs,GyroX,Height\n";
+    for (int k = 0; k <= 200; ++k) {
+      const double t = k * 0.05;
+      const double a = t < 4.0 ? 1.0 + 0.05 * std::sin(7.0 * t) : t < 5.5 ? 0.04 : 2.5;
+      f << fmt::format("{:.2f},{:.6f},0.0,{:.3f}\n", t, a, 3000.0 - (t > 4 ? 16.0 * (t - 4) * (t - 4) : 0.0));
+    }
+  }
+  std::ofstream(d.p / "map.yaml") << map_text("{separator: ','}", "{column: Time}",
+                                              "window_s: [1.0, 9.0]\nrelease: {channel: box_a, threshold_g: 0.3, hold_s: 0.5}\n");
+  const fit::ImportResult res = fit::import_log((d.p / "log.csv").string(), (d.p / "map.yaml").string());
+  ASSERT_TRUE(res.release_s.has_value());
+  EXPECT_NEAR(*res.release_s, 4.0, 1e-9);
+  EXPECT_NEAR(res.record.time_zero_s, 4.0, 1e-9);
+  EXPECT_NEAR(res.record.t_s.front(), 1.0, 1e-9);
+  EXPECT_NEAR(res.record.t_s.back(), 9.0, 1e-9);
+  EXPECT_EQ(res.rows_read, 201u);
+  EXPECT_EQ(res.rows_kept, 161u);
+}
+
+// Malformed logs and maps: each problem with the file, line and column.
+TEST(Import, MalformedLogsAndMapsAreRefusedWithFileLineAndColumn) {
+  Dir d("bad");
+  const fs::path map = d.p / "map.yaml", log = d.p / "log.csv";
+  std::ofstream(map) << map_text("{separator: ','}", "{column: Time}");
+  auto with_log = [&](const std::string& text) {
+    std::ofstream(log, std::ios::binary) << text;
+    return first_errors(log, map);
+  };
+  const std::string head = "Time,AccAbs,GyroX,Height\n";
+  std::string e = with_log(head + "0.0,1.0,0.0,100\n0.05,1.x,0.0,100\n");
+  EXPECT_NE(e.find(log.string() + ":3:6: channels.box_a: column 'AccAbs': '1.x' is not a number"), std::string::npos) << e;
+  e = with_log(head + "0.0,1.0,0.0,100\n0.05,1.0,0.0\n");
+  EXPECT_NE(e.find(":3:1: (row): 3 fields; the header (line 1) has 4"), std::string::npos) << e;
+  e = with_log(head + "0.0,1.0,0.0,100\n0.10,1.0,0.0,100\n0.05,1.0,0.0,100\n");
+  EXPECT_NE(e.find(":4:1: time: time 0.05 s does not increase"), std::string::npos) << e;
+  e = with_log("Time,Acc,GyroX,Height\n0.0,1.0,0.0,100\n");
+  EXPECT_NE(e.find("channels.box_a.column: " + log.string() + " (line 1) has no column 'AccAbs' (its columns: Time, Acc, "
+                   "GyroX, Height)"),
+            std::string::npos)
+      << e;
+  e = with_log(head);
+  EXPECT_NE(e.find("no data rows after the header"), std::string::npos) << e;
+  // the map: an unknown key, a bad separator, a units check that fails
+  std::ofstream(map) << map_text("{separator: '|'}", "{column: Time, colour: red}");
+  e = with_log(head + "0.0,1.0,0.0,100\n");
+  EXPECT_NE(e.find("format.separator: '|' is not a separator"), std::string::npos) << e;
+  EXPECT_NE(e.find("time.colour"), std::string::npos) << e;
+  std::ofstream(map) << map_text("{separator: ',', header_lines: 2, units_line: 2}", "{column: Time}");
+  e = with_log(head + "s,g,rad/s,ft\n0.0,1.0,0.0,100\n");
+  EXPECT_NE(e.find(":2:5: channels.box_p.raw_unit: column 'GyroX' is in 'rad/s' here, the map says '°/s'"),
+            std::string::npos)
+      << e;
+  // a clock time that is not one
+  std::ofstream(map) << map_text("{separator: ','}", "{column: Time, format: clock}");
+  e = with_log(head + "12:00:00.000,1.0,0.0,100\n12:61:00.000,1.0,0.0,100\n");
+  EXPECT_NE(e.find(":3:1: time: '12:61:00.000' is not a clock time"), std::string::npos) << e;
+  // the command: exit 2, nothing written
+  const auto r = test::run_icarus("import " + log.string() + " --map " + map.string() + " -o " + (d.p / "rec").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(fs::exists(d.p / "rec"));
+}
+
+// The bundled campaign (scripts/make-drop-campaign.sh): each raw log with its map
+// imports to the bundled record, times, values, observations and time zero alike.
+TEST(Import, TheBundledLogsImportToTheBundledRecords) {
+  for (int i = 1; i <= 3; ++i) {
+    const fit::ImportResult res = fit::import_log(src(fmt::format("testdata/logs/drop-{}.csv", i)),
+                                                  src(fmt::format("testdata/logs/drop-{}-map.yaml", i)));
+    const fit::TestRecord bundled = fit::load_record(src(fmt::format("testdata/records/drop-c9-campaign-{}", i)));
+    EXPECT_EQ(res.record.id, bundled.id);
+    EXPECT_EQ(res.record.time_zero_s, bundled.time_zero_s);
+    expect_same(bundled, res.record, 1e-9);  // telemetry.csv keeps 9 decimals of time
+    ASSERT_EQ(res.record.observations.size(), bundled.observations.size());
+    for (std::size_t j = 0; j < bundled.observations.size(); ++j)
+      EXPECT_EQ(res.record.observations[j].value, bundled.observations[j].value) << bundled.observations[j].name;
+    EXPECT_EQ(fs::canonical(res.record.case_path), fs::canonical(bundled.case_path));
+  }
+}
+
