@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "app/commands.hpp"
+#include "fit/validated.hpp"
 #include "app/output.hpp"
 #include "fit/files.hpp"
 #include "fit/record.hpp"
@@ -32,7 +33,7 @@ std::optional<fit::OutputTarget> claim_output(const std::string& dir, std::strin
 }
 
 bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
-                         ParameterSet& params) {
+                         ParameterSet& params, const std::string& validated_dir) {
   try {
     model = config::load_case(path);
   } catch (const config::ConfigException& e) {
@@ -41,6 +42,18 @@ bool load_with_overrides(const std::string& path, const std::vector<std::string>
     return false;
   }
   params = model.nominal();
+  if (!validated_dir.empty()) {
+    // a validated parameter set under the --set values: its shared parameters and held
+    // values (a per-test parameter belongs to its own test)
+    try {
+      const fit::ValidatedCase v = fit::load_validated(validated_dir);
+      fit::apply_validated(v, params);
+    } catch (const config::ConfigException& e) {
+      std::cerr << e.errors().format();
+      std::cerr << fmt::format("icarus: --params {}: {} error(s)\n", validated_dir, e.errors().size());
+      return false;
+    }
+  }
   bool ok = true;
   for (const auto& s : sets) {
     const std::string err = apply_override(params, s);
@@ -109,10 +122,10 @@ int cmd_check(const std::vector<std::string>& files) {
   return status;
 }
 
-int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
+int cmd_params(const std::string& path, const std::vector<std::string>& sets, const std::string& validated) {
   Model model;
   ParameterSet params;
-  if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  if (!load_with_overrides(path, sets, model, params, validated)) return exit_bad_input;
   const ParameterSet nominal = model.nominal();
   std::cout << fmt::format("{:<18} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
   for (const auto& info : all_params()) {
@@ -127,10 +140,10 @@ int cmd_params(const std::string& path, const std::vector<std::string>& sets) {
 }
 
 int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std::string>& sets, bool quiet,
-            double max_output_mb) {
+            double max_output_mb, const std::string& validated) {
   Model model;
   ParameterSet params;
-  if (!load_with_overrides(path, sets, model, params)) return exit_bad_input;
+  if (!load_with_overrides(path, sets, model, params, validated)) return exit_bad_input;
   if (out_dir.empty()) out_dir = (fs::path("out") / fs::path(path).stem()).string();
   std::optional<fit::OutputTarget> target = app::claim_output(out_dir, "sim");
   if (!target) return exit_bad_input;
@@ -223,14 +236,17 @@ int run_cli(int argc, char** argv, bool parse_only) {
                 "      configs/fits/sled-joint.yaml testdata/records/sled-300kt\n"
                 "Exit status: 0 all valid, 2 any error (each printed as file:line:column: key: message).");
 
-  std::string params_case;
+  std::string params_case, params_validated;
   std::vector<std::string> params_sets;
   auto* params = app.add_subcommand("params", "List the fittable parameters of a case with nominal values");
   params->add_option("CASE", params_case, "case file")->required()->check(CLI::ExistingFile);
   params->add_option("--set", params_sets, "override a parameter: ID=VALUE (repeatable)");
-  params->footer("Example:\n  icarus params configs/cases/sled-300kt.yaml --set k_x=2e5");
+  params->add_option("--params", params_validated, "a validated case's folder: its accepted parameters, under --set")
+      ->check(CLI::ExistingDirectory);
+  params->footer("Example:\n  icarus params configs/cases/sled-300kt.yaml --set k_x=2e5\n"
+                 "  icarus params configs/cases/drop-test-c9.yaml --params configs/validated/drop-c9-campaign");
 
-  std::string sim_case, sim_out;
+  std::string sim_case, sim_out, sim_validated;
   std::vector<std::string> sim_sets;
   bool sim_quiet = false;
   double sim_max_output_mb = 2048;
@@ -238,6 +254,8 @@ int run_cli(int argc, char** argv, bool parse_only) {
   sim->add_option("CASE", sim_case, "case file")->required()->check(CLI::ExistingFile);
   sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)");
   sim->add_option("--set", sim_sets, "override a parameter: ID=VALUE (repeatable; see 'icarus params')");
+  sim->add_option("--params", sim_validated, "a validated case's folder: run with its accepted parameters (--set on top)")
+      ->check(CLI::ExistingDirectory);
   sim->add_flag("-q,--quiet", sim_quiet, "print nothing on success");
   sim->add_option("--max-output-mb", sim_max_output_mb, "resource guard: stop a run whose trajectory outgrows this")
       ->default_val(2048)->check(CLI::Range(1.0, 1048576.0));
@@ -249,6 +267,8 @@ int run_cli(int argc, char** argv, bool parse_only) {
   const app::Runner jaccheck = app::add_jaccheck(app);
   const app::Runner report = app::add_report(app);
   const app::Runner import = app::add_import(app);
+  const app::Runner accept = app::add_accept(app);
+  const app::Runner rerun = app::add_rerun(app);
 
   try {
     app.parse(argc, argv);
@@ -264,13 +284,15 @@ int run_cli(int argc, char** argv, bool parse_only) {
     return exit_ok;
   }
   if (*check) return cmd_check(check_files);
-  if (*params) return cmd_params(params_case, params_sets);
-  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet, sim_max_output_mb);
+  if (*params) return cmd_params(params_case, params_sets, params_validated);
+  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet, sim_max_output_mb, sim_validated);
   if (app.got_subcommand("synth")) return synth();
   if (app.got_subcommand("fit")) return fit();
   if (app.got_subcommand("jaccheck")) return jaccheck();
   if (app.got_subcommand("report")) return report();
   if (app.got_subcommand("import")) return import();
+  if (app.got_subcommand("accept")) return accept();
+  if (app.got_subcommand("rerun")) return rerun();
   return exit_bad_input;
 }
 

@@ -18,8 +18,9 @@ constexpr int exit_check_failed = 1;
 constexpr int exit_bad_input = 2;
 
 // Loads a case and applies --set overrides; prints errors and returns false on failure.
+// validated_dir: a validated case (configs/validated/NAME) whose accepted set applies first.
 bool load_with_overrides(const std::string& path, const std::vector<std::string>& sets, Model& model,
-                         ParameterSet& params);
+                         ParameterSet& params, const std::string& validated_dir = "");
 
 // Claims an output folder before any work (fit/files.hpp); prints why and returns
 // nothing when it may not be written.
@@ -42,5 +43,7 @@ Runner add_fit(CLI::App& app);
 Runner add_jaccheck(CLI::App& app);
 Runner add_report(CLI::App& app);
 Runner add_import(CLI::App& app);
+Runner add_accept(CLI::App& app);
+Runner add_rerun(CLI::App& app);
 
 }  // namespace icarus::app

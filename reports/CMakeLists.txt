@@ -23,6 +23,6 @@ add_custom_command(OUTPUT ${_out}
   DEPENDS ${_deps} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Inlining dygraphs and the report's script and style"
   VERBATIM)
-add_library(icarus_reports fit_folder.cpp svg.cpp report.cpp ${_out})
+add_library(icarus_reports fit_folder.cpp svg.cpp report.cpp rerun.cpp ${_out})
 target_include_directories(icarus_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icarus_reports PUBLIC nlohmann_json::nlohmann_json fmt::fmt)

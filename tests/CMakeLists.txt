@@ -27,6 +27,7 @@ add_executable(icarus_tests
   test_adequacy.cpp
   test_report.cpp
   test_import.cpp
+  test_validated.cpp
   fuzz/harnesses.cpp
 )
 target_link_libraries(icarus_tests PRIVATE icarus_cli GTest::gtest_main)

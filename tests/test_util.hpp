@@ -22,14 +22,21 @@ struct CmdResult {
   int status = -1;  // exit status; -1 when a signal ended it
   std::string out;
 };
-inline CmdResult run_icarus(const std::string& args) {
-  const std::string cmd = std::string(ICARUS_BINARY) + " " + args + " 2>&1";
+inline CmdResult run_shell(const std::string& cmd) {
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (std::fgets(buf.data(), buf.size(), p)) out += buf.data();
   const int st = pclose(p);
   return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+inline CmdResult run_icarus(const std::string& args) {
+  return run_shell(std::string(ICARUS_BINARY) + " " + args + " 2>&1");
+}
+// The same, run from folder dir (a command that looks for configs/ where it runs).
+inline CmdResult run_icarus_in(const std::string& dir, const std::string& args) {
+  return run_shell("cd '" + dir + "' && " + std::string(ICARUS_BINARY) + " " + args + " 2>&1");
 }
 
 inline std::string slurp(const std::filesystem::path& p) {

@@ -1,0 +1,299 @@
+#include "fit/validated.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "sim/config/yaml_reader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace icarus::fit {
+
+using config::ErrorList;
+using config::MapReader;
+
+namespace {
+
+void read_criteria(MapReader& c, Criteria& k) {
+  k.rms_over_sigma = c.number_or("rms_over_sigma", k.rms_over_sigma, config::positive());
+  k.theil_u = c.number_or("theil_u", k.theil_u, config::positive());
+  k.theil_u_min_snr = c.number_or("theil_u_min_snr", k.theil_u_min_snr, config::between(0.0, 1e9));
+  k.event_dt_sigma = c.number_or("event_dt_sigma", k.event_dt_sigma, config::positive());
+  k.observation_z = c.number_or("observation_z", k.observation_z, config::positive());
+  if (auto ch = c.optional_map("channels")) {
+    for (const auto& name : ch->keys()) {
+      MapReader one = ch->map(name);
+      Criteria::Channel cc;
+      if (one.has("rms_over_sigma")) cc.rms_over_sigma = one.number("rms_over_sigma", config::positive());
+      if (one.has("theil_u")) cc.theil_u = one.number("theil_u", config::positive());
+      one.finish();
+      k.channels[name] = cc;
+    }
+    ch->finish();
+  }
+  c.finish();
+}
+
+std::string num(double v) { return fmt::format("{:.17g}", v); }
+
+}  // namespace
+
+Criteria load_criteria(const std::string& path) {
+  return config::with_yaml_errors(path, [&] {
+    ErrorList errors;
+    const auto root = config::load_yaml_file(path, errors);
+    if (!root) throw config::ConfigException(errors);
+    MapReader r(*root, "", path, errors);
+    Criteria k;
+    read_criteria(r, k);
+    if (!errors.empty()) throw config::ConfigException(errors);
+    return k;
+  });
+}
+
+ValidatedCase load_validated(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "validated.yaml").string();
+  return config::with_yaml_errors(path, [&] {
+    ErrorList errors;
+    ValidatedCase v;
+    v.dir = dir;
+    v.spec_path = (fs::path(dir) / "spec.yaml").string();
+    const auto root = config::load_yaml_file(path, errors);
+    if (!root) throw config::ConfigException(errors);
+    MapReader r(*root, "", path, errors);
+    const std::string schema = r.string("schema");
+    if (!schema.empty() && schema != "icarus-validated/1")
+      r.error("schema", fmt::format("expected 'icarus-validated/1', found '{}'", schema));
+    v.name = r.string("name");
+    if (auto a = r.optional_map("accepted")) {
+      v.accepted_by = a->string_or("by", "");
+      v.accepted_at = a->string_or("at", "");
+      v.from_fit = a->string_or("from_fit", "");
+      v.program = a->string_or("program", "");
+      v.forced = a->string_or("forced", "");
+      a->finish();
+    }
+    if (const auto ps = r.optional_node("parameters")) {
+      if (!ps->IsSequence()) r.error_at(*ps, "parameters", "expected a list of {label, unit, value, std_error, test}");
+      else
+        for (std::size_t i = 0; i < ps->size(); ++i) {
+          MapReader p((*ps)[i], fmt::format("parameters[{}]", i), path, errors);
+          AcceptedParameter ap;
+          ap.label = p.string("label");
+          ap.unit = p.string_or("unit", "");
+          ap.value = p.number("value");
+          ap.std_error = p.number_or("std_error", 0.0, config::between(0.0, 1e300));
+          ap.test = p.string_or("test", "");
+          p.finish();
+          v.parameters.push_back(ap);
+        }
+    } else {
+      r.error("parameters", "missing required key 'parameters'");
+    }
+    if (const auto hs = r.optional_node("held"); hs && hs->IsSequence())
+      for (std::size_t i = 0; i < hs->size(); ++i) {
+        MapReader h((*hs)[i], fmt::format("held[{}]", i), path, errors);
+        const std::string id = h.string("id");
+        const double val = h.number("value");
+        h.finish();
+        v.held.push_back({id, val});
+      }
+    if (const auto cv = r.optional_node("covariance"); cv && cv->IsSequence()) {
+      for (std::size_t i = 0; i < cv->size(); ++i) {
+        const auto row = config::read_numbers((*cv)[i], fmt::format("covariance[{}]", i), path, errors);
+        v.covariance.push_back(row.value_or(std::vector<double>{}));
+      }
+      if (v.covariance.size() != v.parameters.size())
+        r.error_at(*cv, "covariance", fmt::format("{} rows for {} parameters", v.covariance.size(), v.parameters.size()));
+    }
+    if (auto c = r.optional_map("criteria")) read_criteria(*c, v.criteria);
+    r.finish();
+    std::error_code ec;
+    if (!fs::is_regular_file(v.spec_path, ec))
+      errors.add(config::ConfigError{v.spec_path, 0, 0, "(spec)", "missing: a validated case holds the fit spec it came from"});
+    if (!errors.empty()) throw config::ConfigException(errors);
+    return v;
+  });
+}
+
+std::string validated_yaml(const ValidatedCase& v) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "schema" << YAML::Value << "icarus-validated/1";
+  y << YAML::Key << "name" << YAML::Value << v.name;
+  y << YAML::Key << "accepted" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "by" << YAML::Value << v.accepted_by;
+  y << YAML::Key << "at" << YAML::Value << v.accepted_at;
+  y << YAML::Key << "from_fit" << YAML::Value << v.from_fit;
+  y << YAML::Key << "program" << YAML::Value << v.program;
+  if (!v.forced.empty()) y << YAML::Key << "forced" << YAML::Value << v.forced;
+  y << YAML::EndMap;
+  y << YAML::Key << "parameters" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : v.parameters) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "label" << YAML::Value << p.label << YAML::Key << "unit"
+      << YAML::Value << p.unit << YAML::Key << "value" << YAML::Value << num(p.value) << YAML::Key << "std_error"
+      << YAML::Value << num(p.std_error);
+    if (!p.test.empty()) y << YAML::Key << "test" << YAML::Value << p.test;
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  if (!v.held.empty()) {
+    y << YAML::Key << "held" << YAML::Value << YAML::BeginSeq;
+    for (const auto& [id, val] : v.held)
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << id << YAML::Key << "value" << YAML::Value
+        << num(val) << YAML::EndMap;
+    y << YAML::EndSeq;
+  }
+  y << YAML::Key << "covariance" << YAML::Value << YAML::BeginSeq;
+  for (const auto& row : v.covariance) {
+    y << YAML::Flow << YAML::BeginSeq;
+    for (double x : row) y << num(x);
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndSeq;
+  const Criteria& k = v.criteria;
+  y << YAML::Key << "criteria" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "rms_over_sigma" << YAML::Value << num(k.rms_over_sigma);
+  y << YAML::Key << "theil_u" << YAML::Value << num(k.theil_u);
+  y << YAML::Key << "theil_u_min_snr" << YAML::Value << num(k.theil_u_min_snr);
+  y << YAML::Key << "event_dt_sigma" << YAML::Value << num(k.event_dt_sigma);
+  y << YAML::Key << "observation_z" << YAML::Value << num(k.observation_z);
+  if (!k.channels.empty()) {
+    y << YAML::Key << "channels" << YAML::Value << YAML::BeginMap;
+    for (const auto& [name, c] : k.channels) {
+      y << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginMap;
+      if (c.rms_over_sigma) y << YAML::Key << "rms_over_sigma" << YAML::Value << num(*c.rms_over_sigma);
+      if (c.theil_u) y << YAML::Key << "theil_u" << YAML::Value << num(*c.theil_u);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+  return "# A validated case (icarus accept; docs/fitting.md, \"Validated cases\"). Re-check it with\n"
+         "# `icarus rerun " + v.name + "`; run any case with it: `icarus sim CASE --params DIR`.\n" +
+         std::string(y.c_str()) + "\n";
+}
+
+std::vector<std::string> apply_validated(const ValidatedCase& v, ParameterSet& p) {
+  std::vector<std::string> applied;
+  auto set = [&](const std::string& id, double val) {
+    if (const auto id_param = find_param(id)) {
+      p[*id_param] = val;
+      applied.push_back(id);
+    }
+  };
+  for (const auto& a : v.parameters)
+    if (a.test.empty()) set(a.label, a.value);
+  for (const auto& [id, val] : v.held) set(id, val);
+  return applied;
+}
+
+bool RerunResult::pass() const {
+  return simulated && std::all_of(rows.begin(), rows.end(), [](const RerunRow& r) { return r.pass; });
+}
+
+RerunResult rerun(const ValidatedCase& v, int threads) {
+  const FitSpec spec = load_fit_spec(v.spec_path);
+  const auto tests = load_tests(spec);
+  const FitProblem p(spec, tests, v.held);
+  std::vector<double> z(static_cast<std::size_t>(p.num_params()));
+  for (int a = 0; a < p.num_params(); ++a) {
+    const FreeParam& f = p.free_params()[static_cast<std::size_t>(a)];
+    const auto it = std::find_if(v.parameters.begin(), v.parameters.end(),
+                                 [&](const AcceptedParameter& ap) { return ap.label == f.label; });
+    if (it == v.parameters.end())
+      throw std::invalid_argument(fmt::format("{}: the spec frees {}, which the accepted set does not hold", v.dir, f.label));
+    z[static_cast<std::size_t>(a)] = it->value / f.scale;
+  }
+  for (const auto& ap : v.parameters) {
+    bool known = false;
+    for (const auto& f : p.free_params()) known |= f.label == ap.label;
+    if (!known)
+      throw std::invalid_argument(fmt::format("{}: the accepted set holds {}, which the spec does not fit", v.dir, ap.label));
+  }
+  RerunResult out;
+  FitProblem::Detail d;
+  try {
+    (void)threads;
+    d = p.detail(z.data());
+  } catch (const std::exception& e) {
+    out.simulated = false;
+    out.error = e.what();
+    return out;
+  }
+  const std::vector<double> x = p.to_x(z.data());
+  const auto& info = p.residual_info();
+  const Criteria& k = v.criteria;
+  for (int t = 0; t < static_cast<int>(p.tests().size()); ++t) {
+    const Test& test = p.tests()[static_cast<std::size_t>(t)];
+    const Prediction& pred = d.predictions[static_cast<std::size_t>(t)];
+    ParameterSet ps;
+    double offset;
+    std::vector<double> bias, scale;
+    p.test_inputs(t, x, ps, offset, bias, scale);
+    std::vector<std::vector<int>> rows(test.record.channels.size());
+    std::vector<int> events, observations;
+    for (std::size_t i = test.offset; i < test.offset + test.count; ++i) {
+      if (info[i].channel >= 0) rows[static_cast<std::size_t>(info[i].channel)].push_back(info[i].row);
+      else if (info[i].channel == ResidualInfo::event) events.push_back(info[i].row);
+      else observations.push_back(info[i].row);
+    }
+    for (std::size_t c = 0; c < test.record.channels.size(); ++c) {
+      if (rows[c].empty()) continue;
+      const ChannelSpec& ch = test.record.channels[c];
+      double se = 0, sy = 0, sm = 0, lo = 1e300, hi = -1e300;
+      int n = 0;
+      for (int i : rows[c]) {
+        const double y = test.record.values[c][static_cast<std::size_t>(i)];
+        const double m0 = pred.value[c][static_cast<std::size_t>(i)];
+        if (std::isnan(m0)) continue;
+        const double m = scale[c] * m0 + bias[c];
+        se += (m - y) * (m - y);
+        sy += y * y;
+        sm += m * m;
+        lo = std::min(lo, y);
+        hi = std::max(hi, y);
+        ++n;
+      }
+      const auto over = k.channels.find(ch.name);
+      const double lim_r = over != k.channels.end() && over->second.rms_over_sigma ? *over->second.rms_over_sigma
+                                                                                     : k.rms_over_sigma;
+      const double lim_u = over != k.channels.end() && over->second.theil_u ? *over->second.theil_u : k.theil_u;
+      if (n == 0) {
+        out.rows.push_back({test.record.id, ch.name, "rms/sigma", lim_r, NAN, false, "the model has no value at any sample"});
+        continue;
+      }
+      const double rs = std::sqrt(se / n) / ch.sigma;
+      out.rows.push_back({test.record.id, ch.name, "rms/sigma", lim_r, rs, rs <= lim_r, ""});
+      if ((hi - lo) / ch.sigma >= k.theil_u_min_snr) {
+        const double u = std::sqrt(se) / (std::sqrt(sy) + std::sqrt(sm));
+        out.rows.push_back({test.record.id, ch.name, "Theil U", lim_u, u, u <= lim_u, ""});
+      }
+    }
+    for (int e : events) {
+      const EventMarker& m = test.record.events[static_cast<std::size_t>(e)];
+      const auto& tp = pred.event_t_s[static_cast<std::size_t>(e)];
+      if (!tp) {
+        out.rows.push_back({test.record.id, "event " + m.name, "|dt|/sigma", k.event_dt_sigma, NAN, false,
+                            "the run does not reach this event"});
+        continue;
+      }
+      const double zt = std::abs(*tp - m.t_s) / m.sigma_s;
+      out.rows.push_back({test.record.id, "event " + m.name, "|dt|/sigma", k.event_dt_sigma, zt, zt <= k.event_dt_sigma, ""});
+    }
+    for (int j : observations) {
+      const Observation& o = test.record.observations[static_cast<std::size_t>(j)];
+      const double m = pred.observation[static_cast<std::size_t>(j)];
+      const double zo = std::abs(m - o.value) / o.sensor.sigma;
+      out.rows.push_back({test.record.id, "observation " + o.name, "|model - value|/sigma", k.observation_z, zo,
+                          std::isfinite(zo) && zo <= k.observation_z, std::isfinite(zo) ? "" : "the run gives no value"});
+    }
+  }
+  return out;
+}
+
+}  // namespace icarus::fit
