@@ -75,10 +75,10 @@ std::string unit_names(Quantity q) {
 namespace {
 bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 }  // namespace
-bool ModelNames::is_rigid_body(const std::string& b) const { return contains(rigid_bodies, b); }
-bool ModelNames::is_particle(const std::string& b) const { return contains(particles, b); }
-bool ModelNames::is_line(const std::string& n) const { return contains(lines, n); }
-bool ModelNames::has_event(const std::string& e) const { return contains(events, e); }
+bool ModelNames::is_rigid_body(const std::string& b) const { return any || contains(rigid_bodies, b); }
+bool ModelNames::is_particle(const std::string& b) const { return !any && contains(particles, b); }
+bool ModelNames::is_line(const std::string& n) const { return any || contains(lines, n); }
+bool ModelNames::has_event(const std::string& e) const { return any || contains(events, e); }
 std::string ModelNames::body_names() const {
   return particles.empty() ? join(rigid_bodies) : join(rigid_bodies) + ", " + join(particles);
 }

@@ -62,6 +62,7 @@ struct SensorSpec {
 // fixed SEU-3/A names, or what a system of components declares).
 struct ModelNames {
   std::vector<std::string> rigid_bodies, particles, lines, events;
+  bool any = false;  // the model is unknown (its case did not load): every name passes
   bool is_rigid_body(const std::string& b) const;
   bool is_particle(const std::string& b) const;
   bool is_line(const std::string& n) const;

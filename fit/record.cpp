@@ -303,6 +303,7 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   else if (kind == "stand") rec.kind = RecordKind::stand;
   else if (!kind.empty()) r.error("kind", fmt::format("unknown kind '{}' (one of: sled, flight, drop, stand)", kind));
   ModelNames names = seat_system_names();  // until the case is read
+  bool case_loaded = false;
   const std::string case_rel = r.string("case");
   if (!case_rel.empty()) {
     const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(rec.dir) / case_rel;
@@ -322,6 +323,7 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
         // the bodies, lines and events the record may name are its model's
         try {
           names = model_names(config::load_case(rec.case_path));
+          case_loaded = true;
         } catch (const config::ConfigException& e) {
           r.error("case", fmt::format("the case file '{}' does not load: {}", rec.case_path,
                                       e.errors().errors().empty() ? e.what() : e.errors().errors().front().format()));
@@ -331,6 +333,9 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
       }
     }
   }
+  // without its model, a record's body, line and event names cannot be checked: the
+  // case's error is the one to report, not one per channel
+  if (!case_loaded) names.any = true;
   rec.description = r.string_or("description", "");
   rec.time_zero_s = r.number_or("time_zero_s", 0.0, config::between(-3600.0, 86400.0));
   if (const auto ch = r.optional_node("channels")) {

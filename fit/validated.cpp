@@ -200,20 +200,34 @@ RerunResult rerun(const ValidatedCase& v, int threads) {
   const FitSpec spec = load_fit_spec(v.spec_path);
   const auto tests = load_tests(spec);
   const FitProblem p(spec, tests, v.held);
+  // a label the spec does not fit first: the likelier change (a renamed or dropped parameter)
+  for (std::size_t i = 0; i < v.parameters.size(); ++i) {
+    const AcceptedParameter& ap = v.parameters[i];
+    bool known = false;
+    for (const auto& f : p.free_params()) known |= f.label == ap.label;
+    if (!known) {
+      ErrorList e;
+      e.add(config::ConfigError{(fs::path(v.dir) / "validated.yaml").string(), 0, 0,
+                                fmt::format("parameters[{}].label", i),
+                                fmt::format("'{}' is no parameter the spec ({}) fits: the model or the spec changed "
+                                            "since the case was accepted; accept the fit again",
+                                            ap.label, v.spec_path)});
+      throw config::ConfigException(e);
+    }
+  }
   std::vector<double> z(static_cast<std::size_t>(p.num_params()));
   for (int a = 0; a < p.num_params(); ++a) {
     const FreeParam& f = p.free_params()[static_cast<std::size_t>(a)];
     const auto it = std::find_if(v.parameters.begin(), v.parameters.end(),
                                  [&](const AcceptedParameter& ap) { return ap.label == f.label; });
-    if (it == v.parameters.end())
-      throw std::invalid_argument(fmt::format("{}: the spec frees {}, which the accepted set does not hold", v.dir, f.label));
+    if (it == v.parameters.end()) {
+      ErrorList e;
+      e.add(config::ConfigError{(fs::path(v.dir) / "validated.yaml").string(), 0, 0, "parameters",
+                                fmt::format("the spec ({}) frees {}, which the accepted set does not hold", v.spec_path,
+                                            f.label)});
+      throw config::ConfigException(e);
+    }
     z[static_cast<std::size_t>(a)] = it->value / f.scale;
-  }
-  for (const auto& ap : v.parameters) {
-    bool known = false;
-    for (const auto& f : p.free_params()) known |= f.label == ap.label;
-    if (!known)
-      throw std::invalid_argument(fmt::format("{}: the accepted set holds {}, which the spec does not fit", v.dir, ap.label));
   }
   RerunResult out;
   FitProblem::Detail d;

@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <fmt/format.h>
 #include <regex>
+#include <sstream>
 
 #include "fit/validated.hpp"
 #include "tests/test_util.hpp"
@@ -111,4 +113,142 @@ TEST(Validated, ACaseRunsWithTheAcceptedSetAndSetOnTop) {
   ASSERT_EQ(sim.status, 0) << sim.out;
   const nlohmann::json sj = nlohmann::json::parse(slurp(d.p / "sim" / "summary.json"));
   EXPECT_EQ(sj["parameters"]["k_RC"].get<double>(), k_rc);
+}
+
+namespace {
+// A copy of the bundled drop-test-c9 case and its record, the spec pointing at the copy.
+struct CaseCopy {
+  Dir d;
+  fs::path rec, cas;
+  CaseCopy() : d("copy"), rec(d.p / "rec"), cas(d.p / "case") {
+    fs::copy(src("testdata/records/drop-test-c9"), rec, fs::copy_options::recursive);
+    fs::copy(src("configs/validated/drop-test-c9"), cas, fs::copy_options::recursive);
+    std::string ry = slurp(rec / "record.yaml");  // its case, wherever the copy is
+    ry = std::regex_replace(ry, std::regex("\ncase: [^\n]*"), "\ncase: " + src("configs/cases/drop-test-c9.yaml"));
+    std::ofstream(rec / "record.yaml") << ry;
+    std::string spec = slurp(cas / "spec.yaml");
+    spec = std::regex_replace(spec, std::regex("record: [^\\n]*"), "record: " + rec.string());
+    std::ofstream(cas / "spec.yaml") << spec;
+  }
+  test::CmdResult rerun() const { return run_icarus("rerun " + cas.string() + " -o " + (d.p / "out").string()); }
+};
+// The table row of a failed check: "case test item metric limit value NO"
+bool failed_row(const std::string& out, const std::string& item, const std::string& metric) {
+  return std::regex_search(out, std::regex("drop-test-c9-synth +" + item + " +" + std::regex_replace(metric, std::regex("[|/]"), "\\$&") +
+                                           " +[0-9.e+-]+ +[0-9.e+-]+ +NO"));
+}
+}  // namespace
+
+// Altered records fail their rerun (exit 1) and the table names the test, the channel
+// or event and the metric: a channel scaled by 1.5, a marker moved by 40 ms (its sigma
+// is 10 ms: 20 ms is 2 sigma, inside the 3-sigma criterion), the record's time shifted
+// by 50 ms (the opening's load peaks then fall beside the model's).
+TEST(Validated, AnAlteredRecordFailsItsRerunNamingTheCheck) {
+  {
+    CaseCopy c;
+    const auto ok = c.rerun();
+    ASSERT_EQ(ok.status, 0) << ok.out;
+  }
+  {
+    CaseCopy c;
+    std::string csv = slurp(c.rec / "telemetry.csv");
+    std::istringstream in(csv);
+    std::string line, out;
+    std::getline(in, line);
+    out = line + "\n";
+    std::vector<std::string> head;
+    {
+      std::stringstream hs(line);
+      std::string h;
+      while (std::getline(hs, h, ',')) head.push_back(h);
+    }
+    const auto col = std::find(head.begin(), head.end(), "riser_right_load[lbf]") - head.begin();
+    ASSERT_LT(static_cast<std::size_t>(col), head.size());
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ls(line);
+      std::string x;
+      while (std::getline(ls, x, ',')) f.push_back(x);
+      if (line.back() == ',') f.push_back("");
+      if (static_cast<std::size_t>(col) < f.size() && !f[static_cast<std::size_t>(col)].empty())
+        f[static_cast<std::size_t>(col)] = fmt::format("{:.10g}", 1.5 * std::stod(f[static_cast<std::size_t>(col)]));
+      for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + f[i];
+      out += "\n";
+    }
+    std::ofstream(c.rec / "telemetry.csv") << out;
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_TRUE(failed_row(r.out, "riser_right_load", "rms/sigma")) << r.out;
+  }
+  {
+    CaseCopy c;
+    std::string y = slurp(c.rec / "record.yaml");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(y, m, std::regex("canopy.full_inflation: \\{t_s: ([0-9.]+)")));
+    const double t = std::stod(m[1]);
+    y = std::regex_replace(y, std::regex("canopy.full_inflation: \\{t_s: [0-9.]+"),
+                           fmt::format("canopy.full_inflation: {{t_s: {:.9g}", t + 0.040));
+    std::ofstream(c.rec / "record.yaml") << y;
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_TRUE(failed_row(r.out, "event canopy.full_inflation", "|dt|/sigma")) << r.out;
+  }
+  {
+    CaseCopy c;
+    std::string y = slurp(c.rec / "record.yaml");
+    y = std::regex_replace(y, std::regex("time_zero_s: 0\\b"), "time_zero_s: 0.05");
+    std::ofstream(c.rec / "record.yaml") << y;
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 1) << r.out;
+    EXPECT_TRUE(failed_row(r.out, "riser_right_load", "rms/sigma")) << r.out;
+  }
+}
+
+// A case whose record is gone, or whose parameter the spec no longer fits: exit 2, the
+// file and the key named.
+TEST(Validated, AMissingRecordOrAnUnknownParameterIsBadInput) {
+  {
+    CaseCopy c;
+    fs::remove_all(c.rec);
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find((c.cas / "spec.yaml").string()), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tests[0].record"), std::string::npos) << r.out;
+  }
+  {
+    CaseCopy c;
+    std::string y = slurp(c.cas / "validated.yaml");
+    y = std::regex_replace(y, std::regex("label: k_SRC"), "label: k_XYZ");
+    std::ofstream(c.cas / "validated.yaml") << y;
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("validated.yaml"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("parameters[2].label: 'k_XYZ' is no parameter the spec"), std::string::npos) << r.out;
+  }
+}
+
+// Accepting a fit and rerunning it gives the fit's own channel metrics (rms/sigma, Theil
+// U): the accepted values are written to 17 digits, and the rerun scores the same rows.
+TEST(Validated, AcceptThenRerunReproducesTheFitsOwnMetrics) {
+  Dir d("reproduce");
+  std::string spec = slurp(src("configs/fits/drop-test-c9.yaml"));
+  spec = std::regex_replace(spec, std::regex("record: \\.\\./\\.\\./"), "record: " + src(""));
+  std::ofstream(d.p / "spec.yaml") << spec;
+  ASSERT_EQ(run_icarus("fit " + (d.p / "spec.yaml").string() + " --no-report -q -o " + (d.p / "fit").string()).status, 0);
+  ASSERT_EQ(run_icarus("accept " + (d.p / "fit").string() + " -q -o " + (d.p / "case").string()).status, 0);
+  ASSERT_EQ(run_icarus("rerun " + (d.p / "case").string() + " -q -o " + (d.p / "rerun").string()).status, 0);
+  const nlohmann::json f = nlohmann::json::parse(slurp(d.p / "fit" / "fit.json"));
+  const nlohmann::json r = nlohmann::json::parse(slurp(d.p / "rerun" / "rerun.json"));
+  int compared = 0;
+  for (const auto& c : f["tests"][0]["channels"]) {
+    if (c["n"].get<int>() == 0) continue;
+    for (const auto& row : r["cases"][0]["rows"]) {
+      if (row["item"] != c["channel"]) continue;
+      const std::string m = row["metric"];
+      const double want = m == "rms/sigma" ? c["rms_over_sigma"].get<double>() : c["theil_u"].get<double>();
+      EXPECT_NEAR(row["value"].get<double>(), want, 1e-9 * want) << c["channel"] << " " << m;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 10);
 }
