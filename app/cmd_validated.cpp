@@ -167,6 +167,11 @@ int run_accept(const AcceptArgs& a) {
   if (!a.quiet) {
     std::cout << fmt::format("accepted {} as {}: {} parameters{}\n", a.fit_dir, a.out, v.parameters.size(),
                              v.forced.empty() ? "" : " (FORCED: " + v.forced + ")");
+    // what the fit's adequacy tests flagged short of a refusal (correlated residuals: the
+    // intervals' method says how they were widened)
+    if (j.contains("adequacy"))
+      for (const auto& w : j["adequacy"].value("warnings", nlohmann::json::array()))
+        std::cout << "  warning: " << w.get<std::string>() << "\n";
     std::cout << fmt::format("re-check it with: icarus rerun {}\n", a.out);
   }
   return exit_ok;
