@@ -226,7 +226,7 @@ int run_rerun(const RerunArgs& a) {
   // cases in parallel, each on one thread: a case's tests are few, its cost one run each
   fit::parallel_for(static_cast<int>(cases.size()), fit::resolve_threads(a.threads), [&](int i) {
     try {
-      results[static_cast<std::size_t>(i)] = fit::rerun(cases[static_cast<std::size_t>(i)], 1);
+      results[static_cast<std::size_t>(i)] = fit::rerun(cases[static_cast<std::size_t>(i)]);
     } catch (const config::ConfigException& e) {
       errors[static_cast<std::size_t>(i)] = e.errors().format();
     } catch (const std::exception& e) {

@@ -146,7 +146,7 @@ bool parse_clock(const std::string& s, long& day, double& t, bool& has_date) {
   return true;
 }
 
-MapFile read_map(MapReader& r, ErrorList& errors, const std::string& map_path, TestRecord& rec, ModelNames& names,
+MapFile read_map(MapReader& r, const std::string& map_path, TestRecord& rec, ModelNames& names,
                  std::vector<std::pair<std::string, YAML::Node>>& channel_nodes) {
   MapFile m;
   const std::string schema = r.string("schema");
@@ -240,7 +240,6 @@ MapFile read_map(MapReader& r, ErrorList& errors, const std::string& map_path, T
   } else {
     r.error("channels", "expected a mapping of channel name to {column, scale, offset, and the record's channel keys}");
   }
-  (void)errors;
   return m;
 }
 
@@ -256,7 +255,7 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
   MapReader r(*root, "", map_path, errors);
   ModelNames names;
   std::vector<std::pair<std::string, YAML::Node>> channel_nodes;
-  MapFile m = read_map(r, errors, map_path, rec, names, channel_nodes);
+  MapFile m = read_map(r, map_path, rec, names, channel_nodes);
   for (const auto& [name, node] : channel_nodes) {
     MapReader cr(node, "channels." + name, map_path, errors);
     if (!cr.valid()) continue;
@@ -274,20 +273,7 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
     rec.channels.push_back(std::move(c));
   }
   // scalar observations from elsewhere (a peak logger's readout, tracking): as record.yaml's
-  if (const auto ob = r.optional_node("observations")) {
-    if (!ob->IsMap()) {
-      r.error_at(*ob, "observations", "expected a mapping of observation name to its description");
-    } else {
-      for (const auto& kv : *ob) {
-        const std::string name = kv.first.as<std::string>();
-        MapReader orr(kv.second, "observations." + name, map_path, errors);
-        if (!orr.valid()) continue;
-        rec.observations.push_back(read_observation_spec(name, orr, names));
-        if (std::isnan(rec.observations.back().value))
-          orr.error("value", "missing required key 'value'");
-      }
-    }
-  }
+  rec.observations = read_observations(r, names, true);
   r.finish();
   if (!m.release_channel.empty()) {
     const int c = rec.channel_index(m.release_channel);

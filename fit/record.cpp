@@ -279,6 +279,24 @@ Observation read_observation_spec(const std::string& name, MapReader orr, const 
   return o;
 }
 
+std::vector<Observation> read_observations(MapReader& r, const ModelNames& names, bool require_value) {
+  std::vector<Observation> out;
+  const auto ob = r.optional_node("observations");
+  if (!ob) return out;
+  if (!ob->IsMap()) {
+    r.error_at(*ob, "observations", "expected a mapping of observation name to its description");
+    return out;
+  }
+  for (const auto& kv : *ob) {
+    const std::string name = kv.first.as<std::string>();
+    MapReader orr(kv.second, r.key_path("observations." + name), r.file(), r.errors());
+    if (!orr.valid()) continue;
+    out.push_back(read_observation_spec(name, orr, names));
+    if (require_value && std::isnan(out.back().value)) orr.error("value", "missing required key 'value'");
+  }
+  return out;
+}
+
 static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   ErrorList errors;
   TestRecord rec;
@@ -375,18 +393,7 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
       }
     }
   }
-  if (const auto ob = r.optional_node("observations")) {
-    if (!ob->IsMap()) {
-      r.error_at(*ob, "observations", "expected a mapping of observation name to its description");
-    } else {
-      for (const auto& kv : *ob) {
-        const std::string name = kv.first.as<std::string>();
-        MapReader orr(kv.second, "observations." + name, yaml_path, errors);
-        if (!orr.valid()) continue;
-        rec.observations.push_back(read_observation_spec(name, orr, names));
-      }
-    }
-  }
+  rec.observations = read_observations(r, names, false);
   r.optional_node("synth");  // provenance written by `icarus synth`; free form
   r.finish();
   if (!errors.empty()) throw config::ConfigException(errors);

@@ -112,6 +112,9 @@ TestRecord load_record(const std::string& dir);
 ChannelSpec read_channel_spec(const std::string& name, config::MapReader r, const ModelNames& names);
 // One observation's keys (kind, value, window_s, rate_hz, event and the sensor's).
 Observation read_observation_spec(const std::string& name, config::MapReader r, const ModelNames& names);
+// The `observations` block of r (record.yaml's, or an import map's); require_value: a
+// missing value is an error there (a channel spec for synth may leave it out).
+std::vector<Observation> read_observations(config::MapReader& r, const ModelNames& names, bool require_value);
 // Reads telemetry.csv into rec (which holds the spec); problems go to errors.
 void read_telemetry(const std::string& csv_path, TestRecord& rec, config::ErrorList& errors);
 

@@ -196,7 +196,7 @@ bool RerunResult::pass() const {
   return simulated && std::all_of(rows.begin(), rows.end(), [](const RerunRow& r) { return r.pass; });
 }
 
-RerunResult rerun(const ValidatedCase& v, int threads) {
+RerunResult rerun(const ValidatedCase& v) {
   const FitSpec spec = load_fit_spec(v.spec_path);
   const auto tests = load_tests(spec);
   const FitProblem p(spec, tests, v.held);
@@ -232,7 +232,6 @@ RerunResult rerun(const ValidatedCase& v, int threads) {
   RerunResult out;
   FitProblem::Detail d;
   try {
-    (void)threads;
     d = p.detail(z.data());
   } catch (const std::exception& e) {
     out.simulated = false;

@@ -78,9 +78,9 @@ struct RerunResult {
   bool pass() const;
 };
 
-// Re-simulates every record of the case with its accepted parameters and scores it.
-// threads: for the case's tests. Throws config::ConfigException on a folder that does
+// Re-simulates every record of the case with its accepted parameters (one run per
+// test, in turn: callers run cases in parallel) and scores it. Throws config::ConfigException on a folder that does
 // not load, std::invalid_argument when the accepted set does not match the spec.
-RerunResult rerun(const ValidatedCase& v, int threads);
+RerunResult rerun(const ValidatedCase& v);
 
 }  // namespace icarus::fit

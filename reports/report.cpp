@@ -157,16 +157,12 @@ std::vector<std::string> parameter_flags(const json& fit) {
   return flags;
 }
 
-const json& channel_adequacy(const json& fit, const std::string& test, const std::string& channel) {
-  static const json none = json::object();
-  if (!fit.contains("adequacy")) return none;
-  for (const auto& c : fit["adequacy"].value("channels", json::array()))
-    if (jstr(c, "test") == test && jstr(c, "channel") == channel) {
-      static thread_local json hit;
-      hit = c;
-      return hit;
-    }
-  return none;
+// The channel's entry of fit.json's adequacy, or an empty object.
+json channel_adequacy(const json& fit, const std::string& test, const std::string& channel) {
+  if (fit.contains("adequacy") && fit["adequacy"].contains("channels"))
+    for (const auto& c : fit["adequacy"]["channels"])
+      if (jstr(c, "test") == test && jstr(c, "channel") == channel) return c;
+  return json::object();
 }
 
 struct Histogram {
@@ -443,7 +439,7 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       std::vector<Row> rows;
       const std::string id = jstr(tj, "id");
       for (const auto& c : tj.value("channels", json::array())) {
-        const json& a = channel_adequacy(fit, id, jstr(c, "channel"));
+        const json a = channel_adequacy(fit, id, jstr(c, "channel"));
         const bool white = a.value("white", true);
         rows.push_back({{jstr(c, "channel"), jstr(c, "unit"), fmt::format("{}", c.value("n", 0)), g7(jnum(c, "rms")),
                          g7(jnum(c, "sigma")), g7(jnum(c, "rms_over_sigma")), g7(jnum(c, "theil_u")),
@@ -506,7 +502,6 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
     const json optimizer = fit.value("optimizer", json::object());
     for (const auto& [k, val] : optimizer.items())
       opt_rows.push_back({{k, val.is_string() ? val.get<std::string>() : val.dump()}, ""});
-    std::vector<std::vector<std::string>> corr_rows_cells;
     std::vector<Row> corr_rows;
     std::vector<std::string> corr_h = {""};
     for (const auto& l : labels) corr_h.push_back(l);
