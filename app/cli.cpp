@@ -207,9 +207,9 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
                                s.full_inflation_t_s, s.full_inflation_altitude_ft, s.final_descent_rate_ft_s);
       const double terrain = model.settings.terrain_elevation_ft;
       std::cout << (s.canopy_carrying
-                        ? fmt::format("canopy above the man carrying his weight: t {:.4f} s at {:.0f} ft above terrain\n",
+                        ? fmt::format("canopy above its load, carrying its weight: t {:.4f} s at {:.0f} ft above terrain\n",
                                       s.canopy_carrying_t_s, s.canopy_carrying_altitude_ft - terrain)
-                        : std::string("canopy above the man carrying his weight: never\n"));
+                        : std::string("canopy above its load, carrying its weight: never\n"));
       std::cout << (s.steady_descent
                         ? fmt::format("steady descent: from t {:.4f} s at {:.0f} ft above terrain, {:.2f} ft/s\n",
                                       s.steady_descent_t_s, s.steady_descent_altitude_ft - terrain,

@@ -72,7 +72,9 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
                {"carrier", m.settings.start == StartStage::handle_pull ? to_string(m.carrier.kind()) : "none"},
                {"start", m.settings.start == StartStage::handle_pull ? "handle_pull"
                          : m.settings.start == StartStage::man_chute ? "man_chute"
-                         : m.settings.start == StartStage::seat_drogue ? "seat_drogue" : "line_stretch"},
+                         : m.settings.start == StartStage::seat_drogue ? "seat_drogue"
+                         : m.settings.start == StartStage::release     ? "release"
+                                                                       : "line_stretch"},
                {"atmosphere", to_string(m.settings.atmosphere)}};
   nlohmann::json params = nlohmann::json::object();
   for (const auto& info : all_params()) params[std::string(info.name)] = p[info.id];

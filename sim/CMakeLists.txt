@@ -22,6 +22,7 @@ add_library(icarus_sim
   forces/elastic_line.cpp
   forces/harness.cpp
   analysis/dri.cpp
+  analysis/descent.cpp
   config/yaml_reader.cpp
   config/loader.cpp
   params.cpp

@@ -60,12 +60,13 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     const double rho = air.density_slug_ft3;
     const Vec3 V_A = dc.v - wind;  // V_ADC (erratum 5: ydot_DC, not ydot_A)
     const auto& dr = sys_.drogue;
+    const double k_m = p_[Param::m_DC_scale];  // a test's unknown (1: the file's weights)
     Vec3 a;
     if (!phase.drogue_deployed) {
       // E_C = .5 rho C_DC S_C V_ADC / m_C (the printed E_C omits S_C)
       const double V = V_A.norm();
       const double E_C = 0.5 * rho * dr.container_cd.eval1(V / air.speed_of_sound_ft_s) * dr.container_area_ft2 * V /
-                         dr.container_mass_slug;
+                         (k_m * dr.container_mass_slug);
       a = -E_C * V_A - Vec3(0.0, g_ft_s2, 0.0);
     } else {
       // Bridle: to the seat's WORD-drogue attach point before WORD ignition, to the
@@ -79,7 +80,8 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       const parachute::CanopyLoad cl = parachute::canopy_load(dr.D0_ft, dr.k_SQ, dr.coefficients, 1.0, tau, tau >= 1.0,
                                                               phase.t_fDC_s, rho, V_A, dc.r - anchor.r,
                                                               p_[Param::CDS_DC_scale]);
-      a = (cl.force + ls.force_on_B - Vec3(0.0, dr.mass_slug * g_ft_s2, 0.0)) / (dr.mass_slug + cl.added_mass_slug);
+      const double m_DC = k_m * dr.mass_slug;
+      a = (cl.force + ls.force_on_B - Vec3(0.0, m_DC * g_ft_s2, 0.0)) / (m_DC + cl.added_mass_slug);
       if (d) {
         d->drogue_tau = tau;
         d->bridle_tension_lbf = ls.tension_lbf;
@@ -138,6 +140,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   // --- Recovery chute before separation (sec. III.G phases 1-3) -------------------------
   if (phase.chute_active && phase.rc_stage >= 1 && phase.rc_stage <= 3 && seat) {
     const auto& rc = sys_.recovery_chute;
+    const double m_RC = p_[Param::m_RC_scale] * rc.mass_slug;  // a test's unknown (1: the file's weight)
     const Point c = particle(y + layout_.chute);
     const double rho = air.density_slug_ft3;
     const Vec3 V_A = c.v - wind;  // rdot_ARC
@@ -154,8 +157,8 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       // m_RCX a = -mdot (v - v_RCC) - E v_A + F_WRC - F_OSO - m_RCX g.
       const Point pack = body_point(s, A_SE, rc.r_SRC_ft);
       const Vec3 dv = c.v - pack.v;
-      const double m_x = std::clamp(rc.mass_slug * gap / rc.l_RECOV_ft, 0.02 * rc.mass_slug, rc.mass_slug);
-      const double mdot = rc.mass_slug / rc.l_RECOV_ft * dv.norm();
+      const double m_x = std::clamp(m_RC * gap / rc.l_RECOV_ft, 0.02 * m_RC, m_RC);
+      const double mdot = m_RC / rc.l_RECOV_ft * dv.norm();
       drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0) * std::min(gap / rc.l_RECOV_ft, 1.0);
       const double E = 0.5 * rho * drag_area * V_A.norm();
       // Strip-out force opposes the canopy's motion out of the pack; its reaction is on the seat.
@@ -167,7 +170,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       // Phase 2, firing-lanyard extension: collapsed canopy, whole mass.
       drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0);
       const double E = 0.5 * rho * drag_area * V_A.norm();
-      a = (-E * V_A + F_chute) / rc.mass_slug - Vec3(0.0, g_ft_s2, 0.0);
+      a = (-E * V_A + F_chute) / m_RC - Vec3(0.0, g_ft_s2, 0.0);
     } else {
       // Phase 3, suspension lines and risers paying out: the canopy fills from
       // spreader-gun fire, free of the seat until riser stretch.
@@ -177,7 +180,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
                                                               p_[Param::CDS_RC_scale]);
       drag_area = cl.drag_area_ft2;
       m_a = cl.added_mass_slug;
-      a = (cl.force - Vec3(0.0, rc.mass_slug * g_ft_s2, 0.0)) / (rc.mass_slug + m_a);
+      a = (cl.force - Vec3(0.0, m_RC * g_ft_s2, 0.0)) / (m_RC + m_a);
     }
     particle_rate(dy + layout_.chute, c.v, a);
     if (d) {

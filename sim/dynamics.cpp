@@ -316,7 +316,8 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
   const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
                                                           phase.chute_full, phase.t_fill_s, rho, V_A, r_RRC,
                                                           p_[Param::CDS_RC_scale]);
-  const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, rc.mass_slug * g, 0.0)) / (rc.mass_slug + cl.added_mass_slug);
+  const double m_RC = p_[Param::m_RC_scale] * rc.mass_slug;  // a test's unknown (1: the file's weight)
+  const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, m_RC * g, 0.0)) / (m_RC + cl.added_mass_slug);
   double* dc = dy + layout_.chute;
   dc[0] = v_RC.x(); dc[1] = v_RC.y(); dc[2] = v_RC.z();
   dc[3] = a_RC.x(); dc[4] = a_RC.y(); dc[5] = a_RC.z();

@@ -106,7 +106,8 @@ std::vector<double> EscapeSequence::initial_state() {
       break;
     }
     case StartStage::line_stretch:
-      throw std::logic_error("a seat system does not start at line_stretch (the loader refuses it)");
+    case StartStage::release:
+      throw std::logic_error("a seat system does not start at line_stretch or release (the loader refuses it)");
     case StartStage::seat_drogue: {
       // a drogue test: the seat/man in free flight, out of the cockpit, its drogue
       // trailing at line stretch (|r_WRDDC| = l_DCL)

@@ -169,6 +169,7 @@ enum class StartStage {
   man_chute,    // man alone + recovery chute from spreader-gun fire (drop or sled test)
   seat_drogue,  // seat/man in free flight with its drogue chute at line stretch (drogue test)
   line_stretch, // a system of components released at line stretch (drop test: payload under its canopy)
+  release,      // a system of components released packed: each canopy deploys by its own sequence
 };
 
 struct DropStart {

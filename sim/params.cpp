@@ -41,6 +41,9 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::CDS_RC_scale, "CDS_RC_scale", "-", "recovery canopy drag-area scale: S C_D and S C_L of the table and the collapsed canopy", "-", 0, 10, true},
     {Param::CDS_DC_scale, "CDS_DC_scale", "-", "drogue chute drag-area scale: S C_D and S C_L", "-", 0, 10, true},
     {Param::m_P_scale, "m_P_scale", "-", "payload mass scale: mass and inertia of a rigid-body component that binds it", "-", 0, 10, true},
+    {Param::m_RC_scale, "m_RC_scale", "-", "recovery canopy mass scale: canopy and lines (m_RC), not the added air mass", "-", 0, 10, true},
+    {Param::m_DC_scale, "m_DC_scale", "-", "drogue mass scale: drogue container and drogue chute (m_C, m_DC)", "-", 0, 10, true},
+    {Param::t_deploy, "t_deploy", "s", "canopy deployment start after release: pack opening (pilot chute launch, ripcord pull)", "-", 0, 1e4, false},
 }};
 }  // namespace
 

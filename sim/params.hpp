@@ -46,6 +46,9 @@ enum class Param : int {
   CDS_RC_scale,  // recovery canopy drag-area scale (S C_D and S C_L)
   CDS_DC_scale,  // drogue drag-area scale
   m_P_scale,     // payload mass scale (a rigid-body component's mass and inertia)
+  m_RC_scale,    // recovery canopy mass scale (canopy and lines; not its added air mass)
+  m_DC_scale,    // drogue mass scale (the drogue container and the drogue chute)
+  t_deploy,      // a canopy's deployment start after release (pack opening: pilot chute, ripcord)
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

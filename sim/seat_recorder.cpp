@@ -201,38 +201,21 @@ void SeatRecorder::evaluate(double t, const double* y) {
   }
 }
 
-// Shortest run of steady rows before the end for a steady descent to count, s.
-constexpr double steady_descent_min_s = 1.0;
-
 void SeatRecorder::track_descent(double t) {
   const Phase& ph = seq_.phase();
   if (!ph.man_active || !ph.chute_full) return;
   const Model& m = ode_.model();
-  const double W_M = m.system.man.weight_lbf;
-  const bool above = diag_.chute_r.y() > diag_.man_r.y();
-  const double tension = diag_.riser_tension_lbf[0] + diag_.riser_tension_lbf[1];
-  const bool carrying = above && tension >= W_M;
-  if (carrying && !sm_.canopy_carrying) {
-    sm_.canopy_carrying = true;
-    sm_.canopy_carrying_t_s = t;
-    sm_.canopy_carrying_altitude_ft = diag_.man_r.y();
-  }
-  // V_e = sqrt(2 W / (rho C_T S)): weight of man and canopy against the canopy's drag
-  // area now, at the air density of the man
-  const double rho = atmosphere(m.settings.atmosphere, diag_.man_r.y()).density_slug_ft3;
-  const double W = W_M + m.system.recovery_chute.weight_lbf;
-  const double V_e = diag_.chute_drag_area_ft2 > 0.0 ? std::sqrt(2.0 * W / (rho * diag_.chute_drag_area_ft2)) : 0.0;
-  const double rate = -diag_.man_v_E.y();
-  // in a steady descent the risers hold the man's weight less his own drag, swinging
-  // about it: taut and below the canopy is the condition there, not a full W_M
-  const bool steady = above && tension > 0.0 && V_e > 0.0 && std::abs(rate - V_e) <= 0.1 * V_e;
-  if (!steady) {
-    steady_since_t_s_ = std::numeric_limits<double>::quiet_NaN();
-  } else if (std::isnan(steady_since_t_s_)) {
-    steady_since_t_s_ = t;
-    steady_since_altitude_ft_ = diag_.man_r.y();
-    steady_since_rate_ft_s_ = rate;
-  }
+  DescentRow r;
+  r.t_s = t;
+  r.canopy_altitude_ft = diag_.chute_r.y();
+  r.body_altitude_ft = diag_.man_r.y();
+  r.line_tension_lbf = diag_.riser_tension_lbf[0] + diag_.riser_tension_lbf[1];
+  r.body_weight_lbf = m.system.man.weight_lbf;
+  r.system_weight_lbf = m.system.man.weight_lbf + m.system.recovery_chute.weight_lbf;
+  r.drag_area_ft2 = diag_.chute_drag_area_ft2;
+  r.density_slug_ft3 = atmosphere(m.settings.atmosphere, diag_.man_r.y()).density_slug_ft3;
+  r.descent_rate_ft_s = -diag_.man_v_E.y();
+  descent_.update(r, sm_);
 }
 
 void SeatRecorder::sample(double t, const double* y) {
@@ -272,12 +255,7 @@ void SeatRecorder::finish(double t, const double* y, const std::string& end_reas
   const Phase& ph = seq_.phase();
   if (ph.seat_active) sm_.final_state = snapshot(t, diag_);
   sm_.final_descent_rate_ft_s = ph.man_active ? -diag_.man_v_E.y() : -diag_.v_E.y();
-  if (!std::isnan(steady_since_t_s_) && t - steady_since_t_s_ >= steady_descent_min_s) {
-    sm_.steady_descent = true;
-    sm_.steady_descent_t_s = steady_since_t_s_;
-    sm_.steady_descent_altitude_ft = steady_since_altitude_ft_;
-    sm_.steady_descent_rate_ft_s = steady_since_rate_ft_s_;
-  }
+  descent_.finish(t, sm_);
   if (dri_t_.size() >= 2) {
     const DriResult dri = dynamic_response_index(dri_t_, dri_a_);
     sm_.dri = dri.dri;

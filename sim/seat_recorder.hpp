@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/analysis/descent.hpp"
 #include "sim/escape_sequence.hpp"
 #include "sim/simulate.hpp"
 
@@ -45,9 +46,7 @@ class SeatRecorder {
   std::vector<double> dy_;
   Outputs diag_, before_;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
-  // start of the current run of rows in steady descent (NaN: not in one), and its state
-  double steady_since_t_s_ = std::numeric_limits<double>::quiet_NaN();
-  double steady_since_altitude_ft_ = 0.0, steady_since_rate_ft_s_ = 0.0;
+  DescentWatch descent_;
 };
 
 }  // namespace icarus

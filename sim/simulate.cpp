@@ -5,6 +5,7 @@
 #include <limits>
 #include <fmt/format.h>
 
+#include "sim/analysis/descent.hpp"
 #include "sim/analysis/dri.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/escape_sequence.hpp"
@@ -165,12 +166,20 @@ class AssemblyRecorder : public HybridObserver {
       if (auto* cn = dynamic_cast<const CanopyComponent*>(c.get()); cn && first_canopy_.empty()) {
         first_canopy_ = cn->name();
         canopy_body_ = a.find_body(cn->name());
+        canopy_ = cn;
       }
     }
+    // the descent is read on the first canopy and the rigid body it hangs from
+    if (canopy_)
+      for (const auto* rb : bodies_)
+        if (&rb->body() == canopy_->carrier()) carried_ = rb;
+    for (const auto* l : lines_)
+      if (canopy_ && l->ties(canopy_body_)) canopy_lines_.push_back(l);
     for (const auto& ch : a.channels()) traj.channels.push_back({ch.name, ch.unit});
   }
   void on_sample(double t, const double* y) override {
     observe(t, y);
+    track_descent(t);
     for (auto* s : seats_) s->sample(t, y);
     if (opt_.record) push_row(t, false);
   }
@@ -200,6 +209,7 @@ class AssemblyRecorder : public HybridObserver {
     if (!bodies_.empty()) sm.final_descent_rate_ft_s = -bodies_.front()->body().v_E.y();
     sm.t_end_s = t;
     sm.end_reason = end_reason;
+    descent_.finish(t, sm);
     for (auto* s : seats_) {
       s->finish(t, y, end_reason);
       sm.seats.push_back(s->summary());
@@ -213,6 +223,13 @@ class AssemblyRecorder : public HybridObserver {
         sm.full_inflation = true;
         sm.full_inflation_t_s = first.full_inflation_t_s;
         sm.full_inflation_altitude_ft = first.full_inflation_altitude_ft;
+        sm.canopy_carrying = first.canopy_carrying;
+        sm.canopy_carrying_t_s = first.canopy_carrying_t_s;
+        sm.canopy_carrying_altitude_ft = first.canopy_carrying_altitude_ft;
+        sm.steady_descent = first.steady_descent;
+        sm.steady_descent_t_s = first.steady_descent_t_s;
+        sm.steady_descent_altitude_ft = first.steady_descent_altitude_ft;
+        sm.steady_descent_rate_ft_s = first.steady_descent_rate_ft_s;
       }
     }
   }
@@ -232,6 +249,22 @@ class AssemblyRecorder : public HybridObserver {
       if (T > sm.line_peaks[i].second.value) sm.line_peaks[i].second = {T, t};
     }
   }
+  // docs/formulation.md "The descent as an engineer reads it", on the payload
+  void track_descent(double t) {
+    if (!carried_ || canopy_->stage() != CanopyComponent::Stage::inflated) return;
+    const Body& b = carried_->body();
+    DescentRow r;
+    r.t_s = t;
+    r.canopy_altitude_ft = canopy_body_->r_E.y();
+    r.body_altitude_ft = b.r_E.y();
+    for (const auto* l : canopy_lines_) r.line_tension_lbf += l->tension_lbf();
+    r.body_weight_lbf = carried_->weight_lbf();
+    r.system_weight_lbf = carried_->weight_lbf() + canopy_->weight_lbf();
+    r.drag_area_ft2 = canopy_->drag_area_ft2();
+    r.density_slug_ft3 = b.air.density_slug_ft3;
+    r.descent_rate_ft_s = -b.v_E.y();
+    descent_.update(r, traj_.summary);
+  }
   void push_row(double t, bool event_row) {
     check_output_limit(traj_, opt_, t, rate_, t_end_);
     for (const auto& ch : a_.channels()) traj_.data.push_back(ch.value());
@@ -247,6 +280,10 @@ class AssemblyRecorder : public HybridObserver {
   std::vector<EjectionSeatComponent*> seats_;  // each keeps its own outputs and summary
   std::string first_canopy_;
   const Body* canopy_body_ = nullptr;
+  const CanopyComponent* canopy_ = nullptr;
+  const RigidBodyComponent* carried_ = nullptr;  // the body the first canopy's pack is on
+  std::vector<const LineComponent*> canopy_lines_;
+  DescentWatch descent_;
 };
 
 struct RunSetup {
@@ -307,14 +344,16 @@ void take_result(Trajectory& traj, HybridResult& res, long rhs_evaluations) {
   traj.state_at_end = std::move(res.y);
 }
 
-// A system of components (sim/components/): its assembly released at line stretch.
+// A system of components (sim/components/): its assembly released at line stretch, or
+// packed with each canopy deploying by its own sequence (docs D-1).
 Trajectory simulate_assembly(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   const RunSetup setup = run_setup(model, opt);
   const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
                         &model.carrier, &model.settings};
   Assembly assembly(*model.assembly, params, env);
   const DropStart& d = model.settings.drop;
-  std::vector<double> y0 = assembly.release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad});
+  std::vector<double> y0 = assembly.release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad,
+                                                    model.settings.start == StartStage::release});
   Trajectory traj;
   AssemblyRecorder recorder(assembly, opt, traj, setup.rate, setup.t_end);
   reserve_rows(traj, opt, setup);

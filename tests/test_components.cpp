@@ -249,8 +249,8 @@ TEST(Components, ARecordIsCheckedAgainstTheBodiesLinesAndEventsOfItsModel) {
                 .find("the model has no line 'drogue_bridle' (its lines: riser_right, riser_left)"),
             std::string::npos);
   EXPECT_NE(error_of(spec, "canopy.full_inflation:", "full_inflation:")
-                .find("the model has no event 'full_inflation' (its events: payload.ground_impact, canopy.fill_start, "
-                      "canopy.full_inflation)"),
+                .find("the model has no event 'full_inflation' (its events: payload.ground_impact, canopy.deployment, "
+                      "canopy.line_stretch, canopy.fill_start, canopy.full_inflation)"),
             std::string::npos);
   fs::remove_all(dir);
 }
@@ -272,7 +272,7 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   const auto f = test::run_icarus("fit " + (dir / "fit.yaml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(f.status, 2) << f.out;
   EXPECT_NE(f.out.find("F_ADART has no effect on the system of test drop-test-c9-synth"), std::string::npos) << f.out;
-  EXPECT_NE(f.out.find("its parameters: m_P_scale, k_RC, n, CDS_RC_scale, k_SRC"), std::string::npos) << f.out;
+  EXPECT_NE(f.out.find("its parameters: m_P_scale, k_RC, n, CDS_RC_scale, m_RC_scale, t_deploy, k_SRC"), std::string::npos) << f.out;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // --set reaches a system of components: the start moves, so the first cost does
   const fs::path spec2 = dir / "fit2.yaml";

@@ -1,6 +1,7 @@
 # Drop test of a parachute with a ballast payload: a rigid payload under a C-9 canopy
 # on two risers (a system of components, sim/components/; docs/configuration.md). No
-# seat, no sequencer: the case releases it at line stretch.
+# seat, no sequencer: a case releases it at line stretch (configs/cases/drop-test-c9.yaml)
+# or packed, the canopy then deploying by its pilot chute (drop-test-c9-release.yaml).
 schema: icarus-system/1
 name: ballast payload under a C-9 canopy (representative)
 components:
@@ -31,6 +32,12 @@ components:
         alpha_deg: [0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 90.0]
         C_TP: [1.974, 1.944, 1.859, 1.727, 1.480, 1.234, 1.053, 0.987]
         C_NP: [0.000, 0.103, 0.193, 0.260, 0.300, 0.260, 0.150, 0.000]
+      deployment:                    # a release start (docs/formulation.md D-1); assumed
+        method: pilot_chute
+        delay_s: 1.0                 # t_deploy: the pack opens 1 s after release (a timer)
+        launch_speed_ft_s: 25.0      # a spring pilot chute leaves the pack at 20-30 ft/s
+        pilot_drag_area_ft2: 4.5     # a 36 in. pilot chute, C_D0 ~ 0.65 on 7 ft^2 (Knacke)
+        strip_force_lbf: 15.0        # the lines and canopy stripping out of the bag
   - line:
       name: riser_right
       from: payload.riser_right

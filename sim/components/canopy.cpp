@@ -1,6 +1,7 @@
 #include "sim/components/canopy.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <stdexcept>
 
@@ -16,14 +17,21 @@ std::unique_ptr<Component> CanopySpec::make(const ParameterSet& p, const Environ
 
 namespace {
 constexpr int timed_full_inflation = 0;
-}
+constexpr int timed_pack_opening = 1;
+}  // namespace
 
 CanopyComponent::CanopyComponent(const CanopySpec& spec, const ParameterSet& p, const Environment& env)
     : Component(spec.name), spec_(spec), env_(env), k_fill_ft_(p[spec.fill_distance]), n_fill_(p[spec.fill_exponent]),
-      area_scale_(p[spec.drag_area_scale]) {
+      area_scale_(p[spec.drag_area_scale]), mass_slug_(p[spec.mass_scale] * spec.mass_slug),
+      t_deploy_s_(p[spec.deploy_delay]) {
   body_.name = spec.name;
   body_.rigid = false;
   state_ = declare_state("point mass (x y z xdot ydot zdot)", 6);
+  if (spec.deployment) {
+    deployment_ = declare_event("deployment");  // the pack opens / the static line stretches
+    if (static_line()) w_static_line_ = declare_witness("static_line_stretch", Crossing::rising, false);
+    w_line_stretch_ = declare_witness("line_stretch", Crossing::rising, true);
+  }
   fill_start_ = declare_event("fill_start");
   full_inflation_ = declare_event("full_inflation");
   const Body& b = body_;
@@ -39,20 +47,48 @@ CanopyComponent::CanopyComponent(const CanopySpec& spec, const ParameterSet& p, 
   declare_channel(n + "added_mass", "slug", on1([this] { return added_mass_slug_; }));
 }
 
-void CanopyComponent::tie(const Body* other, const Vec3& other_point_ft, double free_length_ft) {
+void CanopyComponent::tie(Body* other, const Vec3& other_point_ft, double free_length_ft) {
   ties_.push_back({other, other_point_ft, free_length_ft});
+  // the pack sits at the mean of the tie points on the first body tied to it
+  carrier_ = ties_.front().other;
+  Vec3 sum = Vec3::Zero();
+  int n = 0;
+  for (const Tie& t : ties_)
+    if (t.other == carrier_) {
+      sum += t.point_ft;
+      ++n;
+    }
+  pack_ft_ = sum / n;
 }
 
-// At line stretch: trailing its lines behind the mean of their far ends, at the
-// release velocity, the tightest line exactly at its length and none stretched
-// (docs P-4; as the man_chute start of the SEU-3/A path).
-void CanopyComponent::release(const Release&, double* y) {
+double CanopyComponent::line_stretch_ft() const {
+  double worst = -1e300;
+  for (const Tie& t : ties_)
+    worst = std::max(worst, (body_.r_E - t.other->point_position(t.point_ft)).norm() - t.free_length_ft);
+  return worst;
+}
+
+void CanopyComponent::release(const Release& r, double* y) {
   if (ties_.empty()) throw std::invalid_argument(fmt::format("canopy '{}' has no lines", name()));
+  for (const Tie& t : ties_)
+    if (!t.other->active) throw std::invalid_argument(fmt::format("canopy '{}' hangs from a body not released", name()));
+  if (r.packed) {
+    // docs D-1: packed on its carrier until its deployment sequence starts
+    if (!spec_.deployment)
+      throw std::invalid_argument(fmt::format("canopy '{}' has no deployment: block; a release start needs one", name()));
+    stage_ = Stage::packed;
+    body_.active = false;
+    anchor0_ = carrier_->point_position(pack_ft_);  // the aircraft's door, where the static line is anchored
+    v_release_ = carrier_->v_E;
+    return;
+  }
+  // At line stretch: trailing its lines behind the mean of their far ends, at the
+  // release velocity, the tightest line exactly at its length and none stretched
+  // (docs P-4; as the man_chute start of the SEU-3/A path).
   Vec3 anchor = Vec3::Zero();
   std::vector<Vec3> ends;
   std::vector<double> lengths;
   for (const Tie& t : ties_) {
-    if (!t.other->active) throw std::invalid_argument(fmt::format("canopy '{}' hangs from a body not released", name()));
     ends.push_back(t.other->point_position(t.point_ft));
     lengths.push_back(t.free_length_ft);
     anchor += ends.back();
@@ -72,32 +108,130 @@ void CanopyComponent::release(const Release&, double* y) {
 
 // The fill starts now: t_f = k / V with the airspeed of the body carrying its lines
 // (sec. III.G phase 3: t_fRC = k_RC / V at spreader-gun fire).
-void CanopyComponent::on_start(double t0, double*, EventControl& ctl) {
-  if (stage_ != Stage::filling) return;
-  const Body& carrier = *ties_.front().other;
-  const Vec3 V_air = carrier.v_E - env_.wind_efcs_ft_s;
-  t_fill_start_s_ = t0;
+void CanopyComponent::start_fill(double t, EventControl& ctl) {
+  const Vec3 V_air = carrier_->v_E - env_.wind_efcs_ft_s;
+  stage_ = Stage::filling;
+  t_fill_start_s_ = t;
   t_fill_s_ = parachute::fill_time_s(k_fill_ft_, std::max(V_air.norm(), 1.0));
   ctl.log(fill_start_);
-  schedule(ctl, t0 + t_fill_s_, timed_full_inflation, full_inflation_);
+  schedule(ctl, t + t_fill_s_, timed_full_inflation, full_inflation_);
 }
 
-void CanopyComponent::on_timed(int id, double*, EventControl&) {
+void CanopyComponent::on_start(double t0, double*, EventControl& ctl) {
+  t_release_s_ = t0;
+  if (stage_ == Stage::filling) start_fill(t0, ctl);
+  else if (stage_ == Stage::packed && !static_line())
+    schedule(ctl, t0 + t_deploy_s_, timed_pack_opening, deployment_);
+}
+
+void CanopyComponent::on_timed(int id, double* y, EventControl&) {
   if (id == timed_full_inflation) stage_ = Stage::inflated;
+  if (id == timed_pack_opening && stage_ == Stage::packed) {
+    // docs D-1: the pilot chute and the canopy in its bag leave the pack along the
+    // pack's axis (C.G. to pack point) at the launch speed relative to the carrier
+    const Vec3 r = carrier_->point_position(pack_ft_);
+    Vec3 axis_E = carrier_->rigid && pack_ft_.norm() > 1e-9 ? Vec3(carrier_->A_BE.transpose() * pack_ft_.normalized())
+                                                            : Vec3(0.0, 1.0, 0.0);
+    const Vec3 v = carrier_->point_velocity(pack_ft_) + spec_.deployment->launch_speed_ft_s * axis_E;
+    double* c = slice(y, state_);
+    for (int i = 0; i < 3; ++i) {
+      c[i] = r[i];
+      c[3 + i] = v[i];
+    }
+    body_.active = true;
+    stage_ = Stage::deploying;
+  }
 }
 
-void CanopyComponent::kinematics(double, const double* y) {
-  if (!body_.active) return;
-  const double* c = slice(y, state_);
-  body_.r_E = Vec3(c[0], c[1], c[2]);
-  body_.v_E = Vec3(c[3], c[4], c[5]);
+void CanopyComponent::witness_values(double t, const double*, double* g) const {
+  if (w_static_line_ >= 0 && stage_ == Stage::packed)
+    g[w_static_line_] = (carrier_->point_position(pack_ft_) - static_line_anchor(t)).norm() -
+                        spec_.deployment->static_line_length_ft;
+  if (w_line_stretch_ >= 0 && stage_ == Stage::deploying) g[w_line_stretch_] = line_stretch_ft();
+}
+
+bool CanopyComponent::witness_active(int i) const {
+  if (i == w_static_line_) return stage_ == Stage::packed;
+  if (i == w_line_stretch_) return stage_ == Stage::deploying;
+  return false;
+}
+
+void CanopyComponent::on_witness(int i, double* y, EventControl& ctl) {
+  if (i == w_static_line_) {
+    // the static line pulls the bag off the pack: held at the line's end from now on
+    stage_ = Stage::deploying;
+    body_.active = true;
+    ctl.log(deployment_);
+  } else if (i == w_line_stretch_) {
+    if (held_in_bag()) {
+      // the canopy leaves the bag at the static line end's velocity (kinematics of now)
+      double* c = slice(y, state_);
+      for (int k = 0; k < 3; ++k) {
+        c[k] = body_.r_E[k];
+        c[3 + k] = body_.v_E[k];
+      }
+    }
+    start_fill(ctl.t_s(), ctl);
+  }
+}
+
+void CanopyComponent::kinematics(double t, const double* y) {
+  if (stage_ == Stage::packed) return;
+  if (held_in_bag()) {
+    // at the static line's end, on the line from the aircraft's anchor to the pack:
+    // r = a + L u, u = (p - a)/|p - a|, rdot = adot + L (I - u u^T)(pdot - adot)/|p - a|
+    const Vec3 a = static_line_anchor(t), p = carrier_->point_position(pack_ft_);
+    const Vec3 d = p - a;
+    const double dn = std::max(d.norm(), 1e-9);
+    const Vec3 u = d / dn;
+    const Vec3 dv = carrier_->point_velocity(pack_ft_) - v_release_;
+    const double L = spec_.deployment->static_line_length_ft;
+    body_.r_E = a + L * u;
+    body_.v_E = v_release_ + L * (dv - u * u.dot(dv)) / dn;
+  } else {
+    const double* c = slice(y, state_);
+    body_.r_E = Vec3(c[0], c[1], c[2]);
+    body_.v_E = Vec3(c[3], c[4], c[5]);
+  }
   // one atmosphere for a body and what it deploys, at the body's altitude (docs G-3)
-  body_.air = ties_.front().other->air;
+  body_.air = carrier_->air;
+}
+
+void CanopyComponent::forces(double, const double*) {
+  strip_force_E_ = Vec3::Zero();
+  if (stage_ != Stage::deploying) return;
+  // docs D-1: the strip-out force opposes the bag's motion away from the pack (as F_OSO,
+  // sec. III.G phase 1, smoothed through zero relative speed), reacted on the carrier
+  const Vec3 dv = body_.v_E - carrier_->point_velocity(pack_ft_);
+  if (dv.norm() > 1e-9)
+    strip_force_E_ = -spec_.deployment->strip_force_lbf * std::tanh(dv.norm() / 0.1) * dv.normalized();
+  carrier_->add_force_at(pack_ft_, -strip_force_E_);
 }
 
 void CanopyComponent::derivatives(double t, const double*, double* dy) {
   if (!body_.active) return;
   const Vec3 V_A = body_.v_E - env_.wind_efcs_ft_s;  // V_ARC = rdot_RC - W
+  airspeed_ = V_A.norm();
+  const Vec3 weight(0.0, mass_slug_ * units::g0_ft_s2, 0.0);
+  double* d = slice(dy, state_);
+  if (stage_ == Stage::deploying) {
+    tau_ = 0.0;
+    alpha_rad_ = 0.0;
+    added_mass_slug_ = 0.0;
+    if (held_in_bag()) {  // moved by the static line: not integrated
+      drag_area_ft2_ = 0.0;
+      return;
+    }
+    // the pilot chute drags the canopy in its bag out along its lines
+    drag_area_ft2_ = spec_.deployment->pilot_drag_area_ft2;
+    const Vec3 drag = -0.5 * body_.air.density_slug_ft3 * drag_area_ft2_ * airspeed_ * V_A;
+    const Vec3 a = (drag + strip_force_E_ + body_.force_E - weight) / mass_slug_;
+    for (int i = 0; i < 3; ++i) {
+      d[i] = body_.v_E[i];
+      d[3 + i] = a[i];
+    }
+    return;
+  }
   // r_RRC: from the suspension point (the mean of the lines' far ends) to the canopy
   const Vec3 r_line =
       body_.line_anchors > 0 ? Vec3(body_.r_E - body_.line_anchor_sum / body_.line_anchors) : Vec3(-V_A);
@@ -106,14 +240,11 @@ void CanopyComponent::derivatives(double t, const double*, double* dy) {
   const parachute::CanopyLoad cl = parachute::canopy_load(spec_.D0_ft, spec_.k_SQ, spec_.coefficients, n_fill_, tau_,
                                                           full, t_fill_s_, body_.air.density_slug_ft3, V_A, r_line,
                                                           area_scale_);
-  const Vec3 a = (cl.force + body_.force_E - Vec3(0.0, spec_.mass_slug * units::g0_ft_s2, 0.0)) /
-                 (spec_.mass_slug + cl.added_mass_slug);
-  double* d = slice(dy, state_);
+  const Vec3 a = (cl.force + body_.force_E - weight) / (mass_slug_ + cl.added_mass_slug);
   for (int i = 0; i < 3; ++i) {
     d[i] = body_.v_E[i];
     d[3 + i] = a[i];
   }
-  airspeed_ = V_A.norm();
   drag_area_ft2_ = cl.drag_area_ft2;
   alpha_rad_ = cl.alpha_rad;
   added_mass_slug_ = cl.added_mass_slug;

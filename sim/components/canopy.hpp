@@ -1,15 +1,40 @@
 #pragma once
 // A parachute canopy as a point mass with included and apparent air mass (TR-3098 sec.
-// III.G phases 3-5 after Heinrich, ref. 8): the fill starts at line stretch (here: at
-// the release; a deployment sequence can start it by its own event later), lasts
+// III.G phases 3-5 after Heinrich, ref. 8): the fill starts at line stretch, lasts
 // t_f = k/V with V the airspeed of the body it hangs from, the drag area grows as
 // S_p tau^n C_D, and the `full_inflation` event ends the fill. Its lines (Line
 // components) carry it; its angle of attack is taken from the mean of their far ends
 // (the suspension point) to the canopy, the r_RRC of the report.
+//
+// A run may start at line stretch (the case's `line_stretch` stage), or at the release
+// of the packed test article (`release`), the canopy then deploying by its own
+// `deployment:` sequence (docs/formulation.md D-1): a pilot chute launched from the
+// pack a delay after release, or a static line from the aircraft, then the lines
+// paying out of the bag against a strip-out force until line stretch.
+#include <optional>
+
 #include "sim/components/component.hpp"
 #include "sim/core/table.hpp"
+#include "sim/core/units.hpp"
 
 namespace icarus {
+
+// How a canopy leaves its pack when a run starts at release (docs/formulation.md D-1).
+struct CanopyDeployment {
+  enum class Method { pilot_chute, static_line };
+  Method method = Method::pilot_chute;
+  // pilot chute: the pack opens t_deploy after release (a ripcord pull, a timer), and
+  // the pilot chute with the canopy in its bag leaves the pack at this speed (relative,
+  // along the pack's axis: from the carrying body's C.G. to the pack point)
+  double launch_speed_ft_s = 0.0;
+  double pilot_drag_area_ft2 = 0.0;  // C_D S of the pilot chute while the lines pay out
+  // static line: from an anchor in the aircraft, which flies on at the release velocity,
+  // to the bag; the bag is held at its end while the lines pay out
+  double static_line_length_ft = 0.0;
+  // the lines and canopy stripping out of the bag resist the separation with this force
+  // (as F_OSO of sec. III.G phase 1), reacted at the pack point of the carrying body
+  double strip_force_lbf = 0.0;
+};
 
 struct CanopySpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
@@ -18,44 +43,73 @@ struct CanopySpec : ComponentSpec {
   double k_SQ = 16.0;           // collapsed-canopy factor k_SQ
   Table coefficients;           // C_TP, C_NP on the projected area vs alpha [deg]
   // fit parameters of the fill: t_f = k / V and S C_D ~ tau^n (the recovery chute's
-  // k_RC and n_RC)
-  Param fill_distance = Param::k_RC, fill_exponent = Param::n_RC, drag_area_scale = Param::CDS_RC_scale;
+  // k_RC and n_RC), its drag-area and mass scales, and its deployment delay
+  Param fill_distance = Param::k_RC, fill_exponent = Param::n_RC, drag_area_scale = Param::CDS_RC_scale,
+        mass_scale = Param::m_RC_scale, deploy_delay = Param::t_deploy;
+  std::optional<CanopyDeployment> deployment;
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 
 class CanopyComponent : public Component {
  public:
-  enum class Stage { packed, filling, inflated };  // changed only by its own reactions
+  // changed only by its own reactions
+  enum class Stage { packed, deploying, filling, inflated };
 
   CanopyComponent(const CanopySpec& spec, const ParameterSet& p, const Environment& env);
   std::vector<Body*> bodies() override { return {&body_}; }
   void release(const Release& r, double* y) override;
   void on_start(double t0, double* y, EventControl& ctl) override;
   void kinematics(double t, const double* y) override;
+  void forces(double t, const double* y) override;
   void derivatives(double t, const double* y, double* dy) override;
+  void witness_values(double t, const double* y, double* g) const override;
+  bool witness_active(int i) const override;
+  void on_witness(int i, double* y, EventControl& ctl) override;
   void on_timed(int id, double* y, EventControl& ctl) override;
-  bool slice_active(int) const override { return body_.active; }
+  bool slice_active(int) const override { return body_.active && !held_in_bag(); }
   Stage stage() const { return stage_; }
+  const Body& body() const { return body_; }
+  const Body* carrier() const { return carrier_; }  // the body its pack and lines are on
+  double drag_area_ft2() const { return drag_area_ft2_; }  // last evaluation
+  double weight_lbf() const { return mass_slug_ * units::g0_ft_s2; }  // this run's (after its mass scale)
   // where the lines tied to it run and how long they are: set by the lines at connect
-  void tie(const Body* other, const Vec3& other_point_ft, double free_length_ft);
+  void tie(Body* other, const Vec3& other_point_ft, double free_length_ft);
+  // the longest stretch of its lines (length minus free length, ft; < 0: all slack)
+  double line_stretch_ft() const;
 
  private:
+  bool static_line() const {
+    return spec_.deployment && spec_.deployment->method == CanopyDeployment::Method::static_line;
+  }
+  // on a static line, the canopy is in its bag at the line's end until line stretch
+  bool held_in_bag() const { return stage_ == Stage::deploying && static_line(); }
+  Vec3 static_line_anchor(double t) const { return anchor0_ + v_release_ * (t - t_release_s_); }
+  void start_fill(double t, EventControl& ctl);
+
   const CanopySpec& spec_;
   const Environment& env_;
-  double k_fill_ft_, n_fill_, area_scale_;
+  double k_fill_ft_, n_fill_, area_scale_, mass_slug_, t_deploy_s_;
   Body body_;
   int state_ = 0;
   Stage stage_ = Stage::packed;
   double t_fill_start_s_ = 0.0, t_fill_s_ = 1.0;
   struct Tie {
-    const Body* other;
+    Body* other;
     Vec3 point_ft;
     double free_length_ft;
   };
   std::vector<Tie> ties_;
-  std::string full_inflation_, fill_start_;
+  // the pack: on the first tie's body, at the mean of that body's tie points
+  Body* carrier_ = nullptr;
+  Vec3 pack_ft_ = Vec3::Zero();
+  // a release start: where and how fast the aircraft flew at release (static line anchor)
+  Vec3 anchor0_ = Vec3::Zero(), v_release_ = Vec3::Zero();
+  double t_release_s_ = 0.0;
+  int w_static_line_ = -1, w_line_stretch_ = -1;
+  std::string full_inflation_, fill_start_, deployment_, line_stretch_;
   // outputs of the last evaluation
   double tau_ = 0.0, drag_area_ft2_ = 0.0, alpha_rad_ = 0.0, added_mass_slug_ = 0.0, airspeed_ = 0.0;
+  Vec3 strip_force_E_ = Vec3::Zero();  // on the canopy while its lines pay out
 };
 
 }  // namespace icarus

@@ -43,6 +43,9 @@ struct Environment {
 // article in straight flight (the case's `start:` block).
 struct Release {
   double true_airspeed_ft_s = 0.0, altitude_ft = 0.0, flight_path_rad = 0.0, heading_rad = 0.0;
+  // false: the canopies start at line stretch; true: they leave the carrier packed and
+  // deploy by their own sequence (a pilot chute, a static line)
+  bool packed = false;
 };
 
 // A body as force elements see it: its pose and velocity, published by its component

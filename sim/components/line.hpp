@@ -31,6 +31,7 @@ class LineComponent : public Component {
   void witness_values(double t, const double* y, double* g) const override;
   bool witness_active(int) const override { return present(); }
   double tension_lbf() const { return tension_lbf_; }
+  bool ties(const Body* b) const { return a_ == b || b_ == b; }  // one of its two ends
 
  private:
   bool present() const { return a_ && b_ && a_->active && b_->active; }

@@ -43,6 +43,8 @@ RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const Paramete
   declare_channel(n + "beta", "deg", on1([this] { return aero_state_.beta_rad / units::deg; }));
 }
 
+double RigidBodyComponent::weight_lbf() const { return mass_.mass_slug * units::g0_ft_s2; }
+
 // Released upright in straight flight at the release point (sim/bodies/rigid_body.hpp).
 void RigidBodyComponent::release(const Release& r, double* y) {
   Vec3 v_E;

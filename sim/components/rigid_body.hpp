@@ -40,6 +40,7 @@ class RigidBodyComponent : public Component {
   bool after_step(double t, double* y) override;
   const Body& body() const { return body_; }
   const Vec3& specific_force_g() const { return accel_g_; }  // at the C.G., body axes, last evaluation
+  double weight_lbf() const;  // this run's (after its mass scale)
 
  private:
   const RigidBodySpec& spec_;

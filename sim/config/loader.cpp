@@ -438,6 +438,8 @@ void read_system(MapReader root, SeatSystem& s) {
     s.nominal[Param::c_H] = c.number_or("harness_damping_ftlbf_s", 0.0, param_range(Param::c_H));  // docs P-6
     s.nominal[Param::CDS_RC_scale] = c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale));
     s.nominal[Param::m_P_scale] = 1.0;  // a component payload's; a seat system has none
+    s.nominal[Param::t_deploy] = 0.0;   // a component canopy's; the seat's sequencer deploys its own
+    s.nominal[Param::m_RC_scale] = c.number_or("mass_scale", 1.0, param_range(Param::m_RC_scale));
     s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
     s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
     rc.coefficients = read_canopy_table(c.map("coefficients"));
@@ -494,6 +496,7 @@ void read_system(MapReader root, SeatSystem& s) {
     dr.mass_slug = d.number("weight_lbf", positive()) / units::g0_ft_s2;
     s.nominal[Param::k_DC] = d.number("fill_distance_ft", param_range(Param::k_DC));
     s.nominal[Param::CDS_DC_scale] = d.number_or("drag_area_scale", 1.0, param_range(Param::CDS_DC_scale));
+    s.nominal[Param::m_DC_scale] = d.number_or("mass_scale", 1.0, param_range(Param::m_DC_scale));
     dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
     dr.coefficients = read_canopy_table(d.map("coefficients"));
     d.finish();
@@ -651,7 +654,27 @@ std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::
   // its drag-area scale, a test's unknown (parameter CDS_RC_scale, nominal 1)
   binder.bind(c, "drag_area_scale", cs->drag_area_scale,
               c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale)), cs->name);
+  binder.bind(c, "mass_scale", cs->mass_scale, c.number_or("mass_scale", 1.0, param_range(Param::m_RC_scale)), cs->name);
   cs->coefficients = read_canopy_table(c.map("coefficients"));
+  // docs D-1: how it leaves its pack when a case starts at release
+  if (auto d = c.optional_map("deployment")) {
+    CanopyDeployment dep;
+    const std::string method = d->string("method");
+    if (method == "pilot_chute") {
+      dep.method = CanopyDeployment::Method::pilot_chute;
+      binder.bind(*d, "delay_s", cs->deploy_delay, d->number("delay_s", param_range(Param::t_deploy)), cs->name);
+      dep.launch_speed_ft_s = d->number_or("launch_speed_ft_s", 0.0, between(0, 500));
+      dep.pilot_drag_area_ft2 = d->number("pilot_drag_area_ft2", positive());
+    } else if (method == "static_line") {
+      dep.method = CanopyDeployment::Method::static_line;
+      dep.static_line_length_ft = d->number("static_line_length_ft", positive());
+    } else if (d->has("method")) {
+      d->error("method", fmt::format("expected 'pilot_chute' or 'static_line', found '{}'", method));
+    }
+    dep.strip_force_lbf = d->number_or("strip_force_lbf", 0.0, non_negative());
+    d->finish();
+    cs->deployment = dep;
+  }
   c.finish();
   return cs;
 }
@@ -872,7 +895,8 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     if (stage == "man_chute") model.settings.start = StartStage::man_chute;
     else if (stage == "seat_drogue") model.settings.start = StartStage::seat_drogue;
     else if (stage == "line_stretch") model.settings.start = StartStage::line_stretch;
-    else st.error("stage", fmt::format("expected 'man_chute', 'seat_drogue' or 'line_stretch', found '{}'", stage));
+    else if (stage == "release") model.settings.start = StartStage::release;
+    else st.error("stage", fmt::format("expected 'man_chute', 'seat_drogue', 'line_stretch' or 'release', found '{}'", stage));
     DropStart& d = model.settings.drop;
     d.altitude_ft = st.number("altitude_ft", between(-1000, 100000));
     d.true_airspeed_ft_s = read_true_airspeed_ft_s(st, d.altitude_ft);
@@ -939,14 +963,23 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
       if (!errors.empty()) return;
       const bool components = model.assembly != nullptr;
       const bool seats = components && model.assembly->seats;
-      if (components && !seats && model.settings.start != StartStage::line_stretch)
+      const bool release_stage =
+          model.settings.start == StartStage::line_stretch || model.settings.start == StartStage::release;
+      if (components && !seats && !release_stage)
         errors.add(file, root.mark(), root.has("start") ? "start.stage" : "carrier",
                    fmt::format("the system '{}' is a system of components: a case starts it with 'start: {{stage: "
-                               "line_stretch, ...}}'", model.system_file));
-      else if ((!components || seats) && model.settings.start == StartStage::line_stretch)
+                               "line_stretch, ...}}' or 'start: {{stage: release, ...}}'", model.system_file));
+      else if ((!components || seats) && release_stage)
         errors.add(file, root.mark(), "start.stage",
-                   fmt::format("stage 'line_stretch' starts a system of components; '{}' is a seat system (use "
-                               "man_chute or seat_drogue)", model.system_file));
+                   fmt::format("stage '{}' starts a system of components; '{}' is a seat system (use "
+                               "man_chute or seat_drogue)", model.settings.start == StartStage::release ? "release" : "line_stretch", model.system_file));
+      else if (components && model.settings.start == StartStage::release)
+        for (const auto& c : model.assembly->components)
+          if (auto* cs = dynamic_cast<const CanopySpec*>(c.get()); cs && !cs->deployment)
+            errors.add(file, root.mark(), "start.stage",
+                       fmt::format("stage 'release' starts the canopies packed, and canopy '{}' of '{}' has no "
+                                   "deployment: block (docs/configuration.md); add one, or start at line_stretch",
+                                   cs->name, model.system_file));
       if (end_event_node) {
         const YAML::Node& ev = *end_event_node;
         const auto names = model_event_names(model);

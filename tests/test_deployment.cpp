@@ -1,0 +1,212 @@
+// A drop test from release (issue "Real test articles and real telemetry"; docs
+// formulation.md D-1): the payload leaves the aircraft with its canopy packed, the
+// pilot chute or the static line deploys it, the lines pay out of the bag to line
+// stretch, then the fill of sec. III.G. What must hold: before the pack opens the
+// payload flies as it would alone; line stretch comes when the longest line reaches its
+// length (a static line's at the static line's length plus the lines' from the
+// aircraft); the line-stretch start of the same file is the run it was before; a
+// release start without a deployment is refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/config/loader.hpp"
+#include "sim/core/frames.hpp"
+#include "sim/core/units.hpp"
+#include "sim/simulate.hpp"
+#include "tests/test_util.hpp"
+
+namespace deployment_tests {
+
+using namespace icarus;
+using icarus::test::src;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string release_case = "configs/cases/drop-test-c9-release.yaml";
+
+std::string bundled_system() { return test::slurp(src("configs/systems/drop-test-c9.yaml")); }
+
+// The bundled drop-test system with its `deployment:` block replaced by `block` (each
+// line indented under the canopy), or removed when empty.
+std::string with_deployment(const std::string& block) {
+  std::string s = bundled_system();
+  const auto at = s.find("      deployment:");
+  const auto end = s.find("  - line:", at);
+  s.replace(at, end - at, block);
+  return s;
+}
+
+double value_at_event(const Trajectory& t, const std::string& channel, double t_event, bool after) {
+  const int c = t.column(channel);
+  EXPECT_GE(c, 0) << channel;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (t.event_row[r] && std::abs(t.at(r, 0) - t_event) < 1e-12) {
+      if (!after) return t.at(r, c);
+      if (r + 1 < t.rows() && t.event_row[r + 1]) return t.at(r + 1, c);
+    }
+  ADD_FAILURE() << "no event row at " << t_event;
+  return NAN;
+}
+
+}  // namespace
+
+TEST(Deployment, BeforeThePackOpensThePayloadFliesAsItWouldAlone) {
+  const Model m = config::load_case(src(release_case));
+  const Trajectory t = simulate(m, m.nominal());
+  const double t_open = *t.event_time("canopy.deployment");
+  EXPECT_DOUBLE_EQ(t_open, m.nominal()[Param::t_deploy]);  // the pack opens at t_deploy after release
+  // the same payload with no canopy and no lines
+  const fs::path dir = test::temp_dir("deployment_alone");
+  std::string sys = bundled_system();
+  sys = sys.substr(0, sys.find("  - canopy:"));
+  const Model alone = config::load_case(test::case_with_system(dir, release_case, sys));
+  SimOptions opt;
+  opt.end_time_s = t_open;
+  const Trajectory a = simulate(alone, alone.nominal(), opt);
+  ASSERT_GT(a.rows(), 100u);
+  for (const std::string ch : {"payload.x", "payload.y", "payload.xdot", "payload.ydot", "payload.theta", "payload.q"}) {
+    const int ct = t.column(ch), ca = a.column(ch);
+    ASSERT_GE(ct, 0);
+    ASSERT_GE(ca, 0);
+    // the same right-hand side on the same steps: equal to rounding
+    for (std::size_t r = 0; r + 1 < a.rows(); ++r)
+      EXPECT_NEAR(t.at(r, ct), a.at(r, ca), 1e-9 * (1.0 + std::abs(a.at(r, ca)))) << ch << " at " << a.at(r, 0);
+  }
+  // the canopy is absent (empty cells) until then
+  const int cx = t.column("canopy.x");
+  for (std::size_t r = 0; r < t.rows() && t.at(r, 0) < t_open - 1e-9; ++r) EXPECT_TRUE(std::isnan(t.at(r, cx)));
+  fs::remove_all(dir);
+}
+
+TEST(Deployment, PilotChuteLineStretchComesWhenTheLongestLineReachesItsLength) {
+  const Model m = config::load_case(src(release_case));
+  SimOptions opt;
+  opt.rows_at_events = true;
+  const Trajectory t = simulate(m, m.nominal(), opt);
+  const double t_open = *t.event_time("canopy.deployment");
+  const double t_ls = *t.event_time("canopy.line_stretch");
+  ASSERT_GT(t_ls, t_open);
+  // the fill starts at line stretch and lasts k_RC / V with V the payload's airspeed then
+  EXPECT_DOUBLE_EQ(*t.event_time("canopy.fill_start"), t_ls);
+  const double V = value_at_event(t, "payload.airspeed", t_ls, true);
+  EXPECT_NEAR(*t.event_time("canopy.full_inflation") - t_ls, m.nominal()[Param::k_RC] / V, 1e-9);
+  // at line stretch the longest line is at its length: the canopy 27 ft from the
+  // farther riser attachment (payload pose from its channels)
+  auto at_ls = [&](const std::string& ch) { return value_at_event(t, ch, t_ls, false); };
+  const Mat3 A_BE = modified_euler_dcm(at_ls("payload.psi") * units::deg, at_ls("payload.theta") * units::deg,
+                                       at_ls("payload.phi") * units::deg);
+  const Vec3 r_P(at_ls("payload.x"), at_ls("payload.y"), at_ls("payload.z"));
+  const Vec3 r_C(at_ls("canopy.x"), at_ls("canopy.y"), at_ls("canopy.z"));
+  double longest = 0.0;
+  for (const Vec3& rho : {Vec3(0.0, 0.45, -1.0), Vec3(0.0, -0.45, -1.0)})  // attach_points_ft
+    longest = std::max(longest, (r_C - (r_P + A_BE.transpose() * rho)).norm());
+  EXPECT_NEAR(longest, 27.0, 1e-4);  // length_ft (the channels carry the angles to 1e-13 deg)
+  // slack lines until line stretch: no tension on either riser at the row before it
+  for (const char* line : {"line.riser_right.tension", "line.riser_left.tension"}) {
+    const int c = t.column(line);
+    for (std::size_t r = 0; r < t.rows() && t.at(r, 0) < t_ls - 1e-9; ++r)
+      if (!std::isnan(t.at(r, c))) {
+        EXPECT_EQ(t.at(r, c), 0.0) << line << " at " << t.at(r, 0);
+      }
+  }
+  // the pilot chute leaves the pack at its launch speed relative to the payload: the
+  // canopy is above the payload and moving up relative to it just after the pack opens
+  const double dy_open = value_at_event(t, "canopy.ydot", t_open, true) - value_at_event(t, "payload.ydot", t_open, true);
+  EXPECT_NEAR(dy_open, 25.0, 1.0);  // launch_speed_ft_s along the pack's axis (the payload is upright)
+  // the snatch: the risers' peak comes after line stretch, not before
+  EXPECT_GT(t.summary.line_peaks.front().second.t_s, t_ls);
+  EXPECT_GT(t.summary.line_peaks.front().second.value, 100.0);
+}
+
+TEST(Deployment, StaticLineStretchesAtItsLengthThenTheLinesAtTheirs) {
+  const double L_s = 15.0;
+  const fs::path dir = test::temp_dir("deployment_static");
+  const std::string sys = with_deployment(
+      "      deployment:\n        method: static_line\n        static_line_length_ft: 15.0\n        strip_force_lbf: 15.0\n");
+  const Model m = config::load_case(test::case_with_system(dir, release_case, sys));
+  SimOptions opt;
+  opt.rows_at_events = true;
+  const Trajectory t = simulate(m, m.nominal(), opt);
+  const auto t_open = t.event_time("canopy.deployment");
+  const auto t_ls = t.event_time("canopy.line_stretch");
+  ASSERT_TRUE(t_open && t_ls);
+  ASSERT_GT(*t_ls, *t_open);
+  // the aircraft flies on at the release velocity from the pack's position at release
+  const int ix = t.column("payload.x"), iy = t.column("payload.y");
+  const double x0 = t.at(0, ix), y0 = t.at(0, iy);
+  const double V0 = t.at(0, t.column("payload.xdot"));  // released level: the release velocity
+  EXPECT_NEAR(V0, units::kt_to_ft_s(80.0), 0.5);        // 80 KTAS at 3,000 ft
+  const double pack_z = -1.0;  // the riser attachments' mean, body z (up: the payload is upright at release)
+  auto anchor = [&](double tt) { return Vec3(x0 + V0 * tt, y0 - pack_z, 0.0); };
+  // at line stretch the canopy is in its bag at the static line's end: L_s from the anchor
+  const Vec3 c(value_at_event(t, "canopy.x", *t_ls, false), value_at_event(t, "canopy.y", *t_ls, false),
+               value_at_event(t, "canopy.z", *t_ls, false));
+  EXPECT_NEAR((c - anchor(*t_ls)).norm(), L_s, 1e-6);
+  // and it leaves the bag free: integrated from there on (it falls behind the aircraft)
+  const int cx = t.column("canopy.x");
+  const double later = *t_ls + 0.5;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (t.at(r, 0) >= later) {
+      EXPECT_LT(t.at(r, cx), anchor(t.at(r, 0)).x() - 1.0);
+      break;
+    }
+  EXPECT_TRUE(t.summary.full_inflation);
+  fs::remove_all(dir);
+}
+
+TEST(Deployment, TheLineStretchStartIgnoresTheDeploymentBitForBit) {
+  const fs::path dir = test::temp_dir("deployment_ignored");
+  const Model with = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  const Model without =
+      config::load_case(test::case_with_system(dir, "configs/cases/drop-test-c9.yaml", with_deployment("")));
+  const Trajectory a = simulate(with, with.nominal()), b = simulate(without, without.nominal());
+  ASSERT_EQ(a.channels.size(), b.channels.size());
+  EXPECT_EQ(a.data, b.data);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) EXPECT_EQ(a.events[i].t_s, b.events[i].t_s);
+  fs::remove_all(dir);
+}
+
+TEST(Deployment, AReleaseStartNeedsADeploymentAndAKnownMethod) {
+  const fs::path dir = test::temp_dir("deployment_refused");
+  try {
+    config::load_case(test::case_with_system(dir, release_case, with_deployment("")));
+    ADD_FAILURE() << "a release start without a deployment was accepted";
+  } catch (const config::ConfigException& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("start.stage"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("canopy 'canopy'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("deployment"), std::string::npos) << msg;
+  }
+  try {
+    config::load_case(test::case_with_system(
+        dir, release_case, with_deployment("      deployment:\n        method: thrown_bag\n")));
+    ADD_FAILURE() << "an unknown deployment method was accepted";
+  } catch (const config::ConfigException& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("sys.yaml:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("deployment.method"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("thrown_bag"), std::string::npos) << msg;
+  }
+  fs::remove_all(dir);
+}
+
+// The canopy's mass scale (m_RC_scale) is a fit parameter of a canopy component: a
+// heavier canopy in its bag decelerates less under the same pilot chute, so line
+// stretch comes later.
+TEST(Deployment, AHeavierCanopyReachesLineStretchLater) {
+  const Model m = config::load_case(src(release_case));
+  ParameterSet heavy = m.nominal();
+  heavy[Param::m_RC_scale] = 2.0;
+  SimOptions opt;
+  opt.record = false;
+  const double t1 = *simulate(m, m.nominal(), opt).event_time("canopy.line_stretch");
+  const double t2 = *simulate(m, heavy, opt).event_time("canopy.line_stretch");
+  EXPECT_GT(t2, t1 + 0.01);
+}
+
+}  // namespace deployment_tests
