@@ -7,6 +7,7 @@ add_executable(icarus_tests
   test_hybrid.cpp
   test_components.cpp
   test_deployment.cpp
+  test_units.cpp
   test_ejection_seat.cpp
   test_physics_laws.cpp
   test_synth_noise.cpp

@@ -67,15 +67,19 @@ Schedule read_schedule(MapReader& parent, const std::string& key, double scale, 
     Table tab = read_time_table(m, "value", "-", Extrapolation::clamp);
     m.finish();
     std::vector<double> vals = tab.values();
+    const double f = parent.unit_factor(key);  // a key given in SI (speed_m_s)
     for (double& v : vals) {
-      if (!r.contains(v)) parent.error(key, fmt::format("value {:g} is out of range: must be {}", v, r.describe()));
-      v *= scale;
+      if (!r.contains(v * f))
+        parent.error(key, fmt::format("value {:g} is out of range: must be {}", v, r.in_file_unit(f).describe()));
+      v *= f * scale;
     }
     return Schedule{Table(key, tab.axes(), {key}, vals)};
   }
   auto v = read_number(*n, parent.key_path(key), parent.file(), parent.errors());
-  if (v && !r.contains(*v)) parent.error(key, fmt::format("value {:g} is out of range: must be {}", *v, r.describe()));
-  return Schedule::constant(v.value_or(0.0) * scale, key.c_str());
+  const double f = parent.unit_factor(key);
+  if (v && !r.contains(*v * f))
+    parent.error(key, fmt::format("value {:g} is out of range: must be {}", *v, r.in_file_unit(f).describe()));
+  return Schedule::constant(v.value_or(0.0) * f * scale, key.c_str());
 }
 
 Mat3 read_angles(MapReader m) {
@@ -316,7 +320,8 @@ void read_system(MapReader root, SeatSystem& s) {
         for (int i = 0; i < 6; ++i) {
           const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
           auto v = read_numbers(blocks[i], p, sb.file(), sb.errors());
-          if (v && v->size() == 3) s.slider_blocks[i] = {Vec3((*v)[0], (*v)[1], (*v)[2]), i < 3 ? 0 : 1};
+          if (v && v->size() == 3)
+            s.slider_blocks[i] = {sb.unit_factor("positions_ccs_ft") * Vec3((*v)[0], (*v)[1], (*v)[2]), i < 3 ? 0 : 1};
           else if (v) sb.errors().add(sb.file(), blocks[i].Mark(), p, "expected 3 components [x, y, z]");
         }
         // Geometry checks: blocks ordered upward, above the rail ends, on the rails.
@@ -799,7 +804,8 @@ std::string resolve(const std::string& base_file, const std::string& rel) {
 double read_true_airspeed_ft_s(MapReader& m, double altitude_ft) {
   const bool keas = m.has("speed_keas"), ktas = m.has("speed_ktas");
   if (keas == ktas) {
-    m.errors().add(m.file(), m.mark(), m.path(), "expected exactly one of 'speed_keas', 'speed_ktas'");
+    m.errors().add(m.file(), m.mark(), m.path(),
+                   "expected exactly one of 'speed_keas', 'speed_ktas' (in SI: 'speed_eas_m_s', 'speed_tas_m_s')");
     m.optional_node("speed_keas");
     m.optional_node("speed_ktas");
     return 0.0;

@@ -193,6 +193,61 @@ std::string Range::describe() const {
   return fmt::format("in {}{}, {}{}", lo_open ? "(" : "[", num(lo), num(hi), hi_open ? ")" : "]");
 }
 
+namespace {
+// Exact definitions: 1 ft = 0.3048 m, 1 lbf = 4.4482216152605 N, 1 kt = 1852/3600 m/s,
+// standard gravity 9.80665 m/s^2 (a mass in kg is given as its standard weight), and
+// 1 slug = 1 lbf s^2/ft.
+constexpr double ft_m = 0.3048, lbf_N = 4.4482216152605, kt_m_s = 1852.0 / 3600.0, g0_m_s2 = 9.80665;
+constexpr double slug_kg = lbf_N / ft_m;
+struct Twin {
+  std::string_view imperial, si;
+  double si_to_imperial;
+};
+// whole keys first, then suffixes, longest first (`_lbf_ft` before `_ft`)
+constexpr Twin key_twins[] = {
+    {"weight_lbf", "mass_kg", g0_m_s2 / lbf_N},
+    {"speed_ktas", "speed_tas_m_s", 1.0 / kt_m_s},
+    {"speed_keas", "speed_eas_m_s", 1.0 / kt_m_s},
+    {"speed_kt", "speed_m_s", 1.0 / kt_m_s},
+};
+constexpr Twin suffix_twins[] = {
+    {"_slug_ft2", "_kg_m2", 1.0 / (slug_kg * ft_m * ft_m)},
+    {"_lbf_s_ft", "_N_s_m", ft_m / lbf_N},
+    {"_ftlbf_s", "_Nm_s", 1.0 / (lbf_N * ft_m)},
+    {"_lbf_ft", "_N_m", ft_m / lbf_N},
+    {"_ft_s", "_m_s", 1.0 / ft_m},
+    {"_ft2", "_m2", 1.0 / (ft_m * ft_m)},
+    {"_lbf", "_N", 1.0 / lbf_N},
+    {"_ft", "_m", 1.0 / ft_m},
+};
+bool ends_with(const std::string& s, std::string_view sfx) {
+  return s.size() > sfx.size() && s.compare(s.size() - sfx.size(), sfx.size(), sfx) == 0;
+}
+// The imperial key whose SI twin is key, or "" (for the check that a file gives one).
+std::string imperial_of(const std::string& key) {
+  for (const Twin& t : key_twins)
+    if (key == t.si) return std::string(t.imperial);
+  for (const Twin& t : suffix_twins)
+    if (ends_with(key, t.si)) return key.substr(0, key.size() - t.si.size()) + std::string(t.imperial);
+  return {};
+}
+}  // namespace
+
+std::optional<UnitTwin> si_twin(const std::string& key) {
+  for (const Twin& t : key_twins)
+    if (key == t.imperial) return UnitTwin{std::string(t.si), t.si_to_imperial};
+  for (const Twin& t : suffix_twins)
+    if (ends_with(key, t.imperial))
+      return UnitTwin{key.substr(0, key.size() - t.imperial.size()) + std::string(t.si), t.si_to_imperial};
+  return std::nullopt;
+}
+
+MapReader::Resolved MapReader::resolve(const std::string& key) const {
+  if (!valid_ || node_[key].IsDefined()) return {key, scale_};
+  if (auto tw = si_twin(key); tw && node_[tw->si_key].IsDefined()) return {tw->si_key, scale_ * tw->si_to_imperial};
+  return {key, scale_};
+}
+
 MapReader::MapReader(YAML::Node node, std::string path, const std::string& file, ErrorList& errors)
     : node_(node), path_(std::move(path)), file_(file), errors_(&errors) {
   valid_ = node_.IsDefined() && node_.IsMap();
@@ -212,10 +267,10 @@ std::vector<std::string> MapReader::keys() const {
   return out;
 }
 
-bool MapReader::has(const std::string& key) const { return valid_ && node_[key].IsDefined(); }
+bool MapReader::has(const std::string& key) const { return valid_ && node_[resolve(key).key].IsDefined(); }
 
 void MapReader::error(const std::string& key, const std::string& message) const {
-  const YAML::Node n = valid_ ? node_[key] : YAML::Node();
+  const YAML::Node n = valid_ ? node_[resolve(key).key] : YAML::Node();
   errors_->add(file_, n.IsDefined() ? n.Mark() : node_.Mark(), key_path(key), message);
 }
 
@@ -225,16 +280,22 @@ void MapReader::error_at(const YAML::Node& n, const std::string& key, const std:
 
 YAML::Node MapReader::node(const std::string& key) {
   if (!valid_) return YAML::Node();
-  used_.insert(key);
-  YAML::Node n = node_[key];
-  if (!n.IsDefined()) errors_->add(file_, node_.Mark(), key_path(key), "missing required key '" + key + "'");
+  const std::string k = resolve(key).key;
+  used_.insert(k);
+  YAML::Node n = node_[k];
+  if (!n.IsDefined()) {
+    const auto tw = si_twin(key);
+    errors_->add(file_, node_.Mark(), key_path(key),
+                 "missing required key '" + key + "'" + (tw ? " (or '" + tw->si_key + "')" : std::string()));
+  }
   return n;
 }
 
 std::optional<YAML::Node> MapReader::optional_node(const std::string& key) {
   if (!valid_) return std::nullopt;
-  used_.insert(key);
-  YAML::Node n = node_[key];
+  const std::string k = resolve(key).key;
+  used_.insert(k);
+  YAML::Node n = node_[k];
   if (!n.IsDefined()) return std::nullopt;
   return n;
 }
@@ -322,11 +383,13 @@ double MapReader::number(const std::string& key, Range r) {
   if (!n.IsDefined()) return 0.0;
   auto v = read_number(n, key_path(key), file_, *errors_);
   if (!v) return 0.0;
-  if (!r.contains(*v)) {
-    error_at(n, key, fmt::format("value {:g} is out of range: must be {}", *v, r.describe()));
+  const double f = unit_factor(key);
+  const double x = *v * f;  // in the unit asked for (exact for an imperial key: f = 1)
+  if (!r.contains(x)) {
+    error_at(n, key, fmt::format("value {:g} is out of range: must be {}", *v, r.in_file_unit(f).describe()));
     return 0.0;
   }
-  return *v;
+  return x;
 }
 
 double MapReader::number_or(const std::string& key, double fallback, Range r) {
@@ -364,7 +427,7 @@ Vec3 MapReader::vec3(const std::string& key) {
     error_at(n, key, fmt::format("expected 3 components [x, y, z], found {}", v->size()));
     return Vec3::Zero();
   }
-  return Vec3((*v)[0], (*v)[1], (*v)[2]);
+  return unit_factor(key) * Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
 std::vector<double> MapReader::numbers(const std::string& key, std::size_t min_size) {
@@ -376,26 +439,37 @@ std::vector<double> MapReader::numbers(const std::string& key, std::size_t min_s
     error_at(n, key, fmt::format("expected at least {} numbers, found {}", min_size, v->size()));
     return {};
   }
+  const double f = unit_factor(key);
+  for (double& x : *v) x *= f;
   return *v;
 }
 
 MapReader MapReader::map(const std::string& key) {
   YAML::Node n = node(key);
   if (!n.IsDefined()) return MapReader(YAML::Node(), key_path(key), file_, *errors_);
-  return MapReader(n, key_path(key), file_, *errors_);
+  MapReader m(n, key_path(key), file_, *errors_);
+  m.scale_ = unit_factor(key);  // a mapping of numbers in the key's unit
+  return m;
 }
 
 std::optional<MapReader> MapReader::optional_map(const std::string& key) {
   auto n = optional_node(key);
   if (!n) return std::nullopt;
-  return MapReader(*n, key_path(key), file_, *errors_);
+  MapReader m(*n, key_path(key), file_, *errors_);
+  m.scale_ = unit_factor(key);
+  return m;
 }
 
 void MapReader::finish() {
   if (!valid_) return;
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
-    if (!used_.count(k))
+    const std::string imperial = imperial_of(k);
+    const YAML::Node& map = node_;  // const: a lookup must not insert while iterating
+    if (!imperial.empty() && map[imperial].IsDefined())
+      errors_->add(file_, it->first.Mark(), key_path(k),
+                   fmt::format("'{}' and '{}' are the same quantity in two units: give one", imperial, k));
+    else if (!used_.count(k))
       errors_->add(file_, it->first.Mark(), key_path(k), "unknown key '" + k + "'");
   }
 }

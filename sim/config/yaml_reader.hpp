@@ -76,14 +76,36 @@ struct Range {
     return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   }
   std::string describe() const;
+  // The same range in a file's unit, when a value in it times `factor` is what is checked.
+  Range in_file_unit(double factor) const {
+    Range r = *this;
+    if (factor == 1.0) return r;
+    if (r.lo > -1e300) r.lo /= factor;
+    if (r.hi < 1e300) r.hi /= factor;
+    return r;
+  }
 };
 inline Range positive() { return Range{0.0, 1e300, true, false}; }
 inline Range non_negative() { return Range{0.0, 1e300, false, false}; }
 inline Range between(double lo, double hi) { return Range{lo, hi, false, false}; }
 
+// SI keys (docs/configuration.md "Units"): the loader asks for a key in its imperial
+// unit (`length_ft`, `weight_lbf`), and a file may give it in SI instead, the unit in
+// the key's suffix deciding (`length_m`, `mass_kg`): the SI twin of an imperial key and
+// the factor from the SI unit to the imperial one, or nullopt when it has none.
+struct UnitTwin {
+  std::string si_key;
+  double si_to_imperial = 1.0;
+};
+std::optional<UnitTwin> si_twin(const std::string& imperial_key);
+
 // A view of one YAML mapping. Reading a key marks it used; finish() reports the rest
 // as unknown. Missing or ill-typed values record an error and return a neutral value
-// so that reading goes on and every error is collected.
+// so that reading goes on and every error is collected. A key the file gives in SI
+// (si_twin) is read under its own name and converted on load: every number read
+// through it, and through a mapping it holds (`inertia_kg_m2`, `attach_points_m`), is
+// in the imperial unit the loader asked for; messages name the key as the file spells
+// it and state ranges in its unit.
 class MapReader {
  public:
   MapReader(YAML::Node node, std::string path, const std::string& file, ErrorList& errors);
@@ -96,7 +118,14 @@ class MapReader {
   const std::string& file() const { return file_; }
   ErrorList& errors() const { return *errors_; }
   YAML::Mark mark() const { return node_.Mark(); }
-  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string key_path(const std::string& key) const {
+    const std::string k = file_key(key);
+    return path_.empty() ? k : path_ + "." + k;
+  }
+  // The spelling of key in the file (its SI twin when that is what the file has), and
+  // the factor from that key's unit to the one the loader asked for.
+  std::string file_key(const std::string& key) const { return resolve(key).key; }
+  double unit_factor(const std::string& key) const { return resolve(key).factor; }
 
   double number(const std::string& key, Range r = {});
   double number_or(const std::string& key, double fallback, Range r = {});
@@ -116,15 +145,21 @@ class MapReader {
 
   void error(const std::string& key, const std::string& message) const;
   void error_at(const YAML::Node& n, const std::string& key, const std::string& message) const;
-  void finish();  // unknown keys
+  void finish();  // unknown keys, and a key given both in SI and in imperial
 
  private:
+  struct Resolved {
+    std::string key;
+    double factor = 1.0;
+  };
+  Resolved resolve(const std::string& key) const;
   YAML::Node node_;
   std::string path_;
   std::string file_;
   ErrorList* errors_;
   std::set<std::string> used_;
   bool valid_ = false;
+  double scale_ = 1.0;  // a mapping held by an SI key: its numbers' factor
 };
 
 // Reads a scalar number at node n (path for messages). Returns nullopt and records.
