@@ -118,8 +118,15 @@ TEST(Cli, SynthRegeneratesTheBundledRecordBitForBit) {
 // fit on the bundled escape-phase spec: fit.json with the documented keys, per-test
 // files, no progress lines in a pipe, and the same result twice.
 TEST(Cli, FitWritesFitJsonAndIsQuietInAPipe) {
+#ifdef ICARUS_SANITIZED
+  // the same command paths on the smaller drop-test fit (the sled's two fits took a
+  // minute under the sanitizers)
+  const std::string fit_spec = src("configs/fits/drop-test-c9.yaml"), test_dir = "drop-test-c9-synth";
+#else
+  const std::string fit_spec = src("configs/fits/sled-300kt-catapult.yaml"), test_dir = "sled-300kt-synth";
+#endif
   const fs::path d = temp("fit");
-  const CmdResult r = run("fit " + src("configs/fits/sled-300kt-catapult.yaml") + " --threads 2 -o " + d.string());
+  const CmdResult r = run("fit " + fit_spec + " --threads 2 -o " + d.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out.find(" lm    1 "), std::string::npos) << "progress lines in a pipe:\n" << r.out;
   const std::string j = slurp(d / "fit.json");
@@ -128,17 +135,17 @@ TEST(Cli, FitWritesFitJsonAndIsQuietInAPipe) {
                           "\"simulations\"", "\"wall_time_s\"", "\"optimizer\"", "\"provenance\"", "\"git_revision\"",
                           "\"fnv1a64:"})
     EXPECT_NE(j.find(key), std::string::npos) << key;
-  EXPECT_TRUE(fs::exists(d / "sled-300kt-synth" / "residuals.csv"));
-  EXPECT_TRUE(fs::exists(d / "sled-300kt-synth" / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(d / test_dir / "residuals.csv"));
+  EXPECT_TRUE(fs::exists(d / test_dir / "trajectory.csv"));
   // deterministic: the residuals are the same bytes on a second run
   const fs::path d2 = temp("fit2");
   // (no report on the repeats: the report has its own tests)
-  ASSERT_EQ(run("fit " + src("configs/fits/sled-300kt-catapult.yaml") + " --threads 1 -q --no-report -o " + d2.string()).status, 0);
-  EXPECT_EQ(slurp(d / "sled-300kt-synth" / "residuals.csv"), slurp(d2 / "sled-300kt-synth" / "residuals.csv"));
+  ASSERT_EQ(run("fit " + fit_spec + " --threads 1 -q --no-report -o " + d2.string()).status, 0);
+  EXPECT_EQ(slurp(d / test_dir / "residuals.csv"), slurp(d2 / test_dir / "residuals.csv"));
   // progress on request: a third fit, 27 s under the sanitizers; the optimized build
   // checks the progress lines (the sanitizers have the two fits above)
 #ifndef ICARUS_SANITIZED
-  const CmdResult p = run("fit " + src("configs/fits/sled-300kt-catapult.yaml") + " --progress --no-report -o " + d2.string());
+  const CmdResult p = run("fit " + fit_spec + " --progress --no-report -o " + d2.string());
   EXPECT_NE(p.out.find("    lm    1 "), std::string::npos) << p.out;
 #endif
   fs::remove_all(d);

@@ -491,15 +491,53 @@ TEST(FitCoverage, TheDropCampaignIntervalsHoldTheDocumentedTruth) {
   for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
 }
 
+// A drop test from release (docs/formulation.md D-1): the record starts at the release,
+// so the free fall before the pack opens and the deployment to line stretch are in it.
+// From the nominal start (t_deploy 1 s, k_RC 150 ft, n 2) the fit finds the pack's
+// opening time and the fill of a record made at t_deploy 1.25 s, k_RC 135 ft, n 2.3,
+// each within its 95 % interval. Levenberg-Marquardt alone does not: started 0.25 s
+// early, the snatch peaks of model and record miss each other and it walks k_RC to its
+// bound (a timing unknown makes the cost multi-modal); CRS2 with the polish does.
+TEST(Fit, AReleaseRecordGivesTheDeploymentTimeAndTheFill) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a global search of three minutes here; the deployment's code runs under the sanitizers in "
+                  "Deployment.*, this fit in the optimized build";
+#endif
+  const std::vector<std::pair<Param, double>> truth = {{Param::t_deploy, 1.25}, {Param::k_RC, 135.0}, {Param::n_RC, 2.3}};
+  const SynthRecord rec("drop_release", "configs/cases/drop-test-c9-release.yaml", "testdata/specs/drop-c9-release.yaml",
+                        truth, 0.0, true, 9);
+  const fit::FitSpec spec = make_spec("drop_release", {&rec}, R"(parameters:
+  - {id: t_deploy, lower: 0.2, upper: 3, scale: 0.01}
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 5.0]}
+  events: {window_s: [0.0, 5.0]}
+optimizer: {method: crs2_lm, max_evaluations: 100, seed: 3, threads: 2}
+)");
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  const fit::Uncertainty u = uncertainty_of(run);
+  for (const auto& [id, v] : truth) {
+    const std::string label(param_info(id).name);
+    EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label) << ", truth " << v;
+  }
+}
+
 // discrete: [1, 2, 3] fits k_RC for each exponent and keeps the best: the truth, n = 2.
 TEST(Fit, DiscreteExponentKeepsTheBestValue) {
   const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
   const SynthRecord rec("drop_disc", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, true, 4);
+#ifdef ICARUS_SANITIZED
+  const std::string window = "[0.0, 1.5]";  // the fill and the snatch: the same choice, half the runs' length
+#else
+  const std::string window = "[0.0, 3.0]";
+#endif
   const fit::FitSpec spec = make_spec("drop_disc", {&rec}, R"(parameters:
   - {id: k_RC, initial: 160, lower: 50, upper: 300, scale: 1}
   - {id: n, discrete: [1, 2, 3]}
 channels:
-  default: {window_s: [0.0, 3.0]}
+  default: {window_s: )" + window + R"(}
 optimizer: {threads: 2}
 )");
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
@@ -557,8 +595,13 @@ optimizer: {threads: 2}
   const auto tests = fit::load_tests(spec);
   const fit::FitRun run = fit::run_fit(spec, tests, fit::Progress());
   const fit::Uncertainty u = uncertainty_of(run);
-  const fit::Profile pr = fit::profile_likelihood(run, tests, "F_ADART", u.estimate[1], u.std_error[1], u.s2, u.t95, 9, 2,
-                                                  fit::Progress());
+#ifdef ICARUS_SANITIZED
+  const int points = 5;  // the profile's code path on fewer points (the interval ends are interpolated)
+#else
+  const int points = 9;
+#endif
+  const fit::Profile pr = fit::profile_likelihood(run, tests, "F_ADART", u.estimate[1], u.std_error[1], u.s2, u.t95,
+                                                  points, 2, fit::Progress());
   ASSERT_TRUE(std::isfinite(pr.lo) && std::isfinite(pr.hi));
   const double half = u.ci95[1].second - u.estimate[1];
   EXPECT_NEAR(pr.lo, u.ci95[1].first, 0.15 * half);
@@ -571,10 +614,13 @@ TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
   const SynthRecord rec("drop_nl", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
                         {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
 #ifdef ICARUS_SANITIZED
-  // under the sanitizers one local and one global method (the same code paths)
+  // under the sanitizers one local and one global method (the same code paths) on a
+  // third of the budget: the polish finishes what they leave
   const std::vector<const char*> methods = {"bobyqa", "crs2_lm"};
+  const std::string budget = "40";
 #else
   const std::vector<const char*> methods = {"bobyqa", "sbplx", "cobyla", "neldermead", "crs2_lm", "isres", "direct_l", "mlsl"};
+  const std::string budget = "120";
 #endif
   for (const char* method : methods) {
     const fit::FitSpec spec = make_spec(std::string("drop_nl_") + method, {&rec}, std::string(R"(parameters:
@@ -582,7 +628,7 @@ TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
   - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
 channels:
   default: {window_s: [0.0, 1.0]}
-optimizer: {max_evaluations: 120, seed: 2, threads: 2, method: )") + method + "}\n");
+optimizer: {max_evaluations: )") + budget + ", seed: 2, threads: 2, method: " + method + "}\n");
     const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
     ASSERT_TRUE(run.result.usable) << method << ": " << run.result.termination;
     // the polish ran: kept (method "+lm"), or reported as not improving
