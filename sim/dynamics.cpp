@@ -100,12 +100,12 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
   const SeatPose pose = seat_pose(sys_, kin, s);
   Wrench cat, sbr, slide, aero, dart;
   if (phase.catapult_on) {
-    const double tc = t - sys_.t_CI_s, k = p_[Param::T_C_scale];
+    const double tc = t - (sys_.t_handle_pull_s + sys_.t_CI_s), k = p_[Param::T_C_scale];
     cat = catapult_wrench(sys_, k * sys_.catapult_right_lbf.eval1(tc),
                           k * sys_.catapult_left_lbf.eval1(tc));
   }
   if (phase.sbr_on) {
-    const double tr = t - p_[Param::t_RI], k = p_[Param::T_R_scale];
+    const double tr = t - (sys_.t_handle_pull_s + p_[Param::t_RI]), k = p_[Param::T_R_scale];
     sbr = sbr_wrench(sys_, k * sys_.sbr_right_lbf.eval1(tr), k * sys_.sbr_left_lbf.eval1(tr));
   }
   if (phase.engaged)

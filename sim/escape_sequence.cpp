@@ -128,9 +128,11 @@ std::vector<double> EscapeSequence::initial_state() {
 
 std::vector<TimedEventSpec> EscapeSequence::initial_timed_events() const {
   if (model_.settings.start != StartStage::handle_pull) return {};
-  return {timed(sys_.t_CI_s, Timed::catapult_ignition), timed(p_[Param::t_CU], Timed::catapult_unlock),
-          timed(p_[Param::t_RI], Timed::sbr_ignition), timed(p_[Param::t_RI] + sys_.sbr_burn_time_s, Timed::sbr_burnout),
-          timed(p_[Param::t_DP], Timed::drogue_projection)};
+  const double t0 = sys_.t_handle_pull_s;  // 0 alone; a sequenced ejection's delay
+  return {timed(t0 + sys_.t_CI_s, Timed::catapult_ignition), timed(t0 + p_[Param::t_CU], Timed::catapult_unlock),
+          timed(t0 + p_[Param::t_RI], Timed::sbr_ignition),
+          timed(t0 + (p_[Param::t_RI] + sys_.sbr_burn_time_s), Timed::sbr_burnout),
+          timed(t0 + p_[Param::t_DP], Timed::drogue_projection)};
 }
 
 std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {

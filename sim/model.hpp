@@ -159,6 +159,10 @@ struct SeatSystem {
 
   // Sequencer timing (sec. II, appendix B event times), s after handle pull.
   double t_CI_s = 0.0;
+  // This seat's handle pull after the start of the run (0 alone; an ejection_seat
+  // component's handle_pull_delay_s in a sequenced ejection): every sequencer time above
+  // and every fitted time (t_CU, t_RI, t_DP) counts from it.
+  double t_handle_pull_s = 0.0;
 
   ParameterSet nominal;  // nominal values of every fittable parameter
 };

@@ -154,6 +154,33 @@ TEST(EjectionSeat, TwoCrewSideBySideAreTwoComponentsOneSeatWidthApart) {
     EXPECT_TRUE(set.count(c)) << c;
 }
 
+// A sequenced ejection (the copilot's handle pull 0.4 s after the pilot's,
+// `handle_pull_delay_s`): in straight level flight the copilot flies the pilot's escape
+// 0.4 s later, every event of his sequence at the pilot's time plus the delay (to the
+// integrator's tolerance, as above), and both complete.
+TEST(EjectionSeat, ASequencedEjectionDelaysTheSecondSeatsWholeSequence) {
+  const fs::path dir = temp_dir("seat_sequenced");
+  std::string sys = test::slurp(src("configs/systems/two-crew-seu3a.yaml"));
+  sys = test::replace_all(sys, "system: seu3a.yaml", "system: " + src("configs/systems/seu3a.yaml"));
+  const std::string at = "r_AC_ft: [14.0, 1.0, 1.25]";
+  ASSERT_NE(sys.find(at), std::string::npos);
+  sys = test::replace_all(sys, at, at + "\n      handle_pull_delay_s: 0.4");
+  const Model m = config::load_case(test::case_with_system(dir, "configs/cases/two-crew-250kt.yaml", sys));
+  const Trajectory t = simulate(m, m.nominal());
+  std::map<std::string, double> pilot, copilot;
+  for (const auto& e : t.events) {
+    if (e.name.rfind("pilot.", 0) == 0) pilot[e.name.substr(6)] = e.t_s;
+    if (e.name.rfind("copilot.", 0) == 0) copilot[e.name.substr(8)] = e.t_s;
+  }
+  // the run ends 2 s after the pilot's full inflation; the copilot's, 0.4 s later, is in it
+  for (const char* e : {"catapult_unlock", "rail_exit", "sbr_burnout", "word_ignition", "seat_man_separation", "full_inflation"}) {
+    ASSERT_TRUE(pilot.count(e) && copilot.count(e)) << e;
+    EXPECT_NEAR(copilot[e], pilot[e] + 0.4, 1e-5) << e;
+  }
+  EXPECT_NEAR(t.summary.seats[1].dri, t.summary.seats[0].dri, 1e-4);
+  fs::remove_all(dir);
+}
+
 TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
   const fs::path dir = temp_dir("seat_bad");
   auto expect_error = [&](const std::string& system_text, const std::string& expect, const std::string& end = "time_s: 6.0") {

@@ -12,9 +12,11 @@ DriResult dynamic_response_index(const std::vector<double>& t, const std::vector
   if (t.size() < 2) return r;
   constexpr double w = dri_omega_rad_s, z = dri_zeta;
   // Work in units of g: d in g/w^2 units would also do; keep d in "g s^2" so that
-  // DRI = w^2 max(d).
-  double d = 0.0, v = 0.0;
-  double dmax = 0.0;
+  // DRI = w^2 max(d). The spine starts in equilibrium under the first sample: a seated
+  // occupant carries his 1 g before the handle pull (from rest, a 1 g input alone rings
+  // to a DRI of 1.5 and adds that ringing to the catapult's; docs/formulation.md).
+  double d = a[0] / (w * w), v = 0.0;
+  double dmax = d;
   for (std::size_t i = 0; i + 1 < t.size(); ++i) {
     const double t0 = t[i], t1 = t[i + 1];
     const double dt = t1 - t0;

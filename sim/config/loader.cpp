@@ -712,6 +712,8 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
   const std::string rel = m.string("system");
   std::optional<Vec3> r_AC;
   if (m.has("r_AC_ft")) r_AC = m.vec3("r_AC_ft");
+  // a sequenced ejection: this seat's handle pull after the run's start
+  const double delay_s = m.number_or("handle_pull_delay_s", 0.0, between(0, 1e4));
   m.finish();
   if (rel.empty()) return es;
   const std::string path = resolve(m.file(), rel);
@@ -726,6 +728,7 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
     return es;
   }
   read_system(MapReader(*node, "", path, m.errors()), es->system);
+  es->system.t_handle_pull_s = delay_s;
   if (r_AC) {  // this seat's cockpit: APCS, aircraft C.G. to catapult base (sec. III.A)
     es->system.r_AC_ft = *r_AC;
     es->system.r_CA_ft = -es->system.D_CA * *r_AC;
