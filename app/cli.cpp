@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <glog/logging.h>
 #include <yaml-cpp/yaml.h>
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <cstdlib>
@@ -60,6 +61,21 @@ bool load_with_overrides(const std::string& path, const std::vector<std::string>
     if (!err.empty()) {
       std::cerr << "icarus: " << err << "\n";
       ok = false;
+      continue;
+    }
+    // a system of components moves only with the parameters its components bind: any
+    // other would change nothing, silently (as a fit of it is refused)
+    const auto id = find_param(s.substr(0, s.find('=')));
+    if (model.assembly && id) {
+      const auto& b = model.assembly->bound;
+      if (std::find(b.begin(), b.end(), *id) == b.end()) {
+        std::string list;
+        for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
+        std::cerr << fmt::format("icarus: --set {}: {} has no effect on the system '{}' ({}; its parameters: {})\n", s,
+                                 param_info(*id).name, model.assembly->name, model.system_file,
+                                 list.empty() ? "none" : list);
+        ok = false;
+      }
     }
   }
   return ok;

@@ -264,6 +264,13 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   EXPECT_NE(p.out.find("k_RC"), std::string::npos);
   EXPECT_NE(p.out.find("k_SRC"), std::string::npos);
   EXPECT_EQ(p.out.find("F_ADART"), std::string::npos) << p.out;
+  // --set of a parameter the system does not bind would change nothing: refused
+  const auto s = test::run_icarus("sim " + src("configs/cases/drop-test-c9.yaml") + " --set F_ADART=500 -o " +
+                                  (temp_dir("unbound_set") / "out").string());
+  EXPECT_EQ(s.status, 2) << s.out;
+  EXPECT_NE(s.out.find("--set F_ADART=500: F_ADART has no effect on the system"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("its parameters: m_P_scale, k_RC"), std::string::npos) << s.out;
+  EXPECT_FALSE(fs::exists(temp_dir("unbound_set") / "out"));
   const fs::path dir = temp_dir("unbound");
   std::string spec = test::slurp(src("configs/fits/drop-test-c9.yaml"));
   spec.replace(spec.find("../../testdata"), 14, src("testdata"));
