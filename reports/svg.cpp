@@ -197,7 +197,10 @@ std::string heatmap(const std::string& title, const std::vector<std::string>& la
   for (const auto& l : labels) longest = std::max(longest, l.size());
   const double label_px = 7.0 * static_cast<double>(longest) + 10, cell = n > 14 ? 34 : 48;
   // column labels run up and to the right at 60 degrees: room for them above and beside
-  const double w = label_px + cell * static_cast<double>(n) + 0.5 * label_px + 20,
+  // wide enough for its title too (14 px bold: about 8.5 px a character), which a
+  // matrix of two short labels was not: "Correlation of the estimat"
+  const double w = std::max(label_px + cell * static_cast<double>(n) + 0.5 * label_px + 20,
+                            20 + 8.5 * static_cast<double>(title.size())),
                h = 40 + 0.87 * label_px + cell * static_cast<double>(n) + 20;
   std::string o = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0:.0f}\" height=\"{1:.0f}\" viewBox=\"0 0 {0:.0f} {1:.0f}\" "
