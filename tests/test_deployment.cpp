@@ -105,13 +105,12 @@ TEST(Deployment, PilotChuteLineStretchComesWhenTheLongestLineReachesItsLength) {
   for (const Vec3& rho : {Vec3(0.0, 0.45, -1.0), Vec3(0.0, -0.45, -1.0)})  // attach_points_ft
     longest = std::max(longest, (r_C - (r_P + A_BE.transpose() * rho)).norm());
   EXPECT_NEAR(longest, 27.0, 1e-4);  // length_ft (the channels carry the angles to 1e-13 deg)
-  // slack lines until line stretch: no tension on either riser at the row before it
+  // packed, then slack until line stretch: no tension on either riser before it (a load
+  // cell reads zero there, not nothing)
   for (const char* line : {"line.riser_right.tension", "line.riser_left.tension"}) {
     const int c = t.column(line);
     for (std::size_t r = 0; r < t.rows() && t.at(r, 0) < t_ls - 1e-9; ++r)
-      if (!std::isnan(t.at(r, c))) {
-        EXPECT_EQ(t.at(r, c), 0.0) << line << " at " << t.at(r, 0);
-      }
+      EXPECT_EQ(t.at(r, c), 0.0) << line << " at " << t.at(r, 0);
   }
   // the pilot chute leaves the pack at its launch speed relative to the payload: the
   // canopy is above the payload and moving up relative to it just after the pack opens

@@ -17,7 +17,11 @@ LineComponent::LineComponent(const LineSpec& spec, const ParameterSet& p)
       line_{spec.stiffness_param ? p[*spec.stiffness_param] : spec.stiffness_lbf_ft, spec.free_length_ft, 0.0,
             spec.hysteresis_param ? p[*spec.hysteresis_param] : spec.hysteresis, spec.hysteresis_velocity_ft_s} {
   declare_witness("taut", Crossing::either, false);
-  declare_channel("line." + spec.name + ".tension", "lbf", [this] { return present() ? tension_lbf_ : nan(); });
+  // a load cell on a line reads zero while the line is packed (a canopy not yet out of
+  // its pack: one end absent), and nothing only when neither end exists
+  declare_channel("line." + spec.name + ".tension", "lbf", [this] {
+    return (a_ && a_->active) || (b_ && b_->active) ? tension_lbf_ : nan();
+  });
 }
 
 void LineComponent::connect(Assembly& a) {
