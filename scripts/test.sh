@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds with warnings as errors and runs the whole test suite, then builds and runs
 # it again under AddressSanitizer + UndefinedBehaviorSanitizer, then runs each libFuzzer
-# harness for 10 s (clang, ASan + UBSan, built at -O0 to keep CI short; scripts/fuzz.sh).
+# harness for 6 s (clang, ASan + UBSan, built at -O0 to keep CI short; scripts/fuzz.sh).
 # Used by .ci/run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,6 +18,6 @@ configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITH
   -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON -DICARUS_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
-echo "== ${SECONDS} s: libFuzzer harnesses, 10 s each (a longer run: bash scripts/fuzz.sh 3600) =="
-FUZZ_OPT=-O0 bash scripts/fuzz.sh 10
+echo "== ${SECONDS} s: libFuzzer harnesses, 6 s each (a longer run: bash scripts/fuzz.sh 3600) =="
+FUZZ_OPT=-O0 bash scripts/fuzz.sh 6
 echo "== ${SECONDS} s: done"

@@ -125,8 +125,13 @@ TEST(Cli, FitWritesFitJsonAndIsQuietInAPipe) {
 #else
   const std::string fit_spec = src("configs/fits/sled-300kt-catapult.yaml"), test_dir = "sled-300kt-synth";
 #endif
+#ifdef ICARUS_SANITIZED
+  const std::string report_flag = " --no-report";  // the report has its own tests there
+#else
+  const std::string report_flag;
+#endif
   const fs::path d = temp("fit");
-  const CmdResult r = run("fit " + fit_spec + " --threads 2 -o " + d.string());
+  const CmdResult r = run("fit " + fit_spec + " --threads 2" + report_flag + " -o " + d.string());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out.find(" lm    1 "), std::string::npos) << "progress lines in a pipe:\n" << r.out;
   const std::string j = slurp(d / "fit.json");

@@ -614,9 +614,10 @@ TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
   const SynthRecord rec("drop_nl", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
                         {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
 #ifdef ICARUS_SANITIZED
-  // under the sanitizers one local and one global method (the same code paths) on a
-  // third of the budget: the polish finishes what they leave
-  const std::vector<const char*> methods = {"bobyqa", "crs2_lm"};
+  // under the sanitizers the global method on a third of the budget (NLopt's objective
+  // wrapper is one for every method; the global search adds its regions and the polish
+  // from each): the polish finishes what it leaves
+  const std::vector<const char*> methods = {"crs2_lm"};
   const std::string budget = "40";
 #else
   const std::vector<const char*> methods = {"bobyqa", "sbplx", "cobyla", "neldermead", "crs2_lm", "isres", "direct_l", "mlsl"};
