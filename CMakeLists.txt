@@ -33,6 +33,11 @@ if(ICARUS_SANITIZE)
   # the slowest statistical tests (20 fits each) skip themselves under the sanitizers
   add_compile_definitions(ICARUS_SANITIZED)
 endif()
+# Optimisation of the hot code (the model's right-hand sides, where a test run spends
+# its time) when the build type's own level is lowered for compile time: the sanitizer
+# build in CI compiles at -O1 (UBSan at -O2 doubles the compile time of the template-
+# heavy fit, report and test code) and the model at this level (scripts/test.sh).
+set(ICARUS_HOT_CODE_OPT "" CACHE STRING "Extra optimisation flags for icarus_core and icarus_sim (e.g. -O2)")
 
 if(ICARUS_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -13,9 +13,13 @@ configure build -DCMAKE_BUILD_TYPE=Release -DICARUS_WERROR=ON
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
 echo "== ${SECONDS} s: AddressSanitizer + UndefinedBehaviorSanitizer build =="
-# -g1: line tables and function names, all a sanitizer report needs, at less compile time
-configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
-  -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON -DICARUS_BUILD_BENCH=OFF
+# -g1: line tables and function names, all a sanitizer report needs, at less compile time.
+# -O1 but the model at -O2 (ICARUS_HOT_CODE_OPT): UBSan at -O2 doubles the compile time
+# of the template-heavy fit, report, command-line and test code, while a test run spends
+# its time in the model's right-hand sides (measured: the stage 870 -> 785 s, its build
+# 500 -> 380 s, its tests 10 % slower).
+configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DICARUS_HOT_CODE_OPT=-O2 -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON -DICARUS_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
 echo "== ${SECONDS} s: libFuzzer harnesses, 6 s each (a longer run: bash scripts/fuzz.sh 3600) =="

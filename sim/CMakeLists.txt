@@ -9,6 +9,7 @@ add_library(icarus_core
 )
 target_include_directories(icarus_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icarus_core PUBLIC Eigen3::Eigen fmt::fmt)
+target_compile_options(icarus_core PRIVATE ${ICARUS_HOT_CODE_OPT})
 
 # icarus_sim: the TR-3098 model: bodies, force elements, carriers, events,
 # configuration loading and simulate().
@@ -37,3 +38,4 @@ add_library(icarus_sim
 )
 target_include_directories(icarus_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icarus_sim PUBLIC icarus_core yaml-cpp fmt::fmt)
+target_compile_options(icarus_sim PRIVATE ${ICARUS_HOT_CODE_OPT})
