@@ -7,12 +7,13 @@ cd "$(dirname "$0")/.."
 ICARUS=${1:-build/bin/icarus}
 TRUTH=(--set T_C_scale=1.03 --set T_R_scale=0.96 --set F_ADART=560 --set k_DC=46 --set k_RC=135
        --set k_SRC=430 --set k_SDC=850 --set CF_S_scale=1.05)
-synth() {  # case spec seed [extra args]
+synth_at() {  # case spec seed truth... (the parameters the case's system binds)
   local case=$1 spec=$2 seed=$3
   shift 3
   "$ICARUS" synth "configs/cases/$case.yaml" --like "testdata/specs/$spec.yaml" --seed "$seed" \
-    --id "$case-synth" "${TRUTH[@]}" "$@" -o "testdata/records/$case"
+    --id "$case-synth" "$@" -o "testdata/records/$case"
 }
+synth() { synth_at "$1" "$2" "$3" "${TRUTH[@]}" "${@:4}"; }  # case spec seed [extra args]
 synth sled-150kt sled 101
 synth sled-300kt sled 102 --time-offset 0.00213
 synth sled-450kt sled 103
@@ -24,6 +25,7 @@ synth flight-200kt-20000ft flight-high 108
 synth flight-300kt-25000ft flight-high 109
 synth drop-man-chute drop 110
 synth drogue-seat-250kt drogue 111
-synth drop-test-c9 drop-c9 112
+# a system of components binds only its own parameters (a --set of another is refused)
+synth_at drop-test-c9 drop-c9 112 --set k_RC=135 --set k_SRC=430
 # the drop campaign: its own truth, raw logger files and their import (docs/drop-campaign.md)
 ICARUS="$ICARUS" bash scripts/make-drop-campaign.sh

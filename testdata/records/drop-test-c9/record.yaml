@@ -79,16 +79,10 @@ events:
   canopy.full_inflation: {t_s: 0.998519589932, sigma_s: 0.01}
 synth:
   program: icarus 0.1.0
-  command: icarus synth configs/cases/drop-test-c9.yaml --like testdata/specs/drop-c9.yaml -o testdata/records/drop-test-c9 --seed 112 --set T_C_scale=1.03 --set T_R_scale=0.96 --set F_ADART=560 --set k_DC=46 --set k_RC=135 --set k_SRC=430 --set k_SDC=850 --set CF_S_scale=1.05 --id drop-test-c9-synth
+  command: icarus synth configs/cases/drop-test-c9.yaml --like testdata/specs/drop-c9.yaml -o testdata/records/drop-test-c9 --seed 112 --set k_RC=135 --set k_SRC=430 --id drop-test-c9-synth
   like: testdata/specs/drop-c9.yaml
   seed: 112
   noise: white (sigma), bias, dropouts and spikes as each channel asks
   time_offset_s: 0
-  set.F_ADART: 560
-  set.T_C_scale: 1.03
-  set.T_R_scale: 0.96
-  set.CF_S_scale: 1.05
   set.k_SRC: 430
   set.k_RC: 135
-  set.k_DC: 46
-  set.k_SDC: 850
