@@ -19,6 +19,7 @@ add_library(icarus_sim
   forces/seat_forces.cpp
   dynamics.cpp
   deployment.cpp
+  seat/recovery_chute.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
   forces/harness.cpp

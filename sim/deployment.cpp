@@ -1,7 +1,7 @@
 // Deployment bodies of TR-3098 sec. III.D-G and III.I, before seat/man separation:
-// the drogue container / drogue chute, the WORD rocket, the recovery chute in phases
-// 1-3 (extraction, firing lanyard, lines and risers) and the seat alone. The man
-// alone with the canopy on its risers (phases 4-5) is in dynamics.cpp.
+// the drogue container / drogue chute, the WORD rocket and its lanyard, and the seat
+// alone. The recovery chute's phases 1-5 are sim/seat/recovery_chute.cpp, called here
+// (phases 1-3, on the seat) and from the man alone (phases 3-5, on his risers).
 #include <algorithm>
 #include <cmath>
 
@@ -9,33 +9,17 @@
 #include "sim/dynamics.hpp"
 #include "sim/forces/elastic_line.hpp"
 #include "sim/forces/parachute.hpp"
+#include "sim/seat/points.hpp"
 
 namespace icarus {
 
 namespace {
 constexpr double g_ft_s2 = units::g0_ft_s2;
-
-struct Point {
-  Vec3 r, v;  // EFCS position and velocity
-};
-// A point fixed in a rigid body: r_B + A^T rho, A^T (V + w x rho).
-Point body_point(const double* s, const Mat3& A, const Vec3& rho) {
-  const Vec3 V(s[0], s[1], s[2]), w(s[3], s[4], s[5]), r(s[10], s[11], s[12]);
-  return {r + A.transpose() * rho, A.transpose() * (V + w.cross(rho))};
-}
-Point particle(const double* p) { return {Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5])}; }
-void particle_rate(double* dp, const Vec3& v, const Vec3& a) {
-  dp[0] = v.x(); dp[1] = v.y(); dp[2] = v.z();
-  dp[3] = a.x(); dp[4] = a.y(); dp[5] = a.z();
-}
+using seat::body_point;
+using seat::particle;
+using seat::particle_rate;
+using seat::Point;
 }  // namespace
-
-double SeatManDynamics::riser_gap_ft(const double* y) const {
-  const double* s = y + layout_.seat;
-  const Mat3 A = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
-  const Point mid = body_point(s, A, sys_.recovery_chute.r_SR_ft);
-  return (Vec3(y[layout_.chute], y[layout_.chute + 1], y[layout_.chute + 2]) - mid.r).norm();
-}
 
 void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
                                  const AirState& air) const {
@@ -106,7 +90,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       F_word += ls.force_on_B;                // F_SWRD
       on_seat(-ls.force_on_B, wd.r_SRCC);     // F_WRDS = -A_SE F_SWRD
       if (d) d->lanyard_tension_lbf = ls.tension_lbf;
-    } else if (phase.rc_stage == 1 || phase.rc_stage == 2) {
+    } else if (chute_.on_lanyard()) {
       const Point rc = particle(y + layout_.chute);
       const LineState ls = evaluate_line(lanyard, rc.r, word.r, rc.v, word.v);
       F_word += ls.force_on_B;   // F_RCW
@@ -137,62 +121,9 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     }
   }
 
-  // --- Recovery chute before separation (sec. III.G phases 1-3) -------------------------
-  if (phase.chute_active && phase.rc_stage >= 1 && phase.rc_stage <= 3 && seat) {
-    const auto& rc = sys_.recovery_chute;
-    const double m_RC = p_[Param::m_RC_scale] * rc.mass_slug;  // a test's unknown (1: the file's weight)
-    const Point c = particle(y + layout_.chute);
-    const double rho = air.density_slug_ft3;
-    const Vec3 V_A = c.v - wind;  // rdot_ARC
-    const Point mid = body_point(s, A_SE, rc.r_SR_ft);
-    const Vec3 r_RRC = c.r - mid.r;
-    const double gap = r_RRC.norm();
-    const double C_TP0 = rc.coefficients.values()[0];
-    Vec3 a;
-    double drag_area = 0.0, tau = 0.0, m_a = 0.0;
-    if (phase.rc_stage == 1) {
-      // Phase 1, extraction: the unfurled mass m_RCX = m_RC |r_RRC| / l_RECOV gains
-      // mass from the pack at m' |rdot_RC - rdot_RCC| (m' = m_RC / l_RECOV); Newton's law
-      // for it with the momentum of the entering mass (docs G-1):
-      // m_RCX a = -mdot (v - v_RCC) - E v_A + F_WRC - F_OSO - m_RCX g.
-      const Point pack = body_point(s, A_SE, rc.r_SRC_ft);
-      const Vec3 dv = c.v - pack.v;
-      const double m_x = std::clamp(m_RC * gap / rc.l_RECOV_ft, 0.02 * m_RC, m_RC);
-      const double mdot = m_RC / rc.l_RECOV_ft * dv.norm();
-      drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0) * std::min(gap / rc.l_RECOV_ft, 1.0);
-      const double E = 0.5 * rho * drag_area * V_A.norm();
-      // Strip-out force opposes the canopy's motion out of the pack; its reaction is on the seat.
-      Vec3 F_OSO = Vec3::Zero();
-      if (dv.norm() > 1e-9) F_OSO = rc.F_OSO_lbf * std::tanh(dv.norm() / 0.1) * dv.normalized();
-      on_seat(F_OSO, rc.r_SRC_ft);
-      a = (-mdot * dv - E * V_A + F_chute - F_OSO) / m_x - Vec3(0.0, g_ft_s2, 0.0);
-    } else if (phase.rc_stage == 2) {
-      // Phase 2, firing-lanyard extension: collapsed canopy, whole mass.
-      drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0);
-      const double E = 0.5 * rho * drag_area * V_A.norm();
-      a = (-E * V_A + F_chute) / m_RC - Vec3(0.0, g_ft_s2, 0.0);
-    } else {
-      // Phase 3, suspension lines and risers paying out: the canopy fills from
-      // spreader-gun fire, free of the seat until riser stretch.
-      tau = std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
-      const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC],
-                                                              tau, false, phase.t_fill_s, rho, V_A, r_RRC,
-                                                              p_[Param::CDS_RC_scale]);
-      drag_area = cl.drag_area_ft2;
-      m_a = cl.added_mass_slug;
-      a = (cl.force - Vec3(0.0, m_RC * g_ft_s2, 0.0)) / (m_RC + m_a);
-    }
-    particle_rate(dy + layout_.chute, c.v, a);
-    if (d) {
-      d->chute_r = c.r;
-      d->chute_v_E = c.v;
-      d->chute_airspeed = V_A.norm();
-      d->chute_tau = tau;
-      d->chute_drag_area_ft2 = drag_area;
-      d->chute_alpha_rad = parachute::canopy_alpha_rad(V_A, r_RRC);
-      d->chute_added_mass_slug = m_a;
-    }
-  }
+  // --- Recovery chute before separation (sec. III.G phases 1-3: sim/seat/recovery_chute.cpp)
+  if (chute_.out() && chute_.before_separation() && seat)
+    chute_.before_separation_forces(t, y, dy, s, A_SE, F_chute, air, seat_F_E, seat_M, d);
 
   // --- Seat alone (sec. III.I) ---------------------------------------------------------
   if (phase.seat_alone_active) {

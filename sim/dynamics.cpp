@@ -62,7 +62,8 @@ Outputs Outputs::inactive() {
 }
 
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
-    : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), layout_(nc_) {}
+    : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), layout_(nc_),
+      chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute) {}
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
@@ -83,10 +84,10 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
   const double y_principal = phase.seat_active ? y[layout_.seat + 11] : y[layout_.man + 11];
   const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
-  if (phase.drogue_active || phase.word_active || phase.chute_active || phase.seat_alone_active)
+  if (phase.drogue_active || phase.word_active || chute_.out() || phase.seat_alone_active)
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M, air);
-  if (phase.man_active) man_and_chute(t, y, dy, d, air);
+  if (phase.man_active) man_alone(t, y, dy, d, air);
 }
 
 void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
@@ -161,16 +162,17 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
     }
     if (phase.word_released && !phase.container_open)
       gv[g_container_altitude] = atmosphere(model_.settings.atmosphere, s[11]).pressure_psf - phase.Y_RCO_psf;
-    if (phase.container_open && phase.word_active && phase.rc_stage == 0 && !phase.word_lanyard_cut) {
+    if (phase.container_open && phase.word_active && chute_.stage() == RecoveryChuteDynamics::Stage::packed &&
+        !phase.word_lanyard_cut) {
       const Vec3 r_W(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2]);
       gv[g_recovery_line_stretch] = (r_W - r_S - A.transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
     }
-    if (phase.rc_stage >= 1 && phase.rc_stage <= 3) {
-      const auto& rc = sys_.recovery_chute;
-      const double gap = riser_gap_ft(y);
-      if (phase.rc_stage == 1) gv[g_canopy_extracted] = gap - rc.l_RECOV_ft;
-      if (phase.rc_stage == 2) gv[g_spreader_gun] = gap - (rc.l_RECOV_ft + rc.l_SG_ft + rc.l_FL_ft);
-      if (phase.rc_stage == 3) gv[g_separation] = gap - (rc.l_SL_ft + rc.l_riser_ft);
+    if (chute_.before_separation()) {
+      // the guard ending the chute's phase 1, 2 or 3
+      const int i = chute_.stage() == RecoveryChuteDynamics::Stage::extraction       ? g_canopy_extracted
+                    : chute_.stage() == RecoveryChuteDynamics::Stage::firing_lanyard ? g_spreader_gun
+                                                                                     : g_separation;
+      gv[i] = chute_.phase_end_guard_ft(y, s, A);
     }
   }
   if (!phase.seat_active || phase.locked) return;
@@ -199,7 +201,6 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
     const Mat3 A = dcm_from_quaternion(Quat4(y[off + 6], y[off + 7], y[off + 8], y[off + 9]));
     return Vec3(pos(off + 10) + A.transpose() * rho);
   };
-  const auto& rc = sys_.recovery_chute;
   switch (i) {
     case g_line_bridle: {
       const Vec3 anchor = phase.word_active ? pos(layout_.word) : body_pt(layout_.seat, sys_.word.r_SWRDR);
@@ -209,10 +210,8 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
       const Vec3 other = phase.container_open ? pos(layout_.chute) : body_pt(layout_.seat, sys_.word.r_SRCC);
       return (pos(layout_.word) - other).norm() - sys_.word.l_WRDL_ft;
     }
-    case g_line_riser_right:
-      return (pos(layout_.chute) - body_pt(layout_.man, sys_.man.r_MRR)).norm() - (rc.l_SL_ft + rc.l_riser_ft);
-    case g_line_riser_left:
-      return (pos(layout_.chute) - body_pt(layout_.man, sys_.man.r_MLR)).norm() - (rc.l_SL_ft + rc.l_riser_ft);
+    case g_line_riser_right: return chute_.riser_stretch_ft(0, y, y + layout_.man);
+    case g_line_riser_left: return chute_.riser_stretch_ft(1, y, y + layout_.man);
   }
   return 0.0;
 }
@@ -223,17 +222,20 @@ bool SeatManDynamics::guard_active(int i) const {
     return phase.drogue_active && phase.drogue_deployed && (phase.word_active || (phase.seat_active && !phase.locked));
   if (i == g_line_lanyard)
     return phase.word_active && !phase.word_lanyard_cut &&
-           ((!phase.container_open && phase.seat_active) || phase.rc_stage == 1 || phase.rc_stage == 2);
-  if (i == g_line_riser_right || i == g_line_riser_left) return phase.man_active && phase.chute_active && phase.rc_stage >= 4;
+           ((!phase.container_open && phase.seat_active) || chute_.on_lanyard());
+  if (i == g_line_riser_right || i == g_line_riser_left)
+    return phase.man_active && chute_.out() && chute_.stage() == RecoveryChuteDynamics::Stage::on_risers;
   if (i == g_ground_seat_alone) return phase.seat_alone_active;
   const bool free_seat = phase.seat_active && !phase.locked;
   if (i == g_drogue_line_stretch) return free_seat && phase.drogue_active && !phase.drogue_deployed;
   if (i == g_container_altitude) return free_seat && phase.word_released && !phase.container_open;
   if (i == g_recovery_line_stretch)
-    return free_seat && phase.container_open && phase.word_active && phase.rc_stage == 0 && !phase.word_lanyard_cut;
-  if (i == g_canopy_extracted) return free_seat && phase.rc_stage == 1;
-  if (i == g_spreader_gun) return free_seat && phase.rc_stage == 2;
-  if (i == g_separation) return free_seat && phase.rc_stage == 3;
+    return free_seat && phase.container_open && phase.word_active &&
+           chute_.stage() == RecoveryChuteDynamics::Stage::packed && !phase.word_lanyard_cut;
+  using Stage = RecoveryChuteDynamics::Stage;
+  if (i == g_canopy_extracted) return free_seat && chute_.stage() == Stage::extraction;
+  if (i == g_spreader_gun) return free_seat && chute_.stage() == Stage::firing_lanyard;
+  if (i == g_separation) return free_seat && chute_.stage() == Stage::lines_and_risers;
   if (!phase.seat_active || phase.locked) return false;
   if (i == g_catapult_separation) return phase.catapult_on;
   if (i >= g_block_first && i < g_block_first + 6) return phase.engaged & (1u << (i - g_block_first));
@@ -270,57 +272,15 @@ void SeatManDynamics::locked_outputs(const CarrierKinematics& k, Outputs* d) con
 }
 
 
-void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
-  // sec. III.G phases 3-5 (recovery chute as a point mass with included + apparent air
-  // mass, risers as tension-only springs) and sec. III.H (man alone, 6 DOF).
+void SeatManDynamics::man_alone(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
+  // sec. III.H (man alone, 6 DOF) on the recovery chute's risers (sec. III.G phases 3-5,
+  // sim/seat/recovery_chute.cpp: its derivative and the risers' wrench on the man).
   const ManAlone& man = sys_.man;
-  const RecoveryChute& rc = sys_.recovery_chute;
   const Vec3& wind = model_.settings.wind_efcs_ft_s;
   const double* m = y + layout_.man;
-  const double* c = y + layout_.chute;
   const Mat3 A_ME = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9]));
   const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
-  const Vec3 r_RC(c[0], c[1], c[2]), v_RC(c[3], c[4], c[5]);
-
-  // Risers: r_RRRC = r_RC - A_ME^T r_MRR - r_M; F_MRR = -k_SRC (|r| - l_SLRC - l_RISER) r/|r|.
-  // with the hysteresis of docs P-1 (eta_RC = 0: the printed law)
-  const ElasticLine riser{p_[Param::k_SRC], rc.l_SL_ft + rc.l_riser_ft, 0.0, p_[Param::eta_RC],
-                          rc.riser_hysteresis_velocity_ft_s};
-  const Vec3 pR = r_M + A_ME.transpose() * man.r_MRR, pL = r_M + A_ME.transpose() * man.r_MLR;
-  const Vec3 vR = A_ME.transpose() * (V_M + w_M.cross(man.r_MRR));
-  const Vec3 vL = A_ME.transpose() * (V_M + w_M.cross(man.r_MLR));
-  const LineState lr = evaluate_line(riser, pR, r_RC, vR, v_RC);
-  const LineState ll = evaluate_line(riser, pL, r_RC, vL, v_RC);
-  // F_RCRR = -A_ME F_MRR: the chute pulls the man at the attach points.
-  const Vec3 F_RCRR = -(A_ME * lr.force_on_B), F_RCLR = -(A_ME * ll.force_on_B);
-  Wrench risers{F_RCRR + F_RCLR, man.r_MRR.cross(F_RCRR) + man.r_MLR.cross(F_RCLR)};
-  Vec3 F_on_chute = lr.force_on_B + ll.force_on_B;  // F_MRC
-  if (p_[Param::c_H] > 0.0) {
-    // the harness damper about the riser midpoint (docs P-6), reacted by the canopy
-    const Vec3 conf_B = 0.5 * (man.r_MRR + man.r_MLR);
-    const HarnessLoad h = harness_load(p_[Param::c_H], A_ME.transpose() * w_M, 0.5 * (pR + pL), 0.5 * (vR + vL), r_RC,
-                                       v_RC, lr.tension_lbf + ll.tension_lbf, man.weight_lbf);
-    F_on_chute += h.force_on_canopy_E;
-    const Vec3 F_B = -(A_ME * h.force_on_canopy_E);
-    risers.force += F_B;
-    risers.moment += A_ME * h.moment_E + conf_B.cross(F_B);
-  }
-
-  // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
-  // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the
-  // table; air at the canopy's own altitude (the report uses the seat's; docs G-3).
-  const double rho = air.density_slug_ft3;
-  const Vec3 V_A = v_RC - wind;
-  const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
-  const double tau = phase.chute_full ? 1.0 : std::clamp((t - phase.t_SG_s) / phase.t_fill_s, 0.0, 1.0);
-  const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
-                                                          phase.chute_full, phase.t_fill_s, rho, V_A, r_RRC,
-                                                          p_[Param::CDS_RC_scale]);
-  const double m_RC = p_[Param::m_RC_scale] * rc.mass_slug;  // a test's unknown (1: the file's weight)
-  const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, m_RC * g, 0.0)) / (m_RC + cl.added_mass_slug);
-  double* dc = dy + layout_.chute;
-  dc[0] = v_RC.x(); dc[1] = v_RC.y(); dc[2] = v_RC.z();
-  dc[3] = a_RC.x(); dc[4] = a_RC.y(); dc[5] = a_RC.z();
+  const Wrench risers = chute_.on_risers_forces(t, y, dy, m, A_ME, air, d);
 
   // Man alone, erratum 2 (gravity -g a_ME12.., every force over m_M).
   const AirState& air_m = air;
@@ -342,15 +302,6 @@ void SeatManDynamics::man_and_chute(double t, const double* y, double* dy, Outpu
     d->man_aero = ast;
     d->man_aero_w = aero;
     d->man_risers = risers;
-    d->chute_r = r_RC;
-    d->chute_v_E = v_RC;
-    d->chute_airspeed = V_A.norm();
-    d->chute_tau = tau;
-    d->chute_drag_area_ft2 = cl.drag_area_ft2;
-    d->chute_alpha_rad = cl.alpha_rad;
-    d->chute_added_mass_slug = cl.added_mass_slug;
-    d->riser_tension_lbf[0] = lr.tension_lbf;
-    d->riser_tension_lbf[1] = ll.tension_lbf;
   }
 }
 

@@ -8,6 +8,7 @@
 #include "sim/forces/seat_forces.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
+#include "sim/seat/recovery_chute.hpp"
 
 namespace icarus {
 
@@ -21,12 +22,8 @@ struct Phase {
   bool dart_on = false;       // dart_start .. dart_end
   bool rail_exit = false;     // every slider block has released its rail
   unsigned engaged = 0x3Fu;   // bit i: slider block i+1 still holds its rail
-  // Man alone and recovery chute (sec. III.G phases 3-5, III.H).
+  // Man alone (sec. III.H); the recovery chute's own stage is RecoveryChuteDynamics'.
   bool man_active = false;
-  bool chute_active = false;
-  bool chute_full = false;    // after full_inflation (phase 5)
-  double t_SG_s = 0.0;        // spreader-gun fire: start of filling (t_LSRC)
-  double t_fill_s = 1.0;      // t_fRC = k_RC / V at spreader-gun fire
   // Deployment (sec. II, III.D-G, III.I)
   int row = -1;                // decision-table row taken at SBR ignition
   double Y_RCO_psf = 0.0;      // pressure at which the recovery container opens
@@ -38,7 +35,6 @@ struct Phase {
   Vec3 u_WRD_inertia = Vec3::Zero();  // EFCS, fixed at ignition (Inertia-WORD)
   bool container_open = false;
   bool word_lanyard_cut = false;      // at spreader-gun fire (docs F-4)
-  int rc_stage = 0;            // 0 packed, 1 extraction, 2 firing lanyard, 3 lines/risers, 4 man + canopy
   bool seat_alone_active = false;
 };
 
@@ -116,6 +112,9 @@ class SeatManDynamics {
 
   Phase phase;
   long evaluations = 0;
+  // The recovery chute, phases 1-5 (sim/seat/recovery_chute.*): its stage is its own.
+  RecoveryChuteDynamics& recovery_chute() { return chute_; }
+  const RecoveryChuteDynamics& recovery_chute() const { return chute_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
@@ -131,14 +130,12 @@ class SeatManDynamics {
   }
   // Length minus free length of a tension-only line guard (> 0: taut), ft.
   double line_stretch_ft(int guard, const double* y) const;
-  // Distance from the seat/man riser midpoint to the recovery chute, ft (|r_RRC|).
-  double riser_gap_ft(const double* y) const;
 
  private:
   void locked_outputs(const CarrierKinematics& k, Outputs* d) const;
   void seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
                 const Vec3& extra_F_E, const Vec3& extra_M, const AirState& air);
-  void man_and_chute(double t, const double* y, double* dy, Outputs* d, const AirState& air) const;
+  void man_alone(double t, const double* y, double* dy, Outputs* d, const AirState& air) const;
   // Drogue, WORD, the recovery chute before separation, the seat alone; adds the line
   // forces they put on the seat/man into seat_F_E (EFCS) and seat_M (SMCS).
   void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
@@ -148,6 +145,7 @@ class SeatManDynamics {
   const ParameterSet& p_;
   int nc_;
   StateLayout layout_;
+  RecoveryChuteDynamics chute_;
 };
 
 }  // namespace icarus

@@ -94,7 +94,7 @@ std::vector<double> EscapeSequence::initial_state() {
       ph.seat_active = false;
       ph.locked = false;
       ph.engaged = 0u;
-      ph.rc_stage = 4;
+      ode_.recovery_chute().start_on_risers();
       Vec3 v_E;
       const Mat3 A_ME = release_upright(d, y.data() + L_.man, v_E);
       const Vec3 r_M(0.0, d.altitude_ft, 0.0);
@@ -141,7 +141,7 @@ std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
   std::vector<std::pair<int, int>> r;
   if (L_.seat > 0) r.push_back({0, L_.seat});
   if (ph.seat_active && !ph.locked) r.push_back({L_.seat, L_.seat + 13});
-  if (ph.chute_active) r.push_back({L_.chute, L_.chute + 6});
+  if (ode_.recovery_chute().out()) r.push_back({L_.chute, L_.chute + 6});
   if (ph.man_active) r.push_back({L_.man, L_.man + 13});
   if (ph.drogue_active) r.push_back({L_.drogue, L_.drogue + 6});
   if (ph.word_active) r.push_back({L_.word, L_.word + 6});
@@ -176,9 +176,9 @@ double EscapeSequence::seat_airspeed(const double* y) const {
 // The canopy leaves its pack when the WORD lanyard stretches with the container open
 // (sec. III.G): r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S + w x r_SRC).
 void EscapeSequence::recovery_line_stretch(double* y, EventControl& ctl) {
-  seat_point(y, sys_.recovery_chute.r_SRC_ft, Vec3::Zero(), y + L_.chute);
-  ode_.phase.chute_active = true;
-  ode_.phase.rc_stage = 1;
+  double pack[6];
+  seat_point(y, sys_.recovery_chute.r_SRC_ft, Vec3::Zero(), pack);
+  ode_.recovery_chute().leave_container(y, pack);
   ctl.log("recovery_line_stretch");
 }
 
@@ -196,12 +196,9 @@ void EscapeSequence::container_open_now(double* y, EventControl& ctl) {
 // Spreader-gun fire starts the fill: t_fRC = k_RC / V with the speed of the body
 // carrying the risers (sec. III.G phase 3).
 void EscapeSequence::spreader_gun_fire(double speed_ft_s, EventControl& ctl) {
-  Phase& ph = ode_.phase;
-  ph.chute_active = true;
-  ph.t_SG_s = ctl.t_s();
-  ph.t_fill_s = parachute::fill_time_s(p_[Param::k_RC], std::max(speed_ft_s, 1.0));
+  const double t_fill_s = ode_.recovery_chute().fire_spreader_gun(ctl.t_s(), speed_ft_s);
   ctl.log("spreader_gun_fire");
-  ctl.schedule(ctl.t_s() + ph.t_fill_s, static_cast<int>(Timed::full_inflation), timed_event_name(Timed::full_inflation));
+  ctl.schedule(ctl.t_s() + t_fill_s, static_cast<int>(Timed::full_inflation), timed_event_name(Timed::full_inflation));
 }
 
 // Seat/man separation at riser stretch (sec. III.H-I): MACS and SACS start equal to
@@ -225,7 +222,7 @@ void EscapeSequence::separate(double* y) {
   ode_.phase.seat_active = false;
   ode_.phase.man_active = true;
   ode_.phase.seat_alone_active = true;
-  ode_.phase.rc_stage = 4;
+  ode_.recovery_chute().separate();
 }
 
 void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
@@ -278,9 +275,8 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
   } else if (i == g_recovery_line_stretch) {
     recovery_line_stretch(y, ctl);
   } else if (i == g_canopy_extracted) {
-    ph.rc_stage = 2;
+    ode_.recovery_chute().canopy_extracted();
   } else if (i == g_spreader_gun) {
-    ph.rc_stage = 3;
     ph.word_lanyard_cut = true;
     spreader_gun_fire(seat_airspeed(y), ctl);  // t_fRC = k_RC / V_S
   } else if (i == g_separation) {
@@ -376,7 +372,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
       break;
     }
     case Timed::sbr_burnout: ph.sbr_on = false; break;
-    case Timed::full_inflation: ph.chute_full = true; break;
+    case Timed::full_inflation: ode_.recovery_chute().full_inflation(); break;
   }
 }
 
@@ -411,7 +407,7 @@ bool EscapeSequence::after_step(double, double* y) {
   check(ph.seat_active, L_.seat, true, "seat/man");
   check(ph.man_active, L_.man, true, "man alone");
   check(ph.seat_alone_active, L_.seat_alone, true, "seat alone");
-  check(ph.chute_active, L_.chute, false, "recovery chute");
+  check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ph.drogue_active, L_.drogue, false, "drogue chute");
   check(ph.word_active, L_.word, false, "WORD rocket");
   return renormalised;

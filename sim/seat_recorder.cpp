@@ -203,7 +203,7 @@ void SeatRecorder::evaluate(double t, const double* y) {
 
 void SeatRecorder::track_descent(double t) {
   const Phase& ph = seq_.phase();
-  if (!ph.man_active || !ph.chute_full) return;
+  if (!ph.man_active || !ode_.recovery_chute().full()) return;
   const Model& m = ode_.model();
   DescentRow r;
   r.t_s = t;

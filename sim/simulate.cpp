@@ -395,6 +395,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
   take_result(traj, res, seq.dynamics().evaluations);
   traj.phase_at_end = seq.phase();
+  traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
   return traj;
 }
 

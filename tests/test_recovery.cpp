@@ -104,7 +104,11 @@ TEST(Recovery, EnergyIsConservedAcrossRiserStretchWithAeroOff) {
   dyn.phase.seat_active = false;
   dyn.phase.locked = false;
   dyn.phase.engaged = 0;
-  dyn.phase.man_active = dyn.phase.chute_active = dyn.phase.chute_full = true;
+  dyn.phase.man_active = true;
+  RecoveryChuteDynamics::RunState on_risers;  // out, full, on the man's risers
+  on_risers.stage = RecoveryChuteDynamics::Stage::on_risers;
+  on_risers.out = on_risers.full = true;
+  dyn.recovery_chute().restore(on_risers);
   const StateLayout L = dyn.layout();
   std::vector<double> y(L.size, 0.0);
   // man upright at 3000 ft, tumbling slowly; canopy 20 ft above moving up at 60 ft/s

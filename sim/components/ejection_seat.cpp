@@ -92,7 +92,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   const auto is = [&](int k) { return slice == layout_slices_[static_cast<std::size_t>(k)]; };
   if (is(0)) return true;
   if (is(1)) return ph.seat_active && !ph.locked;
-  if (is(2)) return ph.chute_active;
+  if (is(2)) return seq_.dynamics().recovery_chute().out();
   if (is(3)) return ph.man_active;
   if (is(4)) return ph.drogue_active;
   if (is(5)) return ph.word_active;

@@ -1,0 +1,23 @@
+#pragma once
+// Points of the seat system's bodies in EFCS, shared by its units (sim/seat/*,
+// sim/deployment.cpp): a rigid body's 13 states are u v w, p q r, lambda0..3, x y z
+// (sec. III.B); a point mass's 6 are x y z, xdot ydot zdot.
+#include "sim/core/frames.hpp"
+
+namespace icarus::seat {
+
+struct Point {
+  Vec3 r, v;  // EFCS position and velocity
+};
+// A point fixed in a rigid body: r_B + A^T rho, A^T (V + w x rho).
+inline Point body_point(const double* s, const Mat3& A, const Vec3& rho) {
+  const Vec3 V(s[0], s[1], s[2]), w(s[3], s[4], s[5]), r(s[10], s[11], s[12]);
+  return {r + A.transpose() * rho, A.transpose() * (V + w.cross(rho))};
+}
+inline Point particle(const double* p) { return {Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5])}; }
+inline void particle_rate(double* dp, const Vec3& v, const Vec3& a) {
+  dp[0] = v.x(); dp[1] = v.y(); dp[2] = v.z();
+  dp[3] = a.x(); dp[4] = a.y(); dp[5] = a.z();
+}
+
+}  // namespace icarus::seat

@@ -1,0 +1,196 @@
+#include "sim/seat/recovery_chute.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
+#include "sim/forces/elastic_line.hpp"
+#include "sim/forces/harness.hpp"
+#include "sim/forces/parachute.hpp"
+#include "sim/seat/points.hpp"
+
+namespace icarus {
+
+namespace {
+using seat::body_point;
+using seat::particle;
+using seat::particle_rate;
+using seat::Point;
+}  // namespace
+
+RecoveryChuteDynamics::RecoveryChuteDynamics(const RecoveryChute& spec, const ManAlone& man, const ParameterSet& p,
+                                             const Vec3& wind_efcs, int slice)
+    : rc_(spec), man_(man), p_(p), wind_(wind_efcs), slice_(slice) {}
+
+double RecoveryChuteDynamics::mass_slug() const {
+  return p_[Param::m_RC_scale] * rc_.mass_slug;  // a test's unknown (1: the file's weight)
+}
+
+// sec. III.G: r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S + w x r_SRC).
+void RecoveryChuteDynamics::leave_container(double* y, const double* pack_point6) {
+  std::copy(pack_point6, pack_point6 + 6, y + slice_);
+  s_.out = true;
+  s_.stage = Stage::extraction;
+}
+
+void RecoveryChuteDynamics::start_on_risers() { s_.stage = Stage::on_risers; }
+
+void RecoveryChuteDynamics::canopy_extracted() { s_.stage = Stage::firing_lanyard; }
+
+double RecoveryChuteDynamics::fire_spreader_gun(double t, double speed_ft_s) {
+  if (s_.stage == Stage::firing_lanyard) s_.stage = Stage::lines_and_risers;
+  s_.out = true;
+  s_.t_fill_start_s = t;
+  s_.t_fill_s = parachute::fill_time_s(p_[Param::k_RC], std::max(speed_ft_s, 1.0));
+  return s_.t_fill_s;
+}
+
+void RecoveryChuteDynamics::separate() { s_.stage = Stage::on_risers; }
+
+double RecoveryChuteDynamics::riser_gap_ft(const double* y, const double* seat, const Mat3& A_SE) const {
+  const Point mid = body_point(seat, A_SE, rc_.r_SR_ft);
+  return (Vec3(y[slice_], y[slice_ + 1], y[slice_ + 2]) - mid.r).norm();
+}
+
+double RecoveryChuteDynamics::phase_end_guard_ft(const double* y, const double* seat, const Mat3& A_SE) const {
+  const double gap = riser_gap_ft(y, seat, A_SE);
+  switch (s_.stage) {
+    case Stage::extraction: return gap - rc_.l_RECOV_ft;                                  // canopy extracted
+    case Stage::firing_lanyard: return gap - (rc_.l_RECOV_ft + rc_.l_SG_ft + rc_.l_FL_ft);  // spreader gun
+    case Stage::lines_and_risers: return gap - (rc_.l_SL_ft + rc_.l_riser_ft);             // separation
+    default: return 0.0;
+  }
+}
+
+double RecoveryChuteDynamics::riser_stretch_ft(int side, const double* y, const double* m) const {
+  const Mat3 A = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9]));
+  const Vec3 attach = Vec3(m[10], m[11], m[12]) + A.transpose() * (side == 0 ? man_.r_MRR : man_.r_MLR);
+  return (Vec3(y[slice_], y[slice_ + 1], y[slice_ + 2]) - attach).norm() - (rc_.l_SL_ft + rc_.l_riser_ft);
+}
+
+void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, double* dy, const double* s,
+                                                     const Mat3& A_SE, const Vec3& F_chute, const AirState& air,
+                                                     Vec3& seat_F_E, Vec3& seat_M, Outputs* d) const {
+  // a force F (EFCS) on the seat/man at body point rho (SMCS)
+  auto on_seat = [&](const Vec3& F_E, const Vec3& rho) {
+    seat_F_E += F_E;
+    seat_M += rho.cross(A_SE * F_E);
+  };
+  const auto& rc = rc_;
+  const double m_RC = mass_slug();
+  const Point c = particle(y + slice_);
+  const double rho = air.density_slug_ft3;
+  const Vec3 V_A = c.v - wind_;  // rdot_ARC
+  const Point mid = body_point(s, A_SE, rc.r_SR_ft);
+  const Vec3 r_RRC = c.r - mid.r;
+  const double gap = r_RRC.norm();
+  const double C_TP0 = rc.coefficients.values()[0];
+  Vec3 a;
+  double drag_area = 0.0, tau = 0.0, m_a = 0.0;
+  if (s_.stage == Stage::extraction) {
+    // Phase 1, extraction: the unfurled mass m_RCX = m_RC |r_RRC| / l_RECOV gains
+    // mass from the pack at m' |rdot_RC - rdot_RCC| (m' = m_RC / l_RECOV); Newton's law
+    // for it with the momentum of the entering mass (docs G-1):
+    // m_RCX a = -mdot (v - v_RCC) - E v_A + F_WRC - F_OSO - m_RCX g.
+    const Point pack = body_point(s, A_SE, rc.r_SRC_ft);
+    const Vec3 dv = c.v - pack.v;
+    const double m_x = std::clamp(m_RC * gap / rc.l_RECOV_ft, 0.02 * m_RC, m_RC);
+    const double mdot = m_RC / rc.l_RECOV_ft * dv.norm();
+    drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0) * std::min(gap / rc.l_RECOV_ft, 1.0);
+    const double E = 0.5 * rho * drag_area * V_A.norm();
+    // Strip-out force opposes the canopy's motion out of the pack; its reaction is on the seat.
+    Vec3 F_OSO = Vec3::Zero();
+    if (dv.norm() > 1e-9) F_OSO = rc.F_OSO_lbf * std::tanh(dv.norm() / 0.1) * dv.normalized();
+    on_seat(F_OSO, rc.r_SRC_ft);
+    a = (-mdot * dv - E * V_A + F_chute - F_OSO) / m_x - Vec3(0.0, units::g0_ft_s2, 0.0);
+  } else if (s_.stage == Stage::firing_lanyard) {
+    // Phase 2, firing-lanyard extension: collapsed canopy, whole mass.
+    drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0);
+    const double E = 0.5 * rho * drag_area * V_A.norm();
+    a = (-E * V_A + F_chute) / m_RC - Vec3(0.0, units::g0_ft_s2, 0.0);
+  } else {
+    // Phase 3, suspension lines and risers paying out: the canopy fills from
+    // spreader-gun fire, free of the seat until riser stretch.
+    tau = std::clamp((t - s_.t_fill_start_s) / s_.t_fill_s, 0.0, 1.0);
+    const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
+                                                            false, s_.t_fill_s, rho, V_A, r_RRC,
+                                                            p_[Param::CDS_RC_scale]);
+    drag_area = cl.drag_area_ft2;
+    m_a = cl.added_mass_slug;
+    a = (cl.force - Vec3(0.0, m_RC * units::g0_ft_s2, 0.0)) / (m_RC + m_a);
+  }
+  particle_rate(dy + slice_, c.v, a);
+  if (d) {
+    d->chute_r = c.r;
+    d->chute_v_E = c.v;
+    d->chute_airspeed = V_A.norm();
+    d->chute_tau = tau;
+    d->chute_drag_area_ft2 = drag_area;
+    d->chute_alpha_rad = parachute::canopy_alpha_rad(V_A, r_RRC);
+    d->chute_added_mass_slug = m_a;
+  }
+}
+
+Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double* dy, const double* m,
+                                               const Mat3& A_ME, const AirState& air, Outputs* d) const {
+  // sec. III.G phases 3-5: the chute as a point mass with included + apparent air mass,
+  // the risers as tension-only springs to the man's attach points.
+  const ManAlone& man = man_;
+  const RecoveryChute& rc = rc_;
+  const double* c = y + slice_;
+  const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
+  const Vec3 r_RC(c[0], c[1], c[2]), v_RC(c[3], c[4], c[5]);
+
+  // Risers: r_RRRC = r_RC - A_ME^T r_MRR - r_M; F_MRR = -k_SRC (|r| - l_SLRC - l_RISER) r/|r|.
+  // with the hysteresis of docs P-1 (eta_RC = 0: the printed law)
+  const ElasticLine riser{p_[Param::k_SRC], rc.l_SL_ft + rc.l_riser_ft, 0.0, p_[Param::eta_RC],
+                          rc.riser_hysteresis_velocity_ft_s};
+  const Vec3 pR = r_M + A_ME.transpose() * man.r_MRR, pL = r_M + A_ME.transpose() * man.r_MLR;
+  const Vec3 vR = A_ME.transpose() * (V_M + w_M.cross(man.r_MRR));
+  const Vec3 vL = A_ME.transpose() * (V_M + w_M.cross(man.r_MLR));
+  const LineState lr = evaluate_line(riser, pR, r_RC, vR, v_RC);
+  const LineState ll = evaluate_line(riser, pL, r_RC, vL, v_RC);
+  // F_RCRR = -A_ME F_MRR: the chute pulls the man at the attach points.
+  const Vec3 F_RCRR = -(A_ME * lr.force_on_B), F_RCLR = -(A_ME * ll.force_on_B);
+  Wrench risers{F_RCRR + F_RCLR, man.r_MRR.cross(F_RCRR) + man.r_MLR.cross(F_RCLR)};
+  Vec3 F_on_chute = lr.force_on_B + ll.force_on_B;  // F_MRC
+  if (p_[Param::c_H] > 0.0) {
+    // the harness damper about the riser midpoint (docs P-6), reacted by the canopy
+    const Vec3 conf_B = 0.5 * (man.r_MRR + man.r_MLR);
+    const HarnessLoad h = harness_load(p_[Param::c_H], A_ME.transpose() * w_M, 0.5 * (pR + pL), 0.5 * (vR + vL), r_RC,
+                                       v_RC, lr.tension_lbf + ll.tension_lbf, man.weight_lbf);
+    F_on_chute += h.force_on_canopy_E;
+    const Vec3 F_B = -(A_ME * h.force_on_canopy_E);
+    risers.force += F_B;
+    risers.moment += A_ME * h.moment_E + conf_B.cross(F_B);
+  }
+
+  // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
+  // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the
+  // table; the air of the man alone (docs G-3).
+  const double rho = air.density_slug_ft3;
+  const Vec3 V_A = v_RC - wind_;
+  const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
+  const double tau = s_.full ? 1.0 : std::clamp((t - s_.t_fill_start_s) / s_.t_fill_s, 0.0, 1.0);
+  const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
+                                                          s_.full, s_.t_fill_s, rho, V_A, r_RRC,
+                                                          p_[Param::CDS_RC_scale]);
+  const double m_RC = mass_slug();
+  const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, m_RC * units::g0_ft_s2, 0.0)) / (m_RC + cl.added_mass_slug);
+  particle_rate(dy + slice_, v_RC, a_RC);
+  if (d) {
+    d->chute_r = r_RC;
+    d->chute_v_E = v_RC;
+    d->chute_airspeed = V_A.norm();
+    d->chute_tau = tau;
+    d->chute_drag_area_ft2 = cl.drag_area_ft2;
+    d->chute_alpha_rad = cl.alpha_rad;
+    d->chute_added_mass_slug = cl.added_mass_slug;
+    d->riser_tension_lbf[0] = lr.tension_lbf;
+    d->riser_tension_lbf[1] = ll.tension_lbf;
+  }
+  return risers;
+}
+
+}  // namespace icarus
