@@ -191,4 +191,72 @@ TEST(DrogueTest, SeatDescendsAtTheDrogueTerminalSpeedAndTheBridleCarriesTheDrogu
   const double SCD = m.system.seat_man_aero.area_ft2 * (1 + 0.35 * M * M) + SCD_drogue;
   EXPECT_NEAR(V / std::sqrt(2 * W / (air.density_slug_ft3 * SCD)), 1.0, 0.015);
 }
+// The recovery chute as a unit of its own (sim/seat/recovery_chute.*), without the
+// seat system around it.
+TEST(RecoveryChuteUnit, ItsStageMovesOnlyThroughItsFivePhases) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const ParameterSet p = m.nominal();
+  RecoveryChuteDynamics rc(m.system.recovery_chute, m.system.man, p, Vec3::Zero(), 0);
+  using Stage = RecoveryChuteDynamics::Stage;
+  EXPECT_EQ(rc.stage(), Stage::packed);
+  EXPECT_FALSE(rc.out());
+  std::vector<double> y(6, 0.0);
+  const double pack[6] = {1, 2, 3, 4, 5, 6};
+  rc.leave_container(y.data(), pack);
+  EXPECT_EQ(rc.stage(), Stage::extraction);
+  EXPECT_TRUE(rc.out() && rc.on_lanyard() && rc.before_separation());
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(y[i], pack[i]);  // r_RC, rdot_RC of the pack point
+  rc.canopy_extracted();
+  EXPECT_EQ(rc.stage(), Stage::firing_lanyard);
+  // t_fRC = k_RC / V at spreader-gun fire (sec. III.G phase 3)
+  EXPECT_DOUBLE_EQ(rc.fire_spreader_gun(2.0, 250.0), p[Param::k_RC] / 250.0);
+  EXPECT_EQ(rc.stage(), Stage::lines_and_risers);
+  EXPECT_FALSE(rc.on_lanyard());
+  EXPECT_DOUBLE_EQ(rc.state().t_fill_start_s, 2.0);
+  rc.separate();
+  EXPECT_EQ(rc.stage(), Stage::on_risers);
+  EXPECT_FALSE(rc.before_separation() || rc.full());
+  rc.full_inflation();
+  EXPECT_TRUE(rc.full());
+}
+
+TEST(RecoveryChuteUnit, PhaseTwoIsTheCollapsedCanopysDragAndWeightAndPhaseOneReactsTheStripOutOnTheSeat) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const ParameterSet p = m.nominal();
+  const RecoveryChute& spec = m.system.recovery_chute;
+  // state: the seat/man's 13 (upright, at rest, 1000 ft) then the chute's 6
+  std::vector<double> y(19, 0.0), dy(19, 0.0);
+  y[6] = 1.0;  // lambda0: SMCS = EFCS
+  y[11] = 1000.0;
+  RecoveryChuteDynamics rc(spec, m.system.man, p, Vec3::Zero(), 13);
+  double pack[6];
+  const Vec3 pack_r = Vec3(0, 1000, 0) + spec.r_SRC_ft;
+  for (int i = 0; i < 3; ++i) pack[i] = pack_r[i];
+  pack[3] = 0.0; pack[4] = -120.0; pack[5] = 0.0;  // falling at 120 ft/s in still air
+  rc.leave_container(y.data(), pack);
+  const AirState air = atmosphere(AtmosphereModel::us1976, 1000.0);
+  const Mat3 I = Mat3::Identity();
+  Vec3 F_seat = Vec3::Zero(), M_seat = Vec3::Zero();
+  const Vec3 F_lanyard(0.0, 40.0, 0.0);
+
+  // Phase 1: the strip-out force F_OSO opposes the canopy's motion out of the pack; its
+  // reaction is the seat's, at r_SRC (its magnitude: F_OSO tanh(120 / 0.1) = F_OSO).
+  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  EXPECT_NEAR(F_seat.y(), -spec.F_OSO_lbf, 1e-9 * spec.F_OSO_lbf);
+  EXPECT_NEAR(F_seat.x(), 0.0, 1e-12);
+  const Vec3 M_expected = spec.r_SRC_ft.cross(F_seat);
+  EXPECT_NEAR((M_seat - M_expected).norm(), 0.0, 1e-9 * spec.F_OSO_lbf);
+
+  // Phase 2: whole mass, collapsed drag area D0^2 / (pi k_SQ) C_TP(0) (sec. III.G):
+  // a = (-1/2 rho S V |V| + F_lanyard) / m_RC - g
+  rc.canopy_extracted();
+  F_seat.setZero();
+  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  const double S = spec.D0_ft * spec.D0_ft / (3.14159265358979323846 * spec.k_SQ) * spec.coefficients.values()[0];
+  const double a_y = (0.5 * air.density_slug_ft3 * S * 120.0 * 120.0 + 40.0) / spec.mass_slug - units::g0_ft_s2;
+  EXPECT_NEAR(dy[13 + 4], a_y, 1e-9 * std::abs(a_y));
+  EXPECT_EQ(dy[13 + 1], -120.0);  // ydot
+  EXPECT_EQ(F_seat, Vec3::Zero());  // nothing on the seat in phase 2 but the lanyard (the caller's)
+}
+
 }  // namespace recovery_tests
