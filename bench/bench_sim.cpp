@@ -68,11 +68,12 @@ void BM_RhsBusiestPhase(benchmark::State& state) {
   o.end_time_s = 1.25;
   const Trajectory t = simulate(m, p, o);
   if (t.recovery_chute_at_end.stage != RecoveryChuteDynamics::Stage::extraction || !t.phase_at_end.word_active ||
-      !t.phase_at_end.drogue_deployed)
+      t.drogue_at_end.stage != DrogueDynamics::Stage::chute)
     state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
   SeatManDynamics dyn(m, p);
   dyn.phase = t.phase_at_end;
   dyn.recovery_chute().restore(t.recovery_chute_at_end);
+  dyn.drogue().restore(t.drogue_at_end);
   std::vector<double> y = t.state_at_end, dy(y.size());
   for (auto _ : state) {
     dyn(1.25, y.data(), dy.data());

@@ -20,6 +20,7 @@ add_library(icarus_sim
   dynamics.cpp
   deployment.cpp
   seat/recovery_chute.cpp
+  seat/drogue.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
   forces/harness.cpp

@@ -38,44 +38,15 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   Vec3 F_word = Vec3::Zero();   // line forces on the WORD
   Vec3 F_chute = Vec3::Zero();  // line forces on the recovery chute (phases 1-2)
 
-  // --- Drogue container (sec. III.D) / drogue chute (III.E) ---------------------------
-  if (phase.drogue_active) {
-    const Point dc = particle(y + layout_.drogue);
-    const double rho = air.density_slug_ft3;
-    const Vec3 V_A = dc.v - wind;  // V_ADC (erratum 5: ydot_DC, not ydot_A)
-    const auto& dr = sys_.drogue;
-    const double k_m = p_[Param::m_DC_scale];  // a test's unknown (1: the file's weights)
-    Vec3 a;
-    if (!phase.drogue_deployed) {
-      // E_C = .5 rho C_DC S_C V_ADC / m_C (the printed E_C omits S_C)
-      const double V = V_A.norm();
-      const double E_C = 0.5 * rho * dr.container_cd.eval1(V / air.speed_of_sound_ft_s) * dr.container_area_ft2 * V /
-                         (k_m * dr.container_mass_slug);
-      a = -E_C * V_A - Vec3(0.0, g_ft_s2, 0.0);
-    } else {
-      // Bridle: to the seat's WORD-drogue attach point before WORD ignition, to the
-      // WORD after it; F_SDC = -k_SDC (|r_WRDDC| - l_DCL - l_SLDC) r/|r| when taut.
-      const Point anchor = phase.word_active ? word : body_point(s, A_SE, sys_.word.r_SWRDR);
-      const ElasticLine bridle{p_[Param::k_SDC], dr.l_DCL_ft + dr.l_SLDC_ft, 0.0};
-      const LineState ls = evaluate_line(bridle, anchor.r, dc.r, anchor.v, dc.v);
-      if (phase.word_active) F_word -= ls.force_on_B;  // F_DCW = -F_WDC
-      else if (seat) on_seat(-ls.force_on_B, sys_.word.r_SWRDR);  // F_DCS = -A_SE F_SDC
-      const double tau = std::clamp((t - phase.t_LSDC_s) / phase.t_fDC_s, 0.0, 1.0);
-      const parachute::CanopyLoad cl = parachute::canopy_load(dr.D0_ft, dr.k_SQ, dr.coefficients, 1.0, tau, tau >= 1.0,
-                                                              phase.t_fDC_s, rho, V_A, dc.r - anchor.r,
-                                                              p_[Param::CDS_DC_scale]);
-      const double m_DC = k_m * dr.mass_slug;
-      a = (cl.force + ls.force_on_B - Vec3(0.0, m_DC * g_ft_s2, 0.0)) / (m_DC + cl.added_mass_slug);
-      if (d) {
-        d->drogue_tau = tau;
-        d->bridle_tension_lbf = ls.tension_lbf;
-      }
-    }
-    particle_rate(dy + layout_.drogue, dc.v, a);
-    if (d) {
-      d->drogue_r = dc.r;
-      d->drogue_v_E = dc.v;
-      if (!phase.drogue_deployed) d->bridle_tension_lbf = 0.0;
+  // --- Drogue container (sec. III.D) / drogue chute (III.E): sim/seat/drogue.cpp -----
+  // Its bridle runs to the seat's WORD-drogue attach point before WORD ignition, to the
+  // WORD after it.
+  if (drogue_.out()) {
+    const Point anchor = phase.word_active ? word : body_point(s, A_SE, sys_.word.r_SWRDR);
+    const Vec3 on_anchor = drogue_.forces(t, y, dy, anchor, air, d);
+    if (drogue_.line_stretched()) {
+      if (phase.word_active) F_word += on_anchor;              // F_DCW = -F_WDC
+      else if (seat) on_seat(on_anchor, sys_.word.r_SWRDR);    // F_DCS = -A_SE F_SDC
     }
   }
 
@@ -107,8 +78,8 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     const double V = V_A.norm();
     const double E = 0.5 * air.density_slug_ft3 * wd.cd.eval1(V / air.speed_of_sound_ft_s) * wd.area_ft2 * V;
     Vec3 u = phase.u_WRD_inertia;
-    if (phase.word_drogue_mode && phase.drogue_active && phase.drogue_deployed) {
-      const Vec3 r = Vec3(y[layout_.drogue], y[layout_.drogue + 1], y[layout_.drogue + 2]) - word.r;  // r_WRDDC
+    if (phase.word_drogue_mode && drogue_.line_stretched()) {
+      const Vec3 r = drogue_.position(y) - word.r;  // r_WRDDC
       if (r.norm() > 1e-9) u = r.normalized();
     }
     const double T = wd.thrust_lbf.eval1(t - phase.t_WRDI_s);

@@ -8,6 +8,7 @@
 #include "sim/forces/seat_forces.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
+#include "sim/seat/drogue.hpp"
 #include "sim/seat/recovery_chute.hpp"
 
 namespace icarus {
@@ -27,9 +28,6 @@ struct Phase {
   // Deployment (sec. II, III.D-G, III.I)
   int row = -1;                // decision-table row taken at SBR ignition
   double Y_RCO_psf = 0.0;      // pressure at which the recovery container opens
-  bool drogue_active = false;  // container projected
-  bool drogue_deployed = false;// drogue line stretched before WORD ignition: a drogue chute
-  double t_LSDC_s = 0.0, t_fDC_s = 1.0;
   bool word_released = false, word_active = false, word_drogue_mode = false;
   double t_WRDI_s = 0.0;
   Vec3 u_WRD_inertia = Vec3::Zero();  // EFCS, fixed at ignition (Inertia-WORD)
@@ -115,6 +113,9 @@ class SeatManDynamics {
   // The recovery chute, phases 1-5 (sim/seat/recovery_chute.*): its stage is its own.
   RecoveryChuteDynamics& recovery_chute() { return chute_; }
   const RecoveryChuteDynamics& recovery_chute() const { return chute_; }
+  // The drogue container and chute (sim/seat/drogue.*).
+  DrogueDynamics& drogue() { return drogue_; }
+  const DrogueDynamics& drogue() const { return drogue_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
@@ -146,6 +147,7 @@ class SeatManDynamics {
   int nc_;
   StateLayout layout_;
   RecoveryChuteDynamics chute_;
+  DrogueDynamics drogue_;
 };
 
 }  // namespace icarus

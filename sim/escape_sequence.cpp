@@ -115,7 +115,7 @@ std::vector<double> EscapeSequence::initial_state() {
       ph.engaged = 0u;
       ph.rail_exit = true;
       ph.dart_started = true;
-      ph.drogue_active = true;
+      ode_.drogue().project(y.data(), nullptr);  // placed below, at line stretch
       Vec3 v_E;
       const Mat3 A_SE = release_upright(d, y.data() + L_.seat, v_E);
       const Vec3 r_S(0.0, d.altitude_ft, 0.0);
@@ -143,7 +143,7 @@ std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
   if (ph.seat_active && !ph.locked) r.push_back({L_.seat, L_.seat + 13});
   if (ode_.recovery_chute().out()) r.push_back({L_.chute, L_.chute + 6});
   if (ph.man_active) r.push_back({L_.man, L_.man + 13});
-  if (ph.drogue_active) r.push_back({L_.drogue, L_.drogue + 6});
+  if (ode_.drogue().out()) r.push_back({L_.drogue, L_.drogue + 6});
   if (ph.word_active) r.push_back({L_.word, L_.word + 6});
   if (ph.seat_alone_active) r.push_back({L_.seat_alone, L_.seat_alone + 13});
   return r;
@@ -229,11 +229,9 @@ void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
   Phase& ph = ode_.phase;
   if (model_.settings.start == StartStage::seat_drogue) {
     // the drogue at line stretch: t_fDC = k_DC / V_AS (sec. III.E)
-    ph.drogue_deployed = true;
-    ph.t_LSDC_s = t0;
-    ph.t_fDC_s = parachute::fill_time_s(p_[Param::k_DC], std::max(seat_airspeed(y), 1.0));
+    const double t_fill_s = ode_.drogue().line_stretch(t0, seat_airspeed(y));
     ctl.log("drogue_line_stretch");
-    ctl.schedule(t0 + ph.t_fDC_s, static_cast<int>(Timed::drogue_full_inflation),
+    ctl.schedule(t0 + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
                  timed_event_name(Timed::drogue_full_inflation));
   }
   if (model_.settings.start == StartStage::man_chute) {
@@ -265,10 +263,8 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
     ctl.stop("ground_impact");
   } else if (i == g_drogue_line_stretch) {
     // Drogue-WORD mode: t_fDC = k_DC / V_AS with the seat airspeed now (sec. III.E)
-    ph.drogue_deployed = true;
-    ph.t_LSDC_s = t;
-    ph.t_fDC_s = parachute::fill_time_s(p_[Param::k_DC], std::max(seat_airspeed(y), 1.0));
-    ctl.schedule(t + ph.t_fDC_s, static_cast<int>(Timed::drogue_full_inflation),
+    const double t_fill_s = ode_.drogue().line_stretch(t, seat_airspeed(y));
+    ctl.schedule(t + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
                  timed_event_name(Timed::drogue_full_inflation));
   } else if (i == g_container_altitude) {
     container_open_now(y, ctl);
@@ -328,11 +324,13 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
       ctl.schedule(t + p_[delays[r.delay]], static_cast<int>(Timed::word_release), timed_event_name(Timed::word_release));
       break;
     }
-    case Timed::drogue_projection:
+    case Timed::drogue_projection: {
       // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
-      seat_point(y, sys_.drogue.r_SDC, sys_.drogue.V_DP, y + L_.drogue);
-      ph.drogue_active = true;
+      double state6[6];
+      seat_point(y, sys_.drogue.r_SDC, sys_.drogue.V_DP, state6);
+      ode_.drogue().project(y, state6);
       break;
+    }
     case Timed::drogue_full_inflation: break;  // tau_DC reaches 1: m_a_dot drops to 0 (a restart)
     case Timed::word_release: {
       ph.word_released = true;
@@ -347,9 +345,9 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
       const Mat3 A = seat_A(y);
       const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
       Vec3 u;
-      if (ph.drogue_deployed) {
+      if (ode_.drogue().line_stretched()) {
         // Drogue-WORD: along the line to the drogue chute
-        const Vec3 r_DC(y[L_.drogue], y[L_.drogue + 1], y[L_.drogue + 2]);
+        const Vec3 r_DC = ode_.drogue().position(y);
         u = (r_DC - r - A.transpose() * sys_.word.r_SWRDR).normalized();
         ph.word_drogue_mode = true;
       } else {
@@ -408,7 +406,7 @@ bool EscapeSequence::after_step(double, double* y) {
   check(ph.man_active, L_.man, true, "man alone");
   check(ph.seat_alone_active, L_.seat_alone, true, "seat alone");
   check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
-  check(ph.drogue_active, L_.drogue, false, "drogue chute");
+  check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
   check(ph.word_active, L_.word, false, "WORD rocket");
   return renormalised;
 }

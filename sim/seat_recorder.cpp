@@ -158,14 +158,15 @@ StateSnapshot snapshot(double t, const Outputs& d) {
 }
 
 // Peaks of every active body and line from one evaluated instant.
-void update_peaks(Summary& sm, double t, const Outputs& d, const Phase& ph) {
+void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn) {
+  const Phase& ph = dyn.phase;
   if (ph.seat_active) {
     sm.seat_man.update(t, d.accel_g);
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
   }
   if (ph.man_active) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
   if (ph.seat_alone_active) sm.seat_alone.update(t, d.sa_accel_g);
-  if (ph.drogue_deployed && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
+  if (dyn.drogue().line_stretched() && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
   if (ph.word_active && !ph.word_lanyard_cut && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
   if (ph.man_active) {
@@ -220,7 +221,7 @@ void SeatRecorder::track_descent(double t) {
 
 void SeatRecorder::sample(double t, const double* y) {
   evaluate(t, y);
-  update_peaks(sm_, t, diag_, seq_.phase());
+  update_peaks(sm_, t, diag_, ode_);
   track_descent(t);
   if (seq_.phase().seat_active) {
     dri_t_.push_back(t);
@@ -230,13 +231,13 @@ void SeatRecorder::sample(double t, const double* y) {
 
 void SeatRecorder::before_events(double t, const double* y) {
   evaluate(t, y);
-  update_peaks(sm_, t, diag_, seq_.phase());
+  update_peaks(sm_, t, diag_, ode_);
   before_ = diag_;
 }
 
 void SeatRecorder::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
   evaluate(t, y);
-  update_peaks(sm_, t, diag_, seq_.phase());
+  update_peaks(sm_, t, diag_, ode_);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
     const std::string what = e.name.substr(prefix_.size());

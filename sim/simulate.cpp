@@ -345,7 +345,7 @@ void take_result(Trajectory& traj, HybridResult& res, long rhs_evaluations) {
 }
 
 // A system of components (sim/components/): its assembly released at line stretch, or
-// packed with each canopy deploying by its own sequence (docs D-1).
+// packed with each canopy deploying by its own sequence (docs R-1).
 Trajectory simulate_assembly(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   const RunSetup setup = run_setup(model, opt);
   const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
@@ -396,6 +396,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   take_result(traj, res, seq.dynamics().evaluations);
   traj.phase_at_end = seq.phase();
   traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
+  traj.drogue_at_end = seq.dynamics().drogue().state();
   return traj;
 }
 

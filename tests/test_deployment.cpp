@@ -1,5 +1,5 @@
 // A drop test from release (issue "Real test articles and real telemetry"; docs
-// formulation.md D-1): the payload leaves the aircraft with its canopy packed, the
+// formulation.md R-1): the payload leaves the aircraft with its canopy packed, the
 // pilot chute or the static line deploys it, the lines pay out of the bag to line
 // stretch, then the fill of sec. III.G. What must hold: before the pack opens the
 // payload flies as it would alone; line stretch comes when the longest line reaches its

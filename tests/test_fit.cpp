@@ -491,7 +491,7 @@ TEST(FitCoverage, TheDropCampaignIntervalsHoldTheDocumentedTruth) {
   for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
 }
 
-// A drop test from release (docs/formulation.md D-1): the record starts at the release,
+// A drop test from release (docs/formulation.md R-1): the record starts at the release,
 // so the free fall before the pack opens and the deployment to line stretch are in it.
 // From the nominal start (t_deploy 1 s, k_RC 150 ft, n 2) the fit finds the pack's
 // opening time and the fill of a record made at t_deploy 1.25 s, k_RC 135 ft, n 2.3,

@@ -259,4 +259,45 @@ TEST(RecoveryChuteUnit, PhaseTwoIsTheCollapsedCanopysDragAndWeightAndPhaseOneRea
   EXPECT_EQ(F_seat, Vec3::Zero());  // nothing on the seat in phase 2 but the lanyard (the caller's)
 }
 
+// The drogue as a unit of its own (sim/seat/drogue.*).
+TEST(DrogueUnit, TheContainerFliesOnItsOwnDragAndTheBridlePullsItsAnchorAsHardAsTheDrogue) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const ParameterSet p = m.nominal();
+  const Drogue& dr = m.system.drogue;
+  DrogueDynamics drogue(dr, p, Vec3::Zero(), 0);
+  using Stage = DrogueDynamics::Stage;
+  EXPECT_FALSE(drogue.out());
+  std::vector<double> y(6, 0.0), dy(6, 0.0);
+  const double launch[6] = {0.0, 2000.0, 0.0, 150.0, 20.0, 0.0};
+  drogue.project(y.data(), launch);
+  EXPECT_EQ(drogue.stage(), Stage::container);
+  const AirState air = atmosphere(AtmosphereModel::us1976, 2000.0);
+  const seat::Point anchor{Vec3(-5.0, 2000.0, 0.0), Vec3(150.0, 0.0, 0.0)};
+
+  // sec. III.D: a = -E_C V_A - g e_y, E_C = 1/2 rho C_DC(M) S_C |V_A| / m_C
+  const Vec3 none = drogue.forces(0.0, y.data(), dy.data(), anchor, air, nullptr);
+  EXPECT_EQ(none, Vec3::Zero());  // no line yet
+  const Vec3 V(150.0, 20.0, 0.0);
+  const double E_C = 0.5 * air.density_slug_ft3 * dr.container_cd.eval1(V.norm() / air.speed_of_sound_ft_s) *
+                     dr.container_area_ft2 * V.norm() / dr.container_mass_slug;
+  EXPECT_NEAR(dy[3], -E_C * 150.0, 1e-12 * E_C * 150.0);
+  EXPECT_NEAR(dy[4], -E_C * 20.0 - units::g0_ft_s2, 1e-9);
+  EXPECT_DOUBLE_EQ(drogue.line_stretch_guard_ft(y.data(), anchor.r), 5.0 - dr.l_DCL_ft);
+
+  // Line stretch: t_fDC = k_DC / V_AS; then the bridle (taut 1 ft past l_DCL + l_SLDC)
+  // pulls the anchor toward the drogue with its tension k_SDC x 1 ft, and the drogue back.
+  EXPECT_DOUBLE_EQ(drogue.line_stretch(0.5, 200.0), p[Param::k_DC] / 200.0);
+  EXPECT_TRUE(drogue.line_stretched());
+  const double L = dr.l_DCL_ft + dr.l_SLDC_ft;
+  y[0] = anchor.r.x() + L + 1.0;
+  y[3] = 150.0; y[4] = 0.0;  // moving with the anchor: no closing speed
+  Outputs out = Outputs::inactive();
+  const Vec3 on_anchor = drogue.forces(0.5, y.data(), dy.data(), anchor, air, &out);
+  EXPECT_NEAR(on_anchor.x(), p[Param::k_SDC] * 1.0, 1e-9 * p[Param::k_SDC]);
+  EXPECT_NEAR(on_anchor.y(), 0.0, 1e-12);
+  EXPECT_NEAR(out.bridle_tension_lbf, p[Param::k_SDC], 1e-9 * p[Param::k_SDC]);
+  EXPECT_DOUBLE_EQ(out.drogue_tau, 0.0);  // filling starts at line stretch
+  EXPECT_DOUBLE_EQ(drogue.bridle_stretch_ft(y.data(), anchor.r), 1.0);
+}
+
 }  // namespace recovery_tests

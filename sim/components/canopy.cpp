@@ -73,7 +73,7 @@ void CanopyComponent::release(const Release& r, double* y) {
   for (const Tie& t : ties_)
     if (!t.other->active) throw std::invalid_argument(fmt::format("canopy '{}' hangs from a body not released", name()));
   if (r.packed) {
-    // docs D-1: packed on its carrier until its deployment sequence starts
+    // docs R-1: packed on its carrier until its deployment sequence starts
     if (!spec_.deployment)
       throw std::invalid_argument(fmt::format("canopy '{}' has no deployment: block; a release start needs one", name()));
     stage_ = Stage::packed;
@@ -127,7 +127,7 @@ void CanopyComponent::on_start(double t0, double*, EventControl& ctl) {
 void CanopyComponent::on_timed(int id, double* y, EventControl&) {
   if (id == timed_full_inflation) stage_ = Stage::inflated;
   if (id == timed_pack_opening && stage_ == Stage::packed) {
-    // docs D-1: the pilot chute and the canopy in its bag leave the pack along the
+    // docs R-1: the pilot chute and the canopy in its bag leave the pack along the
     // pack's axis (C.G. to pack point) at the launch speed relative to the carrier
     const Vec3 r = carrier_->point_position(pack_ft_);
     Vec3 axis_E = carrier_->rigid && pack_ft_.norm() > 1e-9 ? Vec3(carrier_->A_BE.transpose() * pack_ft_.normalized())
@@ -200,7 +200,7 @@ void CanopyComponent::kinematics(double t, const double* y) {
 void CanopyComponent::forces(double, const double*) {
   strip_force_E_ = Vec3::Zero();
   if (stage_ != Stage::deploying) return;
-  // docs D-1: the strip-out force opposes the bag's motion away from the pack (as F_OSO,
+  // docs R-1: the strip-out force opposes the bag's motion away from the pack (as F_OSO,
   // sec. III.G phase 1, smoothed through zero relative speed), reacted on the carrier
   const Vec3 dv = body_.v_E - carrier_->point_velocity(pack_ft_);
   if (dv.norm() > 1e-9)

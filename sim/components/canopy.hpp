@@ -8,7 +8,7 @@
 //
 // A run may start at line stretch (the case's `line_stretch` stage), or at the release
 // of the packed test article (`release`), the canopy then deploying by its own
-// `deployment:` sequence (docs/formulation.md D-1): a pilot chute launched from the
+// `deployment:` sequence (docs/formulation.md R-1): a pilot chute launched from the
 // pack a delay after release, or a static line from the aircraft, then the lines
 // paying out of the bag against a strip-out force until line stretch.
 #include <optional>
@@ -19,7 +19,7 @@
 
 namespace icarus {
 
-// How a canopy leaves its pack when a run starts at release (docs/formulation.md D-1).
+// How a canopy leaves its pack when a run starts at release (docs/formulation.md R-1).
 struct CanopyDeployment {
   enum class Method { pilot_chute, static_line };
   Method method = Method::pilot_chute;

@@ -661,7 +661,7 @@ std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::
               c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale)), cs->name);
   binder.bind(c, "mass_scale", cs->mass_scale, c.number_or("mass_scale", 1.0, param_range(Param::m_RC_scale)), cs->name);
   cs->coefficients = read_canopy_table(c.map("coefficients"));
-  // docs D-1: how it leaves its pack when a case starts at release
+  // docs R-1: how it leaves its pack when a case starts at release
   if (auto d = c.optional_map("deployment")) {
     CanopyDeployment dep;
     const std::string method = d->string("method");

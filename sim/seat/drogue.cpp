@@ -1,0 +1,77 @@
+#include "sim/seat/drogue.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
+#include "sim/forces/elastic_line.hpp"
+#include "sim/forces/parachute.hpp"
+
+namespace icarus {
+
+DrogueDynamics::DrogueDynamics(const Drogue& spec, const ParameterSet& p, const Vec3& wind_efcs, int slice)
+    : dr_(spec), p_(p), wind_(wind_efcs), slice_(slice) {}
+
+// sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
+void DrogueDynamics::project(double* y, const double* state6) {
+  if (state6) std::copy(state6, state6 + 6, y + slice_);
+  s_.stage = Stage::container;
+}
+
+double DrogueDynamics::line_stretch(double t, double seat_airspeed_ft_s) {
+  s_.stage = Stage::chute;
+  s_.t_line_stretch_s = t;
+  s_.t_fill_s = parachute::fill_time_s(p_[Param::k_DC], std::max(seat_airspeed_ft_s, 1.0));
+  return s_.t_fill_s;
+}
+
+double DrogueDynamics::line_stretch_guard_ft(const double* y, const Vec3& anchor_r) const {
+  return (position(y) - anchor_r).norm() - dr_.l_DCL_ft;
+}
+
+double DrogueDynamics::bridle_stretch_ft(const double* y, const Vec3& anchor_r) const {
+  return (position(y) - anchor_r).norm() - (dr_.l_DCL_ft + dr_.l_SLDC_ft);
+}
+
+Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::Point& anchor, const AirState& air,
+                            Outputs* d) const {
+  const seat::Point dc = seat::particle(y + slice_);
+  const double rho = air.density_slug_ft3;
+  const Vec3 V_A = dc.v - wind_;  // V_ADC (erratum 5: ydot_DC, not ydot_A)
+  const auto& dr = dr_;
+  const double k_m = p_[Param::m_DC_scale];  // a test's unknown (1: the file's weights)
+  Vec3 a, on_anchor = Vec3::Zero();
+  if (s_.stage == Stage::container) {
+    // E_C = .5 rho C_DC S_C V_ADC / m_C (the printed E_C omits S_C)
+    const double V = V_A.norm();
+    const double E_C = 0.5 * rho * dr.container_cd.eval1(V / air.speed_of_sound_ft_s) * dr.container_area_ft2 * V /
+                       (k_m * dr.container_mass_slug);
+    a = -E_C * V_A - Vec3(0.0, units::g0_ft_s2, 0.0);
+  } else {
+    // Bridle: F_SDC = -k_SDC (|r_WRDDC| - l_DCL - l_SLDC) r/|r| when taut; its reaction
+    // F_DCS = -A_SE F_SDC on the seat, or F_DCW = -F_WDC on the WORD.
+    const ElasticLine bridle{p_[Param::k_SDC], dr.l_DCL_ft + dr.l_SLDC_ft, 0.0};
+    const LineState ls = evaluate_line(bridle, anchor.r, dc.r, anchor.v, dc.v);
+    on_anchor = -ls.force_on_B;
+    const double tau = std::clamp((t - s_.t_line_stretch_s) / s_.t_fill_s, 0.0, 1.0);
+    const parachute::CanopyLoad cl = parachute::canopy_load(dr.D0_ft, dr.k_SQ, dr.coefficients, 1.0, tau, tau >= 1.0,
+                                                            s_.t_fill_s, rho, V_A, dc.r - anchor.r,
+                                                            p_[Param::CDS_DC_scale]);
+    const double m_DC = k_m * dr.mass_slug;
+    a = (cl.force + ls.force_on_B - Vec3(0.0, m_DC * units::g0_ft_s2, 0.0)) / (m_DC + cl.added_mass_slug);
+    if (d) {
+      d->drogue_tau = tau;
+      d->bridle_tension_lbf = ls.tension_lbf;
+    }
+  }
+  seat::particle_rate(dy + slice_, dc.v, a);
+  if (d) {
+    d->drogue_r = dc.r;
+    d->drogue_v_E = dc.v;
+    if (s_.stage == Stage::container) d->bridle_tension_lbf = 0.0;
+  }
+  return on_anchor;
+}
+
+}  // namespace icarus

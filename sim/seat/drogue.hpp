@@ -1,0 +1,67 @@
+#pragma once
+// The SEU-3/A drogue (TR-3098 sec. III.D-E) as a unit of its own: the container
+// projected from the seat, flying as a point mass until its line stretches, then the
+// drogue chute filling on its bridle (to the seat's WORD-drogue attach point before
+// WORD ignition, to the WORD after it). It owns its stage (changed only by its own
+// reactions), its point-mass slice and its guard values; the seat system calls it where
+// the report's order of computation puts it.
+#include "sim/core/atmosphere.hpp"
+#include "sim/core/frames.hpp"
+#include "sim/model.hpp"
+#include "sim/params.hpp"
+#include "sim/seat/points.hpp"
+
+namespace icarus {
+
+struct Outputs;
+
+class DrogueDynamics {
+ public:
+  enum class Stage : int { stowed = 0, container = 1, chute = 2 };
+  struct RunState {
+    Stage stage = Stage::stowed;
+    double t_line_stretch_s = 0.0;  // t_LSDC
+    double t_fill_s = 1.0;          // t_fDC = k_DC / V_AS at line stretch
+  };
+
+  // `slice`: offset of the drogue's 6 states (x y z, xdot ydot zdot; EFCS) in the state.
+  DrogueDynamics(const Drogue& spec, const ParameterSet& p, const Vec3& wind_efcs, int slice);
+
+  int slice() const { return slice_; }
+  const RunState& state() const { return s_; }
+  void restore(const RunState& s) { s_ = s; }
+  Stage stage() const { return s_.stage; }
+  bool out() const { return s_.stage != Stage::stowed; }           // its slice is integrated
+  bool line_stretched() const { return s_.stage == Stage::chute; }  // a drogue chute on its bridle
+  Vec3 position(const double* y) const { return Vec3(y[slice_], y[slice_ + 1], y[slice_ + 2]); }
+
+  // --- reactions -------------------------------------------------------------------------
+  // Drogue projection (sec. III.D): the container leaves the seat with the state given
+  // (EFCS position and velocity, 6 values); nullptr: the caller has placed it (a test
+  // starting with the drogue trailing).
+  void project(double* y, const double* state6);
+  // Line stretch (sec. III.E): the drogue chute fills, t_fDC = k_DC / V_AS with V_AS the
+  // seat's airspeed now. Returns t_fDC; the caller schedules drogue_full_inflation.
+  double line_stretch(double t, double seat_airspeed_ft_s);
+
+  // --- forces ------------------------------------------------------------------------------
+  // Writes the drogue's derivative and returns the bridle's force on its anchor (EFCS;
+  // zero before line stretch). anchor: the WORD, or the seat's attach point r_SWRDR.
+  Vec3 forces(double t, const double* y, double* dy, const seat::Point& anchor, const AirState& air,
+              Outputs* d) const;
+
+  // --- guards ------------------------------------------------------------------------------
+  // |r_WRDDC| - l_DCL: the drogue line stretches (before line stretch).
+  double line_stretch_guard_ft(const double* y, const Vec3& anchor_r) const;
+  // |r_WRDDC| - (l_DCL + l_SLDC): the bridle taut (> 0) or slack, after line stretch.
+  double bridle_stretch_ft(const double* y, const Vec3& anchor_r) const;
+
+ private:
+  const Drogue& dr_;
+  const ParameterSet& p_;
+  Vec3 wind_;
+  int slice_;
+  RunState s_;
+};
+
+}  // namespace icarus
