@@ -67,13 +67,15 @@ void BM_RhsBusiestPhase(benchmark::State& state) {
   o.record = false;
   o.end_time_s = 1.25;
   const Trajectory t = simulate(m, p, o);
-  if (t.recovery_chute_at_end.stage != RecoveryChuteDynamics::Stage::extraction || !t.phase_at_end.word_active ||
+  if (t.recovery_chute_at_end.stage != RecoveryChuteDynamics::Stage::extraction ||
+      t.word_at_end.stage != WordDynamics::Stage::burning ||
       t.drogue_at_end.stage != DrogueDynamics::Stage::chute)
     state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
   SeatManDynamics dyn(m, p);
   dyn.phase = t.phase_at_end;
   dyn.recovery_chute().restore(t.recovery_chute_at_end);
   dyn.drogue().restore(t.drogue_at_end);
+  dyn.word().restore(t.word_at_end);
   std::vector<double> y = t.state_at_end, dy(y.size());
   for (auto _ : state) {
     dyn(1.25, y.data(), dy.data());

@@ -21,6 +21,7 @@ add_library(icarus_sim
   deployment.cpp
   seat/recovery_chute.cpp
   seat/drogue.cpp
+  seat/word.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
   forces/harness.cpp

@@ -4,6 +4,7 @@
 // (phases 1-3, on the seat) and from the man alone (phases 3-5, on his risers).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
@@ -34,7 +35,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     seat_M += rho.cross(A_SE * F_E);
   };
 
-  const Point word = phase.word_active ? particle(y + layout_.word) : Point{};
+  const Point word = word_.burning() ? word_.point(y) : Point{};
   Vec3 F_word = Vec3::Zero();   // line forces on the WORD
   Vec3 F_chute = Vec3::Zero();  // line forces on the recovery chute (phases 1-2)
 
@@ -42,10 +43,10 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   // Its bridle runs to the seat's WORD-drogue attach point before WORD ignition, to the
   // WORD after it.
   if (drogue_.out()) {
-    const Point anchor = phase.word_active ? word : body_point(s, A_SE, sys_.word.r_SWRDR);
+    const Point anchor = word_.burning() ? word : body_point(s, A_SE, sys_.word.r_SWRDR);
     const Vec3 on_anchor = drogue_.forces(t, y, dy, anchor, air, d);
     if (drogue_.line_stretched()) {
-      if (phase.word_active) F_word += on_anchor;              // F_DCW = -F_WDC
+      if (word_.burning()) F_word += on_anchor;              // F_DCW = -F_WDC
       else if (seat) on_seat(on_anchor, sys_.word.r_SWRDR);    // F_DCS = -A_SE F_SDC
     }
   }
@@ -53,17 +54,14 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   // --- WORD lanyard: to the head box while the container is shut (sec. III.F), to the
   // canopy during extraction and firing-lanyard extension (III.G phases 1-2) --------
   const auto& wd = sys_.word;
-  if (phase.word_active && !phase.word_lanyard_cut) {
-    const ElasticLine lanyard{p_[Param::k_SWRD], wd.l_WRDL_ft, 0.0};
+  if (word_.burning() && !word_.lanyard_cut()) {
     if (!phase.container_open && seat) {
-      const Point box = body_point(s, A_SE, wd.r_SRCC);
-      const LineState ls = evaluate_line(lanyard, box.r, word.r, box.v, word.v);
+      const LineState ls = word_.lanyard(body_point(s, A_SE, wd.r_SRCC), y);
       F_word += ls.force_on_B;                // F_SWRD
       on_seat(-ls.force_on_B, wd.r_SRCC);     // F_WRDS = -A_SE F_SWRD
       if (d) d->lanyard_tension_lbf = ls.tension_lbf;
     } else if (chute_.on_lanyard()) {
-      const Point rc = particle(y + layout_.chute);
-      const LineState ls = evaluate_line(lanyard, rc.r, word.r, rc.v, word.v);
+      const LineState ls = word_.lanyard(particle(y + layout_.chute), y);
       F_word += ls.force_on_B;   // F_RCW
       F_chute -= ls.force_on_B;  // F_WRC = -F_RCW
       if (d) d->lanyard_tension_lbf = ls.tension_lbf;
@@ -72,24 +70,11 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     }
   }
 
-  // --- WORD rocket (sec. III.F) -----------------------------------------------------------
-  if (phase.word_active) {
-    const Vec3 V_A = word.v - wind;
-    const double V = V_A.norm();
-    const double E = 0.5 * air.density_slug_ft3 * wd.cd.eval1(V / air.speed_of_sound_ft_s) * wd.area_ft2 * V;
-    Vec3 u = phase.u_WRD_inertia;
-    if (phase.word_drogue_mode && drogue_.line_stretched()) {
-      const Vec3 r = drogue_.position(y) - word.r;  // r_WRDDC
-      if (r.norm() > 1e-9) u = r.normalized();
-    }
-    const double T = wd.thrust_lbf.eval1(t - phase.t_WRDI_s);
-    const Vec3 a = (-E * V_A + T * u + F_word) / wd.mass_slug - Vec3(0.0, g_ft_s2, 0.0);
-    particle_rate(dy + layout_.word, word.v, a);
-    if (d) {
-      d->word_r = word.r;
-      d->word_v_E = word.v;
-      d->word_thrust_lbf = T;
-    }
+  // --- WORD rocket (sec. III.F: sim/seat/word.cpp) ---------------------------------------
+  if (word_.burning()) {
+    const std::optional<Vec3> drogue_r =
+        drogue_.line_stretched() ? std::optional<Vec3>(drogue_.position(y)) : std::nullopt;
+    word_.rocket_forces(t, y, dy, F_word, drogue_r, air, d);
   }
 
   // --- Recovery chute before separation (sec. III.G phases 1-3: sim/seat/recovery_chute.cpp)

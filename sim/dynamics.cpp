@@ -64,7 +64,8 @@ Outputs Outputs::inactive() {
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), layout_(nc_),
       chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute),
-      drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue) {}
+      drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
+      word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word) {}
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
@@ -85,7 +86,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
   const double y_principal = phase.seat_active ? y[layout_.seat + 11] : y[layout_.man + 11];
   const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
-  if (drogue_.out() || phase.word_active || chute_.out() || phase.seat_alone_active)
+  if (drogue_.out() || word_.burning() || chute_.out() || phase.seat_alone_active)
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M, air);
   if (phase.man_active) man_alone(t, y, dy, d, air);
@@ -156,14 +157,14 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
     const Vec3 r_S(s[10], s[11], s[12]);
     if (drogue_.stage() == DrogueDynamics::Stage::container) {
       // |r_WRDDC|: to the seat's WORD-drogue attach point before WORD ignition, to the WORD after
-      const Vec3 anchor = phase.word_active ? Vec3(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2])
+      const Vec3 anchor = word_.burning() ? Vec3(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2])
                                             : Vec3(r_S + A.transpose() * sys_.word.r_SWRDR);
       gv[g_drogue_line_stretch] = drogue_.line_stretch_guard_ft(y, anchor);
     }
-    if (phase.word_released && !phase.container_open)
+    if (word_.released() && !phase.container_open)
       gv[g_container_altitude] = atmosphere(model_.settings.atmosphere, s[11]).pressure_psf - phase.Y_RCO_psf;
-    if (phase.container_open && phase.word_active && chute_.stage() == RecoveryChuteDynamics::Stage::packed &&
-        !phase.word_lanyard_cut) {
+    if (phase.container_open && word_.burning() && chute_.stage() == RecoveryChuteDynamics::Stage::packed &&
+        !word_.lanyard_cut()) {
       const Vec3 r_W(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2]);
       gv[g_recovery_line_stretch] = (r_W - r_S - A.transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
     }
@@ -203,7 +204,7 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
   };
   switch (i) {
     case g_line_bridle: {
-      const Vec3 anchor = phase.word_active ? pos(layout_.word) : body_pt(layout_.seat, sys_.word.r_SWRDR);
+      const Vec3 anchor = word_.burning() ? pos(layout_.word) : body_pt(layout_.seat, sys_.word.r_SWRDR);
       return drogue_.bridle_stretch_ft(y, anchor);
     }
     case g_line_lanyard: {
@@ -219,19 +220,19 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
 bool SeatManDynamics::guard_active(int i) const {
   if (i == g_ground_man) return phase.man_active;
   if (i == g_line_bridle)
-    return drogue_.line_stretched() && (phase.word_active || (phase.seat_active && !phase.locked));
+    return drogue_.line_stretched() && (word_.burning() || (phase.seat_active && !phase.locked));
   if (i == g_line_lanyard)
-    return phase.word_active && !phase.word_lanyard_cut &&
+    return word_.burning() && !word_.lanyard_cut() &&
            ((!phase.container_open && phase.seat_active) || chute_.on_lanyard());
   if (i == g_line_riser_right || i == g_line_riser_left)
     return phase.man_active && chute_.out() && chute_.stage() == RecoveryChuteDynamics::Stage::on_risers;
   if (i == g_ground_seat_alone) return phase.seat_alone_active;
   const bool free_seat = phase.seat_active && !phase.locked;
   if (i == g_drogue_line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
-  if (i == g_container_altitude) return free_seat && phase.word_released && !phase.container_open;
+  if (i == g_container_altitude) return free_seat && word_.released() && !phase.container_open;
   if (i == g_recovery_line_stretch)
-    return free_seat && phase.container_open && phase.word_active &&
-           chute_.stage() == RecoveryChuteDynamics::Stage::packed && !phase.word_lanyard_cut;
+    return free_seat && phase.container_open && word_.burning() &&
+           chute_.stage() == RecoveryChuteDynamics::Stage::packed && !word_.lanyard_cut();
   using Stage = RecoveryChuteDynamics::Stage;
   if (i == g_canopy_extracted) return free_seat && chute_.stage() == Stage::extraction;
   if (i == g_spreader_gun) return free_seat && chute_.stage() == Stage::firing_lanyard;

@@ -10,6 +10,7 @@
 #include "sim/params.hpp"
 #include "sim/seat/drogue.hpp"
 #include "sim/seat/recovery_chute.hpp"
+#include "sim/seat/word.hpp"
 
 namespace icarus {
 
@@ -28,11 +29,7 @@ struct Phase {
   // Deployment (sec. II, III.D-G, III.I)
   int row = -1;                // decision-table row taken at SBR ignition
   double Y_RCO_psf = 0.0;      // pressure at which the recovery container opens
-  bool word_released = false, word_active = false, word_drogue_mode = false;
-  double t_WRDI_s = 0.0;
-  Vec3 u_WRD_inertia = Vec3::Zero();  // EFCS, fixed at ignition (Inertia-WORD)
   bool container_open = false;
-  bool word_lanyard_cut = false;      // at spreader-gun fire (docs F-4)
   bool seat_alone_active = false;
 };
 
@@ -116,6 +113,9 @@ class SeatManDynamics {
   // The drogue container and chute (sim/seat/drogue.*).
   DrogueDynamics& drogue() { return drogue_; }
   const DrogueDynamics& drogue() const { return drogue_; }
+  // The WORD rocket and its lanyard (sim/seat/word.*).
+  WordDynamics& word() { return word_; }
+  const WordDynamics& word() const { return word_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
@@ -148,6 +148,7 @@ class SeatManDynamics {
   StateLayout layout_;
   RecoveryChuteDynamics chute_;
   DrogueDynamics drogue_;
+  WordDynamics word_;
 };
 
 }  // namespace icarus

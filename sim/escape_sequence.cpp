@@ -1,6 +1,7 @@
 #include "sim/escape_sequence.hpp"
 
 #include <cmath>
+#include <optional>
 #include <fmt/format.h>
 
 #include "sim/forces/elastic_line.hpp"
@@ -144,7 +145,7 @@ std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
   if (ode_.recovery_chute().out()) r.push_back({L_.chute, L_.chute + 6});
   if (ph.man_active) r.push_back({L_.man, L_.man + 13});
   if (ode_.drogue().out()) r.push_back({L_.drogue, L_.drogue + 6});
-  if (ph.word_active) r.push_back({L_.word, L_.word + 6});
+  if (ode_.word().burning()) r.push_back({L_.word, L_.word + 6});
   if (ph.seat_alone_active) r.push_back({L_.seat_alone, L_.seat_alone + 13});
   return r;
 }
@@ -185,7 +186,7 @@ void EscapeSequence::recovery_line_stretch(double* y, EventControl& ctl) {
 void EscapeSequence::container_open_now(double* y, EventControl& ctl) {
   ode_.phase.container_open = true;
   ctl.log("recovery_container_open");
-  if (ode_.phase.word_active) {  // a lanyard already taut (held by the head box) pulls the canopy at once
+  if (ode_.word().burning()) {  // a lanyard already taut (held by the head box) pulls the canopy at once
     const double* st = y + L_.seat;
     const Vec3 box = Vec3(st[10], st[11], st[12]) + seat_A(y).transpose() * sys_.word.r_SRCC;
     if ((Vec3(y[L_.word], y[L_.word + 1], y[L_.word + 2]) - box).norm() >= sys_.word.l_WRDL_ft)
@@ -273,7 +274,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
   } else if (i == g_canopy_extracted) {
     ode_.recovery_chute().canopy_extracted();
   } else if (i == g_spreader_gun) {
-    ph.word_lanyard_cut = true;
+    ode_.word().cut_lanyard();
     spreader_gun_fire(seat_airspeed(y), ctl);  // t_fRC = k_RC / V_S
   } else if (i == g_separation) {
     separate(y);
@@ -333,40 +334,18 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
     }
     case Timed::drogue_full_inflation: break;  // tau_DC reaches 1: m_a_dot drops to 0 (a restart)
     case Timed::word_release: {
-      ph.word_released = true;
+      ode_.word().release();
       ctl.schedule(t + p_[Param::dt_WRDI], static_cast<int>(Timed::word_ignition), timed_event_name(Timed::word_ignition));
       const double p_seat = atmosphere(model_.settings.atmosphere, y[L_.seat + 11]).pressure_psf;
       if (p_seat >= ph.Y_RCO_psf) container_open_now(y, ctl);  // below Y_RCO: the container opens
       break;
     }
     case Timed::word_ignition: {
-      // sec. III.F: r_WRD = r_S + A^T r_SWRDA + d_WRDCG u_WRD, rdot = A^T (V_S + w x r_SWRDA)
-      const double* st = y + L_.seat;
-      const Mat3 A = seat_A(y);
-      const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
-      Vec3 u;
-      if (ode_.drogue().line_stretched()) {
-        // Drogue-WORD: along the line to the drogue chute
-        const Vec3 r_DC = ode_.drogue().position(y);
-        u = (r_DC - r - A.transpose() * sys_.word.r_SWRDR).normalized();
-        ph.word_drogue_mode = true;
-      } else {
-        // Inertia-WORD: opposite the sustainer thrust, u_WRD = -A^T (u_RR + u_LR)/|..|
-        // as printed (F-1), or along the configured axis (docs P-5)
-        u = sys_.word.inertia_axis_smcs ? Vec3(A.transpose() * *sys_.word.inertia_axis_smcs)
-                                        : Vec3(-(A.transpose() * (sys_.u_RR + sys_.u_LR)).normalized());
-        ph.u_WRD_inertia = u;  // the drogue stays on its line to the WORD (docs E-3)
-      }
-      const Vec3 rw = r + A.transpose() * sys_.word.r_SWRDA + sys_.word.d_cg_ft * u;
-      const Vec3 vw = A.transpose() * (V + w.cross(sys_.word.r_SWRDA));
-      double* wd = y + L_.word;
-      for (int i = 0; i < 3; ++i) {
-        wd[i] = rw[i];
-        wd[3 + i] = vw[i];
-      }
-      ph.word_active = true;
-      ph.t_WRDI_s = t;
-      choice_.word_mode = ph.word_drogue_mode ? "drogue-word" : "inertia-word";
+      // sec. III.F (sim/seat/word.cpp): Drogue-WORD when the drogue's line has stretched
+      const std::optional<Vec3> drogue_r =
+          ode_.drogue().line_stretched() ? std::optional<Vec3>(ode_.drogue().position(y)) : std::nullopt;
+      ode_.word().ignite(t, y, y + L_.seat, seat_A(y), drogue_r);
+      choice_.word_mode = ode_.word().drogue_mode() ? "drogue-word" : "inertia-word";
       break;
     }
     case Timed::sbr_burnout: ph.sbr_on = false; break;
@@ -407,7 +386,7 @@ bool EscapeSequence::after_step(double, double* y) {
   check(ph.seat_alone_active, L_.seat_alone, true, "seat alone");
   check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
-  check(ph.word_active, L_.word, false, "WORD rocket");
+  check(ode_.word().burning(), L_.word, false, "WORD rocket");
   return renormalised;
 }
 

@@ -167,7 +167,7 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics
   if (ph.man_active) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
   if (ph.seat_alone_active) sm.seat_alone.update(t, d.sa_accel_g);
   if (dyn.drogue().line_stretched() && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
-  if (ph.word_active && !ph.word_lanyard_cut && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
+  if (dyn.word().burning() && !dyn.word().lanyard_cut() && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
   if (ph.man_active) {
     sm.man_alone.update(t, d.man_accel_g);

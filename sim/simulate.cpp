@@ -397,6 +397,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   traj.phase_at_end = seq.phase();
   traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
   traj.drogue_at_end = seq.dynamics().drogue().state();
+  traj.word_at_end = seq.dynamics().word().state();
   return traj;
 }
 

@@ -300,4 +300,49 @@ TEST(DrogueUnit, TheContainerFliesOnItsOwnDragAndTheBridlePullsItsAnchorAsHardAs
   EXPECT_DOUBLE_EQ(drogue.bridle_stretch_ft(y.data(), anchor.r), 1.0);
 }
 
+// The WORD rocket as a unit of its own (sim/seat/word.*).
+TEST(WordUnit, ItIgnitesOnItsAxisAtTheSeatPointAndThrustsWithItsTableAgainstDragLinesAndWeight) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const ParameterSet p = m.nominal();
+  const SeatSystem& sys = m.system;
+  const Word& wd = sys.word;
+  WordDynamics word(wd, sys.u_RR + sys.u_LR, p, Vec3::Zero(), 13);
+  using Stage = WordDynamics::Stage;
+  EXPECT_FALSE(word.released());
+  word.release();
+  EXPECT_EQ(word.stage(), Stage::released);
+  EXPECT_FALSE(word.burning());
+  // the seat upright at 3000 ft moving at 100 ft/s along x, not rotating
+  std::vector<double> y(19, 0.0), dy(19, 0.0);
+  y[0] = 100.0;
+  y[6] = 1.0;
+  y[11] = 3000.0;
+  word.ignite(0.7, y.data(), y.data(), Mat3::Identity(), std::nullopt);  // Inertia-WORD
+  EXPECT_TRUE(word.burning());
+  EXPECT_FALSE(word.drogue_mode());
+  const Vec3 u = wd.inertia_axis_smcs ? Vec3(*wd.inertia_axis_smcs) : Vec3(-(sys.u_RR + sys.u_LR).normalized());
+  const Vec3 r0 = Vec3(0, 3000, 0) + wd.r_SWRDA + wd.d_cg_ft * u;
+  const seat::Point at = word.point(y.data());
+  EXPECT_NEAR((at.r - r0).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((at.v - Vec3(100, 0, 0)).norm(), 0.0, 1e-12);
+
+  // a = (-E V_A + T u + F_lines) / m - g e_y at 0.05 s of burn
+  const AirState air = atmosphere(AtmosphereModel::us1976, at.r.y());
+  const Vec3 F_lines(-30.0, 0.0, 10.0);
+  word.rocket_forces(0.75, y.data(), dy.data(), F_lines, std::nullopt, air, nullptr);
+  const double E = 0.5 * air.density_slug_ft3 * wd.cd.eval1(100.0 / air.speed_of_sound_ft_s) * wd.area_ft2 * 100.0;
+  const Vec3 a = (-E * Vec3(100, 0, 0) + wd.thrust_lbf.eval1(0.05) * u + F_lines) / wd.mass_slug -
+                 Vec3(0, units::g0_ft_s2, 0);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(dy[13 + 3 + i], a[i], 1e-9 * a.norm());
+  EXPECT_GT(wd.thrust_lbf.eval1(0.05), 0.0);  // burning, so the test sees the thrust
+
+  // the lanyard pulls the WORD toward the other end when stretched past l_WRDL, by k_SWRD x 2 ft
+  const seat::Point box{at.r - (wd.l_WRDL_ft + 2.0) * Vec3::UnitY(), at.v};
+  const LineState ls = word.lanyard(box, y.data());
+  EXPECT_NEAR(ls.tension_lbf, 2.0 * p[Param::k_SWRD], 1e-6 * p[Param::k_SWRD]);
+  EXPECT_NEAR(ls.force_on_B.normalized().dot(-Vec3::UnitY()), 1.0, 1e-12);
+  word.cut_lanyard();
+  EXPECT_TRUE(word.lanyard_cut());
+}
+
 }  // namespace recovery_tests

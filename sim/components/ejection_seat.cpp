@@ -95,7 +95,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   if (is(2)) return seq_.dynamics().recovery_chute().out();
   if (is(3)) return ph.man_active;
   if (is(4)) return seq_.dynamics().drogue().out();
-  if (is(5)) return ph.word_active;
+  if (is(5)) return seq_.dynamics().word().burning();
   if (is(6)) return ph.seat_alone_active;
   return false;
 }
