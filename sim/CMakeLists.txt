@@ -22,6 +22,7 @@ add_library(icarus_sim
   seat/recovery_chute.cpp
   seat/drogue.cpp
   seat/word.cpp
+  seat/seat_alone.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
   forces/harness.cpp

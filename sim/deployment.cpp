@@ -24,8 +24,6 @@ using seat::Point;
 
 void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
                                  const AirState& air) const {
-  const Vec3& wind = model_.settings.wind_efcs_ft_s;
-  const AtmosphereModel atm = model_.settings.atmosphere;
   const bool seat = phase.seat_active && !phase.locked;
   const double* s = y + layout_.seat;
   const Mat3 A_SE = seat ? dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9])) : Mat3::Identity();
@@ -81,23 +79,8 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   if (chute_.out() && chute_.before_separation() && seat)
     chute_.before_separation_forces(t, y, dy, s, A_SE, F_chute, air, seat_F_E, seat_M, d);
 
-  // --- Seat alone (sec. III.I) ---------------------------------------------------------
-  if (phase.seat_alone_active) {
-    const double* b = y + layout_.seat_alone;
-    const Mat3 A = dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9]));
-    const AirState air_sa = atmosphere(atm, b[11]);  // the seat alone falls away: its own air
-    const auto& sa = sys_.seat_alone;
-    Wrench w = body_aero_wrench(sa.aero, sa.aero.r_ref, A, b, wind, air_sa, 1.0, p_[Param::CF_SA_scale],
-                                p_[Param::CM_SA_scale]);
-    w.moment += rate_damping_moment(sa.aero, A, b, wind, air_sa.density_slug_ft3, p_[Param::damp_SA_scale]);
-    rigid_body_derivative(sa.mass, b, A, w.force, w.moment, g_ft_s2, dy + layout_.seat_alone);
-    if (d) {
-      d->sa_r = Vec3(b[10], b[11], b[12]);
-      d->A_SAE = A;
-      d->sa_v_E = A.transpose() * Vec3(b[0], b[1], b[2]);
-      d->sa_accel_g = w.force / (sa.mass.mass_slug * g_ft_s2);
-    }
-  }
+  // --- Seat alone (sec. III.I: sim/seat/seat_alone.cpp) ---------------------------------
+  if (seat_alone_.free()) seat_alone_.forces(y, dy, d);
 }
 
 }  // namespace icarus

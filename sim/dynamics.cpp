@@ -65,7 +65,8 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), p_(p), nc_(m.carrier.state_size()), layout_(nc_),
       chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute),
       drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
-      word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word) {}
+      word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word),
+      seat_alone_(m.system.seat_alone, p, m.settings.wind_efcs_ft_s, m.settings.atmosphere, layout_.seat_alone) {}
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
@@ -86,7 +87,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
   const double y_principal = phase.seat_active ? y[layout_.seat + 11] : y[layout_.man + 11];
   const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
-  if (drogue_.out() || word_.burning() || chute_.out() || phase.seat_alone_active)
+  if (drogue_.out() || word_.burning() || chute_.out() || seat_alone_.free())
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M, air);
   if (phase.man_active) man_alone(t, y, dy, d, air);
@@ -148,7 +149,7 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
   const double terrain = model_.settings.terrain_elevation_ft;
   if (phase.man_active) gv[g_ground_man] = y[layout_.man + 11] - terrain;
-  if (phase.seat_alone_active) gv[g_ground_seat_alone] = y[layout_.seat_alone + 11] - terrain;
+  if (seat_alone_.free()) gv[g_ground_seat_alone] = seat_alone_.height_above_ft(y, terrain);
   for (int i = g_line_bridle; i <= g_line_riser_left; ++i)
     if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
   if (phase.seat_active && !phase.locked) {
@@ -226,7 +227,7 @@ bool SeatManDynamics::guard_active(int i) const {
            ((!phase.container_open && phase.seat_active) || chute_.on_lanyard());
   if (i == g_line_riser_right || i == g_line_riser_left)
     return phase.man_active && chute_.out() && chute_.stage() == RecoveryChuteDynamics::Stage::on_risers;
-  if (i == g_ground_seat_alone) return phase.seat_alone_active;
+  if (i == g_ground_seat_alone) return seat_alone_.free();
   const bool free_seat = phase.seat_active && !phase.locked;
   if (i == g_drogue_line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
   if (i == g_container_altitude) return free_seat && word_.released() && !phase.container_open;

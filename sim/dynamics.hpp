@@ -10,6 +10,7 @@
 #include "sim/params.hpp"
 #include "sim/seat/drogue.hpp"
 #include "sim/seat/recovery_chute.hpp"
+#include "sim/seat/seat_alone.hpp"
 #include "sim/seat/word.hpp"
 
 namespace icarus {
@@ -30,7 +31,6 @@ struct Phase {
   int row = -1;                // decision-table row taken at SBR ignition
   double Y_RCO_psf = 0.0;      // pressure at which the recovery container opens
   bool container_open = false;
-  bool seat_alone_active = false;
 };
 
 // Offsets of each body's slice in the flat state vector.
@@ -116,6 +116,9 @@ class SeatManDynamics {
   // The WORD rocket and its lanyard (sim/seat/word.*).
   WordDynamics& word() { return word_; }
   const WordDynamics& word() const { return word_; }
+  // The seat alone after separation (sim/seat/seat_alone.*).
+  SeatAloneDynamics& seat_alone() { return seat_alone_; }
+  const SeatAloneDynamics& seat_alone() const { return seat_alone_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
@@ -149,6 +152,7 @@ class SeatManDynamics {
   RecoveryChuteDynamics chute_;
   DrogueDynamics drogue_;
   WordDynamics word_;
+  SeatAloneDynamics seat_alone_;
 };
 
 }  // namespace icarus

@@ -146,7 +146,7 @@ std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
   if (ph.man_active) r.push_back({L_.man, L_.man + 13});
   if (ode_.drogue().out()) r.push_back({L_.drogue, L_.drogue + 6});
   if (ode_.word().burning()) r.push_back({L_.word, L_.word + 6});
-  if (ph.seat_alone_active) r.push_back({L_.seat_alone, L_.seat_alone + 13});
+  if (ode_.seat_alone().free()) r.push_back({L_.seat_alone, L_.seat_alone + 13});
   return r;
 }
 
@@ -219,10 +219,9 @@ void EscapeSequence::separate(double* y) {
     for (int i = 0; i < 4; ++i) b[6 + i] = st[6 + i];
   };
   place(L_.man, sys_.man.r_SM);
-  place(L_.seat_alone, sys_.seat_alone.r_SSA);
+  ode_.seat_alone().separate(y, st, A);
   ode_.phase.seat_active = false;
   ode_.phase.man_active = true;
-  ode_.phase.seat_alone_active = true;
   ode_.recovery_chute().separate();
 }
 
@@ -279,7 +278,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
   } else if (i == g_separation) {
     separate(y);
   } else if (i == g_ground_seat_alone) {
-    ph.seat_alone_active = false;  // it stops; the run goes on
+    ode_.seat_alone().land();  // it stops; the run goes on
   }
   // the tension-only lines (taut or slack): a restart only
 }
@@ -383,7 +382,7 @@ bool EscapeSequence::after_step(double, double* y) {
   };
   check(ph.seat_active, L_.seat, true, "seat/man");
   check(ph.man_active, L_.man, true, "man alone");
-  check(ph.seat_alone_active, L_.seat_alone, true, "seat alone");
+  check(ode_.seat_alone().free(), L_.seat_alone, true, "seat alone");
   check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
   check(ode_.word().burning(), L_.word, false, "WORD rocket");

@@ -398,6 +398,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
   traj.drogue_at_end = seq.dynamics().drogue().state();
   traj.word_at_end = seq.dynamics().word().state();
+  traj.seat_alone_at_end = seq.dynamics().seat_alone().stage();
   return traj;
 }
 

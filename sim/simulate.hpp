@@ -113,6 +113,7 @@ struct Trajectory {
   RecoveryChuteDynamics::RunState recovery_chute_at_end;  // the recovery chute's stage then
   DrogueDynamics::RunState drogue_at_end;                  // the drogue's
   WordDynamics::RunState word_at_end;                      // the WORD's
+  SeatAloneDynamics::Stage seat_alone_at_end = SeatAloneDynamics::Stage::attached;
 
   std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }
   int column(const std::string& name) const;  // -1 when absent

@@ -345,4 +345,35 @@ TEST(WordUnit, ItIgnitesOnItsAxisAtTheSeatPointAndThrustsWithItsTableAgainstDrag
   EXPECT_TRUE(word.lanyard_cut());
 }
 
+// The seat alone as a unit of its own (sim/seat/seat_alone.*).
+TEST(SeatAloneUnit, ItLeavesWithTheVelocityOfItsPointInTheTumblingSeatAndStopsWhenItLands) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const ParameterSet p = m.nominal();
+  const SeatAlone& spec = m.system.seat_alone;
+  SeatAloneDynamics sa(spec, p, Vec3::Zero(), AtmosphereModel::us1976, 13);
+  EXPECT_FALSE(sa.free());
+  std::vector<double> y(26, 0.0), dy(26, 0.0);
+  // the seat/man at 2000 ft, 150 ft/s along x, pitching at 2 rad/s, SMCS = EFCS
+  y[0] = 150.0;
+  y[4] = 2.0;
+  y[6] = 1.0;
+  y[11] = 2000.0;
+  sa.separate(y.data(), y.data(), Mat3::Identity());
+  EXPECT_TRUE(sa.free());
+  const double* b = y.data() + 13;
+  const Vec3 V = Vec3(150, 0, 0) + Vec3(0, 2, 0).cross(spec.r_SSA);  // V_S + w x r_SSA (sec. III.I)
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(b[i], V[i]);
+    EXPECT_DOUBLE_EQ(b[3 + i], i == 1 ? 2.0 : 0.0);  // w_SA = w_S
+    EXPECT_DOUBLE_EQ(b[10 + i], (Vec3(0, 2000, 0) + spec.r_SSA)[i]);
+  }
+  EXPECT_DOUBLE_EQ(sa.height_above_ft(y.data(), 500.0), 1500.0 + spec.r_SSA.y());
+  // the derivative: position rate is the EFCS velocity, gravity is in the body-axis forces
+  sa.forces(y.data(), dy.data(), nullptr);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(dy[13 + 10 + i], V[i], 1e-12 * V.norm());
+  sa.land();
+  EXPECT_EQ(sa.stage(), SeatAloneDynamics::Stage::landed);
+  EXPECT_FALSE(sa.free());
+}
+
 }  // namespace recovery_tests

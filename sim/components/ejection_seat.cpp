@@ -96,7 +96,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   if (is(3)) return ph.man_active;
   if (is(4)) return seq_.dynamics().drogue().out();
   if (is(5)) return seq_.dynamics().word().burning();
-  if (is(6)) return ph.seat_alone_active;
+  if (is(6)) return seq_.dynamics().seat_alone().free();
   return false;
 }
 
