@@ -23,6 +23,7 @@ add_library(icarus_sim
   seat/drogue.cpp
   seat/word.cpp
   seat/seat_alone.cpp
+  seat/man_alone.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
   forces/harness.cpp

@@ -66,7 +66,8 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
       chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute),
       drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
       word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word),
-      seat_alone_(m.system.seat_alone, p, m.settings.wind_efcs_ft_s, m.settings.atmosphere, layout_.seat_alone) {}
+      seat_alone_(m.system.seat_alone, p, m.settings.wind_efcs_ft_s, m.settings.atmosphere, layout_.seat_alone),
+      man_(m.system.man, p, m.settings.wind_efcs_ft_s, layout_.man) {}
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
@@ -82,7 +83,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     seat_man(t, kin, y, dy, d, seat_F_E, seat_M, AirState{});
     return;
   }
-  if (!phase.seat_active && !phase.man_active) return;
+  if (!phase.seat_active && !man_.free()) return;
   // One atmosphere evaluation for the seat/man (man after separation) and the bodies
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
   const double y_principal = phase.seat_active ? y[layout_.seat + 11] : y[layout_.man + 11];
@@ -90,7 +91,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   if (drogue_.out() || word_.burning() || chute_.out() || seat_alone_.free())
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M, air);
-  if (phase.man_active) man_alone(t, y, dy, d, air);
+  if (man_.free()) man_alone(t, y, dy, d, air);
 }
 
 void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
@@ -148,7 +149,7 @@ void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const dou
 
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
   const double terrain = model_.settings.terrain_elevation_ft;
-  if (phase.man_active) gv[g_ground_man] = y[layout_.man + 11] - terrain;
+  if (man_.free()) gv[g_ground_man] = man_.height_above_ft(y, terrain);
   if (seat_alone_.free()) gv[g_ground_seat_alone] = seat_alone_.height_above_ft(y, terrain);
   for (int i = g_line_bridle; i <= g_line_riser_left; ++i)
     if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
@@ -219,14 +220,14 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
 }
 
 bool SeatManDynamics::guard_active(int i) const {
-  if (i == g_ground_man) return phase.man_active;
+  if (i == g_ground_man) return man_.free();
   if (i == g_line_bridle)
     return drogue_.line_stretched() && (word_.burning() || (phase.seat_active && !phase.locked));
   if (i == g_line_lanyard)
     return word_.burning() && !word_.lanyard_cut() &&
            ((!phase.container_open && phase.seat_active) || chute_.on_lanyard());
   if (i == g_line_riser_right || i == g_line_riser_left)
-    return phase.man_active && chute_.out() && chute_.stage() == RecoveryChuteDynamics::Stage::on_risers;
+    return man_.free() && chute_.out() && chute_.stage() == RecoveryChuteDynamics::Stage::on_risers;
   if (i == g_ground_seat_alone) return seat_alone_.free();
   const bool free_seat = phase.seat_active && !phase.locked;
   if (i == g_drogue_line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
@@ -275,36 +276,11 @@ void SeatManDynamics::locked_outputs(const CarrierKinematics& k, Outputs* d) con
 
 
 void SeatManDynamics::man_alone(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
-  // sec. III.H (man alone, 6 DOF) on the recovery chute's risers (sec. III.G phases 3-5,
-  // sim/seat/recovery_chute.cpp: its derivative and the risers' wrench on the man).
-  const ManAlone& man = sys_.man;
-  const Vec3& wind = model_.settings.wind_efcs_ft_s;
-  const double* m = y + layout_.man;
-  const Mat3 A_ME = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9]));
-  const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
-  const Wrench risers = chute_.on_risers_forces(t, y, dy, m, A_ME, air, d);
-
-  // Man alone, erratum 2 (gravity -g a_ME12.., every force over m_M).
-  const AirState& air_m = air;
-  AeroState ast;
-  const Wrench aero = body_aero_wrench(man.aero, man.aero.r_ref, A_ME, m, wind, air_m, 1.0, p_[Param::CF_M_scale],
-                                       p_[Param::CM_M_scale], d ? &ast : nullptr);
-  Wrench total = aero;
-  total += risers;
-  total.moment += rate_damping_moment(man.aero, A_ME, m, wind, air_m.density_slug_ft3, p_[Param::damp_M_scale]);
-  rigid_body_derivative(man.mass, m, A_ME, total.force, total.moment, g, dy + layout_.man);
-
-  if (d) {
-    d->man_r = r_M;
-    d->A_ME = A_ME;
-    d->man_V = V_M;
-    d->man_w = w_M;
-    d->man_v_E = A_ME.transpose() * V_M;
-    d->man_accel_g = total.force / (man.mass.mass_slug * g);
-    d->man_aero = ast;
-    d->man_aero_w = aero;
-    d->man_risers = risers;
-  }
+  // sec. III.H (sim/seat/man_alone.cpp) on the recovery chute's risers (sec. III.G
+  // phases 3-5, sim/seat/recovery_chute.cpp: its derivative and the risers' wrench).
+  const Mat3 A_ME = man_.A_ME(y);
+  const Wrench risers = chute_.on_risers_forces(t, y, dy, y + layout_.man, A_ME, air, d);
+  man_.forces(y, dy, A_ME, risers, air, d);
 }
 
 }  // namespace icarus

@@ -9,6 +9,7 @@
 #include "sim/model.hpp"
 #include "sim/params.hpp"
 #include "sim/seat/drogue.hpp"
+#include "sim/seat/man_alone.hpp"
 #include "sim/seat/recovery_chute.hpp"
 #include "sim/seat/seat_alone.hpp"
 #include "sim/seat/word.hpp"
@@ -25,8 +26,6 @@ struct Phase {
   bool dart_on = false;       // dart_start .. dart_end
   bool rail_exit = false;     // every slider block has released its rail
   unsigned engaged = 0x3Fu;   // bit i: slider block i+1 still holds its rail
-  // Man alone (sec. III.H); the recovery chute's own stage is RecoveryChuteDynamics'.
-  bool man_active = false;
   // Deployment (sec. II, III.D-G, III.I)
   int row = -1;                // decision-table row taken at SBR ignition
   double Y_RCO_psf = 0.0;      // pressure at which the recovery container opens
@@ -119,6 +118,9 @@ class SeatManDynamics {
   // The seat alone after separation (sim/seat/seat_alone.*).
   SeatAloneDynamics& seat_alone() { return seat_alone_; }
   const SeatAloneDynamics& seat_alone() const { return seat_alone_; }
+  // The man alone after separation (sim/seat/man_alone.*).
+  ManAloneDynamics& man_alone() { return man_; }
+  const ManAloneDynamics& man_alone() const { return man_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
@@ -153,6 +155,7 @@ class SeatManDynamics {
   DrogueDynamics drogue_;
   WordDynamics word_;
   SeatAloneDynamics seat_alone_;
+  ManAloneDynamics man_;
 };
 
 }  // namespace icarus

@@ -143,7 +143,7 @@ std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
   if (L_.seat > 0) r.push_back({0, L_.seat});
   if (ph.seat_active && !ph.locked) r.push_back({L_.seat, L_.seat + 13});
   if (ode_.recovery_chute().out()) r.push_back({L_.chute, L_.chute + 6});
-  if (ph.man_active) r.push_back({L_.man, L_.man + 13});
+  if (ode_.man_alone().free()) r.push_back({L_.man, L_.man + 13});
   if (ode_.drogue().out()) r.push_back({L_.drogue, L_.drogue + 6});
   if (ode_.word().burning()) r.push_back({L_.word, L_.word + 6});
   if (ode_.seat_alone().free()) r.push_back({L_.seat_alone, L_.seat_alone + 13});
@@ -207,26 +207,13 @@ void EscapeSequence::spreader_gun_fire(double speed_ft_s, EventControl& ctl) {
 void EscapeSequence::separate(double* y) {
   const double* st = y + L_.seat;
   const Mat3 A = seat_A(y);
-  const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
-  auto place = [&](int off, const Vec3& rho) {
-    double* b = y + off;
-    const Vec3 Vb = V + w.cross(rho), rb = r + A.transpose() * rho;
-    for (int i = 0; i < 3; ++i) {
-      b[i] = Vb[i];
-      b[3 + i] = w[i];
-      b[10 + i] = rb[i];
-    }
-    for (int i = 0; i < 4; ++i) b[6 + i] = st[6 + i];
-  };
-  place(L_.man, sys_.man.r_SM);
+  ode_.man_alone().separate(y, st, A);
   ode_.seat_alone().separate(y, st, A);
   ode_.phase.seat_active = false;
-  ode_.phase.man_active = true;
   ode_.recovery_chute().separate();
 }
 
 void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
-  Phase& ph = ode_.phase;
   if (model_.settings.start == StartStage::seat_drogue) {
     // the drogue at line stretch: t_fDC = k_DC / V_AS (sec. III.E)
     const double t_fill_s = ode_.drogue().line_stretch(t0, seat_airspeed(y));
@@ -235,7 +222,7 @@ void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
                  timed_event_name(Timed::drogue_full_inflation));
   }
   if (model_.settings.start == StartStage::man_chute) {
-    ph.man_active = true;
+    ode_.man_alone().start_free();
     const double* m = y + L_.man;
     const Vec3 V_M(m[0], m[1], m[2]);
     const Vec3 wind_M = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9])) * model_.settings.wind_efcs_ft_s;
@@ -381,7 +368,7 @@ bool EscapeSequence::after_step(double, double* y) {
                                         speed, max_speed_ft_s));
   };
   check(ph.seat_active, L_.seat, true, "seat/man");
-  check(ph.man_active, L_.man, true, "man alone");
+  check(ode_.man_alone().free(), L_.man, true, "man alone");
   check(ode_.seat_alone().free(), L_.seat_alone, true, "seat alone");
   check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ode_.drogue().out(), L_.drogue, false, "drogue chute");

@@ -164,12 +164,12 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics
     sm.seat_man.update(t, d.accel_g);
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
   }
-  if (ph.man_active) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
+  if (dyn.man_alone().free()) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
   if (dyn.seat_alone().free()) sm.seat_alone.update(t, d.sa_accel_g);
   if (dyn.drogue().line_stretched() && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
   if (dyn.word().burning() && !dyn.word().lanyard_cut() && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
-  if (ph.man_active) {
+  if (dyn.man_alone().free()) {
     sm.man_alone.update(t, d.man_accel_g);
     for (int i = 0; i < 2; ++i)
       if (d.riser_tension_lbf[i] > sm.riser_tension_lbf[i].value) sm.riser_tension_lbf[i] = {d.riser_tension_lbf[i], t};
@@ -195,7 +195,7 @@ void SeatRecorder::evaluate(double t, const double* y) {
   const Phase& ph = seq_.phase();
   auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
   if (ph.seat_active) diag_.w_dot_S = ph.locked ? Vec3::Zero() : rates(dy_.data(), L_.seat);
-  if (ph.man_active) diag_.man_w_dot = rates(dy_.data(), L_.man);
+  if (ode_.man_alone().free()) diag_.man_w_dot = rates(dy_.data(), L_.man);
   if (ode_.seat_alone().free()) {
     diag_.sa_w = rates(y, L_.seat_alone);
     diag_.sa_w_dot = rates(dy_.data(), L_.seat_alone);
@@ -203,8 +203,7 @@ void SeatRecorder::evaluate(double t, const double* y) {
 }
 
 void SeatRecorder::track_descent(double t) {
-  const Phase& ph = seq_.phase();
-  if (!ph.man_active || !ode_.recovery_chute().full()) return;
+  if (!ode_.man_alone().free() || !ode_.recovery_chute().full()) return;
   const Model& m = ode_.model();
   DescentRow r;
   r.t_s = t;
@@ -255,7 +254,7 @@ void SeatRecorder::finish(double t, const double* y, const std::string& end_reas
   evaluate(t, y);
   const Phase& ph = seq_.phase();
   if (ph.seat_active) sm_.final_state = snapshot(t, diag_);
-  sm_.final_descent_rate_ft_s = ph.man_active ? -diag_.man_v_E.y() : -diag_.v_E.y();
+  sm_.final_descent_rate_ft_s = ode_.man_alone().free() ? -diag_.man_v_E.y() : -diag_.v_E.y();
   descent_.finish(t, sm_);
   if (dri_t_.size() >= 2) {
     const DriResult dri = dynamic_response_index(dri_t_, dri_a_);

@@ -104,7 +104,7 @@ TEST(Recovery, EnergyIsConservedAcrossRiserStretchWithAeroOff) {
   dyn.phase.seat_active = false;
   dyn.phase.locked = false;
   dyn.phase.engaged = 0;
-  dyn.phase.man_active = true;
+  dyn.man_alone().start_free();
   RecoveryChuteDynamics::RunState on_risers;  // out, full, on the man's risers
   on_risers.stage = RecoveryChuteDynamics::Stage::on_risers;
   on_risers.out = on_risers.full = true;
@@ -374,6 +374,37 @@ TEST(SeatAloneUnit, ItLeavesWithTheVelocityOfItsPointInTheTumblingSeatAndStopsWh
   sa.land();
   EXPECT_EQ(sa.stage(), SeatAloneDynamics::Stage::landed);
   EXPECT_FALSE(sa.free());
+}
+
+// The man alone as a unit of its own (sim/seat/man_alone.*).
+TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOff) {
+  Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  m.system.man.aero.coefficients = Table();  // no aerodynamic force or moment
+  const ParameterSet p = test::printed_terms_off(m.nominal());  // no rate damping
+  const ManAlone& man = m.system.man;
+  ManAloneDynamics ma(man, p, Vec3::Zero(), 0);
+  EXPECT_FALSE(ma.free());
+  // separation from a seat/man upright at 3000 ft, 80 ft/s forward, not rotating
+  std::vector<double> seat(13, 0.0), y(13, 0.0), dy(13, 0.0);
+  seat[0] = 80.0;
+  seat[6] = 1.0;
+  seat[11] = 3000.0;
+  ma.separate(y.data(), seat.data(), Mat3::Identity());
+  EXPECT_TRUE(ma.free());
+  for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(y[10 + i], (Vec3(0, 3000, 0) + man.r_SM)[i]);
+  EXPECT_DOUBLE_EQ(y[0], 80.0);
+  // a riser pull F at the C.G. plus a moment M: V_dot = F / m_M + gravity (body axes =
+  // EFCS here), w_dot = I^-1 M (w = 0: no gyroscopic term)
+  const Wrench risers{Vec3(-50.0, 400.0, 10.0), Vec3(5.0, -20.0, 3.0)};
+  const AirState air = atmosphere(AtmosphereModel::us1976, 3000.0);
+  ma.forces(y.data(), dy.data(), ma.A_ME(y.data()), risers, air, nullptr);
+  const Vec3 a = risers.force / man.mass.mass_slug - Vec3(0, units::g0_ft_s2, 0);
+  const Vec3 w_dot = man.mass.inertia.ldlt().solve(risers.moment);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(dy[i], a[i], 1e-9 * a.norm());
+    EXPECT_NEAR(dy[3 + i], w_dot[i], 1e-9 * w_dot.norm());
+  }
+  EXPECT_DOUBLE_EQ(ma.height_above_ft(y.data(), 0.0), 3000.0 + man.r_SM.y());
 }
 
 }  // namespace recovery_tests

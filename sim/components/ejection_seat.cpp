@@ -93,7 +93,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   if (is(0)) return true;
   if (is(1)) return ph.seat_active && !ph.locked;
   if (is(2)) return seq_.dynamics().recovery_chute().out();
-  if (is(3)) return ph.man_active;
+  if (is(3)) return seq_.dynamics().man_alone().free();
   if (is(4)) return seq_.dynamics().drogue().out();
   if (is(5)) return seq_.dynamics().word().burning();
   if (is(6)) return seq_.dynamics().seat_alone().free();

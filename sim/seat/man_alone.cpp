@@ -1,0 +1,52 @@
+#include "sim/seat/man_alone.hpp"
+
+#include "sim/bodies/rigid_body.hpp"
+#include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
+
+namespace icarus {
+
+ManAloneDynamics::ManAloneDynamics(const ManAlone& spec, const ParameterSet& p, const Vec3& wind_efcs, int slice)
+    : man_(spec), p_(p), wind_(wind_efcs), slice_(slice) {}
+
+void ManAloneDynamics::separate(double* y, const double* st, const Mat3& A) {
+  const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
+  const Vec3& rho = man_.r_SM;
+  double* b = y + slice_;
+  const Vec3 Vb = V + w.cross(rho), rb = r + A.transpose() * rho;
+  for (int i = 0; i < 3; ++i) {
+    b[i] = Vb[i];
+    b[3 + i] = w[i];
+    b[10 + i] = rb[i];
+  }
+  for (int i = 0; i < 4; ++i) b[6 + i] = st[6 + i];
+  stage_ = Stage::free;
+}
+
+void ManAloneDynamics::forces(const double* y, double* dy, const Mat3& A_ME, const Wrench& risers,
+                              const AirState& air, Outputs* d) const {
+  const ManAlone& man = man_;
+  const double* m = y + slice_;
+  const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
+  // erratum 2 (gravity -g a_ME12.., every force over m_M)
+  AeroState ast;
+  const Wrench aero = body_aero_wrench(man.aero, man.aero.r_ref, A_ME, m, wind_, air, 1.0, p_[Param::CF_M_scale],
+                                       p_[Param::CM_M_scale], d ? &ast : nullptr);
+  Wrench total = aero;
+  total += risers;
+  total.moment += rate_damping_moment(man.aero, A_ME, m, wind_, air.density_slug_ft3, p_[Param::damp_M_scale]);
+  rigid_body_derivative(man.mass, m, A_ME, total.force, total.moment, units::g0_ft_s2, dy + slice_);
+  if (d) {
+    d->man_r = r_M;
+    d->A_ME = A_ME;
+    d->man_V = V_M;
+    d->man_w = w_M;
+    d->man_v_E = A_ME.transpose() * V_M;
+    d->man_accel_g = total.force / (man.mass.mass_slug * units::g0_ft_s2);
+    d->man_aero = ast;
+    d->man_aero_w = aero;
+    d->man_risers = risers;
+  }
+}
+
+}  // namespace icarus
