@@ -20,4 +20,18 @@ inline void particle_rate(double* dp, const Vec3& v, const Vec3& a) {
   dp[3] = a.x(); dp[4] = a.y(); dp[5] = a.z();
 }
 
+// A rigid body leaving another at its point rho (sec. III.H-I separation): its axes
+// start equal to the parent's, V_B = V + w x rho, w_B = w, r_B = r + A^T rho.
+inline void rigid_body_from(double* b, const double* parent, const Mat3& A, const Vec3& rho) {
+  const Vec3 V(parent[0], parent[1], parent[2]), w(parent[3], parent[4], parent[5]);
+  const Vec3 r(parent[10], parent[11], parent[12]);
+  const Vec3 Vb = V + w.cross(rho), rb = r + A.transpose() * rho;
+  for (int i = 0; i < 3; ++i) {
+    b[i] = Vb[i];
+    b[3 + i] = w[i];
+    b[10 + i] = rb[i];
+  }
+  for (int i = 0; i < 4; ++i) b[6 + i] = parent[6 + i];
+}
+
 }  // namespace icarus::seat

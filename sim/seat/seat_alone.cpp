@@ -3,6 +3,7 @@
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
+#include "sim/seat/points.hpp"
 #include "sim/forces/seat_forces.hpp"
 
 namespace icarus {
@@ -12,16 +13,7 @@ SeatAloneDynamics::SeatAloneDynamics(const SeatAlone& spec, const ParameterSet& 
     : sa_(spec), p_(p), wind_(wind_efcs), atmosphere_(atmosphere), slice_(slice) {}
 
 void SeatAloneDynamics::separate(double* y, const double* st, const Mat3& A) {
-  const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
-  const Vec3& rho = sa_.r_SSA;
-  double* b = y + slice_;
-  const Vec3 Vb = V + w.cross(rho), rb = r + A.transpose() * rho;
-  for (int i = 0; i < 3; ++i) {
-    b[i] = Vb[i];
-    b[3 + i] = w[i];
-    b[10 + i] = rb[i];
-  }
-  for (int i = 0; i < 4; ++i) b[6 + i] = st[6 + i];
+  seat::rigid_body_from(y + slice_, st, A, sa_.r_SSA);
   stage_ = Stage::free;
 }
 
