@@ -63,16 +63,16 @@ bool load_with_overrides(const std::string& path, const std::vector<std::string>
       ok = false;
       continue;
     }
-    // a system of components moves only with the parameters its components bind: any
-    // other would change nothing, silently (as a fit of it is refused)
+    // a system moves only with the parameters it binds: any other would change nothing,
+    // silently (as a fit of it is refused)
     const auto id = find_param(s.substr(0, s.find('=')));
-    if (model.assembly && id) {
-      const auto& b = model.assembly->bound;
+    if (id) {
+      const std::vector<Param> b = bound_parameters(model);
       if (std::find(b.begin(), b.end(), *id) == b.end()) {
         std::string list;
         for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
         std::cerr << fmt::format("icarus: --set {}: {} has no effect on the system '{}' ({}; its parameters: {})\n", s,
-                                 param_info(*id).name, model.assembly->name, model.system_file,
+                                 param_info(*id).name, system_name(model), model.system_file,
                                  list.empty() ? "none" : list);
         ok = false;
       }
@@ -144,11 +144,10 @@ int cmd_params(const std::string& path, const std::vector<std::string>& sets, co
   if (!load_with_overrides(path, sets, model, params, validated)) return exit_bad_input;
   const ParameterSet nominal = model.nominal();
   std::cout << fmt::format("{:<18} {:>14} {:>14} {:<8} {}\n", "id", "nominal", "value", "unit", "meaning");
+  const std::vector<Param> bound = bound_parameters(model);
   for (const auto& info : all_params()) {
-    // a system of components: only the parameters its components bind
-    if (model.assembly && std::find(model.assembly->bound.begin(), model.assembly->bound.end(), info.id) ==
-                              model.assembly->bound.end())
-      continue;
+    // only the parameters the system binds
+    if (std::find(bound.begin(), bound.end(), info.id) == bound.end()) continue;
     std::cout << fmt::format("{:<18} {:>14.6g} {:>14.6g} {:<8} {}\n", info.name, nominal[info.id], params[info.id],
                              info.unit, info.meaning);
   }
@@ -188,7 +187,7 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
     return exit_bad_input;
   }
   if (!quiet) {
-    std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, model.assembly ? model.assembly->name : model.system.name);
+    std::cout << fmt::format("case {} ({}), system {}\n", model.settings.name, path, system_name(model));
     std::cout << io::event_table(traj);
     const auto& s = traj.summary;
     std::cout << fmt::format("end: {} at {:.6f} s\n", s.end_reason, s.t_end_s);

@@ -13,8 +13,7 @@
 namespace icarus::fit {
 
 std::string unbound_parameter_error(const FitSpec& spec, const TestRecord& record, const Model& model) {
-  if (!model.assembly) return "";
-  const auto& b = model.assembly->bound;
+  const std::vector<Param> b = bound_parameters(model);
   for (const auto& ps : spec.parameters) {
     if (ps.kind != ParamKind::model || std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
     std::string list;

@@ -373,6 +373,18 @@ std::vector<Channel> model_channels(const Model& model) {
   return out;
 }
 
+std::vector<Param> bound_parameters(const Model& model) {
+  if (model.assembly) return model.assembly->bound;
+  std::vector<Param> b;
+  for (const auto& info : all_params())
+    if (info.id != Param::m_P_scale && info.id != Param::t_deploy) b.push_back(info.id);
+  return b;
+}
+
+const std::string& system_name(const Model& model) {
+  return model.assembly ? model.assembly->name : model.system.name;
+}
+
 std::vector<std::string> model_event_names(const Model& model) {
   if (!model.assembly) return known_event_names();
   return Assembly(*model.assembly, model.nominal(), Environment{}).event_names();

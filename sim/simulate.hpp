@@ -148,6 +148,13 @@ const std::vector<Channel>& trajectory_channels();
 std::vector<Channel> model_channels(const Model& model);
 // Every event a run of this model can log (for validating cases and records).
 std::vector<std::string> model_event_names(const Model& model);
+// The parameters a run of this model reads: those its components bind (a system of
+// components), or every one but the components' own (m_P_scale, t_deploy: a payload's
+// mass, a canopy's deployment) for the SEU-3/A seat system. A --set or a fit of any
+// other would change nothing, silently; the command line and the fit refuse it.
+std::vector<Param> bound_parameters(const Model& model);
+// The system's name (its file's `name`).
+const std::string& system_name(const Model& model);
 
 // Exposed for tests and benchmarks: the seat/man state locked to the carrier (the
 // initial conditions of sec. III.A) and the full right-hand side in the on-rails phase.

@@ -295,4 +295,26 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   EXPECT_NE(first_cost(a.out), first_cost(b.out));
   fs::remove_all(dir);
 }
+
+// The SEU-3/A seat system reads every parameter but the components' own (a payload's
+// mass, a canopy's deployment time): a --set of those would change nothing, so it is
+// refused there too, and `params` does not list them.
+TEST(Components, ASeatSystemRefusesASetOfAComponentsOwnParameter) {
+  const auto p = test::run_icarus("params " + src("configs/cases/zero-zero.yaml"));
+  ASSERT_EQ(p.status, 0) << p.out;
+  EXPECT_NE(p.out.find("F_ADART"), std::string::npos) << p.out;
+  EXPECT_EQ(p.out.find("t_deploy"), std::string::npos) << p.out;
+  EXPECT_EQ(p.out.find("m_P_scale"), std::string::npos) << p.out;
+  for (const char* set : {"t_deploy=2", "m_P_scale=1.5"}) {
+    const fs::path out = temp_dir("seat_unbound_set") / "out";
+    const auto s = test::run_icarus("sim " + src("configs/cases/zero-zero.yaml") + " --set " + set + " -o " +
+                                    out.string());
+    EXPECT_EQ(s.status, 2) << s.out;
+    const std::string name = std::string(set).substr(0, std::string(set).find('='));
+    EXPECT_NE(s.out.find(name + " has no effect on the system"), std::string::npos) << s.out;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const auto ok = test::run_icarus("params " + src("configs/cases/zero-zero.yaml") + " --set k_RC=120");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+}
 }  // namespace components_tests
