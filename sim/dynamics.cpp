@@ -5,9 +5,6 @@
 #include <limits>
 
 #include "sim/core/units.hpp"
-#include "sim/forces/elastic_line.hpp"
-#include "sim/forces/harness.hpp"
-#include "sim/forces/parachute.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus {
@@ -91,7 +88,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   if (drogue_.out() || word_.burning() || chute_.out() || seat_alone_.free())
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (phase.seat_active) seat_man(t, kin, y, dy, d, seat_F_E, seat_M, air);
-  if (man_.free()) man_alone(t, y, dy, d, air);
+  if (man_.free()) man_on_risers(t, y, dy, d, air);
 }
 
 void SeatManDynamics::seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
@@ -275,7 +272,7 @@ void SeatManDynamics::locked_outputs(const CarrierKinematics& k, Outputs* d) con
 }
 
 
-void SeatManDynamics::man_alone(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
+void SeatManDynamics::man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
   // sec. III.H (sim/seat/man_alone.cpp) on the recovery chute's risers (sec. III.G
   // phases 3-5, sim/seat/recovery_chute.cpp: its derivative and the risers' wrench).
   const Mat3 A_ME = man_.A_ME(y);

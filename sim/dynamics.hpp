@@ -141,7 +141,8 @@ class SeatManDynamics {
   void locked_outputs(const CarrierKinematics& k, Outputs* d) const;
   void seat_man(double t, const CarrierKinematics& kin, const double* y, double* dy, Outputs* d,
                 const Vec3& extra_F_E, const Vec3& extra_M, const AirState& air);
-  void man_alone(double t, const double* y, double* dy, Outputs* d, const AirState& air) const;
+  // the man alone on the recovery chute's risers (sim/seat/man_alone.*, recovery_chute.*)
+  void man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air) const;
   // Drogue, WORD, the recovery chute before separation, the seat alone; adds the line
   // forces they put on the seat/man into seat_F_E (EFCS) and seat_M (SMCS).
   void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,

@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "sim/forces/elastic_line.hpp"
-#include "sim/forces/parachute.hpp"
 #include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
 
@@ -116,7 +115,7 @@ std::vector<double> EscapeSequence::initial_state() {
       ph.engaged = 0u;
       ph.rail_exit = true;
       ph.dart_started = true;
-      ode_.drogue().project(y.data(), nullptr);  // placed below, at line stretch
+      ode_.drogue().start_trailing();  // placed below, at line stretch
       Vec3 v_E;
       const Mat3 A_SE = release_upright(d, y.data() + L_.seat, v_E);
       const Vec3 r_S(0.0, d.altitude_ft, 0.0);

@@ -377,7 +377,7 @@ std::vector<Param> bound_parameters(const Model& model) {
   if (model.assembly) return model.assembly->bound;
   std::vector<Param> b;
   for (const auto& info : all_params())
-    if (info.id != Param::m_P_scale && info.id != Param::t_deploy) b.push_back(info.id);
+    if (read_by_seat_system(info.id)) b.push_back(info.id);
   return b;
 }
 

@@ -15,7 +15,7 @@ DrogueDynamics::DrogueDynamics(const Drogue& spec, const ParameterSet& p, const 
 
 // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
 void DrogueDynamics::project(double* y, const double* state6) {
-  if (state6) std::copy(state6, state6 + 6, y + slice_);
+  std::copy(state6, state6 + 6, y + slice_);
   s_.stage = Stage::container;
 }
 

@@ -37,9 +37,11 @@ class DrogueDynamics {
 
   // --- reactions -------------------------------------------------------------------------
   // Drogue projection (sec. III.D): the container leaves the seat with the state given
-  // (EFCS position and velocity, 6 values); nullptr: the caller has placed it (a test
-  // starting with the drogue trailing).
+  // (EFCS position and velocity, 6 values).
   void project(double* y, const double* state6);
+  // A drogue test: out from the start, trailing at line stretch (the caller places it;
+  // line_stretch follows at once).
+  void start_trailing() { s_.stage = Stage::container; }
   // Line stretch (sec. III.E): the drogue chute fills, t_fDC = k_DC / V_AS with V_AS the
   // seat's airspeed now. Returns t_fDC; the caller schedules drogue_full_inflation.
   double line_stretch(double t, double seat_airspeed_ft_s);
