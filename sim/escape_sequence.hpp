@@ -42,6 +42,7 @@ class EscapeSequence : public HybridSystem {
   bool after_step(double t, double* y) override;
 
   SeatManDynamics& dynamics() { return ode_; }
+  const SeatManDynamics& dynamics() const { return ode_; }
   const SeatManBodyDynamics& seat_man_body() const { return ode_.seat_man_body(); }
   const StateLayout& layout() const { return L_; }
   const SequencerChoice& sequencer_choice() const { return choice_; }

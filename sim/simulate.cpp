@@ -94,54 +94,6 @@ void check_output_limit(const Trajectory& traj, const SimOptions& opt, double t,
         opt.max_output_bytes >> 20, t, traj.data.size() / ncol, ncol, rate, t_end));
 }
 
-// Watches a run (a HybridObserver): one evaluation of the outputs per instant (the
-// SeatRecorder) feeds the trajectory rows, the peaks, the DRI and the snapshots the
-// summary takes at named events. Rows are at the sample times (regular grid or the
-// caller's) and, with SimOptions::rows_at_events, on both sides of every event time.
-class RunRecorder : public HybridObserver {
- public:
-  RunRecorder(EscapeSequence& seq, const SimOptions& opt, Trajectory& traj, double rate, double t_end)
-      : seat_(seq, traj.summary), opt_(opt), traj_(traj), rate_(rate), t_end_(t_end), ncol_(traj.channels.size()) {}
-
-  void on_sample(double t, const double* y) override {
-    seat_.sample(t, y);
-    if (opt_.record) push_row(t, false);
-  }
-  void on_before_events(double t, const double* y) override {
-    seat_.before_events(t, y);
-    if (opt_.rows_at_events && opt_.record) push_row(t, true);
-  }
-  void on_after_events(double t, const double* y, const std::vector<HybridEvent>& now) override {
-    seat_.after_events(t, y, now);
-    if (opt_.rows_at_events && opt_.record) push_row(t, true);
-  }
-  // The last row (at the end time, when it is off the output grid) and the summary.
-  void finish(double t, const double* y, bool on_grid, const std::string& end_reason) {
-    if (opt_.record && !on_grid) {
-      const std::size_t nr = traj_.rows();
-      if (nr == 0 || std::abs(traj_.at(nr - 1, 0) - t) > 1e-12) on_sample(t, y);
-    }
-    seat_.finish(t, y, end_reason);
-  }
-
- private:
-  void push_row(double t, bool event_row) {
-    seat_.fill_row(t, row_);
-    // trajectory_channels() and the row must list the same channels in the same order
-    if (row_.size() != ncol_) throw std::logic_error("trajectory row does not match its channel list");
-    check_output_limit(traj_, opt_, t, rate_, t_end_);
-    traj_.data.insert(traj_.data.end(), row_.begin(), row_.end());
-    if (opt_.rows_at_events) traj_.event_row.push_back(event_row ? 1 : 0);
-  }
-
-  SeatRecorder seat_;
-  const SimOptions& opt_;
-  Trajectory& traj_;
-  double rate_, t_end_;
-  std::vector<double> row_;
-  std::size_t ncol_;
-};
-
 }  // namespace
 
 namespace {
@@ -210,6 +162,12 @@ class AssemblyRecorder : public HybridObserver {
     sm.t_end_s = t;
     sm.end_reason = end_reason;
     descent_.finish(t, sm);
+    if (lone_seat()) {
+      // a seat system run alone: the run's summary is its seat's
+      seats_.front()->finish(t, y, end_reason);
+      sm = seats_.front()->summary();
+      return;
+    }
     for (auto* s : seats_) {
       s->finish(t, y, end_reason);
       sm.seats.push_back(s->summary());
@@ -235,6 +193,7 @@ class AssemblyRecorder : public HybridObserver {
   }
 
  private:
+  bool lone_seat() const { return a_.components().size() == 1 && seats_.size() == 1 && seats_.front()->name().empty(); }
   void observe(double t, const double* y) {
     a_.evaluate(t, y);
     Summary& sm = traj_.summary;
@@ -344,25 +303,6 @@ void take_result(Trajectory& traj, HybridResult& res, long rhs_evaluations) {
   traj.state_at_end = std::move(res.y);
 }
 
-// A system of components (sim/components/): its assembly released at line stretch, or
-// packed with each canopy deploying by its own sequence (docs R-1).
-Trajectory simulate_assembly(const Model& model, const ParameterSet& params, const SimOptions& opt) {
-  const RunSetup setup = run_setup(model, opt);
-  const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
-                        &model.carrier, &model.settings};
-  Assembly assembly(*model.assembly, params, env);
-  const DropStart& d = model.settings.drop;
-  std::vector<double> y0 = assembly.release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad,
-                                                    model.settings.start == StartStage::release});
-  Trajectory traj;
-  AssemblyRecorder recorder(assembly, opt, traj, setup.rate, setup.t_end);
-  reserve_rows(traj, opt, setup);
-  HybridResult res = run_hybrid(assembly, std::move(y0), {}, setup, recorder, model, params);
-  recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
-  take_result(traj, res, assembly.evaluations());
-  return traj;
-}
-
 }  // namespace
 
 std::vector<Channel> model_channels(const Model& model) {
@@ -390,28 +330,45 @@ std::vector<std::string> model_event_names(const Model& model) {
   return Assembly(*model.assembly, model.nominal(), Environment{}).event_names();
 }
 
-// A short composition: the escape sequence as a hybrid system, its recorder as the
-// integrator's observer, the general event integrator between them.
+// A short composition: the model's components in an assembly (a seat system file run
+// alone is one ejection seat with no name), the recorder as the integrator's observer,
+// the general event integrator between them. A system of components is released at
+// line stretch or packed, each canopy deploying by its own sequence (docs R-1); an
+// ejection seat starts from handle pull in its carrier or at the case's stage.
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt) {
   check_parameters(params);
-  if (model.assembly) return simulate_assembly(model, params, opt);
   const RunSetup setup = run_setup(model, opt);
+  const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
+                        &model.carrier, &model.settings};
+  std::unique_ptr<Assembly> assembly;
+  const EjectionSeatComponent* lone = nullptr;
+  if (model.assembly) {
+    assembly = std::make_unique<Assembly>(*model.assembly, params, env);
+  } else {
+    std::vector<std::unique_ptr<Component>> one;
+    one.push_back(std::make_unique<EjectionSeatComponent>(model, params));
+    lone = static_cast<const EjectionSeatComponent*>(one.front().get());
+    assembly = std::make_unique<Assembly>(std::move(one), env);
+  }
+  const DropStart& d = model.settings.drop;
+  std::vector<double> y0 = assembly->release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad,
+                                                     d.heading_rad, model.settings.start == StartStage::release});
   Trajectory traj;
-  traj.channels = trajectory_channels();
+  AssemblyRecorder recorder(*assembly, opt, traj, setup.rate, setup.t_end);
   reserve_rows(traj, opt, setup);
-
-  EscapeSequence seq(model, params);
-  std::vector<double> y0 = seq.initial_state();
-  RunRecorder recorder(seq, opt, traj, setup.rate, setup.t_end);
-  HybridResult res = run_hybrid(seq, std::move(y0), seq.initial_timed_events(), setup, recorder, model, params);
+  HybridResult res = run_hybrid(*assembly, std::move(y0), {}, setup, recorder, model, params);
   recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
-  take_result(traj, res, seq.dynamics().evaluations);
-  traj.seat_man_body_at_end = seq.dynamics().seat_man_body().state();
-  traj.sequencer_at_end = seq.dynamics().sequencer().state();
-  traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
-  traj.drogue_at_end = seq.dynamics().drogue().state();
-  traj.word_at_end = seq.dynamics().word().state();
-  traj.seat_alone_at_end = seq.dynamics().seat_alone().stage();
+  take_result(traj, res, assembly->evaluations());
+  if (lone) {
+    // the stages its units ended in (for tests and benchmarks that restart from them)
+    const EscapeSequence& seq = lone->sequence();
+    traj.seat_man_body_at_end = seq.seat_man_body().state();
+    traj.sequencer_at_end = seq.dynamics().sequencer().state();
+    traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
+    traj.drogue_at_end = seq.dynamics().drogue().state();
+    traj.word_at_end = seq.dynamics().word().state();
+    traj.seat_alone_at_end = seq.dynamics().seat_alone().stage();
+  }
   return traj;
 }
 

@@ -45,15 +45,14 @@ std::string seat_block(const std::string& name, const std::string& extra = "") {
 
 const std::string header = "schema: icarus-system/1\nname: test seats\ncomponents:\n";
 
-double rel_diff(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
 
 }  // namespace
 
 // The same seat, once as the seat system and once as the one component of an
-// assembly: the same events at the same times and the same summary figures. The
-// assembly's state is the sequence's own layout, so the integrator takes the same
-// steps: the bound is the 1e-6 s and 1e-6 relative, far below what a
-// different physics (or an event missed) would give.
+// assembly. Both go through the same path (a seat system run alone is one ejection
+// seat with no name in an assembly: simulate()), so the numbers are not near but the
+// same: every event at the same time, every channel of every row equal, only the
+// names differ. A difference of any size means the two paths diverged again.
 TEST(EjectionSeat, OneSeatAsAComponentRunsTheSeatSystemsSequence) {
   const fs::path dir = temp_dir("seat_one");
   const Model alone = config::load_case(src("configs/cases/flight-250kt-10000ft.yaml"));
@@ -66,36 +65,35 @@ TEST(EjectionSeat, OneSeatAsAComponentRunsTheSeatSystemsSequence) {
   ASSERT_EQ(a.events.size(), b.events.size());
   for (std::size_t i = 0; i < a.events.size(); ++i) {
     EXPECT_EQ("pilot." + a.events[i].name, b.events[i].name);
-    EXPECT_NEAR(a.events[i].t_s, b.events[i].t_s, 1e-6) << a.events[i].name;
+    EXPECT_EQ(a.events[i].t_s, b.events[i].t_s) << a.events[i].name;
   }
   ASSERT_EQ(b.summary.seats.size(), 1u);
   const Summary& sa = a.summary;
   const Summary& sb = b.summary.seats[0];
   EXPECT_EQ(sb.component, "pilot");
-  EXPECT_LT(rel_diff(sb.dri, sa.dri), 1e-6);
-  EXPECT_LT(rel_diff(sb.seat_man.magnitude.value, sa.seat_man.magnitude.value), 1e-6);
-  EXPECT_LT(rel_diff(sb.man_alone.magnitude.value, sa.man_alone.magnitude.value), 1e-6);
-  EXPECT_LT(rel_diff(sb.riser_tension_lbf[0].value, sa.riser_tension_lbf[0].value), 1e-6);
-  EXPECT_LT(rel_diff(sb.apex_altitude_ft, sa.apex_altitude_ft), 1e-9);
+  EXPECT_EQ(sb.dri, sa.dri);
+  EXPECT_EQ(sb.seat_man.magnitude.value, sa.seat_man.magnitude.value);
+  EXPECT_EQ(sb.man_alone.magnitude.value, sa.man_alone.magnitude.value);
+  EXPECT_EQ(sb.riser_tension_lbf[0].value, sa.riser_tension_lbf[0].value);
+  EXPECT_EQ(sb.apex_altitude_ft, sa.apex_altitude_ft);
   EXPECT_EQ(sb.mode, sa.mode);
   EXPECT_EQ(sb.word_mode, sa.word_mode);
   ASSERT_TRUE(sb.full_inflation);
-  EXPECT_NEAR(sb.full_inflation_t_s, sa.full_inflation_t_s, 1e-6);
-  // the channels, under the component's name, hold the same numbers
+  EXPECT_EQ(sb.full_inflation_t_s, sa.full_inflation_t_s);
+  // every channel, under the component's name, holds the same numbers in every row
   ASSERT_EQ(a.rows(), b.rows());
-  for (const char* ch : {"seat.az", "man.q", "chute.tau", "line.riser_right.tension"}) {
-    const int ca = a.column(ch), cb = b.column(std::string("pilot.") + ch);
-    ASSERT_GE(ca, 0) << ch;
-    ASSERT_GE(cb, 0) << ch;
-    for (std::size_t r = 0; r < a.rows(); r += 50) {
-      const double va = a.at(r, ca), vb = b.at(r, cb);
-      if (std::isnan(va)) {
-        EXPECT_TRUE(std::isnan(vb)) << ch << " row " << r;
-      } else {
-        EXPECT_NEAR(vb, va, 1e-6 * std::max(1.0, std::abs(va))) << ch << " row " << r;
-      }
+  ASSERT_EQ(a.channels.size(), b.channels.size());
+  EXPECT_EQ(b.channels[0].name, "t");
+  int differing = 0;
+  for (std::size_t c = 1; c < a.channels.size(); ++c) {
+    ASSERT_EQ("pilot." + a.channels[c].name, b.channels[c].name);
+    for (std::size_t r = 0; r < a.rows(); ++r) {
+      const double va = a.at(r, static_cast<int>(c)), vb = b.at(r, static_cast<int>(c));
+      if (!(va == vb || (std::isnan(va) && std::isnan(vb))) && differing++ < 5)
+        ADD_FAILURE() << a.channels[c].name << " row " << r << ": " << va << " alone, " << vb << " as a component";
     }
   }
+  EXPECT_EQ(differing, 0);
   fs::remove_all(dir);
 }
 

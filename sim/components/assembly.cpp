@@ -8,6 +8,15 @@ namespace icarus {
 
 Assembly::Assembly(const AssemblySpec& spec, const ParameterSet& p, const Environment& env) : env_(env) {
   for (const auto& cs : spec.components) components_.push_back(cs->make(p, env_));
+  build();
+}
+
+Assembly::Assembly(std::vector<std::unique_ptr<Component>> components, const Environment& env)
+    : env_(env), components_(std::move(components)) {
+  build();
+}
+
+void Assembly::build() {
   for (auto& c : components_)
     for (Body* b : c->bodies()) {
       if (find_body(b->name)) throw std::invalid_argument(fmt::format("two bodies are named '{}'", b->name));
@@ -79,17 +88,22 @@ std::vector<double> Assembly::release_state(const Release& r) {
   return y;
 }
 
-void Assembly::derivatives(double t, const double* y, double* dy) {
-  ++evaluations_;
+void Assembly::passes(double t, const double* y, double* dy, bool for_outputs) {
   t_now_ = t;
   std::fill(dy, dy + size_, 0.0);  // absent bodies stand still
   for (Body* b : bodies_) b->clear_loads();
   for (auto& c : components_) c->kinematics(t, y);
   for (auto& c : components_) c->forces(t, y);
-  for (auto& c : components_) c->derivatives(t, y, dy);
+  for (auto& c : components_)
+    if (!for_outputs || !c->records_itself()) c->derivatives(t, y, dy);
 }
 
-void Assembly::evaluate(double t, const double* y) { derivatives(t, y, scratch_dy_.data()); }
+void Assembly::derivatives(double t, const double* y, double* dy) {
+  ++evaluations_;
+  passes(t, y, dy, false);
+}
+
+void Assembly::evaluate(double t, const double* y) { passes(t, y, scratch_dy_.data(), true); }
 
 void Assembly::witness_values(double t, const double* y, double* g) {
   // witnesses read the kinematics the bodies publish

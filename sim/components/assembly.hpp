@@ -23,6 +23,9 @@ struct AssemblySpec {
 class Assembly : public HybridSystem {
  public:
   Assembly(const AssemblySpec& spec, const ParameterSet& p, const Environment& env);
+  // From components already built for this run (a seat system file run alone is one
+  // ejection seat with no name: simulate()).
+  Assembly(std::vector<std::unique_ptr<Component>> components, const Environment& env);
   Assembly(const Assembly&) = delete;  // channels and components point into it
   Assembly& operator=(const Assembly&) = delete;
 
@@ -37,8 +40,10 @@ class Assembly : public HybridSystem {
   std::vector<std::string> event_names() const;
 
   std::vector<double> release_state(const Release& r);
-  // Every pass for (t, y): the channel getters then read this instant.
+  // Every pass for (t, y): the channel getters then read this instant (a component
+  // that records itself is left to its own watcher).
   void evaluate(double t, const double* y);
+  // right-hand sides the integrator asked for (the outputs' evaluations not counted)
   long evaluations() const { return evaluations_; }
 
   int size() const override { return size_; }
@@ -55,6 +60,9 @@ class Assembly : public HybridSystem {
   static constexpr int timed_ids_per_component = 1000;
 
  private:
+  void build();
+  void passes(double t, const double* y, double* dy, bool for_outputs);
+
   Environment env_;  // before the components: they keep a reference to it
   std::vector<std::unique_ptr<Component>> components_;
   std::vector<Body*> bodies_;

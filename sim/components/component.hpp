@@ -131,6 +131,10 @@ class Component {
   virtual void on_timed(int /*id*/, double* /*y*/, EventControl& /*ctl*/) {}
   virtual bool slice_active(int /*slice*/) const { return true; }
   virtual bool after_step(double /*t*/, double* /*y*/) { return false; }
+  // true: its channels are filled by its own watcher of the run (an ejection seat's
+  // recorder evaluates the sequence itself), so the assembly's evaluation of an
+  // instant for the outputs skips its derivatives pass (it would be a second one)
+  virtual bool records_itself() const { return false; }
 
   // Set by the assembly.
   void place(int witness_base, int timed_base) {
@@ -156,7 +160,7 @@ class Component {
   }
   // A witness (its event is logged as "<component>.<name>" unless silent).
   int declare_witness(const std::string& what, Crossing direction, bool logged) {
-    witnesses_.push_back({logged ? event_name(what) : name_ + "." + what, direction, logged});
+    witnesses_.push_back({event_name(what), direction, logged});
     if (logged) event_names_.push_back(event_name(what));
     return static_cast<int>(witnesses_.size()) - 1;
   }
@@ -165,7 +169,9 @@ class Component {
     event_names_.push_back(event_name(what));
     return event_names_.back();
   }
-  std::string event_name(const std::string& what) const { return name_ + "." + what; }
+  // "<component>.<what>"; a component with no name (a system file's one seat run
+  // alone) logs under the sequence's own names
+  std::string event_name(const std::string& what) const { return name_.empty() ? what : name_ + "." + what; }
   void schedule(EventControl& ctl, double t_s, int local_id, const std::string& logged_as) const {
     ctl.schedule(t_s, timed_base_ + local_id, logged_as);
   }

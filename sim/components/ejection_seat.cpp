@@ -19,13 +19,29 @@ std::unique_ptr<Component> EjectionSeatSpec::make(const ParameterSet& p, const E
 EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p,
                                              const Environment& env)
     : Component(spec.name),
-      model_{spec.system, nullptr, env.carrier ? *env.carrier : no_carrier(),
-             env.settings ? *env.settings : CaseSettings{}, {}, {}},
+      owned_model_(std::make_unique<const Model>(Model{spec.system, nullptr, env.carrier ? *env.carrier : no_carrier(),
+                                                       env.settings ? *env.settings : CaseSettings{}, {}, {}})),
+      model_(*owned_model_),
       params_(p),
+      prefix_(spec.name + "."),
       seq_(model_, params_),
-      recorder_(seq_, summary_, spec.name + "."),
+      recorder_(seq_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
   summary_.component = spec.name;
+  declare();
+}
+
+EjectionSeatComponent::EjectionSeatComponent(const Model& model, const ParameterSet& p)
+    : Component(""),
+      model_(model),
+      params_(p),
+      seq_(model_, params_),
+      recorder_(seq_, summary_, prefix_),
+      row_(trajectory_channels().size(), nan()) {
+  declare();
+}
+
+void EjectionSeatComponent::declare() {
   // The sequence's state in its own layout (StateLayout), one slice per body, so the
   // integrator moves only the bodies present.
   const StateLayout& L = seq_.layout();
@@ -47,7 +63,7 @@ EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const
   // its recorder fills at each instant the run records
   const auto& ch = trajectory_channels();
   for (std::size_t i = 1; i < ch.size(); ++i)
-    declare_channel(spec.name + "." + ch[i].name, ch[i].unit, [this, i] { return row_[i]; });
+    declare_channel(prefix_ + ch[i].name, ch[i].unit, [this, i] { return row()[i]; });
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {
@@ -61,7 +77,7 @@ template <class F>
 void EjectionSeatComponent::react(double* y, EventControl& ctl, F&& f) {
   EventControl inner(ctl.t_s());
   f(own(y), inner);
-  ctl.forward(inner, name() + ".", timed_base());
+  ctl.forward(inner, prefix_, timed_base());
 }
 
 void EjectionSeatComponent::on_start(double t0, double* y, EventControl& ctl) {
@@ -103,25 +119,36 @@ bool EjectionSeatComponent::after_step(double t, double* y) {
   try {
     return seq_.after_step(t, own(y));
   } catch (const SimulationError& e) {
+    if (name().empty()) throw;
     throw SimulationError(fmt::format("{}: {}", name(), e.what()));
   }
 }
 
+// The row of the instant its recorder last evaluated, made when a channel is first read
+// (a run that records no rows never makes it: a fit's runs).
+const std::vector<double>& EjectionSeatComponent::row() const {
+  if (row_stale_at_) {
+    recorder_.fill_row(*row_stale_at_, row_);
+    row_stale_at_.reset();
+  }
+  return row_;
+}
+
 void EjectionSeatComponent::sample(double t, const double* y) {
   recorder_.sample(t, own(y));
-  recorder_.fill_row(t, row_);
+  row_stale_at_ = t;
 }
 void EjectionSeatComponent::before_events(double t, const double* y) {
   recorder_.before_events(t, own(y));
-  recorder_.fill_row(t, row_);
+  row_stale_at_ = t;
 }
 void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
   recorder_.after_events(t, own(y), now);
-  recorder_.fill_row(t, row_);
+  row_stale_at_ = t;
 }
 void EjectionSeatComponent::finish(double t, const double* y, const std::string& end_reason) {
   recorder_.finish(t, own(y), end_reason);
-  recorder_.fill_row(t, row_);
+  row_stale_at_ = t;
 }
 
 }  // namespace icarus

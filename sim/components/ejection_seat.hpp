@@ -5,11 +5,15 @@
 // its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
 // events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
+// A seat system file run alone is one of them with no name (its channels and events
+// are the sequence's own: "seat.ax", "rail_exit"), so every run goes through an
+// assembly (simulate()).
 //
 // What it is not yet: its bodies are not published to the assembly, so no line or
 // canopy of another component can attach to them, and the sequence inside it is the
 // one hybrid system of sec. II-III rather than a component per subsystem.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +34,9 @@ struct EjectionSeatSpec : ComponentSpec {
 class EjectionSeatComponent : public Component {
  public:
   EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p, const Environment& env);
+  // A seat system's model run alone: no name, the model's carrier and case (not copied:
+  // `model` must outlive the component).
+  EjectionSeatComponent(const Model& model, const ParameterSet& p);
 
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
@@ -42,6 +49,7 @@ class EjectionSeatComponent : public Component {
   void on_timed(int id, double* y, EventControl& ctl) override;
   bool slice_active(int slice) const override;
   bool after_step(double t, double* y) override;
+  bool records_itself() const override { return true; }
 
   // Watching a run (the assembly's recorder, after it evaluated the instant): its
   // outputs for the channel getters, and its own summary.
@@ -50,6 +58,8 @@ class EjectionSeatComponent : public Component {
   void after_events(double t, const double* y, const std::vector<HybridEvent>& now);
   void finish(double t, const double* y, const std::string& end_reason);
   const Summary& summary() const { return summary_; }
+  // The sequence inside (its units' stages at the end of a run).
+  const EscapeSequence& sequence() const { return seq_; }
 
  private:
   const double* own(const double* y) const { return y + base_offset(); }
@@ -58,12 +68,18 @@ class EjectionSeatComponent : public Component {
   template <class F>
   void react(double* y, EventControl& ctl, F&& f);
 
-  Model model_;  // its seat system, the case's carrier and settings
+  void declare();
+
+  std::unique_ptr<const Model> owned_model_;  // an assembly's seat: its system, the case's carrier and settings
+  const Model& model_;
   ParameterSet params_;
+  std::string prefix_;  // "pilot." ("" for a seat run alone)
   mutable EscapeSequence seq_;  // its guards are const; the HybridSystem interface is not
   Summary summary_;
   SeatRecorder recorder_;
-  std::vector<double> row_;
+  const std::vector<double>& row() const;
+  mutable std::vector<double> row_;
+  mutable std::optional<double> row_stale_at_;  // the time of an evaluation not yet in row_
   std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD, seat alone (-1: none)
 };
 
