@@ -37,6 +37,7 @@ add_library(icarus_sim
   escape_sequence.cpp
   seat_recorder.cpp
   components/assembly.cpp
+  components/carrier.cpp
   components/rigid_body.cpp
   components/canopy.cpp
   components/line.cpp

@@ -99,7 +99,9 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
-  const CarrierKinematics kin = model_.carrier.evaluate(t, y, dy);
+  // the carrier's kinematics; its derivative too when its state is this dynamics' own
+  const CarrierKinematics kin =
+      carrier_y_ ? model_.carrier.kinematics(t, carrier_y_) : model_.carrier.evaluate(t, y, dy);
   std::fill(dy + nc_, dy + layout_.size, 0.0);  // inactive bodies stand still
   if (d) {
     *d = Outputs::inactive();
@@ -159,7 +161,7 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
       gv[i] = chute_.phase_end_guard_ft(y, s, A);
     }
   }
-  body_.guards(t, y, gv);  // catapult separation, slider blocks, DART, ground
+  body_.guards(t, y, carrier_state(y), gv);  // catapult separation, slider blocks, DART, ground
 }
 
 double SeatManDynamics::line_stretch_ft(int i, const double* y) const {

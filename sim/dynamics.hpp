@@ -75,6 +75,15 @@ class SeatManDynamics {
   const Model& model() const { return model_; }
 
   long evaluations = 0;
+  // Where the carrier's state is read. By default it is y[0, carrier_size()) of the
+  // state this dynamics is given (a seat system run on its own); an ejection seat of an
+  // assembly whose carrier is a component shared by its seats points it, before every
+  // call, at that component's slice of the assembly's state, and then never reads or
+  // writes y[0, carrier_size()) (the carrier's derivative is its component's).
+  void read_carrier_from(const double* carrier_y) { carrier_y_ = carrier_y; }
+  bool carrier_shared() const { return carrier_y_ != nullptr; }
+  const double* carrier_state(const double* y) const { return carrier_y_ ? carrier_y_ : y; }
+
   // The seat/man body: riding the carrier, on the rails, free (sim/seat/seat_man_body.*).
   SeatManBodyDynamics& seat_man_body() { return body_; }
   const SeatManBodyDynamics& seat_man_body() const { return body_; }
@@ -128,6 +137,7 @@ class SeatManDynamics {
   ManAloneDynamics man_;
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
+  const double* carrier_y_ = nullptr;
 };
 
 }  // namespace icarus

@@ -267,7 +267,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
   switch (static_cast<Timed>(id)) {
     case Timed::catapult_ignition: break;  // thrust builds against the lock
     case Timed::catapult_unlock:
-      ode_.seat_man_body().unlock(model_.carrier.kinematics(t, y), y + L_.seat);
+      ode_.seat_man_body().unlock(model_.carrier.kinematics(t, ode_.carrier_state(y)), y + L_.seat);
       break;
     case Timed::sbr_ignition: {
       ode_.seat_man_body().sbr_ignition();
@@ -329,8 +329,9 @@ bool EscapeSequence::after_step(double, double* y) {
       renormalised = true;
     }
   }
+  // (a shared carrier's state is its component's: not this sequence's to check)
   const int n = ode_.size();
-  for (int i = 0; i < n; ++i)
+  for (int i = ode_.carrier_shared() ? ode_.carrier_size() : 0; i < n; ++i)
     if (!std::isfinite(y[i]))
       throw SimulationError(fmt::format("the state {} became {} (first non-finite quantity)", state_name(ode_, i), y[i]));
   // Mach 18: an ejected seat reaches a few hundred ft/s, a WORD rocket or a canopy

@@ -11,6 +11,7 @@
 #include "sim/escape_sequence.hpp"
 #include "sim/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
+#include "sim/components/carrier.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
@@ -193,7 +194,7 @@ class AssemblyRecorder : public HybridObserver {
   }
 
  private:
-  bool lone_seat() const { return a_.components().size() == 1 && seats_.size() == 1 && seats_.front()->name().empty(); }
+  bool lone_seat() const { return seats_.size() == 1 && seats_.front()->name().empty(); }
   void observe(double t, const double* y) {
     a_.evaluate(t, y);
     Summary& sm = traj_.summary;
@@ -345,10 +346,11 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   if (model.assembly) {
     assembly = std::make_unique<Assembly>(*model.assembly, params, env);
   } else {
-    std::vector<std::unique_ptr<Component>> one;
-    one.push_back(std::make_unique<EjectionSeatComponent>(model, params));
-    lone = static_cast<const EjectionSeatComponent*>(one.front().get());
-    assembly = std::make_unique<Assembly>(std::move(one), env);
+    std::vector<std::unique_ptr<Component>> parts;
+    parts.push_back(std::make_unique<CarrierComponent>(model.carrier));
+    parts.push_back(std::make_unique<EjectionSeatComponent>(model, params));
+    lone = static_cast<const EjectionSeatComponent*>(parts.back().get());
+    assembly = std::make_unique<Assembly>(std::move(parts), env);
   }
   const DropStart& d = model.settings.drop;
   std::vector<double> y0 = assembly->release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad,

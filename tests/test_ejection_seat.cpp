@@ -15,6 +15,8 @@
 #include "fit/prediction.hpp"
 #include "fit/record.hpp"
 #include "fit/synth.hpp"
+#include "sim/components/carrier.hpp"
+#include "sim/components/ejection_seat.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
@@ -150,6 +152,65 @@ TEST(EjectionSeat, TwoCrewSideBySideAreTwoComponentsOneSeatWidthApart) {
   for (const auto& c : names) set.insert(c.name);
   for (const char* c : {"pilot.seat.az", "copilot.seat.az", "copilot.man.ax", "pilot.line.riser_left.tension"})
     EXPECT_TRUE(set.count(c)) << c;
+}
+
+// Two crew leave one aircraft: the carrier is one component whose seven wind-axis
+// states (V, chi, gamma, mu, x, y, z) the assembly integrates once, and each seat
+// reads them from there (before, each seat integrated a copy of the aircraft). Shown
+// on the state's layout, and on the seats' carrier channels: after the carrier's
+// altitude in the state is changed by 100 ft, both seats' carrier.y moves by exactly
+// 100 ft (they read that one slice; a seat with its own copy would not move).
+TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
+  const Model m = config::load_case(src("configs/cases/two-crew-250kt.yaml"));
+  ASSERT_TRUE(m.assembly);
+  ASSERT_EQ(m.carrier.state_size(), 7);
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft, &m.carrier,
+                        &m.settings};
+  Assembly a(*m.assembly, m.nominal(), env);
+  int carriers = 0, seats = 0, aircraft_slices = 0, seat_states = 0;
+  const CarrierComponent* carrier = nullptr;
+  for (const auto& c : a.components()) {
+    if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) {
+      ++carriers;
+      carrier = cc;
+    }
+    if (dynamic_cast<const EjectionSeatComponent*>(c.get())) {
+      ++seats;
+      for (const auto& sl : c->slices()) seat_states += sl.size;
+    }
+    for (const auto& sl : c->slices())
+      if (sl.name.find("aircraft") != std::string::npos || sl.name == "carrier") ++aircraft_slices;
+  }
+  ASSERT_EQ(carriers, 1);
+  EXPECT_EQ(seats, 2);
+  EXPECT_EQ(aircraft_slices, 1);
+  const int seat_only = StateLayout(7).size - 7;  // one seat's bodies, no carrier
+  EXPECT_EQ(seat_states, 2 * seat_only);
+  EXPECT_EQ(a.size(), 7 + 2 * seat_only);
+
+  std::vector<double> y = a.release_state(Release{});
+  auto channel = [&](const std::string& name) -> const ChannelSpec* {
+    for (const auto& ch : a.channels())
+      if (ch.name == name) return &ch;
+    return nullptr;
+  };
+  const ChannelSpec* pilot = channel("pilot.carrier.y");
+  const ChannelSpec* copilot = channel("copilot.carrier.y");
+  ASSERT_TRUE(pilot && copilot);
+  // the seats' carrier altitude at t = 0 as their recorders see it
+  auto seat_carrier_y = [&](std::vector<double>& state) {
+    a.evaluate(0.0, state.data());
+    for (const auto& c : a.components())
+      if (auto* es = dynamic_cast<EjectionSeatComponent*>(c.get())) es->sample(0.0, state.data());
+    return std::vector<double>{pilot->value(), copilot->value()};
+  };
+  const std::vector<double> before = seat_carrier_y(y);
+  EXPECT_EQ(before[0], before[1]);
+  const int at = static_cast<int>(carrier->state(y.data()) - y.data());
+  y[static_cast<std::size_t>(at + 5)] += 100.0;  // the aircraft's altitude y
+  const std::vector<double> after = seat_carrier_y(y);
+  EXPECT_DOUBLE_EQ(after[0] - before[0], 100.0);
+  EXPECT_DOUBLE_EQ(after[1] - before[1], 100.0);
 }
 
 // A sequenced ejection (the copilot's handle pull 0.4 s after the pilot's,

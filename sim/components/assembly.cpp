@@ -4,9 +4,13 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "sim/components/carrier.hpp"
+
 namespace icarus {
 
 Assembly::Assembly(const AssemblySpec& spec, const ParameterSet& p, const Environment& env) : env_(env) {
+  // the seats' carrier first: one, whatever the number of seats in it
+  if (spec.seats && env_.carrier) components_.push_back(std::make_unique<CarrierComponent>(*env_.carrier));
   for (const auto& cs : spec.components) components_.push_back(cs->make(p, env_));
   build();
 }

@@ -28,7 +28,7 @@ EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const
       recorder_(seq_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
   summary_.component = spec.name;
-  declare();
+  declare(env.carrier != nullptr);
 }
 
 EjectionSeatComponent::EjectionSeatComponent(const Model& model, const ParameterSet& p)
@@ -38,15 +38,16 @@ EjectionSeatComponent::EjectionSeatComponent(const Model& model, const Parameter
       seq_(model_, params_),
       recorder_(seq_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
-  declare();
+  declare(true);
 }
 
-void EjectionSeatComponent::declare() {
+void EjectionSeatComponent::declare(bool shared_carrier) {
   // The sequence's state in its own layout (StateLayout), one slice per body, so the
-  // integrator moves only the bodies present.
+  // integrator moves only the bodies present; the carrier's only when not shared.
+  shared_carrier_ = shared_carrier;
   const StateLayout& L = seq_.layout();
   layout_slices_.assign(7, -1);
-  if (L.seat > 0) layout_slices_[0] = declare_state("carrier", L.seat);
+  if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
   for (const SeatSlice& sl : seq_.dynamics().slices())
@@ -66,9 +67,25 @@ void EjectionSeatComponent::declare() {
     declare_channel(prefix_ + ch[i].name, ch[i].unit, [this, i] { return row()[i]; });
 }
 
+void EjectionSeatComponent::connect(Assembly& assembly) {
+  if (!shared_carrier_) return;
+  for (const auto& c : assembly.components())
+    if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) carrier_ = cc;
+  if (!carrier_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no carrier component");
+  if (carrier_->state_size() != seq_.dynamics().carrier_size())
+    throw std::logic_error("ejection seat '" + name() + "': its carrier is not the assembly's");
+}
+
+const double* EjectionSeatComponent::enter(const double* y) const {
+  if (carrier_) seq_.dynamics().read_carrier_from(carrier_->state(y));
+  return own(y);
+}
+
 void EjectionSeatComponent::release(const Release&, double* y) {
+  // the sequence's initial state holds the carrier's too; a shared carrier's is its own
   const std::vector<double> y0 = seq_.initial_state();
-  std::copy(y0.begin(), y0.end(), own(y));
+  const std::size_t skip = carrier_ ? static_cast<std::size_t>(seq_.dynamics().carrier_size()) : 0;
+  std::copy(y0.begin() + static_cast<long>(skip), y0.end(), own(y) + skip);
 }
 
 // The sequence's reactions run on its own state and control; what they log or schedule
@@ -76,7 +93,7 @@ void EjectionSeatComponent::release(const Release&, double* y) {
 template <class F>
 void EjectionSeatComponent::react(double* y, EventControl& ctl, F&& f) {
   EventControl inner(ctl.t_s());
-  f(own(y), inner);
+  f(enter(y), inner);
   ctl.forward(inner, prefix_, timed_base());
 }
 
@@ -96,11 +113,11 @@ void EjectionSeatComponent::on_timed(int id, double* y, EventControl& ctl) {
 }
 
 void EjectionSeatComponent::derivatives(double t, const double* y, double* dy) {
-  seq_.derivatives(t, own(y), dy + base_offset());
+  seq_.derivatives(t, enter(y), own(dy));
 }
 
 void EjectionSeatComponent::witness_values(double t, const double* y, double* g) const {
-  seq_.witness_values(t, own(y), g);
+  seq_.witness_values(t, enter(y), g);
 }
 
 bool EjectionSeatComponent::slice_active(int slice) const {
@@ -117,7 +134,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
 
 bool EjectionSeatComponent::after_step(double t, double* y) {
   try {
-    return seq_.after_step(t, own(y));
+    return seq_.after_step(t, enter(y));
   } catch (const SimulationError& e) {
     if (name().empty()) throw;
     throw SimulationError(fmt::format("{}: {}", name(), e.what()));
@@ -135,19 +152,19 @@ const std::vector<double>& EjectionSeatComponent::row() const {
 }
 
 void EjectionSeatComponent::sample(double t, const double* y) {
-  recorder_.sample(t, own(y));
+  recorder_.sample(t, enter(y));
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::before_events(double t, const double* y) {
-  recorder_.before_events(t, own(y));
+  recorder_.before_events(t, enter(y));
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
-  recorder_.after_events(t, own(y), now);
+  recorder_.after_events(t, enter(y), now);
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::finish(double t, const double* y, const std::string& end_reason) {
-  recorder_.finish(t, own(y), end_reason);
+  recorder_.finish(t, enter(y), end_reason);
   row_stale_at_ = t;
 }
 

@@ -9,6 +9,10 @@
 // are the sequence's own: "seat.ax", "rail_exit"), so every run goes through an
 // assembly (simulate()).
 //
+// Its carrier is the assembly's carrier component, shared by every seat installed in it
+// (the sequence reads the carrier's state from that component's slice); with no
+// carrier in the environment (the channel and event lists alone) it keeps its own.
+//
 // What it is not yet: its bodies are not published to the assembly, so no line or
 // canopy of another component can attach to them, and the sequence inside it is the
 // one hybrid system of sec. II-III rather than a component per subsystem.
@@ -17,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/components/carrier.hpp"
 #include "sim/components/component.hpp"
 #include "sim/escape_sequence.hpp"
 #include "sim/model.hpp"
@@ -40,6 +45,7 @@ class EjectionSeatComponent : public Component {
 
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
+  void connect(Assembly& assembly) override;
   void release(const Release& r, double* y) override;
   void on_start(double t0, double* y, EventControl& ctl) override;
   void derivatives(double t, const double* y, double* dy) override;
@@ -62,13 +68,20 @@ class EjectionSeatComponent : public Component {
   const EscapeSequence& sequence() const { return seq_; }
 
  private:
+  // The sequence's state vector: its slices laid out as StateLayout has them. With a
+  // shared carrier the first nc entries of that vector are not its own (the sequence
+  // reads the carrier from the carrier component's slice and never touches them), so
+  // the vector starts nc before its first slice.
   const double* own(const double* y) const { return y + base_offset(); }
   double* own(double* y) const { return y + base_offset(); }
-  int base_offset() const { return slices().front().offset; }
+  int base_offset() const { return slices().front().offset - (carrier_ ? seq_.dynamics().carrier_size() : 0); }
+  // own(y), with the sequence pointed at the carrier's state in y first (every entry)
+  const double* enter(const double* y) const;
+  double* enter(double* y) const { return const_cast<double*>(enter(static_cast<const double*>(y))); }
   template <class F>
   void react(double* y, EventControl& ctl, F&& f);
 
-  void declare();
+  void declare(bool shared_carrier);
 
   std::unique_ptr<const Model> owned_model_;  // an assembly's seat: its system, the case's carrier and settings
   const Model& model_;
@@ -80,6 +93,8 @@ class EjectionSeatComponent : public Component {
   const std::vector<double>& row() const;
   mutable std::vector<double> row_;
   mutable std::optional<double> row_stale_at_;  // the time of an evaluation not yet in row_
+  const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
+  bool shared_carrier_ = false;
   std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD, seat alone (-1: none)
 };
 

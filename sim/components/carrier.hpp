@@ -1,0 +1,31 @@
+#pragma once
+// The carrier as a component of an assembly (sec. III.A; sim/carriers/carrier.*): the
+// aircraft's wind-axis states V, chi, gamma, mu, x, y, z integrated once, however many
+// seats it carries (a sled or a stand has no states: its motion is the exact integral
+// of its schedule). Its ejection seats read its state from its slice of the
+// assembly's state (SeatManDynamics::read_carrier_from), so two crew leave one aircraft
+// rather than two copies of it.
+#include "sim/carriers/carrier.hpp"
+#include "sim/components/component.hpp"
+
+namespace icarus {
+
+class CarrierComponent : public Component {
+ public:
+  // `carrier` must outlive the component (the model's).
+  explicit CarrierComponent(const Carrier& carrier);
+
+  const Carrier& carrier() const { return carrier_; }
+  int state_size() const { return carrier_.state_size(); }
+  // Its state within the assembly's state y (valid after the assembly laid out its slices).
+  const double* state(const double* y) const { return has_state() ? slice(y, 0) : nullptr; }
+
+  void release(const Release& r, double* y) override;
+  void derivatives(double t, const double* y, double* dy) override;
+
+ private:
+  bool has_state() const { return !slices().empty(); }
+  const Carrier& carrier_;
+};
+
+}  // namespace icarus
