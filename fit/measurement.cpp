@@ -41,9 +41,21 @@ const QuantityRow& row_of(Quantity q) {
     if (r.q == q) return r;
   throw std::logic_error("unknown quantity");
 }
-const std::vector<std::string> rigid = {"seat", "man", "seat_alone"};
-const std::vector<std::string> particles = {"chute", "drogue", "word"};
-const std::vector<std::string> lines = {"riser_right", "riser_left", "drogue_bridle", "word_lanyard"};
+// The seat system's bodies and lines as its units declare them with their channels
+// (sim/seat/channels.hpp): rigid bodies, point masses, tension-only lines.
+struct SeatNames {
+  std::vector<std::string> rigid, particles, lines;
+};
+const SeatNames& seat_names() {
+  static const SeatNames n = [] {
+    SeatNames s;
+    const SeatChannelTable& t = SeatManDynamics::channel_table();
+    for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? s.rigid : s.particles).push_back(name);
+    s.lines = t.lines();
+    return s;
+  }();
+  return n;
+}
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -84,7 +96,10 @@ std::string ModelNames::body_names() const {
 }
 std::string ModelNames::line_names() const { return lines.empty() ? "none" : join(lines); }
 
-ModelNames seat_system_names() { return {rigid, particles, lines, known_event_names()}; }
+ModelNames seat_system_names() {
+  const SeatNames& n = seat_names();
+  return {n.rigid, n.particles, n.lines, known_event_names()};
+}
 
 ModelNames model_names(const Model& model) {
   if (!model.assembly) return seat_system_names();
@@ -97,9 +112,10 @@ ModelNames model_names(const Model& model) {
     else if (dynamic_cast<const EjectionSeatComponent*>(c.get())) {
       // a seat's bodies and lines under its name: pilot.seat, pilot.chute, pilot.riser_right
       const std::string pre = c->name() + ".";
-      for (const auto& b : rigid) n.rigid_bodies.push_back(pre + b);
-      for (const auto& b : particles) n.particles.push_back(pre + b);
-      for (const auto& l : lines) n.lines.push_back(pre + l);
+      const SeatNames& seat = seat_names();
+      for (const auto& b : seat.rigid) n.rigid_bodies.push_back(pre + b);
+      for (const auto& b : seat.particles) n.particles.push_back(pre + b);
+      for (const auto& l : seat.lines) n.lines.push_back(pre + l);
     }
   }
   n.events = a.event_names();

@@ -74,6 +74,20 @@ std::vector<SeatSlice> SeatManDynamics::slices() const {
           {SeatAloneDynamics::body_name, layout_.seat_alone, SeatAloneDynamics::state_size}};
 }
 
+const SeatChannelTable& SeatManDynamics::channel_table() {
+  static const SeatChannelTable table = [] {
+    SeatChannelTable t;
+    SeatManBodyDynamics::declare_channels(t);
+    ManAloneDynamics::declare_channels(t);
+    RecoveryChuteDynamics::declare_channels(t);
+    DrogueDynamics::declare_channels(t);
+    WordDynamics::declare_channels(t);
+    SeatAloneDynamics::declare_channels(t);
+    return t;
+  }();
+  return table;
+}
+
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), nc_(m.carrier.state_size()), layout_(nc_), body_(m, p, layout_.seat),
       sequencer_(m.system.sequencer),

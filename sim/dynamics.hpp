@@ -8,6 +8,7 @@
 #include "sim/forces/seat_forces.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
+#include "sim/seat/channels.hpp"
 #include "sim/seat/drogue.hpp"
 #include "sim/seat/man_alone.hpp"
 #include "sim/seat/recovery_chute.hpp"
@@ -72,6 +73,9 @@ class SeatManDynamics {
   // The units' slices in layout order (seat/man, recovery chute, man alone, drogue,
   // WORD, seat alone).
   std::vector<SeatSlice> slices() const;
+  // Every output channel its units declare (sim/seat/channels.hpp), in their order:
+  // seat/man body, man alone, recovery chute, drogue, WORD, seat alone.
+  static const SeatChannelTable& channel_table();
   const Model& model() const { return model_; }
 
   long evaluations = 0;

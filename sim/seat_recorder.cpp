@@ -11,130 +11,11 @@ namespace icarus {
 
 namespace {
 
+// t, then the channels the units declare (SeatManDynamics::channel_table)
 std::vector<Channel> make_channels_impl() {
   std::vector<Channel> c = {{"t", "s"}};
-  auto add3 = [&](const std::string& base, const char* a, const char* b, const char* cc,
-                  const char* unit) {
-    c.push_back({base + a, unit});
-    c.push_back({base + b, unit});
-    c.push_back({base + cc, unit});
-  };
-  add3("seat.", "x", "y", "z", "ft");
-  add3("seat.", "xdot", "ydot", "zdot", "ft/s");
-  add3("seat.", "u", "v", "w", "ft/s");
-  add3("seat.", "p", "q", "r", "deg/s");
-  add3("seat.", "psi", "theta", "phi", "deg");
-  add3("seat.", "ax", "ay", "az", "g");
-  add3("seat.", "pdot", "qdot", "rdot", "deg/s^2");
-  c.push_back({"seat.airspeed", "ft/s"});
-  c.push_back({"seat.mach", "-"});
-  c.push_back({"seat.qbar", "psf"});
-  c.push_back({"seat.alpha", "deg"});
-  c.push_back({"seat.beta", "deg"});
-  c.push_back({"seat.exposure", "-"});
-  c.push_back({"seat.rail_travel", "ft"});
-  add3("carrier.", "x", "y", "z", "ft");
-  c.push_back({"carrier.speed", "ft/s"});
-  add3("carrier.", "psi", "theta", "phi", "deg");  // APCS attitude (A_AE)
-  for (const char* f : {"catapult", "sbr", "slider", "aero", "dart", "aps"})
-    add3(std::string("force.") + f + ".", "x", "y", "z", "lbf");
-  add3("moment.total.", "l", "m", "n", "ft*lbf");
-  add3("man.", "x", "y", "z", "ft");
-  add3("man.", "xdot", "ydot", "zdot", "ft/s");
-  add3("man.", "u", "v", "w", "ft/s");
-  add3("man.", "p", "q", "r", "deg/s");
-  add3("man.", "psi", "theta", "phi", "deg");
-  add3("man.", "ax", "ay", "az", "g");
-  add3("man.", "pdot", "qdot", "rdot", "deg/s^2");
-  c.push_back({"man.airspeed", "ft/s"});
-  c.push_back({"man.alpha", "deg"});
-  c.push_back({"man.beta", "deg"});
-  add3("force.man_aero.", "x", "y", "z", "lbf");
-  add3("force.risers.", "x", "y", "z", "lbf");
-  add3("chute.", "x", "y", "z", "ft");
-  add3("chute.", "xdot", "ydot", "zdot", "ft/s");
-  c.push_back({"chute.airspeed", "ft/s"});
-  c.push_back({"chute.tau", "-"});
-  c.push_back({"chute.drag_area", "ft^2"});
-  c.push_back({"chute.alpha", "deg"});
-  c.push_back({"chute.added_mass", "slug"});
-  c.push_back({"line.riser_right.tension", "lbf"});
-  c.push_back({"line.riser_left.tension", "lbf"});
-  add3("drogue.", "x", "y", "z", "ft");
-  add3("drogue.", "xdot", "ydot", "zdot", "ft/s");
-  c.push_back({"drogue.tau", "-"});
-  c.push_back({"line.drogue_bridle.tension", "lbf"});
-  add3("word.", "x", "y", "z", "ft");
-  add3("word.", "xdot", "ydot", "zdot", "ft/s");
-  c.push_back({"word.thrust", "lbf"});
-  c.push_back({"line.word_lanyard.tension", "lbf"});
-  add3("seat_alone.", "x", "y", "z", "ft");
-  add3("seat_alone.", "xdot", "ydot", "zdot", "ft/s");
-  add3("seat_alone.", "p", "q", "r", "deg/s");
-  add3("seat_alone.", "psi", "theta", "phi", "deg");
-  add3("seat_alone.", "ax", "ay", "az", "g");
-  add3("seat_alone.", "pdot", "qdot", "rdot", "deg/s^2");
+  for (const auto& [name, unit] : SeatManDynamics::channel_table().columns()) c.push_back({name, unit});
   return c;
-}
-
-void fill_outputs_row(double t, const Outputs& d, std::vector<double>& row) {
-  row.clear();
-  auto push3 = [&](const Vec3& v) { row.push_back(v.x()); row.push_back(v.y()); row.push_back(v.z()); };
-  row.push_back(t);
-  push3(d.r_S);
-  push3(d.v_E);
-  push3(d.V_S);
-  push3(d.w_S / units::deg);
-  push3(euler_output_deg(d.A_SE));
-  push3(d.accel_g);
-  push3(d.w_dot_S / units::deg);
-  row.push_back(d.aero.airspeed_ft_s);
-  row.push_back(d.aero.mach);
-  row.push_back(d.aero.qbar_psf);
-  row.push_back(d.aero.alpha_rad / units::deg);
-  row.push_back(d.aero.beta_rad / units::deg);
-  row.push_back(d.aero.exposure);
-  row.push_back(d.rail_travel);
-  push3(d.kin.r_A);
-  row.push_back(d.carrier_speed);
-  push3(euler_output_deg(d.kin.A_AE));
-  for (const Wrench* w : {&d.catapult, &d.sbr, &d.slider, &d.aero_w, &d.dart, &d.aps}) push3(w->force);
-  push3(d.total.moment);
-  push3(d.man_r);
-  push3(d.man_v_E);
-  push3(d.man_V);
-  push3(d.man_w / units::deg);
-  push3(euler_output_deg(d.A_ME));
-  push3(d.man_accel_g);
-  push3(d.man_w_dot / units::deg);
-  row.push_back(d.man_aero.airspeed_ft_s);
-  row.push_back(d.man_aero.alpha_rad / units::deg);
-  row.push_back(d.man_aero.beta_rad / units::deg);
-  push3(d.man_aero_w.force);
-  push3(d.man_risers.force);
-  push3(d.chute_r);
-  push3(d.chute_v_E);
-  row.push_back(d.chute_airspeed);
-  row.push_back(d.chute_tau);
-  row.push_back(d.chute_drag_area_ft2);
-  row.push_back(d.chute_alpha_rad / units::deg);
-  row.push_back(d.chute_added_mass_slug);
-  row.push_back(d.riser_tension_lbf[0]);
-  row.push_back(d.riser_tension_lbf[1]);
-  push3(d.drogue_r);
-  push3(d.drogue_v_E);
-  row.push_back(d.drogue_tau);
-  row.push_back(d.bridle_tension_lbf);
-  push3(d.word_r);
-  push3(d.word_v_E);
-  row.push_back(d.word_thrust_lbf);
-  row.push_back(d.lanyard_tension_lbf);
-  push3(d.sa_r);
-  push3(d.sa_v_E);
-  push3(d.sa_w / units::deg);
-  push3(euler_output_deg(d.A_SAE));
-  push3(d.sa_accel_g);
-  push3(d.sa_w_dot / units::deg);
 }
 
 StateSnapshot snapshot(double t, const Outputs& d) {
@@ -268,6 +149,8 @@ void SeatRecorder::finish(double t, const double* y, const std::string& end_reas
   sm_.end_reason = end_reason;
 }
 
-void SeatRecorder::fill_row(double t, std::vector<double>& row) const { fill_outputs_row(t, diag_, row); }
+void SeatRecorder::fill_row(double t, std::vector<double>& row) const {
+  SeatManDynamics::channel_table().fill(t, diag_, row);
+}
 
 }  // namespace icarus

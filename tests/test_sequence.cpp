@@ -2,6 +2,8 @@
 // from handle pull to full inflation (sec. III.D-I).
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -299,5 +301,47 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   EXPECT_EQ(sl[2].offset, dyn.layout().man);
   EXPECT_EQ(sl[2].size, ManAloneDynamics::state_size);
   EXPECT_EQ(sl[1].size, RecoveryChuteDynamics::state_size);
+}
+
+// Each unit declares its own channels (sim/seat/channels.hpp): the channel list, the
+// row and the fit's body and line names come from that one table. Every name is
+// declared once; every column belongs to a body or line a unit declared (or to the
+// carrier and force elements the seat/man body declares); a rigid body has attitude,
+// rates and specific force, a point mass has none; a run's row is as wide as the list.
+TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
+  const SeatChannelTable& t = SeatManDynamics::channel_table();
+  const auto& ch = trajectory_channels();
+  ASSERT_EQ(ch.size(), t.columns().size() + 1);
+  EXPECT_EQ(ch[0].name, "t");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < t.columns().size(); ++i) {
+    EXPECT_EQ(ch[i + 1].name, t.columns()[i].first);
+    EXPECT_TRUE(names.insert(t.columns()[i].first).second) << "declared twice: " << t.columns()[i].first;
+  }
+  std::vector<std::string> owners = {"carrier.", "force.", "moment."};
+  for (const auto& [body, rigid] : t.bodies()) {
+    owners.push_back(body + ".");
+    for (const char* c : {".x", ".y", ".z", ".xdot", ".ydot", ".zdot"}) EXPECT_TRUE(names.count(body + c)) << body << c;
+    for (const char* c : {".psi", ".theta", ".phi", ".p", ".q", ".r", ".ax", ".ay", ".az"})
+      EXPECT_EQ(names.count(body + c), rigid ? 1u : 0u) << body << c;
+  }
+  for (const auto& l : t.lines()) {
+    owners.push_back("line." + l + ".");
+    EXPECT_TRUE(names.count("line." + l + ".tension")) << l;
+  }
+  for (const auto& n : names) {
+    bool owned = false;
+    for (const auto& o : owners) owned = owned || n.rfind(o, 0) == 0;
+    EXPECT_TRUE(owned) << n << " belongs to no declared body or line";
+  }
+  EXPECT_EQ(t.bodies().size(), 6u);  // seat/man, man, recovery chute, drogue, WORD, seat alone
+  EXPECT_EQ(t.lines().size(), 4u);   // two risers, the drogue bridle, the WORD lanyard
+  // a run's rows are as wide as the list
+  const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
+  SimOptions opt;
+  opt.end_time_s = 0.2;
+  const Trajectory tr = simulate(m, m.nominal(), opt);
+  ASSERT_GT(tr.rows(), 0u);
+  EXPECT_EQ(tr.data.size(), tr.rows() * ch.size());
 }
 }  // namespace sequence_tests

@@ -1,4 +1,5 @@
 #include "sim/seat/drogue.hpp"
+#include "sim/seat/channels.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -72,6 +73,16 @@ Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::P
     if (s_.stage == Stage::container) d->bridle_tension_lbf = 0.0;
   }
   return on_anchor;
+}
+
+// Its channels (sim/seat/channels.hpp): the drogue point mass, its fill and its bridle.
+void DrogueDynamics::declare_channels(SeatChannelTable& table) {
+  using D = const Outputs&;
+  table.body("drogue", false);
+  table.add3("drogue.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.drogue_r); });
+  table.add3("drogue.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.drogue_v_E); });
+  table.add("drogue.tau", "-", [](D d, double* o) { *o = d.drogue_tau; });
+  table.line("drogue_bridle", [](D d, double* o) { *o = d.bridle_tension_lbf; });
 }
 
 }  // namespace icarus

@@ -14,6 +14,8 @@
 
 namespace icarus {
 
+class SeatChannelTable;
+
 struct Outputs;
 
 class DrogueDynamics {
@@ -22,6 +24,8 @@ class DrogueDynamics {
   // Its slice of the seat system's state: a point mass (x y z xdot ydot zdot, EFCS).
   static constexpr int state_size = 6;
   static constexpr const char* body_name = "drogue chute";
+  // its output channels, declared once (sim/seat/channels.hpp)
+  static void declare_channels(SeatChannelTable& table);
   struct RunState {
     Stage stage = Stage::stowed;
     double t_line_stretch_s = 0.0;  // t_LSDC

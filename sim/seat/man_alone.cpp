@@ -1,4 +1,5 @@
 #include "sim/seat/man_alone.hpp"
+#include "sim/seat/channels.hpp"
 
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/core/units.hpp"
@@ -39,6 +40,25 @@ void ManAloneDynamics::forces(const double* y, double* dy, const Mat3& A_ME, con
     d->man_aero_w = aero;
     d->man_risers = risers;
   }
+}
+
+// Its channels (sim/seat/channels.hpp): his state and aerodynamics, and the two
+// loads on him (his aerodynamic force and the risers').
+void ManAloneDynamics::declare_channels(SeatChannelTable& table) {
+  using D = const Outputs&;
+  table.body("man", true);
+  table.add3("man.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.man_r); });
+  table.add3("man.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.man_v_E); });
+  table.add3("man.", "u", "v", "w", "ft/s", [](D d, double* o) { put3(o, d.man_V); });
+  table.add3("man.", "p", "q", "r", "deg/s", [](D d, double* o) { put3(o, d.man_w / units::deg); });
+  table.add3("man.", "psi", "theta", "phi", "deg", [](D d, double* o) { put3(o, euler_output_deg(d.A_ME)); });
+  table.add3("man.", "ax", "ay", "az", "g", [](D d, double* o) { put3(o, d.man_accel_g); });
+  table.add3("man.", "pdot", "qdot", "rdot", "deg/s^2", [](D d, double* o) { put3(o, d.man_w_dot / units::deg); });
+  table.add("man.airspeed", "ft/s", [](D d, double* o) { *o = d.man_aero.airspeed_ft_s; });
+  table.add("man.alpha", "deg", [](D d, double* o) { *o = d.man_aero.alpha_rad / units::deg; });
+  table.add("man.beta", "deg", [](D d, double* o) { *o = d.man_aero.beta_rad / units::deg; });
+  table.add3("force.man_aero.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.man_aero_w.force); });
+  table.add3("force.risers.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.man_risers.force); });
 }
 
 }  // namespace icarus

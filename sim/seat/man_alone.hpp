@@ -13,6 +13,8 @@
 
 namespace icarus {
 
+class SeatChannelTable;
+
 struct Outputs;
 
 class ManAloneDynamics {
@@ -21,6 +23,8 @@ class ManAloneDynamics {
   // Its slice of the seat system's state: a rigid body (u v w p q r lambda0-3 x y z).
   static constexpr int state_size = 13;
   static constexpr const char* body_name = "man alone";
+  // its output channels, declared once (sim/seat/channels.hpp)
+  static void declare_channels(SeatChannelTable& table);
   struct Witnesses {
     int ground = -1;  // his C.G. reaches the terrain
   };

@@ -1,4 +1,5 @@
 #include "sim/seat/recovery_chute.hpp"
+#include "sim/seat/channels.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -221,6 +222,22 @@ Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double
     d->riser_tension_lbf[1] = ll.tension_lbf;
   }
   return risers;
+}
+
+// Its channels (sim/seat/channels.hpp): the canopy point mass, its fill and loads, and
+// its two risers.
+void RecoveryChuteDynamics::declare_channels(SeatChannelTable& table) {
+  using D = const Outputs&;
+  table.body("chute", false);
+  table.add3("chute.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.chute_r); });
+  table.add3("chute.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.chute_v_E); });
+  table.add("chute.airspeed", "ft/s", [](D d, double* o) { *o = d.chute_airspeed; });
+  table.add("chute.tau", "-", [](D d, double* o) { *o = d.chute_tau; });
+  table.add("chute.drag_area", "ft^2", [](D d, double* o) { *o = d.chute_drag_area_ft2; });
+  table.add("chute.alpha", "deg", [](D d, double* o) { *o = d.chute_alpha_rad / units::deg; });
+  table.add("chute.added_mass", "slug", [](D d, double* o) { *o = d.chute_added_mass_slug; });
+  table.line("riser_right", [](D d, double* o) { *o = d.riser_tension_lbf[0]; });
+  table.line("riser_left", [](D d, double* o) { *o = d.riser_tension_lbf[1]; });
 }
 
 }  // namespace icarus

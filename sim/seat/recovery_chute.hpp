@@ -21,6 +21,8 @@
 
 namespace icarus {
 
+class SeatChannelTable;
+
 struct Outputs;
 
 class RecoveryChuteDynamics {
@@ -29,6 +31,8 @@ class RecoveryChuteDynamics {
   // Its slice of the seat system's state: a point mass (x y z xdot ydot zdot, EFCS).
   static constexpr int state_size = 6;
   static constexpr const char* body_name = "recovery chute";
+  // its output channels, declared once (sim/seat/channels.hpp)
+  static void declare_channels(SeatChannelTable& table);
   // Everything of the chute that changes during a run (a copy restores a phase in a
   // benchmark or a test).
   struct RunState {

@@ -1,4 +1,5 @@
 #include "sim/seat/seat_alone.hpp"
+#include "sim/seat/channels.hpp"
 
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/core/units.hpp"
@@ -32,6 +33,18 @@ void SeatAloneDynamics::forces(const double* y, double* dy, Outputs* d) const {
     d->sa_v_E = A.transpose() * Vec3(b[0], b[1], b[2]);
     d->sa_accel_g = w.force / (sa.mass.mass_slug * units::g0_ft_s2);
   }
+}
+
+// Its channels (sim/seat/channels.hpp): the seat alone's state and accelerations.
+void SeatAloneDynamics::declare_channels(SeatChannelTable& table) {
+  using D = const Outputs&;
+  table.body("seat_alone", true);
+  table.add3("seat_alone.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.sa_r); });
+  table.add3("seat_alone.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.sa_v_E); });
+  table.add3("seat_alone.", "p", "q", "r", "deg/s", [](D d, double* o) { put3(o, d.sa_w / units::deg); });
+  table.add3("seat_alone.", "psi", "theta", "phi", "deg", [](D d, double* o) { put3(o, euler_output_deg(d.A_SAE)); });
+  table.add3("seat_alone.", "ax", "ay", "az", "g", [](D d, double* o) { put3(o, d.sa_accel_g); });
+  table.add3("seat_alone.", "pdot", "qdot", "rdot", "deg/s^2", [](D d, double* o) { put3(o, d.sa_w_dot / units::deg); });
 }
 
 }  // namespace icarus

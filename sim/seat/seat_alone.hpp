@@ -11,6 +11,8 @@
 
 namespace icarus {
 
+class SeatChannelTable;
+
 struct Outputs;
 
 class SeatAloneDynamics {
@@ -19,6 +21,8 @@ class SeatAloneDynamics {
   // Its slice of the seat system's state: a rigid body (u v w p q r lambda0-3 x y z).
   static constexpr int state_size = 13;
   static constexpr const char* body_name = "seat alone";
+  // its output channels, declared once (sim/seat/channels.hpp)
+  static void declare_channels(SeatChannelTable& table);
   struct Witnesses {
     int ground = -1;  // it lands (it stops; the run goes on)
   };

@@ -1,4 +1,5 @@
 #include "sim/seat/seat_man_body.hpp"
+#include "sim/seat/channels.hpp"
 
 #include <fmt/format.h>
 
@@ -156,6 +157,39 @@ void SeatManBodyDynamics::locked_outputs(const CarrierKinematics& k, Outputs* d)
   d->aps = Wrench{sys_.seat_man.mass_slug * f_S, Vec3::Zero()};
   d->total = d->aps;
   d->carrier_speed = k.V_A.norm();
+}
+
+// Its channels (sim/seat/channels.hpp): the seat/man's state, aerodynamics and rail
+// travel; the carrier as the seat sees it (where every record has had its columns);
+// the force elements acting on it and their total moment.
+void SeatManBodyDynamics::declare_channels(SeatChannelTable& table) {
+  using D = const Outputs&;
+  table.body("seat", true);
+  table.add3("seat.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.r_S); });
+  table.add3("seat.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.v_E); });
+  table.add3("seat.", "u", "v", "w", "ft/s", [](D d, double* o) { put3(o, d.V_S); });
+  table.add3("seat.", "p", "q", "r", "deg/s", [](D d, double* o) { put3(o, d.w_S / units::deg); });
+  table.add3("seat.", "psi", "theta", "phi", "deg", [](D d, double* o) { put3(o, euler_output_deg(d.A_SE)); });
+  table.add3("seat.", "ax", "ay", "az", "g", [](D d, double* o) { put3(o, d.accel_g); });
+  table.add3("seat.", "pdot", "qdot", "rdot", "deg/s^2", [](D d, double* o) { put3(o, d.w_dot_S / units::deg); });
+  table.add("seat.airspeed", "ft/s", [](D d, double* o) { *o = d.aero.airspeed_ft_s; });
+  table.add("seat.mach", "-", [](D d, double* o) { *o = d.aero.mach; });
+  table.add("seat.qbar", "psf", [](D d, double* o) { *o = d.aero.qbar_psf; });
+  table.add("seat.alpha", "deg", [](D d, double* o) { *o = d.aero.alpha_rad / units::deg; });
+  table.add("seat.beta", "deg", [](D d, double* o) { *o = d.aero.beta_rad / units::deg; });
+  table.add("seat.exposure", "-", [](D d, double* o) { *o = d.aero.exposure; });
+  table.add("seat.rail_travel", "ft", [](D d, double* o) { *o = d.rail_travel; });
+  table.add3("carrier.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.kin.r_A); });
+  table.add("carrier.speed", "ft/s", [](D d, double* o) { *o = d.carrier_speed; });
+  // APCS attitude (A_AE)
+  table.add3("carrier.", "psi", "theta", "phi", "deg", [](D d, double* o) { put3(o, euler_output_deg(d.kin.A_AE)); });
+  table.add3("force.catapult.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.catapult.force); });
+  table.add3("force.sbr.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.sbr.force); });
+  table.add3("force.slider.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.slider.force); });
+  table.add3("force.aero.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.aero_w.force); });
+  table.add3("force.dart.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.dart.force); });
+  table.add3("force.aps.", "x", "y", "z", "lbf", [](D d, double* o) { put3(o, d.aps.force); });
+  table.add3("moment.total.", "l", "m", "n", "ft*lbf", [](D d, double* o) { put3(o, d.total.moment); });
 }
 
 }  // namespace icarus

@@ -13,6 +13,8 @@
 
 namespace icarus {
 
+class SeatChannelTable;
+
 struct Outputs;
 
 class SeatManBodyDynamics {
@@ -32,6 +34,8 @@ class SeatManBodyDynamics {
   // Its slice of the seat system's state: a rigid body (u v w p q r lambda0-3 x y z).
   static constexpr int state_size = 13;
   static constexpr const char* body_name = "seat/man";
+  // its output channels, declared once (sim/seat/channels.hpp)
+  static void declare_channels(SeatChannelTable& table);
 
   // Its witnesses: catapult separation, each slider block leaving its rail, the DART
   // lines stretching and breaking, the ground.

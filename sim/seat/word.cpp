@@ -1,4 +1,5 @@
 #include "sim/seat/word.hpp"
+#include "sim/seat/channels.hpp"
 
 #include <cmath>
 
@@ -61,6 +62,16 @@ void WordDynamics::rocket_forces(double t, const double* y, double* dy, const Ve
     d->word_v_E = word.v;
     d->word_thrust_lbf = T;
   }
+}
+
+// Its channels (sim/seat/channels.hpp): the rocket point mass, its thrust and its lanyard.
+void WordDynamics::declare_channels(SeatChannelTable& table) {
+  using D = const Outputs&;
+  table.body("word", false);
+  table.add3("word.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.word_r); });
+  table.add3("word.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.word_v_E); });
+  table.add("word.thrust", "lbf", [](D d, double* o) { *o = d.word_thrust_lbf; });
+  table.line("word_lanyard", [](D d, double* o) { *o = d.lanyard_tension_lbf; });
 }
 
 }  // namespace icarus

@@ -18,6 +18,8 @@
 
 namespace icarus {
 
+class SeatChannelTable;
+
 struct Outputs;
 
 class WordDynamics {
@@ -26,6 +28,8 @@ class WordDynamics {
   // Its slice of the seat system's state: a point mass (x y z xdot ydot zdot, EFCS).
   static constexpr int state_size = 6;
   static constexpr const char* body_name = "WORD rocket";
+  // its output channels, declared once (sim/seat/channels.hpp)
+  static void declare_channels(SeatChannelTable& table);
   // Its witness: its lanyard taut or slack.
   struct Witnesses {
     int lanyard = -1;
