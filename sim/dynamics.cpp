@@ -134,6 +134,10 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
   if (drogue_.out() || word_.burning() || chute_.out() || seat_alone_.free())
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
+  if (outside_.seat_man) {  // lines of other components on the seat/man (EFCS at its C.G.; SMCS)
+    seat_F_E += outside_.seat_man->force_E;
+    seat_M += outside_.seat_man->moment_B;
+  }
   if (body_.active()) body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, air);
   if (man_.free()) man_on_risers(t, y, dy, d, air);
 }
@@ -225,7 +229,7 @@ void SeatManDynamics::man_on_risers(double t, const double* y, double* dy, Outpu
   // phases 3-5, sim/seat/recovery_chute.cpp: its derivative and the risers' wrench).
   const Mat3 A_ME = man_.A_ME(y);
   const Wrench risers = chute_.on_risers_forces(t, y, dy, y + layout_.man, A_ME, air, d);
-  man_.forces(y, dy, A_ME, risers, air, d);
+  man_.forces(y, dy, A_ME, risers, air, d, outside_.man);
 }
 
 }  // namespace icarus

@@ -63,6 +63,21 @@ struct Outputs {
   static Outputs inactive();
 };
 
+// A load on one of the seat system's rigid bodies from outside it (a line or canopy of
+// another component of an assembly tied to the man or the seat): the force in EFCS at
+// the C.G. and the moment about the C.G. in the body's own axes (Body::add_force_at).
+struct OutsideLoad {
+  Vec3 force_E = Vec3::Zero();
+  Vec3 moment_B = Vec3::Zero();
+};
+// null: none (a seat system on its own). The seat/man takes one only when off its lock
+// (locked, the carrier carries it).
+struct OutsideLoads {
+  const OutsideLoad* seat_man = nullptr;
+  const OutsideLoad* man = nullptr;
+  const OutsideLoad* seat_alone = nullptr;
+};
+
 class SeatManDynamics {
  public:
   SeatManDynamics(const Model& m, const ParameterSet& p);
@@ -87,6 +102,9 @@ class SeatManDynamics {
   void read_carrier_from(const double* carrier_y) { carrier_y_ = carrier_y; }
   bool carrier_shared() const { return carrier_y_ != nullptr; }
   const double* carrier_state(const double* y) const { return carrier_y_ ? carrier_y_ : y; }
+  // Loads from outside the seat system for the next evaluations (an ejection seat of an
+  // assembly sets them from its published bodies before each, and clears them after).
+  void take_outside_loads(const OutsideLoads& loads) { outside_ = loads; }
 
   // The seat/man body: riding the carrier, on the rails, free (sim/seat/seat_man_body.*).
   SeatManBodyDynamics& seat_man_body() { return body_; }
@@ -142,6 +160,7 @@ class SeatManDynamics {
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
   const double* carrier_y_ = nullptr;
+  OutsideLoads outside_;
 };
 
 }  // namespace icarus

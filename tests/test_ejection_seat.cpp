@@ -18,6 +18,7 @@
 #include "sim/components/carrier.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/config/loader.hpp"
+#include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
 
@@ -253,15 +254,108 @@ TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
   };
   // a seat system file that is not there: the error names the file
   expect_error(header + "  - ejection_seat:\n      name: pilot\n      system: nowhere.yaml\n", "nowhere.yaml");
-  // seats with bodies of other kinds are refused for now, with the reason
-  expect_error(header + seat_block("pilot") +
-                   "  - rigid_body:\n      name: ballast\n      weight_lbf: 100\n      inertia_slug_ft2: {Ixx: 1, Iyy: 1, "
-                   "Izz: 1, Ixy: 0, Ixz: 0, Iyz: 0}\n      aerodynamics: {drag_area_ft2: 2}\n",
-               "holds only ejection seats");
+  // seats with bodies of other kinds from handle pull: those bodies have no start
+  const std::string ballast =
+      "  - rigid_body:\n      name: ballast\n      weight_lbf: 100\n      inertia_slug_ft2: {Ixx: 1, Iyy: 1, "
+      "Izz: 1, Ixy: 0, Ixz: 0, Iyz: 0}\n      aerodynamics: {drag_area_ft2: 2}\n";
+  expect_error(header + seat_block("pilot") + ballast, "bodies beside its ejection seats");
+  // a line to a point a seat's body does not publish: the error lists those it does
+  expect_error(header + seat_block("pilot") + ballast +
+                   "  - line:\n      name: tie\n      from: pilot.man.knee\n      to: ballast\n      length_ft: 5\n"
+                   "      stiffness_lbf_ft: 100\n",
+               "body 'pilot.man' has no attachment point 'knee' (points: riser_left, riser_right)");
   // an end event of the seat system's names: the seats' names are required
   expect_error(header + seat_block("pilot"), "unknown event 'full_inflation'", "time_s: 6.0\n  event: full_inflation");
   // two seats of one name
   expect_error(header + seat_block("pilot") + seat_block("pilot"), "two components are named 'pilot'");
+  fs::remove_all(dir);
+}
+
+// A line of another component tied to a seat's body: a 40 lb survival kit lowered on a
+// 15 ft line (2,000 lbf/ft) from the man's C.G., in the recovery drop test of
+// drop-man-chute.yaml (the kit released with the man, at his C.G.). Shown two ways.
+// Newton's third law across components: at every row where the line is taut, the
+// man's total force less his aerodynamic force and the risers' (his specific-force
+// channel times his weight, less force.man_aero and force.risers, body axes), turned to
+// EFCS by his attitude channels, is the line's tension along the line from him to the
+// kit, to 1e-6 of it (the channels' own arithmetic; an outside load dropped or put in
+// the wrong axes misses by the whole tension). And in the descent the man falls at the
+// rate of his canopy carrying the kit too: the mean rate over 15-30 s (over the canopy's
+// swing) is sqrt((W_M + W_RC + W_kit) / (W_M + W_RC)) = 1.079 times the rate without the
+// kit, to 1 % (the kit's 1 ft^2 and the density a faster descent reaches change it by
+// 0.2 %; a kit that did not pull the man would give 1.000).
+TEST(EjectionSeat, ALineOfAnotherComponentPullsTheSeatsMan) {
+  const fs::path dir = temp_dir("seat_kit");
+  const std::string system = header + seat_block("pilot") +
+                             "  - rigid_body:\n      name: kit\n      weight_lbf: 40.0\n      inertia_slug_ft2: {Ixx: 0.3, "
+                             "Iyy: 0.3, Izz: 0.3, Ixy: 0, Ixz: 0, Iyz: 0}\n      aerodynamics: {drag_area_ft2: 1.0}\n"
+                             "  - line:\n      name: lowering_line\n      from: pilot.man\n      to: kit\n"
+                             "      length_ft: 15.0\n      stiffness_lbf_ft: 2000.0\n";
+  std::string path = test::case_with_system(dir, "configs/cases/drop-man-chute.yaml", system);
+  {
+    std::string c = test::slurp(path);
+    c.replace(c.find("time_s: 20.0"), 12, "time_s: 30.0");
+    std::ofstream(path) << c;
+  }
+  const Model m = config::load_case(path);
+  ASSERT_TRUE(m.assembly);
+  const Trajectory t = simulate(m, m.nominal());
+  const SeatSystem seat = config::load_system(src("configs/systems/seu3a.yaml"));
+  const double W_M = seat.man.mass.mass_slug * units::g0_ft_s2;
+  auto col = [&](const std::string& n) {
+    const int c = t.column(n);
+    EXPECT_GE(c, 0) << n;
+    return c;
+  };
+  auto vec = [&](std::size_t r, const std::string& base, const char* a, const char* b, const char* c) {
+    return Vec3(t.at(r, col(base + a)), t.at(r, col(base + b)), t.at(r, col(base + c)));
+  };
+  const int T = col("line.lowering_line.tension");
+  int taut = 0;
+  double peak = 0.0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const double tension = t.at(r, T);
+    if (!(tension > 1.0)) continue;
+    ++taut;
+    peak = std::max(peak, tension);
+    const Vec3 F_B = W_M * vec(r, "pilot.man.", "ax", "ay", "az") - vec(r, "pilot.force.man_aero.", "x", "y", "z") -
+                     vec(r, "pilot.force.risers.", "x", "y", "z");
+    const Vec3 e = vec(r, "pilot.man.", "psi", "theta", "phi") * units::deg;
+    const Mat3 A_ME = modified_euler_dcm(e.x(), e.y(), e.z());
+    const Vec3 along = (vec(r, "kit.", "x", "y", "z") - vec(r, "pilot.man.", "x", "y", "z")).normalized();
+    EXPECT_LT((A_ME.transpose() * F_B - tension * along).norm(), 1e-6 * tension) << "row " << r;
+  }
+  EXPECT_GT(taut, 1000);   // taut through the descent
+  EXPECT_GT(peak, 1000.0);  // and snatched when the man's canopy opened
+
+  // the same drop without the kit: the seat system alone
+  std::string plain = test::slurp(src("configs/cases/drop-man-chute.yaml"));
+  plain.replace(plain.find("time_s: 20.0"), 12, "time_s: 30.0");
+  plain.replace(plain.find("system: ../systems/seu3a.yaml"), 29, "system: " + src("configs/systems/seu3a.yaml"));
+  std::ofstream(dir / "plain.yaml") << plain;
+  const Model m0 = config::load_case((dir / "plain.yaml").string());
+  const Trajectory t0 = simulate(m0, m0.nominal());
+  auto mean_rate = [](const Trajectory& tr, const std::string& y) {
+    const int c = tr.column(y), tc = tr.column("t");
+    double t1 = 0, y1 = 0, t2 = 0, y2 = 0;
+    bool first = true;
+    for (std::size_t r = 0; r < tr.rows(); ++r) {
+      const double ts = tr.at(r, tc);
+      if (ts < 15.0 || ts > 30.0) continue;
+      if (first) {
+        t1 = ts;
+        y1 = tr.at(r, c);
+        first = false;
+      }
+      t2 = ts;
+      y2 = tr.at(r, c);
+    }
+    return (y1 - y2) / (t2 - t1);
+  };
+  const double with_kit = mean_rate(t, "pilot.man.y"), without = mean_rate(t0, "man.y");
+  const double W_RC = seat.recovery_chute.weight_lbf;
+  const double expected = std::sqrt((W_M + W_RC + 40.0) / (W_M + W_RC));
+  EXPECT_NEAR(with_kit / without, expected, 0.01 * expected) << with_kit << " ft/s with the kit, " << without << " without";
   fs::remove_all(dir);
 }
 

@@ -56,14 +56,23 @@ Body* Assembly::find_body(const std::string& name) {
 }
 
 std::pair<Body*, Vec3> Assembly::attachment(const std::string& ref) {
-  const auto dot = ref.find('.');
-  const std::string body = ref.substr(0, dot);
-  Body* b = find_body(body);
+  // the longest body name that is the reference or its start before a '.' (an ejection
+  // seat's bodies carry its name: "pilot.man.riser_right" is point riser_right of
+  // body pilot.man)
+  Body* b = nullptr;
+  for (Body* x : bodies_)
+    if ((ref == x->name || (ref.size() > x->name.size() && ref.compare(0, x->name.size(), x->name) == 0 &&
+                            ref[x->name.size()] == '.')) &&
+        (!b || x->name.size() > b->name.size()))
+      b = x;
+  const auto dot = b ? (ref.size() > b->name.size() ? b->name.size() : std::string::npos) : ref.find('.');
+  const std::string body = b ? b->name : ref.substr(0, dot);
   if (!b) {
     std::string known;
     for (const Body* x : bodies_) known += (known.empty() ? "" : ", ") + x->name;
     throw std::invalid_argument(fmt::format("no body named '{}' (bodies: {})", body, known));
   }
+  b->referenced = true;
   if (dot == std::string::npos) return {b, Vec3::Zero()};
   const std::string point = ref.substr(dot + 1);
   auto it = b->points_ft.find(point);

@@ -54,6 +54,7 @@ struct Body {
   std::string name;
   bool rigid = true;    // false: a point mass (no attitude; every point is its C.G.)
   bool active = false;  // present in the run now
+  bool referenced = false;  // a line or canopy of the assembly is tied to it (Assembly::attachment)
   std::map<std::string, Vec3> points_ft;  // named attachment points from the C.G., body axes
 
   // kinematics of this evaluation

@@ -29,6 +29,7 @@ EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const
       row_(trajectory_channels().size(), nan()) {
   summary_.component = spec.name;
   declare(env.carrier != nullptr);
+  publish_bodies(prefix_);
 }
 
 EjectionSeatComponent::EjectionSeatComponent(const Model& model, const ParameterSet& p)
@@ -39,7 +40,57 @@ EjectionSeatComponent::EjectionSeatComponent(const Model& model, const Parameter
       recorder_(seq_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
   declare(true);
+  publish_bodies(prefix_);
 }
+
+// Its rigid bodies under the names their channels carry, with the points a line of
+// another component may be tied to (from each C.G., in its own axes).
+void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
+  const SeatSystem& s = model_.system;
+  bodies_[0].name = prefix + "seat";
+  bodies_[0].points_ft = {{"riser_right", s.man.r_SM + s.man.r_MRR},
+                          {"riser_left", s.man.r_SM + s.man.r_MLR},
+                          {"recovery_container", s.recovery_chute.r_SRC_ft},
+                          {"drogue_container", s.drogue.r_SDC}};
+  bodies_[1].name = prefix + "man";
+  bodies_[1].points_ft = {{"riser_right", s.man.r_MRR}, {"riser_left", s.man.r_MLR}};
+  bodies_[2].name = prefix + "seat_alone";
+}
+
+// Its bodies' poses for the force elements tied to them (only those tied: the others
+// cost nothing), from the sequence's state.
+void EjectionSeatComponent::kinematics(double, const double* y) {
+  const SeatManDynamics& dyn = seq_.dynamics();
+  const StateLayout& L = seq_.layout();
+  const bool active[3] = {dyn.seat_man_body().moving(), dyn.man_alone().free(), dyn.seat_alone().free()};
+  const int at[3] = {L.seat, L.man, L.seat_alone};
+  const double* base = own(y);
+  for (std::size_t k = 0; k < 3; ++k) {
+    Body& b = bodies_[k];
+    b.active = active[k];
+    if (!b.referenced || !b.active) continue;
+    const double* s = base + at[k];
+    b.A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+    b.V_B = Vec3(s[0], s[1], s[2]);
+    b.w_B = Vec3(s[3], s[4], s[5]);
+    b.r_E = Vec3(s[10], s[11], s[12]);
+    b.v_E = b.A_BE.transpose() * b.V_B;
+    b.air = atmosphere(model_.settings.atmosphere, b.r_E.y());
+  }
+}
+
+void EjectionSeatComponent::take_outside_loads() {
+  const OutsideLoad* p[3] = {nullptr, nullptr, nullptr};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const Body& b = bodies_[k];
+    if (!b.referenced || !b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) continue;
+    outside_[k] = {b.force_E, b.moment_B};
+    p[k] = &outside_[k];
+  }
+  seq_.dynamics().take_outside_loads({p[0], p[1], p[2]});
+}
+
+void EjectionSeatComponent::clear_outside_loads() { seq_.dynamics().take_outside_loads({}); }
 
 void EjectionSeatComponent::declare(bool shared_carrier) {
   // The sequence's state in its own layout (StateLayout), one slice per body, so the
@@ -113,7 +164,9 @@ void EjectionSeatComponent::on_timed(int id, double* y, EventControl& ctl) {
 }
 
 void EjectionSeatComponent::derivatives(double t, const double* y, double* dy) {
+  take_outside_loads();
   seq_.derivatives(t, enter(y), own(dy));
+  clear_outside_loads();
 }
 
 void EjectionSeatComponent::witness_values(double t, const double* y, double* g) const {
@@ -152,19 +205,27 @@ const std::vector<double>& EjectionSeatComponent::row() const {
 }
 
 void EjectionSeatComponent::sample(double t, const double* y) {
+  take_outside_loads();
   recorder_.sample(t, enter(y));
+  clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::before_events(double t, const double* y) {
+  take_outside_loads();
   recorder_.before_events(t, enter(y));
+  clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
+  take_outside_loads();
   recorder_.after_events(t, enter(y), now);
+  clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::finish(double t, const double* y, const std::string& end_reason) {
+  take_outside_loads();
   recorder_.finish(t, enter(y), end_reason);
+  clear_outside_loads();
   row_stale_at_ = t;
 }
 

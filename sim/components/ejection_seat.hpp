@@ -13,9 +13,17 @@
 // (the sequence reads the carrier's state from that component's slice); with no
 // carrier in the environment (the channel and event lists alone) it keeps its own.
 //
-// What it is not yet: its bodies are not published to the assembly, so no line or
-// canopy of another component can attach to them, and the sequence inside it is the
-// one hybrid system of sec. II-III rather than a component per subsystem.
+// Its three rigid bodies are published to the assembly ("<name>.seat" the seat/man,
+// "<name>.man", "<name>.seat_alone", with their riser attach points), so a line of
+// another component can be tied to them; what the assembly's force elements put on
+// them enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
+// channels. The seat/man takes no outside load while locked to the carrier (it is not
+// published then), and the seat's point masses (drogue, WORD, recovery canopy, whose
+// equations carry their air mass) are not published.
+//
+// What it is not yet: the sequence inside it is the one hybrid system of sec. II-III
+// rather than a component per subsystem.
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,7 +53,9 @@ class EjectionSeatComponent : public Component {
 
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
+  std::vector<Body*> bodies() override { return {&bodies_[0], &bodies_[1], &bodies_[2]}; }
   void connect(Assembly& assembly) override;
+  void kinematics(double t, const double* y) override;
   void release(const Release& r, double* y) override;
   void on_start(double t0, double* y, EventControl& ctl) override;
   void derivatives(double t, const double* y, double* dy) override;
@@ -93,6 +103,14 @@ class EjectionSeatComponent : public Component {
   const std::vector<double>& row() const;
   mutable std::vector<double> row_;
   mutable std::optional<double> row_stale_at_;  // the time of an evaluation not yet in row_
+  // the loads the assembly's force elements put on its published bodies, into the
+  // sequence for one evaluation (then cleared)
+  void take_outside_loads();
+  void clear_outside_loads();
+  void publish_bodies(const std::string& prefix);
+
+  std::array<Body, 3> bodies_;           // seat/man, man alone, seat alone (as published)
+  std::array<OutsideLoad, 3> outside_;
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
   std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD, seat alone (-1: none)

@@ -787,10 +787,6 @@ void read_components(MapReader root, AssemblySpec& spec) {
   }
   root.finish();
   spec.seats = !seats.empty();
-  if (spec.seats && seats.size() != list.size())
-    root.error_at(list, "components",
-                  "a system with ejection seats holds only ejection seats for now (their bodies are not yet "
-                  "published to lines and canopies of other components)");
   for (auto* group : {&seats, &bodies, &canopies, &lines})
     spec.components.insert(spec.components.end(), group->begin(), group->end());
   if (!root.errors().empty()) return;
@@ -990,6 +986,15 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
         errors.add(file, root.mark(), "start.stage",
                    fmt::format("stage '{}' starts a system of components; '{}' is a seat system (use "
                                "man_chute or seat_drogue)", model.settings.start == StartStage::release ? "release" : "line_stretch", model.system_file));
+      else if (seats && model.settings.start == StartStage::handle_pull &&
+               std::any_of(model.assembly->components.begin(), model.assembly->components.end(), [](const auto& c) {
+                 return dynamic_cast<const EjectionSeatSpec*>(c.get()) == nullptr;
+               }))
+        errors.add(file, root.mark(), root.has("start") ? "start.stage" : "carrier",
+                   fmt::format("the system '{}' has bodies beside its ejection seats: they are released at a "
+                               "start's flight condition, so a case starts it with 'start: {{stage: man_chute, ...}}' "
+                               "or 'seat_drogue' (from handle pull, a system holds ejection seats only)",
+                               model.system_file));
       else if (components && model.settings.start == StartStage::release)
         for (const auto& c : model.assembly->components)
           if (auto* cs = dynamic_cast<const CanopySpec*>(c.get()); cs && !cs->deployment)

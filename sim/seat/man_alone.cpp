@@ -17,7 +17,7 @@ void ManAloneDynamics::separate(double* y, const double* st, const Mat3& A) {
 }
 
 void ManAloneDynamics::forces(const double* y, double* dy, const Mat3& A_ME, const Wrench& risers,
-                              const AirState& air, Outputs* d) const {
+                              const AirState& air, Outputs* d, const OutsideLoad* outside) const {
   const ManAlone& man = man_;
   const double* m = y + slice_;
   const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
@@ -27,6 +27,7 @@ void ManAloneDynamics::forces(const double* y, double* dy, const Mat3& A_ME, con
                                        p_[Param::CM_M_scale], d ? &ast : nullptr);
   Wrench total = aero;
   total += risers;
+  if (outside) total += Wrench{A_ME * outside->force_E, outside->moment_B};
   total.moment += rate_damping_moment(man.aero, A_ME, m, wind_, air.density_slug_ft3, p_[Param::damp_M_scale]);
   rigid_body_derivative(man.mass, m, A_ME, total.force, total.moment, units::g0_ft_s2, dy + slice_);
   if (d) {

@@ -16,6 +16,7 @@ namespace icarus {
 class SeatChannelTable;
 
 struct Outputs;
+struct OutsideLoad;
 
 class ManAloneDynamics {
  public:
@@ -53,8 +54,9 @@ class ManAloneDynamics {
   // --- forces and guards -------------------------------------------------------------------
   // Writes his derivative: aerodynamics (erratum 2, 9), rate damping and the risers'
   // wrench (MACS), in the air given (the seat system's one atmosphere, docs G-3).
+  // `outside`: a load from a component outside the seat system (null: none).
   void forces(const double* y, double* dy, const Mat3& A_ME, const Wrench& risers, const AirState& air,
-              Outputs* d) const;
+              Outputs* d, const OutsideLoad* outside = nullptr) const;
   // His C.G. above the terrain, ft.
   double height_above_ft(const double* y, double terrain_ft) const { return y[slice_ + 11] - terrain_ft; }
 

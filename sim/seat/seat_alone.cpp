@@ -18,7 +18,7 @@ void SeatAloneDynamics::separate(double* y, const double* st, const Mat3& A) {
   stage_ = Stage::free;
 }
 
-void SeatAloneDynamics::forces(const double* y, double* dy, Outputs* d) const {
+void SeatAloneDynamics::forces(const double* y, double* dy, Outputs* d, const OutsideLoad* outside) const {
   const double* b = y + slice_;
   const Mat3 A = dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9]));
   const AirState air_sa = atmosphere(atmosphere_, b[11]);  // the seat alone falls away: its own air
@@ -26,6 +26,7 @@ void SeatAloneDynamics::forces(const double* y, double* dy, Outputs* d) const {
   Wrench w = body_aero_wrench(sa.aero, sa.aero.r_ref, A, b, wind_, air_sa, 1.0, p_[Param::CF_SA_scale],
                               p_[Param::CM_SA_scale]);
   w.moment += rate_damping_moment(sa.aero, A, b, wind_, air_sa.density_slug_ft3, p_[Param::damp_SA_scale]);
+  if (outside) w += Wrench{A * outside->force_E, outside->moment_B};
   rigid_body_derivative(sa.mass, b, A, w.force, w.moment, units::g0_ft_s2, dy + slice_);
   if (d) {
     d->sa_r = Vec3(b[10], b[11], b[12]);

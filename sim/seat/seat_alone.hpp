@@ -11,6 +11,8 @@
 
 namespace icarus {
 
+struct OutsideLoad;
+
 class SeatChannelTable;
 
 struct Outputs;
@@ -47,7 +49,8 @@ class SeatAloneDynamics {
 
   // --- forces and guards -------------------------------------------------------------------
   // Writes its derivative: aerodynamics with rate damping in the air at its own altitude.
-  void forces(const double* y, double* dy, Outputs* d) const;
+  // `outside`: a load from a component outside the seat system (null: none).
+  void forces(const double* y, double* dy, Outputs* d, const OutsideLoad* outside = nullptr) const;
   // Its C.G. above the terrain, ft.
   double height_above_ft(const double* y, double terrain_ft) const { return y[slice_ + 11] - terrain_ft; }
 
