@@ -273,309 +273,355 @@ Vec3 direction_from_angles(MapReader& m, const std::string& key) {
   return c.normalized();
 }
 
+// A point given in CCS, in SMCS at install: r = D_SC (r_C - r_CS).
+Vec3 to_smcs(const SeatSystem& s, const Vec3& r_C) { return s.D_SC0 * (r_C - s.r_CS0_ft); }
+
+// The `seat_man:` block: the seat/man body (sim/seat/seat_man_body.*): its weight and inertia.
+void read_seat_man_mass(MapReader& root, SeatSystem& s) {
+  MapReader sm = root.map("seat_man");
+  s.seat_man = read_mass(sm, s.weight_lbf);
+  sm.finish();
+}
+
+// The `installation:` block: the seat/man body: where the seat sits in the aircraft (sec. III.A).
+void read_installation(MapReader& root, SeatSystem& s) {
+  MapReader in = root.map("installation");
+  s.r_AC_ft = in.vec3("r_AC_ft");
+  s.D_CA = read_angles(in.map("ccs_angles_deg"));
+  s.r_CS0_ft = in.vec3("r_CS_ft");
+  s.D_SC0 = read_angles(in.map("smcs_angles_deg"));
+  in.finish();
+  s.r_CA_ft = -s.D_CA * s.r_AC_ft;
+}
+
+// The `rails:` block: the seat/man body: the rail ends (sec. III.C.4).
+void read_rails(MapReader& root, SeatSystem& s) {
+  MapReader r = root.map("rails");
+  const Vec3 rre = r.vec3("right_end_ccs_ft");
+  const Vec3 lre = r.vec3("left_end_ccs_ft");
+  s.r_SRRE = to_smcs(s, rre);
+  s.r_SLRE = to_smcs(s, lre);
+  s.y_CRREO = rre.y();
+  s.y_CLREO = lre.y();
+  r.finish();
+}
+
+// The `slider_blocks:` block: the seat/man body: the slider blocks and their springs (sec. III.C.4; docs P-2).
+void read_slider_blocks(MapReader& root, SeatSystem& s) {
+  MapReader sb = root.map("slider_blocks");
+  s.nominal[Param::k_x] = sb.number("k_x_lbf_ft", param_range(Param::k_x));
+  s.nominal[Param::k_z] = sb.number("k_z_lbf_ft", param_range(Param::k_z));
+  s.nominal[Param::mu_f] = sb.number("mu_f", param_range(Param::mu_f));
+  s.friction_velocity_ft_s = sb.number_or("friction_velocity_ft_s", 0.05, positive());
+  s.nominal[Param::c_SB] = sb.number_or("damping_lbf_s_ft", 0.0, param_range(Param::c_SB));  // docs P-2
+  YAML::Node blocks = sb.node("positions_ccs_ft");
+  if (blocks.IsDefined()) {
+    if (!blocks.IsSequence() || blocks.size() != 6) {
+      sb.error_at(blocks, "positions_ccs_ft", "expected a list of 6 positions [x, y, z] (blocks 1-3 right rail, lowest first; 4-6 left)");
+    } else {
+      for (int i = 0; i < 6; ++i) {
+        const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
+        auto v = read_numbers(blocks[i], p, sb.file(), sb.errors());
+        if (v && v->size() == 3)
+          s.slider_blocks[i] = {sb.unit_factor("positions_ccs_ft") * Vec3((*v)[0], (*v)[1], (*v)[2]), i < 3 ? 0 : 1};
+        else if (v) sb.errors().add(sb.file(), blocks[i].Mark(), p, "expected 3 components [x, y, z]");
+      }
+      // Geometry checks: blocks ordered upward, above the rail ends, on the rails.
+      for (int i = 0; i < 6; ++i) {
+        const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
+        const auto& b = s.slider_blocks[i];
+        const double y_end = b.rail == 0 ? s.y_CRREO : s.y_CLREO;
+        if (i % 3 && !(b.r_CSB_ft.y() > s.slider_blocks[i - 1].r_CSB_ft.y()))
+          sb.errors().add(sb.file(), blocks[i].Mark(), p, fmt::format("slider block {} must be above block {} (y_CSB increasing)", i + 1, i));
+        if (!(b.r_CSB_ft.y() > y_end))
+          sb.errors().add(sb.file(), blocks[i].Mark(), p, fmt::format("slider block {} must be above its rail's bottom end", i + 1));
+        // the rail line through the rail end along -z_S at install
+        const Vec3 re = b.rail == 0 ? s.r_SRRE : s.r_SLRE;
+        const Vec3 end_C = s.r_CS0_ft + s.D_SC0.transpose() * re;
+        const Vec3 dir = -s.D_SC0.row(2).transpose();
+        if (std::abs(dir.y()) < 0.5) {
+          sb.errors().add(sb.file(), blocks[i].Mark(), p, "the seat's z_S axis must run along the rails (y_C): check smcs_angles_deg");
+          break;
+        }
+        const Vec3 c = end_C + (b.r_CSB_ft.y() - end_C.y()) / dir.y() * dir;
+        const double off = std::hypot(c.x() - b.r_CSB_ft.x(), c.z() - b.r_CSB_ft.z());
+        if (off > 0.01)
+          sb.errors().add(sb.file(), blocks[i].Mark(), p,
+                          fmt::format("slider block {} is {:.4f} ft off its rail line (limit 0.01 ft)", i + 1, off));
+      }
+    }
+  }
+  sb.finish();
+}
+
+// The `catapult:` block: the seat/man body: the catapult (sec. III.C.1).
+void read_catapult(MapReader& root, SeatSystem& s) {
+  MapReader c = root.map("catapult");
+  s.catapult_stroke_ft = c.number("stroke_ft", positive());
+  s.t_CI_s = c.number("ignition_time_s", non_negative());
+  s.nominal[Param::t_CU] = c.number("unlock_time_s", param_range(Param::t_CU));
+  s.nominal[Param::T_C_scale] = c.number_or("thrust_scale", 1.0, param_range(Param::T_C_scale));
+  MapReader r = c.map("right");
+  s.r_SRCMA = to_smcs(s, r.vec3("tube_point_ccs_ft"));
+  s.catapult_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
+  r.finish();
+  MapReader l = c.map("left");
+  s.r_SLCMA = to_smcs(s, l.vec3("tube_point_ccs_ft"));
+  s.catapult_left_lbf = read_time_table(l, "thrust_lbf", "lbf", Extrapolation::zero);
+  l.finish();
+  c.finish();
+  if (s.nominal[Param::t_CU] < s.t_CI_s)
+    c.error("unlock_time_s", "catapult unlock must not come before catapult ignition");
+}
+
+// The `sustainer_rocket:` block: the seat/man body: the sustainer rocket, SBR (sec. III.C.2; eq. (6)).
+void read_sustainer_rocket(MapReader& root, SeatSystem& s) {
+  MapReader c = root.map("sustainer_rocket");
+  s.nominal[Param::t_RI] = c.number("ignition_time_s", param_range(Param::t_RI));
+  s.nominal[Param::T_R_scale] = c.number_or("thrust_scale", 1.0, param_range(Param::T_R_scale));
+  MapReader r = c.map("right");
+  s.r_SRSBR = to_smcs(s, r.vec3("nozzle_ccs_ft"));
+  s.u_RR = s.D_SC0 * direction_from_angles(r, "thrust_direction_angles_deg");  // eq. (6)
+  s.sbr_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
+  r.finish();
+  MapReader l = c.map("left");
+  s.r_SLSBR = to_smcs(s, l.vec3("nozzle_ccs_ft"));
+  s.u_LR = s.D_SC0 * direction_from_angles(l, "thrust_direction_angles_deg");
+  s.sbr_left_lbf = read_time_table(l, "thrust_lbf", "lbf", Extrapolation::zero);
+  l.finish();
+  c.finish();
+  if (!s.sbr_right_lbf.empty() && !s.sbr_left_lbf.empty())
+    s.sbr_burn_time_s = std::max(s.sbr_right_lbf.first_axis_end(), s.sbr_left_lbf.first_axis_end());
+}
+
+// The `aerodynamics:` block: the seat/man body: its aerodynamics (sec. III.C.3).
+void read_seat_man_aerodynamics(MapReader& root, SeatSystem& s) {
+  MapReader a = root.map("aerodynamics");
+  read_aero(a.map("seat_man"), s);
+  a.finish();
+}
+
+// The `dart:` block: the seat/man body: the DART lines (sec. III.C.5).
+void read_dart(MapReader& root, SeatSystem& s) {
+  MapReader d = root.map("dart");
+  s.nominal[Param::F_ADART] = d.number("average_force_lbf", param_range(Param::F_ADART));
+  s.dart_l_DLO_ft = d.number("line_stretch_length_ft", positive());
+  s.dart_l_DLI_ft = d.number("line_break_length_ft", positive());
+  MapReader r = d.map("right");
+  s.r_SRCP = to_smcs(s, r.vec3("confluence_ccs_ft"));
+  s.r_CRDL_ft = r.vec3("aircraft_attach_ccs_ft");
+  r.finish();
+  MapReader l = d.map("left");
+  s.r_SLCP = to_smcs(s, l.vec3("confluence_ccs_ft"));
+  s.r_CLDL_ft = l.vec3("aircraft_attach_ccs_ft");
+  l.finish();
+  if (s.dart_l_DLI_ft <= s.dart_l_DLO_ft && s.dart_l_DLO_ft > 0)
+    d.error("line_break_length_ft", "the DART lines must break (l_DLI) beyond the length at which they stretch (l_DLO)");
+  d.finish();
+}
+
+// The `man_alone:` block: the man alone (sim/seat/man_alone.*; sec. III.H).
+void read_man_alone(MapReader& root, SeatSystem& s) {
+  MapReader m = root.map("man_alone");
+  s.man.mass = read_mass(m, s.man.weight_lbf);
+  const Vec3 r_CM = m.vec3("cg_ccs_ft");
+  s.man.r_SM = to_smcs(s, r_CM);                                  // r_SM = D_SC (r_CM - r_CS)
+  auto to_macs = [&](const Vec3& r_C) -> Vec3 { return s.D_SC0 * (r_C - r_CM); };
+  s.man.r_MRR = to_macs(m.vec3("riser_attach_right_ccs_ft"));  // r_MRR = r_SRR - r_SM
+  s.man.r_MLR = to_macs(m.vec3("riser_attach_left_ccs_ft"));
+  MapReader a = m.map("aerodynamics");
+  read_aero_table(a, s.man.aero);
+  s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_M_scale));
+  s.nominal[Param::CM_M_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_M_scale));
+  s.man.aero.r_ref = to_macs(a.vec3("reference_point_ccs_ft"));  // r_MMCG
+  read_rate_damping(a, s.man.aero);
+  s.nominal[Param::damp_M_scale] = a.number_or("rate_damping_scale", 1.0, param_range(Param::damp_M_scale));
+  a.finish();
+  m.finish();
+}
+
+// The `recovery_chute:` block: the recovery chute, phases 1-5 (sim/seat/recovery_chute.*; sec. III.G; docs P-1, P-6, P-7).
+void read_recovery_chute(MapReader& root, SeatSystem& s) {
+  MapReader c = root.map("recovery_chute");
+  auto& rc = s.recovery_chute;
+  rc.D0_ft = c.number("nominal_diameter_ft", positive());
+  rc.weight_lbf = c.number("weight_lbf", positive());
+  rc.mass_slug = rc.weight_lbf / units::g0_ft_s2;
+  rc.k_SQ = c.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
+  rc.l_SL_ft = c.number("suspension_line_to_canopy_cg_ft", positive());
+  rc.l_riser_ft = c.number("riser_length_ft", positive());
+  s.nominal[Param::k_SRC] = c.number("riser_stiffness_lbf_ft", param_range(Param::k_SRC));
+  // docs P-1: the risers' hysteresis (0: the printed linear spring)
+  s.nominal[Param::eta_RC] = c.number_or("riser_hysteresis", 0.0, param_range(Param::eta_RC));
+  rc.riser_hysteresis_velocity_ft_s = c.number_or("riser_hysteresis_velocity_ft_s", 1.0, positive());
+  s.nominal[Param::c_H] = c.number_or("harness_damping_ftlbf_s", 0.0, param_range(Param::c_H));  // docs P-6
+  s.nominal[Param::CDS_RC_scale] = c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale));
+  s.nominal[Param::m_P_scale] = 1.0;  // a component payload's; a seat system has none
+  s.nominal[Param::t_deploy] = 0.0;   // a component canopy's; the seat's sequencer deploys its own
+  s.nominal[Param::m_RC_scale] = c.number_or("mass_scale", 1.0, param_range(Param::m_RC_scale));
+  s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
+  s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
+  rc.coefficients = read_canopy_table(c.map("coefficients"));
+  rc.r_SRC_ft = to_smcs(s, c.vec3("container_point_ccs_ft"));
+  rc.l_RECOV_ft = c.number("canopy_length_ft", positive());
+  rc.l_SG_ft = c.number("spreader_gun_length_ft", non_negative());
+  rc.l_FL_ft = c.number("firing_lanyard_length_ft", non_negative());
+  rc.F_OSO_lbf = c.number("strip_out_force_lbf", non_negative());
+  if (c.has("deployment_bag")) {  // docs P-7
+    MapReader b = c.map("deployment_bag");
+    rc.bag = true;
+    rc.bag_drag_area_ft2 = b.number("drag_area_ft2", non_negative());
+    rc.F_LS_lbf = b.number("line_stowage_force_lbf", non_negative());
+    rc.t_BS_s = b.number("strip_time_s", non_negative());
+    b.finish();
+  }
+  // r_SR: midpoint of the riser attach points on the seat/man (r_SRR = r_SM + r_MRR)
+  rc.r_SR_ft = s.man.r_SM + 0.5 * (s.man.r_MRR + s.man.r_MLR);
+  if (rc.l_RECOV_ft + rc.l_SG_ft + rc.l_FL_ft >= rc.l_SL_ft + rc.l_riser_ft && rc.l_RECOV_ft > 0)
+    c.error("canopy_length_ft", "canopy + spreader gun + firing lanyard must be shorter than lines + risers "
+                                "(phase 3 ends at riser stretch)");
+  c.finish();
+}
+
+// The `seat_alone:` block: the seat alone (sim/seat/seat_alone.*; sec. III.I).
+void read_seat_alone(MapReader& root, SeatSystem& s) {
+  MapReader m = root.map("seat_alone");
+  s.seat_alone.mass = read_mass(m, s.seat_alone.weight_lbf);
+  const Vec3 r_CSA = m.vec3("cg_ccs_ft");
+  s.seat_alone.r_SSA = to_smcs(s, r_CSA);
+  MapReader a = m.map("aerodynamics");
+  read_aero_table(a, s.seat_alone.aero);
+  s.nominal[Param::CF_SA_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_SA_scale));
+  s.nominal[Param::CM_SA_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_SA_scale));
+  s.seat_alone.aero.r_ref = s.D_SC0 * (a.vec3("reference_point_ccs_ft") - r_CSA);
+  read_rate_damping(a, s.seat_alone.aero);
+  s.nominal[Param::damp_SA_scale] = a.number_or("rate_damping_scale", 1.0, param_range(Param::damp_SA_scale));
+  a.finish();
+  if (s.weight_lbf > 0 && std::abs(s.seat_alone.weight_lbf + s.man.weight_lbf - s.weight_lbf) > 1.0)
+    m.error("weight_lbf", fmt::format("seat alone ({:g}) + man alone ({:g}) must weigh what the seat/man weighs ({:g}) to 1 lbf",
+                                      s.seat_alone.weight_lbf, s.man.weight_lbf, s.weight_lbf));
+  const Vec3 cg = (s.seat_alone.weight_lbf * s.seat_alone.r_SSA + s.man.weight_lbf * s.man.r_SM) / std::max(s.weight_lbf, 1e-9);
+  if (s.weight_lbf > 0 && cg.norm() > 0.02)
+    m.error("cg_ccs_ft", fmt::format("the seat-alone and man-alone C.G.s put the seat/man C.G. {:.3f} ft from r_CS (limit 0.02 ft)", cg.norm()));
+  m.finish();
+}
+
+// The `drogue:` block: the drogue container and chute (sim/seat/drogue.*; sec. III.D-E).
+void read_drogue(MapReader& root, SeatSystem& s) {
+  MapReader d = root.map("drogue");
+  auto& dr = s.drogue;
+  dr.r_SDC = to_smcs(s, d.vec3("container_point_ccs_ft"));
+  s.nominal[Param::t_DP] = d.number("projection_time_s", param_range(Param::t_DP));
+  dr.V_DP = d.vec3("projection_velocity_smcs_ft_s");
+  {
+    MapReader c = d.map("container");
+    dr.container_mass_slug = c.number("weight_lbf", positive()) / units::g0_ft_s2;
+    dr.container_area_ft2 = c.number("reference_area_ft2", positive());
+    dr.container_cd = read_mach_table(c.map("drag_coefficient"));
+    c.finish();
+  }
+  dr.l_DCL_ft = d.number("lanyard_length_ft", positive());
+  dr.l_SLDC_ft = d.number("suspension_line_to_canopy_cg_ft", non_negative());
+  s.nominal[Param::k_SDC] = d.number("bridle_stiffness_lbf_ft", param_range(Param::k_SDC));
+  dr.D0_ft = d.number("nominal_diameter_ft", positive());
+  dr.mass_slug = d.number("weight_lbf", positive()) / units::g0_ft_s2;
+  s.nominal[Param::k_DC] = d.number("fill_distance_ft", param_range(Param::k_DC));
+  s.nominal[Param::CDS_DC_scale] = d.number_or("drag_area_scale", 1.0, param_range(Param::CDS_DC_scale));
+  s.nominal[Param::m_DC_scale] = d.number_or("mass_scale", 1.0, param_range(Param::m_DC_scale));
+  dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
+  dr.coefficients = read_canopy_table(d.map("coefficients"));
+  d.finish();
+}
+
+// The `word:` block: the WORD rocket and its lanyard (sim/seat/word.*; sec. III.F; docs P-5).
+void read_word(MapReader& root, SeatSystem& s) {
+  MapReader w = root.map("word");
+  auto& wd = s.word;
+  wd.r_SWRDA = to_smcs(s, w.vec3("attach_point_ccs_ft"));
+  wd.r_SWRDR = to_smcs(s, w.vec3("drogue_line_attach_ccs_ft"));
+  wd.r_SRCC = to_smcs(s, w.vec3("lanyard_container_point_ccs_ft"));
+  wd.mass_slug = w.number("weight_lbf", positive()) / units::g0_ft_s2;
+  wd.area_ft2 = w.number("reference_area_ft2", positive());
+  wd.cd = read_mach_table(w.map("drag_coefficient"));
+  wd.d_cg_ft = w.number("cg_offset_ft", non_negative());
+  s.nominal[Param::dt_WRDI] = w.number("ignition_delay_s", param_range(Param::dt_WRDI));
+  wd.l_WRDL_ft = w.number("lanyard_length_ft", positive());
+  s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", param_range(Param::k_SWRD));
+  wd.thrust_lbf = read_time_table(w, "thrust_lbf", "lbf", Extrapolation::zero);
+  if (w.has("inertia_thrust_axis_ccs")) {  // docs P-5: a direction in CCS, as installed
+    const Vec3 a = w.vec3("inertia_thrust_axis_ccs");
+    if (!(a.norm() > 1e-9)) w.error("inertia_thrust_axis_ccs", "expected a non-zero direction [x, y, z]");
+    else wd.inertia_axis_smcs = Vec3(s.D_SC0 * a.normalized());
+  }
+  w.finish();
+}
+
+// The `sequencer:` block: the sequencer: delays and decision table (sim/seat/sequencer.*; sec. II).
+void read_sequencer(MapReader& root, SeatSystem& s) {
+  MapReader q = root.map("sequencer");
+  MapReader dl = q.map("delays_s");
+  s.nominal[Param::delay_short] = dl.number("short", param_range(Param::delay_short));
+  s.nominal[Param::delay_intermediate] = dl.number("intermediate", param_range(Param::delay_intermediate));
+  s.nominal[Param::delay_long] = dl.number("long", param_range(Param::delay_long));
+  dl.finish();
+  YAML::Node rows = q.node("rows");
+  if (rows.IsDefined()) {
+    if (!rows.IsSequence() || rows.size() == 0) {
+      q.error_at(rows, "rows", "expected a list of decision-table rows");
+    } else {
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        MapReader r(rows[i], fmt::format("{}[{}]", q.key_path("rows"), i), q.file(), q.errors());
+        SequencerRow row;
+        row.name = r.string("name");
+        auto band = [&](const char* key, double& lo, double& hi) {
+          auto v = r.numbers(key, 2);
+          if (v.size() != 2) {
+            if (!v.empty()) r.error(key, "expected [low, high]");
+            return;
+          }
+          if (!(v[1] > v[0])) r.error(key, "expected [low, high] with high > low");
+          lo = v[0];
+          hi = v[1];
+        };
+        band("speed_keas", row.keas_lo, row.keas_hi);
+        band("pressure_altitude_ft", row.alt_lo_ft, row.alt_hi_ft);
+        const std::string dn = r.string("delay");
+        if (dn == "short") row.delay = 0;
+        else if (dn == "intermediate") row.delay = 1;
+        else if (dn == "long") row.delay = 2;
+        else r.error("delay", fmt::format("expected short, intermediate or long, found '{}'", dn));
+        row.Y_RCO_ft = r.number("recovery_container_opens_below_ft");
+        r.finish();
+        s.sequencer.rows.push_back(row);
+      }
+    }
+  }
+  q.finish();
+}
+
+// A seat system file: each unit of the seat system reads its own blocks, in the
+// file's order (the seat/man body several; the installation before any point given in
+// CCS).
 void read_system(MapReader root, SeatSystem& s) {
   const std::string schema = root.string("schema");
   if (!schema.empty() && schema != system_schema)
     root.error("schema", fmt::format("expected '{}', found '{}'", system_schema, schema));
   s.name = root.string("name");
   root.string_or("notes", "");
-
-  {
-    MapReader sm = root.map("seat_man");
-    s.seat_man = read_mass(sm, s.weight_lbf);
-    sm.finish();
-  }
-  {
-    MapReader in = root.map("installation");
-    s.r_AC_ft = in.vec3("r_AC_ft");
-    s.D_CA = read_angles(in.map("ccs_angles_deg"));
-    s.r_CS0_ft = in.vec3("r_CS_ft");
-    s.D_SC0 = read_angles(in.map("smcs_angles_deg"));
-    in.finish();
-    s.r_CA_ft = -s.D_CA * s.r_AC_ft;
-  }
-  auto to_smcs = [&](const Vec3& r_C) -> Vec3 { return s.D_SC0 * (r_C - s.r_CS0_ft); };
-  {
-    MapReader r = root.map("rails");
-    const Vec3 rre = r.vec3("right_end_ccs_ft");
-    const Vec3 lre = r.vec3("left_end_ccs_ft");
-    s.r_SRRE = to_smcs(rre);
-    s.r_SLRE = to_smcs(lre);
-    s.y_CRREO = rre.y();
-    s.y_CLREO = lre.y();
-    r.finish();
-  }
-  {
-    MapReader sb = root.map("slider_blocks");
-    s.nominal[Param::k_x] = sb.number("k_x_lbf_ft", param_range(Param::k_x));
-    s.nominal[Param::k_z] = sb.number("k_z_lbf_ft", param_range(Param::k_z));
-    s.nominal[Param::mu_f] = sb.number("mu_f", param_range(Param::mu_f));
-    s.friction_velocity_ft_s = sb.number_or("friction_velocity_ft_s", 0.05, positive());
-    s.nominal[Param::c_SB] = sb.number_or("damping_lbf_s_ft", 0.0, param_range(Param::c_SB));  // docs P-2
-    YAML::Node blocks = sb.node("positions_ccs_ft");
-    if (blocks.IsDefined()) {
-      if (!blocks.IsSequence() || blocks.size() != 6) {
-        sb.error_at(blocks, "positions_ccs_ft", "expected a list of 6 positions [x, y, z] (blocks 1-3 right rail, lowest first; 4-6 left)");
-      } else {
-        for (int i = 0; i < 6; ++i) {
-          const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
-          auto v = read_numbers(blocks[i], p, sb.file(), sb.errors());
-          if (v && v->size() == 3)
-            s.slider_blocks[i] = {sb.unit_factor("positions_ccs_ft") * Vec3((*v)[0], (*v)[1], (*v)[2]), i < 3 ? 0 : 1};
-          else if (v) sb.errors().add(sb.file(), blocks[i].Mark(), p, "expected 3 components [x, y, z]");
-        }
-        // Geometry checks: blocks ordered upward, above the rail ends, on the rails.
-        for (int i = 0; i < 6; ++i) {
-          const std::string p = fmt::format("{}[{}]", sb.key_path("positions_ccs_ft"), i);
-          const auto& b = s.slider_blocks[i];
-          const double y_end = b.rail == 0 ? s.y_CRREO : s.y_CLREO;
-          if (i % 3 && !(b.r_CSB_ft.y() > s.slider_blocks[i - 1].r_CSB_ft.y()))
-            sb.errors().add(sb.file(), blocks[i].Mark(), p, fmt::format("slider block {} must be above block {} (y_CSB increasing)", i + 1, i));
-          if (!(b.r_CSB_ft.y() > y_end))
-            sb.errors().add(sb.file(), blocks[i].Mark(), p, fmt::format("slider block {} must be above its rail's bottom end", i + 1));
-          // the rail line through the rail end along -z_S at install
-          const Vec3 re = b.rail == 0 ? s.r_SRRE : s.r_SLRE;
-          const Vec3 end_C = s.r_CS0_ft + s.D_SC0.transpose() * re;
-          const Vec3 dir = -s.D_SC0.row(2).transpose();
-          if (std::abs(dir.y()) < 0.5) {
-            sb.errors().add(sb.file(), blocks[i].Mark(), p, "the seat's z_S axis must run along the rails (y_C): check smcs_angles_deg");
-            break;
-          }
-          const Vec3 c = end_C + (b.r_CSB_ft.y() - end_C.y()) / dir.y() * dir;
-          const double off = std::hypot(c.x() - b.r_CSB_ft.x(), c.z() - b.r_CSB_ft.z());
-          if (off > 0.01)
-            sb.errors().add(sb.file(), blocks[i].Mark(), p,
-                            fmt::format("slider block {} is {:.4f} ft off its rail line (limit 0.01 ft)", i + 1, off));
-        }
-      }
-    }
-    sb.finish();
-  }
-  {
-    MapReader c = root.map("catapult");
-    s.catapult_stroke_ft = c.number("stroke_ft", positive());
-    s.t_CI_s = c.number("ignition_time_s", non_negative());
-    s.nominal[Param::t_CU] = c.number("unlock_time_s", param_range(Param::t_CU));
-    s.nominal[Param::T_C_scale] = c.number_or("thrust_scale", 1.0, param_range(Param::T_C_scale));
-    MapReader r = c.map("right");
-    s.r_SRCMA = to_smcs(r.vec3("tube_point_ccs_ft"));
-    s.catapult_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
-    r.finish();
-    MapReader l = c.map("left");
-    s.r_SLCMA = to_smcs(l.vec3("tube_point_ccs_ft"));
-    s.catapult_left_lbf = read_time_table(l, "thrust_lbf", "lbf", Extrapolation::zero);
-    l.finish();
-    c.finish();
-    if (s.nominal[Param::t_CU] < s.t_CI_s)
-      c.error("unlock_time_s", "catapult unlock must not come before catapult ignition");
-  }
-  {
-    MapReader c = root.map("sustainer_rocket");
-    s.nominal[Param::t_RI] = c.number("ignition_time_s", param_range(Param::t_RI));
-    s.nominal[Param::T_R_scale] = c.number_or("thrust_scale", 1.0, param_range(Param::T_R_scale));
-    MapReader r = c.map("right");
-    s.r_SRSBR = to_smcs(r.vec3("nozzle_ccs_ft"));
-    s.u_RR = s.D_SC0 * direction_from_angles(r, "thrust_direction_angles_deg");  // eq. (6)
-    s.sbr_right_lbf = read_time_table(r, "thrust_lbf", "lbf", Extrapolation::zero);
-    r.finish();
-    MapReader l = c.map("left");
-    s.r_SLSBR = to_smcs(l.vec3("nozzle_ccs_ft"));
-    s.u_LR = s.D_SC0 * direction_from_angles(l, "thrust_direction_angles_deg");
-    s.sbr_left_lbf = read_time_table(l, "thrust_lbf", "lbf", Extrapolation::zero);
-    l.finish();
-    c.finish();
-    if (!s.sbr_right_lbf.empty() && !s.sbr_left_lbf.empty())
-      s.sbr_burn_time_s = std::max(s.sbr_right_lbf.first_axis_end(), s.sbr_left_lbf.first_axis_end());
-  }
-  {
-    MapReader a = root.map("aerodynamics");
-    read_aero(a.map("seat_man"), s);
-    a.finish();
-  }
-  {
-    MapReader d = root.map("dart");
-    s.nominal[Param::F_ADART] = d.number("average_force_lbf", param_range(Param::F_ADART));
-    s.dart_l_DLO_ft = d.number("line_stretch_length_ft", positive());
-    s.dart_l_DLI_ft = d.number("line_break_length_ft", positive());
-    MapReader r = d.map("right");
-    s.r_SRCP = to_smcs(r.vec3("confluence_ccs_ft"));
-    s.r_CRDL_ft = r.vec3("aircraft_attach_ccs_ft");
-    r.finish();
-    MapReader l = d.map("left");
-    s.r_SLCP = to_smcs(l.vec3("confluence_ccs_ft"));
-    s.r_CLDL_ft = l.vec3("aircraft_attach_ccs_ft");
-    l.finish();
-    if (s.dart_l_DLI_ft <= s.dart_l_DLO_ft && s.dart_l_DLO_ft > 0)
-      d.error("line_break_length_ft", "the DART lines must break (l_DLI) beyond the length at which they stretch (l_DLO)");
-    d.finish();
-  }
-  {
-    MapReader m = root.map("man_alone");
-    s.man.mass = read_mass(m, s.man.weight_lbf);
-    const Vec3 r_CM = m.vec3("cg_ccs_ft");
-    s.man.r_SM = to_smcs(r_CM);                                  // r_SM = D_SC (r_CM - r_CS)
-    auto to_macs = [&](const Vec3& r_C) -> Vec3 { return s.D_SC0 * (r_C - r_CM); };
-    s.man.r_MRR = to_macs(m.vec3("riser_attach_right_ccs_ft"));  // r_MRR = r_SRR - r_SM
-    s.man.r_MLR = to_macs(m.vec3("riser_attach_left_ccs_ft"));
-    MapReader a = m.map("aerodynamics");
-    read_aero_table(a, s.man.aero);
-    s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_M_scale));
-    s.nominal[Param::CM_M_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_M_scale));
-    s.man.aero.r_ref = to_macs(a.vec3("reference_point_ccs_ft"));  // r_MMCG
-    read_rate_damping(a, s.man.aero);
-    s.nominal[Param::damp_M_scale] = a.number_or("rate_damping_scale", 1.0, param_range(Param::damp_M_scale));
-    a.finish();
-    m.finish();
-  }
-  {
-    MapReader c = root.map("recovery_chute");
-    auto& rc = s.recovery_chute;
-    rc.D0_ft = c.number("nominal_diameter_ft", positive());
-    rc.weight_lbf = c.number("weight_lbf", positive());
-    rc.mass_slug = rc.weight_lbf / units::g0_ft_s2;
-    rc.k_SQ = c.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
-    rc.l_SL_ft = c.number("suspension_line_to_canopy_cg_ft", positive());
-    rc.l_riser_ft = c.number("riser_length_ft", positive());
-    s.nominal[Param::k_SRC] = c.number("riser_stiffness_lbf_ft", param_range(Param::k_SRC));
-    // docs P-1: the risers' hysteresis (0: the printed linear spring)
-    s.nominal[Param::eta_RC] = c.number_or("riser_hysteresis", 0.0, param_range(Param::eta_RC));
-    rc.riser_hysteresis_velocity_ft_s = c.number_or("riser_hysteresis_velocity_ft_s", 1.0, positive());
-    s.nominal[Param::c_H] = c.number_or("harness_damping_ftlbf_s", 0.0, param_range(Param::c_H));  // docs P-6
-    s.nominal[Param::CDS_RC_scale] = c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale));
-    s.nominal[Param::m_P_scale] = 1.0;  // a component payload's; a seat system has none
-    s.nominal[Param::t_deploy] = 0.0;   // a component canopy's; the seat's sequencer deploys its own
-    s.nominal[Param::m_RC_scale] = c.number_or("mass_scale", 1.0, param_range(Param::m_RC_scale));
-    s.nominal[Param::k_RC] = c.number("fill_distance_ft", param_range(Param::k_RC));
-    s.nominal[Param::n_RC] = c.number("fill_exponent", param_range(Param::n_RC));
-    rc.coefficients = read_canopy_table(c.map("coefficients"));
-    rc.r_SRC_ft = to_smcs(c.vec3("container_point_ccs_ft"));
-    rc.l_RECOV_ft = c.number("canopy_length_ft", positive());
-    rc.l_SG_ft = c.number("spreader_gun_length_ft", non_negative());
-    rc.l_FL_ft = c.number("firing_lanyard_length_ft", non_negative());
-    rc.F_OSO_lbf = c.number("strip_out_force_lbf", non_negative());
-    if (c.has("deployment_bag")) {  // docs P-7
-      MapReader b = c.map("deployment_bag");
-      rc.bag = true;
-      rc.bag_drag_area_ft2 = b.number("drag_area_ft2", non_negative());
-      rc.F_LS_lbf = b.number("line_stowage_force_lbf", non_negative());
-      rc.t_BS_s = b.number("strip_time_s", non_negative());
-      b.finish();
-    }
-    // r_SR: midpoint of the riser attach points on the seat/man (r_SRR = r_SM + r_MRR)
-    rc.r_SR_ft = s.man.r_SM + 0.5 * (s.man.r_MRR + s.man.r_MLR);
-    if (rc.l_RECOV_ft + rc.l_SG_ft + rc.l_FL_ft >= rc.l_SL_ft + rc.l_riser_ft && rc.l_RECOV_ft > 0)
-      c.error("canopy_length_ft", "canopy + spreader gun + firing lanyard must be shorter than lines + risers "
-                                  "(phase 3 ends at riser stretch)");
-    c.finish();
-  }
-  {
-    MapReader m = root.map("seat_alone");
-    s.seat_alone.mass = read_mass(m, s.seat_alone.weight_lbf);
-    const Vec3 r_CSA = m.vec3("cg_ccs_ft");
-    s.seat_alone.r_SSA = to_smcs(r_CSA);
-    MapReader a = m.map("aerodynamics");
-    read_aero_table(a, s.seat_alone.aero);
-    s.nominal[Param::CF_SA_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_SA_scale));
-    s.nominal[Param::CM_SA_scale] = a.number_or("moment_scale", 1.0, param_range(Param::CM_SA_scale));
-    s.seat_alone.aero.r_ref = s.D_SC0 * (a.vec3("reference_point_ccs_ft") - r_CSA);
-    read_rate_damping(a, s.seat_alone.aero);
-    s.nominal[Param::damp_SA_scale] = a.number_or("rate_damping_scale", 1.0, param_range(Param::damp_SA_scale));
-    a.finish();
-    if (s.weight_lbf > 0 && std::abs(s.seat_alone.weight_lbf + s.man.weight_lbf - s.weight_lbf) > 1.0)
-      m.error("weight_lbf", fmt::format("seat alone ({:g}) + man alone ({:g}) must weigh what the seat/man weighs ({:g}) to 1 lbf",
-                                        s.seat_alone.weight_lbf, s.man.weight_lbf, s.weight_lbf));
-    const Vec3 cg = (s.seat_alone.weight_lbf * s.seat_alone.r_SSA + s.man.weight_lbf * s.man.r_SM) / std::max(s.weight_lbf, 1e-9);
-    if (s.weight_lbf > 0 && cg.norm() > 0.02)
-      m.error("cg_ccs_ft", fmt::format("the seat-alone and man-alone C.G.s put the seat/man C.G. {:.3f} ft from r_CS (limit 0.02 ft)", cg.norm()));
-    m.finish();
-  }
-  {
-    MapReader d = root.map("drogue");
-    auto& dr = s.drogue;
-    dr.r_SDC = to_smcs(d.vec3("container_point_ccs_ft"));
-    s.nominal[Param::t_DP] = d.number("projection_time_s", param_range(Param::t_DP));
-    dr.V_DP = d.vec3("projection_velocity_smcs_ft_s");
-    {
-      MapReader c = d.map("container");
-      dr.container_mass_slug = c.number("weight_lbf", positive()) / units::g0_ft_s2;
-      dr.container_area_ft2 = c.number("reference_area_ft2", positive());
-      dr.container_cd = read_mach_table(c.map("drag_coefficient"));
-      c.finish();
-    }
-    dr.l_DCL_ft = d.number("lanyard_length_ft", positive());
-    dr.l_SLDC_ft = d.number("suspension_line_to_canopy_cg_ft", non_negative());
-    s.nominal[Param::k_SDC] = d.number("bridle_stiffness_lbf_ft", param_range(Param::k_SDC));
-    dr.D0_ft = d.number("nominal_diameter_ft", positive());
-    dr.mass_slug = d.number("weight_lbf", positive()) / units::g0_ft_s2;
-    s.nominal[Param::k_DC] = d.number("fill_distance_ft", param_range(Param::k_DC));
-    s.nominal[Param::CDS_DC_scale] = d.number_or("drag_area_scale", 1.0, param_range(Param::CDS_DC_scale));
-    s.nominal[Param::m_DC_scale] = d.number_or("mass_scale", 1.0, param_range(Param::m_DC_scale));
-    dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
-    dr.coefficients = read_canopy_table(d.map("coefficients"));
-    d.finish();
-  }
-  {
-    MapReader w = root.map("word");
-    auto& wd = s.word;
-    wd.r_SWRDA = to_smcs(w.vec3("attach_point_ccs_ft"));
-    wd.r_SWRDR = to_smcs(w.vec3("drogue_line_attach_ccs_ft"));
-    wd.r_SRCC = to_smcs(w.vec3("lanyard_container_point_ccs_ft"));
-    wd.mass_slug = w.number("weight_lbf", positive()) / units::g0_ft_s2;
-    wd.area_ft2 = w.number("reference_area_ft2", positive());
-    wd.cd = read_mach_table(w.map("drag_coefficient"));
-    wd.d_cg_ft = w.number("cg_offset_ft", non_negative());
-    s.nominal[Param::dt_WRDI] = w.number("ignition_delay_s", param_range(Param::dt_WRDI));
-    wd.l_WRDL_ft = w.number("lanyard_length_ft", positive());
-    s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", param_range(Param::k_SWRD));
-    wd.thrust_lbf = read_time_table(w, "thrust_lbf", "lbf", Extrapolation::zero);
-    if (w.has("inertia_thrust_axis_ccs")) {  // docs P-5: a direction in CCS, as installed
-      const Vec3 a = w.vec3("inertia_thrust_axis_ccs");
-      if (!(a.norm() > 1e-9)) w.error("inertia_thrust_axis_ccs", "expected a non-zero direction [x, y, z]");
-      else wd.inertia_axis_smcs = Vec3(s.D_SC0 * a.normalized());
-    }
-    w.finish();
-  }
-  {
-    MapReader q = root.map("sequencer");
-    MapReader dl = q.map("delays_s");
-    s.nominal[Param::delay_short] = dl.number("short", param_range(Param::delay_short));
-    s.nominal[Param::delay_intermediate] = dl.number("intermediate", param_range(Param::delay_intermediate));
-    s.nominal[Param::delay_long] = dl.number("long", param_range(Param::delay_long));
-    dl.finish();
-    YAML::Node rows = q.node("rows");
-    if (rows.IsDefined()) {
-      if (!rows.IsSequence() || rows.size() == 0) {
-        q.error_at(rows, "rows", "expected a list of decision-table rows");
-      } else {
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-          MapReader r(rows[i], fmt::format("{}[{}]", q.key_path("rows"), i), q.file(), q.errors());
-          SequencerRow row;
-          row.name = r.string("name");
-          auto band = [&](const char* key, double& lo, double& hi) {
-            auto v = r.numbers(key, 2);
-            if (v.size() != 2) {
-              if (!v.empty()) r.error(key, "expected [low, high]");
-              return;
-            }
-            if (!(v[1] > v[0])) r.error(key, "expected [low, high] with high > low");
-            lo = v[0];
-            hi = v[1];
-          };
-          band("speed_keas", row.keas_lo, row.keas_hi);
-          band("pressure_altitude_ft", row.alt_lo_ft, row.alt_hi_ft);
-          const std::string dn = r.string("delay");
-          if (dn == "short") row.delay = 0;
-          else if (dn == "intermediate") row.delay = 1;
-          else if (dn == "long") row.delay = 2;
-          else r.error("delay", fmt::format("expected short, intermediate or long, found '{}'", dn));
-          row.Y_RCO_ft = r.number("recovery_container_opens_below_ft");
-          r.finish();
-          s.sequencer.rows.push_back(row);
-        }
-      }
-    }
-    q.finish();
-  }
+  read_seat_man_mass(root, s);
+  read_installation(root, s);
+  read_rails(root, s);
+  read_slider_blocks(root, s);
+  read_catapult(root, s);
+  read_sustainer_rocket(root, s);
+  read_seat_man_aerodynamics(root, s);
+  read_dart(root, s);
+  read_man_alone(root, s);
+  read_recovery_chute(root, s);
+  read_seat_alone(root, s);
+  read_drogue(root, s);
+  read_word(root, s);
+  read_sequencer(root, s);
   root.finish();
 }
 
