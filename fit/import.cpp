@@ -8,11 +8,7 @@
 #include <limits>
 #include <map>
 
-// fast-cpp-csv-parser copies file names with strncpy, which g++ 12 flags when inlined.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wstringop-truncation"
-#include <libfccp/csv.h>
-#pragma GCC diagnostic pop
+#include "fit/csv_parser.hpp"
 
 #include "fit/files.hpp"
 #include "sim/config/loader.hpp"
