@@ -114,8 +114,7 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {
   ++evaluations;
   // the carrier's kinematics; its derivative too when its state is this dynamics' own
-  const CarrierKinematics kin =
-      carrier_y_ ? model_.carrier.kinematics(t, carrier_y_) : model_.carrier.evaluate(t, y, dy);
+  const CarrierKinematics kin = carrier_kin_ ? *carrier_kin_ : model_.carrier.evaluate(t, y, dy);
   std::fill(dy + nc_, dy + layout_.size, 0.0);  // inactive bodies stand still
   if (d) {
     *d = Outputs::inactive();
@@ -179,7 +178,8 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
       gv[i] = chute_.phase_end_guard_ft(y, s, A);
     }
   }
-  body_.guards(t, y, carrier_state(y), gv);  // catapult separation, slider blocks, DART, ground
+  if (body_.moving())  // catapult separation, slider blocks, DART, ground
+    body_.guards(t, y, carrier_kinematics(t, y), gv);
 }
 
 double SeatManDynamics::line_stretch_ft(int i, const double* y) const {

@@ -94,14 +94,17 @@ class SeatManDynamics {
   const Model& model() const { return model_; }
 
   long evaluations = 0;
-  // Where the carrier's state is read. By default it is y[0, carrier_size()) of the
-  // state this dynamics is given (a seat system run on its own); an ejection seat of an
-  // assembly whose carrier is a component shared by its seats points it, before every
-  // call, at that component's slice of the assembly's state, and then never reads or
-  // writes y[0, carrier_size()) (the carrier's derivative is its component's).
-  void read_carrier_from(const double* carrier_y) { carrier_y_ = carrier_y; }
-  bool carrier_shared() const { return carrier_y_ != nullptr; }
-  const double* carrier_state(const double* y) const { return carrier_y_ ? carrier_y_ : y; }
+  // Where the carrier's kinematics come from. By default from y[0, carrier_size()) of
+  // the state this dynamics is given (a seat system run on its own, the carrier's
+  // derivative written here too); an ejection seat of an assembly whose carrier is a
+  // component shared by its seats points it, before every call, at the kinematics that
+  // component published for the instant, and then y[0, carrier_size()) is never read
+  // or written (the carrier's state and derivative are its component's).
+  void read_carrier_from(const CarrierKinematics* published) { carrier_kin_ = published; }
+  bool carrier_shared() const { return carrier_kin_ != nullptr; }
+  CarrierKinematics carrier_kinematics(double t, const double* y) const {
+    return carrier_kin_ ? *carrier_kin_ : model_.carrier.kinematics(t, y);
+  }
   // Loads from outside the seat system for the next evaluations (an ejection seat of an
   // assembly sets them from its published bodies before each, and clears them after).
   void take_outside_loads(const OutsideLoads& loads) { outside_ = loads; }
@@ -159,7 +162,7 @@ class SeatManDynamics {
   ManAloneDynamics man_;
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
-  const double* carrier_y_ = nullptr;
+  const CarrierKinematics* carrier_kin_ = nullptr;
   OutsideLoads outside_;
 };
 

@@ -267,7 +267,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
   switch (static_cast<Timed>(id)) {
     case Timed::catapult_ignition: break;  // thrust builds against the lock
     case Timed::catapult_unlock:
-      ode_.seat_man_body().unlock(model_.carrier.kinematics(t, ode_.carrier_state(y)), y + L_.seat);
+      ode_.seat_man_body().unlock(ode_.carrier_kinematics(t, y), y + L_.seat);
       break;
     case Timed::sbr_ignition: {
       ode_.seat_man_body().sbr_ignition();

@@ -2,9 +2,10 @@
 // The carrier as a component of an assembly (sec. III.A; sim/carriers/carrier.*): the
 // aircraft's wind-axis states V, chi, gamma, mu, x, y, z integrated once, however many
 // seats it carries (a sled or a stand has no states: its motion is the exact integral
-// of its schedule). Its ejection seats read its state from its slice of the
-// assembly's state (SeatManDynamics::read_carrier_from), so two crew leave one aircraft
-// rather than two copies of it.
+// of its schedule). It publishes its kinematics (position, attitude, velocity, rates,
+// acceleration: what a seat needs of it) in the kinematics pass, and its ejection seats
+// read them there (SeatManDynamics::read_carrier_from), so two crew leave one aircraft
+// rather than two copies of it, and the aircraft's equations are evaluated once.
 #include "sim/carriers/carrier.hpp"
 #include "sim/components/component.hpp"
 
@@ -20,12 +21,18 @@ class CarrierComponent : public Component {
   // Its state within the assembly's state y (valid after the assembly laid out its slices).
   const double* state(const double* y) const { return has_state() ? slice(y, 0) : nullptr; }
 
+  // The kinematics of the last kinematics pass (the instant being evaluated).
+  const CarrierKinematics& published() const { return kin_; }
+
   void release(const Release& r, double* y) override;
+  void kinematics(double t, const double* y) override;
   void derivatives(double t, const double* y, double* dy) override;
 
  private:
   bool has_state() const { return !slices().empty(); }
   const Carrier& carrier_;
+  CarrierKinematics kin_{};
+  double ds_[7] = {0, 0, 0, 0, 0, 0, 0};  // the derivative evaluated with kin_ (an aircraft's 7 states)
 };
 
 }  // namespace icarus

@@ -128,7 +128,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
 }
 
 const double* EjectionSeatComponent::enter(const double* y) const {
-  if (carrier_) seq_.dynamics().read_carrier_from(carrier_->state(y));
+  if (carrier_) seq_.dynamics().read_carrier_from(&carrier_->published());
   return own(y);
 }
 

@@ -104,9 +104,8 @@ void SeatManBodyDynamics::forces(double t, const CarrierKinematics& kin, const d
   }
 }
 
-void SeatManBodyDynamics::guards(double t, const double* y, const double* carrier_y, double* gv) const {
+void SeatManBodyDynamics::guards(double, const double* y, const CarrierKinematics& kin, double* gv) const {
   if (!moving()) return;
-  const CarrierKinematics kin = model_.carrier.kinematics(t, carrier_y);
   const double* s = y + slice_;
   const SeatPose pose = seat_pose(sys_, kin, s);
   if (s_.catapult_on) gv[w_.catapult_separation] = rail_travel_ft(sys_, pose) - sys_.catapult_stroke_ft;

@@ -84,8 +84,8 @@ class SeatManBodyDynamics {
   // --- guards ------------------------------------------------------------------------------
   // Writes the guard values of its active events (catapult separation, slider blocks,
   // DART, ground); the carrier's kinematics at t from y.
-  // (carrier_y: the carrier's state, SeatManDynamics::carrier_state)
-  void guards(double t, const double* y, const double* carrier_y, double* gv) const;
+  // (kin: the carrier's kinematics now, SeatManDynamics::carrier_kinematics)
+  void guards(double t, const double* y, const CarrierKinematics& kin, double* gv) const;
   bool guard_active(int i) const;
 
  private:
