@@ -75,7 +75,6 @@ void BM_RhsBusiestPhase(benchmark::State& state) {
   dyn.recovery_chute().restore(t.recovery_chute_at_end);
   dyn.drogue().restore(t.drogue_at_end);
   dyn.word().restore(t.word_at_end);
-  dyn.seat_alone().restore(t.seat_alone_at_end);
   std::vector<double> y = t.state_at_end, dy(y.size());
   for (auto _ : state) {
     dyn(1.25, y.data(), dy.data());

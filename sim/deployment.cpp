@@ -79,8 +79,6 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
   if (chute_.out() && chute_.before_separation() && seat)
     chute_.before_separation_forces(t, y, dy, s, A_SE, F_chute, air, seat_F_E, seat_M, d);
 
-  // --- Seat alone (sec. III.I: sim/seat/seat_alone.cpp) ---------------------------------
-  if (seat_alone_.free()) seat_alone_.forces(y, dy, d, outside_.seat_alone);
 }
 
 }  // namespace icarus

@@ -31,7 +31,7 @@ Outputs Outputs::inactive() {
   const Vec3 v = Vec3::Constant(nan);
   Outputs o;
   o.r_S = o.v_E = o.V_S = o.w_S = o.accel_g = v;
-  o.w_dot_S = o.man_w_dot = o.sa_w = o.sa_w_dot = v;
+  o.w_dot_S = o.man_w_dot = v;
   o.A_SE = Mat3::Constant(nan);
   o.aero = AeroState{nan, nan, nan, nan, nan, nan};
   o.rail_travel = nan;
@@ -43,8 +43,7 @@ Outputs Outputs::inactive() {
   o.chute_r = o.chute_v_E = v;
   o.chute_airspeed = o.chute_tau = o.chute_drag_area_ft2 = o.chute_alpha_rad = o.chute_added_mass_slug = nan;
   o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
-  o.drogue_r = o.drogue_v_E = o.word_r = o.word_v_E = o.sa_r = o.sa_v_E = o.sa_accel_g = v;
-  o.A_SAE = Mat3::Constant(nan);
+  o.drogue_r = o.drogue_v_E = o.word_r = o.word_v_E = v;
   o.drogue_tau = o.bridle_tension_lbf = o.lanyard_tension_lbf = o.word_thrust_lbf = nan;
   return o;
 }
@@ -61,7 +60,6 @@ StateLayout::StateLayout(int nc) {
   man = take(ManAloneDynamics::state_size);
   drogue = take(DrogueDynamics::state_size);
   word = take(WordDynamics::state_size);
-  seat_alone = take(SeatAloneDynamics::state_size);
   size = next;
 }
 
@@ -70,8 +68,7 @@ std::vector<SeatSlice> SeatManDynamics::slices() const {
           {RecoveryChuteDynamics::body_name, layout_.chute, RecoveryChuteDynamics::state_size},
           {ManAloneDynamics::body_name, layout_.man, ManAloneDynamics::state_size},
           {DrogueDynamics::body_name, layout_.drogue, DrogueDynamics::state_size},
-          {WordDynamics::body_name, layout_.word, WordDynamics::state_size},
-          {SeatAloneDynamics::body_name, layout_.seat_alone, SeatAloneDynamics::state_size}};
+          {WordDynamics::body_name, layout_.word, WordDynamics::state_size}};
 }
 
 const SeatChannelTable& SeatManDynamics::channel_table() {
@@ -82,7 +79,6 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
     RecoveryChuteDynamics::declare_channels(t);
     DrogueDynamics::declare_channels(t);
     WordDynamics::declare_channels(t);
-    SeatAloneDynamics::declare_channels(t);
     return t;
   }();
   return table;
@@ -94,7 +90,6 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
       chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute),
       drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
       word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word),
-      seat_alone_(m.system.seat_alone, p, m.settings.wind_efcs_ft_s, m.settings.atmosphere, layout_.seat_alone),
       man_(m.system.man, p, m.settings.wind_efcs_ft_s, layout_.man) {
   // Each unit declares its own witnesses; this order numbers them as the sequence
   // always has (so simultaneous events keep their order).
@@ -105,7 +100,6 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
   sequencer_.declare_witnesses(table);
   word_.declare_witnesses(table);
   chute_.declare_witnesses(table);
-  seat_alone_.declare_witnesses(table);
   table.finish();
   witnesses_ = table.witnesses();
   first_line_kink_ = table.first_line_kink();
@@ -131,7 +125,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
   const double y_principal = body_.active() ? y[layout_.seat + 11] : y[layout_.man + 11];
   const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
-  if (drogue_.out() || word_.burning() || chute_.out() || seat_alone_.free())
+  if (drogue_.out() || word_.burning() || chute_.out())
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (outside_.seat_man) {  // lines of other components on the seat/man (EFCS at its C.G.; SMCS)
     seat_F_E += outside_.seat_man->force_E;
@@ -148,7 +142,6 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
   const double terrain = model_.settings.terrain_elevation_ft;
   if (man_.free()) gv[man_.witnesses().ground] = man_.height_above_ft(y, terrain);
-  if (seat_alone_.free()) gv[seat_alone_.witnesses().ground] = seat_alone_.height_above_ft(y, terrain);
   for (int i = first_line_kink_; i < static_cast<int>(witnesses_.size()); ++i)
     if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
   if (body_.moving()) {
@@ -210,7 +203,6 @@ bool SeatManDynamics::guard_active(int i) const {
     return word_.burning() && !word_.lanyard_cut() &&
            ((!sequencer_.container_open() && body_.active()) || chute_.on_lanyard());
   if (i == wc.riser[0] || i == wc.riser[1]) return man_.free() && chute_.out() && chute_.stage() == Stage::on_risers;
-  if (i == seat_alone_.witnesses().ground) return seat_alone_.free();
   const bool free_seat = body_.moving();
   if (i == drogue_.witnesses().line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
   if (i == sequencer_.witnesses().container_altitude)

@@ -10,9 +10,9 @@
 #include "sim/params.hpp"
 #include "sim/seat/channels.hpp"
 #include "sim/seat/drogue.hpp"
+#include "sim/seat/seat_alone.hpp"
 #include "sim/seat/man_alone.hpp"
 #include "sim/seat/recovery_chute.hpp"
-#include "sim/seat/seat_alone.hpp"
 #include "sim/seat/seat_man_body.hpp"
 #include "sim/seat/sequencer.hpp"
 #include "sim/seat/word.hpp"
@@ -22,7 +22,7 @@ namespace icarus {
 // Offsets of each unit's slice in the flat state vector: the carrier's states, then
 // each unit's own (its state_size), in this order.
 struct StateLayout {
-  int carrier = 0, seat = 0, chute = 0, man = 0, drogue = 0, word = 0, seat_alone = 0, size = 0;
+  int carrier = 0, seat = 0, chute = 0, man = 0, drogue = 0, word = 0, size = 0;
   explicit StateLayout(int nc);
 };
 // A unit's slice: its body's name, offset and size (13: a rigid body, 6: a point mass).
@@ -39,7 +39,7 @@ struct Outputs {
   Vec3 r_S, v_E, V_S, w_S;
   // Angular accelerations (body axes, rad/s^2) and the seat-alone rates: filled by
   // simulate() from the derivative (zero for the seat while locked to the carrier).
-  Vec3 w_dot_S, man_w_dot, sa_w, sa_w_dot;
+  Vec3 w_dot_S, man_w_dot;
   Vec3 accel_g;  // specific force at the seat/man C.G., body axes, g
   Mat3 A_SE;
   AeroState aero;
@@ -56,8 +56,7 @@ struct Outputs {
   double chute_airspeed = 0.0, chute_tau = 0.0, chute_drag_area_ft2 = 0.0, chute_alpha_rad = 0.0,
          chute_added_mass_slug = 0.0;
   double riser_tension_lbf[2] = {0.0, 0.0};
-  Vec3 drogue_r, drogue_v_E, word_r, word_v_E, sa_r, sa_v_E, sa_accel_g;
-  Mat3 A_SAE = Mat3::Identity();
+  Vec3 drogue_r, drogue_v_E, word_r, word_v_E;
   double drogue_tau = 0.0, bridle_tension_lbf = 0.0, lanyard_tension_lbf = 0.0, word_thrust_lbf = 0.0;
   // Every body channel NaN (written as an empty cell): the state of an absent body.
   static Outputs inactive();
@@ -75,7 +74,6 @@ struct OutsideLoad {
 struct OutsideLoads {
   const OutsideLoad* seat_man = nullptr;
   const OutsideLoad* man = nullptr;
-  const OutsideLoad* seat_alone = nullptr;
 };
 
 class SeatManDynamics {
@@ -124,9 +122,6 @@ class SeatManDynamics {
   // The WORD rocket and its lanyard (sim/seat/word.*).
   WordDynamics& word() { return word_; }
   const WordDynamics& word() const { return word_; }
-  // The seat alone after separation (sim/seat/seat_alone.*).
-  SeatAloneDynamics& seat_alone() { return seat_alone_; }
-  const SeatAloneDynamics& seat_alone() const { return seat_alone_; }
   // The man alone after separation (sim/seat/man_alone.*).
   ManAloneDynamics& man_alone() { return man_; }
   const ManAloneDynamics& man_alone() const { return man_; }
@@ -158,7 +153,6 @@ class SeatManDynamics {
   RecoveryChuteDynamics chute_;
   DrogueDynamics drogue_;
   WordDynamics word_;
-  SeatAloneDynamics seat_alone_;
   ManAloneDynamics man_;
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;

@@ -125,7 +125,6 @@ std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
   if (ode_.man_alone().free()) r.push_back({L_.man, L_.man + ManAloneDynamics::state_size});
   if (ode_.drogue().out()) r.push_back({L_.drogue, L_.drogue + DrogueDynamics::state_size});
   if (ode_.word().burning()) r.push_back({L_.word, L_.word + WordDynamics::state_size});
-  if (ode_.seat_alone().free()) r.push_back({L_.seat_alone, L_.seat_alone + SeatAloneDynamics::state_size});
   return r;
 }
 
@@ -188,13 +187,13 @@ void EscapeSequence::spreader_gun_fire(double speed_ft_s, EventControl& ctl) {
   ctl.schedule(ctl.t_s() + t_fill_s, static_cast<int>(Timed::full_inflation), timed_event_name(Timed::full_inflation));
 }
 
-// Seat/man separation at riser stretch (sec. III.H-I): MACS and SACS start equal to
-// SMCS; r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S (same for the seat alone).
+// Seat/man separation at riser stretch (sec. III.H-I): MACS starts equal to SMCS;
+// r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S. The seat alone is a component
+// of its own (sim/components/seat_alone.*): it leaves on the event seat_man_separation.
 void EscapeSequence::separate(double* y) {
   const double* st = y + L_.seat;
   const Mat3 A = seat_A(y);
   ode_.man_alone().separate(y, st, A);
-  ode_.seat_alone().separate(y, st, A);
   ode_.seat_man_body().separate();
   ode_.recovery_chute().separate();
 }
@@ -256,8 +255,6 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
       ctl.schedule(t + sys_.recovery_chute.t_BS_s, static_cast<int>(Timed::canopy_stretch),
                    timed_event_name(Timed::canopy_stretch));
     }
-  } else if (i == ode_.seat_alone().witnesses().ground) {
-    ode_.seat_alone().land();  // it stops; the run goes on
   }
   // the tension-only lines (taut or slack): a restart only
 }
@@ -321,7 +318,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
 bool EscapeSequence::after_step(double, double* y) {
   // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
   bool renormalised = false;
-  for (const int body : {L_.seat, L_.man, L_.seat_alone}) {
+  for (const int body : {L_.seat, L_.man}) {
     double* q = y + body + RigidBodyState::lambda;
     const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {
@@ -348,7 +345,6 @@ bool EscapeSequence::after_step(double, double* y) {
   };
   check(ode_.seat_man_body().active(), L_.seat, true, "seat/man");
   check(ode_.man_alone().free(), L_.man, true, "man alone");
-  check(ode_.seat_alone().free(), L_.seat_alone, true, "seat alone");
   check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
   check(ode_.word().burning(), L_.word, false, "WORD rocket");

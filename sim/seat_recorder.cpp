@@ -45,7 +45,6 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
   }
   if (dyn.man_alone().free()) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
-  if (dyn.seat_alone().free()) sm.seat_alone.update(t, d.sa_accel_g);
   if (dyn.drogue().line_stretched() && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
   if (dyn.word().burning() && !dyn.word().lanyard_cut() && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
@@ -76,10 +75,6 @@ void SeatRecorder::evaluate(double t, const double* y) {
   auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
   if (body.active()) diag_.w_dot_S = body.locked() ? Vec3::Zero() : rates(dy_.data(), L_.seat);
   if (ode_.man_alone().free()) diag_.man_w_dot = rates(dy_.data(), L_.man);
-  if (ode_.seat_alone().free()) {
-    diag_.sa_w = rates(y, L_.seat_alone);
-    diag_.sa_w_dot = rates(dy_.data(), L_.seat_alone);
-  }
 }
 
 void SeatRecorder::track_descent(double t) {

@@ -12,6 +12,7 @@
 #include "sim/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
 #include "sim/components/carrier.hpp"
+#include "sim/components/seat_alone.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
@@ -306,11 +307,39 @@ void take_result(Trajectory& traj, HybridResult& res, long rhs_evaluations) {
 
 }  // namespace
 
+namespace {
+
+// The assembly of a model's components for one run: a system of components as its file
+// lists them, or a seat system file's one seat with no name (its carrier, the seat, the
+// seat alone that leaves it). `lone`: that seat, when it is one.
+struct Built {
+  std::unique_ptr<Assembly> assembly;
+  const EjectionSeatComponent* lone = nullptr;
+  const SeatAloneComponent* lone_alone = nullptr;
+};
+Built build_assembly(const Model& model, const ParameterSet& params, const Environment& env) {
+  Built b;
+  if (model.assembly) {
+    b.assembly = std::make_unique<Assembly>(*model.assembly, params, env);
+    return b;
+  }
+  std::vector<std::unique_ptr<Component>> parts;
+  parts.push_back(std::make_unique<CarrierComponent>(model.carrier));
+  parts.push_back(std::make_unique<EjectionSeatComponent>(model, params));
+  b.lone = static_cast<const EjectionSeatComponent*>(parts.back().get());
+  parts.push_back(std::make_unique<SeatAloneComponent>(*b.lone));
+  b.lone_alone = static_cast<const SeatAloneComponent*>(parts.back().get());
+  b.assembly = std::make_unique<Assembly>(std::move(parts), env);
+  return b;
+}
+
+}  // namespace
+
 std::vector<Channel> model_channels(const Model& model) {
-  if (!model.assembly) return trajectory_channels();
-  const Assembly a(*model.assembly, model.nominal(), Environment{});
+  const ParameterSet p = model.nominal();
+  const Built b = build_assembly(model, p, Environment{});
   std::vector<Channel> out;
-  for (const auto& ch : a.channels()) out.push_back({ch.name, ch.unit});
+  for (const auto& ch : b.assembly->channels()) out.push_back({ch.name, ch.unit});
   return out;
 }
 
@@ -341,17 +370,9 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   const RunSetup setup = run_setup(model, opt);
   const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
                         &model.carrier, &model.settings};
-  std::unique_ptr<Assembly> assembly;
-  const EjectionSeatComponent* lone = nullptr;
-  if (model.assembly) {
-    assembly = std::make_unique<Assembly>(*model.assembly, params, env);
-  } else {
-    std::vector<std::unique_ptr<Component>> parts;
-    parts.push_back(std::make_unique<CarrierComponent>(model.carrier));
-    parts.push_back(std::make_unique<EjectionSeatComponent>(model, params));
-    lone = static_cast<const EjectionSeatComponent*>(parts.back().get());
-    assembly = std::make_unique<Assembly>(std::move(parts), env);
-  }
+  Built built = build_assembly(model, params, env);
+  Assembly* assembly = built.assembly.get();
+  const EjectionSeatComponent* lone = built.lone;
   const DropStart& d = model.settings.drop;
   std::vector<double> y0 = assembly->release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad,
                                                      d.heading_rad, model.settings.start == StartStage::release});
@@ -369,7 +390,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
     traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
     traj.drogue_at_end = seq.dynamics().drogue().state();
     traj.word_at_end = seq.dynamics().word().state();
-    traj.seat_alone_at_end = seq.dynamics().seat_alone().stage();
+    traj.seat_alone_at_end = built.lone_alone->stage();
   }
   return traj;
 }

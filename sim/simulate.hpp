@@ -142,10 +142,12 @@ struct SimOptions {
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});
 
-// The channels of every trajectory of a seat system, in column order.
+// The channels of a seat system's escape sequence in column order: t, then those its
+// units declare (sim/seat/channels.hpp). A run of a seat system adds its seat alone's
+// after them (a component of its own: model_channels has the run's whole list).
 const std::vector<Channel>& trajectory_channels();
-// The channels of this model's trajectories: the seat system's, or those its
-// components declare.
+// The channels of this model's trajectories: those its components declare (a seat
+// system file: its sequence's, then its seat alone's).
 std::vector<Channel> model_channels(const Model& model);
 // Every event a run of this model can log (for validating cases and records).
 std::vector<std::string> model_event_names(const Model& model);

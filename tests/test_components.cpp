@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "fit/record.hpp"
+#include "sim/components/assembly.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/parachute.hpp"
@@ -317,4 +318,57 @@ TEST(Components, ASeatSystemRefusesASetOfAComponentsOwnParameter) {
   const auto ok = test::run_icarus("params " + src("configs/cases/zero-zero.yaml") + " --set k_RC=120");
   EXPECT_EQ(ok.status, 0) << ok.out;
 }
+
+namespace {
+// A component that, at t = 0.5 s, logs "<name>.go" from a reaction of its own.
+class Teller : public Component {
+ public:
+  Teller() : Component("a") { declare_event("go"); }
+  void on_start(double, double*, EventControl& ctl) override { schedule(ctl, 0.5, 0, ""); }
+  void on_timed(int, double*, EventControl& ctl) override { ctl.log(event_name("go")); }
+};
+// A component with one state that, on the event it listens for, sets its state to 1
+// and logs "<name>.answer".
+class Listener : public Component {
+ public:
+  Listener(const std::string& name, std::string hears) : Component(name), hears_(std::move(hears)) {
+    state_ = declare_state("x", 1);
+    declare_event("answer");
+  }
+  void on_event(const std::string& n, double* y, EventControl& ctl) override {
+    if (n != hears_) return;
+    slice(y, state_)[0] = 1.0;
+    ctl.log(event_name("answer"));
+  }
+
+ private:
+  std::string hears_;
+  int state_ = -1;
+};
+}  // namespace
+
+// One body becoming two, a deployment started by another's event: what a component
+// logs reaches every component at the same time (Assembly::react), and what the
+// handlers log in turn too. A's timed reaction logs a.go; B answers it, C answers B:
+// all three at 0.5 s, in that order, and B's and C's states jumped there.
+TEST(Components, AComponentsEventReachesTheOthersAtTheSameTime) {
+  std::vector<std::unique_ptr<Component>> parts;
+  parts.push_back(std::make_unique<Teller>());
+  parts.push_back(std::make_unique<Listener>("b", "a.go"));
+  parts.push_back(std::make_unique<Listener>("c", "b.answer"));
+  Assembly a(std::move(parts), Environment{});
+  HybridOptions ho;
+  ho.t_end_s = 1.0;
+  const HybridResult r = integrate_hybrid(a, 0.0, a.release_state(Release{}), {}, ho, nullptr);
+  ASSERT_EQ(r.events.size(), 3u);
+  const char* order[3] = {"a.go", "b.answer", "c.answer"};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(r.events[static_cast<std::size_t>(i)].name, order[i]);
+    EXPECT_EQ(r.events[static_cast<std::size_t>(i)].t_s, 0.5);
+  }
+  ASSERT_EQ(r.y.size(), 2u);
+  EXPECT_EQ(r.y[0], 1.0);
+  EXPECT_EQ(r.y[1], 1.0);
+}
+
 }  // namespace components_tests

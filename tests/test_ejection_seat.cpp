@@ -17,6 +17,7 @@
 #include "fit/synth.hpp"
 #include "sim/components/carrier.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/seat_alone.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
@@ -168,7 +169,7 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft, &m.carrier,
                         &m.settings};
   Assembly a(*m.assembly, m.nominal(), env);
-  int carriers = 0, seats = 0, aircraft_slices = 0, seat_states = 0;
+  int carriers = 0, seats = 0, aircraft_slices = 0, seat_states = 0, alone_states = 0;
   const CarrierComponent* carrier = nullptr;
   for (const auto& c : a.components()) {
     if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) {
@@ -179,15 +180,18 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
       ++seats;
       for (const auto& sl : c->slices()) seat_states += sl.size;
     }
+    if (dynamic_cast<const SeatAloneComponent*>(c.get()))
+      for (const auto& sl : c->slices()) alone_states += sl.size;
     for (const auto& sl : c->slices())
       if (sl.name.find("aircraft") != std::string::npos || sl.name == "carrier") ++aircraft_slices;
   }
   ASSERT_EQ(carriers, 1);
   EXPECT_EQ(seats, 2);
   EXPECT_EQ(aircraft_slices, 1);
-  const int seat_only = StateLayout(7).size - 7;  // one seat's bodies, no carrier
+  const int seat_only = StateLayout(7).size - 7;  // one seat's sequence, no carrier
   EXPECT_EQ(seat_states, 2 * seat_only);
-  EXPECT_EQ(a.size(), 7 + 2 * seat_only);
+  EXPECT_EQ(alone_states, 2 * 13);  // each seat's seat alone, a component of its own
+  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 13);
 
   std::vector<double> y = a.release_state(Release{});
   auto channel = [&](const std::string& name) -> const ChannelSpec* {

@@ -268,8 +268,7 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
   const std::vector<int> ids = {wb.catapult_separation, wb.block_exit[0], wb.block_exit[5], wb.dart_start,
                                 wb.dart_end, wb.ground, dyn.man_alone().witnesses().ground,
                                 dyn.drogue().witnesses().line_stretch, dyn.sequencer().witnesses().container_altitude,
-                                wc.line_stretch, wc.canopy_extracted, wc.firing_lanyard, wc.riser_stretch,
-                                dyn.seat_alone().witnesses().ground};
+                                wc.line_stretch, wc.canopy_extracted, wc.firing_lanyard, wc.riser_stretch};
   for (std::size_t a = 0; a < ids.size(); ++a) {
     EXPECT_GE(ids[a], 0);
     EXPECT_LT(ids[a], first_kink);
@@ -288,7 +287,7 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/flight-300kt-5000ft.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<SeatSlice> sl = dyn.slices();
-  ASSERT_EQ(sl.size(), 6u);
+  ASSERT_EQ(sl.size(), 5u);  // the seat alone is a component of its own (sim/components/seat_alone.*)
   int next = m.carrier.state_size();
   EXPECT_GT(next, 0) << "an aircraft carrier integrates its own states";
   for (const SeatSlice& s : sl) {
@@ -334,14 +333,22 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
     for (const auto& o : owners) owned = owned || n.rfind(o, 0) == 0;
     EXPECT_TRUE(owned) << n << " belongs to no declared body or line";
   }
-  EXPECT_EQ(t.bodies().size(), 6u);  // seat/man, man, recovery chute, drogue, WORD, seat alone
+  EXPECT_EQ(t.bodies().size(), 5u);  // seat/man, man, recovery chute, drogue, WORD (the seat alone: its own component)
   EXPECT_EQ(t.lines().size(), 4u);   // two risers, the drogue bridle, the WORD lanyard
-  // a run's rows are as wide as the list
+  // a run's channels are the sequence's, then its seat alone's (a component of its own,
+  // sim/components/seat_alone.*: the 18 columns every record has had last), and its
+  // rows are as wide as that list
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
+  const std::vector<Channel> run = model_channels(m);
+  ASSERT_EQ(run.size(), ch.size() + 18);
+  for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(run[i].name, ch[i].name);
+  EXPECT_EQ(run[ch.size()].name, "seat_alone.x");
+  EXPECT_EQ(run.back().name, "seat_alone.rdot");
   SimOptions opt;
   opt.end_time_s = 0.2;
   const Trajectory tr = simulate(m, m.nominal(), opt);
   ASSERT_GT(tr.rows(), 0u);
-  EXPECT_EQ(tr.data.size(), tr.rows() * ch.size());
+  ASSERT_EQ(tr.channels.size(), run.size());
+  EXPECT_EQ(tr.data.size(), tr.rows() * run.size());
 }
 }  // namespace sequence_tests

@@ -11,7 +11,7 @@ namespace icarus {
 Assembly::Assembly(const AssemblySpec& spec, const ParameterSet& p, const Environment& env) : env_(env) {
   // the seats' carrier first: one, whatever the number of seats in it
   if (spec.seats && env_.carrier) components_.push_back(std::make_unique<CarrierComponent>(*env_.carrier));
-  for (const auto& cs : spec.components) components_.push_back(cs->make(p, env_));
+  for (const auto& cs : spec.components) cs->make_into(components_, p, env_);
   build();
 }
 
@@ -144,23 +144,45 @@ std::vector<std::pair<int, int>> Assembly::active_ranges() const {
   return r;
 }
 
+// A reaction, then the event that called it (a logged witness's name, which the
+// integrator logs) and every event the reaction logged, and those the handlers log in
+// turn, handed to every component at the same time, before the integrator restarts.
+// (A timed event's own name is not handed on: what it starts is its owner's reaction.)
+template <class F>
+void Assembly::react(double* y, EventControl& ctl, const std::string* cause, F&& reaction) {
+  EventControl inner(ctl.t_s());
+  reaction(inner);
+  if (cause)
+    for (auto& c : components_) c->on_event(*cause, y, inner);
+  for (std::size_t k = 0; k < inner.logged().size(); ++k) {
+    const std::string name = inner.logged()[k];  // a copy: handlers may log more
+    for (auto& c : components_) c->on_event(name, y, inner);
+  }
+  ctl.forward(inner, "", 0);
+}
+
 void Assembly::on_start(double t0, double* y, EventControl& ctl) {
   // the reactions read the bodies' kinematics at the start
   for (auto& c : components_) c->kinematics(t0, y);
-  for (auto& c : components_) c->on_start(t0, y, ctl);
+  react(y, ctl, nullptr, [&](EventControl& inner) {
+    for (auto& c : components_) c->on_start(t0, y, inner);
+  });
 }
 
 void Assembly::on_witness(int i, double* y, EventControl& ctl) {
   const auto [ci, w] = witness_owner_[static_cast<std::size_t>(i)];
   for (auto& c : components_) c->kinematics(ctl.t_s(), y);
-  components_[static_cast<std::size_t>(ci)]->on_witness(w, y, ctl);
+  const Witness& wi = witnesses_[static_cast<std::size_t>(i)];
+  react(y, ctl, wi.logged ? &wi.name : nullptr,
+        [&](EventControl& inner) { components_[static_cast<std::size_t>(ci)]->on_witness(w, y, inner); });
 }
 
 void Assembly::on_timed(int id, double* y, EventControl& ctl) {
   const std::size_t ci = static_cast<std::size_t>(id / timed_ids_per_component);
   if (ci >= components_.size()) throw std::logic_error("a timed event of no component");
   for (auto& c : components_) c->kinematics(ctl.t_s(), y);
-  components_[ci]->on_timed(id % timed_ids_per_component, y, ctl);
+  react(y, ctl, nullptr,
+        [&](EventControl& inner) { components_[ci]->on_timed(id % timed_ids_per_component, y, inner); });
 }
 
 bool Assembly::after_step(double t, double* y) {

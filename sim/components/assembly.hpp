@@ -60,6 +60,8 @@ class Assembly : public HybridSystem {
   static constexpr int timed_ids_per_component = 1000;
 
  private:
+  template <class F>
+  void react(double* y, EventControl& ctl, const std::string* cause, F&& reaction);
   void build();
   void passes(double t, const double* y, double* dy, bool for_outputs);
 

@@ -130,6 +130,9 @@ class Component {
   virtual bool witness_active(int /*i*/) const { return true; }
   virtual void on_witness(int /*i*/, double* /*y*/, EventControl& /*ctl*/) {}
   virtual void on_timed(int /*id*/, double* /*y*/, EventControl& /*ctl*/) {}
+  // An event another component (or it) logged at this time, full name ("pilot.
+  // seat_man_separation"): one body becoming two, a deployment started by another's event.
+  virtual void on_event(const std::string& /*name*/, double* /*y*/, EventControl& /*ctl*/) {}
   virtual bool slice_active(int /*slice*/) const { return true; }
   virtual bool after_step(double /*t*/, double* /*y*/) { return false; }
   // true: its channels are filled by its own watcher of the run (an ejection seat's
@@ -196,6 +199,12 @@ class ComponentSpec {
   explicit ComponentSpec(std::string name) : name(std::move(name)) {}
   virtual ~ComponentSpec() = default;
   virtual std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const = 0;
+  // The components it builds for a run, in order (one by default; an ejection seat and
+  // the seat alone that leaves it).
+  virtual void make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
+                         const Environment& env) const {
+    out.push_back(make(p, env));
+  }
   std::string name;
 };
 

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "sim/components/seat_alone.hpp"
+
 namespace icarus {
 
 namespace {
@@ -14,6 +16,14 @@ const Carrier& no_carrier() {
 
 std::unique_ptr<Component> EjectionSeatSpec::make(const ParameterSet& p, const Environment& env) const {
   return std::make_unique<EjectionSeatComponent>(*this, p, env);
+}
+
+void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
+                                 const Environment& env) const {
+  auto seat = std::make_unique<EjectionSeatComponent>(*this, p, env);
+  auto alone = std::make_unique<SeatAloneComponent>(*seat);
+  out.push_back(std::move(seat));
+  out.push_back(std::move(alone));
 }
 
 EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p,
@@ -54,7 +64,6 @@ void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
                           {"drogue_container", s.drogue.r_SDC}};
   bodies_[1].name = prefix + "man";
   bodies_[1].points_ft = {{"riser_right", s.man.r_MRR}, {"riser_left", s.man.r_MLR}};
-  bodies_[2].name = prefix + "seat_alone";
 }
 
 // Its bodies' poses for the force elements tied to them (only those tied: the others
@@ -62,10 +71,10 @@ void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
 void EjectionSeatComponent::kinematics(double, const double* y) {
   const SeatManDynamics& dyn = seq_.dynamics();
   const StateLayout& L = seq_.layout();
-  const bool active[3] = {dyn.seat_man_body().moving(), dyn.man_alone().free(), dyn.seat_alone().free()};
-  const int at[3] = {L.seat, L.man, L.seat_alone};
+  const bool active[2] = {dyn.seat_man_body().moving(), dyn.man_alone().free()};
+  const int at[2] = {L.seat, L.man};
   const double* base = own(y);
-  for (std::size_t k = 0; k < 3; ++k) {
+  for (std::size_t k = 0; k < 2; ++k) {
     Body& b = bodies_[k];
     b.active = active[k];
     if (!b.referenced || !b.active) continue;
@@ -80,24 +89,30 @@ void EjectionSeatComponent::kinematics(double, const double* y) {
 }
 
 void EjectionSeatComponent::take_outside_loads() {
-  const OutsideLoad* p[3] = {nullptr, nullptr, nullptr};
-  for (std::size_t k = 0; k < 3; ++k) {
+  const OutsideLoad* p[2] = {nullptr, nullptr};
+  for (std::size_t k = 0; k < 2; ++k) {
     const Body& b = bodies_[k];
     if (!b.referenced || !b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) continue;
     outside_[k] = {b.force_E, b.moment_B};
     p[k] = &outside_[k];
   }
-  seq_.dynamics().take_outside_loads({p[0], p[1], p[2]});
+  seq_.dynamics().take_outside_loads({p[0], p[1]});
 }
 
 void EjectionSeatComponent::clear_outside_loads() { seq_.dynamics().take_outside_loads({}); }
+
+// Its seat alone's specific force into its summary, at the instants its recorder takes
+// its own peaks (the assembly evaluated the seat alone just before).
+void EjectionSeatComponent::seat_alone_peaks(double t) {
+  if (seat_alone_ && seat_alone_->free()) summary_.seat_alone.update(t, seat_alone_->specific_force_g());
+}
 
 void EjectionSeatComponent::declare(bool shared_carrier) {
   // The sequence's state in its own layout (StateLayout), one slice per body, so the
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
   const StateLayout& L = seq_.layout();
-  layout_slices_.assign(7, -1);
+  layout_slices_.assign(6, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
@@ -110,7 +125,9 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   // every event it can log, under its name (the witnesses' are declared with them)
   const auto& declared = event_names();
   for (const std::string& e : known_event_names())
-    if (std::find(declared.begin(), declared.end(), event_name(e)) == declared.end()) declare_event(e);
+    if (e != SeatAloneDynamics::ground_event &&  // its seat alone's
+        std::find(declared.begin(), declared.end(), event_name(e)) == declared.end())
+      declare_event(e);
   // channels: the seat system's, under its name ("pilot.seat.ax"), read from the row
   // its recorder fills at each instant the run records
   const auto& ch = trajectory_channels();
@@ -119,6 +136,8 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
 }
 
 void EjectionSeatComponent::connect(Assembly& assembly) {
+  for (const auto& c : assembly.components())
+    if (auto* sa = dynamic_cast<const SeatAloneComponent*>(c.get()); sa && &sa->seat() == this) seat_alone_ = sa;
   if (!shared_carrier_) return;
   for (const auto& c : assembly.components())
     if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) carrier_ = cc;
@@ -181,7 +200,6 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   if (is(3)) return seq_.dynamics().man_alone().free();
   if (is(4)) return seq_.dynamics().drogue().out();
   if (is(5)) return seq_.dynamics().word().burning();
-  if (is(6)) return seq_.dynamics().seat_alone().free();
   return false;
 }
 
@@ -207,18 +225,21 @@ const std::vector<double>& EjectionSeatComponent::row() const {
 void EjectionSeatComponent::sample(double t, const double* y) {
   take_outside_loads();
   recorder_.sample(t, enter(y));
+  seat_alone_peaks(t);
   clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::before_events(double t, const double* y) {
   take_outside_loads();
   recorder_.before_events(t, enter(y));
+  seat_alone_peaks(t);
   clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
   take_outside_loads();
   recorder_.after_events(t, enter(y), now);
+  seat_alone_peaks(t);
   clear_outside_loads();
   row_stale_at_ = t;
 }

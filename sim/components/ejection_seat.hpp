@@ -13,11 +13,11 @@
 // (the sequence reads the carrier's state from that component's slice); with no
 // carrier in the environment (the channel and event lists alone) it keeps its own.
 //
-// Its three rigid bodies are published to the assembly ("<name>.seat" the seat/man,
-// "<name>.man", "<name>.seat_alone", with their riser attach points), so a line of
-// another component can be tied to them; what the assembly's force elements put on
-// them enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
-// channels. The seat/man takes no outside load while locked to the carrier (it is not
+// Its two rigid bodies are published to the assembly ("<name>.seat" the seat/man,
+// "<name>.man", with their riser attach points; the seat alone is a component of its
+// own, sim/components/seat_alone.*), so a line of another component can be tied to
+// them; what the assembly's force elements put on them enters the sequence's equations
+// (SeatManDynamics::take_outside_loads) and its channels. The seat/man takes no outside load while locked to the carrier (it is not
 // published then), and the seat's point masses (drogue, WORD, recovery canopy, whose
 // equations carry their air mass) are not published.
 //
@@ -38,10 +38,15 @@
 
 namespace icarus {
 
+class SeatAloneComponent;
+
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   SeatSystem system;  // the seat system file, with this seat's installation
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
+  // the seat, then the seat alone that leaves it at separation (sim/components/seat_alone.*)
+  void make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
+                 const Environment& env) const override;
 };
 
 class EjectionSeatComponent : public Component {
@@ -53,7 +58,7 @@ class EjectionSeatComponent : public Component {
 
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
-  std::vector<Body*> bodies() override { return {&bodies_[0], &bodies_[1], &bodies_[2]}; }
+  std::vector<Body*> bodies() override { return {&bodies_[0], &bodies_[1]}; }
   void connect(Assembly& assembly) override;
   void kinematics(double t, const double* y) override;
   void release(const Release& r, double* y) override;
@@ -76,6 +81,11 @@ class EjectionSeatComponent : public Component {
   const Summary& summary() const { return summary_; }
   // The sequence inside (its units' stages at the end of a run).
   const EscapeSequence& sequence() const { return seq_; }
+  // What the seat alone that leaves it reads: its model and parameters, and the
+  // seat/man's 13 states within the assembly's state y.
+  const Model& model() const { return model_; }
+  const ParameterSet& params() const { return params_; }
+  const double* seat_man_state(const double* y) const { return own(y) + seq_.layout().seat; }
 
  private:
   // The sequence's state vector: its slices laid out as StateLayout has them. With a
@@ -107,13 +117,15 @@ class EjectionSeatComponent : public Component {
   // sequence for one evaluation (then cleared)
   void take_outside_loads();
   void clear_outside_loads();
+  void seat_alone_peaks(double t);
   void publish_bodies(const std::string& prefix);
 
-  std::array<Body, 3> bodies_;           // seat/man, man alone, seat alone (as published)
-  std::array<OutsideLoad, 3> outside_;
+  std::array<Body, 2> bodies_;           // seat/man, man alone (as published)
+  std::array<OutsideLoad, 2> outside_;
+  const SeatAloneComponent* seat_alone_ = nullptr;  // the one that leaves it (its summary's peaks)
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
-  std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD, seat alone (-1: none)
+  std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD (-1: none)
 };
 
 }  // namespace icarus

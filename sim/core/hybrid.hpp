@@ -50,6 +50,7 @@ class EventControl {
   double t_s() const { return t_; }
   void schedule(double t_s, int id, std::string name = {}) { scheduled_.push_back({t_s, id, std::move(name)}); }
   void log(std::string name) { logged_.push_back(std::move(name)); }
+  const std::vector<std::string>& logged() const { return logged_; }  // what was logged so far
   void stop(std::string reason) {
     stopped_ = true;
     reason_ = std::move(reason);

@@ -1,5 +1,4 @@
 #include "sim/seat/seat_alone.hpp"
-#include "sim/seat/channels.hpp"
 
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/core/units.hpp"
@@ -18,7 +17,7 @@ void SeatAloneDynamics::separate(double* y, const double* st, const Mat3& A) {
   stage_ = Stage::free;
 }
 
-void SeatAloneDynamics::forces(const double* y, double* dy, Outputs* d, const OutsideLoad* outside) const {
+void SeatAloneDynamics::forces(const double* y, double* dy, SeatAloneOutputs* d, const OutsideLoad* outside) const {
   const double* b = y + slice_;
   const Mat3 A = dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9]));
   const AirState air_sa = atmosphere(atmosphere_, b[11]);  // the seat alone falls away: its own air
@@ -29,23 +28,11 @@ void SeatAloneDynamics::forces(const double* y, double* dy, Outputs* d, const Ou
   if (outside) w += Wrench{A * outside->force_E, outside->moment_B};
   rigid_body_derivative(sa.mass, b, A, w.force, w.moment, units::g0_ft_s2, dy + slice_);
   if (d) {
-    d->sa_r = Vec3(b[10], b[11], b[12]);
+    d->r_E = Vec3(b[10], b[11], b[12]);
     d->A_SAE = A;
-    d->sa_v_E = A.transpose() * Vec3(b[0], b[1], b[2]);
-    d->sa_accel_g = w.force / (sa.mass.mass_slug * units::g0_ft_s2);
+    d->v_E = A.transpose() * Vec3(b[0], b[1], b[2]);
+    d->accel_g = w.force / (sa.mass.mass_slug * units::g0_ft_s2);
   }
-}
-
-// Its channels (sim/seat/channels.hpp): the seat alone's state and accelerations.
-void SeatAloneDynamics::declare_channels(SeatChannelTable& table) {
-  using D = const Outputs&;
-  table.body("seat_alone", true);
-  table.add3("seat_alone.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.sa_r); });
-  table.add3("seat_alone.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.sa_v_E); });
-  table.add3("seat_alone.", "p", "q", "r", "deg/s", [](D d, double* o) { put3(o, d.sa_w / units::deg); });
-  table.add3("seat_alone.", "psi", "theta", "phi", "deg", [](D d, double* o) { put3(o, euler_output_deg(d.A_SAE)); });
-  table.add3("seat_alone.", "ax", "ay", "az", "g", [](D d, double* o) { put3(o, d.sa_accel_g); });
-  table.add3("seat_alone.", "pdot", "qdot", "rdot", "deg/s^2", [](D d, double* o) { put3(o, d.sa_w_dot / units::deg); });
 }
 
 }  // namespace icarus

@@ -7,15 +7,17 @@
 #include "sim/core/frames.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
-#include "sim/seat/witnesses.hpp"
 
 namespace icarus {
 
 struct OutsideLoad;
 
-class SeatChannelTable;
-
-struct Outputs;
+// What an evaluation gives of it (its component's channels).
+struct SeatAloneOutputs {
+  Vec3 r_E = Vec3::Zero(), v_E = Vec3::Zero();
+  Mat3 A_SAE = Mat3::Identity();
+  Vec3 accel_g = Vec3::Zero();  // specific force at its C.G., SACS, g
+};
 
 class SeatAloneDynamics {
  public:
@@ -23,15 +25,8 @@ class SeatAloneDynamics {
   // Its slice of the seat system's state: a rigid body (u v w p q r lambda0-3 x y z).
   static constexpr int state_size = 13;
   static constexpr const char* body_name = "seat alone";
-  // its output channels, declared once (sim/seat/channels.hpp)
-  static void declare_channels(SeatChannelTable& table);
-  struct Witnesses {
-    int ground = -1;  // it lands (it stops; the run goes on)
-  };
-  void declare_witnesses(SeatWitnessTable& table) {
-    table.event(&w_.ground, "seat_alone_ground_impact", Crossing::falling);
-  }
-  const Witnesses& witnesses() const { return w_; }
+  // the event of its landing (its component's witness)
+  static constexpr const char* ground_event = "seat_alone_ground_impact";
 
   SeatAloneDynamics(const SeatAlone& spec, const ParameterSet& p, const Vec3& wind_efcs, AtmosphereModel atmosphere,
                     int slice);
@@ -50,7 +45,7 @@ class SeatAloneDynamics {
   // --- forces and guards -------------------------------------------------------------------
   // Writes its derivative: aerodynamics with rate damping in the air at its own altitude.
   // `outside`: a load from a component outside the seat system (null: none).
-  void forces(const double* y, double* dy, Outputs* d, const OutsideLoad* outside = nullptr) const;
+  void forces(const double* y, double* dy, SeatAloneOutputs* d, const OutsideLoad* outside = nullptr) const;
   // Its C.G. above the terrain, ft.
   double height_above_ft(const double* y, double terrain_ft) const { return y[slice_ + 11] - terrain_ft; }
 
@@ -61,7 +56,6 @@ class SeatAloneDynamics {
   AtmosphereModel atmosphere_;
   int slice_;
   Stage stage_ = Stage::attached;
-  Witnesses w_;
 };
 
 }  // namespace icarus

@@ -1,0 +1,110 @@
+#include "sim/components/seat_alone.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "sim/components/ejection_seat.hpp"
+#include "sim/core/units.hpp"
+#include "sim/dynamics.hpp"
+
+namespace icarus {
+
+namespace {
+Vec3 nan3() { return Vec3::Constant(std::numeric_limits<double>::quiet_NaN()); }
+}  // namespace
+
+SeatAloneComponent::SeatAloneComponent(const EjectionSeatComponent& seat)
+    : Component(seat.name()),
+      seat_(seat),
+      prefix_(seat.name().empty() ? std::string() : seat.name() + "."),
+      unit_(seat.model().system.seat_alone, seat.params(), seat.model().settings.wind_efcs_ft_s,
+            seat.model().settings.atmosphere, 0),
+      terrain_ft_(seat.model().settings.terrain_elevation_ft) {
+  state_ = declare_state("seat alone (u v w p q r lambda0-3 x y z)", SeatAloneDynamics::state_size);
+  ground_ = declare_witness(SeatAloneDynamics::ground_event, Crossing::falling, true);
+  body_.name = prefix_ + "seat_alone";
+  body_.rigid = true;
+  out_.r_E = out_.v_E = out_.accel_g = w_dot_ = nan3();
+  out_.A_SAE = Mat3::Constant(std::numeric_limits<double>::quiet_NaN());
+  // its channels, after its seat's (where every record has had them)
+  const std::string n = prefix_ + "seat_alone.";
+  const Body& b = body_;
+  declare_channel3(n, "x", "y", "z", "ft", [this] { return out_.r_E; });
+  declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", [this] { return out_.v_E; });
+  declare_channel3(n, "p", "q", "r", "deg/s", [this, &b] { return unit_.free() ? Vec3(b.w_B / units::deg) : nan3(); });
+  declare_channel3(n, "psi", "theta", "phi", "deg", [this] { return euler_output_deg(out_.A_SAE); });
+  declare_channel3(n, "ax", "ay", "az", "g", [this] { return out_.accel_g; });
+  declare_channel3(n, "pdot", "qdot", "rdot", "deg/s^2", [this] { return Vec3(w_dot_ / units::deg); });
+}
+
+// Its pose for its rates channel and for force elements tied to it.
+void SeatAloneComponent::kinematics(double, const double* y) {
+  body_.active = unit_.free();
+  if (!body_.active) return;
+  const double* s = slice(y, state_);
+  body_.w_B = Vec3(s[3], s[4], s[5]);
+  if (!body_.referenced) return;
+  body_.A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+  body_.V_B = Vec3(s[0], s[1], s[2]);
+  body_.r_E = Vec3(s[10], s[11], s[12]);
+  body_.v_E = body_.A_BE.transpose() * body_.V_B;
+  body_.air = atmosphere(seat_.model().settings.atmosphere, body_.r_E.y());
+}
+
+// Sec. III.I: its aerodynamics and rate damping in its own air, and what lines of other
+// components put on it.
+void SeatAloneComponent::derivatives(double, const double* y, double* dy) {
+  if (!unit_.free()) {
+    out_.r_E = out_.v_E = out_.accel_g = w_dot_ = nan3();
+    out_.A_SAE = Mat3::Constant(std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
+  OutsideLoad outside;
+  const bool loaded = body_.referenced && !(body_.force_E.isZero(0.0) && body_.moment_B.isZero(0.0));
+  if (loaded) outside = {body_.force_E, body_.moment_B};
+  double* ds = slice(dy, state_);
+  unit_.forces(slice(y, state_), ds, &out_, loaded ? &outside : nullptr);
+  w_dot_ = Vec3(ds[3], ds[4], ds[5]);
+}
+
+void SeatAloneComponent::witness_values(double, const double* y, double* g) const {
+  if (unit_.free()) g[ground_] = unit_.height_above_ft(slice(y, state_), terrain_ft_);
+}
+
+void SeatAloneComponent::on_witness(int i, double*, EventControl&) {
+  if (i == ground_) unit_.land();  // it stops; the run goes on
+}
+
+// One body becomes two: at its seat's separation it takes the seat/man's state.
+void SeatAloneComponent::on_event(const std::string& name, double* y, EventControl&) {
+  if (unit_.stage() != SeatAloneDynamics::Stage::attached || name != prefix_ + "seat_man_separation") return;
+  const double* st = seat_.seat_man_state(y);
+  unit_.separate(slice(y, state_), st, dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9])));
+}
+
+// Quaternion normalisation (sec. III.B) and the divergence check, as for the sequence's
+// own bodies (EscapeSequence::after_step).
+bool SeatAloneComponent::after_step(double, double* y) {
+  double* s = slice(y, state_);
+  bool renormalised = false;
+  double* q = s + RigidBodyState::lambda;
+  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {
+    for (int i = 0; i < 4; ++i) q[i] /= qn;
+    renormalised = true;
+  }
+  const std::string who = name().empty() ? "" : name() + ": ";
+  for (int i = 0; i < SeatAloneDynamics::state_size; ++i)
+    if (!std::isfinite(s[i]))
+      throw SimulationError(fmt::format("{}the state seat alone [{}] became {} (first non-finite quantity)", who, i, s[i]));
+  constexpr double max_speed_ft_s = 2e4;  // as EscapeSequence::after_step
+  if (unit_.free()) {
+    const double speed = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    if (speed > max_speed_ft_s)
+      throw SimulationError(fmt::format("{}the seat alone reached {:.4g} ft/s (more than {:g} ft/s): the run diverged",
+                                        who, speed, max_speed_ft_s));
+  }
+  return renormalised;
+}
+
+}  // namespace icarus
