@@ -170,11 +170,13 @@ void Assembly::on_start(double t0, double* y, EventControl& ctl) {
 }
 
 void Assembly::on_witness(int i, double* y, EventControl& ctl) {
-  const auto [ci, w] = witness_owner_[static_cast<std::size_t>(i)];
+  // (not a structured binding: clang 14 cannot capture one in the lambda below)
+  const std::size_t ci = static_cast<std::size_t>(witness_owner_[static_cast<std::size_t>(i)].first);
+  const int w = witness_owner_[static_cast<std::size_t>(i)].second;
   for (auto& c : components_) c->kinematics(ctl.t_s(), y);
   const Witness& wi = witnesses_[static_cast<std::size_t>(i)];
   react(y, ctl, wi.logged ? &wi.name : nullptr,
-        [&](EventControl& inner) { components_[static_cast<std::size_t>(ci)]->on_witness(w, y, inner); });
+        [&](EventControl& inner) { components_[ci]->on_witness(w, y, inner); });
 }
 
 void Assembly::on_timed(int id, double* y, EventControl& ctl) {
