@@ -175,11 +175,13 @@ class AssemblyRecorder : public HybridObserver {
       sm.seats.push_back(s->summary());
       sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, s->summary().apex_altitude_ft);
     }
-    if (!seats_.empty() && bodies_.empty()) {
-      // seats alone: the run's descent rate and full inflation are the first seat's
+    if (!seats_.empty()) {
+      // a system of seats (with or without bodies beside them: a survival kit on a
+      // line): the run's descent rate is the first seat's man's, and its full inflation
+      // the first seat's canopy's unless the system has a canopy of its own
       const Summary& first = sm.seats.front();
       sm.final_descent_rate_ft_s = first.final_descent_rate_ft_s;
-      if (!sm.full_inflation && first.full_inflation) {
+      if (!canopy_ && !sm.full_inflation && first.full_inflation) {
         sm.full_inflation = true;
         sm.full_inflation_t_s = first.full_inflation_t_s;
         sm.full_inflation_altitude_ft = first.full_inflation_altitude_ft;

@@ -331,6 +331,11 @@ TEST(EjectionSeat, ALineOfAnotherComponentPullsTheSeatsMan) {
   }
   EXPECT_GT(taut, 1000);   // taut through the descent
   EXPECT_GT(peak, 1000.0);  // and snatched when the man's canopy opened
+  // the run's summary reads as the seat's: its man's descent and its canopy's inflation
+  ASSERT_EQ(t.summary.seats.size(), 1u);
+  EXPECT_EQ(t.summary.final_descent_rate_ft_s, t.summary.seats[0].final_descent_rate_ft_s);
+  EXPECT_TRUE(t.summary.full_inflation);
+  EXPECT_EQ(t.summary.full_inflation_t_s, t.summary.seats[0].full_inflation_t_s);
 
   // the same drop without the kit: the seat system alone
   std::string plain = test::slurp(src("configs/cases/drop-man-chute.yaml"));
