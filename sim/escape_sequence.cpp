@@ -116,18 +116,6 @@ std::vector<TimedEventSpec> EscapeSequence::initial_timed_events() const {
           timed(t0 + p_[Param::t_DP], Timed::drogue_projection)};
 }
 
-std::vector<std::pair<int, int>> EscapeSequence::active_ranges() const {
-  // integrate only the bodies present (their slices of the state vector)
-  std::vector<std::pair<int, int>> r;
-  if (L_.seat > 0) r.push_back({0, L_.seat});
-  if (ode_.seat_man_body().moving()) r.push_back({L_.seat, L_.seat + SeatManBodyDynamics::state_size});
-  if (ode_.recovery_chute().out()) r.push_back({L_.chute, L_.chute + RecoveryChuteDynamics::state_size});
-  if (ode_.man_alone().free()) r.push_back({L_.man, L_.man + ManAloneDynamics::state_size});
-  if (ode_.drogue().out()) r.push_back({L_.drogue, L_.drogue + DrogueDynamics::state_size});
-  if (ode_.word().burning()) r.push_back({L_.word, L_.word + WordDynamics::state_size});
-  return r;
-}
-
 Mat3 EscapeSequence::seat_A(const double* y) const {
   const double* st = y + L_.seat;
   return dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
@@ -318,30 +306,20 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
 bool EscapeSequence::after_step(double, double* y) {
   // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
   bool renormalised = false;
-  for (const int body : {L_.seat, L_.man}) {
-    double* q = y + body + RigidBodyState::lambda;
-    const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {
-      for (int i = 0; i < 4; ++i) q[i] /= qn;
-      renormalised = true;
-    }
-  }
+  for (const int body : {L_.seat, L_.man}) renormalised |= normalise_quaternion(y + body);
   // (a shared carrier's state is its component's: not this sequence's to check)
   const int n = ode_.size();
   for (int i = ode_.carrier_shared() ? ode_.carrier_size() : 0; i < n; ++i)
     if (!std::isfinite(y[i]))
       throw SimulationError(fmt::format("the state {} became {} (first non-finite quantity)", state_name(ode_, i), y[i]));
-  // Mach 18: an ejected seat reaches a few hundred ft/s, a WORD rocket or a canopy
-  // snatched on its lines a few thousand
-  constexpr double max_speed_ft_s = 2e4;
   auto check = [&](bool active, int at, bool rigid, const char* body) {
     if (!active) return;
     // rigid body: u v w in body axes (a rotation keeps the norm); point mass: xdot ydot zdot
     const double* v = y + at + (rigid ? 0 : 3);
     const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (speed > max_speed_ft_s)
+    if (speed > max_body_speed_ft_s)
       throw SimulationError(fmt::format("the {} reached {:.4g} ft/s (more than {:g} ft/s): the run diverged", body,
-                                        speed, max_speed_ft_s));
+                                        speed, max_body_speed_ft_s));
   };
   check(ode_.seat_man_body().active(), L_.seat, true, "seat/man");
   check(ode_.man_alone().free(), L_.man, true, "man alone");

@@ -1,9 +1,9 @@
 #pragma once
-// The SEU-3/A escape sequence as a hybrid system (sim/core/hybrid.hpp): the right-hand
-// side and guards of SeatManDynamics, the event reactions of sec. II-III (the catapult
-// unlock, the decision table at SBR ignition, the drogue, WORD and recovery-chute
-// deployments, seat/man separation), and the start of a run at a later stage.
-// integrate_hybrid() drives it; simulate() composes it with its recorders.
+// The SEU-3/A escape sequence: the right-hand side and guards of SeatManDynamics, the
+// event reactions of sec. II-III (the catapult unlock, the decision table at SBR
+// ignition, the drogue, WORD and recovery-chute deployments, seat/man separation), and
+// the start of a run at a later stage. An EjectionSeatComponent wraps it for the
+// assembly (sim/components/ejection_seat.*), which decides its active state slices.
 #include <string>
 #include <vector>
 
@@ -19,7 +19,7 @@ struct SequencerChoice {
   std::string word_mode;  // "inertia-word" or "drogue-word", at WORD ignition
 };
 
-class EscapeSequence : public HybridSystem {
+class EscapeSequence {
  public:
   EscapeSequence(const Model& m, const ParameterSet& p);
 
@@ -28,18 +28,17 @@ class EscapeSequence : public HybridSystem {
   std::vector<double> initial_state();
   std::vector<TimedEventSpec> initial_timed_events() const;
 
-  int size() const override { return ode_.size(); }
-  void derivatives(double t, const double* y, double* dy) override { ode_(t, y, dy); }
-  const std::vector<Witness>& witnesses() const override { return witnesses_; }
-  void witness_values(double t, const double* y, double* g) override { ode_.guards(t, y, g); }
-  bool witness_active(int i) const override { return ode_.guard_active(i); }
-  std::vector<std::pair<int, int>> active_ranges() const override;
-  void on_start(double t0, double* y, EventControl& ctl) override;
-  void on_witness(int i, double* y, EventControl& ctl) override;
-  void on_timed(int id, double* y, EventControl& ctl) override;
+  int size() const { return ode_.size(); }
+  void derivatives(double t, const double* y, double* dy) { ode_(t, y, dy); }
+  const std::vector<Witness>& witnesses() const { return witnesses_; }
+  void witness_values(double t, const double* y, double* g) const { ode_.guards(t, y, g); }
+  bool witness_active(int i) const { return ode_.guard_active(i); }
+  void on_start(double t0, double* y, EventControl& ctl);
+  void on_witness(int i, double* y, EventControl& ctl);
+  void on_timed(int id, double* y, EventControl& ctl);
   // Quaternion normalisation (sec. III.B) and the divergence check (finite states, no
   // body faster than any escape-system body can be).
-  bool after_step(double t, double* y) override;
+  bool after_step(double t, double* y);
 
   SeatManDynamics& dynamics() { return ode_; }
   const SeatManDynamics& dynamics() const { return ode_; }

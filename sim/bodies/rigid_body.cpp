@@ -1,8 +1,9 @@
 #include "sim/bodies/rigid_body.hpp"
 
-#include "sim/core/units.hpp"
-
+#include <cmath>
 #include <stdexcept>
+
+#include "sim/core/units.hpp"
 
 namespace icarus {
 
@@ -61,6 +62,14 @@ Mat3 release_upright(double true_airspeed_ft_s, double altitude_ft, double fligh
   b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
   b[10] = 0.0; b[11] = altitude_ft; b[12] = 0.0;
   return A_BE;
+}
+
+bool normalise_quaternion(double* s) {
+  double* q = s + RigidBodyState::lambda;
+  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!(qn > 0.0) || std::abs(qn - 1.0) <= 1e-10) return false;
+  for (int i = 0; i < 4; ++i) q[i] /= qn;
+  return true;
 }
 
 }  // namespace icarus

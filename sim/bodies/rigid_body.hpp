@@ -31,6 +31,16 @@ struct RigidBodyState {
   Vec3 position() const { return {s[10], s[11], s[12]}; }
 };
 
+// Renormalises a rigid body's quaternion (its lambda0..3 states) when its norm has
+// drifted more than 1e-10 from one (sec. III.B: A_BE is built from lambda/|lambda|, so
+// this is rare). Returns whether it changed the state (the integrator then restarts).
+bool normalise_quaternion(double* rigid_state13);
+
+// No escape-system body is faster than this (Mach 18: an ejected seat reaches a few
+// hundred ft/s, a WORD rocket or a canopy snatched on its lines a few thousand): a body
+// past it means the run diverged.
+inline constexpr double max_body_speed_ft_s = 2e4;
+
 // Angular acceleration from Euler's equation (8)/(12): I wdot = -w x (I w) + M,
 // solved with the precomputed inverse instead of Cramer's rule (13)-(15).
 Vec3 angular_acceleration(const MassProperties& mp, const Vec3& omega, const Vec3& moment);

@@ -80,6 +80,16 @@ struct Body {
     force_E += F_E;
     if (rigid) moment_B += rho_B.cross(A_BE * F_E);
   }
+  // A rigid body's pose and velocity from its 13 states (u v w p q r lambda0-3 x y z,
+  // sim/bodies/rigid_body.hpp) and the air at its C.G.
+  void set_rigid_state(const double* s, AtmosphereModel atm) {
+    A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+    V_B = Vec3(s[0], s[1], s[2]);
+    w_B = Vec3(s[3], s[4], s[5]);
+    r_E = Vec3(s[10], s[11], s[12]);
+    v_E = A_BE.transpose() * V_B;
+    air = atmosphere(atm, r_E.y());
+  }
   void clear_loads() {
     force_E = moment_B = line_anchor_sum = Vec3::Zero();
     line_anchors = 0;

@@ -78,13 +78,7 @@ void EjectionSeatComponent::kinematics(double, const double* y) {
     Body& b = bodies_[k];
     b.active = active[k];
     if (!b.referenced || !b.active) continue;
-    const double* s = base + at[k];
-    b.A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
-    b.V_B = Vec3(s[0], s[1], s[2]);
-    b.w_B = Vec3(s[3], s[4], s[5]);
-    b.r_E = Vec3(s[10], s[11], s[12]);
-    b.v_E = b.A_BE.transpose() * b.V_B;
-    b.air = atmosphere(model_.settings.atmosphere, b.r_E.y());
+    b.set_rigid_state(base + at[k], model_.settings.atmosphere);
   }
 }
 
@@ -144,11 +138,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   if (!carrier_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no carrier component");
   if (carrier_->state_size() != seq_.dynamics().carrier_size())
     throw std::logic_error("ejection seat '" + name() + "': its carrier is not the assembly's");
-}
-
-const double* EjectionSeatComponent::enter(const double* y) const {
-  if (carrier_) seq_.dynamics().read_carrier_from(&carrier_->published());
-  return own(y);
+  seq_.dynamics().read_carrier_from(&carrier_->published());  // a fixed address: its component's
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {
@@ -163,7 +153,7 @@ void EjectionSeatComponent::release(const Release&, double* y) {
 template <class F>
 void EjectionSeatComponent::react(double* y, EventControl& ctl, F&& f) {
   EventControl inner(ctl.t_s());
-  f(enter(y), inner);
+  f(own(y), inner);
   ctl.forward(inner, prefix_, timed_base());
 }
 
@@ -184,12 +174,12 @@ void EjectionSeatComponent::on_timed(int id, double* y, EventControl& ctl) {
 
 void EjectionSeatComponent::derivatives(double t, const double* y, double* dy) {
   take_outside_loads();
-  seq_.derivatives(t, enter(y), own(dy));
+  seq_.derivatives(t, own(y), own(dy));
   clear_outside_loads();
 }
 
 void EjectionSeatComponent::witness_values(double t, const double* y, double* g) const {
-  seq_.witness_values(t, enter(y), g);
+  seq_.witness_values(t, own(y), g);
 }
 
 bool EjectionSeatComponent::slice_active(int slice) const {
@@ -205,7 +195,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
 
 bool EjectionSeatComponent::after_step(double t, double* y) {
   try {
-    return seq_.after_step(t, enter(y));
+    return seq_.after_step(t, own(y));
   } catch (const SimulationError& e) {
     if (name().empty()) throw;
     throw SimulationError(fmt::format("{}: {}", name(), e.what()));
@@ -224,28 +214,28 @@ const std::vector<double>& EjectionSeatComponent::row() const {
 
 void EjectionSeatComponent::sample(double t, const double* y) {
   take_outside_loads();
-  recorder_.sample(t, enter(y));
+  recorder_.sample(t, own(y));
   seat_alone_peaks(t);
   clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::before_events(double t, const double* y) {
   take_outside_loads();
-  recorder_.before_events(t, enter(y));
+  recorder_.before_events(t, own(y));
   seat_alone_peaks(t);
   clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
   take_outside_loads();
-  recorder_.after_events(t, enter(y), now);
+  recorder_.after_events(t, own(y), now);
   seat_alone_peaks(t);
   clear_outside_loads();
   row_stale_at_ = t;
 }
 void EjectionSeatComponent::finish(double t, const double* y, const std::string& end_reason) {
   take_outside_loads();
-  recorder_.finish(t, enter(y), end_reason);
+  recorder_.finish(t, own(y), end_reason);
   clear_outside_loads();
   row_stale_at_ = t;
 }

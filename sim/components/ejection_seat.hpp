@@ -95,9 +95,6 @@ class EjectionSeatComponent : public Component {
   const double* own(const double* y) const { return y + base_offset(); }
   double* own(double* y) const { return y + base_offset(); }
   int base_offset() const { return slices().front().offset - (carrier_ ? seq_.dynamics().carrier_size() : 0); }
-  // own(y), with the sequence pointed at the carrier's state in y first (every entry)
-  const double* enter(const double* y) const;
-  double* enter(double* y) const { return const_cast<double*>(enter(static_cast<const double*>(y))); }
   template <class F>
   void react(double* y, EventControl& ctl, F&& f);
 
@@ -107,7 +104,7 @@ class EjectionSeatComponent : public Component {
   const Model& model_;
   ParameterSet params_;
   std::string prefix_;  // "pilot." ("" for a seat run alone)
-  mutable EscapeSequence seq_;  // its guards are const; the HybridSystem interface is not
+  EscapeSequence seq_;
   Summary summary_;
   SeatRecorder recorder_;
   const std::vector<double>& row() const;

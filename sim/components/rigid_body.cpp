@@ -53,14 +53,7 @@ void RigidBodyComponent::release(const Release& r, double* y) {
 }
 
 void RigidBodyComponent::kinematics(double, const double* y) {
-  if (!body_.active) return;
-  const double* s = slice(y, state_);
-  body_.A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
-  body_.V_B = Vec3(s[0], s[1], s[2]);
-  body_.w_B = Vec3(s[3], s[4], s[5]);
-  body_.r_E = Vec3(s[10], s[11], s[12]);
-  body_.v_E = body_.A_BE.transpose() * body_.V_B;
-  body_.air = atmosphere(env_.atmosphere, body_.r_E.y());
+  if (body_.active) body_.set_rigid_state(slice(y, state_), env_.atmosphere);
 }
 
 void RigidBodyComponent::derivatives(double, const double* y, double* dy) {
@@ -93,12 +86,7 @@ void RigidBodyComponent::on_witness(int i, double*, EventControl& ctl) {
 }
 
 bool RigidBodyComponent::after_step(double, double* y) {
-  // quaternion normalisation (sec. III.B)
-  double* q = slice(y, state_) + RigidBodyState::lambda;
-  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (!(qn > 0.0) || std::abs(qn - 1.0) <= 1e-10) return false;
-  for (int i = 0; i < 4; ++i) q[i] /= qn;
-  return true;
+  return normalise_quaternion(slice(y, state_));  // sec. III.B
 }
 
 }  // namespace icarus

@@ -42,13 +42,11 @@ void SeatAloneComponent::kinematics(double, const double* y) {
   body_.active = unit_.free();
   if (!body_.active) return;
   const double* s = slice(y, state_);
-  body_.w_B = Vec3(s[3], s[4], s[5]);
-  if (!body_.referenced) return;
-  body_.A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
-  body_.V_B = Vec3(s[0], s[1], s[2]);
-  body_.r_E = Vec3(s[10], s[11], s[12]);
-  body_.v_E = body_.A_BE.transpose() * body_.V_B;
-  body_.air = atmosphere(seat_.model().settings.atmosphere, body_.r_E.y());
+  if (body_.referenced) {
+    body_.set_rigid_state(s, seat_.model().settings.atmosphere);
+  } else {
+    body_.w_B = Vec3(s[3], s[4], s[5]);  // its rates channel only
+  }
 }
 
 // Sec. III.I: its aerodynamics and rate damping in its own air, and what lines of other
@@ -82,27 +80,19 @@ void SeatAloneComponent::on_event(const std::string& name, double* y, EventContr
   unit_.separate(slice(y, state_), st, dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9])));
 }
 
-// Quaternion normalisation (sec. III.B) and the divergence check, as for the sequence's
-// own bodies (EscapeSequence::after_step).
+// Quaternion normalisation (sec. III.B) and the divergence check.
 bool SeatAloneComponent::after_step(double, double* y) {
   double* s = slice(y, state_);
-  bool renormalised = false;
-  double* q = s + RigidBodyState::lambda;
-  const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (qn > 0.0 && std::abs(qn - 1.0) > 1e-10) {
-    for (int i = 0; i < 4; ++i) q[i] /= qn;
-    renormalised = true;
-  }
+  const bool renormalised = normalise_quaternion(s);
   const std::string who = name().empty() ? "" : name() + ": ";
   for (int i = 0; i < SeatAloneDynamics::state_size; ++i)
     if (!std::isfinite(s[i]))
       throw SimulationError(fmt::format("{}the state seat alone [{}] became {} (first non-finite quantity)", who, i, s[i]));
-  constexpr double max_speed_ft_s = 2e4;  // as EscapeSequence::after_step
   if (unit_.free()) {
     const double speed = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    if (speed > max_speed_ft_s)
+    if (speed > max_body_speed_ft_s)
       throw SimulationError(fmt::format("{}the seat alone reached {:.4g} ft/s (more than {:g} ft/s): the run diverged",
-                                        who, speed, max_speed_ft_s));
+                                        who, speed, max_body_speed_ft_s));
   }
   return renormalised;
 }
