@@ -7,6 +7,8 @@
 
 #include "sim/config/loader.hpp"
 #include "sim/dynamics.hpp"
+#include "sim/components/assembly.hpp"
+#include "sim/components/ejection_seat.hpp"
 #include "sim/simulate.hpp"
 
 using namespace icarus;
@@ -14,17 +16,27 @@ using namespace icarus;
 namespace {
 std::string src(const std::string& rel) { return std::string(ICARUS_SOURCE_DIR) + "/" + rel; }
 
+// Runs a seat system case to t_end and gives `dyn` its units' stages as they ended; the
+// state to evaluate from is the trajectory's.
+Trajectory run_and_restore(const Model& m, const ParameterSet& p, double t_end_s, SeatManDynamics& dyn) {
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = t_end_s;
+  o.at_end = [&dyn](const Assembly& a) {
+    for (const auto& c : a.components())
+      if (const auto* seat = dynamic_cast<const EjectionSeatComponent*>(c.get()))
+        dyn.restore_stages(seat->sequence().dynamics());
+  };
+  return simulate(m, p, o);
+}
+
 // Right-hand side at a state on the rails of the 300 kt sled case (catapult
 // thrusting, four slider blocks engaged, partial-exposure aerodynamics, friction).
 void BM_RhsOnRails(benchmark::State& state) {
   const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
   const ParameterSet p = m.nominal();
-  SimOptions o;
-  o.record = false;
-  o.end_time_s = 0.09;
-  const Trajectory t = simulate(m, p, o);
   SeatManDynamics dyn(m, p);
-  dyn.seat_man_body().restore(t.seat_man_body_at_end);  // on the rails: blocks 1 and 4 have left them by 0.09 s
+  const Trajectory t = run_and_restore(m, p, 0.09, dyn);  // on the rails: blocks 1 and 4 have left them by 0.09 s
   std::vector<double> y = t.state_at_end, dy(y.size());
   double tt = 0.09;
   for (auto _ : state) {
@@ -61,20 +73,11 @@ void BM_HandlePullTo1p5s_Sled300_NoRows(benchmark::State& s) { run_case(s, "conf
 void BM_RhsBusiestPhase(benchmark::State& state) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
   const ParameterSet p = m.nominal();
-  SimOptions o;
-  o.record = false;
-  o.end_time_s = 1.25;
-  const Trajectory t = simulate(m, p, o);
-  if (t.recovery_chute_at_end.stage != RecoveryChuteDynamics::Stage::extraction ||
-      t.word_at_end.stage != WordDynamics::Stage::burning ||
-      t.drogue_at_end.stage != DrogueDynamics::Stage::chute)
-    state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
   SeatManDynamics dyn(m, p);
-  dyn.seat_man_body().restore(t.seat_man_body_at_end);
-  dyn.sequencer().restore(t.sequencer_at_end);
-  dyn.recovery_chute().restore(t.recovery_chute_at_end);
-  dyn.drogue().restore(t.drogue_at_end);
-  dyn.word().restore(t.word_at_end);
+  const Trajectory t = run_and_restore(m, p, 1.25, dyn);
+  if (dyn.recovery_chute().stage() != RecoveryChuteDynamics::Stage::extraction ||
+      dyn.word().stage() != WordDynamics::Stage::burning || dyn.drogue().stage() != DrogueDynamics::Stage::chute)
+    state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
   std::vector<double> y = t.state_at_end, dy(y.size());
   for (auto _ : state) {
     dyn(1.25, y.data(), dy.data());

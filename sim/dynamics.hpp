@@ -31,7 +31,10 @@ struct SeatSlice {
   int offset, size;
 };
 
-// Every event name a run of this model can log (for validating configs and records).
+// Every event name a run of an SEU-3/A seat system file can log, for checking a record's
+// events before its case is read (fit/record.cpp). A case's own list is
+// model_event_names(), its components' declarations; the test
+// SeatEvents.TheKnownNamesAreWhatTheSeatSystemsComponentsDeclare keeps the two equal.
 const std::vector<std::string>& known_event_names();
 
 // Everything an output row or a summary needs at one instant.
@@ -131,6 +134,17 @@ class SeatManDynamics {
   void evaluate(double t, const double* y, double* dy, Outputs* out);
   // The state events its units declared (sim/seat/witnesses.hpp), by id.
   const std::vector<Witness>& witnesses() const { return witnesses_; }
+  int first_line_kink() const { return first_line_kink_; }
+  // Every unit's stage as another dynamics of the same system has it (a run's as it
+  // ended, SimOptions::at_end): a benchmark or test evaluating mid-run from its state.
+  void restore_stages(const SeatManDynamics& from) {
+    body_.restore(from.body_.state());
+    sequencer_.restore(from.sequencer_.state());
+    chute_.restore(from.chute_.state());
+    drogue_.restore(from.drogue_.state());
+    word_.restore(from.word_.state());
+    man_.restore(from.man_.stage());
+  }  // the tension-only lines are [this, end)
   // Guard values of the active state events (inactive entries are left untouched).
   void guards(double t, const double* y, double* g) const;
   bool guard_active(int i) const;

@@ -1,5 +1,6 @@
 #include "sim/escape_sequence.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <fmt/format.h>
@@ -17,6 +18,13 @@ enum class Timed : int {
   catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, full_inflation,
   drogue_projection, word_release, word_ignition, drogue_full_inflation, canopy_stretch
 };
+
+constexpr int timed_event_count = static_cast<int>(Timed::canopy_stretch) + 1;
+
+// What reactions log besides their witnesses' names and the timed events (one name per
+// constant, so the sequence's event list cannot miss one).
+constexpr const char* rail_exit_event = "rail_exit";                            // the last slider block's exit
+constexpr const char* firing_lanyard_stretch_event = "firing_lanyard_stretch";  // docs P-7 (a bagged canopy)
 
 const char* timed_event_name(Timed w) {
   switch (w) {
@@ -116,6 +124,19 @@ std::vector<TimedEventSpec> EscapeSequence::initial_timed_events() const {
           timed(t0 + p_[Param::t_DP], Timed::drogue_projection)};
 }
 
+std::vector<std::string> EscapeSequence::event_names() const {
+  std::vector<std::string> out;
+  auto add = [&out](const std::string& n) {
+    if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  };
+  // the phase boundaries (logged by the integrator, or by their reactions under the
+  // witness's name), not the tension-only lines' kinks
+  for (int i = 0; i < ode_.first_line_kink(); ++i) add(witnesses_[static_cast<std::size_t>(i)].name);
+  for (int k = 0; k < timed_event_count; ++k) add(timed_event_name(static_cast<Timed>(k)));
+  for (const char* n : {rail_exit_event, firing_lanyard_stretch_event}) add(n);
+  return out;
+}
+
 Mat3 EscapeSequence::seat_A(const double* y) const {
   const double* st = y + L_.seat;
   return dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
@@ -208,7 +229,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
   if (i == wb.catapult_separation) {
     body.catapult_separation();
   } else if (const int b = body.block_of(i); b >= 0) {
-    if (body.block_exit(b)) ctl.log("rail_exit");
+    if (body.block_exit(b)) ctl.log(rail_exit_event);
   } else if (i == wb.dart_start) {
     body.dart_start();
   } else if (i == wb.dart_end) {
@@ -229,7 +250,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
   } else if (i == wc.firing_lanyard) {
     if (ode_.recovery_chute().bagged()) {  // docs P-7: the WORD pulls the bag on, lines first
       ode_.recovery_chute().lines_paying_out();
-      ctl.log("firing_lanyard_stretch");
+      ctl.log(firing_lanyard_stretch_event);
     } else {
       ode_.word().cut_lanyard();
       spreader_gun_fire(seat_airspeed(y), ctl);  // t_fRC = k_RC / V_S

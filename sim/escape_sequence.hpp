@@ -33,6 +33,9 @@ class EscapeSequence {
   const std::vector<Witness>& witnesses() const { return witnesses_; }
   void witness_values(double t, const double* y, double* g) const { ode_.guards(t, y, g); }
   bool witness_active(int i) const { return ode_.guard_active(i); }
+  // Every event it can log (its units' phase boundaries, its timed events, what its
+  // reactions log besides), each once, in that order.
+  std::vector<std::string> event_names() const;
   void on_start(double t0, double* y, EventControl& ctl);
   void on_witness(int i, double* y, EventControl& ctl);
   void on_timed(int id, double* y, EventControl& ctl);

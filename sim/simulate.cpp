@@ -313,35 +313,25 @@ namespace {
 
 // The assembly of a model's components for one run: a system of components as its file
 // lists them, or a seat system file's one seat with no name (its carrier, the seat, the
-// seat alone that leaves it). `lone`: that seat, when it is one.
-struct Built {
-  std::unique_ptr<Assembly> assembly;
-  const EjectionSeatComponent* lone = nullptr;
-  const SeatAloneComponent* lone_alone = nullptr;
-};
-Built build_assembly(const Model& model, const ParameterSet& params, const Environment& env) {
-  Built b;
-  if (model.assembly) {
-    b.assembly = std::make_unique<Assembly>(*model.assembly, params, env);
-    return b;
-  }
+// seat alone that leaves it).
+std::unique_ptr<Assembly> build_assembly(const Model& model, const ParameterSet& params, const Environment& env) {
+  if (model.assembly) return std::make_unique<Assembly>(*model.assembly, params, env);
   std::vector<std::unique_ptr<Component>> parts;
   parts.push_back(std::make_unique<CarrierComponent>(model.carrier));
-  parts.push_back(std::make_unique<EjectionSeatComponent>(model, params));
-  b.lone = static_cast<const EjectionSeatComponent*>(parts.back().get());
-  parts.push_back(std::make_unique<SeatAloneComponent>(*b.lone));
-  b.lone_alone = static_cast<const SeatAloneComponent*>(parts.back().get());
-  b.assembly = std::make_unique<Assembly>(std::move(parts), env);
-  return b;
+  auto seat = std::make_unique<EjectionSeatComponent>(model, params);
+  auto alone = std::make_unique<SeatAloneComponent>(*seat);
+  parts.push_back(std::move(seat));
+  parts.push_back(std::move(alone));
+  return std::make_unique<Assembly>(std::move(parts), env);
 }
 
 }  // namespace
 
 std::vector<Channel> model_channels(const Model& model) {
   const ParameterSet p = model.nominal();
-  const Built b = build_assembly(model, p, Environment{});
+  const auto assembly = build_assembly(model, p, Environment{});
   std::vector<Channel> out;
-  for (const auto& ch : b.assembly->channels()) out.push_back({ch.name, ch.unit});
+  for (const auto& ch : assembly->channels()) out.push_back({ch.name, ch.unit});
   return out;
 }
 
@@ -358,8 +348,7 @@ const std::string& system_name(const Model& model) {
 }
 
 std::vector<std::string> model_event_names(const Model& model) {
-  if (!model.assembly) return known_event_names();
-  return Assembly(*model.assembly, model.nominal(), Environment{}).event_names();
+  return build_assembly(model, model.nominal(), Environment{})->event_names();
 }
 
 // A short composition: the model's components in an assembly (a seat system file run
@@ -372,9 +361,8 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   const RunSetup setup = run_setup(model, opt);
   const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
                         &model.carrier, &model.settings};
-  Built built = build_assembly(model, params, env);
-  Assembly* assembly = built.assembly.get();
-  const EjectionSeatComponent* lone = built.lone;
+  const std::unique_ptr<Assembly> built = build_assembly(model, params, env);
+  Assembly* assembly = built.get();
   const DropStart& d = model.settings.drop;
   std::vector<double> y0 = assembly->release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad,
                                                      d.heading_rad, model.settings.start == StartStage::release});
@@ -384,16 +372,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   HybridResult res = run_hybrid(*assembly, std::move(y0), {}, setup, recorder, model, params);
   recorder.finish(res.t_s, res.y.data(), !opt.sample_times.empty(), res.end_reason);
   take_result(traj, res, assembly->evaluations());
-  if (lone) {
-    // the stages its units ended in (for tests and benchmarks that restart from them)
-    const EscapeSequence& seq = lone->sequence();
-    traj.seat_man_body_at_end = seq.seat_man_body().state();
-    traj.sequencer_at_end = seq.dynamics().sequencer().state();
-    traj.recovery_chute_at_end = seq.dynamics().recovery_chute().state();
-    traj.drogue_at_end = seq.dynamics().drogue().state();
-    traj.word_at_end = seq.dynamics().word().state();
-    traj.seat_alone_at_end = built.lone_alone->stage();
-  }
+  if (opt.at_end) opt.at_end(*assembly);
   return traj;
 }
 

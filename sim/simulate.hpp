@@ -1,6 +1,7 @@
 #pragma once
 // simulate(model, params, options) -> Trajectory: a pure function (no globals, no
 // hidden caches), safe to call from many threads at once.
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,8 @@
 #include "sim/params.hpp"
 
 namespace icarus {
+
+class Assembly;
 
 // A simulation that cannot continue (a table evaluated outside an `error` range, a
 // step size collapse, a non-finite state). The fit treats it as an infinite cost.
@@ -108,13 +111,9 @@ struct Trajectory {
   std::vector<char> event_row;  // with SimOptions::rows_at_events: 1 for an event-side row
   Summary summary;
   RunStats stats;
-  std::vector<double> state_at_end;  // raw ODE state (layout: StateLayout) at t_end
-  SeatManBodyDynamics::RunState seat_man_body_at_end;  // the seat/man body's stage and force elements then
-  SequencerDynamics::RunState sequencer_at_end;         // the sequencer's row and container
-  RecoveryChuteDynamics::RunState recovery_chute_at_end;  // the recovery chute's stage then
-  DrogueDynamics::RunState drogue_at_end;                  // the drogue's
-  WordDynamics::RunState word_at_end;                      // the WORD's
-  SeatAloneDynamics::Stage seat_alone_at_end = SeatAloneDynamics::Stage::attached;
+  // the assembly's state at t_end (its components' slices; a seat system file run alone:
+  // its carrier's, its sequence's in StateLayout, its seat alone's)
+  std::vector<double> state_at_end;
 
   std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }
   int column(const std::string& name) const;  // -1 when absent
@@ -138,6 +137,10 @@ struct SimOptions {
   // naming the rate and end time). 2 GiB by default: the 300 KEAS case at 1 kHz takes
   // about 7 MB.
   std::size_t max_output_bytes = std::size_t{2} << 30;
+  // When set: called with the run's components as they ended (their stages), before
+  // simulate() returns: a benchmark or test that evaluates a unit mid-run reads them
+  // there (a watcher, so the trajectory holds nothing of any one escape system).
+  std::function<void(const Assembly&)> at_end;
 };
 
 Trajectory simulate(const Model& model, const ParameterSet& params, const SimOptions& opt = {});

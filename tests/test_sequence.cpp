@@ -283,6 +283,24 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
 
 // Each unit's slice, as it declares it: laid out after the carrier's states, contiguous,
 // in the fixed order, with the sizes of a rigid body (13) and a point mass (6).
+// A seat system's events are its components' declarations: the sequence's (its units'
+// phase boundaries, its timed events, what its reactions log) and its seat alone's.
+// The fixed list a record is checked against before its case is read is the same set,
+// each name once, for a sled case (every unit present) and a drop test of the recovery
+// subsystem (a run that starts later declares the same events: they are the system's).
+TEST(SeatEvents, TheKnownNamesAreWhatTheSeatSystemsComponentsDeclare) {
+  const std::vector<std::string>& known = known_event_names();
+  const std::set<std::string> known_set(known.begin(), known.end());
+  EXPECT_EQ(known_set.size(), known.size());
+  for (const char* c : {"sled-300kt", "drop-man-chute"}) {
+    const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/" + c + ".yaml");
+    const std::vector<std::string> declared = model_event_names(m);
+    const std::set<std::string> declared_set(declared.begin(), declared.end());
+    EXPECT_EQ(declared_set.size(), declared.size()) << c;
+    EXPECT_EQ(declared_set, known_set) << c;
+  }
+}
+
 TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/flight-300kt-5000ft.yaml");
   const SeatManDynamics dyn(m, m.nominal());

@@ -11,6 +11,7 @@
 // A component is built for one run from its immutable spec (ComponentSpec::make), so
 // its stage and the outputs of its last evaluation belong to that run: simulate()
 // stays pure and safe in parallel.
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <map>
@@ -172,16 +173,18 @@ class Component {
     const char* sfx[3] = {a, b, c};
     for (int i = 0; i < 3; ++i) declare_channel(base + sfx[i], unit, [value, i] { return value()[i]; });
   }
-  // A witness (its event is logged as "<component>.<name>" unless silent).
+  // A witness (its event is logged as "<component>.<name>" unless silent). Two witnesses
+  // may log one event (the seat/man's and the man's ground impact): it is listed once.
   int declare_witness(const std::string& what, Crossing direction, bool logged) {
     witnesses_.push_back({event_name(what), direction, logged});
-    if (logged) event_names_.push_back(event_name(what));
+    if (logged) declare_event(what);
     return static_cast<int>(witnesses_.size()) - 1;
   }
-  // An event it logs itself (a timed event or a reaction's log).
+  // An event it logs itself (a timed event or a reaction's log), listed once.
   std::string declare_event(const std::string& what) {
-    event_names_.push_back(event_name(what));
-    return event_names_.back();
+    std::string n = event_name(what);
+    if (std::find(event_names_.begin(), event_names_.end(), n) == event_names_.end()) event_names_.push_back(n);
+    return n;
   }
   // "<component>.<what>"; a component with no name (a system file's one seat run
   // alone) logs under the sequence's own names

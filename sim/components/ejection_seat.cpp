@@ -116,12 +116,9 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
         sl.size);
   // witnesses in the sequence's guard order (its reactions are found by index)
   for (const Witness& w : seq_.witnesses()) declare_witness(w.name, w.direction, w.logged);
-  // every event it can log, under its name (the witnesses' are declared with them)
-  const auto& declared = event_names();
-  for (const std::string& e : known_event_names())
-    if (e != SeatAloneDynamics::ground_event &&  // its seat alone's
-        std::find(declared.begin(), declared.end(), event_name(e)) == declared.end())
-      declare_event(e);
+  // every other event it can log, under its name (the logged witnesses' are declared
+  // with them; each is listed once)
+  for (const std::string& e : seq_.event_names()) declare_event(e);
   // channels: the seat system's, under its name ("pilot.seat.ax"), read from the row
   // its recorder fills at each instant the run records
   const auto& ch = trajectory_channels();
