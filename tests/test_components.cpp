@@ -3,6 +3,10 @@
 // path's drop test; a drop-test system of a payload, a canopy and two risers
 // simulates with the physics of sec. III.G; the loader names what is wrong.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -207,6 +211,15 @@ TEST(Components, TheLoaderNamesAMissingBodyPointAndAnUnknownKind) {
   std::string s1 = sys;
   s1.replace(s1.find("from: payload.riser_left"), 24, "from: payload.harness");
   check(s1, "body 'payload' has no attachment point 'harness' (points: riser_left, riser_right)");
+  {
+    // at the line, column and key that name it (the value of the line's `from:`), not
+    // at `components:`
+    const std::size_t at = s1.find("payload.harness");
+    const long line = std::count(s1.begin(), s1.begin() + static_cast<long>(at), '\n') + 1;
+    const std::size_t col = at - s1.rfind('\n', at);  // 1-based
+    check(s1, fmt::format("sys.yaml:{}:{}: components[", line, col));
+    check(s1, "].line.from: line 'riser_left': body 'payload'");
+  }
   std::string s2 = sys;
   s2.replace(s2.find("  - canopy:"), 11, "  - balloon:");
   check(s2, "unknown component kind 'balloon'");

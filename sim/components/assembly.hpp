@@ -4,6 +4,7 @@
 // witnesses and channels, routes reactions back to the component that declared them,
 // and runs the three evaluation passes (kinematics, forces, derivatives).
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@ struct AssemblySpec {
   ParameterSet nominal;     // nominal values of the fit parameters its components bind
   std::vector<Param> bound;  // those parameters (the others have no effect: 1.0)
   bool seats = false;        // it holds ejection seats: a case starts it in a carrier (or at a seat's stage)
+};
+
+// A component tied to a body or point the assembly does not have: which component,
+// which key of its block names it (so the loader can point at the line of the file).
+struct ConnectionError : std::invalid_argument {
+  ConnectionError(std::string component_name, std::string key_name, const std::string& what)
+      : std::invalid_argument(what), component(std::move(component_name)), key(std::move(key_name)) {}
+  std::string component, key;
 };
 
 class Assembly : public HybridSystem {

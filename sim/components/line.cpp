@@ -25,12 +25,15 @@ LineComponent::LineComponent(const LineSpec& spec, const ParameterSet& p)
 }
 
 void LineComponent::connect(Assembly& a) {
-  try {
-    std::tie(a_, rho_a_) = a.attachment(spec_.from);
-    std::tie(b_, rho_b_) = a.attachment(spec_.to);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("line '{}': {}", name(), e.what()));
-  }
+  auto end = [&](const std::string& ref, const char* key) {
+    try {
+      return a.attachment(ref);
+    } catch (const std::invalid_argument& e) {
+      throw ConnectionError(name(), key, fmt::format("line '{}': {}", name(), e.what()));
+    }
+  };
+  std::tie(a_, rho_a_) = end(spec_.from, "from");
+  std::tie(b_, rho_b_) = end(spec_.to, "to");
   // a canopy learns which way its lines run (its suspension point) and how long they are
   for (const auto& c : a.components()) {
     auto* canopy = dynamic_cast<CanopyComponent*>(c.get());

@@ -806,6 +806,7 @@ void read_components(MapReader root, AssemblySpec& spec) {
   std::set<std::string> taken;
   // bodies first, then canopies, then lines: each pass reads what the one before made
   std::vector<std::shared_ptr<const ComponentSpec>> seats, bodies, canopies, lines;
+  std::map<std::string, std::pair<YAML::Node, std::string>> block_of;  // name -> its block, its key path
   if (list.IsDefined() && (!list.IsSequence() || list.size() == 0)) {
     root.error_at(list, "components", "expected a list of components, each {ejection_seat|rigid_body|canopy|line: {...}}");
   } else if (list.IsDefined()) {
@@ -829,6 +830,7 @@ void read_components(MapReader root, AssemblySpec& spec) {
         continue;
       }
       taken.insert(c->name);
+      block_of.emplace(c->name, std::make_pair(item.begin()->second, where + "." + kind));
     }
   }
   root.finish();
@@ -840,6 +842,14 @@ void read_components(MapReader root, AssemblySpec& spec) {
   // the file, not of a run
   try {
     const Assembly probe(spec, spec.nominal, Environment{});
+  } catch (const ConnectionError& e) {
+    // at the key that names the missing body or point (the line's `from:` or `to:`)
+    const auto it = block_of.find(e.component);
+    const YAML::Node block = it != block_of.end() ? it->second.first : YAML::Node();
+    if (block.IsMap() && block[e.key])
+      root.error_at(block[e.key], it->second.second + "." + e.key, e.what());
+    else
+      root.error_at(list, "components", e.what());
   } catch (const std::invalid_argument& e) {
     root.error_at(list, "components", e.what());
   }
