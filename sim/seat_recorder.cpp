@@ -93,8 +93,7 @@ void SeatRecorder::track_descent(double t) {
   descent_.update(r, sm_);
 }
 
-void SeatRecorder::sample(double t, const double* y) {
-  evaluate(t, y);
+void SeatRecorder::sample(double t) {
   update_peaks(sm_, t, diag_, ode_);
   track_descent(t);
   if (seq_.seat_man_body().active()) {
@@ -103,14 +102,12 @@ void SeatRecorder::sample(double t, const double* y) {
   }
 }
 
-void SeatRecorder::before_events(double t, const double* y) {
-  evaluate(t, y);
+void SeatRecorder::before_events(double t) {
   update_peaks(sm_, t, diag_, ode_);
   before_ = diag_;
 }
 
-void SeatRecorder::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
-  evaluate(t, y);
+void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
   update_peaks(sm_, t, diag_, ode_);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
@@ -125,8 +122,7 @@ void SeatRecorder::after_events(double t, const double* y, const std::vector<Hyb
   }
 }
 
-void SeatRecorder::finish(double t, const double* y, const std::string& end_reason) {
-  evaluate(t, y);
+void SeatRecorder::finish(double t, const std::string& end_reason) {
   if (seq_.seat_man_body().active()) sm_.final_state = snapshot(t, diag_);
   sm_.final_descent_rate_ft_s = ode_.man_alone().free() ? -diag_.man_v_E.y() : -diag_.v_E.y();
   descent_.finish(t, sm_);

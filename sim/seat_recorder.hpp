@@ -20,21 +20,23 @@ class SeatRecorder {
   // "pilot." as a component of an assembly).
   SeatRecorder(EscapeSequence& seq, Summary& summary, std::string event_prefix = {});
 
-  // An instant of the output grid: outputs, peaks, the DRI's sample.
-  void sample(double t, const double* y);
+  // The outputs at t under the phase in force now (the sequence's own state y), with the
+  // angular accelerations from the derivative. Each call below reads the last one.
+  void evaluate(double t, const double* y);
+  // An instant of the output grid: peaks, the DRI's sample.
+  void sample(double t);
   // The two sides of one event time (the state just before; just after, with the
   // events logged there).
-  void before_events(double t, const double* y);
-  void after_events(double t, const double* y, const std::vector<HybridEvent>& now);
+  void before_events(double t);
+  void after_events(double t, const std::vector<HybridEvent>& now);
   // The end of the run: the summary's last fields.
-  void finish(double t, const double* y, const std::string& end_reason);
+  void finish(double t, const std::string& end_reason);
 
   const Outputs& outputs() const { return diag_; }
   // The row of the last evaluated instant, in trajectory_channels() order.
   void fill_row(double t, std::vector<double>& row) const;
 
  private:
-  void evaluate(double t, const double* y);
   // Canopy carrying the man and steady descent (Summary) from one output row.
   void track_descent(double t);
 

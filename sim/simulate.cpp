@@ -134,17 +134,17 @@ class AssemblyRecorder : public HybridObserver {
   void on_sample(double t, const double* y) override {
     observe(t, y);
     track_descent(t);
-    for (auto* s : seats_) s->sample(t, y);
+    for (auto* s : seats_) s->sample(t);
     if (opt_.record) push_row(t, false);
   }
   void on_before_events(double t, const double* y) override {
     observe(t, y);
-    for (auto* s : seats_) s->before_events(t, y);
+    for (auto* s : seats_) s->before_events(t);
     if (opt_.rows_at_events && opt_.record) push_row(t, true);
   }
   void on_after_events(double t, const double* y, const std::vector<HybridEvent>& now) override {
     observe(t, y);
-    for (auto* s : seats_) s->after_events(t, y, now);
+    for (auto* s : seats_) s->after_events(t, now);
     for (const auto& e : now)
       if (!first_canopy_.empty() && e.name == first_canopy_ + ".full_inflation" && !traj_.summary.full_inflation) {
         traj_.summary.full_inflation = true;
@@ -166,12 +166,12 @@ class AssemblyRecorder : public HybridObserver {
     descent_.finish(t, sm);
     if (lone_seat()) {
       // a seat system run alone: the run's summary is its seat's
-      seats_.front()->finish(t, y, end_reason);
+      seats_.front()->finish(t, end_reason);
       sm = seats_.front()->summary();
       return;
     }
     for (auto* s : seats_) {
-      s->finish(t, y, end_reason);
+      s->finish(t, end_reason);
       sm.seats.push_back(s->summary());
       sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, s->summary().apex_altitude_ft);
     }

@@ -202,11 +202,10 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   const ChannelSpec* pilot = channel("pilot.carrier.y");
   const ChannelSpec* copilot = channel("copilot.carrier.y");
   ASSERT_TRUE(pilot && copilot);
-  // the seats' carrier altitude at t = 0 as their recorders see it
+  // the seats' carrier altitude at t = 0 as their channels read it (the assembly's
+  // evaluation of an instant for the outputs is each seat's recorder's)
   auto seat_carrier_y = [&](std::vector<double>& state) {
     a.evaluate(0.0, state.data());
-    for (const auto& c : a.components())
-      if (auto* es = dynamic_cast<EjectionSeatComponent*>(c.get())) es->sample(0.0, state.data());
     return std::vector<double>{pilot->value(), copilot->value()};
   };
   const std::vector<double> before = seat_carrier_y(y);

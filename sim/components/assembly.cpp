@@ -107,8 +107,10 @@ void Assembly::passes(double t, const double* y, double* dy, bool for_outputs) {
   for (Body* b : bodies_) b->clear_loads();
   for (auto& c : components_) c->kinematics(t, y);
   for (auto& c : components_) c->forces(t, y);
-  for (auto& c : components_)
-    if (!for_outputs || !c->records_itself()) c->derivatives(t, y, dy);
+  for (auto& c : components_) {
+    if (for_outputs) c->output_derivatives(t, y, dy);
+    else c->derivatives(t, y, dy);
+  }
 }
 
 void Assembly::derivatives(double t, const double* y, double* dy) {

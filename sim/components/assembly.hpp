@@ -49,8 +49,8 @@ class Assembly : public HybridSystem {
   std::vector<std::string> event_names() const;
 
   std::vector<double> release_state(const Release& r);
-  // Every pass for (t, y): the channel getters then read this instant (a component
-  // that records itself is left to its own watcher).
+  // Every pass for (t, y), each component's derivatives by its output_derivatives (an
+  // ejection seat's recorder): the channel getters then read this instant.
   void evaluate(double t, const double* y);
   // right-hand sides the integrator asked for (the outputs' evaluations not counted)
   long evaluations() const { return evaluations_; }

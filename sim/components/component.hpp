@@ -136,6 +136,9 @@ class Component {
   virtual void kinematics(double /*t*/, const double* /*y*/) {}
   virtual void forces(double /*t*/, const double* /*y*/) {}
   virtual void derivatives(double /*t*/, const double* /*y*/, double* /*dy*/) {}
+  // The derivatives pass of an instant the run records (Assembly::evaluate): the same
+  // evaluation, made where the values its channels read are kept. Default: derivatives().
+  virtual void output_derivatives(double t, const double* y, double* dy) { derivatives(t, y, dy); }
   // Its witnesses (g: its own slice of the witness vector) and reactions.
   virtual void witness_values(double /*t*/, const double* /*y*/, double* /*g*/) const {}
   virtual bool witness_active(int /*i*/) const { return true; }
@@ -146,10 +149,6 @@ class Component {
   virtual void on_event(const std::string& /*name*/, double* /*y*/, EventControl& /*ctl*/) {}
   virtual bool slice_active(int /*slice*/) const { return true; }
   virtual bool after_step(double /*t*/, double* /*y*/) { return false; }
-  // true: its channels are filled by its own watcher of the run (an ejection seat's
-  // recorder evaluates the sequence itself), so the assembly's evaluation of an
-  // instant for the outputs skips its derivatives pass (it would be a second one)
-  virtual bool records_itself() const { return false; }
 
   // Set by the assembly.
   void place(int witness_base, int timed_base) {

@@ -209,32 +209,25 @@ const std::vector<double>& EjectionSeatComponent::row() const {
   return row_;
 }
 
-void EjectionSeatComponent::sample(double t, const double* y) {
+void EjectionSeatComponent::output_derivatives(double t, const double* y, double*) {
   take_outside_loads();
-  recorder_.sample(t, own(y));
+  recorder_.evaluate(t, own(y));
+  clear_outside_loads();
+  row_stale_at_ = t;
+}
+
+void EjectionSeatComponent::sample(double t) {
+  recorder_.sample(t);
   seat_alone_peaks(t);
-  clear_outside_loads();
-  row_stale_at_ = t;
 }
-void EjectionSeatComponent::before_events(double t, const double* y) {
-  take_outside_loads();
-  recorder_.before_events(t, own(y));
+void EjectionSeatComponent::before_events(double t) {
+  recorder_.before_events(t);
   seat_alone_peaks(t);
-  clear_outside_loads();
-  row_stale_at_ = t;
 }
-void EjectionSeatComponent::after_events(double t, const double* y, const std::vector<HybridEvent>& now) {
-  take_outside_loads();
-  recorder_.after_events(t, own(y), now);
+void EjectionSeatComponent::after_events(double t, const std::vector<HybridEvent>& now) {
+  recorder_.after_events(t, now);
   seat_alone_peaks(t);
-  clear_outside_loads();
-  row_stale_at_ = t;
 }
-void EjectionSeatComponent::finish(double t, const double* y, const std::string& end_reason) {
-  take_outside_loads();
-  recorder_.finish(t, own(y), end_reason);
-  clear_outside_loads();
-  row_stale_at_ = t;
-}
+void EjectionSeatComponent::finish(double t, const std::string& end_reason) { recorder_.finish(t, end_reason); }
 
 }  // namespace icarus

@@ -70,14 +70,16 @@ class EjectionSeatComponent : public Component {
   void on_timed(int id, double* y, EventControl& ctl) override;
   bool slice_active(int slice) const override;
   bool after_step(double t, double* y) override;
-  bool records_itself() const override { return true; }
+  // An instant the run records: its recorder evaluates the sequence (its outputs, the
+  // angular accelerations from its own derivative; dy is left as inactive bodies are).
+  void output_derivatives(double t, const double* y, double* dy) override;
 
   // Watching a run (the assembly's recorder, after it evaluated the instant): its
-  // outputs for the channel getters, and its own summary.
-  void sample(double t, const double* y);
-  void before_events(double t, const double* y);
-  void after_events(double t, const double* y, const std::vector<HybridEvent>& now);
-  void finish(double t, const double* y, const std::string& end_reason);
+  // summary's peaks, snapshots and last fields from that evaluation.
+  void sample(double t);
+  void before_events(double t);
+  void after_events(double t, const std::vector<HybridEvent>& now);
+  void finish(double t, const std::string& end_reason);
   const Summary& summary() const { return summary_; }
   // The sequence inside (its units' stages at the end of a run).
   const EscapeSequence& sequence() const { return seq_; }
