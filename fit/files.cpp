@@ -300,13 +300,29 @@ OutputTarget OutputTarget::claim(const std::string& dir, std::string_view comman
   if (::ftruncate(s->lock_fd, 0) == 0) (void)!::pwrite(s->lock_fd, pid.data(), pid.size(), 0);
 
   // sweep temporary folders of earlier runs that were killed: we hold the lock, so no
-  // live run owns them
+  // live run owns them. A run killed between moving the old output aside and moving
+  // the new one in (a filesystem without RENAME_EXCHANGE, publish()) left DIR absent and
+  // the old output aside: that one is put back as DIR, not removed, and DIR is then
+  // checked as any DIR is.
   const std::string stale_prefix = fmt::format(".{}.icarus-tmp-", s->name);
-  for (auto it = fs::directory_iterator(s->parent, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
-    if (it->path().filename().string().rfind(stale_prefix, 0) == 0) {
-      std::error_code rec;
-      fs::remove_all(it->path(), rec);
+  const std::string aside_prefix = stale_prefix + "old-";
+  bool restored = false;
+  for (auto it = fs::directory_iterator(s->parent, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string entry = it->path().filename().string();
+    if (entry.rfind(stale_prefix, 0) != 0) continue;
+    std::error_code rec;
+    if (!restored && entry.rfind(aside_prefix, 0) == 0 &&
+        fs::symlink_status(s->target, rec).type() == fs::file_type::not_found &&
+        ::rename(it->path().c_str(), s->target.c_str()) == 0) {
+      restored = true;
+      continue;
     }
+    fs::remove_all(it->path(), rec);
+  }
+  if (restored)
+    if (const std::string why = why_not_replaceable(s->target, s->command); !why.empty())
+      throw OutputError(fmt::format("{}: {} (an interrupted earlier run had moved it aside; it is back in place)",
+                                    dir, why));
   s->tmp = s->parent / (stale_prefix + pid);
   return OutputTarget(std::move(s));
 }
@@ -378,6 +394,7 @@ void OutputTarget::publish(const FileList& files) {
         throw OutputError(fmt::format("{}: cannot swap the new output in: {}", s.target.string(), errno_text(e)));
       // a filesystem without RENAME_EXCHANGE: move the old aside, the new in, and back
       // on failure (the target is absent only between these two renames)
+      // (named so the next run's claim() puts it back if this one dies between the two)
       const fs::path aside = s.parent / fmt::format(".{}.icarus-tmp-old-{}", s.name, ::getpid());
       if (::rename(s.target.c_str(), aside.c_str()) != 0)
         throw OutputError(fmt::format("{}: cannot move the old output aside: {}", s.target.string(), errno_text(errno)));

@@ -172,6 +172,36 @@ TEST(OutputPolicy, TemporaryFoldersOfKilledRunsAreSweptByTheNextRun) {
   EXPECT_TRUE(litter(d / "run").empty());
 }
 
+// A run killed between moving the old output aside and moving the new one in (the
+// fallback of a filesystem without RENAME_EXCHANGE, made by hand here: this one has it)
+// left DIR absent and the old output in `.DIR.icarus-tmp-old-PID`: the next run puts it
+// back before its own work, so even when that run is killed too the user has the old
+// output; a run that completes replaces it. An aside left beside a DIR that is there
+// (killed after the new one went in) is only litter, and is swept.
+TEST(OutputPolicy, AnOldOutputMovedAsideByAKilledRunIsPutBack) {
+  const fs::path d = temp("aside");
+  const fs::path out = d / "run", aside = d / ".run.icarus-tmp-old-999999";
+  ASSERT_EQ(run_env({"sim", zz, "-o", out.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
+  const auto old_tree = tree(out);
+  fs::rename(out, aside);
+  fs::create_directories(d / ".run.icarus-tmp-999999");  // the new output that never went in
+  std::ofstream(d / ".run.icarus-tmp-999999" / "summary.json") << "{}";
+  const CmdResult k = run_env({"sim", zz, "-o", out.string(), "-q"}, {{"ICARUS_FAULT_AT", "tmp-created"}});
+  EXPECT_EQ(k.signal, SIGKILL) << k.out;
+  EXPECT_EQ(tree(out), old_tree);
+  EXPECT_FALSE(fs::exists(aside));
+  ASSERT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 0);
+  const auto new_tree = tree(out);
+  EXPECT_NE(new_tree, old_tree);
+  EXPECT_TRUE(litter(out).empty());
+  // the aside of a run killed after its new output went in: swept, DIR untouched by it
+  fs::create_directories(aside);
+  std::ofstream(aside / "summary.json") << "{}";
+  ASSERT_EQ(run_env({"sim", zz, "-o", out.string(), "-q"}).status, 0);
+  EXPECT_EQ(tree(out), new_tree);
+  EXPECT_TRUE(litter(out).empty());
+}
+
 // Kill a run at each step of its publish (the test hook of fit/files.hpp) over an
 // earlier complete output: the folder is always the old output or the new one, whole.
 TEST(FaultInjection, AKilledSimLeavesTheOldOutputOrTheNewOneWhole) {
