@@ -267,9 +267,12 @@ OutputTarget OutputTarget::claim(const std::string& dir, std::string_view comman
   // parents: made now (the lock lives there), removed again if the run fails
   for (fs::path a = s->parent; !a.empty() && !fs::exists(a, ec); a = a.parent_path()) s->created_ancestors.push_back(a);
   std::reverse(s->created_ancestors.begin(), s->created_ancestors.end());
-  for (const auto& a : s->created_ancestors)
+  for (const auto& a : s->created_ancestors) {
     if (::mkdir(a.c_str(), 0777) != 0 && errno != EEXIST)
       throw OutputError(fmt::format("{}: cannot create folder {}: {}", dir, a.string(), errno_text(errno)));
+    // a signal removes it too (rmdir: only while it is empty, so never once DIR is in it)
+    s->slots.push_back(register_cleanup(a));
+  }
   if (!fs::is_directory(s->parent, ec))
     throw OutputError(fmt::format("{}: its parent {} is not a folder", dir, s->parent.string()));
 

@@ -31,40 +31,74 @@ struct CmdResult {
   std::string out;  // stdout + stderr
 };
 
-// Runs icarus with args (no shell), extra environment, in cwd; waits unless stop_ok and
-// the child stops (SIGSTOP), then pid is returned in out.
-CmdResult run_env(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
-                  const fs::path& cwd = {}) {
-  int pipefd[2];
-  if (::pipe(pipefd) != 0) return {};
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    ::dup2(pipefd[1], 1);
-    ::dup2(pipefd[1], 2);
-    ::close(pipefd[0]);
-    ::close(pipefd[1]);
-    if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(127);
-    for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
-    std::vector<char*> argv;
-    std::string bin = ICARUS_BINARY;
-    argv.push_back(bin.data());
-    std::vector<std::string> copy = args;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(bin.c_str(), argv.data());
-    ::_exit(127);
-  }
+// In a forked child: icarus with args (no shell), extra environment, in cwd, its
+// stdout and stderr into out_fd.
+[[noreturn]] void exec_icarus(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                              const fs::path& cwd, int pipefd[2]) {
+  ::dup2(pipefd[1], 1);
+  ::dup2(pipefd[1], 2);
+  ::close(pipefd[0]);
   ::close(pipefd[1]);
+  if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(127);
+  for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
+  std::vector<char*> argv;
+  std::string bin = ICARUS_BINARY;
+  argv.push_back(bin.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(bin.c_str(), argv.data());
+  ::_exit(127);
+}
+
+// Reads a child's output to its end, waits for it, and says how it ended.
+CmdResult finish_child(pid_t pid, int out_fd) {
   CmdResult r;
   std::array<char, 4096> buf;
   ssize_t n;
-  while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) r.out.append(buf.data(), static_cast<std::size_t>(n));
-  ::close(pipefd[0]);
+  while ((n = ::read(out_fd, buf.data(), buf.size())) > 0) r.out.append(buf.data(), static_cast<std::size_t>(n));
+  ::close(out_fd);
   int st = 0;
   ::waitpid(pid, &st, 0);
   if (WIFEXITED(st)) r.status = WEXITSTATUS(st);
   if (WIFSIGNALED(st)) r.signal = WTERMSIG(st);
   return r;
+}
+
+// Runs icarus with args (no shell), extra environment, in cwd, and waits for it.
+CmdResult run_env(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
+                  const fs::path& cwd = {}) {
+  int pipefd[2];
+  if (::pipe(pipefd) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0) exec_icarus(args, env, cwd, pipefd);
+  ::close(pipefd[1]);
+  return finish_child(pid, pipefd[0]);
+}
+
+// A run stopped (SIGSTOP, the test hook of fit/files.hpp) at a step of its publish,
+// holding its output folder; resume() lets it go on and ends it.
+struct StoppedRun {
+  pid_t pid = -1;
+  int out_fd = -1;
+  CmdResult resume() const {
+    ::kill(pid, SIGCONT);
+    return finish_child(pid, out_fd);
+  }
+};
+StoppedRun start_stopped_at(const std::string& step, const std::vector<std::string>& args) {
+  int pipefd[2];
+  if (::pipe(pipefd) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0)
+    exec_icarus(args, {{"ICARUS_FAULT_AT", step}, {"ICARUS_FAULT_SIGNAL", std::to_string(SIGSTOP)}}, {}, pipefd);
+  ::close(pipefd[1]);
+  int st = 0;
+  if (::waitpid(pid, &st, WUNTRACED) != pid || !WIFSTOPPED(st)) {
+    ::close(pipefd[0]);
+    return {};
+  }
+  return {pid, pipefd[0]};
 }
 
 using icarus::test::slurp;
@@ -245,6 +279,13 @@ TEST(FaultInjection, SigtermRemovesTheTemporaryFolderAndTheLock) {
     EXPECT_EQ(tree(target), old_tree) << step;
     EXPECT_TRUE(litter(target).empty()) << step << ": " << (litter(target).empty() ? "" : litter(target)[0]);
   }
+  // into a folder whose parents the run made: they go too, and only they
+  const fs::path nested = d / "new1" / "new2" / "run";
+  const CmdResult k = run_env({"sim", zz, "-o", nested.string(), "-q"},
+                              {{"ICARUS_FAULT_AT", "file-1"}, {"ICARUS_FAULT_SIGNAL", std::to_string(SIGTERM)}});
+  EXPECT_EQ(k.signal, SIGTERM) << k.out;
+  EXPECT_FALSE(fs::exists(d / "new1"));
+  EXPECT_EQ(tree(target), old_tree);
 }
 
 TEST(FaultInjection, AKilledFitLeavesTheOldFitOrTheNewOneWhole) {
@@ -300,33 +341,17 @@ TEST(Concurrency, TwoRunsIntoOneFolderOneWinsWholeTheOtherFailsCleanly) {
   const fs::path target = d / "target", ref = d / "ref";
   ASSERT_EQ(run_env({"sim", zz, "-o", ref.string(), "-q"}).status, 0);
   // run A stops (SIGSTOP) holding the folder, with its files written but not swapped in
-  int pipefd[2];
-  ASSERT_EQ(::pipe(pipefd), 0);
-  const pid_t a = ::fork();
-  if (a == 0) {
-    ::dup2(pipefd[1], 1);
-    ::dup2(pipefd[1], 2);
-    ::setenv("ICARUS_FAULT_AT", "marker", 1);
-    ::setenv("ICARUS_FAULT_SIGNAL", std::to_string(SIGSTOP).c_str(), 1);
-    std::string bin = ICARUS_BINARY, sub = "sim", c = zz, o = "-o", t = target.string(), q = "-q";
-    char* argv[] = {bin.data(), sub.data(), c.data(), o.data(), t.data(), q.data(), nullptr};
-    ::execv(bin.c_str(), argv);
-    ::_exit(127);
-  }
-  ::close(pipefd[1]);
-  int st = 0;
-  ASSERT_EQ(::waitpid(a, &st, WUNTRACED), a);
-  ASSERT_TRUE(WIFSTOPPED(st));
+  const StoppedRun a = start_stopped_at("marker", {"sim", zz, "-o", target.string(), "-q"});
+  ASSERT_GT(a.pid, 0);
   // run B meanwhile: refused at once, nothing of its own written
   const CmdResult b = run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"});
   EXPECT_EQ(b.status, 2) << b.out;
-  EXPECT_NE(b.out.find("another icarus run (pid " + std::to_string(a) + ") is writing this folder"), std::string::npos)
+  EXPECT_NE(b.out.find("another icarus run (pid " + std::to_string(a.pid) + ") is writing this folder"),
+            std::string::npos)
       << b.out;
   EXPECT_FALSE(fs::exists(target));
-  ::kill(a, SIGCONT);
-  ASSERT_EQ(::waitpid(a, &st, 0), a);
-  ::close(pipefd[0]);
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  const CmdResult ra = a.resume();
+  EXPECT_EQ(ra.status, 0) << ra.out;
   EXPECT_EQ(tree(target), tree(ref));  // A's output, whole
   EXPECT_TRUE(litter(target).empty());
 }
@@ -410,33 +435,12 @@ TEST(OutputPolicy, AFitThatCannotPublishPrintsItsEstimates) {
                          "{max_iterations: 2}\n";
   ASSERT_EQ(run_env({"fit", spec.string(), "-q", "-o", target.string()}).status, 0);
   // the second fit stops (SIGSTOP) with its files written, before its last check
-  int pipefd[2];
-  ASSERT_EQ(::pipe(pipefd), 0);
-  const pid_t a = ::fork();
-  if (a == 0) {
-    ::dup2(pipefd[1], 1);
-    ::dup2(pipefd[1], 2);
-    ::close(pipefd[0]);
-    ::setenv("ICARUS_FAULT_AT", "marker", 1);
-    ::setenv("ICARUS_FAULT_SIGNAL", std::to_string(SIGSTOP).c_str(), 1);
-    std::string bin = ICARUS_BINARY, sub = "fit", s = spec.string(), q = "-q", o = "-o", t = target.string();
-    char* argv[] = {bin.data(), sub.data(), s.data(), q.data(), o.data(), t.data(), nullptr};
-    ::execv(bin.c_str(), argv);
-    ::_exit(127);
-  }
-  ::close(pipefd[1]);
-  int st = 0;
-  ASSERT_EQ(::waitpid(a, &st, WUNTRACED), a);
-  ASSERT_TRUE(WIFSTOPPED(st));
+  const StoppedRun a = start_stopped_at("marker", {"fit", spec.string(), "-q", "-o", target.string()});
+  ASSERT_GT(a.pid, 0);
   std::ofstream(target / "notes.txt") << "my notes\n";
-  ::kill(a, SIGCONT);
-  std::string out;
-  std::array<char, 4096> buf;
-  ssize_t n;
-  while ((n = ::read(pipefd[0], buf.data(), buf.size())) > 0) out.append(buf.data(), static_cast<std::size_t>(n));
-  ::close(pipefd[0]);
-  ASSERT_EQ(::waitpid(a, &st, 0), a);
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 2) << out;
+  const CmdResult r = a.resume();
+  const std::string& out = r.out;
+  EXPECT_EQ(r.status, 2) << out;
   EXPECT_NE(out.find("notes.txt"), std::string::npos) << out;
   EXPECT_NE(out.find("the fit's estimates follow"), std::string::npos) << out;
   EXPECT_NE(out.find("  T_C_scale = "), std::string::npos) << out;
