@@ -21,7 +21,14 @@ namespace icarus::fuzz {
 const std::string& scratch_dir() {
   static const std::string d = [] {
     const fs::path p = fs::temp_directory_path() / ("icarus-fuzz-" + std::to_string(::getpid()));
-    fs::create_directories(p);
+    fs::create_directories(p / "systems");
+    // the bundled system files beside the input (config_file), so a case's
+    // `system: ../systems/seu3a.yaml` and a system of seats' `system: seu3a.yaml`
+    // resolve and the fuzzer reaches past the file lookup into the models they build
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::path(ICARUS_SOURCE_DIR) / "configs" / "systems", ec))
+      if (e.path().extension() == ".yaml")
+        fs::copy_file(e.path(), p / "systems" / e.path().filename(), fs::copy_options::overwrite_existing, ec);
     return p.string();
   }();
   return d;
@@ -38,7 +45,7 @@ std::string_view view(const std::uint8_t* data, std::size_t size) {
 }  // namespace
 
 void config_file(const std::uint8_t* data, std::size_t size) {
-  const fs::path p = fs::path(scratch_dir()) / "config.yaml";
+  const fs::path p = fs::path(scratch_dir()) / "systems" / "config.yaml";
   write_file(p, view(data, size));
   (void)config::check_file(p.string());  // collects errors; throws nothing
 }
