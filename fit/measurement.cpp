@@ -51,6 +51,7 @@ const SeatNames& seat_names() {
     SeatNames s;
     const SeatChannelTable& t = SeatManDynamics::channel_table();
     for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? s.rigid : s.particles).push_back(name);
+    s.rigid.push_back("man");  // the man alone: a component beside the seat (sim/components/man_alone.*)
     s.lines = t.lines();
     return s;
   }();

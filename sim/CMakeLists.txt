@@ -38,6 +38,7 @@ add_library(icarus_sim
   seat_recorder.cpp
   components/assembly.cpp
   components/carrier.cpp
+  components/man_alone.cpp
   components/seat_alone.cpp
   components/rigid_body.cpp
   components/canopy.cpp

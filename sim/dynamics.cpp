@@ -31,15 +31,12 @@ Outputs Outputs::inactive() {
   const Vec3 v = Vec3::Constant(nan);
   Outputs o;
   o.r_S = o.v_E = o.V_S = o.w_S = o.accel_g = v;
-  o.w_dot_S = o.man_w_dot = v;
+  o.w_dot_S = v;
   o.A_SE = Mat3::Constant(nan);
   o.aero = AeroState{nan, nan, nan, nan, nan, nan};
   o.rail_travel = nan;
-  for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total, &o.man_aero_w, &o.man_risers})
+  for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total})
     *w = Wrench{v, v};
-  o.man_r = o.man_v_E = o.man_V = o.man_w = o.man_accel_g = v;
-  o.A_ME = Mat3::Constant(nan);
-  o.man_aero = AeroState{nan, nan, nan, nan, nan, nan};
   o.chute_r = o.chute_v_E = v;
   o.chute_airspeed = o.chute_tau = o.chute_drag_area_ft2 = o.chute_alpha_rad = o.chute_added_mass_slug = nan;
   o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
@@ -57,7 +54,6 @@ StateLayout::StateLayout(int nc) {
   };
   seat = take(SeatManBodyDynamics::state_size);
   chute = take(RecoveryChuteDynamics::state_size);
-  man = take(ManAloneDynamics::state_size);
   drogue = take(DrogueDynamics::state_size);
   word = take(WordDynamics::state_size);
   size = next;
@@ -66,7 +62,6 @@ StateLayout::StateLayout(int nc) {
 std::vector<SeatSlice> SeatManDynamics::slices() const {
   return {{SeatManBodyDynamics::body_name, layout_.seat, SeatManBodyDynamics::state_size},
           {RecoveryChuteDynamics::body_name, layout_.chute, RecoveryChuteDynamics::state_size},
-          {ManAloneDynamics::body_name, layout_.man, ManAloneDynamics::state_size},
           {DrogueDynamics::body_name, layout_.drogue, DrogueDynamics::state_size},
           {WordDynamics::body_name, layout_.word, WordDynamics::state_size}};
 }
@@ -75,7 +70,6 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
   static const SeatChannelTable table = [] {
     SeatChannelTable t;
     SeatManBodyDynamics::declare_channels(t);
-    ManAloneDynamics::declare_channels(t);
     RecoveryChuteDynamics::declare_channels(t);
     DrogueDynamics::declare_channels(t);
     WordDynamics::declare_channels(t);
@@ -89,13 +83,11 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
       sequencer_(m.system.sequencer),
       chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute),
       drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
-      word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word),
-      man_(m.system.man, p, m.settings.wind_efcs_ft_s, layout_.man) {
+      word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word) {
   // Each unit declares its own witnesses; this order numbers them as the sequence
   // always has (so simultaneous events keep their order).
   SeatWitnessTable table;
   body_.declare_witnesses(table);
-  man_.declare_witnesses(table);
   drogue_.declare_witnesses(table);
   sequencer_.declare_witnesses(table);
   word_.declare_witnesses(table);
@@ -120,10 +112,10 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, AirState{});
     return;
   }
-  if (!body_.active() && !man_.free()) return;
+  if (!body_.active() && !man_free()) return;
   // One atmosphere evaluation for the seat/man (man after separation) and the bodies
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
-  const double y_principal = body_.active() ? y[layout_.seat + 11] : y[layout_.man + 11];
+  const double y_principal = body_.active() ? y[layout_.seat + 11] : man_state(y)[11];
   const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
   if (drogue_.out() || word_.burning() || chute_.out())
     deployment(t, y, dy, d, seat_F_E, seat_M, air);
@@ -132,7 +124,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     seat_M += outside_.seat_man->moment_B;
   }
   if (body_.active()) body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, air);
-  if (man_.free()) man_on_risers(t, y, dy, d, air);
+  if (man_free()) man_on_risers(t, y, dy, d, air);
 }
 
 // Guard functions of the state events, each the witness of the unit that declared it
@@ -140,8 +132,6 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
 // because they join two units (a line between the seat and the WORD or the canopy).
 
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
-  const double terrain = model_.settings.terrain_elevation_ft;
-  if (man_.free()) gv[man_.witnesses().ground] = man_.height_above_ft(y, terrain);
   for (int i = first_line_kink_; i < static_cast<int>(witnesses_.size()); ++i)
     if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
   if (body_.moving()) {
@@ -190,19 +180,18 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
     return (pos(layout_.word) - other).norm() - sys_.word.l_WRDL_ft;
   }
   for (int side = 0; side < 2; ++side)
-    if (i == chute_.witnesses().riser[side]) return chute_.riser_stretch_ft(side, y, y + layout_.man);
+    if (i == chute_.witnesses().riser[side]) return chute_.riser_stretch_ft(side, y, man_state(y));
   return 0.0;
 }
 
 bool SeatManDynamics::guard_active(int i) const {
   using Stage = RecoveryChuteDynamics::Stage;
   const RecoveryChuteDynamics::Witnesses& wc = chute_.witnesses();
-  if (i == man_.witnesses().ground) return man_.free();
   if (i == drogue_.witnesses().bridle) return drogue_.line_stretched() && (word_.burning() || body_.moving());
   if (i == word_.witnesses().lanyard)
     return word_.burning() && !word_.lanyard_cut() &&
            ((!sequencer_.container_open() && body_.active()) || chute_.on_lanyard());
-  if (i == wc.riser[0] || i == wc.riser[1]) return man_.free() && chute_.out() && chute_.stage() == Stage::on_risers;
+  if (i == wc.riser[0] || i == wc.riser[1]) return man_free() && chute_.out() && chute_.stage() == Stage::on_risers;
   const bool free_seat = body_.moving();
   if (i == drogue_.witnesses().line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
   if (i == sequencer_.witnesses().container_altitude)
@@ -216,12 +205,12 @@ bool SeatManDynamics::guard_active(int i) const {
   return body_.guard_active(i);  // catapult separation, slider blocks, DART, ground
 }
 
-void SeatManDynamics::man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air) const {
-  // sec. III.H (sim/seat/man_alone.cpp) on the recovery chute's risers (sec. III.G
-  // phases 3-5, sim/seat/recovery_chute.cpp: its derivative and the risers' wrench).
-  const Mat3 A_ME = man_.A_ME(y);
-  const Wrench risers = chute_.on_risers_forces(t, y, dy, y + layout_.man, A_ME, air, d);
-  man_.forces(y, dy, A_ME, risers, air, d, outside_.man);
+void SeatManDynamics::man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air) {
+  // the recovery chute on the risers (sec. III.G phases 3-5, sim/seat/recovery_chute.cpp:
+  // its derivative and the risers' wrench); the man's own equations (sec. III.H) are his
+  // component's, which adds this wrench (sim/components/man_alone.cpp)
+  const double* m = man_state(y);
+  risers_on_man_ = chute_.on_risers_forces(t, y, dy, m, ManAloneDynamics::A_ME(m), air, d);
 }
 
 }  // namespace icarus

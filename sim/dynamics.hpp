@@ -22,7 +22,7 @@ namespace icarus {
 // Offsets of each unit's slice in the flat state vector: the carrier's states, then
 // each unit's own (its state_size), in this order.
 struct StateLayout {
-  int carrier = 0, seat = 0, chute = 0, man = 0, drogue = 0, word = 0, size = 0;
+  int carrier = 0, seat = 0, chute = 0, drogue = 0, word = 0, size = 0;
   explicit StateLayout(int nc);
 };
 // A unit's slice: its body's name, offset and size (13: a rigid body, 6: a point mass).
@@ -40,9 +40,9 @@ const std::vector<std::string>& known_event_names();
 // Everything an output row or a summary needs at one instant.
 struct Outputs {
   Vec3 r_S, v_E, V_S, w_S;
-  // Angular accelerations (body axes, rad/s^2) and the seat-alone rates: filled by
-  // simulate() from the derivative (zero for the seat while locked to the carrier).
-  Vec3 w_dot_S, man_w_dot;
+  // Angular acceleration (body axes, rad/s^2): filled by its recorder from the
+  // derivative (zero for the seat while locked to the carrier).
+  Vec3 w_dot_S;
   Vec3 accel_g;  // specific force at the seat/man C.G., body axes, g
   Mat3 A_SE;
   AeroState aero;
@@ -50,11 +50,7 @@ struct Outputs {
   Wrench catapult, sbr, slider, aero_w, dart, aps, total;
   CarrierKinematics kin;
   double carrier_speed = 0.0;
-  // man alone and recovery chute (NaN-free only when active)
-  Vec3 man_r, man_v_E, man_V, man_w, man_accel_g;
-  Mat3 A_ME = Mat3::Identity();
-  AeroState man_aero;
-  Wrench man_aero_w, man_risers;
+  // recovery chute (NaN-free only when active)
   Vec3 chute_r, chute_v_E;
   double chute_airspeed = 0.0, chute_tau = 0.0, chute_drag_area_ft2 = 0.0, chute_alpha_rad = 0.0,
          chute_added_mass_slug = 0.0;
@@ -66,7 +62,7 @@ struct Outputs {
 };
 
 // A load on one of the seat system's rigid bodies from outside it (a line or canopy of
-// another component of an assembly tied to the man or the seat): the force in EFCS at
+// another component of an assembly tied to the seat/man or the man): the force in EFCS at
 // the C.G. and the moment about the C.G. in the body's own axes (Body::add_force_at).
 struct OutsideLoad {
   Vec3 force_E = Vec3::Zero();
@@ -76,7 +72,6 @@ struct OutsideLoad {
 // (locked, the carrier carries it).
 struct OutsideLoads {
   const OutsideLoad* seat_man = nullptr;
-  const OutsideLoad* man = nullptr;
 };
 
 class SeatManDynamics {
@@ -86,11 +81,10 @@ class SeatManDynamics {
   int size() const { return layout_.size; }
   int carrier_size() const { return nc_; }
   const StateLayout& layout() const { return layout_; }
-  // The units' slices in layout order (seat/man, recovery chute, man alone, drogue,
-  // WORD, seat alone).
+  // The units' slices in layout order (seat/man, recovery chute, drogue, WORD).
   std::vector<SeatSlice> slices() const;
   // Every output channel its units declare (sim/seat/channels.hpp), in their order:
-  // seat/man body, man alone, recovery chute, drogue, WORD, seat alone.
+  // seat/man body, recovery chute, drogue, WORD.
   static const SeatChannelTable& channel_table();
   const Model& model() const { return model_; }
 
@@ -125,14 +119,25 @@ class SeatManDynamics {
   // The WORD rocket and its lanyard (sim/seat/word.*).
   WordDynamics& word() { return word_; }
   const WordDynamics& word() const { return word_; }
-  // The man alone after separation (sim/seat/man_alone.*).
-  ManAloneDynamics& man_alone() { return man_; }
-  const ManAloneDynamics& man_alone() const { return man_; }
+  // The man alone after separation: a component of his own (sim/components/man_alone.*)
+  // that the sequence is tied to by the risers. It reads his state where his component
+  // keeps it (`man_at`: its offset from the y this dynamics is given, set when the
+  // assembly connects them) and leaves his derivative to him, giving him the risers'
+  // wrench. Not connected (a dynamics evaluated on its own): he never leaves the seat.
+  void connect_man(const ManAloneDynamics* man, int man_at) {
+    man_ = man;
+    man_at_ = man_at;
+  }
+  bool man_free() const { return man_ && man_->free(); }
+  const double* man_state(const double* y) const { return y + man_at_; }
+  // The risers' wrench on the man (MACS) of the last evaluation while he is free.
+  const Wrench& risers_on_man() const { return risers_on_man_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
   void evaluate(double t, const double* y, double* dy, Outputs* out);
-  // The state events its units declared (sim/seat/witnesses.hpp), by id.
+  // The state events its units declared (sim/seat/witnesses.hpp), by id; the
+  // tension-only lines' are [first_line_kink(), end).
   const std::vector<Witness>& witnesses() const { return witnesses_; }
   int first_line_kink() const { return first_line_kink_; }
   // Every unit's stage as another dynamics of the same system has it (a run's as it
@@ -143,8 +148,7 @@ class SeatManDynamics {
     chute_.restore(from.chute_.state());
     drogue_.restore(from.drogue_.state());
     word_.restore(from.word_.state());
-    man_.restore(from.man_.stage());
-  }  // the tension-only lines are [this, end)
+  }
   // Guard values of the active state events (inactive entries are left untouched).
   void guards(double t, const double* y, double* g) const;
   bool guard_active(int i) const;
@@ -152,8 +156,9 @@ class SeatManDynamics {
   double line_stretch_ft(int i, const double* y) const;
 
  private:
-  // the man alone on the recovery chute's risers (sim/seat/man_alone.*, recovery_chute.*)
-  void man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air) const;
+  // the recovery chute on the man alone's risers (recovery_chute.*): its derivative and
+  // the risers' wrench on him
+  void man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air);
   // Drogue, WORD, the recovery chute before separation, the seat alone; adds the line
   // forces they put on the seat/man into seat_F_E (EFCS) and seat_M (SMCS).
   void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
@@ -167,7 +172,9 @@ class SeatManDynamics {
   RecoveryChuteDynamics chute_;
   DrogueDynamics drogue_;
   WordDynamics word_;
-  ManAloneDynamics man_;
+  const ManAloneDynamics* man_ = nullptr;
+  int man_at_ = 0;
+  Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
   const CarrierKinematics* carrier_kin_ = nullptr;

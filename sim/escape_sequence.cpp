@@ -71,7 +71,7 @@ std::string state_name(const SeatManDynamics& dyn, int i) {
 EscapeSequence::EscapeSequence(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), p_(p), ode_(m, p), L_(ode_.layout()), witnesses_(ode_.witnesses()) {}
 
-std::vector<double> EscapeSequence::initial_state() {
+std::vector<double> EscapeSequence::initial_state(double* man) {
   std::vector<double> y(static_cast<std::size_t>(ode_.size()), 0.0);
   model_.carrier.initial_state(y.data());
   const DropStart& d = model_.settings.drop;
@@ -85,10 +85,11 @@ std::vector<double> EscapeSequence::initial_state() {
     case StartStage::man_chute: {
       // a drop or sled test of the recovery subsystem: the man upright, the canopy
       // trailing on straight risers at line stretch, both at the start velocity
+      if (!man) throw std::logic_error("a man_chute start without the seat's man alone component");
       ode_.seat_man_body().start_absent();
       ode_.recovery_chute().start_on_risers();
       Vec3 v_E;
-      const Mat3 A_ME = release_upright(d, y.data() + L_.man, v_E);
+      const Mat3 A_ME = release_upright(d, man, v_E);
       const Vec3 r_M(0.0, d.altitude_ft, 0.0);
       // at line stretch behind the riser midpoint, neither riser stretched (docs P-4)
       const Vec3 pR = r_M + A_ME.transpose() * sys_.man.r_MRR, pL = r_M + A_ME.transpose() * sys_.man.r_MLR;
@@ -163,7 +164,7 @@ double EscapeSequence::seat_airspeed(const double* y) const {
 
 // The man alone's airspeed (the V of the fill time once the risers carry him).
 double EscapeSequence::man_airspeed(const double* y) const {
-  const double* m = y + L_.man;
+  const double* m = ode_.man_state(y);
   const Vec3 wind_M = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9])) * model_.settings.wind_efcs_ft_s;
   return (Vec3(m[0], m[1], m[2]) - wind_M).norm();
 }
@@ -197,12 +198,10 @@ void EscapeSequence::spreader_gun_fire(double speed_ft_s, EventControl& ctl) {
 }
 
 // Seat/man separation at riser stretch (sec. III.H-I): MACS starts equal to SMCS;
-// r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S. The seat alone is a component
-// of its own (sim/components/seat_alone.*): it leaves on the event seat_man_separation.
-void EscapeSequence::separate(double* y) {
-  const double* st = y + L_.seat;
-  const Mat3 A = seat_A(y);
-  ode_.man_alone().separate(y, st, A);
+// r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S. The man alone and the seat alone
+// are components of their own (sim/components/man_alone.*, seat_alone.*): each takes the
+// seat/man's state on the event seat_man_separation, before the integrator restarts.
+void EscapeSequence::separate() {
   ode_.seat_man_body().separate();
   ode_.recovery_chute().separate();
 }
@@ -215,10 +214,7 @@ void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
     ctl.schedule(t0 + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
                  timed_event_name(Timed::drogue_full_inflation));
   }
-  if (model_.settings.start == StartStage::man_chute) {
-    ode_.man_alone().start_free();
-    spreader_gun_fire(man_airspeed(y), ctl);
-  }
+  if (model_.settings.start == StartStage::man_chute) spreader_gun_fire(man_airspeed(y), ctl);  // his component released him free
 }
 
 void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
@@ -234,7 +230,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
     body.dart_start();
   } else if (i == wb.dart_end) {
     body.dart_end();
-  } else if (i == wb.ground || i == ode_.man_alone().witnesses().ground) {
+  } else if (i == wb.ground) {
     ctl.stop("ground_impact");
   } else if (i == ode_.drogue().witnesses().line_stretch) {
     // Drogue-WORD mode: t_fDC = k_DC / V_AS with the seat airspeed now (sec. III.E)
@@ -256,7 +252,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
       spreader_gun_fire(seat_airspeed(y), ctl);  // t_fRC = k_RC / V_S
     }
   } else if (i == wc.riser_stretch) {
-    separate(y);
+    separate();
     // docs P-7: line stretch; the WORD is cut loose, the canopy strips out of its bag
     // for t_BS, then fills
     if (ode_.recovery_chute().bagged()) {
@@ -327,7 +323,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
 bool EscapeSequence::after_step(double, double* y) {
   // Quaternion normalisation (sec. III.B); rare, since A_SE is built from lambda/|lambda|.
   bool renormalised = false;
-  for (const int body : {L_.seat, L_.man}) renormalised |= normalise_quaternion(y + body);
+  renormalised |= normalise_quaternion(y + L_.seat);  // (the man's is his component's)
   // (a shared carrier's state is its component's: not this sequence's to check)
   const int n = ode_.size();
   for (int i = ode_.carrier_shared() ? ode_.carrier_size() : 0; i < n; ++i)
@@ -343,7 +339,6 @@ bool EscapeSequence::after_step(double, double* y) {
                                         speed, max_body_speed_ft_s));
   };
   check(ode_.seat_man_body().active(), L_.seat, true, "seat/man");
-  check(ode_.man_alone().free(), L_.man, true, "man alone");
   check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
   check(ode_.word().burning(), L_.word, false, "WORD rocket");

@@ -25,7 +25,9 @@ class EscapeSequence {
 
   // The initial state (carrier, then the bodies of the start stage) and, from handle
   // pull, the sequencer's timed events (appendix B times and the fitted delays).
-  std::vector<double> initial_state();
+  // `man`: the 13 states of the seat's man alone (his component's slice), which a start
+  // at man_chute places (null: there is no man component).
+  std::vector<double> initial_state(double* man);
   std::vector<TimedEventSpec> initial_timed_events() const;
 
   int size() const { return ode_.size(); }
@@ -57,7 +59,7 @@ class EscapeSequence {
   void recovery_line_stretch(double* y, EventControl& ctl);
   void container_open_now(double* y, EventControl& ctl);
   void spreader_gun_fire(double speed_ft_s, EventControl& ctl);
-  void separate(double* y);
+  void separate();
 
   const Model& model_;
   const SeatSystem& sys_;

@@ -39,17 +39,18 @@ StateSnapshot snapshot(double t, const Outputs& d) {
 }
 
 // Peaks of every active body and line from one evaluated instant.
-void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn) {
+// man: his outputs while he is free (null: in the seat)
+void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn, const ManAloneOutputs* man) {
   if (dyn.seat_man_body().active()) {
     sm.seat_man.update(t, d.accel_g);
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
   }
-  if (dyn.man_alone().free()) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.man_r.y());
+  if (man) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, man->r_E.y());
   if (dyn.drogue().line_stretched() && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
   if (dyn.word().burning() && !dyn.word().lanyard_cut() && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
-  if (dyn.man_alone().free()) {
-    sm.man_alone.update(t, d.man_accel_g);
+  if (man) {
+    sm.man_alone.update(t, man->accel_g);
     for (int i = 0; i < 2; ++i)
       if (d.riser_tension_lbf[i] > sm.riser_tension_lbf[i].value) sm.riser_tension_lbf[i] = {d.riser_tension_lbf[i], t};
   }
@@ -74,27 +75,26 @@ void SeatRecorder::evaluate(double t, const double* y) {
   const SeatManBodyDynamics& body = seq_.seat_man_body();
   auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
   if (body.active()) diag_.w_dot_S = body.locked() ? Vec3::Zero() : rates(dy_.data(), L_.seat);
-  if (ode_.man_alone().free()) diag_.man_w_dot = rates(dy_.data(), L_.man);
 }
 
 void SeatRecorder::track_descent(double t) {
-  if (!ode_.man_alone().free() || !ode_.recovery_chute().full()) return;
+  if (!man_free() || !ode_.recovery_chute().full()) return;
   const Model& m = ode_.model();
   DescentRow r;
   r.t_s = t;
   r.canopy_altitude_ft = diag_.chute_r.y();
-  r.body_altitude_ft = diag_.man_r.y();
+  r.body_altitude_ft = man_out_->r_E.y();
   r.line_tension_lbf = diag_.riser_tension_lbf[0] + diag_.riser_tension_lbf[1];
   r.body_weight_lbf = m.system.man.weight_lbf;
   r.system_weight_lbf = m.system.man.weight_lbf + m.system.recovery_chute.weight_lbf;
   r.drag_area_ft2 = diag_.chute_drag_area_ft2;
-  r.density_slug_ft3 = atmosphere(m.settings.atmosphere, diag_.man_r.y()).density_slug_ft3;
-  r.descent_rate_ft_s = -diag_.man_v_E.y();
+  r.density_slug_ft3 = atmosphere(m.settings.atmosphere, man_out_->r_E.y()).density_slug_ft3;
+  r.descent_rate_ft_s = -man_out_->v_E.y();
   descent_.update(r, sm_);
 }
 
 void SeatRecorder::sample(double t) {
-  update_peaks(sm_, t, diag_, ode_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr);
   track_descent(t);
   if (seq_.seat_man_body().active()) {
     dri_t_.push_back(t);
@@ -103,12 +103,12 @@ void SeatRecorder::sample(double t) {
 }
 
 void SeatRecorder::before_events(double t) {
-  update_peaks(sm_, t, diag_, ode_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr);
   before_ = diag_;
 }
 
 void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
-  update_peaks(sm_, t, diag_, ode_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
     const std::string what = e.name.substr(prefix_.size());
@@ -117,14 +117,15 @@ void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
     if (what == "full_inflation") {
       sm_.full_inflation = true;
       sm_.full_inflation_t_s = t;
-      sm_.full_inflation_altitude_ft = diag_.man_r.y();
+      // at the man (NaN: not free, as before)
+      sm_.full_inflation_altitude_ft = man_out_ ? man_out_->r_E.y() : std::numeric_limits<double>::quiet_NaN();
     }
   }
 }
 
 void SeatRecorder::finish(double t, const std::string& end_reason) {
   if (seq_.seat_man_body().active()) sm_.final_state = snapshot(t, diag_);
-  sm_.final_descent_rate_ft_s = ode_.man_alone().free() ? -diag_.man_v_E.y() : -diag_.v_E.y();
+  sm_.final_descent_rate_ft_s = man_free() ? -man_out_->v_E.y() : -diag_.v_E.y();
   descent_.finish(t, sm_);
   if (dri_t_.size() >= 2) {
     const DriResult dri = dynamic_response_index(dri_t_, dri_a_);

@@ -33,6 +33,13 @@ class SeatRecorder {
   void finish(double t, const std::string& end_reason);
 
   const Outputs& outputs() const { return diag_; }
+  // Its man alone, a component of his own (sim/components/man_alone.*): his stage and the
+  // outputs of his evaluation of the same instant (the assembly evaluates him after the
+  // seat, before these watchers read them).
+  void read_man_from(const ManAloneDynamics* man, const ManAloneOutputs* outputs) {
+    man_ = man;
+    man_out_ = outputs;
+  }
   // The row of the last evaluated instant, in trajectory_channels() order.
   void fill_row(double t, std::vector<double>& row) const;
 
@@ -45,8 +52,11 @@ class SeatRecorder {
   const StateLayout L_;
   Summary& sm_;
   std::string prefix_;
+  bool man_free() const { return man_ && man_->free(); }
   std::vector<double> dy_;
   Outputs diag_, before_;
+  const ManAloneDynamics* man_ = nullptr;
+  const ManAloneOutputs* man_out_ = nullptr;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
   DescentWatch descent_;
 };

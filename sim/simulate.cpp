@@ -12,6 +12,7 @@
 #include "sim/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
 #include "sim/components/carrier.hpp"
+#include "sim/components/man_alone.hpp"
 #include "sim/components/seat_alone.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
@@ -309,27 +310,22 @@ void take_result(Trajectory& traj, HybridResult& res, long rhs_evaluations) {
 
 }  // namespace
 
-namespace {
-
-// The assembly of a model's components for one run: a system of components as its file
-// lists them, or a seat system file's one seat with no name (its carrier, the seat, the
-// seat alone that leaves it).
-std::unique_ptr<Assembly> build_assembly(const Model& model, const ParameterSet& params, const Environment& env) {
+std::unique_ptr<Assembly> make_assembly(const Model& model, const ParameterSet& params, const Environment& env) {
   if (model.assembly) return std::make_unique<Assembly>(*model.assembly, params, env);
   std::vector<std::unique_ptr<Component>> parts;
   parts.push_back(std::make_unique<CarrierComponent>(model.carrier));
   auto seat = std::make_unique<EjectionSeatComponent>(model, params);
+  auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   parts.push_back(std::move(seat));
+  parts.push_back(std::move(man));
   parts.push_back(std::move(alone));
   return std::make_unique<Assembly>(std::move(parts), env);
 }
 
-}  // namespace
-
 std::vector<Channel> model_channels(const Model& model) {
   const ParameterSet p = model.nominal();
-  const auto assembly = build_assembly(model, p, Environment{});
+  const auto assembly = make_assembly(model, p, Environment{});
   std::vector<Channel> out;
   for (const auto& ch : assembly->channels()) out.push_back({ch.name, ch.unit});
   return out;
@@ -348,7 +344,7 @@ const std::string& system_name(const Model& model) {
 }
 
 std::vector<std::string> model_event_names(const Model& model) {
-  return build_assembly(model, model.nominal(), Environment{})->event_names();
+  return make_assembly(model, model.nominal(), Environment{})->event_names();
 }
 
 // A short composition: the model's components in an assembly (a seat system file run
@@ -361,7 +357,7 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
   const RunSetup setup = run_setup(model, opt);
   const Environment env{model.settings.atmosphere, model.settings.wind_efcs_ft_s, model.settings.terrain_elevation_ft,
                         &model.carrier, &model.settings};
-  const std::unique_ptr<Assembly> built = build_assembly(model, params, env);
+  const std::unique_ptr<Assembly> built = make_assembly(model, params, env);
   Assembly* assembly = built.get();
   const DropStart& d = model.settings.drop;
   std::vector<double> y0 = assembly->release_state({d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad,

@@ -8,6 +8,9 @@
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/forces/parachute.hpp"
+#include "sim/components/assembly.hpp"
+#include "sim/components/ejection_seat.hpp"
+#include "sim/components/man_alone.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
 
@@ -100,51 +103,71 @@ TEST(Recovery, EnergyIsConservedAcrossRiserStretchWithAeroOff) {
       Table("zero", {TableAxis{"alpha", {0.0, 180.0}, Extrapolation::error}}, {"C_TP", "C_NP"}, {0, 0, 0, 0});
   m.system.man.aero.coefficients = Table();
   const ParameterSet p = test::printed_terms_off(m.nominal());  // no dissipating line or harness
-  SeatManDynamics dyn(m, p);
-  dyn.seat_man_body().start_absent();
-  dyn.man_alone().start_free();
+  // the run's components (the seat's sequence holds the canopy, the man alone is his
+  // own), released as the drop test starts them: seat absent, canopy on the man's risers
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                        &m.carrier, &m.settings};
+  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
+  EjectionSeatComponent* seat = nullptr;
+  const ManAloneComponent* man_c = nullptr;
+  for (const auto& c : a->components()) {
+    if (auto* es = dynamic_cast<EjectionSeatComponent*>(c.get())) seat = es;
+    if (auto* mc = dynamic_cast<const ManAloneComponent*>(c.get())) man_c = mc;
+  }
+  ASSERT_TRUE(seat && man_c);
+  std::vector<double> y = a->release_state(Release{});
+  ASSERT_TRUE(man_c->free());
   RecoveryChuteDynamics::RunState on_risers;  // out, full, on the man's risers
   on_risers.stage = RecoveryChuteDynamics::Stage::on_risers;
   on_risers.out = on_risers.full = true;
-  dyn.recovery_chute().restore(on_risers);
-  const StateLayout L = dyn.layout();
-  std::vector<double> y(L.size, 0.0);
+  seat->sequence().dynamics().recovery_chute().restore(on_risers);
+  // the seat's slices: seat/man, recovery chute, drogue, WORD (the carrier is its own)
+  const int chute_at = seat->slices()[1].offset, man_at = man_c->slices().front().offset;
   // man upright at 3000 ft, tumbling slowly; canopy 20 ft above moving up at 60 ft/s
   const Quat4 q = quaternion_from_dcm(rot_x(90 * units::deg));
-  double* s = y.data() + L.man;
+  std::fill(y.begin() + man_at, y.begin() + man_at + 13, 0.0);
+  std::fill(y.begin() + chute_at, y.begin() + chute_at + 6, 0.0);
+  double* s = y.data() + man_at;
   s[3] = 0.3; s[4] = -0.2; s[5] = 0.1;
   for (int i = 0; i < 4; ++i) s[6 + i] = q[i];
   s[11] = 3000.0;
-  double* c = y.data() + L.chute;
+  double* c = y.data() + chute_at;
   c[1] = 3023.0; c[4] = 60.0; c[3] = 5.0;
   const auto& man = m.system.man;
   const double mc = m.system.recovery_chute.mass_slug, g = units::g0_ft_s2;
+  auto channel = [&](const std::string& name) {
+    for (const auto& ch : a->channels())
+      if (ch.name == name) return ch.value;
+    ADD_FAILURE() << "no channel " << name;
+    return std::function<double()>([] { return 0.0; });
+  };
+  const auto tension_right = channel("line.riser_right.tension"), tension_left = channel("line.riser_left.tension");
   auto energy = [&](const std::vector<double>& st, double* stored) {
-    const double* b = st.data() + L.man;
+    const double* b = st.data() + man_at;
     const Vec3 V(b[0], b[1], b[2]), w(b[3], b[4], b[5]);
-    const double* cc = st.data() + L.chute;
-    Outputs out;
-    std::vector<double> d(st.size());
-    dyn.evaluate(0.0, st.data(), d.data(), &out);
+    const double* cc = st.data() + chute_at;
+    a->evaluate(0.0, st.data());
     const double k = p[Param::k_SRC];
     double e_spring = 0;  // 1/2 k x^2 = T^2 / (2k) for each undamped riser
-    for (double T : out.riser_tension_lbf) e_spring += 0.5 * T * T / k;
+    for (double T : {tension_right(), tension_left()}) e_spring += 0.5 * T * T / k;
     if (stored) *stored = e_spring;
     return 0.5 * man.mass.mass_slug * V.squaredNorm() + 0.5 * w.dot(man.mass.inertia * w) +
            man.mass.mass_slug * g * b[11] + 0.5 * mc * (cc[3] * cc[3] + cc[4] * cc[4] + cc[5] * cc[5]) +
            mc * g * cc[1] + e_spring;
   };
   const double E0 = energy(y, nullptr);
-  DormandPrince dp(L.size);
+  const int n = a->size();
+  DormandPrince dp(n);
   StepControl sc;
   sc.rtol = sc.atol = 1e-12;
+  auto rhs = [&](double tt, const double* yy, double* dd) { a->derivatives(tt, yy, dd); };
   double t = 0, h = 1e-4, max_spring = 0;
-  dyn(t, y.data(), dp.k_first());
+  rhs(t, y.data(), dp.k_first());
   while (t < 3.0) {
     const double hs = std::min({h, 3.0 - t, 2e-3});
-    const double err = dp.attempt(dyn, t, y.data(), hs, sc);
+    const double err = dp.attempt(rhs, t, y.data(), hs, sc);
     if (err <= 1.0) {
-      std::copy(dp.y_new(), dp.y_new() + L.size, y.begin());
+      std::copy(dp.y_new(), dp.y_new() + n, y.begin());
       dp.accept_fsal();
       t += hs;
       double stored;
@@ -491,7 +514,7 @@ TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOf
   m.system.man.aero.coefficients = Table();  // no aerodynamic force or moment
   const ParameterSet p = test::printed_terms_off(m.nominal());  // no rate damping
   const ManAlone& man = m.system.man;
-  ManAloneDynamics ma(man, p, Vec3::Zero(), 0);
+  ManAloneDynamics ma(man, p, Vec3::Zero());
   EXPECT_FALSE(ma.free());
   // separation from a seat/man upright at 3000 ft, 80 ft/s forward, not rotating
   std::vector<double> seat(13, 0.0), y(13, 0.0), dy(13, 0.0);

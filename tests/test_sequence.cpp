@@ -266,7 +266,7 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
   const auto& wb = dyn.seat_man_body().witnesses();
   const auto& wc = dyn.recovery_chute().witnesses();
   const std::vector<int> ids = {wb.catapult_separation, wb.block_exit[0], wb.block_exit[5], wb.dart_start,
-                                wb.dart_end, wb.ground, dyn.man_alone().witnesses().ground,
+                                wb.dart_end, wb.ground,
                                 dyn.drogue().witnesses().line_stretch, dyn.sequencer().witnesses().container_altitude,
                                 wc.line_stretch, wc.canopy_extracted, wc.firing_lanyard, wc.riser_stretch};
   for (std::size_t a = 0; a < ids.size(); ++a) {
@@ -305,7 +305,8 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/flight-300kt-5000ft.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<SeatSlice> sl = dyn.slices();
-  ASSERT_EQ(sl.size(), 5u);  // the seat alone is a component of its own (sim/components/seat_alone.*)
+  // the man alone and the seat alone are components of their own (sim/components/)
+  ASSERT_EQ(sl.size(), 4u);
   int next = m.carrier.state_size();
   EXPECT_GT(next, 0) << "an aircraft carrier integrates its own states";
   for (const SeatSlice& s : sl) {
@@ -315,9 +316,9 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   }
   EXPECT_EQ(next, dyn.size());
   EXPECT_EQ(std::string(sl[0].body), "seat/man");
-  EXPECT_EQ(sl[2].offset, dyn.layout().man);
-  EXPECT_EQ(sl[2].size, ManAloneDynamics::state_size);
   EXPECT_EQ(sl[1].size, RecoveryChuteDynamics::state_size);
+  EXPECT_EQ(sl[2].offset, dyn.layout().drogue);
+  EXPECT_EQ(sl[3].offset, dyn.layout().word);
 }
 
 // Each unit declares its own channels (sim/seat/channels.hpp): the channel list, the
@@ -351,16 +352,21 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
     for (const auto& o : owners) owned = owned || n.rfind(o, 0) == 0;
     EXPECT_TRUE(owned) << n << " belongs to no declared body or line";
   }
-  EXPECT_EQ(t.bodies().size(), 5u);  // seat/man, man, recovery chute, drogue, WORD (the seat alone: its own component)
-  EXPECT_EQ(t.lines().size(), 4u);   // two risers, the drogue bridle, the WORD lanyard
-  // a run's channels are the sequence's, then its seat alone's (a component of its own,
-  // sim/components/seat_alone.*: the 18 columns every record has had last), and its
-  // rows are as wide as that list
+  // seat/man, recovery chute, drogue, WORD (the man alone and the seat alone: their own
+  // components)
+  EXPECT_EQ(t.bodies().size(), 4u);
+  EXPECT_EQ(t.lines().size(), 4u);  // two risers, the drogue bridle, the WORD lanyard
+  // a run's channels are the sequence's, then its man alone's (30: his 24, his
+  // aerodynamic force and the risers' on him) and its seat alone's (18), each a
+  // component of its own (sim/components/man_alone.*, seat_alone.*), and its rows are
+  // as wide as that list
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
   const std::vector<Channel> run = model_channels(m);
-  ASSERT_EQ(run.size(), ch.size() + 18);
+  ASSERT_EQ(run.size(), ch.size() + 30 + 18);
   for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(run[i].name, ch[i].name);
-  EXPECT_EQ(run[ch.size()].name, "seat_alone.x");
+  EXPECT_EQ(run[ch.size()].name, "man.x");
+  EXPECT_EQ(run[ch.size() + 29].name, "force.risers.z");
+  EXPECT_EQ(run[ch.size() + 30].name, "seat_alone.x");
   EXPECT_EQ(run.back().name, "seat_alone.rdot");
   SimOptions opt;
   opt.end_time_s = 0.2;

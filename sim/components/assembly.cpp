@@ -26,7 +26,6 @@ void Assembly::build() {
       if (find_body(b->name)) throw std::invalid_argument(fmt::format("two bodies are named '{}'", b->name));
       bodies_.push_back(b);
     }
-  for (auto& c : components_) c->connect(*this);
   // state slices end to end, witnesses and timed ids per component, channels in order
   channels_.push_back({"t", "s", [this] { return t_now_; }});
   for (std::size_t ci = 0; ci < components_.size(); ++ci) {
@@ -46,6 +45,8 @@ void Assembly::build() {
       channels_.push_back(ch);
     }
   }
+  // then each finds what it is tied to (the slices are placed: a seat reads its man's)
+  for (auto& c : components_) c->connect(*this);
   scratch_dy_.assign(static_cast<std::size_t>(size_), 0.0);
 }
 
@@ -86,8 +87,12 @@ std::pair<Body*, Vec3> Assembly::attachment(const std::string& ref) {
 }
 
 std::vector<std::string> Assembly::event_names() const {
+  // each once: components named alike may log one event (a seat's and its man's
+  // ground_impact)
   std::vector<std::string> out;
-  for (const auto& c : components_) out.insert(out.end(), c->event_names().begin(), c->event_names().end());
+  for (const auto& c : components_)
+    for (const auto& e : c->event_names())
+      if (std::find(out.begin(), out.end(), e) == out.end()) out.push_back(e);
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/components/man_alone.hpp"
 #include "sim/components/seat_alone.hpp"
 
 namespace icarus {
@@ -21,8 +22,10 @@ std::unique_ptr<Component> EjectionSeatSpec::make(const ParameterSet& p, const E
 void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
                                  const Environment& env) const {
   auto seat = std::make_unique<EjectionSeatComponent>(*this, p, env);
+  auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   out.push_back(std::move(seat));
+  out.push_back(std::move(man));
   out.push_back(std::move(alone));
 }
 
@@ -57,40 +60,26 @@ EjectionSeatComponent::EjectionSeatComponent(const Model& model, const Parameter
 // another component may be tied to (from each C.G., in its own axes).
 void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
   const SeatSystem& s = model_.system;
-  bodies_[0].name = prefix + "seat";
-  bodies_[0].points_ft = {{"riser_right", s.man.r_SM + s.man.r_MRR},
+  seat_body_.name = prefix + "seat";
+  seat_body_.points_ft = {{"riser_right", s.man.r_SM + s.man.r_MRR},
                           {"riser_left", s.man.r_SM + s.man.r_MLR},
                           {"recovery_container", s.recovery_chute.r_SRC_ft},
                           {"drogue_container", s.drogue.r_SDC}};
-  bodies_[1].name = prefix + "man";
-  bodies_[1].points_ft = {{"riser_right", s.man.r_MRR}, {"riser_left", s.man.r_MLR}};
 }
 
-// Its bodies' poses for the force elements tied to them (only those tied: the others
-// cost nothing), from the sequence's state.
+// Its body's pose for the force elements tied to it (only when tied: otherwise it costs
+// nothing), from the sequence's state.
 void EjectionSeatComponent::kinematics(double, const double* y) {
-  const SeatManDynamics& dyn = seq_.dynamics();
-  const StateLayout& L = seq_.layout();
-  const bool active[2] = {dyn.seat_man_body().moving(), dyn.man_alone().free()};
-  const int at[2] = {L.seat, L.man};
-  const double* base = own(y);
-  for (std::size_t k = 0; k < 2; ++k) {
-    Body& b = bodies_[k];
-    b.active = active[k];
-    if (!b.referenced || !b.active) continue;
-    b.set_rigid_state(base + at[k], model_.settings.atmosphere);
-  }
+  Body& b = seat_body_;
+  b.active = seq_.seat_man_body().moving();
+  if (b.referenced && b.active) b.set_rigid_state(own(y) + seq_.layout().seat, model_.settings.atmosphere);
 }
 
 void EjectionSeatComponent::take_outside_loads() {
-  const OutsideLoad* p[2] = {nullptr, nullptr};
-  for (std::size_t k = 0; k < 2; ++k) {
-    const Body& b = bodies_[k];
-    if (!b.referenced || !b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) continue;
-    outside_[k] = {b.force_E, b.moment_B};
-    p[k] = &outside_[k];
-  }
-  seq_.dynamics().take_outside_loads({p[0], p[1]});
+  const Body& b = seat_body_;
+  if (!b.referenced || !b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) return;
+  outside_ = {b.force_E, b.moment_B};
+  seq_.dynamics().take_outside_loads({&outside_});
 }
 
 void EjectionSeatComponent::clear_outside_loads() { seq_.dynamics().take_outside_loads({}); }
@@ -106,7 +95,7 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
   const StateLayout& L = seq_.layout();
-  layout_slices_.assign(6, -1);
+  layout_slices_.assign(5, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
@@ -127,20 +116,27 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
 }
 
 void EjectionSeatComponent::connect(Assembly& assembly) {
-  for (const auto& c : assembly.components())
+  for (const auto& c : assembly.components()) {
     if (auto* sa = dynamic_cast<const SeatAloneComponent*>(c.get()); sa && &sa->seat() == this) seat_alone_ = sa;
-  if (!shared_carrier_) return;
-  for (const auto& c : assembly.components())
-    if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) carrier_ = cc;
-  if (!carrier_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no carrier component");
-  if (carrier_->state_size() != seq_.dynamics().carrier_size())
-    throw std::logic_error("ejection seat '" + name() + "': its carrier is not the assembly's");
-  seq_.dynamics().read_carrier_from(&carrier_->published());  // a fixed address: its component's
+    if (auto* ma = dynamic_cast<const ManAloneComponent*>(c.get()); ma && &ma->seat() == this) man_ = ma;
+  }
+  if (shared_carrier_) {
+    for (const auto& c : assembly.components())
+      if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) carrier_ = cc;
+    if (!carrier_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no carrier component");
+    if (carrier_->state_size() != seq_.dynamics().carrier_size())
+      throw std::logic_error("ejection seat '" + name() + "': its carrier is not the assembly's");
+    seq_.dynamics().read_carrier_from(&carrier_->published());  // a fixed address: its component's
+  }
+  if (!man_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no man alone beside it");
+  // the sequence reads its man where his component keeps his state (the slices are placed)
+  seq_.dynamics().connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
+  recorder_.read_man_from(&man_->unit(), &man_->outputs());
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {
   // the sequence's initial state holds the carrier's too; a shared carrier's is its own
-  const std::vector<double> y0 = seq_.initial_state();
+  const std::vector<double> y0 = seq_.initial_state(man_->state(y));
   const std::size_t skip = carrier_ ? static_cast<std::size_t>(seq_.dynamics().carrier_size()) : 0;
   std::copy(y0.begin() + static_cast<long>(skip), y0.end(), own(y) + skip);
 }
@@ -184,9 +180,8 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   if (is(0)) return true;
   if (is(1)) return seq_.seat_man_body().moving();
   if (is(2)) return seq_.dynamics().recovery_chute().out();
-  if (is(3)) return seq_.dynamics().man_alone().free();
-  if (is(4)) return seq_.dynamics().drogue().out();
-  if (is(5)) return seq_.dynamics().word().burning();
+  if (is(3)) return seq_.dynamics().drogue().out();
+  if (is(4)) return seq_.dynamics().word().burning();
   return false;
 }
 

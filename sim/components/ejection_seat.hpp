@@ -1,7 +1,8 @@
 #pragma once
-// An ejection seat as one component of an assembly (issue 9): the whole SEU-3/A escape
+// An ejection seat as one component of an assembly (issue 9): the SEU-3/A escape
 // sequence of a seat system file (sim/escape_sequence.hpp: the seat/man on its rails
-// and free, drogue, WORD, recovery chute, man alone, seat alone and the sequencer) in
+// and free, drogue, WORD, recovery chute and the sequencer; the man alone and the seat
+// alone that leave it at separation are components of their own, built beside it) in
 // its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
 // events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
@@ -13,11 +14,11 @@
 // (the sequence reads the carrier's state from that component's slice); with no
 // carrier in the environment (the channel and event lists alone) it keeps its own.
 //
-// Its two rigid bodies are published to the assembly ("<name>.seat" the seat/man,
-// "<name>.man", with their riser attach points; the seat alone is a component of its
-// own, sim/components/seat_alone.*), so a line of another component can be tied to
-// them; what the assembly's force elements put on them enters the sequence's equations
-// (SeatManDynamics::take_outside_loads) and its channels. The seat/man takes no outside load while locked to the carrier (it is not
+// Its rigid body is published to the assembly ("<name>.seat", the seat/man, with the
+// riser attach points; "<name>.man" and "<name>.seat_alone" are their components'), so a
+// line of another component can be tied to it; what the assembly's force elements put on
+// it enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
+// channels. The seat/man takes no outside load while locked to the carrier (it is not
 // published then), and the seat's point masses (drogue, WORD, recovery canopy, whose
 // equations carry their air mass) are not published.
 //
@@ -39,12 +40,14 @@
 namespace icarus {
 
 class SeatAloneComponent;
+class ManAloneComponent;
 
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   SeatSystem system;  // the seat system file, with this seat's installation
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
-  // the seat, then the seat alone that leaves it at separation (sim/components/seat_alone.*)
+  // the seat, then the man alone and the seat alone that leave it at separation
+  // (sim/components/man_alone.*, seat_alone.*)
   void make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
                  const Environment& env) const override;
 };
@@ -58,7 +61,7 @@ class EjectionSeatComponent : public Component {
 
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
-  std::vector<Body*> bodies() override { return {&bodies_[0], &bodies_[1]}; }
+  std::vector<Body*> bodies() override { return {&seat_body_}; }
   void connect(Assembly& assembly) override;
   void kinematics(double t, const double* y) override;
   void release(const Release& r, double* y) override;
@@ -83,6 +86,7 @@ class EjectionSeatComponent : public Component {
   const Summary& summary() const { return summary_; }
   // The sequence inside (its units' stages at the end of a run).
   const EscapeSequence& sequence() const { return seq_; }
+  EscapeSequence& sequence() { return seq_; }  // (a test setting a unit's stage)
   // What the seat alone that leaves it reads: its model and parameters, and the
   // seat/man's 13 states within the assembly's state y.
   const Model& model() const { return model_; }
@@ -119,12 +123,13 @@ class EjectionSeatComponent : public Component {
   void seat_alone_peaks(double t);
   void publish_bodies(const std::string& prefix);
 
-  std::array<Body, 2> bodies_;           // seat/man, man alone (as published)
-  std::array<OutsideLoad, 2> outside_;
+  Body seat_body_;  // the seat/man, as published (its man alone's is his component's)
+  OutsideLoad outside_;
   const SeatAloneComponent* seat_alone_ = nullptr;  // the one that leaves it (its summary's peaks)
+  const ManAloneComponent* man_ = nullptr;          // its man alone (the risers tie him to its sequence)
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
-  std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, man, drogue, WORD (-1: none)
+  std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, drogue, WORD (-1: none)
 };
 
 }  // namespace icarus
