@@ -15,6 +15,7 @@
 
 #include "fit/record.hpp"
 #include "sim/components/assembly.hpp"
+#include "sim/components/rigid_body.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/parachute.hpp"
@@ -382,6 +383,38 @@ TEST(Components, AComponentsEventReachesTheOthersAtTheSameTime) {
   ASSERT_EQ(r.y.size(), 2u);
   EXPECT_EQ(r.y[0], 1.0);
   EXPECT_EQ(r.y[1], 1.0);
+}
+
+// Every rigid-body component ends its accepted steps the same way
+// (settle_rigid_body_step): a drifted quaternion is brought back to unit norm and the
+// integrator told to restart; a non-finite state or a body past Mach 18 stops the run
+// with a message naming the component, the body and the quantity.
+TEST(Components, ARigidBodyStepIsRenormalisedAndADivergedOneIsNamed) {
+  std::vector<double> s(13, 0.0);
+  s[0] = 100.0;
+  s[6] = 2.0;  // |lambda| = 2
+  s[8] = 0.0;
+  EXPECT_TRUE(settle_rigid_body_step("pilot", "man alone", s.data(), true));
+  EXPECT_DOUBLE_EQ(s[6], 1.0);
+  EXPECT_FALSE(settle_rigid_body_step("pilot", "man alone", s.data(), true));  // unit already
+  auto message = [&](std::vector<double> v, bool moving) {
+    try {
+      settle_rigid_body_step("pilot", "man alone", v.data(), moving);
+    } catch (const SimulationError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::vector<double> bad = s;
+  bad[4] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message(bad, false), "pilot: the state man alone [4] became nan (first non-finite quantity)");
+  std::vector<double> fast = s;
+  fast[0] = 1.2e4;
+  fast[2] = 1.6e4;  // |(u, v, w)| = 2e4 ft/s: at the limit, not past it
+  EXPECT_EQ(message(fast, true), "");
+  fast[2] = 1.7e4;
+  EXPECT_EQ(message(fast, true), "pilot: the man alone reached 2.081e+04 ft/s (more than 20000 ft/s): the run diverged");
+  EXPECT_EQ(message(fast, false), "");  // a body not moving (in its seat) is not checked for speed
 }
 
 }  // namespace components_tests

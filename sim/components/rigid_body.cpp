@@ -1,9 +1,11 @@
 #include "sim/components/rigid_body.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "sim/core/units.hpp"
 #include "sim/forces/seat_forces.hpp"
+#include "sim/simulate.hpp"
 
 namespace icarus {
 
@@ -85,8 +87,24 @@ void RigidBodyComponent::on_witness(int i, double*, EventControl& ctl) {
   if (i == ground_) ctl.stop("ground_impact");
 }
 
+bool settle_rigid_body_step(const std::string& component, const char* body, double* s, bool moving) {
+  const bool renormalised = normalise_quaternion(s);
+  auto who = [&] { return component.empty() ? std::string() : component + ": "; };
+  for (int i = 0; i < RigidBodyState::size; ++i)
+    if (!std::isfinite(s[i]))
+      throw SimulationError(
+          fmt::format("{}the state {} [{}] became {} (first non-finite quantity)", who(), body, i, s[i]));
+  if (moving) {
+    const double speed = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);  // |(u, v, w)|
+    if (speed > max_body_speed_ft_s)
+      throw SimulationError(fmt::format("{}the {} reached {:.4g} ft/s (more than {:g} ft/s): the run diverged", who(),
+                                        body, speed, max_body_speed_ft_s));
+  }
+  return renormalised;
+}
+
 bool RigidBodyComponent::after_step(double, double* y) {
-  return normalise_quaternion(slice(y, state_));  // sec. III.B
+  return settle_rigid_body_step(name(), "rigid body", slice(y, state_), body_.active);
 }
 
 }  // namespace icarus

@@ -11,6 +11,13 @@
 
 namespace icarus {
 
+// After an accepted step of a rigid body's 13 states (every rigid-body component's
+// after_step): the quaternion renormalised (sec. III.B) and the divergence check, every
+// state finite and, while the body moves, no faster than max_body_speed_ft_s. Messages
+// name the component ("" for a seat system run alone) and the body. Returns whether the
+// state changed (the integrator restarts); throws SimulationError when the run diverged.
+bool settle_rigid_body_step(const std::string& component, const char* body, double* state13, bool moving);
+
 struct RigidBodySpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   double weight_lbf = 0.0;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
 
@@ -82,19 +83,7 @@ void SeatAloneComponent::on_event(const std::string& name, double* y, EventContr
 
 // Quaternion normalisation (sec. III.B) and the divergence check.
 bool SeatAloneComponent::after_step(double, double* y) {
-  double* s = slice(y, state_);
-  const bool renormalised = normalise_quaternion(s);
-  const std::string who = name().empty() ? "" : name() + ": ";
-  for (int i = 0; i < SeatAloneDynamics::state_size; ++i)
-    if (!std::isfinite(s[i]))
-      throw SimulationError(fmt::format("{}the state seat alone [{}] became {} (first non-finite quantity)", who, i, s[i]));
-  if (unit_.free()) {
-    const double speed = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    if (speed > max_body_speed_ft_s)
-      throw SimulationError(fmt::format("{}the seat alone reached {:.4g} ft/s (more than {:g} ft/s): the run diverged",
-                                        who, speed, max_body_speed_ft_s));
-  }
-  return renormalised;
+  return settle_rigid_body_step(name(), "seat alone", slice(y, state_), unit_.free());
 }
 
 }  // namespace icarus
