@@ -9,6 +9,7 @@
 #include "sim/dynamics.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/simulate.hpp"
 
 using namespace icarus;
@@ -69,18 +70,41 @@ void BM_HandlePullTo1p5s_ZeroZero(benchmark::State& s) { run_case(s, "configs/ca
 // The same without output rows (what a fit needs: events and summary).
 void BM_HandlePullTo1p5s_Sled300_NoRows(benchmark::State& s) { run_case(s, "configs/cases/sled-300kt.yaml", false); }
 // Simulator II: the busiest phase is canopy extraction (phase 1): seat/man, drogue chute,
-// WORD, recovery chute, three lines. flight-300kt-5000ft at 1.25 s is in it.
+// WORD, recovery chute, three lines. flight-300kt-5000ft at 1.25 s is in it. The
+// recovery chute is a component of its own, so this is the whole assembly's right-hand
+// side (its three passes: the carrier, the seat's sequence, the chute; the man and the
+// seat alone idle in the seat), with the stages a run left there.
 void BM_RhsBusiestPhase(benchmark::State& state) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
   const ParameterSet p = m.nominal();
-  SeatManDynamics dyn(m, p);
-  const Trajectory t = run_and_restore(m, p, 1.25, dyn);
-  if (dyn.recovery_chute().stage() != RecoveryChuteDynamics::Stage::extraction ||
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft, &m.carrier,
+                        &m.settings};
+  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = 1.25;
+  o.at_end = [&a](const Assembly& run) {
+    for (std::size_t i = 0; i < run.components().size(); ++i) {
+      Component* mine = a->components()[i].get();
+      if (const auto* seat = dynamic_cast<const EjectionSeatComponent*>(run.components()[i].get()))
+        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(seat->sequence().dynamics());
+      if (const auto* chute = dynamic_cast<const RecoveryChuteComponent*>(run.components()[i].get()))
+        dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(chute->unit().state());
+    }
+  };
+  std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size());
+  const RecoveryChuteComponent* chute = nullptr;
+  const EjectionSeatComponent* seat = nullptr;
+  for (const auto& c : a->components()) {
+    if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
+    if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(c.get())) seat = es;
+  }
+  const SeatManDynamics& dyn = seat->sequence().dynamics();
+  if (chute->unit().stage() != RecoveryChuteDynamics::Stage::extraction ||
       dyn.word().stage() != WordDynamics::Stage::burning || dyn.drogue().stage() != DrogueDynamics::Stage::chute)
     state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
-  std::vector<double> y = t.state_at_end, dy(y.size());
   for (auto _ : state) {
-    dyn(1.25, y.data(), dy.data());
+    a->derivatives(1.25, y.data(), dy.data());
     benchmark::DoNotOptimize(dy.data());
     benchmark::ClobberMemory();
   }

@@ -7,6 +7,7 @@
 #include "sim/components/canopy.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
@@ -52,7 +53,11 @@ const SeatNames& seat_names() {
     const SeatChannelTable& t = SeatManDynamics::channel_table();
     for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? s.rigid : s.particles).push_back(name);
     s.rigid.push_back("man");  // the man alone: a component beside the seat (sim/components/man_alone.*)
+    // the recovery chute and its risers: a component beside the seat (sim/components/recovery_chute.*)
+    s.particles.insert(s.particles.begin(), RecoveryChuteComponent::body_name);
     s.lines = t.lines();
+    s.lines.insert(s.lines.begin(), std::begin(RecoveryChuteComponent::riser_names),
+                   std::end(RecoveryChuteComponent::riser_names));
     return s;
   }();
   return n;

@@ -39,6 +39,7 @@ add_library(icarus_sim
   components/assembly.cpp
   components/carrier.cpp
   components/man_alone.cpp
+  components/recovery_chute.cpp
   components/seat_alone.cpp
   components/rigid_body.cpp
   components/canopy.cpp

@@ -1,7 +1,8 @@
-// Deployment bodies of TR-3098 sec. III.D-G and III.I, before seat/man separation:
-// the drogue container / drogue chute, the WORD rocket and its lanyard, and the seat
-// alone. The recovery chute's phases 1-5 are sim/seat/recovery_chute.cpp, called here
-// (phases 1-3, on the seat) and from the man alone (phases 3-5, on his risers).
+// Deployment bodies of TR-3098 sec. III.D-F: the drogue container / drogue chute, the
+// WORD rocket and its lanyard. The recovery chute's phases 1-5 are its own component's
+// (sim/components/recovery_chute.*, physics in sim/seat/recovery_chute.cpp); the WORD
+// lanyard's pull on it in phases 1-2 is computed here and handed to it
+// (lanyard_on_chute).
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -23,7 +24,7 @@ using seat::Point;
 }  // namespace
 
 void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
-                                 const AirState& air) const {
+                                 const AirState& air) {
   const bool seat = body_.moving();
   const double* s = y + layout_.seat;
   const Mat3 A_SE = seat ? dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9])) : Mat3::Identity();
@@ -35,7 +36,6 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
 
   const Point word = word_.burning() ? word_.point(y) : Point{};
   Vec3 F_word = Vec3::Zero();   // line forces on the WORD
-  Vec3 F_chute = Vec3::Zero();  // line forces on the recovery chute (phases 1-2)
 
   // --- Drogue container (sec. III.D) / drogue chute (III.E): sim/seat/drogue.cpp -----
   // Its bridle runs to the seat's WORD-drogue attach point before WORD ignition, to the
@@ -58,10 +58,10 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
       F_word += ls.force_on_B;                // F_SWRD
       on_seat(-ls.force_on_B, wd.r_SRCC);     // F_WRDS = -A_SE F_SWRD
       if (d) d->lanyard_tension_lbf = ls.tension_lbf;
-    } else if (chute_.on_lanyard()) {
-      const LineState ls = word_.lanyard(particle(y + layout_.chute), y);
-      F_word += ls.force_on_B;   // F_RCW
-      F_chute -= ls.force_on_B;  // F_WRC = -F_RCW
+    } else if (chute_on_lanyard()) {
+      const LineState ls = word_.lanyard(particle(y + chute_at_), y);
+      F_word += ls.force_on_B;              // F_RCW
+      lanyard_on_chute_ = -ls.force_on_B;  // F_WRC = -F_RCW
       if (d) d->lanyard_tension_lbf = ls.tension_lbf;
     } else if (d) {
       d->lanyard_tension_lbf = 0.0;
@@ -74,11 +74,6 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
         drogue_.line_stretched() ? std::optional<Vec3>(drogue_.position(y)) : std::nullopt;
     word_.rocket_forces(t, y, dy, F_word, drogue_r, air, d);
   }
-
-  // --- Recovery chute before separation (sec. III.G phases 1-3: sim/seat/recovery_chute.cpp)
-  if (chute_.out() && chute_.before_separation() && seat)
-    chute_.before_separation_forces(t, y, dy, s, A_SE, F_chute, air, seat_F_E, seat_M, d);
-
 }
 
 }  // namespace icarus

@@ -37,9 +37,6 @@ Outputs Outputs::inactive() {
   o.rail_travel = nan;
   for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total})
     *w = Wrench{v, v};
-  o.chute_r = o.chute_v_E = v;
-  o.chute_airspeed = o.chute_tau = o.chute_drag_area_ft2 = o.chute_alpha_rad = o.chute_added_mass_slug = nan;
-  o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
   o.drogue_r = o.drogue_v_E = o.word_r = o.word_v_E = v;
   o.drogue_tau = o.bridle_tension_lbf = o.lanyard_tension_lbf = o.word_thrust_lbf = nan;
   return o;
@@ -53,7 +50,6 @@ StateLayout::StateLayout(int nc) {
     return at;
   };
   seat = take(SeatManBodyDynamics::state_size);
-  chute = take(RecoveryChuteDynamics::state_size);
   drogue = take(DrogueDynamics::state_size);
   word = take(WordDynamics::state_size);
   size = next;
@@ -61,7 +57,6 @@ StateLayout::StateLayout(int nc) {
 
 std::vector<SeatSlice> SeatManDynamics::slices() const {
   return {{SeatManBodyDynamics::body_name, layout_.seat, SeatManBodyDynamics::state_size},
-          {RecoveryChuteDynamics::body_name, layout_.chute, RecoveryChuteDynamics::state_size},
           {DrogueDynamics::body_name, layout_.drogue, DrogueDynamics::state_size},
           {WordDynamics::body_name, layout_.word, WordDynamics::state_size}};
 }
@@ -70,7 +65,6 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
   static const SeatChannelTable table = [] {
     SeatChannelTable t;
     SeatManBodyDynamics::declare_channels(t);
-    RecoveryChuteDynamics::declare_channels(t);
     DrogueDynamics::declare_channels(t);
     WordDynamics::declare_channels(t);
     return t;
@@ -81,7 +75,6 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), nc_(m.carrier.state_size()), layout_(nc_), body_(m, p, layout_.seat),
       sequencer_(m.system.sequencer),
-      chute_(m.system.recovery_chute, m.system.man, p, m.settings.wind_efcs_ft_s, layout_.chute),
       drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
       word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word) {
   // Each unit declares its own witnesses; this order numbers them as the sequence
@@ -91,7 +84,6 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
   drogue_.declare_witnesses(table);
   sequencer_.declare_witnesses(table);
   word_.declare_witnesses(table);
-  chute_.declare_witnesses(table);
   table.finish();
   witnesses_ = table.witnesses();
   first_line_kink_ = table.first_line_kink();
@@ -102,6 +94,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   // the carrier's kinematics; its derivative too when its state is this dynamics' own
   const CarrierKinematics kin = carrier_kin_ ? *carrier_kin_ : model_.carrier.evaluate(t, y, dy);
   std::fill(dy + nc_, dy + layout_.size, 0.0);  // inactive bodies stand still
+  lanyard_on_chute_.setZero();
   if (d) {
     *d = Outputs::inactive();
     d->kin = kin;
@@ -112,19 +105,19 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, AirState{});
     return;
   }
-  if (!body_.active() && !man_free()) return;
+  const bool deploying = drogue_.out() || word_.burning();
+  if (!body_.active() && (!man_free() || !deploying)) return;
   // One atmosphere evaluation for the seat/man (man after separation) and the bodies
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
   const double y_principal = body_.active() ? y[layout_.seat + 11] : man_state(y)[11];
-  const AirState air = atmosphere(model_.settings.atmosphere, y_principal);
-  if (drogue_.out() || word_.burning() || chute_.out())
-    deployment(t, y, dy, d, seat_F_E, seat_M, air);
+  air_ = atmosphere(model_.settings.atmosphere, y_principal);
+  const AirState& air = air_;
+  if (deploying) deployment(t, y, dy, d, seat_F_E, seat_M, air);
   if (outside_.seat_man) {  // lines of other components on the seat/man (EFCS at its C.G.; SMCS)
     seat_F_E += outside_.seat_man->force_E;
     seat_M += outside_.seat_man->moment_B;
   }
   if (body_.active()) body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, air);
-  if (man_free()) man_on_risers(t, y, dy, d, air);
 }
 
 // Guard functions of the state events, each the witness of the unit that declared it
@@ -147,19 +140,6 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
     if (word_.released() && !sequencer_.container_open())
       gv[sequencer_.witnesses().container_altitude] =
           sequencer_.container_guard_psf(atmosphere(model_.settings.atmosphere, s[11]).pressure_psf);
-    const RecoveryChuteDynamics::Witnesses& wc = chute_.witnesses();
-    if (sequencer_.container_open() && word_.burning() && chute_.stage() == RecoveryChuteDynamics::Stage::packed &&
-        !word_.lanyard_cut()) {
-      const Vec3 r_W(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2]);
-      gv[wc.line_stretch] = (r_W - r_S - A.transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
-    }
-    if (chute_.before_separation()) {
-      // the guard ending the chute's phase 1, 2 or 3
-      const int i = chute_.stage() == RecoveryChuteDynamics::Stage::extraction       ? wc.canopy_extracted
-                    : chute_.stage() == RecoveryChuteDynamics::Stage::firing_lanyard ? wc.firing_lanyard
-                                                                                     : wc.riser_stretch;
-      gv[i] = chute_.phase_end_guard_ft(y, s, A);
-    }
   }
   if (body_.moving())  // catapult separation, slider blocks, DART, ground
     body_.guards(t, y, carrier_kinematics(t, y), gv);
@@ -176,41 +156,23 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
     return drogue_.bridle_stretch_ft(y, anchor);
   }
   if (i == word_.witnesses().lanyard) {
-    const Vec3 other = sequencer_.container_open() ? pos(layout_.chute) : body_pt(layout_.seat, sys_.word.r_SRCC);
+    // to the canopy once it hangs on it (its component's state), to the head box before
+    const Vec3 other = chute_on_lanyard() ? pos(chute_at_) : body_pt(layout_.seat, sys_.word.r_SRCC);
     return (pos(layout_.word) - other).norm() - sys_.word.l_WRDL_ft;
   }
-  for (int side = 0; side < 2; ++side)
-    if (i == chute_.witnesses().riser[side]) return chute_.riser_stretch_ft(side, y, man_state(y));
   return 0.0;
 }
 
 bool SeatManDynamics::guard_active(int i) const {
-  using Stage = RecoveryChuteDynamics::Stage;
-  const RecoveryChuteDynamics::Witnesses& wc = chute_.witnesses();
   if (i == drogue_.witnesses().bridle) return drogue_.line_stretched() && (word_.burning() || body_.moving());
   if (i == word_.witnesses().lanyard)
     return word_.burning() && !word_.lanyard_cut() &&
-           ((!sequencer_.container_open() && body_.active()) || chute_.on_lanyard());
-  if (i == wc.riser[0] || i == wc.riser[1]) return man_free() && chute_.out() && chute_.stage() == Stage::on_risers;
+           ((!sequencer_.container_open() && body_.active()) || chute_on_lanyard());
   const bool free_seat = body_.moving();
   if (i == drogue_.witnesses().line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
   if (i == sequencer_.witnesses().container_altitude)
     return free_seat && word_.released() && !sequencer_.container_open();
-  if (i == wc.line_stretch)
-    return free_seat && sequencer_.container_open() && word_.burning() && chute_.stage() == Stage::packed &&
-           !word_.lanyard_cut();
-  if (i == wc.canopy_extracted) return free_seat && chute_.stage() == Stage::extraction;
-  if (i == wc.firing_lanyard) return free_seat && chute_.stage() == Stage::firing_lanyard;
-  if (i == wc.riser_stretch) return free_seat && chute_.stage() == Stage::lines_and_risers;
   return body_.guard_active(i);  // catapult separation, slider blocks, DART, ground
-}
-
-void SeatManDynamics::man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air) {
-  // the recovery chute on the risers (sec. III.G phases 3-5, sim/seat/recovery_chute.cpp:
-  // its derivative and the risers' wrench); the man's own equations (sec. III.H) are his
-  // component's, which adds this wrench (sim/components/man_alone.cpp)
-  const double* m = man_state(y);
-  risers_on_man_ = chute_.on_risers_forces(t, y, dy, m, ManAloneDynamics::A_ME(m), air, d);
 }
 
 }  // namespace icarus

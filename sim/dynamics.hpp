@@ -1,6 +1,6 @@
 #pragma once
 // The ODE system of a run: carrier states followed by the seat/man's 13 states and its
-// deployment bodies' slices, its units (sim/seat/: each owns its stage), the
+// drogue's and WORD's slices, its units (sim/seat/: each owns its stage), the
 // right-hand side and the guard functions of the state events. simulate() drives it; tests and benchmarks may call it directly.
 #include <string>
 #include <vector>
@@ -22,7 +22,7 @@ namespace icarus {
 // Offsets of each unit's slice in the flat state vector: the carrier's states, then
 // each unit's own (its state_size), in this order.
 struct StateLayout {
-  int carrier = 0, seat = 0, chute = 0, drogue = 0, word = 0, size = 0;
+  int carrier = 0, seat = 0, drogue = 0, word = 0, size = 0;
   explicit StateLayout(int nc);
 };
 // A unit's slice: its body's name, offset and size (13: a rigid body, 6: a point mass).
@@ -50,11 +50,7 @@ struct Outputs {
   Wrench catapult, sbr, slider, aero_w, dart, aps, total;
   CarrierKinematics kin;
   double carrier_speed = 0.0;
-  // recovery chute (NaN-free only when active)
-  Vec3 chute_r, chute_v_E;
-  double chute_airspeed = 0.0, chute_tau = 0.0, chute_drag_area_ft2 = 0.0, chute_alpha_rad = 0.0,
-         chute_added_mass_slug = 0.0;
-  double riser_tension_lbf[2] = {0.0, 0.0};
+  // drogue and WORD (NaN-free only when active)
   Vec3 drogue_r, drogue_v_E, word_r, word_v_E;
   double drogue_tau = 0.0, bridle_tension_lbf = 0.0, lanyard_tension_lbf = 0.0, word_thrust_lbf = 0.0;
   // Every body channel NaN (written as an empty cell): the state of an absent body.
@@ -81,10 +77,10 @@ class SeatManDynamics {
   int size() const { return layout_.size; }
   int carrier_size() const { return nc_; }
   const StateLayout& layout() const { return layout_; }
-  // The units' slices in layout order (seat/man, recovery chute, drogue, WORD).
+  // The units' slices in layout order (seat/man, drogue, WORD).
   std::vector<SeatSlice> slices() const;
   // Every output channel its units declare (sim/seat/channels.hpp), in their order:
-  // seat/man body, recovery chute, drogue, WORD.
+  // seat/man body, drogue, WORD.
   static const SeatChannelTable& channel_table();
   const Model& model() const { return model_; }
 
@@ -110,28 +106,38 @@ class SeatManDynamics {
   // The sequencer: decision-table row and recovery container (sim/seat/sequencer.*).
   SequencerDynamics& sequencer() { return sequencer_; }
   const SequencerDynamics& sequencer() const { return sequencer_; }
-  // The recovery chute, phases 1-5 (sim/seat/recovery_chute.*): its stage is its own.
-  RecoveryChuteDynamics& recovery_chute() { return chute_; }
-  const RecoveryChuteDynamics& recovery_chute() const { return chute_; }
   // The drogue container and chute (sim/seat/drogue.*).
   DrogueDynamics& drogue() { return drogue_; }
   const DrogueDynamics& drogue() const { return drogue_; }
   // The WORD rocket and its lanyard (sim/seat/word.*).
   WordDynamics& word() { return word_; }
   const WordDynamics& word() const { return word_; }
-  // The man alone after separation: a component of his own (sim/components/man_alone.*)
-  // that the sequence is tied to by the risers. It reads his state where his component
-  // keeps it (`man_at`: its offset from the y this dynamics is given, set when the
-  // assembly connects them) and leaves his derivative to him, giving him the risers'
-  // wrench. Not connected (a dynamics evaluated on its own): he never leaves the seat.
+  // The man alone after separation: a component of his own (sim/components/man_alone.*).
+  // It reads his state where his component keeps it (`man_at`: its offset from the y
+  // this dynamics is given, set when the assembly connects them) for the principal
+  // body's air after separation (docs G-3). Not connected (a dynamics evaluated on its
+  // own): he never leaves the seat.
   void connect_man(const ManAloneDynamics* man, int man_at) {
     man_ = man;
     man_at_ = man_at;
   }
   bool man_free() const { return man_ && man_->free(); }
   const double* man_state(const double* y) const { return y + man_at_; }
-  // The risers' wrench on the man (MACS) of the last evaluation while he is free.
-  const Wrench& risers_on_man() const { return risers_on_man_; }
+  // The recovery chute: a component of its own (sim/components/recovery_chute.*), the
+  // WORD lanyard's other end in its phases 1-2. Read where its component keeps its state
+  // (`chute_at`, as the man's). Not connected: it never leaves its container.
+  void connect_chute(const RecoveryChuteDynamics* chute, int chute_at) {
+    chute_ = chute;
+    chute_at_ = chute_at;
+  }
+  // The canopy on the WORD lanyard (phases 1-2; with a bag, 3).
+  bool chute_on_lanyard() const { return chute_ && chute_->out() && chute_->on_lanyard(); }
+  // The WORD lanyard's pull on the canopy (F_WRC, EFCS) of the last evaluation (zero
+  // when it is not on the lanyard): its component integrates itself after the sequence.
+  const Vec3& lanyard_on_chute() const { return lanyard_on_chute_; }
+  // The air of the last evaluation at the seat/man (the man after separation) that its
+  // deployed bodies share (docs G-3); not set while the seat rides its carrier.
+  const AirState& principal_air() const { return air_; }
 
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
@@ -145,7 +151,6 @@ class SeatManDynamics {
   void restore_stages(const SeatManDynamics& from) {
     body_.restore(from.body_.state());
     sequencer_.restore(from.sequencer_.state());
-    chute_.restore(from.chute_.state());
     drogue_.restore(from.drogue_.state());
     word_.restore(from.word_.state());
   }
@@ -156,25 +161,24 @@ class SeatManDynamics {
   double line_stretch_ft(int i, const double* y) const;
 
  private:
-  // the recovery chute on the man alone's risers (recovery_chute.*): its derivative and
-  // the risers' wrench on him
-  void man_on_risers(double t, const double* y, double* dy, Outputs* d, const AirState& air);
-  // Drogue, WORD, the recovery chute before separation, the seat alone; adds the line
-  // forces they put on the seat/man into seat_F_E (EFCS) and seat_M (SMCS).
+  // Drogue and WORD; adds the line forces they put on the seat/man into seat_F_E (EFCS)
+  // and seat_M (SMCS), and keeps the WORD lanyard's pull on the canopy.
   void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
-                  const AirState& air) const;
+                  const AirState& air);
   const Model& model_;
   const SeatSystem& sys_;
   int nc_;
   StateLayout layout_;
   SeatManBodyDynamics body_;
   SequencerDynamics sequencer_;
-  RecoveryChuteDynamics chute_;
   DrogueDynamics drogue_;
   WordDynamics word_;
   const ManAloneDynamics* man_ = nullptr;
   int man_at_ = 0;
-  Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
+  const RecoveryChuteDynamics* chute_ = nullptr;
+  int chute_at_ = 0;
+  Vec3 lanyard_on_chute_ = Vec3::Zero();
+  AirState air_{};
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
   const CarrierKinematics* carrier_kin_ = nullptr;

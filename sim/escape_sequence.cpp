@@ -15,16 +15,18 @@ namespace {
 
 // The timed events of the sequence (their ids in the integrator's queue).
 enum class Timed : int {
-  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, full_inflation,
-  drogue_projection, word_release, word_ignition, drogue_full_inflation, canopy_stretch
+  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout,
+  drogue_projection, word_release, word_ignition, drogue_full_inflation
 };
 
-constexpr int timed_event_count = static_cast<int>(Timed::canopy_stretch) + 1;
+constexpr int timed_event_count = static_cast<int>(Timed::drogue_full_inflation) + 1;
 
 // What reactions log besides their witnesses' names and the timed events (one name per
 // constant, so the sequence's event list cannot miss one).
-constexpr const char* rail_exit_event = "rail_exit";                            // the last slider block's exit
-constexpr const char* firing_lanyard_stretch_event = "firing_lanyard_stretch";  // docs P-7 (a bagged canopy)
+constexpr const char* rail_exit_event = "rail_exit";  // the last slider block's exit
+// What its recovery chute (a component of its own) logs that the sequence reacts to.
+constexpr const char* spreader_gun_fire_event = "spreader_gun_fire";
+constexpr const char* separation_event = "seat_man_separation";
 
 const char* timed_event_name(Timed w) {
   switch (w) {
@@ -32,12 +34,10 @@ const char* timed_event_name(Timed w) {
     case Timed::catapult_unlock: return "catapult_unlock";
     case Timed::sbr_ignition: return "sbr_ignition";
     case Timed::sbr_burnout: return "sbr_burnout";
-    case Timed::full_inflation: return "full_inflation";
     case Timed::drogue_projection: return "drogue_projection";
     case Timed::word_release: return "word_release";
     case Timed::word_ignition: return "word_ignition";
     case Timed::drogue_full_inflation: return "drogue_full_inflation";
-    case Timed::canopy_stretch: return "canopy_stretch";
   }
   return "?";
 }
@@ -47,7 +47,7 @@ TimedEventSpec timed(double t, Timed w) { return {t, static_cast<int>(w), timed_
 Mat3 release_upright(const DropStart& d, double* b, Vec3& v_E) {
   return icarus::release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, b, v_E);
 }
-// A point mass trailing `len` behind `anchor` at the release velocity.
+// A point mass trailing `len` behind `anchor` at the release velocity (the drogue).
 void trail(double* p, const Vec3& anchor, double len, const Vec3& v_E) {
   const Vec3 r = anchor - len * v_E.normalized();
   p[0] = r.x(); p[1] = r.y(); p[2] = r.z();
@@ -83,19 +83,12 @@ std::vector<double> EscapeSequence::initial_state(double* man) {
                                           sys_.t_CI_s));
       break;
     case StartStage::man_chute: {
-      // a drop or sled test of the recovery subsystem: the man upright, the canopy
-      // trailing on straight risers at line stretch, both at the start velocity
+      // a drop or sled test of the recovery subsystem: the man upright at the start
+      // velocity (his recovery chute's component trails the canopy behind him)
       if (!man) throw std::logic_error("a man_chute start without the seat's man alone component");
       ode_.seat_man_body().start_absent();
-      ode_.recovery_chute().start_on_risers();
       Vec3 v_E;
-      const Mat3 A_ME = release_upright(d, man, v_E);
-      const Vec3 r_M(0.0, d.altitude_ft, 0.0);
-      // at line stretch behind the riser midpoint, neither riser stretched (docs P-4)
-      const Vec3 pR = r_M + A_ME.transpose() * sys_.man.r_MRR, pL = r_M + A_ME.transpose() * sys_.man.r_MLR;
-      const Vec3 mid = 0.5 * (pR + pL);
-      const double len = sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft;
-      trail(y.data() + L_.chute, mid, trail_at_line_stretch_ft(mid, v_E.normalized(), {pR, pL}, {len, len}), v_E);
+      release_upright(d, man, v_E);
       break;
     }
     case StartStage::line_stretch:
@@ -134,7 +127,7 @@ std::vector<std::string> EscapeSequence::event_names() const {
   // witness's name), not the tension-only lines' kinks
   for (int i = 0; i < ode_.first_line_kink(); ++i) add(witnesses_[static_cast<std::size_t>(i)].name);
   for (int k = 0; k < timed_event_count; ++k) add(timed_event_name(static_cast<Timed>(k)));
-  for (const char* n : {rail_exit_event, firing_lanyard_stretch_event}) add(n);
+  add(rail_exit_event);
   return out;
 }
 
@@ -162,48 +155,21 @@ double EscapeSequence::seat_airspeed(const double* y) const {
   return (Vec3(st[0], st[1], st[2]) - seat_A(y) * model_.settings.wind_efcs_ft_s).norm();
 }
 
-// The man alone's airspeed (the V of the fill time once the risers carry him).
-double EscapeSequence::man_airspeed(const double* y) const {
-  const double* m = ode_.man_state(y);
-  const Vec3 wind_M = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9])) * model_.settings.wind_efcs_ft_s;
-  return (Vec3(m[0], m[1], m[2]) - wind_M).norm();
-}
-
-// The canopy leaves its pack when the WORD lanyard stretches with the container open
-// (sec. III.G): r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S + w x r_SRC).
-void EscapeSequence::recovery_line_stretch(double* y, EventControl& ctl) {
-  double pack[6];
-  seat_point(y, sys_.recovery_chute.r_SRC_ft, Vec3::Zero(), pack);
-  ode_.recovery_chute().leave_container(y, pack);
-  ctl.log("recovery_line_stretch");
-}
-
-void EscapeSequence::container_open_now(double* y, EventControl& ctl) {
+// The container opens (its recovery chute's component reacts: a WORD lanyard already
+// taut pulls the canopy out at once).
+void EscapeSequence::container_open_now(EventControl& ctl) {
   ode_.sequencer().open_container();
   ctl.log("recovery_container_open");
-  if (ode_.word().burning()) {  // a lanyard already taut (held by the head box) pulls the canopy at once
-    const double* st = y + L_.seat;
-    const Vec3 box = Vec3(st[10], st[11], st[12]) + seat_A(y).transpose() * sys_.word.r_SRCC;
-    if ((Vec3(y[L_.word], y[L_.word + 1], y[L_.word + 2]) - box).norm() >= sys_.word.l_WRDL_ft)
-      recovery_line_stretch(y, ctl);
-  }
 }
 
-// Spreader-gun fire starts the fill: t_fRC = k_RC / V with the speed of the body
-// carrying the risers (sec. III.G phase 3).
-void EscapeSequence::spreader_gun_fire(double speed_ft_s, EventControl& ctl) {
-  const double t_fill_s = ode_.recovery_chute().fire_spreader_gun(ctl.t_s(), speed_ft_s);
-  ctl.log("spreader_gun_fire");
-  ctl.schedule(ctl.t_s() + t_fill_s, static_cast<int>(Timed::full_inflation), timed_event_name(Timed::full_inflation));
-}
-
-// Seat/man separation at riser stretch (sec. III.H-I): MACS starts equal to SMCS;
-// r_M = r_S + A^T r_SM, V_M = V_S + w x r_SM, w_M = w_S. The man alone and the seat alone
-// are components of their own (sim/components/man_alone.*, seat_alone.*): each takes the
-// seat/man's state on the event seat_man_separation, before the integrator restarts.
-void EscapeSequence::separate() {
-  ode_.seat_man_body().separate();
-  ode_.recovery_chute().separate();
+void EscapeSequence::on_chute_event(const std::string& what) {
+  // docs F-4: the spreader gun cuts the WORD lanyard; with a bag (docs P-7) the WORD is
+  // cut loose at line stretch, which is seat/man separation (riser stretch)
+  if (what == spreader_gun_fire_event || what == separation_event) ode_.word().cut_lanyard();
+  // Seat/man separation at riser stretch (sec. III.H-I): the man alone and the seat
+  // alone (components of their own) take the seat/man's state on this event, before the
+  // integrator restarts; the seat/man leaves the sequence.
+  if (what == separation_event) ode_.seat_man_body().separate();
 }
 
 void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
@@ -214,14 +180,12 @@ void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
     ctl.schedule(t0 + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
                  timed_event_name(Timed::drogue_full_inflation));
   }
-  if (model_.settings.start == StartStage::man_chute) spreader_gun_fire(man_airspeed(y), ctl);  // his component released him free
 }
 
 void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
   const double t = ctl.t_s();
   SeatManBodyDynamics& body = ode_.seat_man_body();
   const SeatManBodyDynamics::Witnesses& wb = body.witnesses();
-  const RecoveryChuteDynamics::Witnesses& wc = ode_.recovery_chute().witnesses();
   if (i == wb.catapult_separation) {
     body.catapult_separation();
   } else if (const int b = body.block_of(i); b >= 0) {
@@ -238,28 +202,7 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
     ctl.schedule(t + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
                  timed_event_name(Timed::drogue_full_inflation));
   } else if (i == ode_.sequencer().witnesses().container_altitude) {
-    container_open_now(y, ctl);
-  } else if (i == wc.line_stretch) {
-    recovery_line_stretch(y, ctl);
-  } else if (i == wc.canopy_extracted) {
-    ode_.recovery_chute().canopy_extracted();
-  } else if (i == wc.firing_lanyard) {
-    if (ode_.recovery_chute().bagged()) {  // docs P-7: the WORD pulls the bag on, lines first
-      ode_.recovery_chute().lines_paying_out();
-      ctl.log(firing_lanyard_stretch_event);
-    } else {
-      ode_.word().cut_lanyard();
-      spreader_gun_fire(seat_airspeed(y), ctl);  // t_fRC = k_RC / V_S
-    }
-  } else if (i == wc.riser_stretch) {
-    separate();
-    // docs P-7: line stretch; the WORD is cut loose, the canopy strips out of its bag
-    // for t_BS, then fills
-    if (ode_.recovery_chute().bagged()) {
-      ode_.word().cut_lanyard();
-      ctl.schedule(t + sys_.recovery_chute.t_BS_s, static_cast<int>(Timed::canopy_stretch),
-                   timed_event_name(Timed::canopy_stretch));
-    }
+    container_open_now(ctl);
   }
   // the tension-only lines (taut or slack): a restart only
 }
@@ -303,7 +246,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
       ctl.schedule(t + p_[Param::dt_WRDI], static_cast<int>(Timed::word_ignition), timed_event_name(Timed::word_ignition));
       const double p_seat = atmosphere(model_.settings.atmosphere, y[L_.seat + 11]).pressure_psf;
       if (p_seat >= ode_.sequencer().container_opening_pressure_psf())
-        container_open_now(y, ctl);  // below Y_RCO: the container opens
+        container_open_now(ctl);  // below Y_RCO: the container opens
       break;
     }
     case Timed::word_ignition: {
@@ -315,8 +258,6 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
       break;
     }
     case Timed::sbr_burnout: ode_.seat_man_body().sbr_burnout(); break;
-    case Timed::full_inflation: ode_.recovery_chute().full_inflation(); break;
-    case Timed::canopy_stretch: spreader_gun_fire(man_airspeed(y), ctl); break;  // docs P-7: t_fRC = k_RC / V_M
   }
 }
 
@@ -339,7 +280,6 @@ bool EscapeSequence::after_step(double, double* y) {
                                         speed, max_body_speed_ft_s));
   };
   check(ode_.seat_man_body().active(), L_.seat, true, "seat/man");
-  check(ode_.recovery_chute().out(), L_.chute, false, "recovery chute");
   check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
   check(ode_.word().burning(), L_.word, false, "WORD rocket");
   return renormalised;

@@ -1,8 +1,8 @@
 #pragma once
 // The SEU-3/A escape sequence: the right-hand side and guards of SeatManDynamics, the
 // event reactions of sec. II-III (the catapult unlock, the decision table at SBR
-// ignition, the drogue, WORD and recovery-chute deployments, seat/man separation), and
-// the start of a run at a later stage. An EjectionSeatComponent wraps it for the
+// ignition, the drogue and WORD deployments, the container's opening, seat/man
+// separation on its recovery chute's event), and the start of a run at a later stage. An EjectionSeatComponent wraps it for the
 // assembly (sim/components/ejection_seat.*), which decides its active state slices.
 #include <string>
 #include <vector>
@@ -41,6 +41,9 @@ class EscapeSequence {
   void on_start(double t0, double* y, EventControl& ctl);
   void on_witness(int i, double* y, EventControl& ctl);
   void on_timed(int id, double* y, EventControl& ctl);
+  // An event its recovery chute logged (its name without the component's prefix):
+  // spreader-gun fire and seat/man separation.
+  void on_chute_event(const std::string& what);
   // Quaternion normalisation (sec. III.B) and the divergence check (finite states, no
   // body faster than any escape-system body can be).
   bool after_step(double t, double* y);
@@ -55,11 +58,7 @@ class EscapeSequence {
   Mat3 seat_A(const double* y) const;
   void seat_point(const double* y, const Vec3& rho, const Vec3& v_rel, double* out6) const;
   double seat_airspeed(const double* y) const;
-  double man_airspeed(const double* y) const;
-  void recovery_line_stretch(double* y, EventControl& ctl);
-  void container_open_now(double* y, EventControl& ctl);
-  void spreader_gun_fire(double speed_ft_s, EventControl& ctl);
-  void separate();
+  void container_open_now(EventControl& ctl);
 
   const Model& model_;
   const SeatSystem& sys_;

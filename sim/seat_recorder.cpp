@@ -39,8 +39,9 @@ StateSnapshot snapshot(double t, const Outputs& d) {
 }
 
 // Peaks of every active body and line from one evaluated instant.
-// man: his outputs while he is free (null: in the seat)
-void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn, const ManAloneOutputs* man) {
+// man: his outputs while he is free (null: in the seat); chute: its outputs (null: none)
+void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn, const ManAloneOutputs* man,
+                  const RecoveryChuteOutputs* chute) {
   if (dyn.seat_man_body().active()) {
     sm.seat_man.update(t, d.accel_g);
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
@@ -51,8 +52,10 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
   if (man) {
     sm.man_alone.update(t, man->accel_g);
-    for (int i = 0; i < 2; ++i)
-      if (d.riser_tension_lbf[i] > sm.riser_tension_lbf[i].value) sm.riser_tension_lbf[i] = {d.riser_tension_lbf[i], t};
+    if (chute)
+      for (int i = 0; i < 2; ++i)
+        if (chute->riser_tension_lbf[i] > sm.riser_tension_lbf[i].value)
+          sm.riser_tension_lbf[i] = {chute->riser_tension_lbf[i], t};
   }
 }
 
@@ -78,23 +81,23 @@ void SeatRecorder::evaluate(double t, const double* y) {
 }
 
 void SeatRecorder::track_descent(double t) {
-  if (!man_free() || !ode_.recovery_chute().full()) return;
+  if (!man_free() || !chute_ || !chute_->full()) return;
   const Model& m = ode_.model();
   DescentRow r;
   r.t_s = t;
-  r.canopy_altitude_ft = diag_.chute_r.y();
+  r.canopy_altitude_ft = chute_out_->r_E.y();
   r.body_altitude_ft = man_out_->r_E.y();
-  r.line_tension_lbf = diag_.riser_tension_lbf[0] + diag_.riser_tension_lbf[1];
+  r.line_tension_lbf = chute_out_->riser_tension_lbf[0] + chute_out_->riser_tension_lbf[1];
   r.body_weight_lbf = m.system.man.weight_lbf;
   r.system_weight_lbf = m.system.man.weight_lbf + m.system.recovery_chute.weight_lbf;
-  r.drag_area_ft2 = diag_.chute_drag_area_ft2;
+  r.drag_area_ft2 = chute_out_->drag_area_ft2;
   r.density_slug_ft3 = atmosphere(m.settings.atmosphere, man_out_->r_E.y()).density_slug_ft3;
   r.descent_rate_ft_s = -man_out_->v_E.y();
   descent_.update(r, sm_);
 }
 
 void SeatRecorder::sample(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_);
   track_descent(t);
   if (seq_.seat_man_body().active()) {
     dri_t_.push_back(t);
@@ -103,12 +106,12 @@ void SeatRecorder::sample(double t) {
 }
 
 void SeatRecorder::before_events(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_);
   before_ = diag_;
 }
 
 void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
     const std::string what = e.name.substr(prefix_.size());

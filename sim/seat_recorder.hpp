@@ -40,6 +40,12 @@ class SeatRecorder {
     man_ = man;
     man_out_ = outputs;
   }
+  // Its recovery chute, a component of its own (sim/components/recovery_chute.*): its
+  // stage and the outputs of its evaluation of the same instant (after the seat's).
+  void read_chute_from(const RecoveryChuteDynamics* chute, const RecoveryChuteOutputs* outputs) {
+    chute_ = chute;
+    chute_out_ = outputs;
+  }
   // The row of the last evaluated instant, in trajectory_channels() order.
   void fill_row(double t, std::vector<double>& row) const;
 
@@ -57,6 +63,8 @@ class SeatRecorder {
   Outputs diag_, before_;
   const ManAloneDynamics* man_ = nullptr;
   const ManAloneOutputs* man_out_ = nullptr;
+  const RecoveryChuteDynamics* chute_ = nullptr;
+  const RecoveryChuteOutputs* chute_out_ = nullptr;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
   DescentWatch descent_;
 };

@@ -12,8 +12,6 @@
 #include "sim/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
 #include "sim/components/carrier.hpp"
-#include "sim/components/man_alone.hpp"
-#include "sim/components/seat_alone.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
@@ -314,12 +312,7 @@ std::unique_ptr<Assembly> make_assembly(const Model& model, const ParameterSet& 
   if (model.assembly) return std::make_unique<Assembly>(*model.assembly, params, env);
   std::vector<std::unique_ptr<Component>> parts;
   parts.push_back(std::make_unique<CarrierComponent>(model.carrier));
-  auto seat = std::make_unique<EjectionSeatComponent>(model, params);
-  auto man = std::make_unique<ManAloneComponent>(*seat);
-  auto alone = std::make_unique<SeatAloneComponent>(*seat);
-  parts.push_back(std::move(seat));
-  parts.push_back(std::move(man));
-  parts.push_back(std::move(alone));
+  EjectionSeatComponent::add_with_its_units(std::make_unique<EjectionSeatComponent>(model, params), parts);
   return std::make_unique<Assembly>(std::move(parts), env);
 }
 

@@ -18,6 +18,7 @@
 #include "sim/components/carrier.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/man_alone.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
@@ -170,7 +171,7 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft, &m.carrier,
                         &m.settings};
   Assembly a(*m.assembly, m.nominal(), env);
-  int carriers = 0, seats = 0, aircraft_slices = 0, seat_states = 0, alone_states = 0;
+  int carriers = 0, seats = 0, aircraft_slices = 0, seat_states = 0, alone_states = 0, chute_states = 0;
   const CarrierComponent* carrier = nullptr;
   for (const auto& c : a.components()) {
     if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) {
@@ -183,6 +184,8 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
     }
     if (dynamic_cast<const SeatAloneComponent*>(c.get()) || dynamic_cast<const ManAloneComponent*>(c.get()))
       for (const auto& sl : c->slices()) alone_states += sl.size;
+    if (dynamic_cast<const RecoveryChuteComponent*>(c.get()))
+      for (const auto& sl : c->slices()) chute_states += sl.size;
     for (const auto& sl : c->slices())
       if (sl.name.find("aircraft") != std::string::npos || sl.name == "carrier") ++aircraft_slices;
   }
@@ -192,7 +195,8 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   const int seat_only = StateLayout(7).size - 7;  // one seat's sequence, no carrier
   EXPECT_EQ(seat_states, 2 * seat_only);
   EXPECT_EQ(alone_states, 2 * 2 * 13);  // each seat's man alone and seat alone, components of their own
-  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 2 * 13);
+  EXPECT_EQ(chute_states, 2 * 6);       // and its recovery chute
+  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 6 + 2 * 2 * 13);
 
   std::vector<double> y = a.release_state(Release{});
   auto channel = [&](const std::string& name) -> const ChannelSpec* {

@@ -8,9 +8,11 @@
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/forces/parachute.hpp"
+#include "sim/seat/points.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/man_alone.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
 
@@ -45,6 +47,16 @@ double descent_rate_at(const Trajectory& t, double altitude, double band) {
   return sum / n;
 }
 }  // namespace
+
+// The unit's phases 1-3 on a seat/man whose 13 states start y (the chute's at 13): its
+// derivative into dy and its reaction on the seat (force EFCS, moment SMCS).
+void before_separation(const RecoveryChuteDynamics& rc, std::vector<double>& y, std::vector<double>& dy, const Mat3& A,
+                       const Vec3& F_lanyard, const AirState& air, Vec3& F_seat, Vec3& M_seat) {
+  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), A, F_lanyard, air, nullptr);
+  const Wrench r = rc.reaction_on_seat(y.data(), y.data(), A);
+  F_seat = r.force;
+  M_seat = r.moment;
+}
 
 TEST(Recovery, SteadyDescentRateAtSeaLevelAnd20000ft) {
   // W = 1/2 rho V^2 (S C_D): canopy S_p C_TP(0) plus the man's drag area (the bundled
@@ -103,26 +115,25 @@ TEST(Recovery, EnergyIsConservedAcrossRiserStretchWithAeroOff) {
       Table("zero", {TableAxis{"alpha", {0.0, 180.0}, Extrapolation::error}}, {"C_TP", "C_NP"}, {0, 0, 0, 0});
   m.system.man.aero.coefficients = Table();
   const ParameterSet p = test::printed_terms_off(m.nominal());  // no dissipating line or harness
-  // the run's components (the seat's sequence holds the canopy, the man alone is his
-  // own), released as the drop test starts them: seat absent, canopy on the man's risers
+  // the run's components (the canopy and the man alone are components beside the
+  // seat), released as the drop test starts them: seat absent, canopy on the man's risers
   const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
                         &m.carrier, &m.settings};
   const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
-  EjectionSeatComponent* seat = nullptr;
+  RecoveryChuteComponent* chute_c = nullptr;
   const ManAloneComponent* man_c = nullptr;
   for (const auto& c : a->components()) {
-    if (auto* es = dynamic_cast<EjectionSeatComponent*>(c.get())) seat = es;
+    if (auto* rc = dynamic_cast<RecoveryChuteComponent*>(c.get())) chute_c = rc;
     if (auto* mc = dynamic_cast<const ManAloneComponent*>(c.get())) man_c = mc;
   }
-  ASSERT_TRUE(seat && man_c);
+  ASSERT_TRUE(chute_c && man_c);
   std::vector<double> y = a->release_state(Release{});
   ASSERT_TRUE(man_c->free());
   RecoveryChuteDynamics::RunState on_risers;  // out, full, on the man's risers
   on_risers.stage = RecoveryChuteDynamics::Stage::on_risers;
   on_risers.out = on_risers.full = true;
-  seat->sequence().dynamics().recovery_chute().restore(on_risers);
-  // the seat's slices: seat/man, recovery chute, drogue, WORD (the carrier is its own)
-  const int chute_at = seat->slices()[1].offset, man_at = man_c->slices().front().offset;
+  chute_c->unit().restore(on_risers);
+  const int chute_at = chute_c->slices().front().offset, man_at = man_c->slices().front().offset;
   // man upright at 3000 ft, tumbling slowly; canopy 20 ft above moving up at 60 ft/s
   const Quat4 q = quaternion_from_dcm(rot_x(90 * units::deg));
   std::fill(y.begin() + man_at, y.begin() + man_at + 13, 0.0);
@@ -265,7 +276,7 @@ TEST(RecoveryChuteUnit, PhaseTwoIsTheCollapsedCanopysDragAndWeightAndPhaseOneRea
 
   // Phase 1: the strip-out force F_OSO opposes the canopy's motion out of the pack; its
   // reaction is the seat's, at r_SRC (its magnitude: F_OSO tanh(120 / 0.1) = F_OSO).
-  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  before_separation(rc, y, dy, I, F_lanyard, air, F_seat, M_seat);
   EXPECT_NEAR(F_seat.y(), -spec.F_OSO_lbf, 1e-9 * spec.F_OSO_lbf);
   EXPECT_NEAR(F_seat.x(), 0.0, 1e-12);
   const Vec3 M_expected = spec.r_SRC_ft.cross(F_seat);
@@ -275,7 +286,7 @@ TEST(RecoveryChuteUnit, PhaseTwoIsTheCollapsedCanopysDragAndWeightAndPhaseOneRea
   // a = (-1/2 rho S V |V| + F_lanyard) / m_RC - g
   rc.canopy_extracted();
   F_seat.setZero();
-  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  before_separation(rc, y, dy, I, F_lanyard, air, F_seat, M_seat);
   const double S = spec.D0_ft * spec.D0_ft / (3.14159265358979323846 * spec.k_SQ) * spec.coefficients.values()[0];
   const double a_y = (0.5 * air.density_slug_ft3 * S * 120.0 * 120.0 + 40.0) / spec.mass_slug - units::g0_ft_s2;
   EXPECT_NEAR(dy[13 + 4], a_y, 1e-9 * std::abs(a_y));
@@ -310,13 +321,13 @@ TEST(RecoveryChuteUnit, ABaggedCanopyFliesOnTheBagsDragUntilItFills) {
   const double drag = 0.5 * rho * spec.bag_drag_area_ft2 * 120.0 * 120.0;  // up, on a falling bag
   Vec3 F_seat = Vec3::Zero(), M_seat = Vec3::Zero();
   // phase 1: bag drag + lanyard - F_OSO (opposing its motion out of the pack) - weight
-  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  before_separation(rc, y, dy, I, F_lanyard, air, F_seat, M_seat);
   EXPECT_NEAR(dy[13 + 4], (drag + 40.0 + spec.F_OSO_lbf) / m_RC - g, 1e-9 * g);
   EXPECT_NEAR(F_seat.y(), -spec.F_OSO_lbf, 1e-9 * spec.F_OSO_lbf);
   // phase 2: the bag's drag and the lanyard alone (no collapsed canopy, no mass gathered)
   rc.canopy_extracted();
   F_seat.setZero();
-  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  before_separation(rc, y, dy, I, F_lanyard, air, F_seat, M_seat);
   EXPECT_NEAR(dy[13 + 4], (drag + 40.0) / m_RC - g, 1e-9 * g);
   EXPECT_EQ(F_seat, Vec3::Zero());
   // phase 3: the lines pay out (the bag 10 ft below the riser midpoint, moving away at
@@ -327,7 +338,7 @@ TEST(RecoveryChuteUnit, ABaggedCanopyFliesOnTheBagsDragUntilItFills) {
   const Vec3 mid = Vec3(0, 1000, 0) + spec.r_SR_ft;
   y[13 + 0] = mid.x(); y[13 + 1] = mid.y() - 10.0; y[13 + 2] = mid.z();
   F_seat.setZero(); M_seat.setZero();
-  rc.before_separation_forces(0.0, y.data(), dy.data(), y.data(), I, F_lanyard, air, F_seat, M_seat, nullptr);
+  before_separation(rc, y, dy, I, F_lanyard, air, F_seat, M_seat);
   const double F_LS = spec.F_LS_lbf * std::tanh(120.0 / 0.1);
   EXPECT_NEAR(dy[13 + 4], (drag + 40.0 + F_LS) / m_RC - g, 1e-9 * g);
   EXPECT_NEAR(F_seat.y(), -F_LS, 1e-9 * F_LS);
@@ -337,18 +348,18 @@ TEST(RecoveryChuteUnit, ABaggedCanopyFliesOnTheBagsDragUntilItFills) {
   std::vector<double> z(19, 0.0), dz(19, 0.0);  // man's 13 upright at 1000 ft, then the chute
   z[6] = 1.0; z[11] = 1000.0;
   z[13 + 1] = 1010.0; z[13 + 4] = -120.0;  // 10 ft above him: the risers slack
-  Outputs out = Outputs::inactive();
+  RecoveryChuteOutputs out = RecoveryChuteOutputs::inactive();
   const Wrench w = rc.on_risers_forces(0.05, z.data(), dz.data(), z.data(), I, air, &out);
   EXPECT_EQ(w.force, Vec3::Zero());
   EXPECT_NEAR(dz[13 + 4], drag / m_RC - g, 1e-9 * g);
-  EXPECT_EQ(out.chute_added_mass_slug, 0.0);
-  EXPECT_EQ(out.chute_tau, 0.0);
-  EXPECT_DOUBLE_EQ(out.chute_drag_area_ft2, spec.bag_drag_area_ft2);
+  EXPECT_EQ(out.added_mass_slug, 0.0);
+  EXPECT_EQ(out.tau, 0.0);
+  EXPECT_DOUBLE_EQ(out.drag_area_ft2, spec.bag_drag_area_ft2);
   // canopy stretch: the fill starts, t_fRC = k_RC / V
   EXPECT_DOUBLE_EQ(rc.fire_spreader_gun(0.05, 200.0), p[Param::k_RC] / 200.0);
   rc.on_risers_forces(0.05 + 0.5 * p[Param::k_RC] / 200.0, z.data(), dz.data(), z.data(), I, air, &out);
-  EXPECT_NEAR(out.chute_tau, 0.5, 1e-12);
-  EXPECT_GT(out.chute_added_mass_slug, 0.0);
+  EXPECT_NEAR(out.tau, 0.5, 1e-12);
+  EXPECT_GT(out.added_mass_slug, 0.0);
 }
 
 // docs P-7 in the sequence: line stretch (seat/man separation), the WORD cut loose,
@@ -537,6 +548,57 @@ TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOf
     EXPECT_NEAR(dy[3 + i], w_dot[i], 1e-9 * w_dot.norm());
   }
   EXPECT_DOUBLE_EQ(ma.height_above_ft(y.data(), 0.0), 3000.0 + man.r_SM.y());
+}
+
+// Phase 1 across components (sim/components/recovery_chute.*): the canopy's strip-out
+// reaction reaches the seat/man through its published body (the chute's forces pass)
+// and enters the sequence's equations. The seat/man's acceleration in the assembly minus
+// that of its sequence evaluated alone (no canopy tied to it: the WORD lanyard then pulls
+// nothing, so the reaction is the only difference) is A_SE F / m_S, and F drags the
+// seat along the canopy's motion out of the pack (docs G-2: F_OSO opposes that motion).
+TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedBody) {
+  const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
+  const ParameterSet p = m.nominal();
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                        &m.carrier, &m.settings};
+  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
+  SeatManDynamics alone(m, p);
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = 1.25;  // canopy extraction (phase 1)
+  o.at_end = [&](const Assembly& run) {
+    for (std::size_t i = 0; i < run.components().size(); ++i) {
+      Component* mine = a->components()[i].get();
+      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(run.components()[i].get())) {
+        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(es->sequence().dynamics());
+        alone.restore_stages(es->sequence().dynamics());
+      }
+      if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(run.components()[i].get()))
+        dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(rc->unit().state());
+    }
+  };
+  std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
+  const RecoveryChuteComponent* chute = nullptr;
+  for (const auto& c : a->components())
+    if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
+  ASSERT_TRUE(chute);
+  ASSERT_EQ(chute->unit().stage(), RecoveryChuteDynamics::Stage::extraction);
+  a->derivatives(1.25, y.data(), dy.data());
+  alone(1.25, y.data(), dz.data());  // its layout is the assembly's first states
+  const int at = alone.layout().seat;
+  const double* s = y.data() + at;
+  const Mat3 A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+  const Wrench F = chute->unit().reaction_on_seat(chute->state(y.data()), s, A_SE);
+  const auto& spec = m.system.recovery_chute;
+  EXPECT_GT(F.force.norm(), 0.5 * spec.F_OSO_lbf) << "the canopy strips out of its pack fast (tanh near 1)";
+  EXPECT_LE(F.force.norm(), spec.F_OSO_lbf * (1 + 1e-12));
+  const double* c = chute->state(y.data());
+  const Vec3 pack_v = seat::body_point(s, A_SE, spec.r_SRC_ft).v;
+  EXPECT_GT(F.force.dot(Vec3(c[3], c[4], c[5]) - pack_v), 0.0);
+  const Vec3 expected = A_SE * F.force / m.system.seat_man.mass_slug;
+  const Vec3 got = Vec3(dy[at], dy[at + 1], dy[at + 2]) - Vec3(dz[at], dz[at + 1], dz[at + 2]);
+  EXPECT_NEAR((got - expected).norm(), 0.0, 1e-9 * expected.norm()) << got.transpose() << " vs " << expected.transpose();
+  EXPECT_NEAR((F.moment - spec.r_SRC_ft.cross(A_SE * F.force)).norm(), 0.0, 1e-12 * F.moment.norm());
 }
 
 }  // namespace recovery_tests

@@ -8,7 +8,10 @@
 #include <cmath>
 #include <map>
 #include <ostream>
+#include <tuple>
 
+#include "sim/components/assembly.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
@@ -251,10 +254,9 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<Witness>& w = dyn.witnesses();
   const std::vector<std::string>& known = known_event_names();
-  const int kinks[4] = {dyn.drogue().witnesses().bridle, dyn.word().witnesses().lanyard,
-                        dyn.recovery_chute().witnesses().riser[0], dyn.recovery_chute().witnesses().riser[1]};
-  const int first_kink = static_cast<int>(w.size()) - 4;
-  for (int k = 0; k < 4; ++k) {
+  const int kinks[2] = {dyn.drogue().witnesses().bridle, dyn.word().witnesses().lanyard};
+  const int first_kink = static_cast<int>(w.size()) - 2;
+  for (int k = 0; k < 2; ++k) {
     EXPECT_EQ(kinks[k], first_kink + k);
     EXPECT_FALSE(w[kinks[k]].logged);
     EXPECT_EQ(w[kinks[k]].direction, Crossing::either);
@@ -264,21 +266,46 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
     EXPECT_NE(std::find(known.begin(), known.end(), w[i].name), known.end()) << w[i].name;
   }
   const auto& wb = dyn.seat_man_body().witnesses();
-  const auto& wc = dyn.recovery_chute().witnesses();
   const std::vector<int> ids = {wb.catapult_separation, wb.block_exit[0], wb.block_exit[5], wb.dart_start,
                                 wb.dart_end, wb.ground,
-                                dyn.drogue().witnesses().line_stretch, dyn.sequencer().witnesses().container_altitude,
-                                wc.line_stretch, wc.canopy_extracted, wc.firing_lanyard, wc.riser_stretch};
+                                dyn.drogue().witnesses().line_stretch, dyn.sequencer().witnesses().container_altitude};
   for (std::size_t a = 0; a < ids.size(); ++a) {
     EXPECT_GE(ids[a], 0);
     EXPECT_LT(ids[a], first_kink);
     for (std::size_t b = a + 1; b < ids.size(); ++b) EXPECT_NE(ids[a], ids[b]);
   }
-  // the three whose reactions log their own event (they may be reached another way too)
-  for (int i : {dyn.sequencer().witnesses().container_altitude, wc.line_stretch, wc.firing_lanyard})
-    EXPECT_FALSE(w[i].logged) << w[i].name;
-  EXPECT_TRUE(w[wc.riser_stretch].logged);
-  EXPECT_EQ(w[wc.riser_stretch].name, "seat_man_separation");
+  // the one whose reaction logs its own event (it may be reached another way too)
+  EXPECT_FALSE(w[dyn.sequencer().witnesses().container_altitude].logged);
+}
+
+// The recovery chute's witnesses, declared by its component (sim/components/
+// recovery_chute.*): recovery line stretch and spreader-gun fire silent (their
+// reactions log them, and another event may too), canopy extracted and riser stretch
+// (seat/man separation) logged under their known names, then its two risers' kinks.
+TEST(SeatWitnesses, TheRecoveryChuteDeclaresItsPhaseEndsAndItsRisers) {
+  const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                        &m.carrier, &m.settings};
+  const std::unique_ptr<Assembly> a = make_assembly(m, m.nominal(), env);
+  const RecoveryChuteComponent* chute = nullptr;
+  for (const auto& c : a->components())
+    if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
+  ASSERT_TRUE(chute);
+  const std::vector<Witness>& w = chute->witnesses();
+  ASSERT_EQ(w.size(), 6u);
+  const std::vector<std::tuple<std::string, Crossing, bool>> expected = {
+      {"recovery_line_stretch", Crossing::rising, false},   {"recovery_canopy_extracted", Crossing::rising, true},
+      {"spreader_gun_fire", Crossing::rising, false},       {"seat_man_separation", Crossing::rising, true},
+      {"riser_right_taut_or_slack", Crossing::either, false}, {"riser_left_taut_or_slack", Crossing::either, false}};
+  const std::vector<std::string>& known = known_event_names();
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    EXPECT_EQ(w[i].name, std::get<0>(expected[i]));
+    EXPECT_EQ(w[i].direction, std::get<1>(expected[i])) << w[i].name;
+    EXPECT_EQ(w[i].logged, std::get<2>(expected[i])) << w[i].name;
+    if (i < 4) {
+      EXPECT_NE(std::find(known.begin(), known.end(), w[i].name), known.end()) << w[i].name;
+    }
+  }
 }
 
 // Each unit's slice, as it declares it: laid out after the carrier's states, contiguous,
@@ -305,8 +332,9 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/flight-300kt-5000ft.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<SeatSlice> sl = dyn.slices();
-  // the man alone and the seat alone are components of their own (sim/components/)
-  ASSERT_EQ(sl.size(), 4u);
+  // the recovery chute, the man alone and the seat alone are components of their own
+  // (sim/components/)
+  ASSERT_EQ(sl.size(), 3u);
   int next = m.carrier.state_size();
   EXPECT_GT(next, 0) << "an aircraft carrier integrates its own states";
   for (const SeatSlice& s : sl) {
@@ -316,9 +344,8 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   }
   EXPECT_EQ(next, dyn.size());
   EXPECT_EQ(std::string(sl[0].body), "seat/man");
-  EXPECT_EQ(sl[1].size, RecoveryChuteDynamics::state_size);
-  EXPECT_EQ(sl[2].offset, dyn.layout().drogue);
-  EXPECT_EQ(sl[3].offset, dyn.layout().word);
+  EXPECT_EQ(sl[1].offset, dyn.layout().drogue);
+  EXPECT_EQ(sl[2].offset, dyn.layout().word);
 }
 
 // Each unit declares its own channels (sim/seat/channels.hpp): the channel list, the
@@ -352,21 +379,23 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
     for (const auto& o : owners) owned = owned || n.rfind(o, 0) == 0;
     EXPECT_TRUE(owned) << n << " belongs to no declared body or line";
   }
-  // seat/man, recovery chute, drogue, WORD (the man alone and the seat alone: their own
-  // components)
-  EXPECT_EQ(t.bodies().size(), 4u);
-  EXPECT_EQ(t.lines().size(), 4u);  // two risers, the drogue bridle, the WORD lanyard
-  // a run's channels are the sequence's, then its man alone's (30: his 24, his
-  // aerodynamic force and the risers' on him) and its seat alone's (18), each a
-  // component of its own (sim/components/man_alone.*, seat_alone.*), and its rows are
-  // as wide as that list
+  // seat/man, drogue, WORD (the recovery chute, the man alone and the seat alone: their
+  // own components)
+  EXPECT_EQ(t.bodies().size(), 3u);
+  EXPECT_EQ(t.lines().size(), 2u);  // the drogue bridle, the WORD lanyard
+  // a run's channels are the sequence's, then its recovery chute's (13: its 11 and its two
+  // risers), its man alone's (30: his 24, his aerodynamic force and the risers' on him)
+  // and its seat alone's (18), each a component of its own (sim/components/
+  // recovery_chute.*, man_alone.*, seat_alone.*), and its rows are as wide as that list
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
   const std::vector<Channel> run = model_channels(m);
-  ASSERT_EQ(run.size(), ch.size() + 30 + 18);
+  ASSERT_EQ(run.size(), ch.size() + 13 + 30 + 18);
   for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(run[i].name, ch[i].name);
-  EXPECT_EQ(run[ch.size()].name, "man.x");
-  EXPECT_EQ(run[ch.size() + 29].name, "force.risers.z");
-  EXPECT_EQ(run[ch.size() + 30].name, "seat_alone.x");
+  EXPECT_EQ(run[ch.size()].name, "chute.x");
+  EXPECT_EQ(run[ch.size() + 12].name, "line.riser_left.tension");
+  EXPECT_EQ(run[ch.size() + 13].name, "man.x");
+  EXPECT_EQ(run[ch.size() + 13 + 29].name, "force.risers.z");
+  EXPECT_EQ(run[ch.size() + 13 + 30].name, "seat_alone.x");
   EXPECT_EQ(run.back().name, "seat_alone.rdot");
   SimOptions opt;
   opt.end_time_s = 0.2;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "sim/components/man_alone.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
 
 namespace icarus {
@@ -21,10 +22,16 @@ std::unique_ptr<Component> EjectionSeatSpec::make(const ParameterSet& p, const E
 
 void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
                                  const Environment& env) const {
-  auto seat = std::make_unique<EjectionSeatComponent>(*this, p, env);
+  EjectionSeatComponent::add_with_its_units(std::make_unique<EjectionSeatComponent>(*this, p, env), out);
+}
+
+void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
+                                               std::vector<std::unique_ptr<Component>>& out) {
+  auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   out.push_back(std::move(seat));
+  out.push_back(std::move(chute));
   out.push_back(std::move(man));
   out.push_back(std::move(alone));
 }
@@ -77,7 +84,7 @@ void EjectionSeatComponent::kinematics(double, const double* y) {
 
 void EjectionSeatComponent::take_outside_loads() {
   const Body& b = seat_body_;
-  if (!b.referenced || !b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) return;
+  if (!b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) return;
   outside_ = {b.force_E, b.moment_B};
   seq_.dynamics().take_outside_loads({&outside_});
 }
@@ -95,7 +102,7 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
   const StateLayout& L = seq_.layout();
-  layout_slices_.assign(5, -1);
+  layout_slices_.assign(4, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
@@ -119,6 +126,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components()) {
     if (auto* sa = dynamic_cast<const SeatAloneComponent*>(c.get()); sa && &sa->seat() == this) seat_alone_ = sa;
     if (auto* ma = dynamic_cast<const ManAloneComponent*>(c.get()); ma && &ma->seat() == this) man_ = ma;
+    if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get()); rc && &rc->seat() == this) chute_ = rc;
   }
   if (shared_carrier_) {
     for (const auto& c : assembly.components())
@@ -129,9 +137,13 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
     seq_.dynamics().read_carrier_from(&carrier_->published());  // a fixed address: its component's
   }
   if (!man_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no man alone beside it");
-  // the sequence reads its man where his component keeps his state (the slices are placed)
+  if (!chute_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no recovery chute beside it");
+  // the sequence reads its man and its chute where their components keep their states
+  // (the slices are placed)
   seq_.dynamics().connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
+  seq_.dynamics().connect_chute(&chute_->unit(), chute_->slices().front().offset - base_offset());
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
+  recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {
@@ -165,6 +177,11 @@ void EjectionSeatComponent::on_timed(int id, double* y, EventControl& ctl) {
   react(y, ctl, [&](double* s, EventControl& c) { seq_.on_timed(id, s, c); });
 }
 
+void EjectionSeatComponent::on_event(const std::string& name, double*, EventControl&) {
+  if (name.size() > prefix_.size() && name.compare(0, prefix_.size(), prefix_) == 0)
+    seq_.on_chute_event(name.substr(prefix_.size()));
+}
+
 void EjectionSeatComponent::derivatives(double t, const double* y, double* dy) {
   take_outside_loads();
   seq_.derivatives(t, own(y), own(dy));
@@ -179,9 +196,8 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   const auto is = [&](int k) { return slice == layout_slices_[static_cast<std::size_t>(k)]; };
   if (is(0)) return true;
   if (is(1)) return seq_.seat_man_body().moving();
-  if (is(2)) return seq_.dynamics().recovery_chute().out();
-  if (is(3)) return seq_.dynamics().drogue().out();
-  if (is(4)) return seq_.dynamics().word().burning();
+  if (is(2)) return seq_.dynamics().drogue().out();
+  if (is(3)) return seq_.dynamics().word().burning();
   return false;
 }
 

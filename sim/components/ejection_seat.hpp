@@ -1,8 +1,8 @@
 #pragma once
 // An ejection seat as one component of an assembly (issue 9): the SEU-3/A escape
 // sequence of a seat system file (sim/escape_sequence.hpp: the seat/man on its rails
-// and free, drogue, WORD, recovery chute and the sequencer; the man alone and the seat
-// alone that leave it at separation are components of their own, built beside it) in
+// and free, drogue, WORD and the sequencer; its recovery chute, and the man alone and the
+// seat alone that leave it at separation, are components of their own, built beside it) in
 // its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
 // events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
@@ -18,9 +18,10 @@
 // riser attach points; "<name>.man" and "<name>.seat_alone" are their components'), so a
 // line of another component can be tied to it; what the assembly's force elements put on
 // it enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
-// channels. The seat/man takes no outside load while locked to the carrier (it is not
-// published then), and the seat's point masses (drogue, WORD, recovery canopy, whose
-// equations carry their air mass) are not published.
+// channels (its recovery chute's reaction in phases 1-3 comes this way too). The
+// seat/man takes no outside load while locked to the carrier (it is not published
+// then), and the seat's point masses (drogue, WORD, whose equations carry their air
+// mass) are not published.
 //
 // What it is not yet: the sequence inside it is the one hybrid system of sec. II-III
 // rather than a component per subsystem.
@@ -41,13 +42,14 @@ namespace icarus {
 
 class SeatAloneComponent;
 class ManAloneComponent;
+class RecoveryChuteComponent;
 
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   SeatSystem system;  // the seat system file, with this seat's installation
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
-  // the seat, then the man alone and the seat alone that leave it at separation
-  // (sim/components/man_alone.*, seat_alone.*)
+  // the seat, its recovery chute, then the man alone and the seat alone that leave it at
+  // separation (sim/components/recovery_chute.*, man_alone.*, seat_alone.*)
   void make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
                  const Environment& env) const override;
 };
@@ -58,6 +60,10 @@ class EjectionSeatComponent : public Component {
   // A seat system's model run alone: no name, the model's carrier and case (not copied:
   // `model` must outlive the component).
   EjectionSeatComponent(const Model& model, const ParameterSet& p);
+  // The seat into `out`, then the components built beside it (named like it): its
+  // recovery chute, and the man alone and the seat alone that leave it at separation.
+  static void add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
+                                 std::vector<std::unique_ptr<Component>>& out);
 
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
@@ -71,6 +77,9 @@ class EjectionSeatComponent : public Component {
   bool witness_active(int i) const override { return seq_.witness_active(i); }
   void on_witness(int i, double* y, EventControl& ctl) override;
   void on_timed(int id, double* y, EventControl& ctl) override;
+  // Its recovery chute's events that change the sequence (the WORD's lanyard cut, the
+  // seat/man leaving it at separation).
+  void on_event(const std::string& name, double* y, EventControl& ctl) override;
   bool slice_active(int slice) const override;
   bool after_step(double t, double* y) override;
   // An instant the run records: its recorder evaluates the sequence (its outputs, the
@@ -92,6 +101,8 @@ class EjectionSeatComponent : public Component {
   const Model& model() const { return model_; }
   const ParameterSet& params() const { return params_; }
   const double* seat_man_state(const double* y) const { return own(y) + seq_.layout().seat; }
+  // The WORD rocket's 6 states (its recovery chute's lanyard witness).
+  const double* word_state(const double* y) const { return own(y) + seq_.layout().word; }
 
  private:
   // The sequence's state vector: its slices laid out as StateLayout has them. With a
@@ -126,10 +137,11 @@ class EjectionSeatComponent : public Component {
   Body seat_body_;  // the seat/man, as published (its man alone's is his component's)
   OutsideLoad outside_;
   const SeatAloneComponent* seat_alone_ = nullptr;  // the one that leaves it (its summary's peaks)
-  const ManAloneComponent* man_ = nullptr;          // its man alone (the risers tie him to its sequence)
+  const ManAloneComponent* man_ = nullptr;          // its man alone (his air after separation)
+  const RecoveryChuteComponent* chute_ = nullptr;   // its recovery chute (the WORD lanyard's other end)
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
-  std::vector<int> layout_slices_;  // slice id of carrier, seat, chute, drogue, WORD (-1: none)
+  std::vector<int> layout_slices_;  // slice id of carrier, seat, drogue, WORD (-1: none)
 };
 
 }  // namespace icarus

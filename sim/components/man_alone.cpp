@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include "sim/bodies/rigid_body.hpp"
+#include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
@@ -43,6 +45,11 @@ ManAloneComponent::ManAloneComponent(const EjectionSeatComponent& seat)
   declare_channel3(prefix_ + "force.risers.", "x", "y", "z", "lbf", [&o] { return o.risers.force; });
 }
 
+void ManAloneComponent::connect(Assembly& assembly) {
+  for (const auto& c : assembly.components())
+    if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get()); rc && &rc->seat() == &seat_) chute_ = rc;
+}
+
 // A man_chute start: free from the start (his seat's sequence placed him, released
 // before him, with the canopy on his risers).
 void ManAloneComponent::release(const Release&, double*) {
@@ -56,15 +63,17 @@ void ManAloneComponent::kinematics(double, const double* y) {
 }
 
 // Sec. III.H: his aerodynamics and rate damping in the air at his C.G. (his seat
-// system's one atmosphere after separation, docs G-3), the risers' wrench his seat's
-// recovery chute computed for this instant, and what lines of other components put on him.
+// system's one atmosphere after separation, docs G-3: his published body's when tied to
+// something), the risers' wrench his seat's recovery chute computed for this instant, and
+// what lines of other components put on him.
 void ManAloneComponent::evaluate(const double* y, double* dy, ManAloneOutputs* d) {
+  static const Wrench none{Vec3::Zero(), Vec3::Zero()};
   const double* m = slice(y, state_);
   OutsideLoad outside;
   const bool loaded = body_.referenced && !(body_.force_E.isZero(0.0) && body_.moment_B.isZero(0.0));
   if (loaded) outside = {body_.force_E, body_.moment_B};
-  unit_.forces(m, slice(dy, state_), ManAloneDynamics::A_ME(m), seat_.sequence().dynamics().risers_on_man(),
-               atmosphere(atmosphere_, m[11]), d, loaded ? &outside : nullptr);
+  unit_.forces(m, slice(dy, state_), ManAloneDynamics::A_ME(m), chute_ ? chute_->risers_on_man() : none,
+               body_.referenced ? body_.air : atmosphere(atmosphere_, m[11]), d, loaded ? &outside : nullptr);
 }
 
 void ManAloneComponent::derivatives(double, const double* y, double* dy) {

@@ -6,8 +6,8 @@
 // at a `man_chute` start (a drop test of the recovery subsystem) he is free from the
 // start, placed by his seat's sequence with the canopy behind him. His derivative is his
 // own: his aerodynamics and rate damping in his air, the risers' wrench his seat's
-// recovery chute puts on him (computed in the seat's derivatives pass, which comes
-// before his), and what lines of other components put on his published body. He is
+// recovery chute puts on him (its component computes it in the forces pass, before
+// every derivative), and what lines of other components put on his published body. He is
 // named like his seat, so his channels and events keep their names ("man.ax",
 // "ground_impact"; "pilot.man.ax" in a system of seats); his landing ends the run.
 #include <string>
@@ -19,6 +19,7 @@
 namespace icarus {
 
 class EjectionSeatComponent;
+class RecoveryChuteComponent;
 
 class ManAloneComponent : public Component {
  public:
@@ -35,6 +36,7 @@ class ManAloneComponent : public Component {
   const ManAloneOutputs& outputs() const { return out_; }
 
   std::vector<Body*> bodies() override { return {&body_}; }
+  void connect(Assembly& assembly) override;
   void release(const Release& r, double* y) override;
   void kinematics(double t, const double* y) override;
   void derivatives(double t, const double* y, double* dy) override;
@@ -50,6 +52,7 @@ class ManAloneComponent : public Component {
   void evaluate(const double* y, double* dy, ManAloneOutputs* d);
 
   const EjectionSeatComponent& seat_;
+  const RecoveryChuteComponent* chute_ = nullptr;  // the canopy on his risers
   std::string prefix_;  // its seat's ("" alone, "pilot.")
   ManAloneDynamics unit_;
   AtmosphereModel atmosphere_;

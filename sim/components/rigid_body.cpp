@@ -103,6 +103,19 @@ bool settle_rigid_body_step(const std::string& component, const char* body, doub
   return renormalised;
 }
 
+void settle_point_mass_step(const std::string& component, const char* body, const double* s, bool moving) {
+  if (!moving) return;
+  auto who = [&] { return component.empty() ? std::string() : component + ": "; };
+  for (int i = 0; i < 6; ++i)
+    if (!std::isfinite(s[i]))
+      throw SimulationError(
+          fmt::format("{}the state {} [{}] became {} (first non-finite quantity)", who(), body, i, s[i]));
+  const double speed = std::sqrt(s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+  if (speed > max_body_speed_ft_s)
+    throw SimulationError(fmt::format("{}the {} reached {:.4g} ft/s (more than {:g} ft/s): the run diverged", who(),
+                                      body, speed, max_body_speed_ft_s));
+}
+
 bool RigidBodyComponent::after_step(double, double* y) {
   return settle_rigid_body_step(name(), "rigid body", slice(y, state_), body_.active);
 }

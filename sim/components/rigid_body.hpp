@@ -17,6 +17,9 @@ namespace icarus {
 // name the component ("" for a seat system run alone) and the body. Returns whether the
 // state changed (the integrator restarts); throws SimulationError when the run diverged.
 bool settle_rigid_body_step(const std::string& component, const char* body, double* state13, bool moving);
+// The same check of a point mass's 6 states (x y z, xdot ydot zdot; EFCS) while it is
+// integrated (`moving`): finite, no faster than max_body_speed_ft_s.
+void settle_point_mass_step(const std::string& component, const char* body, const double* state6, bool moving);
 
 struct RigidBodySpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;

@@ -1,11 +1,10 @@
 #include "sim/seat/recovery_chute.hpp"
-#include "sim/seat/channels.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
 #include "sim/forces/elastic_line.hpp"
 #include "sim/forces/harness.hpp"
 #include "sim/forces/parachute.hpp"
@@ -19,6 +18,15 @@ using seat::particle;
 using seat::particle_rate;
 using seat::Point;
 }  // namespace
+
+RecoveryChuteOutputs RecoveryChuteOutputs::inactive() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  RecoveryChuteOutputs o;
+  o.r_E = o.v_E = Vec3::Constant(nan);
+  o.airspeed_ft_s = o.tau = o.drag_area_ft2 = o.alpha_rad = o.added_mass_slug = nan;
+  o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
+  return o;
+}
 
 RecoveryChuteDynamics::RecoveryChuteDynamics(const RecoveryChute& spec, const ManAlone& man, const ParameterSet& p,
                                              const Vec3& wind_efcs, int slice)
@@ -71,23 +79,37 @@ double RecoveryChuteDynamics::riser_stretch_ft(int side, const double* y, const 
   return (Vec3(y[slice_], y[slice_ + 1], y[slice_ + 2]) - attach).norm() - (rc_.l_SL_ft + rc_.l_riser_ft);
 }
 
+Vec3 RecoveryChuteDynamics::strip_out_force(const Vec3& dv) const {
+  if (dv.norm() <= 1e-9) return Vec3::Zero();
+  return rc_.F_OSO_lbf * std::tanh(dv.norm() / 0.1) * dv.normalized();
+}
+
+Vec3 RecoveryChuteDynamics::line_stow_force(const Vec3& u, double payout_ft_s) const {
+  return rc_.F_LS_lbf * std::tanh(payout_ft_s / 0.1) * u;
+}
+
+Wrench RecoveryChuteDynamics::reaction_on_seat(const double* y, const double* s, const Mat3& A_SE) const {
+  // a force F (EFCS) on the seat/man at body point rho (SMCS)
+  auto at = [&](const Vec3& F_E, const Vec3& rho) { return Wrench{F_E, rho.cross(A_SE * F_E)}; };
+  const Point c = particle(y + slice_);
+  if (s_.stage == Stage::extraction)  // docs G-2: F_OSO's reaction at the pack, r_SRC
+    return at(strip_out_force(c.v - body_point(s, A_SE, rc_.r_SRC_ft).v), rc_.r_SRC_ft);
+  if (rc_.bag && s_.stage == Stage::lines_and_risers) {  // docs P-7: F_LS's at the riser midpoint r_SR
+    const Point mid = body_point(s, A_SE, rc_.r_SR_ft);
+    const Vec3 r_RRC = c.r - mid.r;
+    const double gap = r_RRC.norm();
+    if (gap > 1e-9) {
+      const Vec3 u = r_RRC / gap;
+      return at(line_stow_force(u, u.dot(c.v - mid.v)), rc_.r_SR_ft);
+    }
+  }
+  return Wrench{Vec3::Zero(), Vec3::Zero()};
+}
+
 void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, double* dy, const double* s,
                                                      const Mat3& A_SE, const Vec3& F_chute, const AirState& air,
-                                                     Vec3& seat_F_E, Vec3& seat_M, Outputs* d) const {
-  // a force F (EFCS) on the seat/man at body point rho (SMCS)
-  auto on_seat = [&](const Vec3& F_E, const Vec3& rho) {
-    seat_F_E += F_E;
-    seat_M += rho.cross(A_SE * F_E);
-  };
+                                                     RecoveryChuteOutputs* d) const {
   const auto& rc = rc_;
-  // docs G-2: the strip-out force F_OSO opposes the canopy's (or its bag's) motion out
-  // of the pack, dv = rdot_RC - rdot_RCC; its reaction is the seat's, at r_SRC.
-  auto strip_out = [&](const Vec3& dv) {
-    Vec3 F_OSO = Vec3::Zero();
-    if (dv.norm() > 1e-9) F_OSO = rc.F_OSO_lbf * std::tanh(dv.norm() / 0.1) * dv.normalized();
-    on_seat(F_OSO, rc.r_SRC_ft);
-    return F_OSO;
-  };
   const double m_RC = mass_slug();
   const Point c = particle(y + slice_);
   const double rho = air.density_slug_ft3;
@@ -102,17 +124,15 @@ void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, 
     // docs P-7: the canopy in its deployment bag, one point mass m_RC with the bag's
     // drag; phase 1 strips the bag from the container (F_OSO, as G-2), phases 1-2 the
     // WORD lanyard pulls it, and in phase 3 the lines pay out of their stows against
-    // F_LS along the line (r_RRC), reacted on the seat/man at the riser midpoint r_SR.
+    // F_LS along the line (r_RRC), reacted on the seat/man at the riser midpoint r_SR
+    // (reaction_on_seat).
     drag_area = rc.bag_drag_area_ft2;
     Vec3 F = -0.5 * rho * drag_area * V_A.norm() * V_A + F_chute;
     if (s_.stage == Stage::extraction) {
-      F -= strip_out(c.v - body_point(s, A_SE, rc.r_SRC_ft).v);
+      F -= strip_out_force(c.v - body_point(s, A_SE, rc.r_SRC_ft).v);
     } else if (s_.stage == Stage::lines_and_risers && gap > 1e-9) {
       const Vec3 u = r_RRC / gap;
-      const double payout_ft_s = u.dot(c.v - mid.v);  // d|r_RRC|/dt
-      const Vec3 F_LS = rc.F_LS_lbf * std::tanh(payout_ft_s / 0.1) * u;
-      on_seat(F_LS, rc.r_SR_ft);
-      F -= F_LS;
+      F -= line_stow_force(u, u.dot(c.v - mid.v));  // d|r_RRC|/dt
     }
     a = F / m_RC - Vec3(0.0, units::g0_ft_s2, 0.0);
   } else if (s_.stage == Stage::extraction) {
@@ -126,7 +146,7 @@ void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, 
     const double mdot = m_RC / rc.l_RECOV_ft * dv.norm();
     drag_area = parachute::collapsed_drag_area_ft2(rc.D0_ft, rc.k_SQ, C_TP0) * std::min(gap / rc.l_RECOV_ft, 1.0);
     const double E = 0.5 * rho * drag_area * V_A.norm();
-    const Vec3 F_OSO = strip_out(dv);
+    const Vec3 F_OSO = strip_out_force(dv);  // docs G-2 (its reaction: reaction_on_seat)
     a = (-mdot * dv - E * V_A + F_chute - F_OSO) / m_x - Vec3(0.0, units::g0_ft_s2, 0.0);
   } else if (s_.stage == Stage::firing_lanyard) {
     // Phase 2, firing-lanyard extension: collapsed canopy, whole mass.
@@ -146,18 +166,18 @@ void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, 
   }
   particle_rate(dy + slice_, c.v, a);
   if (d) {
-    d->chute_r = c.r;
-    d->chute_v_E = c.v;
-    d->chute_airspeed = V_A.norm();
-    d->chute_tau = tau;
-    d->chute_drag_area_ft2 = drag_area;
-    d->chute_alpha_rad = parachute::canopy_alpha_rad(V_A, r_RRC);
-    d->chute_added_mass_slug = m_a;
+    d->r_E = c.r;
+    d->v_E = c.v;
+    d->airspeed_ft_s = V_A.norm();
+    d->tau = tau;
+    d->drag_area_ft2 = drag_area;
+    d->alpha_rad = parachute::canopy_alpha_rad(V_A, r_RRC);
+    d->added_mass_slug = m_a;  // (the risers carry nothing yet: their channels stay NaN)
   }
 }
 
 Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double* dy, const double* m,
-                                               const Mat3& A_ME, const AirState& air, Outputs* d) const {
+                                               const Mat3& A_ME, const AirState& air, RecoveryChuteOutputs* d) const {
   // sec. III.G phases 3-5: the chute as a point mass with included + apparent air mass,
   // the risers as tension-only springs to the man's attach points.
   const ManAlone& man = man_;
@@ -211,33 +231,17 @@ Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double
   const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, m_RC * units::g0_ft_s2, 0.0)) / (m_RC + cl.added_mass_slug);
   particle_rate(dy + slice_, v_RC, a_RC);
   if (d) {
-    d->chute_r = r_RC;
-    d->chute_v_E = v_RC;
-    d->chute_airspeed = V_A.norm();
-    d->chute_tau = out_of_bag ? tau : 0.0;
-    d->chute_drag_area_ft2 = cl.drag_area_ft2;
-    d->chute_alpha_rad = cl.alpha_rad;
-    d->chute_added_mass_slug = cl.added_mass_slug;
+    d->r_E = r_RC;
+    d->v_E = v_RC;
+    d->airspeed_ft_s = V_A.norm();
+    d->tau = out_of_bag ? tau : 0.0;
+    d->drag_area_ft2 = cl.drag_area_ft2;
+    d->alpha_rad = cl.alpha_rad;
+    d->added_mass_slug = cl.added_mass_slug;
     d->riser_tension_lbf[0] = lr.tension_lbf;
     d->riser_tension_lbf[1] = ll.tension_lbf;
   }
   return risers;
-}
-
-// Its channels (sim/seat/channels.hpp): the canopy point mass, its fill and loads, and
-// its two risers.
-void RecoveryChuteDynamics::declare_channels(SeatChannelTable& table) {
-  using D = const Outputs&;
-  table.body("chute", false);
-  table.add3("chute.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.chute_r); });
-  table.add3("chute.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.chute_v_E); });
-  table.add("chute.airspeed", "ft/s", [](D d, double* o) { *o = d.chute_airspeed; });
-  table.add("chute.tau", "-", [](D d, double* o) { *o = d.chute_tau; });
-  table.add("chute.drag_area", "ft^2", [](D d, double* o) { *o = d.chute_drag_area_ft2; });
-  table.add("chute.alpha", "deg", [](D d, double* o) { *o = d.chute_alpha_rad / units::deg; });
-  table.add("chute.added_mass", "slug", [](D d, double* o) { *o = d.chute_added_mass_slug; });
-  table.line("riser_right", [](D d, double* o) { *o = d.riser_tension_lbf[0]; });
-  table.line("riser_left", [](D d, double* o) { *o = d.riser_tension_lbf[1]; });
 }
 
 }  // namespace icarus

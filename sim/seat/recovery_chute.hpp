@@ -10,29 +10,30 @@
 //   phases 4-5: on the risers of the man alone, filling to full inflation (phase 5)
 // With a deployment bag (docs P-7) phases 1-3 carry the canopy in its bag, lines first,
 // and the fill starts at riser stretch.
-// The seat system (sim/dynamics.*, sim/escape_sequence.*) calls it where the report's
-// order of computation puts it, so a run is the same to the bit as before it moved here.
+// Its component (sim/components/recovery_chute.*) owns it for a run: the slice, the
+// witnesses, the reactions and the channels are declared there; this is its physics.
 #include "sim/core/atmosphere.hpp"
 #include "sim/core/frames.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
-#include "sim/seat/witnesses.hpp"
 
 namespace icarus {
 
-class SeatChannelTable;
-
-struct Outputs;
+// What one evaluation of the chute gives its channels and its seat's summary (NaN
+// while it is in its container; riser tensions 0 before they carry the man).
+struct RecoveryChuteOutputs {
+  Vec3 r_E, v_E;  // EFCS
+  double airspeed_ft_s = 0.0, tau = 0.0, drag_area_ft2 = 0.0, alpha_rad = 0.0, added_mass_slug = 0.0;
+  double riser_tension_lbf[2] = {0.0, 0.0};  // right, left
+  static RecoveryChuteOutputs inactive();
+};
 
 class RecoveryChuteDynamics {
  public:
   enum class Stage : int { packed = 0, extraction = 1, firing_lanyard = 2, lines_and_risers = 3, on_risers = 4 };
-  // Its slice of the seat system's state: a point mass (x y z xdot ydot zdot, EFCS).
+  // Its state: a point mass (x y z xdot ydot zdot, EFCS).
   static constexpr int state_size = 6;
-  static constexpr const char* body_name = "recovery chute";
-  // its output channels, declared once (sim/seat/channels.hpp)
-  static void declare_channels(SeatChannelTable& table);
   // Everything of the chute that changes during a run (a copy restores a phase in a
   // benchmark or a test).
   struct RunState {
@@ -44,26 +45,10 @@ class RecoveryChuteDynamics {
     bool filling = false;         // from spreader-gun fire (with a bag, docs P-7: canopy stretch)
   };
 
-  // `slice`: offset of the chute's 6 states (x y z, xdot ydot zdot; EFCS) in the state.
+  // `slice`: offset of the chute's 6 states (x y z, xdot ydot zdot; EFCS) in the `y`
+  // its functions are given (0: y is its own state).
   RecoveryChuteDynamics(const RecoveryChute& spec, const ManAlone& man, const ParameterSet& p, const Vec3& wind_efcs,
                         int slice);
-
-  // Its witnesses: recovery line stretch (the WORD lanyard taut with the container
-  // open; its reaction logs it, as container opening may), the ends of phases 1, 2
-  // (spreader-gun fire, logged by its reaction) and 3 (riser stretch: seat/man
-  // separation), and each riser taut or slack in phases 4-5.
-  struct Witnesses {
-    int line_stretch = -1, canopy_extracted = -1, firing_lanyard = -1, riser_stretch = -1, riser[2] = {-1, -1};
-  };
-  void declare_witnesses(SeatWitnessTable& table) {
-    table.event(&w_.line_stretch, "recovery_line_stretch", Crossing::rising, false);
-    table.event(&w_.canopy_extracted, "recovery_canopy_extracted", Crossing::rising);
-    table.event(&w_.firing_lanyard, "spreader_gun_fire", Crossing::rising, false);
-    table.event(&w_.riser_stretch, "seat_man_separation", Crossing::rising);
-    table.line_kink(&w_.riser[0], "riser_right");
-    table.line_kink(&w_.riser[1], "riser_left");
-  }
-  const Witnesses& witnesses() const { return w_; }
 
   int slice() const { return slice_; }
   const RunState& state() const { return s_; }
@@ -107,16 +92,18 @@ class RecoveryChuteDynamics {
   void full_inflation() { s_.full = true; }
 
   // --- forces ------------------------------------------------------------------------------
-  // Phases 1-3, on the free seat/man (state s, A_SE): writes the chute's derivative,
-  // adds the strip-out reaction to the seat's force (EFCS) and moment (SMCS). F_lanyard:
-  // the WORD lanyard's pull on the canopy (phases 1-2), EFCS.
+  // Phases 1-3, on the free seat/man (state s, A_SE): writes the chute's derivative.
+  // F_lanyard: the WORD lanyard's pull on the canopy (phases 1-2), EFCS.
   void before_separation_forces(double t, const double* y, double* dy, const double* seat, const Mat3& A_SE,
-                                const Vec3& F_lanyard, const AirState& air, Vec3& seat_F_E, Vec3& seat_M,
-                                Outputs* d) const;
+                                const Vec3& F_lanyard, const AirState& air, RecoveryChuteOutputs* d) const;
+  // Phases 1-3: what the chute puts on the seat/man (state s, A_SE), the reaction of the
+  // strip-out force (phase 1, at r_SRC) or of the lines paying out of a bag (phase 3, at
+  // r_SR): force EFCS, moment about its C.G. in SMCS. A function of the state alone.
+  Wrench reaction_on_seat(const double* y, const double* seat, const Mat3& A_SE) const;
   // Phases 3-5 on the man alone (state m, A_ME): writes the chute's derivative and
   // returns the risers' (and harness damper's) wrench on the man, MACS.
   Wrench on_risers_forces(double t, const double* y, double* dy, const double* man_state, const Mat3& A_ME,
-                          const AirState& air, Outputs* d) const;
+                          const AirState& air, RecoveryChuteOutputs* d) const;
 
   // --- guards ------------------------------------------------------------------------------
   // |r_RRC|: the seat's riser midpoint r_SR to the canopy, ft.
@@ -133,7 +120,10 @@ class RecoveryChuteDynamics {
   Vec3 wind_;
   int slice_;
   RunState s_;
-  Witnesses w_;
+  // docs G-2 and P-7: the strip-out force opposing dv (its reaction on the seat) and the
+  // line-stow force along u at pay-out speed (d|r_RRC|/dt)
+  Vec3 strip_out_force(const Vec3& dv) const;
+  Vec3 line_stow_force(const Vec3& u, double payout_ft_s) const;
 };
 
 }  // namespace icarus

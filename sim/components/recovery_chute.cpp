@@ -1,0 +1,240 @@
+#include "sim/components/recovery_chute.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/bodies/rigid_body.hpp"
+#include "sim/components/assembly.hpp"
+#include "sim/components/ejection_seat.hpp"
+#include "sim/components/man_alone.hpp"
+#include "sim/components/rigid_body.hpp"
+#include "sim/core/units.hpp"
+#include "sim/forces/elastic_line.hpp"
+#include "sim/seat/points.hpp"
+
+namespace icarus {
+
+RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat)
+    : Component(seat.name()),
+      seat_(seat),
+      sys_(seat.model().system),
+      wind_(seat.model().settings.wind_efcs_ft_s),
+      unit_(sys_.recovery_chute, sys_.man, seat.params(), wind_, 0),
+      starts_on_risers_(seat.model().settings.start == StartStage::man_chute) {
+  state_ = declare_state("recovery chute (x y z xdot ydot zdot)", RecoveryChuteDynamics::state_size);
+  // sec. III.G: recovery line stretch (the WORD lanyard taut with the container open:
+  // its reaction logs it, as the container's opening may), the ends of phases 1, 2
+  // (spreader-gun fire, logged by its reaction) and 3 (riser stretch: seat/man
+  // separation), and each riser going taut or slack in phases 4-5 (a restart only)
+  line_stretch_ = declare_witness("recovery_line_stretch", Crossing::rising, false);
+  canopy_extracted_ = declare_witness("recovery_canopy_extracted", Crossing::rising, true);
+  firing_lanyard_ = declare_witness("spreader_gun_fire", Crossing::rising, false);
+  riser_stretch_ = declare_witness("seat_man_separation", Crossing::rising, true);
+  for (int side = 0; side < 2; ++side)
+    riser_[side] = declare_witness(std::string(riser_names[side]) + "_taut_or_slack", Crossing::either, false);
+  line_stretch_event_ = declare_event("recovery_line_stretch");
+  spreader_gun_event_ = declare_event("spreader_gun_fire");
+  firing_lanyard_stretch_event_ = declare_event("firing_lanyard_stretch");  // docs P-7 (a bagged canopy)
+  full_inflation_event_ = declare_event("full_inflation");
+  canopy_stretch_event_ = declare_event("canopy_stretch");  // docs P-7
+  container_open_event_ = event_name("recovery_container_open");  // its seat's sequencer's
+  // its channels, NaN while packed (the risers' until they carry the man)
+  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
+  const std::string n = pre + body_name + ".";
+  const RecoveryChuteOutputs& o = out_;
+  declare_channel3(n, "x", "y", "z", "ft", [&o] { return o.r_E; });
+  declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", [&o] { return o.v_E; });
+  declare_channel(n + "airspeed", "ft/s", [&o] { return o.airspeed_ft_s; });
+  declare_channel(n + "tau", "-", [&o] { return o.tau; });
+  declare_channel(n + "drag_area", "ft^2", [&o] { return o.drag_area_ft2; });
+  declare_channel(n + "alpha", "deg", [&o] { return o.alpha_rad / units::deg; });
+  declare_channel(n + "added_mass", "slug", [&o] { return o.added_mass_slug; });
+  for (int side = 0; side < 2; ++side)
+    declare_channel(pre + "line." + riser_names[side] + ".tension", "lbf",
+                    [&o, side] { return o.riser_tension_lbf[side]; });
+}
+
+void RecoveryChuteComponent::connect(Assembly& assembly) {
+  const std::string pre = name().empty() ? std::string() : name() + ".";
+  // the bodies it is tied to. The man's pose and air are published for it (and he reads
+  // his air there: one atmosphere evaluation); the seat/man's it reads from the seat's
+  // state (it needs them in phases 1-3 only, so the seat publishes nothing more for it)
+  // and puts its reaction into the seat's body.
+  seat_body_ = assembly.find_body(pre + "seat");
+  man_body_ = assembly.attachment(pre + "man").first;
+  if (!seat_body_) throw std::logic_error("recovery chute of '" + name() + "': its seat publishes no seat/man body");
+  for (const auto& c : assembly.components())
+    if (auto* m = dynamic_cast<const ManAloneComponent*>(c.get()); m && &m->seat() == &seat_) man_ = m;
+  if (!man_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no man alone beside it");
+}
+
+bool RecoveryChuteComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }
+bool RecoveryChuteComponent::on_man() const { return unit_.out() && man_ && man_->free(); }
+
+// The V of t_fRC = k_RC / V: the airspeed of the body carrying the risers, from its
+// 13 states (u v w p q r lambda0-3 x y z).
+double RecoveryChuteComponent::airspeed_of(const double* b) const {
+  return (Vec3(b[0], b[1], b[2]) - seat_A(b) * wind_).norm();
+}
+
+Mat3 RecoveryChuteComponent::seat_A(const double* b) { return dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])); }
+
+// A man_chute start (a drop or sled test of the recovery subsystem): the canopy on the
+// man's risers at line stretch, trailing behind their midpoint at the start velocity,
+// neither riser stretched (docs P-4). His seat's sequence placed him (released upright).
+void RecoveryChuteComponent::release(const Release&, double* y) {
+  if (!starts_on_risers_) return;
+  unit_.start_on_risers();
+  const DropStart& d = seat_.model().settings.drop;
+  double man[13];  // his pose as his seat's sequence placed him
+  Vec3 v_E;
+  const Mat3 A_ME = release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, man, v_E);
+  const Vec3 r_M(0.0, d.altitude_ft, 0.0);
+  const Vec3 pR = r_M + A_ME.transpose() * sys_.man.r_MRR, pL = r_M + A_ME.transpose() * sys_.man.r_MLR;
+  const Vec3 mid = 0.5 * (pR + pL);
+  const double len = sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft;
+  const Vec3 r = mid - trail_at_line_stretch_ft(mid, v_E.normalized(), {pR, pL}, {len, len}) * v_E.normalized();
+  double* c = state(y);
+  for (int i = 0; i < 3; ++i) {
+    c[i] = r[i];
+    c[3 + i] = v_E[i];
+  }
+}
+
+void RecoveryChuteComponent::on_start(double, double* y, EventControl& ctl) {
+  if (starts_on_risers_) fire_spreader_gun(airspeed_of(man_->state(y)), ctl);  // t_fRC = k_RC / V_M
+}
+
+// Spreader-gun fire starts the fill: t_fRC = k_RC / V (sec. III.G phase 3).
+void RecoveryChuteComponent::fire_spreader_gun(double speed_ft_s, EventControl& ctl) {
+  const double t_fill_s = unit_.fire_spreader_gun(ctl.t_s(), speed_ft_s);
+  ctl.log(spreader_gun_event_);
+  schedule(ctl, ctl.t_s() + t_fill_s, timed_full_inflation, full_inflation_event_);
+}
+
+// The canopy leaves its pack (sec. III.G): r_RC = r_S + A^T r_SRC, rdot_RC = A^T (V_S +
+// w x r_SRC).
+void RecoveryChuteComponent::leave_container(double* y, EventControl& ctl) {
+  const double* s = seat_.seat_man_state(y);
+  const seat::Point p = seat::body_point(s, seat_A(s), sys_.recovery_chute.r_SRC_ft);
+  const double pack[6] = {p.r.x(), p.r.y(), p.r.z(), p.v.x(), p.v.y(), p.v.z()};
+  unit_.leave_container(state(y), pack);
+  ctl.log(line_stretch_event_);
+}
+
+// What depends on the state alone: the reaction on the seat/man (phases 1-3) into its
+// published body, or the risers' wrench on the man and its own derivative (phases 3-5).
+void RecoveryChuteComponent::forces(double t, const double* y) {
+  risers_on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
+  if (!unit_.out()) return;
+  if (on_man()) {
+    risers_on_man_ =
+        unit_.on_risers_forces(t, state(y), rate_, man_->state(y), man_body_->A_BE, man_body_->air, nullptr);
+  } else if (unit_.before_separation() && seat_moving()) {
+    const double* s = seat_.seat_man_state(y);
+    seat_A_ = seat_A(s);
+    const Wrench w = unit_.reaction_on_seat(state(y), s, seat_A_);
+    seat_body_->force_E += w.force;  // EFCS at the seat/man C.G.
+    seat_body_->moment_B += w.moment;  // SMCS
+  }
+}
+
+void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, RecoveryChuteOutputs* d) {
+  if (!unit_.out()) return;
+  double* rate = slice(dy, state_);
+  if (on_man()) {
+    if (d) unit_.on_risers_forces(t, state(y), rate, man_->state(y), man_body_->A_BE, man_body_->air, d);
+    else std::copy(rate_, rate_ + RecoveryChuteDynamics::state_size, rate);
+  } else if (unit_.before_separation() && seat_moving()) {
+    // with the WORD lanyard's pull its seat's sequence computed for this instant (phases
+    // 1-2), in the seat/man's air (docs G-3: the sequence's, of this instant too), at
+    // the pose its forces pass took
+    const SeatManDynamics& seq = seat_.sequence().dynamics();
+    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, seq.lanyard_on_chute(),
+                                   seq.principal_air(), d);
+  }
+}
+
+void RecoveryChuteComponent::derivatives(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
+
+void RecoveryChuteComponent::output_derivatives(double t, const double* y, double* dy) {
+  out_ = RecoveryChuteOutputs::inactive();
+  evaluate(t, y, dy, &out_);
+}
+
+bool RecoveryChuteComponent::witness_active(int i) const {
+  using Stage = RecoveryChuteDynamics::Stage;
+  if (i == riser_[0] || i == riser_[1]) return on_man() && unit_.stage() == Stage::on_risers;
+  if (!seat_moving()) return false;
+  const SeatManDynamics& dyn = seat_.sequence().dynamics();
+  if (i == line_stretch_)
+    return dyn.sequencer().container_open() && dyn.word().burning() && unit_.stage() == Stage::packed &&
+           !dyn.word().lanyard_cut();
+  if (i == canopy_extracted_) return unit_.stage() == Stage::extraction;
+  if (i == firing_lanyard_) return unit_.stage() == Stage::firing_lanyard;
+  if (i == riser_stretch_) return unit_.stage() == Stage::lines_and_risers;
+  return false;
+}
+
+void RecoveryChuteComponent::witness_values(double, const double* y, double* g) const {
+  using Stage = RecoveryChuteDynamics::Stage;
+  const double* s = seat_.seat_man_state(y);
+  if (witness_active(line_stretch_)) {
+    // the WORD lanyard from the head box r_SRCC to the rocket, |r_WRD - r_SRCC| - l_WRDL
+    const double* w = seat_.word_state(y);
+    const Vec3 r_W(w[0], w[1], w[2]), r_S(s[10], s[11], s[12]);
+    g[line_stretch_] = (r_W - r_S - seat_A(s).transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
+  }
+  if (seat_moving() && unit_.before_separation()) {  // the guard ending phase 1, 2 or 3
+    const int i = unit_.stage() == Stage::extraction       ? canopy_extracted_
+                  : unit_.stage() == Stage::firing_lanyard ? firing_lanyard_
+                                                           : riser_stretch_;
+    g[i] = unit_.phase_end_guard_ft(state(y), s, seat_A(s));
+  }
+  if (witness_active(riser_[0]))
+    for (int side = 0; side < 2; ++side) g[riser_[side]] = unit_.riser_stretch_ft(side, state(y), man_->state(y));
+}
+
+void RecoveryChuteComponent::on_witness(int i, double* y, EventControl& ctl) {
+  if (i == line_stretch_) {
+    leave_container(y, ctl);
+  } else if (i == canopy_extracted_) {
+    unit_.canopy_extracted();
+  } else if (i == firing_lanyard_) {
+    if (unit_.bagged()) {  // docs P-7: the WORD pulls the bag on, lines first
+      unit_.lines_paying_out();
+      ctl.log(firing_lanyard_stretch_event_);
+    } else {
+      fire_spreader_gun(airspeed_of(seat_.seat_man_state(y)), ctl);  // t_fRC = k_RC / V_S (its seat cuts the WORD lanyard)
+    }
+  } else if (i == riser_stretch_) {
+    unit_.separate();  // on the man's risers (phase 4); the seat/man leaves its seat's sequence on this event
+    // docs P-7: line stretch; the canopy strips out of its bag for t_BS, then fills
+    if (unit_.bagged())
+      schedule(ctl, ctl.t_s() + sys_.recovery_chute.t_BS_s, timed_canopy_stretch, canopy_stretch_event_);
+  }
+  // the risers (taut or slack): a restart only
+}
+
+void RecoveryChuteComponent::on_timed(int id, double* y, EventControl& ctl) {
+  if (id == timed_full_inflation) unit_.full_inflation();  // phase 5
+  if (id == timed_canopy_stretch) fire_spreader_gun(airspeed_of(man_->state(y)), ctl);  // docs P-7: t_fRC = k_RC / V_M
+}
+
+// Its seat's container opens: a WORD lanyard already taut (held by the head box) pulls
+// the canopy out at once.
+void RecoveryChuteComponent::on_event(const std::string& name, double* y, EventControl& ctl) {
+  if (name != container_open_event_ || unit_.stage() != RecoveryChuteDynamics::Stage::packed) return;
+  if (!seat_.sequence().dynamics().word().burning()) return;
+  const double* s = seat_.seat_man_state(y);
+  const double* w = seat_.word_state(y);
+  const Vec3 box = Vec3(s[10], s[11], s[12]) + seat_A(s).transpose() * sys_.word.r_SRCC;
+  if ((Vec3(w[0], w[1], w[2]) - box).norm() >= sys_.word.l_WRDL_ft) leave_container(y, ctl);
+}
+
+bool RecoveryChuteComponent::after_step(double, double* y) {
+  settle_point_mass_step(name(), "recovery chute", state(y), unit_.out());
+  return false;
+}
+
+}  // namespace icarus

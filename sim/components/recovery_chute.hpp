@@ -1,0 +1,100 @@
+#pragma once
+// The SEU-3/A recovery chute (TR-3098 sec. III.G, its five phases: sim/seat/
+// recovery_chute.*) as a component of its own (issue 9), the third unit moved out of
+// the escape sequence. Built beside its seat (after it, before the man alone) and named
+// like it, so its channels ("chute.x", "line.riser_right.tension") and events
+// ("recovery_line_stretch", "seat_man_separation", "full_inflation") keep their names.
+//
+// It owns its 6 states (a point mass, EFCS), its stage, its witnesses (recovery line
+// stretch, the ends of phases 1-3, each riser taut or slack), its timed events (full
+// inflation, a bagged canopy's canopy stretch) and their reactions, its channels and
+// its divergence check. It is tied to its seat's bodies:
+// - phases 1-3, on the seat/man ("<seat>.seat", read from its seat's state: it needs
+//   the pose only then): in the forces pass it puts the reaction of its strip-out
+//   (phase 1) or line-stow force (a bag's phase 3) on the seat/man's published body,
+//   which the sequence adds to its total; in the derivatives pass, after the seat's, it
+//   integrates itself with the WORD lanyard's pull the sequence computed for the instant
+//   (SeatManDynamics::lanyard_on_chute), in the seat's air the sequence evaluated
+//   (principal_air, docs G-3);
+// - phases 3-5, on the man alone's risers ("<seat>.man", whose pose and air his
+//   component publishes for it): in the forces pass it computes the risers' wrench on
+//   him (risers_on_man, which his component adds) and its own derivative, in his air.
+// Its reactions that change the sequence are the sequence's own, on the events it logs:
+// `spreader_gun_fire` and `seat_man_separation` cut the WORD's lanyard, and the
+// separation leaves the seat/man to the man alone and the seat alone. It reacts to the
+// sequence's `recovery_container_open` (a WORD lanyard already taut pulls it out at once).
+#include <string>
+
+#include "sim/components/component.hpp"
+#include "sim/seat/recovery_chute.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus {
+
+class EjectionSeatComponent;
+class ManAloneComponent;
+
+class RecoveryChuteComponent : public Component {
+ public:
+  // Its body and line names under its seat's name (the sensors' lookup, fit/measurement.cpp).
+  static constexpr const char* body_name = "chute";
+  static constexpr const char* riser_names[2] = {"riser_right", "riser_left"};
+
+  // `seat`: the ejection seat it is packed in (its system, parameters and case).
+  explicit RecoveryChuteComponent(const EjectionSeatComponent& seat);
+
+  const EjectionSeatComponent& seat() const { return seat_; }
+  const RecoveryChuteDynamics& unit() const { return unit_; }
+  RecoveryChuteDynamics& unit() { return unit_; }  // (a test setting its stage)
+  // Its 6 states within the assembly's state y.
+  const double* state(const double* y) const { return slice(y, state_); }
+  double* state(double* y) const { return slice(y, state_); }
+  // What its last recorded evaluation gave (its channels, its seat's summary).
+  const RecoveryChuteOutputs& outputs() const { return out_; }
+  // The risers' wrench on the man alone (MACS) of the forces pass of this evaluation.
+  const Wrench& risers_on_man() const { return risers_on_man_; }
+
+  void connect(Assembly& assembly) override;
+  void release(const Release& r, double* y) override;
+  void on_start(double t0, double* y, EventControl& ctl) override;
+  void forces(double t, const double* y) override;
+  void derivatives(double t, const double* y, double* dy) override;
+  void output_derivatives(double t, const double* y, double* dy) override;
+  void witness_values(double t, const double* y, double* g) const override;
+  bool witness_active(int i) const override;
+  void on_witness(int i, double* y, EventControl& ctl) override;
+  void on_timed(int id, double* y, EventControl& ctl) override;
+  void on_event(const std::string& name, double* y, EventControl& ctl) override;
+  bool slice_active(int) const override { return unit_.out(); }
+  bool after_step(double t, double* y) override;
+
+ private:
+  enum Timed : int { timed_full_inflation = 0, timed_canopy_stretch = 1 };
+  bool seat_moving() const;
+  bool on_man() const;  // phases 3-5 on the man alone's risers (he is free)
+  void evaluate(double t, const double* y, double* dy, RecoveryChuteOutputs* d);
+  void leave_container(double* y, EventControl& ctl);
+  void fire_spreader_gun(double speed_ft_s, EventControl& ctl);
+  double airspeed_of(const double* body13) const;  // the V of t_fRC = k_RC / V
+  static Mat3 seat_A(const double* body13);          // its A (EFCS -> body axes)
+
+  const EjectionSeatComponent& seat_;
+  const SeatSystem& sys_;
+  Vec3 wind_;
+  RecoveryChuteDynamics unit_;
+  bool starts_on_risers_;  // a man_chute start (a drop test of the recovery subsystem)
+  int state_ = -1;
+  // its witnesses (local ids)
+  int line_stretch_ = -1, canopy_extracted_ = -1, firing_lanyard_ = -1, riser_stretch_ = -1, riser_[2] = {-1, -1};
+  std::string line_stretch_event_, spreader_gun_event_, firing_lanyard_stretch_event_, full_inflation_event_,
+      canopy_stretch_event_, container_open_event_;
+  Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, published by its seat
+  Body* man_body_ = nullptr;   // "<seat>.man": the man alone, published by his component
+  const ManAloneComponent* man_ = nullptr;
+  Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
+  Mat3 seat_A_ = Mat3::Identity();  // the seat/man's A_SE of this evaluation (phases 1-3: its forces pass)
+  double rate_[RecoveryChuteDynamics::state_size] = {};  // its derivative from the forces pass (phases 3-5)
+  RecoveryChuteOutputs out_ = RecoveryChuteOutputs::inactive();
+};
+
+}  // namespace icarus
