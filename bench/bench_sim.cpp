@@ -8,6 +8,7 @@
 #include "sim/config/loader.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/components/assembly.hpp"
+#include "sim/components/drogue.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/simulate.hpp"
@@ -71,9 +72,10 @@ void BM_HandlePullTo1p5s_ZeroZero(benchmark::State& s) { run_case(s, "configs/ca
 void BM_HandlePullTo1p5s_Sled300_NoRows(benchmark::State& s) { run_case(s, "configs/cases/sled-300kt.yaml", false); }
 // Simulator II: the busiest phase is canopy extraction (phase 1): seat/man, drogue chute,
 // WORD, recovery chute, three lines. flight-300kt-5000ft at 1.25 s is in it. The
-// recovery chute is a component of its own, so this is the whole assembly's right-hand
-// side (its three passes: the carrier, the seat's sequence, the chute; the man and the
-// seat alone idle in the seat), with the stages a run left there.
+// drogue and the recovery chute are components of their own, so this is the whole
+// assembly's right-hand side (its three passes: the carrier, the seat's sequence, the
+// drogue, the chute; the man and the seat alone idle in the seat), with the stages a
+// run left there.
 void BM_RhsBusiestPhase(benchmark::State& state) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
   const ParameterSet p = m.nominal();
@@ -90,18 +92,22 @@ void BM_RhsBusiestPhase(benchmark::State& state) {
         dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(seat->sequence().dynamics());
       if (const auto* chute = dynamic_cast<const RecoveryChuteComponent*>(run.components()[i].get()))
         dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(chute->unit().state());
+      if (const auto* drogue = dynamic_cast<const DrogueComponent*>(run.components()[i].get()))
+        dynamic_cast<DrogueComponent&>(*mine).unit().restore(drogue->unit().state());
     }
   };
   std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size());
   const RecoveryChuteComponent* chute = nullptr;
+  const DrogueComponent* drogue = nullptr;
   const EjectionSeatComponent* seat = nullptr;
   for (const auto& c : a->components()) {
     if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
+    if (const auto* dc = dynamic_cast<const DrogueComponent*>(c.get())) drogue = dc;
     if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(c.get())) seat = es;
   }
   const SeatManDynamics& dyn = seat->sequence().dynamics();
   if (chute->unit().stage() != RecoveryChuteDynamics::Stage::extraction ||
-      dyn.word().stage() != WordDynamics::Stage::burning || dyn.drogue().stage() != DrogueDynamics::Stage::chute)
+      dyn.word().stage() != WordDynamics::Stage::burning || drogue->unit().stage() != DrogueDynamics::Stage::chute)
     state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
   for (auto _ : state) {
     a->derivatives(1.25, y.data(), dy.data());

@@ -6,6 +6,7 @@
 
 #include "sim/components/canopy.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/drogue.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
@@ -54,10 +55,12 @@ const SeatNames& seat_names() {
     for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? s.rigid : s.particles).push_back(name);
     s.rigid.push_back("man");  // the man alone: a component beside the seat (sim/components/man_alone.*)
     // the recovery chute and its risers: a component beside the seat (sim/components/recovery_chute.*)
-    s.particles.insert(s.particles.begin(), RecoveryChuteComponent::body_name);
+    // the recovery chute and its risers, the drogue and its bridle: components beside the
+    // seat (sim/components/recovery_chute.*, drogue.*), in the order of the columns
+    s.particles.insert(s.particles.begin(), {RecoveryChuteComponent::body_name, DrogueComponent::body_name});
     s.lines = t.lines();
-    s.lines.insert(s.lines.begin(), std::begin(RecoveryChuteComponent::riser_names),
-                   std::end(RecoveryChuteComponent::riser_names));
+    s.lines.insert(s.lines.begin(), {RecoveryChuteComponent::riser_names[0], RecoveryChuteComponent::riser_names[1],
+                                     DrogueComponent::bridle_name});
     return s;
   }();
   return n;

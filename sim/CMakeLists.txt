@@ -40,6 +40,7 @@ add_library(icarus_sim
   components/carrier.cpp
   components/man_alone.cpp
   components/recovery_chute.cpp
+  components/drogue.cpp
   components/seat_alone.cpp
   components/rigid_body.cpp
   components/canopy.cpp

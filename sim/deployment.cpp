@@ -1,5 +1,6 @@
-// Deployment bodies of TR-3098 sec. III.D-F: the drogue container / drogue chute, the
-// WORD rocket and its lanyard. The recovery chute's phases 1-5 are its own component's
+// Deployment bodies of TR-3098 sec. III.F: the WORD rocket and its lanyard. The drogue
+// (sec. III.D-E) is a component of its own (sim/components/drogue.*), whose bridle pulls
+// the WORD (bridle_on_word). The recovery chute's phases 1-5 are its own component's
 // (sim/components/recovery_chute.*, physics in sim/seat/recovery_chute.cpp); the WORD
 // lanyard's pull on it in phases 1-2 is computed here and handed to it
 // (lanyard_on_chute).
@@ -34,20 +35,10 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
     seat_M += rho.cross(A_SE * F_E);
   };
 
-  const Point word = word_.burning() ? word_.point(y) : Point{};
-  Vec3 F_word = Vec3::Zero();   // line forces on the WORD
-
-  // --- Drogue container (sec. III.D) / drogue chute (III.E): sim/seat/drogue.cpp -----
-  // Its bridle runs to the seat's WORD-drogue attach point before WORD ignition, to the
-  // WORD after it.
-  if (drogue_.out()) {
-    const Point anchor = word_.burning() ? word : body_point(s, A_SE, sys_.word.r_SWRDR);
-    const Vec3 on_anchor = drogue_.forces(t, y, dy, anchor, air, d);
-    if (drogue_.line_stretched()) {
-      if (word_.burning()) F_word += on_anchor;              // F_DCW = -F_WDC
-      else if (seat) on_seat(on_anchor, sys_.word.r_SWRDR);    // F_DCS = -A_SE F_SDC
-    }
-  }
+  // line forces on the WORD: the drogue's bridle once the WORD burns (its component's
+  // forces pass, sec. III.E), then the lanyard
+  Vec3 F_word = Vec3::Zero();
+  if (bridle_on_word_ && word_.burning()) F_word += *bridle_on_word_;  // F_DCW = -F_WDC
 
   // --- WORD lanyard: to the head box while the container is shut (sec. III.F), to the
   // canopy during extraction and firing-lanyard extension (III.G phases 1-2) --------
@@ -70,9 +61,7 @@ void SeatManDynamics::deployment(double t, const double* y, double* dy, Outputs*
 
   // --- WORD rocket (sec. III.F: sim/seat/word.cpp) ---------------------------------------
   if (word_.burning()) {
-    const std::optional<Vec3> drogue_r =
-        drogue_.line_stretched() ? std::optional<Vec3>(drogue_.position(y)) : std::nullopt;
-    word_.rocket_forces(t, y, dy, F_word, drogue_r, air, d);
+    word_.rocket_forces(t, y, dy, F_word, drogue_on_its_line(y), air, d);
   }
 }
 

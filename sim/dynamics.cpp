@@ -37,8 +37,8 @@ Outputs Outputs::inactive() {
   o.rail_travel = nan;
   for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total})
     *w = Wrench{v, v};
-  o.drogue_r = o.drogue_v_E = o.word_r = o.word_v_E = v;
-  o.drogue_tau = o.bridle_tension_lbf = o.lanyard_tension_lbf = o.word_thrust_lbf = nan;
+  o.word_r = o.word_v_E = v;
+  o.lanyard_tension_lbf = o.word_thrust_lbf = nan;
   return o;
 }
 
@@ -50,14 +50,12 @@ StateLayout::StateLayout(int nc) {
     return at;
   };
   seat = take(SeatManBodyDynamics::state_size);
-  drogue = take(DrogueDynamics::state_size);
   word = take(WordDynamics::state_size);
   size = next;
 }
 
 std::vector<SeatSlice> SeatManDynamics::slices() const {
   return {{SeatManBodyDynamics::body_name, layout_.seat, SeatManBodyDynamics::state_size},
-          {DrogueDynamics::body_name, layout_.drogue, DrogueDynamics::state_size},
           {WordDynamics::body_name, layout_.word, WordDynamics::state_size}};
 }
 
@@ -65,7 +63,6 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
   static const SeatChannelTable table = [] {
     SeatChannelTable t;
     SeatManBodyDynamics::declare_channels(t);
-    DrogueDynamics::declare_channels(t);
     WordDynamics::declare_channels(t);
     return t;
   }();
@@ -75,13 +72,11 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), nc_(m.carrier.state_size()), layout_(nc_), body_(m, p, layout_.seat),
       sequencer_(m.system.sequencer),
-      drogue_(m.system.drogue, p, m.settings.wind_efcs_ft_s, layout_.drogue),
       word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word) {
   // Each unit declares its own witnesses; this order numbers them as the sequence
   // always has (so simultaneous events keep their order).
   SeatWitnessTable table;
   body_.declare_witnesses(table);
-  drogue_.declare_witnesses(table);
   sequencer_.declare_witnesses(table);
   word_.declare_witnesses(table);
   table.finish();
@@ -105,7 +100,7 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, AirState{});
     return;
   }
-  const bool deploying = drogue_.out() || word_.burning();
+  const bool deploying = drogue_out() || word_.burning();
   if (!body_.active() && (!man_free() || !deploying)) return;
   // One atmosphere evaluation for the seat/man (man after separation) and the bodies
   // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
@@ -129,14 +124,6 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
     if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
   if (body_.moving()) {
     const double* s = y + layout_.seat;
-    const Mat3 A = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
-    const Vec3 r_S(s[10], s[11], s[12]);
-    if (drogue_.stage() == DrogueDynamics::Stage::container) {
-      // |r_WRDDC|: to the seat's WORD-drogue attach point before WORD ignition, to the WORD after
-      const Vec3 anchor = word_.burning() ? Vec3(y[layout_.word], y[layout_.word + 1], y[layout_.word + 2])
-                                            : Vec3(r_S + A.transpose() * sys_.word.r_SWRDR);
-      gv[drogue_.witnesses().line_stretch] = drogue_.line_stretch_guard_ft(y, anchor);
-    }
     if (word_.released() && !sequencer_.container_open())
       gv[sequencer_.witnesses().container_altitude] =
           sequencer_.container_guard_psf(atmosphere(model_.settings.atmosphere, s[11]).pressure_psf);
@@ -151,10 +138,6 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
     const double* b = y + off;
     return seat::body_point(b, dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])), rho).r;
   };
-  if (i == drogue_.witnesses().bridle) {
-    const Vec3 anchor = word_.burning() ? pos(layout_.word) : body_pt(layout_.seat, sys_.word.r_SWRDR);
-    return drogue_.bridle_stretch_ft(y, anchor);
-  }
   if (i == word_.witnesses().lanyard) {
     // to the canopy once it hangs on it (its component's state), to the head box before
     const Vec3 other = chute_on_lanyard() ? pos(chute_at_) : body_pt(layout_.seat, sys_.word.r_SRCC);
@@ -164,12 +147,10 @@ double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
 }
 
 bool SeatManDynamics::guard_active(int i) const {
-  if (i == drogue_.witnesses().bridle) return drogue_.line_stretched() && (word_.burning() || body_.moving());
   if (i == word_.witnesses().lanyard)
     return word_.burning() && !word_.lanyard_cut() &&
            ((!sequencer_.container_open() && body_.active()) || chute_on_lanyard());
   const bool free_seat = body_.moving();
-  if (i == drogue_.witnesses().line_stretch) return free_seat && drogue_.stage() == DrogueDynamics::Stage::container;
   if (i == sequencer_.witnesses().container_altitude)
     return free_seat && word_.released() && !sequencer_.container_open();
   return body_.guard_active(i);  // catapult separation, slider blocks, DART, ground

@@ -1,7 +1,8 @@
 #pragma once
 // The ODE system of a run: carrier states followed by the seat/man's 13 states and its
-// drogue's and WORD's slices, its units (sim/seat/: each owns its stage), the
+// WORD's slice, its units (sim/seat/: each owns its stage), the
 // right-hand side and the guard functions of the state events. simulate() drives it; tests and benchmarks may call it directly.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,7 @@ namespace icarus {
 // Offsets of each unit's slice in the flat state vector: the carrier's states, then
 // each unit's own (its state_size), in this order.
 struct StateLayout {
-  int carrier = 0, seat = 0, drogue = 0, word = 0, size = 0;
+  int carrier = 0, seat = 0, word = 0, size = 0;
   explicit StateLayout(int nc);
 };
 // A unit's slice: its body's name, offset and size (13: a rigid body, 6: a point mass).
@@ -50,9 +51,9 @@ struct Outputs {
   Wrench catapult, sbr, slider, aero_w, dart, aps, total;
   CarrierKinematics kin;
   double carrier_speed = 0.0;
-  // drogue and WORD (NaN-free only when active)
-  Vec3 drogue_r, drogue_v_E, word_r, word_v_E;
-  double drogue_tau = 0.0, bridle_tension_lbf = 0.0, lanyard_tension_lbf = 0.0, word_thrust_lbf = 0.0;
+  // WORD (NaN-free only when active)
+  Vec3 word_r, word_v_E;
+  double lanyard_tension_lbf = 0.0, word_thrust_lbf = 0.0;
   // Every body channel NaN (written as an empty cell): the state of an absent body.
   static Outputs inactive();
 };
@@ -77,10 +78,10 @@ class SeatManDynamics {
   int size() const { return layout_.size; }
   int carrier_size() const { return nc_; }
   const StateLayout& layout() const { return layout_; }
-  // The units' slices in layout order (seat/man, drogue, WORD).
+  // The units' slices in layout order (seat/man, WORD).
   std::vector<SeatSlice> slices() const;
   // Every output channel its units declare (sim/seat/channels.hpp), in their order:
-  // seat/man body, drogue, WORD.
+  // seat/man body, WORD.
   static const SeatChannelTable& channel_table();
   const Model& model() const { return model_; }
 
@@ -106,9 +107,6 @@ class SeatManDynamics {
   // The sequencer: decision-table row and recovery container (sim/seat/sequencer.*).
   SequencerDynamics& sequencer() { return sequencer_; }
   const SequencerDynamics& sequencer() const { return sequencer_; }
-  // The drogue container and chute (sim/seat/drogue.*).
-  DrogueDynamics& drogue() { return drogue_; }
-  const DrogueDynamics& drogue() const { return drogue_; }
   // The WORD rocket and its lanyard (sim/seat/word.*).
   WordDynamics& word() { return word_; }
   const WordDynamics& word() const { return word_; }
@@ -135,6 +133,22 @@ class SeatManDynamics {
   // The WORD lanyard's pull on the canopy (F_WRC, EFCS) of the last evaluation (zero
   // when it is not on the lanyard): its component integrates itself after the sequence.
   const Vec3& lanyard_on_chute() const { return lanyard_on_chute_; }
+  // The drogue: a component of its own (sim/components/drogue.*), on its bridle to the
+  // seat before WORD ignition and to the WORD after it. Read where its component keeps
+  // its state (`drogue_at`) for the Drogue-WORD (its mode and aim, sec. III.F); its
+  // bridle's pull on the WORD is its component's (`bridle_on_word`, a fixed address).
+  // Not connected: it is never projected.
+  void connect_drogue(const DrogueDynamics* drogue, int drogue_at, const Vec3* bridle_on_word) {
+    drogue_ = drogue;
+    drogue_at_ = drogue_at;
+    bridle_on_word_ = bridle_on_word;
+  }
+  bool drogue_out() const { return drogue_ && drogue_->out(); }
+  // The drogue chute's position when its line has stretched (the Drogue-WORD's aim).
+  std::optional<Vec3> drogue_on_its_line(const double* y) const {
+    if (!drogue_ || !drogue_->line_stretched()) return std::nullopt;
+    return Vec3(y[drogue_at_], y[drogue_at_ + 1], y[drogue_at_ + 2]);
+  }
   // The air of the last evaluation at the seat/man (the man after separation) that its
   // deployed bodies share (docs G-3); not set while the seat rides its carrier.
   const AirState& principal_air() const { return air_; }
@@ -151,7 +165,6 @@ class SeatManDynamics {
   void restore_stages(const SeatManDynamics& from) {
     body_.restore(from.body_.state());
     sequencer_.restore(from.sequencer_.state());
-    drogue_.restore(from.drogue_.state());
     word_.restore(from.word_.state());
   }
   // Guard values of the active state events (inactive entries are left untouched).
@@ -161,8 +174,8 @@ class SeatManDynamics {
   double line_stretch_ft(int i, const double* y) const;
 
  private:
-  // Drogue and WORD; adds the line forces they put on the seat/man into seat_F_E (EFCS)
-  // and seat_M (SMCS), and keeps the WORD lanyard's pull on the canopy.
+  // The WORD and its lanyard; adds the lanyard's pull on the seat/man into seat_F_E
+  // (EFCS) and seat_M (SMCS), and keeps its pull on the canopy.
   void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
                   const AirState& air);
   const Model& model_;
@@ -171,7 +184,6 @@ class SeatManDynamics {
   StateLayout layout_;
   SeatManBodyDynamics body_;
   SequencerDynamics sequencer_;
-  DrogueDynamics drogue_;
   WordDynamics word_;
   const ManAloneDynamics* man_ = nullptr;
   int man_at_ = 0;
@@ -179,6 +191,9 @@ class SeatManDynamics {
   int chute_at_ = 0;
   Vec3 lanyard_on_chute_ = Vec3::Zero();
   AirState air_{};
+  const DrogueDynamics* drogue_ = nullptr;
+  int drogue_at_ = 0;
+  const Vec3* bridle_on_word_ = nullptr;
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
   const CarrierKinematics* carrier_kin_ = nullptr;

@@ -15,11 +15,10 @@ namespace {
 
 // The timed events of the sequence (their ids in the integrator's queue).
 enum class Timed : int {
-  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout,
-  drogue_projection, word_release, word_ignition, drogue_full_inflation
+  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, word_release, word_ignition
 };
 
-constexpr int timed_event_count = static_cast<int>(Timed::drogue_full_inflation) + 1;
+constexpr int timed_event_count = static_cast<int>(Timed::word_ignition) + 1;
 
 // What reactions log besides their witnesses' names and the timed events (one name per
 // constant, so the sequence's event list cannot miss one).
@@ -34,10 +33,8 @@ const char* timed_event_name(Timed w) {
     case Timed::catapult_unlock: return "catapult_unlock";
     case Timed::sbr_ignition: return "sbr_ignition";
     case Timed::sbr_burnout: return "sbr_burnout";
-    case Timed::drogue_projection: return "drogue_projection";
     case Timed::word_release: return "word_release";
     case Timed::word_ignition: return "word_ignition";
-    case Timed::drogue_full_inflation: return "drogue_full_inflation";
   }
   return "?";
 }
@@ -46,12 +43,6 @@ TimedEventSpec timed(double t, Timed w) { return {t, static_cast<int>(w), timed_
 
 Mat3 release_upright(const DropStart& d, double* b, Vec3& v_E) {
   return icarus::release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, b, v_E);
-}
-// A point mass trailing `len` behind `anchor` at the release velocity (the drogue).
-void trail(double* p, const Vec3& anchor, double len, const Vec3& v_E) {
-  const Vec3 r = anchor - len * v_E.normalized();
-  p[0] = r.x(); p[1] = r.y(); p[2] = r.z();
-  p[3] = v_E.x(); p[4] = v_E.y(); p[5] = v_E.z();
 }
 
 // The name of state y[i] for messages: the unit's body and the component.
@@ -95,14 +86,11 @@ std::vector<double> EscapeSequence::initial_state(double* man) {
     case StartStage::release:
       throw std::logic_error("a seat system does not start at line_stretch or release (the loader refuses it)");
     case StartStage::seat_drogue: {
-      // a drogue test: the seat/man in free flight, out of the cockpit, its drogue
-      // trailing at line stretch (|r_WRDDC| = l_DCL)
+      // a drogue test: the seat/man in free flight, out of the cockpit (its drogue's
+      // component trails the drogue behind it at line stretch)
       ode_.seat_man_body().start_free();
-      ode_.drogue().start_trailing();  // placed below, at line stretch
       Vec3 v_E;
-      const Mat3 A_SE = release_upright(d, y.data() + L_.seat, v_E);
-      const Vec3 r_S(0.0, d.altitude_ft, 0.0);
-      trail(y.data() + L_.drogue, r_S + A_SE.transpose() * sys_.word.r_SWRDR, sys_.drogue.l_DCL_ft, v_E);
+      release_upright(d, y.data() + L_.seat, v_E);
       break;
     }
   }
@@ -114,8 +102,7 @@ std::vector<TimedEventSpec> EscapeSequence::initial_timed_events() const {
   const double t0 = sys_.t_handle_pull_s;  // 0 alone; a sequenced ejection's delay
   return {timed(t0 + sys_.t_CI_s, Timed::catapult_ignition), timed(t0 + p_[Param::t_CU], Timed::catapult_unlock),
           timed(t0 + p_[Param::t_RI], Timed::sbr_ignition),
-          timed(t0 + (p_[Param::t_RI] + sys_.sbr_burn_time_s), Timed::sbr_burnout),
-          timed(t0 + p_[Param::t_DP], Timed::drogue_projection)};
+          timed(t0 + (p_[Param::t_RI] + sys_.sbr_burn_time_s), Timed::sbr_burnout)};
 }
 
 std::vector<std::string> EscapeSequence::event_names() const {
@@ -136,25 +123,6 @@ Mat3 EscapeSequence::seat_A(const double* y) const {
   return dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
 }
 
-// A seat/man body point in EFCS (sec. III.A-G initial values of every body deployed
-// from it): r_S + A^T rho, A^T (V_S + w_S x rho + v_rel).
-void EscapeSequence::seat_point(const double* y, const Vec3& rho, const Vec3& v_rel, double* out6) const {
-  const double* st = y + L_.seat;
-  const Mat3 A = seat_A(y);
-  const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
-  const Vec3 rp = r + A.transpose() * rho, vp = A.transpose() * (V + w.cross(rho) + v_rel);
-  for (int i = 0; i < 3; ++i) {
-    out6[i] = rp[i];
-    out6[3 + i] = vp[i];
-  }
-}
-
-// The seat/man airspeed (the V_S / V_AS of the filling times and the sequencer).
-double EscapeSequence::seat_airspeed(const double* y) const {
-  const double* st = y + L_.seat;
-  return (Vec3(st[0], st[1], st[2]) - seat_A(y) * model_.settings.wind_efcs_ft_s).norm();
-}
-
 // The container opens (its recovery chute's component reacts: a WORD lanyard already
 // taut pulls the canopy out at once).
 void EscapeSequence::container_open_now(EventControl& ctl) {
@@ -172,18 +140,7 @@ void EscapeSequence::on_chute_event(const std::string& what) {
   if (what == separation_event) ode_.seat_man_body().separate();
 }
 
-void EscapeSequence::on_start(double t0, double* y, EventControl& ctl) {
-  if (model_.settings.start == StartStage::seat_drogue) {
-    // the drogue at line stretch: t_fDC = k_DC / V_AS (sec. III.E)
-    const double t_fill_s = ode_.drogue().line_stretch(t0, seat_airspeed(y));
-    ctl.log("drogue_line_stretch");
-    ctl.schedule(t0 + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
-                 timed_event_name(Timed::drogue_full_inflation));
-  }
-}
-
-void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
-  const double t = ctl.t_s();
+void EscapeSequence::on_witness(int i, double*, EventControl& ctl) {
   SeatManBodyDynamics& body = ode_.seat_man_body();
   const SeatManBodyDynamics::Witnesses& wb = body.witnesses();
   if (i == wb.catapult_separation) {
@@ -196,11 +153,6 @@ void EscapeSequence::on_witness(int i, double* y, EventControl& ctl) {
     body.dart_end();
   } else if (i == wb.ground) {
     ctl.stop("ground_impact");
-  } else if (i == ode_.drogue().witnesses().line_stretch) {
-    // Drogue-WORD mode: t_fDC = k_DC / V_AS with the seat airspeed now (sec. III.E)
-    const double t_fill_s = ode_.drogue().line_stretch(t, seat_airspeed(y));
-    ctl.schedule(t + t_fill_s, static_cast<int>(Timed::drogue_full_inflation),
-                 timed_event_name(Timed::drogue_full_inflation));
   } else if (i == ode_.sequencer().witnesses().container_altitude) {
     container_open_now(ctl);
   }
@@ -233,14 +185,6 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
                    timed_event_name(Timed::word_release));
       break;
     }
-    case Timed::drogue_projection: {
-      // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
-      double state6[6];
-      seat_point(y, sys_.drogue.r_SDC, sys_.drogue.V_DP, state6);
-      ode_.drogue().project(y, state6);
-      break;
-    }
-    case Timed::drogue_full_inflation: break;  // tau_DC reaches 1: m_a_dot drops to 0 (a restart)
     case Timed::word_release: {
       ode_.word().release();
       ctl.schedule(t + p_[Param::dt_WRDI], static_cast<int>(Timed::word_ignition), timed_event_name(Timed::word_ignition));
@@ -251,9 +195,7 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
     }
     case Timed::word_ignition: {
       // sec. III.F (sim/seat/word.cpp): Drogue-WORD when the drogue's line has stretched
-      const std::optional<Vec3> drogue_r =
-          ode_.drogue().line_stretched() ? std::optional<Vec3>(ode_.drogue().position(y)) : std::nullopt;
-      ode_.word().ignite(t, y, y + L_.seat, seat_A(y), drogue_r);
+      ode_.word().ignite(t, y, y + L_.seat, seat_A(y), ode_.drogue_on_its_line(y));
       choice_.word_mode = ode_.word().drogue_mode() ? "drogue-word" : "inertia-word";
       break;
     }
@@ -280,7 +222,6 @@ bool EscapeSequence::after_step(double, double* y) {
                                         speed, max_body_speed_ft_s));
   };
   check(ode_.seat_man_body().active(), L_.seat, true, "seat/man");
-  check(ode_.drogue().out(), L_.drogue, false, "drogue chute");
   check(ode_.word().burning(), L_.word, false, "WORD rocket");
   return renormalised;
 }

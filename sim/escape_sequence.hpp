@@ -1,8 +1,9 @@
 #pragma once
 // The SEU-3/A escape sequence: the right-hand side and guards of SeatManDynamics, the
 // event reactions of sec. II-III (the catapult unlock, the decision table at SBR
-// ignition, the drogue and WORD deployments, the container's opening, seat/man
-// separation on its recovery chute's event), and the start of a run at a later stage. An EjectionSeatComponent wraps it for the
+// ignition, the WORD's release and ignition, the container's opening, seat/man
+// separation on its recovery chute's event), and the start of a run at a later stage.
+// Its drogue and recovery chute are components of their own beside it. An EjectionSeatComponent wraps it for the
 // assembly (sim/components/ejection_seat.*), which decides its active state slices.
 #include <string>
 #include <vector>
@@ -38,7 +39,6 @@ class EscapeSequence {
   // Every event it can log (its units' phase boundaries, its timed events, what its
   // reactions log besides), each once, in that order.
   std::vector<std::string> event_names() const;
-  void on_start(double t0, double* y, EventControl& ctl);
   void on_witness(int i, double* y, EventControl& ctl);
   void on_timed(int id, double* y, EventControl& ctl);
   // An event its recovery chute logged (its name without the component's prefix):
@@ -56,8 +56,6 @@ class EscapeSequence {
 
  private:
   Mat3 seat_A(const double* y) const;
-  void seat_point(const double* y, const Vec3& rho, const Vec3& v_rel, double* out6) const;
-  double seat_airspeed(const double* y) const;
   void container_open_now(EventControl& ctl);
 
   const Model& model_;

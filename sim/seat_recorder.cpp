@@ -40,14 +40,16 @@ StateSnapshot snapshot(double t, const Outputs& d) {
 
 // Peaks of every active body and line from one evaluated instant.
 // man: his outputs while he is free (null: in the seat); chute: its outputs (null: none)
+// drogue: its unit and outputs (null: none)
 void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn, const ManAloneOutputs* man,
-                  const RecoveryChuteOutputs* chute) {
+                  const RecoveryChuteOutputs* chute, const DrogueDynamics* drogue, const DrogueOutputs* drogue_out) {
   if (dyn.seat_man_body().active()) {
     sm.seat_man.update(t, d.accel_g);
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
   }
   if (man) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, man->r_E.y());
-  if (dyn.drogue().line_stretched() && d.bridle_tension_lbf > sm.bridle_tension_lbf.value) sm.bridle_tension_lbf = {d.bridle_tension_lbf, t};
+  if (drogue && drogue->line_stretched() && drogue_out->bridle_tension_lbf > sm.bridle_tension_lbf.value)
+    sm.bridle_tension_lbf = {drogue_out->bridle_tension_lbf, t};
   if (dyn.word().burning() && !dyn.word().lanyard_cut() && d.lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
     sm.lanyard_tension_lbf = {d.lanyard_tension_lbf, t};
   if (man) {
@@ -97,7 +99,7 @@ void SeatRecorder::track_descent(double t) {
 }
 
 void SeatRecorder::sample(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_);
   track_descent(t);
   if (seq_.seat_man_body().active()) {
     dri_t_.push_back(t);
@@ -106,12 +108,12 @@ void SeatRecorder::sample(double t) {
 }
 
 void SeatRecorder::before_events(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_);
   before_ = diag_;
 }
 
 void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
     const std::string what = e.name.substr(prefix_.size());

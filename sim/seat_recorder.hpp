@@ -46,6 +46,11 @@ class SeatRecorder {
     chute_ = chute;
     chute_out_ = outputs;
   }
+  // Its drogue, a component of its own (sim/components/drogue.*), as its chute.
+  void read_drogue_from(const DrogueDynamics* drogue, const DrogueOutputs* outputs) {
+    drogue_ = drogue;
+    drogue_out_ = outputs;
+  }
   // The row of the last evaluated instant, in trajectory_channels() order.
   void fill_row(double t, std::vector<double>& row) const;
 
@@ -65,6 +70,8 @@ class SeatRecorder {
   const ManAloneOutputs* man_out_ = nullptr;
   const RecoveryChuteDynamics* chute_ = nullptr;
   const RecoveryChuteOutputs* chute_out_ = nullptr;
+  const DrogueDynamics* drogue_ = nullptr;
+  const DrogueOutputs* drogue_out_ = nullptr;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
   DescentWatch descent_;
 };

@@ -113,8 +113,8 @@ struct Trajectory {
   Summary summary;
   RunStats stats;
   // the assembly's state at t_end (its components' slices; a seat system file run alone:
-  // its carrier's, its sequence's in StateLayout, its recovery chute's, its man alone's,
-  // its seat alone's)
+  // its carrier's, its sequence's in StateLayout, its drogue's, its recovery chute's,
+  // its man alone's, its seat alone's)
   std::vector<double> state_at_end;
 
   std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }
@@ -150,18 +150,18 @@ Trajectory simulate(const Model& model, const ParameterSet& params, const SimOpt
 struct Environment;
 // The assembly of a model's components for one run: a system of components as its file
 // lists them, or a seat system file's one seat with no name (its carrier, the seat, its
-// recovery chute, and the man alone and the seat alone that leave it). simulate() runs it; tests that
+// drogue and recovery chute, and the man alone and the seat alone that leave it). simulate() runs it; tests that
 // integrate or evaluate a run's components directly build it here.
 std::unique_ptr<Assembly> make_assembly(const Model& model, const ParameterSet& params, const Environment& env);
 
 // The channels of a seat system's escape sequence in column order: t, then those its
-// units declare (sim/seat/channels.hpp). A run of a seat system adds its recovery
-// chute's, its man alone's and its seat alone's after them (components of their own:
-// model_channels has the run's whole list).
+// units declare (sim/seat/channels.hpp). A run of a seat system adds its drogue's, its
+// recovery chute's, its man alone's and its seat alone's after them (components of
+// their own: model_channels has the run's whole list).
 const std::vector<Channel>& trajectory_channels();
 // The channels of this model's trajectories: those its components declare (a seat
-// system file: its sequence's, then its recovery chute's, its man alone's and its seat
-// alone's).
+// system file: its sequence's, then its drogue's, its recovery chute's, its man alone's
+// and its seat alone's).
 std::vector<Channel> model_channels(const Model& model);
 // Every event a run of this model can log (for validating cases and records).
 std::vector<std::string> model_event_names(const Model& model);

@@ -17,6 +17,7 @@
 #include "fit/synth.hpp"
 #include "sim/components/carrier.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/drogue.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
@@ -184,7 +185,7 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
     }
     if (dynamic_cast<const SeatAloneComponent*>(c.get()) || dynamic_cast<const ManAloneComponent*>(c.get()))
       for (const auto& sl : c->slices()) alone_states += sl.size;
-    if (dynamic_cast<const RecoveryChuteComponent*>(c.get()))
+    if (dynamic_cast<const RecoveryChuteComponent*>(c.get()) || dynamic_cast<const DrogueComponent*>(c.get()))
       for (const auto& sl : c->slices()) chute_states += sl.size;
     for (const auto& sl : c->slices())
       if (sl.name.find("aircraft") != std::string::npos || sl.name == "carrier") ++aircraft_slices;
@@ -195,8 +196,8 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   const int seat_only = StateLayout(7).size - 7;  // one seat's sequence, no carrier
   EXPECT_EQ(seat_states, 2 * seat_only);
   EXPECT_EQ(alone_states, 2 * 2 * 13);  // each seat's man alone and seat alone, components of their own
-  EXPECT_EQ(chute_states, 2 * 6);       // and its recovery chute
-  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 6 + 2 * 2 * 13);
+  EXPECT_EQ(chute_states, 2 * 2 * 6);   // and its drogue and recovery chute
+  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 2 * 6 + 2 * 2 * 13);
 
   std::vector<double> y = a.release_state(Release{});
   auto channel = [&](const std::string& name) -> const ChannelSpec* {

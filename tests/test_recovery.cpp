@@ -11,6 +11,7 @@
 #include "sim/seat/points.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/drogue.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/simulate.hpp"
@@ -434,12 +435,13 @@ TEST(DrogueUnit, TheContainerFliesOnItsOwnDragAndTheBridlePullsItsAnchorAsHardAs
   const double L = dr.l_DCL_ft + dr.l_SLDC_ft;
   y[0] = anchor.r.x() + L + 1.0;
   y[3] = 150.0; y[4] = 0.0;  // moving with the anchor: no closing speed
-  Outputs out = Outputs::inactive();
+  DrogueOutputs out = DrogueOutputs::inactive();
   const Vec3 on_anchor = drogue.forces(0.5, y.data(), dy.data(), anchor, air, &out);
   EXPECT_NEAR(on_anchor.x(), p[Param::k_SDC] * 1.0, 1e-9 * p[Param::k_SDC]);
   EXPECT_NEAR(on_anchor.y(), 0.0, 1e-12);
   EXPECT_NEAR(out.bridle_tension_lbf, p[Param::k_SDC], 1e-9 * p[Param::k_SDC]);
-  EXPECT_DOUBLE_EQ(out.drogue_tau, 0.0);  // filling starts at line stretch
+  EXPECT_DOUBLE_EQ(out.tau, 0.0);
+  EXPECT_EQ(drogue.pull_on_anchor(y.data(), anchor), on_anchor);  // the anchor's share, alone  // filling starts at line stretch
   EXPECT_DOUBLE_EQ(drogue.bridle_stretch_ft(y.data(), anchor.r), 1.0);
 }
 
@@ -553,8 +555,9 @@ TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOf
 // Phase 1 across components (sim/components/recovery_chute.*): the canopy's strip-out
 // reaction reaches the seat/man through its published body (the chute's forces pass)
 // and enters the sequence's equations. The seat/man's acceleration in the assembly minus
-// that of its sequence evaluated alone (no canopy tied to it: the WORD lanyard then pulls
-// nothing, so the reaction is the only difference) is A_SE F / m_S, and F drags the
+// that of its sequence evaluated alone (no canopy or drogue tied to it: the WORD lanyard
+// then pulls nothing, and the drogue's bridle is on the WORD, so the reaction is the
+// only difference) is A_SE F / m_S, and F drags the
 // seat along the canopy's motion out of the pack (docs G-2: F_OSO opposes that motion).
 TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedBody) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
@@ -575,6 +578,8 @@ TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedB
       }
       if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(run.components()[i].get()))
         dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(rc->unit().state());
+      if (const auto* dc = dynamic_cast<const DrogueComponent*>(run.components()[i].get()))
+        dynamic_cast<DrogueComponent&>(*mine).unit().restore(dc->unit().state());
     }
   };
   std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
@@ -599,6 +604,58 @@ TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedB
   const Vec3 got = Vec3(dy[at], dy[at + 1], dy[at + 2]) - Vec3(dz[at], dz[at + 1], dz[at + 2]);
   EXPECT_NEAR((got - expected).norm(), 0.0, 1e-9 * expected.norm()) << got.transpose() << " vs " << expected.transpose();
   EXPECT_NEAR((F.moment - spec.r_SRC_ft.cross(A_SE * F.force)).norm(), 0.0, 1e-12 * F.moment.norm());
+}
+
+// Before WORD ignition the drogue's bridle pulls the seat/man at r_SWRDR, through its
+// published body (the drogue's forces pass, sim/components/drogue.*): in a drogue test
+// (the drogue on the seat from line stretch, no WORD) the seat/man's acceleration in
+// the assembly minus that of its sequence evaluated alone (no drogue tied to it) is
+// A_SE F / m_S, F the bridle's pull (k_SDC times its stretch, toward the drogue).
+TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
+  const Model m = config::load_case(src("configs/cases/drogue-seat-250kt.yaml"));
+  const ParameterSet p = m.nominal();
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                        &m.carrier, &m.settings};
+  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
+  SeatManDynamics alone(m, p);
+  const double t_s = 0.3;  // the drogue filling on its bridle
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = t_s;
+  o.at_end = [&](const Assembly& run) {
+    for (std::size_t i = 0; i < run.components().size(); ++i) {
+      Component* mine = a->components()[i].get();
+      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(run.components()[i].get())) {
+        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(es->sequence().dynamics());
+        alone.restore_stages(es->sequence().dynamics());
+      }
+      if (const auto* dc = dynamic_cast<const DrogueComponent*>(run.components()[i].get()))
+        dynamic_cast<DrogueComponent&>(*mine).unit().restore(dc->unit().state());
+    }
+  };
+  std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
+  const DrogueComponent* drogue = nullptr;
+  for (const auto& c : a->components())
+    if (const auto* dc = dynamic_cast<const DrogueComponent*>(c.get())) drogue = dc;
+  ASSERT_TRUE(drogue);
+  ASSERT_TRUE(drogue->unit().line_stretched());
+  ASSERT_FALSE(alone.word().burning()) << "a drogue test has no WORD";
+  a->derivatives(t_s, y.data(), dy.data());
+  alone(t_s, y.data(), dz.data());
+  const int at = alone.layout().seat;
+  const double* s = y.data() + at;
+  const Mat3 A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+  const seat::Point anchor = seat::body_point(s, A_SE, m.system.word.r_SWRDR);
+  const Vec3 F = drogue->unit().pull_on_anchor(drogue->state(y.data()), anchor);
+  const double* dc = drogue->state(y.data());
+  const Vec3 to_drogue = Vec3(dc[0], dc[1], dc[2]) - anchor.r;
+  const double stretch = to_drogue.norm() - (m.system.drogue.l_DCL_ft + m.system.drogue.l_SLDC_ft);
+  ASSERT_GT(stretch, 0.0) << "the bridle is taut at " << t_s << " s";
+  EXPECT_NEAR(F.norm(), p[Param::k_SDC] * stretch, 1e-9 * p[Param::k_SDC] * stretch);  // undamped, as printed
+  EXPECT_GT(F.dot(to_drogue), 0.0);
+  const Vec3 expected = A_SE * F / m.system.seat_man.mass_slug;
+  const Vec3 got = Vec3(dy[at], dy[at + 1], dy[at + 2]) - Vec3(dz[at], dz[at + 1], dz[at + 2]);
+  EXPECT_NEAR((got - expected).norm(), 0.0, 1e-9 * expected.norm()) << got.transpose() << " vs " << expected.transpose();
 }
 
 }  // namespace recovery_tests

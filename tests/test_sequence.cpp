@@ -254,9 +254,9 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<Witness>& w = dyn.witnesses();
   const std::vector<std::string>& known = known_event_names();
-  const int kinks[2] = {dyn.drogue().witnesses().bridle, dyn.word().witnesses().lanyard};
-  const int first_kink = static_cast<int>(w.size()) - 2;
-  for (int k = 0; k < 2; ++k) {
+  const int kinks[1] = {dyn.word().witnesses().lanyard};
+  const int first_kink = static_cast<int>(w.size()) - 1;
+  for (int k = 0; k < 1; ++k) {
     EXPECT_EQ(kinks[k], first_kink + k);
     EXPECT_FALSE(w[kinks[k]].logged);
     EXPECT_EQ(w[kinks[k]].direction, Crossing::either);
@@ -267,8 +267,7 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
   }
   const auto& wb = dyn.seat_man_body().witnesses();
   const std::vector<int> ids = {wb.catapult_separation, wb.block_exit[0], wb.block_exit[5], wb.dart_start,
-                                wb.dart_end, wb.ground,
-                                dyn.drogue().witnesses().line_stretch, dyn.sequencer().witnesses().container_altitude};
+                                wb.dart_end, wb.ground, dyn.sequencer().witnesses().container_altitude};
   for (std::size_t a = 0; a < ids.size(); ++a) {
     EXPECT_GE(ids[a], 0);
     EXPECT_LT(ids[a], first_kink);
@@ -332,9 +331,9 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/flight-300kt-5000ft.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<SeatSlice> sl = dyn.slices();
-  // the recovery chute, the man alone and the seat alone are components of their own
-  // (sim/components/)
-  ASSERT_EQ(sl.size(), 3u);
+  // the drogue, the recovery chute, the man alone and the seat alone are components of
+  // their own (sim/components/)
+  ASSERT_EQ(sl.size(), 2u);
   int next = m.carrier.state_size();
   EXPECT_GT(next, 0) << "an aircraft carrier integrates its own states";
   for (const SeatSlice& s : sl) {
@@ -344,8 +343,7 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   }
   EXPECT_EQ(next, dyn.size());
   EXPECT_EQ(std::string(sl[0].body), "seat/man");
-  EXPECT_EQ(sl[1].offset, dyn.layout().drogue);
-  EXPECT_EQ(sl[2].offset, dyn.layout().word);
+  EXPECT_EQ(sl[1].offset, dyn.layout().word);
 }
 
 // Each unit declares its own channels (sim/seat/channels.hpp): the channel list, the
@@ -379,23 +377,27 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
     for (const auto& o : owners) owned = owned || n.rfind(o, 0) == 0;
     EXPECT_TRUE(owned) << n << " belongs to no declared body or line";
   }
-  // seat/man, drogue, WORD (the recovery chute, the man alone and the seat alone: their
-  // own components)
-  EXPECT_EQ(t.bodies().size(), 3u);
-  EXPECT_EQ(t.lines().size(), 2u);  // the drogue bridle, the WORD lanyard
-  // a run's channels are the sequence's, then its recovery chute's (13: its 11 and its two
-  // risers), its man alone's (30: his 24, his aerodynamic force and the risers' on him)
-  // and its seat alone's (18), each a component of its own (sim/components/
-  // recovery_chute.*, man_alone.*, seat_alone.*), and its rows are as wide as that list
+  // seat/man, WORD (the drogue, the recovery chute, the man alone and the seat alone:
+  // their own components)
+  EXPECT_EQ(t.bodies().size(), 2u);
+  EXPECT_EQ(t.lines().size(), 1u);  // the WORD lanyard
+  // a run's channels are the sequence's, then its drogue's (8: its 7 and its bridle), its
+  // recovery chute's (13: its 11 and its two risers), its man alone's (30: his 24, his
+  // aerodynamic force and the risers' on him) and its seat alone's (18), each a
+  // component of its own (sim/components/drogue.*, recovery_chute.*, man_alone.*,
+  // seat_alone.*), and its rows are as wide as that list
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
   const std::vector<Channel> run = model_channels(m);
-  ASSERT_EQ(run.size(), ch.size() + 13 + 30 + 18);
+  ASSERT_EQ(run.size(), ch.size() + 8 + 13 + 30 + 18);
   for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(run[i].name, ch[i].name);
-  EXPECT_EQ(run[ch.size()].name, "chute.x");
-  EXPECT_EQ(run[ch.size() + 12].name, "line.riser_left.tension");
-  EXPECT_EQ(run[ch.size() + 13].name, "man.x");
-  EXPECT_EQ(run[ch.size() + 13 + 29].name, "force.risers.z");
-  EXPECT_EQ(run[ch.size() + 13 + 30].name, "seat_alone.x");
+  EXPECT_EQ(run[ch.size()].name, "drogue.x");
+  EXPECT_EQ(run[ch.size() + 7].name, "line.drogue_bridle.tension");
+  const std::size_t chute = ch.size() + 8;
+  EXPECT_EQ(run[chute].name, "chute.x");
+  EXPECT_EQ(run[chute + 12].name, "line.riser_left.tension");
+  EXPECT_EQ(run[chute + 13].name, "man.x");
+  EXPECT_EQ(run[chute + 13 + 29].name, "force.risers.z");
+  EXPECT_EQ(run[chute + 13 + 30].name, "seat_alone.x");
   EXPECT_EQ(run.back().name, "seat_alone.rdot");
   SimOptions opt;
   opt.end_time_s = 0.2;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "sim/components/drogue.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
@@ -27,10 +28,12 @@ void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, c
 
 void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
                                                std::vector<std::unique_ptr<Component>>& out) {
+  auto drogue = std::make_unique<DrogueComponent>(*seat);
   auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   out.push_back(std::move(seat));
+  out.push_back(std::move(drogue));
   out.push_back(std::move(chute));
   out.push_back(std::move(man));
   out.push_back(std::move(alone));
@@ -102,7 +105,7 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
   const StateLayout& L = seq_.layout();
-  layout_slices_.assign(4, -1);
+  layout_slices_.assign(3, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
@@ -127,6 +130,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
     if (auto* sa = dynamic_cast<const SeatAloneComponent*>(c.get()); sa && &sa->seat() == this) seat_alone_ = sa;
     if (auto* ma = dynamic_cast<const ManAloneComponent*>(c.get()); ma && &ma->seat() == this) man_ = ma;
     if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get()); rc && &rc->seat() == this) chute_ = rc;
+    if (auto* dc = dynamic_cast<const DrogueComponent*>(c.get()); dc && &dc->seat() == this) drogue_ = dc;
   }
   if (shared_carrier_) {
     for (const auto& c : assembly.components())
@@ -138,12 +142,16 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   }
   if (!man_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no man alone beside it");
   if (!chute_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no recovery chute beside it");
+  if (!drogue_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no drogue beside it");
   // the sequence reads its man and its chute where their components keep their states
   // (the slices are placed)
   seq_.dynamics().connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
   seq_.dynamics().connect_chute(&chute_->unit(), chute_->slices().front().offset - base_offset());
+  seq_.dynamics().connect_drogue(&drogue_->unit(), drogue_->slices().front().offset - base_offset(),
+                                 &drogue_->bridle_on_word());
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
   recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
+  recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs());
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {
@@ -162,10 +170,9 @@ void EjectionSeatComponent::react(double* y, EventControl& ctl, F&& f) {
   ctl.forward(inner, prefix_, timed_base());
 }
 
-void EjectionSeatComponent::on_start(double t0, double* y, EventControl& ctl) {
-  react(y, ctl, [&](double* s, EventControl& c) {
+void EjectionSeatComponent::on_start(double, double* y, EventControl& ctl) {
+  react(y, ctl, [&](double*, EventControl& c) {
     for (const TimedEventSpec& e : seq_.initial_timed_events()) c.schedule(e.t_s, e.id, e.name);
-    seq_.on_start(t0, s, c);
   });
 }
 
@@ -196,8 +203,7 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   const auto is = [&](int k) { return slice == layout_slices_[static_cast<std::size_t>(k)]; };
   if (is(0)) return true;
   if (is(1)) return seq_.seat_man_body().moving();
-  if (is(2)) return seq_.dynamics().drogue().out();
-  if (is(3)) return seq_.dynamics().word().burning();
+  if (is(2)) return seq_.dynamics().word().burning();
   return false;
 }
 

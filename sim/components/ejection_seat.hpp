@@ -1,8 +1,9 @@
 #pragma once
 // An ejection seat as one component of an assembly (issue 9): the SEU-3/A escape
 // sequence of a seat system file (sim/escape_sequence.hpp: the seat/man on its rails
-// and free, drogue, WORD and the sequencer; its recovery chute, and the man alone and the
-// seat alone that leave it at separation, are components of their own, built beside it) in
+// and free, WORD and the sequencer; its drogue and recovery chute, and the man alone and
+// the seat alone that leave it at separation, are components of their own, built beside
+// it) in
 // its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
 // events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
@@ -18,10 +19,11 @@
 // riser attach points; "<name>.man" and "<name>.seat_alone" are their components'), so a
 // line of another component can be tied to it; what the assembly's force elements put on
 // it enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
-// channels (its recovery chute's reaction in phases 1-3 comes this way too). The
+// channels (its recovery chute's reaction in phases 1-3 and its drogue's bridle before
+// WORD ignition come this way too). The
 // seat/man takes no outside load while locked to the carrier (it is not published
-// then), and the seat's point masses (drogue, WORD, whose equations carry their air
-// mass) are not published.
+// then), and the seat's point mass (the WORD, whose equations carry its air mass) is not
+// published.
 //
 // What it is not yet: the sequence inside it is the one hybrid system of sec. II-III
 // rather than a component per subsystem.
@@ -43,13 +45,15 @@ namespace icarus {
 class SeatAloneComponent;
 class ManAloneComponent;
 class RecoveryChuteComponent;
+class DrogueComponent;
 
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   SeatSystem system;  // the seat system file, with this seat's installation
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
-  // the seat, its recovery chute, then the man alone and the seat alone that leave it at
-  // separation (sim/components/recovery_chute.*, man_alone.*, seat_alone.*)
+  // the seat, its drogue and recovery chute, then the man alone and the seat alone that
+  // leave it at separation (sim/components/drogue.*, recovery_chute.*, man_alone.*,
+  // seat_alone.*)
   void make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
                  const Environment& env) const override;
 };
@@ -61,7 +65,8 @@ class EjectionSeatComponent : public Component {
   // `model` must outlive the component).
   EjectionSeatComponent(const Model& model, const ParameterSet& p);
   // The seat into `out`, then the components built beside it (named like it): its
-  // recovery chute, and the man alone and the seat alone that leave it at separation.
+  // drogue, its recovery chute, and the man alone and the seat alone that leave it at
+  // separation.
   static void add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
                                  std::vector<std::unique_ptr<Component>>& out);
 
@@ -139,9 +144,10 @@ class EjectionSeatComponent : public Component {
   const SeatAloneComponent* seat_alone_ = nullptr;  // the one that leaves it (its summary's peaks)
   const ManAloneComponent* man_ = nullptr;          // its man alone (his air after separation)
   const RecoveryChuteComponent* chute_ = nullptr;   // its recovery chute (the WORD lanyard's other end)
+  const DrogueComponent* drogue_ = nullptr;         // its drogue (the Drogue-WORD's line)
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
-  std::vector<int> layout_slices_;  // slice id of carrier, seat, drogue, WORD (-1: none)
+  std::vector<int> layout_slices_;  // slice id of carrier, seat, WORD (-1: none)
 };
 
 }  // namespace icarus

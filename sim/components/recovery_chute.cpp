@@ -127,9 +127,10 @@ void RecoveryChuteComponent::leave_container(double* y, EventControl& ctl) {
 void RecoveryChuteComponent::forces(double t, const double* y) {
   risers_on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
   if (!unit_.out()) return;
-  if (on_man()) {
+  if (on_man()) {  // (its outputs too: they cost only their copies, and an output instant reads them)
+    risers_out_ = RecoveryChuteOutputs::inactive();
     risers_on_man_ =
-        unit_.on_risers_forces(t, state(y), rate_, man_->state(y), man_body_->A_BE, man_body_->air, nullptr);
+        unit_.on_risers_forces(t, state(y), rate_, man_->state(y), man_body_->A_BE, man_body_->air, &risers_out_);
   } else if (unit_.before_separation() && seat_moving()) {
     const double* s = seat_.seat_man_state(y);
     seat_A_ = seat_A(s);
@@ -142,9 +143,9 @@ void RecoveryChuteComponent::forces(double t, const double* y) {
 void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, RecoveryChuteOutputs* d) {
   if (!unit_.out()) return;
   double* rate = slice(dy, state_);
-  if (on_man()) {
-    if (d) unit_.on_risers_forces(t, state(y), rate, man_->state(y), man_body_->A_BE, man_body_->air, d);
-    else std::copy(rate_, rate_ + RecoveryChuteDynamics::state_size, rate);
+  if (on_man()) {  // computed in this evaluation's forces pass
+    std::copy(rate_, rate_ + RecoveryChuteDynamics::state_size, rate);
+    if (d) *d = risers_out_;
   } else if (unit_.before_separation() && seat_moving()) {
     // with the WORD lanyard's pull its seat's sequence computed for this instant (phases
     // 1-2), in the seat/man's air (docs G-3: the sequence's, of this instant too), at

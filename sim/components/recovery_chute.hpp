@@ -94,6 +94,7 @@ class RecoveryChuteComponent : public Component {
   Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
   Mat3 seat_A_ = Mat3::Identity();  // the seat/man's A_SE of this evaluation (phases 1-3: its forces pass)
   double rate_[RecoveryChuteDynamics::state_size] = {};  // its derivative from the forces pass (phases 3-5)
+  RecoveryChuteOutputs risers_out_ = RecoveryChuteOutputs::inactive();  // and its outputs
   RecoveryChuteOutputs out_ = RecoveryChuteOutputs::inactive();
 };
 

@@ -1,15 +1,22 @@
 #include "sim/seat/drogue.hpp"
-#include "sim/seat/channels.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
 #include "sim/forces/elastic_line.hpp"
 #include "sim/forces/parachute.hpp"
 
 namespace icarus {
+
+DrogueOutputs DrogueOutputs::inactive() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  DrogueOutputs o;
+  o.r_E = o.v_E = Vec3::Constant(nan);
+  o.tau = o.bridle_tension_lbf = nan;
+  return o;
+}
 
 DrogueDynamics::DrogueDynamics(const Drogue& spec, const ParameterSet& p, const Vec3& wind_efcs, int slice)
     : dr_(spec), p_(p), wind_(wind_efcs), slice_(slice) {}
@@ -35,8 +42,19 @@ double DrogueDynamics::bridle_stretch_ft(const double* y, const Vec3& anchor_r) 
   return (position(y) - anchor_r).norm() - (dr_.l_DCL_ft + dr_.l_SLDC_ft);
 }
 
+// Bridle: F_SDC = -k_SDC (|r_WRDDC| - l_DCL - l_SLDC) r/|r| when taut.
+LineState DrogueDynamics::bridle(const seat::Point& dc, const seat::Point& anchor) const {
+  const ElasticLine line{p_[Param::k_SDC], dr_.l_DCL_ft + dr_.l_SLDC_ft, 0.0};
+  return evaluate_line(line, anchor.r, dc.r, anchor.v, dc.v);
+}
+
+Vec3 DrogueDynamics::pull_on_anchor(const double* y, const seat::Point& anchor) const {
+  if (s_.stage != Stage::chute) return Vec3::Zero();
+  return -bridle(seat::particle(y + slice_), anchor).force_on_B;
+}
+
 Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::Point& anchor, const AirState& air,
-                            Outputs* d) const {
+                            DrogueOutputs* d) const {
   const seat::Point dc = seat::particle(y + slice_);
   const double rho = air.density_slug_ft3;
   const Vec3 V_A = dc.v - wind_;  // V_ADC (erratum 5: ydot_DC, not ydot_A)
@@ -50,10 +68,9 @@ Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::P
                        (k_m * dr.container_mass_slug);
     a = -E_C * V_A - Vec3(0.0, units::g0_ft_s2, 0.0);
   } else {
-    // Bridle: F_SDC = -k_SDC (|r_WRDDC| - l_DCL - l_SLDC) r/|r| when taut; its reaction
-    // F_DCS = -A_SE F_SDC on the seat, or F_DCW = -F_WDC on the WORD.
-    const ElasticLine bridle{p_[Param::k_SDC], dr.l_DCL_ft + dr.l_SLDC_ft, 0.0};
-    const LineState ls = evaluate_line(bridle, anchor.r, dc.r, anchor.v, dc.v);
+    // the bridle; its reaction F_DCS = -A_SE F_SDC on the seat, or F_DCW = -F_WDC on the
+    // WORD (pull_on_anchor)
+    const LineState ls = bridle(dc, anchor);
     on_anchor = -ls.force_on_B;
     const double tau = std::clamp((t - s_.t_line_stretch_s) / s_.t_fill_s, 0.0, 1.0);
     const parachute::CanopyLoad cl = parachute::canopy_load(dr.D0_ft, dr.k_SQ, dr.coefficients, 1.0, tau, tau >= 1.0,
@@ -62,27 +79,17 @@ Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::P
     const double m_DC = k_m * dr.mass_slug;
     a = (cl.force + ls.force_on_B - Vec3(0.0, m_DC * units::g0_ft_s2, 0.0)) / (m_DC + cl.added_mass_slug);
     if (d) {
-      d->drogue_tau = tau;
+      d->tau = tau;
       d->bridle_tension_lbf = ls.tension_lbf;
     }
   }
   seat::particle_rate(dy + slice_, dc.v, a);
   if (d) {
-    d->drogue_r = dc.r;
-    d->drogue_v_E = dc.v;
+    d->r_E = dc.r;
+    d->v_E = dc.v;
     if (s_.stage == Stage::container) d->bridle_tension_lbf = 0.0;
   }
   return on_anchor;
-}
-
-// Its channels (sim/seat/channels.hpp): the drogue point mass, its fill and its bridle.
-void DrogueDynamics::declare_channels(SeatChannelTable& table) {
-  using D = const Outputs&;
-  table.body("drogue", false);
-  table.add3("drogue.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.drogue_r); });
-  table.add3("drogue.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.drogue_v_E); });
-  table.add("drogue.tau", "-", [](D d, double* o) { *o = d.drogue_tau; });
-  table.line("drogue_bridle", [](D d, double* o) { *o = d.bridle_tension_lbf; });
 }
 
 }  // namespace icarus

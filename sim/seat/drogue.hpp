@@ -2,48 +2,39 @@
 // The SEU-3/A drogue (TR-3098 sec. III.D-E) as a unit of its own: the container
 // projected from the seat, flying as a point mass until its line stretches, then the
 // drogue chute filling on its bridle (to the seat's WORD-drogue attach point before
-// WORD ignition, to the WORD after it). It owns its stage (changed only by its own
-// reactions), its point-mass slice and its guard values; the seat system calls it where
-// the report's order of computation puts it.
+// WORD ignition, to the WORD after it). Its physics; its component (sim/components/
+// drogue.*) owns it for a run and declares its state, witnesses, events and channels.
 #include "sim/core/atmosphere.hpp"
 #include "sim/core/frames.hpp"
 #include "sim/model.hpp"
 #include "sim/params.hpp"
-#include "sim/seat/witnesses.hpp"
+#include "sim/forces/elastic_line.hpp"
 #include "sim/seat/points.hpp"
 
 namespace icarus {
 
-class SeatChannelTable;
-
-struct Outputs;
+// What one evaluation of the drogue gives its channels and its seat's summary (NaN while
+// stowed).
+struct DrogueOutputs {
+  Vec3 r_E, v_E;  // EFCS
+  double tau = 0.0, bridle_tension_lbf = 0.0;
+  static DrogueOutputs inactive();
+};
 
 class DrogueDynamics {
  public:
   enum class Stage : int { stowed = 0, container = 1, chute = 2 };
-  // Its slice of the seat system's state: a point mass (x y z xdot ydot zdot, EFCS).
+  // Its state: a point mass (x y z xdot ydot zdot, EFCS).
   static constexpr int state_size = 6;
-  static constexpr const char* body_name = "drogue chute";
-  // its output channels, declared once (sim/seat/channels.hpp)
-  static void declare_channels(SeatChannelTable& table);
   struct RunState {
     Stage stage = Stage::stowed;
     double t_line_stretch_s = 0.0;  // t_LSDC
     double t_fill_s = 1.0;          // t_fDC = k_DC / V_AS at line stretch
   };
 
-  // `slice`: offset of the drogue's 6 states (x y z, xdot ydot zdot; EFCS) in the state.
+  // `slice`: offset of the drogue's 6 states (x y z, xdot ydot zdot; EFCS) in the `y`
+  // its functions are given (0: y is its own state).
   DrogueDynamics(const Drogue& spec, const ParameterSet& p, const Vec3& wind_efcs, int slice);
-
-  // Its witnesses: line stretch (|r_WRDDC| reaches l_DCL) and its bridle taut or slack.
-  struct Witnesses {
-    int line_stretch = -1, bridle = -1;
-  };
-  void declare_witnesses(SeatWitnessTable& table) {
-    table.event(&w_.line_stretch, "drogue_line_stretch", Crossing::rising);
-    table.line_kink(&w_.bridle, "drogue_bridle");
-  }
-  const Witnesses& witnesses() const { return w_; }
 
   int slice() const { return slice_; }
   const RunState& state() const { return s_; }
@@ -68,7 +59,10 @@ class DrogueDynamics {
   // Writes the drogue's derivative and returns the bridle's force on its anchor (EFCS;
   // zero before line stretch). anchor: the WORD, or the seat's attach point r_SWRDR.
   Vec3 forces(double t, const double* y, double* dy, const seat::Point& anchor, const AirState& air,
-              Outputs* d) const;
+              DrogueOutputs* d) const;
+  // The bridle's force on its anchor alone (EFCS; zero before line stretch): a function
+  // of the state, for the anchor's equations before the drogue's own.
+  Vec3 pull_on_anchor(const double* y, const seat::Point& anchor) const;
 
   // --- guards ------------------------------------------------------------------------------
   // |r_WRDDC| - l_DCL: the drogue line stretches (before line stretch).
@@ -82,7 +76,7 @@ class DrogueDynamics {
   Vec3 wind_;
   int slice_;
   RunState s_;
-  Witnesses w_;
+  LineState bridle(const seat::Point& dc, const seat::Point& anchor) const;
 };
 
 }  // namespace icarus

@@ -1,0 +1,149 @@
+#include "sim/components/drogue.hpp"
+
+#include "sim/bodies/rigid_body.hpp"
+#include "sim/components/assembly.hpp"
+#include "sim/components/ejection_seat.hpp"
+#include "sim/components/rigid_body.hpp"
+
+namespace icarus {
+
+namespace {
+Mat3 A_of(const double* b) { return dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])); }
+}  // namespace
+
+DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
+    : Component(seat.name()),
+      seat_(seat),
+      sys_(seat.model().system),
+      wind_(seat.model().settings.wind_efcs_ft_s),
+      unit_(sys_.drogue, seat.params(), wind_, 0),
+      start_(seat.model().settings.start),
+      t_projection_s_(sys_.t_handle_pull_s + seat.params()[Param::t_DP]) {
+  state_ = declare_state("drogue chute (x y z xdot ydot zdot)", DrogueDynamics::state_size);
+  // sec. III.E: line stretch (|r_WRDDC| reaches l_DCL), then its bridle taut or slack (a
+  // restart only)
+  line_stretch_w_ = declare_witness("drogue_line_stretch", Crossing::rising, true);
+  bridle_w_ = declare_witness(std::string(bridle_name) + "_taut_or_slack", Crossing::either, false);
+  projection_event_ = declare_event("drogue_projection");
+  line_stretch_event_ = declare_event("drogue_line_stretch");  // a drogue test's start logs it too
+  full_inflation_event_ = declare_event("drogue_full_inflation");
+  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
+  const std::string n = pre + body_name + ".";
+  const DrogueOutputs& o = out_;
+  declare_channel3(n, "x", "y", "z", "ft", [&o] { return o.r_E; });
+  declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", [&o] { return o.v_E; });
+  declare_channel(n + "tau", "-", [&o] { return o.tau; });
+  declare_channel(pre + "line." + bridle_name + ".tension", "lbf", [&o] { return o.bridle_tension_lbf; });
+}
+
+void DrogueComponent::connect(Assembly& assembly) {
+  const std::string pre = name().empty() ? std::string() : name() + ".";
+  seat_body_ = assembly.find_body(pre + "seat");
+  if (!seat_body_) throw std::logic_error("drogue of '" + name() + "': its seat publishes no seat/man body");
+}
+
+bool DrogueComponent::word_burning() const { return seat_.sequence().dynamics().word().burning(); }
+bool DrogueComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }
+
+seat::Point DrogueComponent::anchor(const double* y) const {
+  if (word_burning()) return seat::particle(seat_.word_state(y));
+  const double* s = seat_.seat_man_state(y);
+  return seat::body_point(s, A_of(s), sys_.word.r_SWRDR);
+}
+
+// A drogue test (the case's seat_drogue start): the seat/man released upright in free
+// flight by its sequence, the drogue trailing it at line stretch, |r_WRDDC| = l_DCL.
+void DrogueComponent::release(const Release&, double* y) {
+  if (start_ != StartStage::seat_drogue) return;
+  unit_.start_trailing();
+  const DropStart& d = seat_.model().settings.drop;
+  double seat13[13];  // the seat/man's pose as its sequence placed it
+  Vec3 v_E;
+  const Mat3 A_SE = release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, seat13, v_E);
+  const Vec3 at = Vec3(0.0, d.altitude_ft, 0.0) + A_SE.transpose() * sys_.word.r_SWRDR;
+  const Vec3 r = at - sys_.drogue.l_DCL_ft * v_E.normalized();
+  double* c = state(y);
+  for (int i = 0; i < 3; ++i) {
+    c[i] = r[i];
+    c[3 + i] = v_E[i];
+  }
+}
+
+void DrogueComponent::on_start(double t0, double* y, EventControl& ctl) {
+  if (start_ == StartStage::handle_pull) schedule(ctl, t_projection_s_, timed_projection, projection_event_);
+  if (start_ == StartStage::seat_drogue) {
+    line_stretch(t0, y, ctl);
+    ctl.log(line_stretch_event_);
+  }
+}
+
+// Line stretch (sec. III.E): t_fDC = k_DC / V_AS, the seat/man's airspeed now.
+void DrogueComponent::line_stretch(double t, const double* y, EventControl& ctl) {
+  const double* s = seat_.seat_man_state(y);
+  const double V_AS = (Vec3(s[0], s[1], s[2]) - A_of(s) * wind_).norm();
+  const double t_fill_s = unit_.line_stretch(t, V_AS);
+  schedule(ctl, t + t_fill_s, timed_full_inflation, full_inflation_event_);
+}
+
+void DrogueComponent::forces(double, const double* y) {
+  bridle_on_word_.setZero();
+  if (!unit_.line_stretched()) return;
+  const Vec3 F = unit_.pull_on_anchor(state(y), anchor(y));
+  if (word_burning()) {
+    bridle_on_word_ = F;  // F_DCW = -F_WDC
+  } else if (seat_moving()) {  // F_DCS = -A_SE F_SDC, at r_SWRDR
+    const double* s = seat_.seat_man_state(y);
+    seat_body_->force_E += F;
+    seat_body_->moment_B += sys_.word.r_SWRDR.cross(A_of(s) * F);
+  }
+}
+
+void DrogueComponent::evaluate(double t, const double* y, double* dy, DrogueOutputs* d) {
+  if (!unit_.out()) return;
+  // in the air its seat's sequence evaluated for this instant (docs G-3)
+  unit_.forces(t, state(y), slice(dy, state_), anchor(y), seat_.sequence().dynamics().principal_air(), d);
+}
+
+void DrogueComponent::derivatives(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
+
+void DrogueComponent::output_derivatives(double t, const double* y, double* dy) {
+  out_ = DrogueOutputs::inactive();
+  evaluate(t, y, dy, &out_);
+}
+
+bool DrogueComponent::witness_active(int i) const {
+  if (i == line_stretch_w_) return seat_moving() && unit_.stage() == DrogueDynamics::Stage::container;
+  if (i == bridle_w_) return unit_.line_stretched() && (word_burning() || seat_moving());
+  return false;
+}
+
+void DrogueComponent::witness_values(double, const double* y, double* g) const {
+  if (witness_active(line_stretch_w_)) g[line_stretch_w_] = unit_.line_stretch_guard_ft(state(y), anchor(y).r);
+  if (witness_active(bridle_w_)) g[bridle_w_] = unit_.bridle_stretch_ft(state(y), anchor(y).r);
+}
+
+void DrogueComponent::on_witness(int i, double* y, EventControl& ctl) {
+  if (i == line_stretch_w_) line_stretch(ctl.t_s(), y, ctl);  // Drogue-WORD mode (sec. III.E)
+  // its bridle (taut or slack): a restart only
+}
+
+void DrogueComponent::on_timed(int id, double* y, EventControl&) {
+  if (id == timed_projection) {
+    // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
+    const double* s = seat_.seat_man_state(y);
+    const Mat3 A = A_of(s);
+    const Vec3 V(s[0], s[1], s[2]), w(s[3], s[4], s[5]), r(s[10], s[11], s[12]);
+    const Vec3& rho = sys_.drogue.r_SDC;
+    const Vec3 rp = r + A.transpose() * rho, vp = A.transpose() * (V + w.cross(rho) + sys_.drogue.V_DP);
+    const double state6[6] = {rp.x(), rp.y(), rp.z(), vp.x(), vp.y(), vp.z()};
+    unit_.project(state(y), state6);
+  }
+  // timed_full_inflation: tau_DC reaches 1, m_a_dot drops to 0 (a restart)
+}
+
+bool DrogueComponent::after_step(double, double* y) {
+  settle_point_mass_step(name(), "drogue chute", state(y), unit_.out());
+  return false;
+}
+
+}  // namespace icarus

@@ -1,0 +1,83 @@
+#pragma once
+// The SEU-3/A drogue (TR-3098 sec. III.D-E: sim/seat/drogue.*) as a component of its own
+// (issue 9), the fourth unit moved out of the escape sequence. Built beside its seat
+// (after it) and named like it, so its channels ("drogue.x", "line.drogue_bridle.
+// tension") and events ("drogue_projection", "drogue_line_stretch",
+// "drogue_full_inflation") keep their names.
+//
+// It owns its 6 states (a point mass, EFCS), its stage, its witnesses (line stretch, its
+// bridle taut or slack), its timed events (its projection t_DP after handle pull, its
+// full inflation t_fDC after line stretch) and their reactions, its channels and its
+// divergence check. Its bridle runs to the seat's WORD-drogue attach point r_SWRDR
+// before WORD ignition and to the WORD after it:
+// - forces pass (the state alone): the bridle's pull on its anchor, on the seat/man's
+//   published body, or kept for the WORD (bridle_on_word, which the sequence adds to the
+//   rocket's lines);
+// - derivatives pass (after the seat's): its own derivative, in the air the sequence
+//   evaluated for the instant (docs G-3: one atmosphere for the seat/man and the bodies
+//   deployed from it).
+// The sequence reads its stage and position for the Drogue-WORD (ignition mode and aim).
+#include <string>
+
+#include "sim/components/component.hpp"
+#include "sim/seat/drogue.hpp"
+#include "sim/simulate.hpp"
+
+namespace icarus {
+
+class EjectionSeatComponent;
+
+class DrogueComponent : public Component {
+ public:
+  static constexpr const char* body_name = "drogue";
+  static constexpr const char* bridle_name = "drogue_bridle";
+
+  // `seat`: the ejection seat it is projected from (its system, parameters and case).
+  explicit DrogueComponent(const EjectionSeatComponent& seat);
+
+  const EjectionSeatComponent& seat() const { return seat_; }
+  const DrogueDynamics& unit() const { return unit_; }
+  DrogueDynamics& unit() { return unit_; }  // (a test or benchmark setting its stage)
+  const double* state(const double* y) const { return slice(y, state_); }
+  double* state(double* y) const { return slice(y, state_); }
+  const DrogueOutputs& outputs() const { return out_; }
+  // The bridle's pull on the WORD (EFCS) of this evaluation's forces pass (zero while it
+  // is tied to the seat or slack); a fixed address, read by the sequence.
+  const Vec3& bridle_on_word() const { return bridle_on_word_; }
+
+  void connect(Assembly& assembly) override;
+  void release(const Release& r, double* y) override;
+  void on_start(double t0, double* y, EventControl& ctl) override;
+  void forces(double t, const double* y) override;
+  void derivatives(double t, const double* y, double* dy) override;
+  void output_derivatives(double t, const double* y, double* dy) override;
+  void witness_values(double t, const double* y, double* g) const override;
+  bool witness_active(int i) const override;
+  void on_witness(int i, double* y, EventControl& ctl) override;
+  void on_timed(int id, double* y, EventControl& ctl) override;
+  bool slice_active(int) const override { return unit_.out(); }
+  bool after_step(double t, double* y) override;
+
+ private:
+  enum Timed : int { timed_projection = 0, timed_full_inflation = 1 };
+  bool word_burning() const;
+  bool seat_moving() const;
+  // the bridle's anchor: the WORD once it burns, the seat's point r_SWRDR before
+  seat::Point anchor(const double* y) const;
+  void line_stretch(double t, const double* y, EventControl& ctl);
+  void evaluate(double t, const double* y, double* dy, DrogueOutputs* d);
+
+  const EjectionSeatComponent& seat_;
+  const SeatSystem& sys_;
+  Vec3 wind_;
+  DrogueDynamics unit_;
+  StartStage start_;
+  double t_projection_s_;  // handle pull + t_DP
+  int state_ = -1, line_stretch_w_ = -1, bridle_w_ = -1;
+  std::string projection_event_, line_stretch_event_, full_inflation_event_;
+  Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, its anchor before WORD ignition
+  Vec3 bridle_on_word_ = Vec3::Zero();
+  DrogueOutputs out_ = DrogueOutputs::inactive();
+};
+
+}  // namespace icarus
