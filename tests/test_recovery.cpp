@@ -552,6 +552,39 @@ TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOf
   EXPECT_DOUBLE_EQ(ma.height_above_ft(y.data(), 0.0), 3000.0 + man.r_SM.y());
 }
 
+// A seat system case's assembly with its components' stages as a run to t_end left them
+// (the seat's units, its drogue's, its recovery chute's), the state there, and its seat's
+// sequence alone with the same stages (no drogue or canopy tied to it).
+struct MidRun {
+  std::unique_ptr<Assembly> assembly;
+  std::unique_ptr<SeatManDynamics> alone;
+  std::vector<double> y;
+};
+MidRun mid_run(const Model& m, const ParameterSet& p, double t_end_s) {
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                        &m.carrier, &m.settings};
+  MidRun r{make_assembly(m, p, env), std::make_unique<SeatManDynamics>(m, p), {}};
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = t_end_s;
+  o.at_end = [&r](const Assembly& ran) {
+    for (std::size_t i = 0; i < ran.components().size(); ++i) {
+      const Component* theirs = ran.components()[i].get();
+      Component* mine = r.assembly->components()[i].get();
+      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(theirs)) {
+        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(es->sequence().dynamics());
+        r.alone->restore_stages(es->sequence().dynamics());
+      }
+      if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(theirs))
+        dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(rc->unit().state());
+      if (const auto* dc = dynamic_cast<const DrogueComponent*>(theirs))
+        dynamic_cast<DrogueComponent&>(*mine).unit().restore(dc->unit().state());
+    }
+  };
+  r.y = simulate(m, p, o).state_at_end;
+  return r;
+}
+
 // Phase 1 across components (sim/components/recovery_chute.*): the canopy's strip-out
 // reaction reaches the seat/man through its published body (the chute's forces pass)
 // and enters the sequence's equations. The seat/man's acceleration in the assembly minus
@@ -562,27 +595,11 @@ TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOf
 TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedBody) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
   const ParameterSet p = m.nominal();
-  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
-                        &m.carrier, &m.settings};
-  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
-  SeatManDynamics alone(m, p);
-  SimOptions o;
-  o.record = false;
-  o.end_time_s = 1.25;  // canopy extraction (phase 1)
-  o.at_end = [&](const Assembly& run) {
-    for (std::size_t i = 0; i < run.components().size(); ++i) {
-      Component* mine = a->components()[i].get();
-      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(run.components()[i].get())) {
-        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(es->sequence().dynamics());
-        alone.restore_stages(es->sequence().dynamics());
-      }
-      if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(run.components()[i].get()))
-        dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(rc->unit().state());
-      if (const auto* dc = dynamic_cast<const DrogueComponent*>(run.components()[i].get()))
-        dynamic_cast<DrogueComponent&>(*mine).unit().restore(dc->unit().state());
-    }
-  };
-  std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
+  MidRun run = mid_run(m, p, 1.25);
+  const std::unique_ptr<Assembly>& a = run.assembly;
+  SeatManDynamics& alone = *run.alone;
+  std::vector<double>& y = run.y;
+  std::vector<double> dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
   const RecoveryChuteComponent* chute = nullptr;
   for (const auto& c : a->components())
     if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
@@ -614,26 +631,12 @@ TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedB
 TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
   const Model m = config::load_case(src("configs/cases/drogue-seat-250kt.yaml"));
   const ParameterSet p = m.nominal();
-  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
-                        &m.carrier, &m.settings};
-  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
-  SeatManDynamics alone(m, p);
   const double t_s = 0.3;  // the drogue filling on its bridle
-  SimOptions o;
-  o.record = false;
-  o.end_time_s = t_s;
-  o.at_end = [&](const Assembly& run) {
-    for (std::size_t i = 0; i < run.components().size(); ++i) {
-      Component* mine = a->components()[i].get();
-      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(run.components()[i].get())) {
-        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(es->sequence().dynamics());
-        alone.restore_stages(es->sequence().dynamics());
-      }
-      if (const auto* dc = dynamic_cast<const DrogueComponent*>(run.components()[i].get()))
-        dynamic_cast<DrogueComponent&>(*mine).unit().restore(dc->unit().state());
-    }
-  };
-  std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
+  MidRun run = mid_run(m, p, t_s);
+  const std::unique_ptr<Assembly>& a = run.assembly;
+  SeatManDynamics& alone = *run.alone;
+  std::vector<double>& y = run.y;
+  std::vector<double> dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
   const DrogueComponent* drogue = nullptr;
   for (const auto& c : a->components())
     if (const auto* dc = dynamic_cast<const DrogueComponent*>(c.get())) drogue = dc;
