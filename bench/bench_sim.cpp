@@ -85,17 +85,7 @@ void BM_RhsBusiestPhase(benchmark::State& state) {
   SimOptions o;
   o.record = false;
   o.end_time_s = 1.25;
-  o.at_end = [&a](const Assembly& run) {
-    for (std::size_t i = 0; i < run.components().size(); ++i) {
-      Component* mine = a->components()[i].get();
-      if (const auto* seat = dynamic_cast<const EjectionSeatComponent*>(run.components()[i].get()))
-        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(seat->sequence().dynamics());
-      if (const auto* chute = dynamic_cast<const RecoveryChuteComponent*>(run.components()[i].get()))
-        dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(chute->unit().state());
-      if (const auto* drogue = dynamic_cast<const DrogueComponent*>(run.components()[i].get()))
-        dynamic_cast<DrogueComponent&>(*mine).unit().restore(drogue->unit().state());
-    }
-  };
+  o.at_end = [&a](const Assembly& run) { a->take_stages_of(run); };
   std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size());
   const RecoveryChuteComponent* chute = nullptr;
   const DrogueComponent* drogue = nullptr;

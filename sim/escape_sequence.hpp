@@ -48,6 +48,12 @@ class EscapeSequence {
   // body faster than any escape-system body can be).
   bool after_step(double t, double* y);
 
+  // Its units' stages and its decision as another sequence of the same system has them
+  // (Component::take_stage_of).
+  void take_stage_of(const EscapeSequence& other) {
+    ode_.restore_stages(other.ode_);
+    choice_ = other.choice_;
+  }
   SeatManDynamics& dynamics() { return ode_; }
   const SeatManDynamics& dynamics() const { return ode_; }
   const SeatManBodyDynamics& seat_man_body() const { return ode_.seat_man_body(); }

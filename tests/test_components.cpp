@@ -361,6 +361,54 @@ class Listener : public Component {
 };
 }  // namespace
 
+// An assembly that takes the stages a run left (Assembly::take_stages_of), evaluated at
+// the state that run ended in, is that run at that instant: every channel equals the
+// run's own row there (a mid-run benchmark or test evaluates what the run did). Checked
+// where most of the run's reactions have changed stages: a drop test's canopy mid-fill
+// (its deployment, line stretch and fill start behind it: the fill's start time is part
+// of its stage) and the SEU-3/A seat in canopy extraction (the sequencer's, the WORD's,
+// the drogue's and the chute's stages changed). Without the stages the fresh assembly's
+// canopy is still packed, and the rows differ: checked below too.
+TEST(Components, AnAssemblyGivenTheStagesARunLeftEvaluatesThatRunsInstant) {
+  for (const auto& [file, t_end] : {std::pair<const char*, double>{"configs/cases/drop-test-c9-release.yaml", 2.4},
+                                    {"configs/cases/flight-300kt-5000ft.yaml", 1.25}}) {
+    const Model m = config::load_case(src(file));
+    const ParameterSet p = m.nominal();
+    const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                          &m.carrier, &m.settings};
+    const std::unique_ptr<Assembly> mid = make_assembly(m, p, env), fresh = make_assembly(m, p, env);
+    SimOptions o;
+    o.end_time_s = t_end;
+    o.sample_times = {t_end};
+    o.at_end = [&mid](const Assembly& ran) { mid->take_stages_of(ran); };
+    const Trajectory run = simulate(m, p, o);
+    ASSERT_EQ(run.rows(), 1u) << file;
+    ASSERT_EQ(run.at(0, 0), t_end) << file;
+    mid->evaluate(t_end, run.state_at_end.data());
+    fresh->evaluate(t_end, run.state_at_end.data());
+    ASSERT_EQ(mid->channels().size(), run.channels.size()) << file;
+    int differ_fresh = 0;
+    for (std::size_t c = 1; c < run.channels.size(); ++c) {
+      const double want = run.at(0, static_cast<int>(c)), got = mid->channels()[c].value();
+      const double not_taken = fresh->channels()[c].value();
+      EXPECT_EQ(mid->channels()[c].name, run.channels[c].name);
+      if (std::isnan(want)) {
+        EXPECT_TRUE(std::isnan(got)) << file << " " << run.channels[c].name << " = " << got;
+      } else {
+        EXPECT_NEAR(got, want, 1e-9 * (1.0 + std::abs(want))) << file << " " << run.channels[c].name;
+      }
+      if (!(not_taken == want) && !(std::isnan(not_taken) && std::isnan(want))) ++differ_fresh;
+    }
+    EXPECT_GT(differ_fresh, 0) << file << ": the stages did not matter, so this test shows nothing";
+  }
+  // two assemblies of different systems are not one another's
+  const Model a = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  const Model b = config::load_case(src("configs/cases/zero-zero.yaml"));
+  const auto x = make_assembly(a, a.nominal(), Environment{});
+  const auto y = make_assembly(b, b.nominal(), Environment{});
+  EXPECT_THROW(x->take_stages_of(*y), std::logic_error);
+}
+
 // One body becoming two, a deployment started by another's event: what a component
 // logs reaches every component at the same time (Assembly::react), and what the
 // handlers log in turn too. A's timed reaction logs a.go; B answers it, C answers B:
@@ -383,6 +431,37 @@ TEST(Components, AComponentsEventReachesTheOthersAtTheSameTime) {
   ASSERT_EQ(r.y.size(), 2u);
   EXPECT_EQ(r.y[0], 1.0);
   EXPECT_EQ(r.y[1], 1.0);
+}
+
+// A drop test's canopy checks its own steps as the seat's point masses do
+// (settle_point_mass_step): mid-fill at its state nothing is wrong; at 21,000 ft/s the
+// run stops naming the canopy (before, only the assembly's finite check saw it, and a
+// canopy flung off at any finite speed ran on).
+TEST(Components, ADivergedCanopyIsNamed) {
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  const ParameterSet p = m.nominal();
+  const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
+                        &m.carrier, &m.settings};
+  const std::unique_ptr<Assembly> a = make_assembly(m, p, env);
+  SimOptions o;
+  o.record = false;
+  o.end_time_s = 0.5;
+  o.at_end = [&a](const Assembly& ran) { a->take_stages_of(ran); };
+  std::vector<double> y = simulate(m, p, o).state_at_end;
+  int at = -1;
+  for (const auto& c : a->components())
+    if (c->name() == "canopy") at = c->slices().front().offset;
+  ASSERT_GE(at, 0);
+  EXPECT_FALSE(a->after_step(0.5, y.data()));
+  y[static_cast<std::size_t>(at) + 3] = 0.0;
+  y[static_cast<std::size_t>(at) + 4] = -2.1e4;
+  y[static_cast<std::size_t>(at) + 5] = 0.0;
+  try {
+    a->after_step(0.5, y.data());
+    ADD_FAILURE() << "a canopy at 21,000 ft/s ran on";
+  } catch (const SimulationError& e) {
+    EXPECT_EQ(std::string(e.what()), "canopy: the canopy reached 2.1e+04 ft/s (more than 20000 ft/s): the run diverged");
+  }
 }
 
 // Every rigid-body component ends its accepted steps the same way

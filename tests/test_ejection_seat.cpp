@@ -280,6 +280,38 @@ TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
   fs::remove_all(dir);
 }
 
+// The recovery chute and the drogue read, in the derivatives pass, values their seat's
+// sequence computes in that same pass (the WORD lanyard's pull, the air): each must be
+// evaluated after its seat. An assembly built in another order is refused when it is
+// built, naming the two components, instead of reading the previous evaluation's values.
+TEST(EjectionSeat, AUnitBeforeTheSeatItReadsFromIsRefused) {
+  const Model m = config::load_case(src("configs/cases/zero-zero.yaml"));
+  const ParameterSet p = m.nominal();
+  auto build = [&](int moved) {
+    std::vector<std::unique_ptr<Component>> units;
+    EjectionSeatComponent::add_with_its_units(std::make_unique<EjectionSeatComponent>(m, p), units);
+    std::vector<std::unique_ptr<Component>> parts;
+    parts.push_back(std::make_unique<CarrierComponent>(m.carrier));
+    if (moved >= 0) parts.push_back(std::move(units[static_cast<std::size_t>(moved)]));
+    for (auto& u : units)
+      if (u) parts.push_back(std::move(u));
+    return std::make_unique<Assembly>(std::move(parts), Environment{});
+  };
+  EXPECT_NO_THROW(build(-1));  // the order add_with_its_units makes
+  for (const auto& [moved, reader] : {std::pair<int, const char*>{1, "the drogue"}, {2, "the recovery chute"}}) {
+    try {
+      build(moved);
+      ADD_FAILURE() << reader << " before its seat was accepted";
+    } catch (const std::logic_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(reader), std::string::npos) << what;
+      EXPECT_NE(what.find("(#2)"), std::string::npos) << what;  // the unit moved before its seat
+      EXPECT_NE(what.find("(#3)"), std::string::npos) << what;  // the seat, one place later
+      EXPECT_NE(what.find("must come after it"), std::string::npos) << what;
+    }
+  }
+}
+
 // A line of another component tied to a seat's body: a 40 lb survival kit lowered on a
 // 15 ft line (2,000 lbf/ft) from the man's C.G., in the recovery drop test of
 // drop-man-chute.yaml (the kit released with the man, at his C.G.). Shown two ways.

@@ -568,18 +568,10 @@ MidRun mid_run(const Model& m, const ParameterSet& p, double t_end_s) {
   o.record = false;
   o.end_time_s = t_end_s;
   o.at_end = [&r](const Assembly& ran) {
-    for (std::size_t i = 0; i < ran.components().size(); ++i) {
-      const Component* theirs = ran.components()[i].get();
-      Component* mine = r.assembly->components()[i].get();
-      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(theirs)) {
-        dynamic_cast<EjectionSeatComponent&>(*mine).sequence().dynamics().restore_stages(es->sequence().dynamics());
+    r.assembly->take_stages_of(ran);
+    for (const auto& c : ran.components())
+      if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(c.get()))
         r.alone->restore_stages(es->sequence().dynamics());
-      }
-      if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(theirs))
-        dynamic_cast<RecoveryChuteComponent&>(*mine).unit().restore(rc->unit().state());
-      if (const auto* dc = dynamic_cast<const DrogueComponent*>(theirs))
-        dynamic_cast<DrogueComponent&>(*mine).unit().restore(dc->unit().state());
-    }
   };
   r.y = simulate(m, p, o).state_at_end;
   return r;

@@ -47,7 +47,30 @@ void Assembly::build() {
   }
   // then each finds what it is tied to (the slices are placed: a seat reads its man's)
   for (auto& c : components_) c->connect(*this);
+  check_order();
   scratch_dy_.assign(static_cast<std::size_t>(size_), 0.0);
+}
+
+void Assembly::check_order() const {
+  // each pass runs the components in order: what one reads from another in the same pass
+  // must have been computed by then
+  auto index_of = [this](const Component* c) {
+    for (std::size_t i = 0; i < components_.size(); ++i)
+      if (components_[i].get() == c) return static_cast<long>(i);
+    return -1L;
+  };
+  auto label = [](const Component& c) { return c.name().empty() ? std::string("(unnamed)") : "'" + c.name() + "'"; };
+  for (std::size_t i = 0; i < components_.size(); ++i)
+    for (const auto& r : components_[i]->reads_from()) {
+      const long j = index_of(r.other);
+      if (j < 0)
+        throw std::logic_error(fmt::format("component {} (#{}), {}: read from a component the assembly does not hold",
+                                           label(*components_[i]), i + 1, r.what));
+      if (j >= static_cast<long>(i))
+        throw std::logic_error(fmt::format(
+            "component {} (#{}), {}: read from component {} (#{}) in the same pass, so it must come after it",
+            label(*components_[i]), i + 1, r.what, label(*r.other), j + 1));
+    }
 }
 
 Body* Assembly::find_body(const std::string& name) {
@@ -104,6 +127,13 @@ std::vector<double> Assembly::release_state(const Release& r) {
     c->kinematics(0.0, y.data());
   }
   return y;
+}
+
+void Assembly::take_stages_of(const Assembly& ran) {
+  if (ran.components_.size() != components_.size() || ran.size_ != size_)
+    throw std::logic_error(fmt::format("take_stages_of: an assembly of {} components and {} states is not one of {} and {}",
+                                       ran.components_.size(), ran.size_, components_.size(), size_));
+  for (std::size_t i = 0; i < components_.size(); ++i) components_[i]->take_stage_of(*ran.components_[i]);
 }
 
 void Assembly::passes(double t, const double* y, double* dy, bool for_outputs) {

@@ -49,6 +49,11 @@ class Assembly : public HybridSystem {
   std::vector<std::string> event_names() const;
 
   std::vector<double> release_state(const Release& r);
+  // Every component's stage as `ran`'s, an assembly built from the same system (a run's
+  // as it ended: SimOptions::at_end): evaluating this one from the state that run left
+  // then evaluates the middle of that run (benchmarks, tests). A logic error when the
+  // two are not built alike.
+  void take_stages_of(const Assembly& ran);
   // Every pass for (t, y), each component's derivatives by its output_derivatives (an
   // ejection seat's recorder): the channel getters then read this instant.
   void evaluate(double t, const double* y);
@@ -72,6 +77,7 @@ class Assembly : public HybridSystem {
   template <class F>
   void react(double* y, EventControl& ctl, const std::string* cause, F&& reaction);
   void build();
+  void check_order() const;  // each component after those it reads from in the same pass
   void passes(double t, const double* y, double* dy, bool for_outputs);
 
   Environment env_;  // before the components: they keep a reference to it

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <stdexcept>
 
+#include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/elastic_line.hpp"
 #include "sim/forces/parachute.hpp"
@@ -248,6 +249,11 @@ void CanopyComponent::derivatives(double t, const double*, double* dy) {
   drag_area_ft2_ = cl.drag_area_ft2;
   alpha_rad_ = cl.alpha_rad;
   added_mass_slug_ = cl.added_mass_slug;
+}
+
+bool CanopyComponent::after_step(double, double* y) {
+  settle_point_mass_step(name(), "canopy", slice(y, state_), slice_active(0));
+  return false;
 }
 
 }  // namespace icarus

@@ -67,6 +67,9 @@ class CanopyComponent : public Component {
   void on_witness(int i, double* y, EventControl& ctl) override;
   void on_timed(int id, double* y, EventControl& ctl) override;
   bool slice_active(int) const override { return body_.active && !held_in_bag(); }
+  // Its divergence check while integrated: finite, no faster than any escape-system body
+  // (settle_point_mass_step, as the drogue's and the recovery chute's).
+  bool after_step(double t, double* y) override;
   Stage stage() const { return stage_; }
   const Body& body() const { return body_; }
   const Body* carrier() const { return carrier_; }  // the body its pack and lines are on
@@ -76,6 +79,17 @@ class CanopyComponent : public Component {
   void tie(Body* other, const Vec3& other_point_ft, double free_length_ft);
   // the longest stretch of its lines (length minus free length, ft; < 0: all slack)
   double line_stretch_ft() const;
+
+  void take_stage_of(const Component& other) override {
+    const auto& o = same_kind<CanopyComponent>(other);
+    stage_ = o.stage_;
+    body_.active = o.body_.active;
+    t_fill_start_s_ = o.t_fill_start_s_;
+    t_fill_s_ = o.t_fill_s_;
+    anchor0_ = o.anchor0_;
+    v_release_ = o.v_release_;
+    t_release_s_ = o.t_release_s_;
+  }
 
  private:
   bool static_line() const {

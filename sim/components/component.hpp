@@ -16,6 +16,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,20 @@ class Component {
   virtual void on_event(const std::string& /*name*/, double* /*y*/, EventControl& /*ctl*/) {}
   virtual bool slice_active(int /*slice*/) const { return true; }
   virtual bool after_step(double /*t*/, double* /*y*/) { return false; }
+  // Takes the stage of `other`, the component at its place in another assembly of the
+  // same system (everything of it that a run's reactions change): an evaluation from
+  // the middle of a run, from the state that run left (Assembly::take_stages_of). A
+  // component whose reactions change nothing keeps the default.
+  virtual void take_stage_of(const Component& /*other*/) {}
+
+  // A value it reads from another component in the same pass that computes it (declared
+  // in connect()): the other must come first in the assembly's order, or it would read
+  // the previous evaluation's value silently. The assembly checks this after connect.
+  struct ReadsFrom {
+    const Component* other = nullptr;
+    std::string what;  // the value, and the pass it is computed in
+  };
+  const std::vector<ReadsFrom>& reads_from() const { return reads_from_; }
 
   // Set by the assembly.
   void place(int witness_base, int timed_base) {
@@ -188,6 +203,17 @@ class Component {
   // "<component>.<what>"; a component with no name (a system file's one seat run
   // alone) logs under the sequence's own names
   std::string event_name(const std::string& what) const { return name_.empty() ? what : name_ + "." + what; }
+  // `other` as this component's own kind (take_stage_of); a logic error otherwise
+  template <class T>
+  const T& same_kind(const Component& other) const {
+    const T* o = dynamic_cast<const T*>(&other);
+    if (!o) throw std::logic_error("component '" + name() + "' cannot take the stage of '" + other.name() +
+                                   "', a component of another kind");
+    return *o;
+  }
+  void reads_in_the_same_pass(const Component& other, std::string what) {
+    reads_from_.push_back({&other, std::move(what)});
+  }
   void schedule(EventControl& ctl, double t_s, int local_id, const std::string& logged_as) const {
     ctl.schedule(t_s, timed_base_ + local_id, logged_as);
   }
@@ -201,6 +227,7 @@ class Component {
   std::vector<ChannelSpec> channels_;
   std::vector<Witness> witnesses_;
   std::vector<std::string> event_names_;
+  std::vector<ReadsFrom> reads_from_;
   int witness_base_ = 0, timed_base_ = 0;
 };
 

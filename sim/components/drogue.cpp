@@ -40,6 +40,7 @@ void DrogueComponent::connect(Assembly& assembly) {
   const std::string pre = name().empty() ? std::string() : name() + ".";
   seat_body_ = assembly.find_body(pre + "seat");
   if (!seat_body_) throw std::logic_error("drogue of '" + name() + "': its seat publishes no seat/man body");
+  reads_in_the_same_pass(seat_, "the drogue: the air its seat's sequence computed (derivatives pass)");
 }
 
 bool DrogueComponent::word_burning() const { return seat_.sequence().dynamics().word().burning(); }

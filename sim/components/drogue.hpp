@@ -58,6 +58,8 @@ class DrogueComponent : public Component {
   bool slice_active(int) const override { return unit_.out(); }
   bool after_step(double t, double* y) override;
 
+  void take_stage_of(const Component& other) override { unit_.restore(same_kind<DrogueComponent>(other).unit_.state()); }
+
  private:
   enum Timed : int { timed_projection = 0, timed_full_inflation = 1 };
   bool word_burning() const;

@@ -109,6 +109,12 @@ class EjectionSeatComponent : public Component {
   // The WORD rocket's 6 states (its recovery chute's lanyard witness).
   const double* word_state(const double* y) const { return own(y) + seq_.layout().word; }
 
+  // its sequence's units' stages and the decision it took (its recorder's summary is
+  // the run's own)
+  void take_stage_of(const Component& other) override {
+    seq_.take_stage_of(same_kind<EjectionSeatComponent>(other).seq_);
+  }
+
  private:
   // The sequence's state vector: its slices laid out as StateLayout has them. With a
   // shared carrier the first nc entries of that vector are not its own (the sequence

@@ -48,6 +48,8 @@ class ManAloneComponent : public Component {
   bool slice_active(int) const override { return unit_.free(); }
   bool after_step(double t, double* y) override;
 
+  void take_stage_of(const Component& other) override { unit_.restore(same_kind<ManAloneComponent>(other).unit_.stage()); }
+
  private:
   void evaluate(const double* y, double* dy, ManAloneOutputs* d);
 

@@ -66,6 +66,9 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components())
     if (auto* m = dynamic_cast<const ManAloneComponent*>(c.get()); m && &m->seat() == &seat_) man_ = m;
   if (!man_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no man alone beside it");
+  // its phase 1-3 derivative reads the WORD lanyard's pull and the air its seat's
+  // sequence computed in the same derivatives pass
+  reads_in_the_same_pass(seat_, "the recovery chute: its seat's WORD lanyard pull and air (derivatives pass)");
 }
 
 bool RecoveryChuteComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }

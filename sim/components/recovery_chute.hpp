@@ -68,6 +68,8 @@ class RecoveryChuteComponent : public Component {
   bool slice_active(int) const override { return unit_.out(); }
   bool after_step(double t, double* y) override;
 
+  void take_stage_of(const Component& other) override { unit_.restore(same_kind<RecoveryChuteComponent>(other).unit_.state()); }
+
  private:
   enum Timed : int { timed_full_inflation = 0, timed_canopy_stretch = 1 };
   bool seat_moving() const;

@@ -52,6 +52,8 @@ class RigidBodyComponent : public Component {
   const Vec3& specific_force_g() const { return accel_g_; }  // at the C.G., body axes, last evaluation
   double weight_lbf() const;  // this run's (after its mass scale)
 
+  void take_stage_of(const Component& other) override { body_.active = same_kind<RigidBodyComponent>(other).body_.active; }
+
  private:
   const RigidBodySpec& spec_;
   MassProperties mass_;  // the spec's, times the mass scale of this run

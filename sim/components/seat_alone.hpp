@@ -39,6 +39,8 @@ class SeatAloneComponent : public Component {
   bool slice_active(int) const override { return unit_.free(); }
   bool after_step(double t, double* y) override;
 
+  void take_stage_of(const Component& other) override { unit_.restore(same_kind<SeatAloneComponent>(other).unit_.stage()); }
+
  private:
   const EjectionSeatComponent& seat_;
   std::string prefix_;  // its seat's ("" alone, "pilot.")
