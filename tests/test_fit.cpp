@@ -94,6 +94,11 @@ channels:
 // The issue's recovery test: every parameter to 4 significant digits (relative error
 // <= 1e-4) from a start 30 % away, noise-free record, correct model.
 TEST(Fit, RecoversSledParametersFromThirtyPercentOff) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a numerical property (a minute under the sanitizers): the optimized build runs it; the "
+                  "sanitizers run the same Levenberg-Marquardt fit of the sled in ParallelJacobianIsBitwiseSerial "
+                  "and ChannelScaleAndBiasRecoverACalibrationError";
+#endif
   const SynthRecord rec("sled_clean", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.00137,
                         false);
   const fit::FitSpec spec = make_spec("sled_clean", {&rec}, std::string(sled_params_30pct) + "optimizer: {threads: 2}\n");
@@ -109,6 +114,10 @@ TEST(Fit, RecoversSledParametersFromThirtyPercentOff) {
 // Recovery chute filling distance and drag-area exponent from a drop test (man alone
 // and canopy, opening phase and 3 s of descent).
 TEST(Fit, RecoversRecoveryChuteFillingFromADrop) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a numerical property: the optimized build runs it (the sanitizers run fits of this drop "
+                  "record in MultiStartIsDeterministicAcrossThreadCounts and EveryNloptMethodWithPolishReachesTheTruth)";
+#endif
   const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}};
   const SynthRecord rec("drop_clean", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", truth, 0.0, false);
   const fit::FitSpec spec = make_spec("drop_clean", {&rec}, R"(parameters:
@@ -557,18 +566,19 @@ optimizer: {threads: 2}
 TEST(Fit, MultiStartIsDeterministicAcrossThreadCounts) {
   const SynthRecord rec("drop_ms", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
                         {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
+#ifdef ICARUS_SANITIZED
+  // the same property on fewer iterations and a shorter window (the fill's start):
+  // determinism does not need convergence
+  const std::string limit = ", max_iterations: 3", window = "[0.0, 0.6]";
+#else
+  const std::string limit, window = "[0.0, 1.5]";
+#endif
   const std::string body = R"(parameters:
   - {id: k_RC, initial: 175.5, lower: 50, upper: 300, scale: 1}
   - {id: n, initial: 1.4, lower: 0.5, upper: 4, scale: 0.01}
 channels:
-  default: {window_s: [0.0, 1.5]}
+  default: {window_s: )" + window + R"(}
 )";
-#ifdef ICARUS_SANITIZED
-  // the same property on fewer iterations: determinism does not need convergence
-  const std::string limit = ", max_iterations: 3";
-#else
-  const std::string limit;
-#endif
   const fit::FitSpec one = make_spec("drop_ms1", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 1" + limit + "}\n");
   const fit::FitSpec two = make_spec("drop_ms2", {&rec}, body + "optimizer: {multistart: 3, seed: 5, threads: 2" + limit + "}\n");
   const fit::FitRun a = fit::run_fit(one, fit::load_tests(one), fit::Progress());
@@ -580,6 +590,10 @@ channels:
 
 // For a nearly linear parameter the profile-likelihood interval is the Wald interval.
 TEST(Fit, ProfileIntervalAgreesWithTheWaldInterval) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a numerical property (75 s under the sanitizers): the optimized build runs it; the profile's "
+                  "code path runs under them in the report fixture's fit (tests/report_fixture.yaml, profiles: k_DC)";
+#endif
   const SynthRecord rec("sled_prof", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true, 6);
   const fit::FitSpec spec = make_spec("sled_prof", {&rec}, R"(parameters:
   - {id: T_C_scale, initial: 1.03, lower: 0.6, upper: 1.4, scale: 0.01}
@@ -614,11 +628,11 @@ TEST(Fit, EveryNloptMethodWithPolishReachesTheTruth) {
   const SynthRecord rec("drop_nl", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml",
                         {{Param::k_RC, 135.0}, {Param::n_RC, 2.0}}, 0.0, false);
 #ifdef ICARUS_SANITIZED
-  // under the sanitizers the global method on a third of the budget (NLopt's objective
+  // under the sanitizers the global method on a sixth of the budget (NLopt's objective
   // wrapper is one for every method; the global search adds its regions and the polish
   // from each): the polish finishes what it leaves
   const std::vector<const char*> methods = {"crs2_lm"};
-  const std::string budget = "40";
+  const std::string budget = "20";
 #else
   const std::vector<const char*> methods = {"bobyqa", "sbplx", "cobyla", "neldermead", "crs2_lm", "isres", "direct_l", "mlsl"};
   const std::string budget = "120";
@@ -670,10 +684,10 @@ TEST(Fit, DoglegForwardAndRiddersAlsoRecoverTheSled) {
   };
 #ifdef ICARUS_SANITIZED
   // under the sanitizers only Ridders, the one variant with code of its own in FitProblem,
-  // for two iterations: its code path, not its convergence (the optimized build checks
+  // for one iteration: its code path, not its convergence (the optimized build checks
   // that; a whole Ridders fit takes two minutes here). tol < 0: no accuracy check.
   const std::vector<Variant> variants = {
-      Variant{"{threads: 2, max_iterations: 2, diff: {method: ridders, relative_step: 1e-4}}", -1.0}};
+      Variant{"{threads: 2, max_iterations: 1, diff: {method: ridders, relative_step: 1e-4}}", -1.0}};
 #else
   const std::vector<Variant> variants = {Variant{"{method: dogleg, threads: 2}", 1e-4},
                                          Variant{"{threads: 2, diff: {method: forward, relative_step: 1e-6}}", 1e-3},
@@ -733,6 +747,10 @@ channels:
 // The bounds remedy (docs/fitting.md FIT-2): Ceres' own bounds run a projected line
 // search (each step a Jacobian here); the box manifold runs none and reaches the same cost.
 TEST(Fit, BoxManifoldAvoidsTheProjectedLineSearch) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "two fits to convergence compared (70 s under the sanitizers): the optimized build runs it; the "
+                  "box manifold is every fit's default, so the other fits run it under them";
+#endif
   const SynthRecord rec("sled_bounds", "configs/cases/sled-300kt.yaml", "testdata/specs/sled.yaml", sled_truth, 0.0, true);
   const fit::FitSpec spec = make_spec("sled_bounds", {&rec}, R"(parameters:
   - {id: T_C_scale, initial: 0.9, lower: 0.6, upper: 1.4, scale: 0.01}

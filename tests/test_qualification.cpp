@@ -57,6 +57,10 @@ std::size_t row_at(const Trajectory& t, double ts) {
 // the catapult's 0.08 s onset, the rocket at catapult separation and the drogue after
 // rocket burnout keep it at 16-17.5 (21-34 before the recalibration).
 TEST(Qualification, DriAtMost18InEveryBundledEjection) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a performance figure of every bundled ejection (30 s under the sanitizers): the optimized build "
+                  "runs it; each of these cases runs under them in Rows/DecisionTable and Events";
+#endif
   for (const std::string& c : ejection_cases) {
     const Trajectory t = run(c);
     ASSERT_TRUE(t.summary.seat_man.seen) << c;
@@ -100,6 +104,10 @@ TEST(Qualification, ManAlonePeakLoadAtMost25gFrom300To450Keas) {
 // Two seconds after the risers first carry the man under his canopy, the man swings,
 // he does not tumble: |q| < 200 deg/s (1,900-3,100 deg/s in the printed model).
 TEST(Qualification, PitchRateUnder200DegSTwoSecondsAfterTheRisersTakeTheMan) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a performance figure of every bundled ejection (30 s under the sanitizers): the optimized build "
+                  "runs it; each of these cases runs under them in Rows/DecisionTable and Events";
+#endif
   int checked = 0;
   for (const std::string& c : ejection_cases) {
     const Trajectory t = run(c);

@@ -294,7 +294,7 @@ TEST(Bootstrap, BlockLengthsFollowTheCorrelationAndTheResultDoesNotDependOnTheTh
   const FittedDrop d("threads", 0.0);
   ASSERT_TRUE(d.run.result.usable);
 #ifdef ICARUS_SANITIZED
-  const int n = 4;  // the same code paths, a few refits
+  const int n = 2;  // the same code paths, two refits each
 #else
   const int n = 20;
 #endif
