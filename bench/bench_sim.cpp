@@ -11,6 +11,7 @@
 #include "sim/components/drogue.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/recovery_chute.hpp"
+#include "sim/components/word.hpp"
 #include "sim/simulate.hpp"
 
 using namespace icarus;
@@ -72,10 +73,10 @@ void BM_HandlePullTo1p5s_ZeroZero(benchmark::State& s) { run_case(s, "configs/ca
 void BM_HandlePullTo1p5s_Sled300_NoRows(benchmark::State& s) { run_case(s, "configs/cases/sled-300kt.yaml", false); }
 // Simulator II: the busiest phase is canopy extraction (phase 1): seat/man, drogue chute,
 // WORD, recovery chute, three lines. flight-300kt-5000ft at 1.25 s is in it. The
-// drogue and the recovery chute are components of their own, so this is the whole
-// assembly's right-hand side (its three passes: the carrier, the seat's sequence, the
-// drogue, the chute; the man and the seat alone idle in the seat), with the stages a
-// run left there.
+// drogue, the WORD and the recovery chute are components of their own, so this is the
+// whole assembly's right-hand side (its three passes: the carrier, the seat's sequence,
+// the drogue, the WORD, the chute; the man and the seat alone idle in the seat), with
+// the stages a run left there.
 void BM_RhsBusiestPhase(benchmark::State& state) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
   const ParameterSet p = m.nominal();
@@ -89,15 +90,14 @@ void BM_RhsBusiestPhase(benchmark::State& state) {
   std::vector<double> y = simulate(m, p, o).state_at_end, dy(y.size());
   const RecoveryChuteComponent* chute = nullptr;
   const DrogueComponent* drogue = nullptr;
-  const EjectionSeatComponent* seat = nullptr;
+  const WordComponent* word = nullptr;
   for (const auto& c : a->components()) {
     if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
     if (const auto* dc = dynamic_cast<const DrogueComponent*>(c.get())) drogue = dc;
-    if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(c.get())) seat = es;
+    if (const auto* wc = dynamic_cast<const WordComponent*>(c.get())) word = wc;
   }
-  const SeatManDynamics& dyn = seat->sequence().dynamics();
   if (chute->unit().stage() != RecoveryChuteDynamics::Stage::extraction ||
-      dyn.word().stage() != WordDynamics::Stage::burning || drogue->unit().stage() != DrogueDynamics::Stage::chute)
+      word->unit().stage() != WordDynamics::Stage::burning || drogue->unit().stage() != DrogueDynamics::Stage::chute)
     state.SkipWithError("flight-300kt-5000ft at 1.25 s is no longer in canopy extraction");
   for (auto _ : state) {
     a->derivatives(1.25, y.data(), dy.data());

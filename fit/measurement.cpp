@@ -7,6 +7,7 @@
 #include "sim/components/canopy.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/drogue.hpp"
+#include "sim/components/word.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
@@ -54,13 +55,15 @@ const SeatNames& seat_names() {
     const SeatChannelTable& t = SeatManDynamics::channel_table();
     for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? s.rigid : s.particles).push_back(name);
     s.rigid.push_back("man");  // the man alone: a component beside the seat (sim/components/man_alone.*)
-    // the recovery chute and its risers: a component beside the seat (sim/components/recovery_chute.*)
-    // the recovery chute and its risers, the drogue and its bridle: components beside the
-    // seat (sim/components/recovery_chute.*, drogue.*), in the order of the columns
+    // the recovery chute and its risers, the drogue and its bridle, the WORD and its
+    // lanyard: components beside the seat (sim/components/recovery_chute.*, drogue.*,
+    // word.*), listed as they were when the seat's table declared them
     s.particles.insert(s.particles.begin(), {RecoveryChuteComponent::body_name, DrogueComponent::body_name});
+    s.particles.push_back(WordComponent::body_name);
     s.lines = t.lines();
     s.lines.insert(s.lines.begin(), {RecoveryChuteComponent::riser_names[0], RecoveryChuteComponent::riser_names[1],
                                      DrogueComponent::bridle_name});
+    s.lines.push_back(WordComponent::lanyard_name);
     return s;
   }();
   return n;

@@ -18,7 +18,6 @@ add_library(icarus_sim
   carriers/carrier.cpp
   forces/seat_forces.cpp
   dynamics.cpp
-  deployment.cpp
   seat/recovery_chute.cpp
   seat/drogue.cpp
   seat/word.cpp
@@ -41,6 +40,7 @@ add_library(icarus_sim
   components/man_alone.cpp
   components/recovery_chute.cpp
   components/drogue.cpp
+  components/word.cpp
   components/seat_alone.cpp
   components/rigid_body.cpp
   components/canopy.cpp

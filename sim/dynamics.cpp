@@ -37,8 +37,6 @@ Outputs Outputs::inactive() {
   o.rail_travel = nan;
   for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total})
     *w = Wrench{v, v};
-  o.word_r = o.word_v_E = v;
-  o.lanyard_tension_lbf = o.word_thrust_lbf = nan;
   return o;
 }
 
@@ -50,20 +48,17 @@ StateLayout::StateLayout(int nc) {
     return at;
   };
   seat = take(SeatManBodyDynamics::state_size);
-  word = take(WordDynamics::state_size);
   size = next;
 }
 
 std::vector<SeatSlice> SeatManDynamics::slices() const {
-  return {{SeatManBodyDynamics::body_name, layout_.seat, SeatManBodyDynamics::state_size},
-          {WordDynamics::body_name, layout_.word, WordDynamics::state_size}};
+  return {{SeatManBodyDynamics::body_name, layout_.seat, SeatManBodyDynamics::state_size}};
 }
 
 const SeatChannelTable& SeatManDynamics::channel_table() {
   static const SeatChannelTable table = [] {
     SeatChannelTable t;
     SeatManBodyDynamics::declare_channels(t);
-    WordDynamics::declare_channels(t);
     return t;
   }();
   return table;
@@ -71,14 +66,12 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
 
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
     : model_(m), sys_(m.system), nc_(m.carrier.state_size()), layout_(nc_), body_(m, p, layout_.seat),
-      sequencer_(m.system.sequencer),
-      word_(m.system.word, m.system.u_RR + m.system.u_LR, p, m.settings.wind_efcs_ft_s, layout_.word) {
+      sequencer_(m.system.sequencer) {
   // Each unit declares its own witnesses; this order numbers them as the sequence
   // always has (so simultaneous events keep their order).
   SeatWitnessTable table;
   body_.declare_witnesses(table);
   sequencer_.declare_witnesses(table);
-  word_.declare_witnesses(table);
   table.finish();
   witnesses_ = table.witnesses();
   first_line_kink_ = table.first_line_kink();
@@ -89,7 +82,6 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
   // the carrier's kinematics; its derivative too when its state is this dynamics' own
   const CarrierKinematics kin = carrier_kin_ ? *carrier_kin_ : model_.carrier.evaluate(t, y, dy);
   std::fill(dy + nc_, dy + layout_.size, 0.0);  // inactive bodies stand still
-  lanyard_on_chute_.setZero();
   if (d) {
     *d = Outputs::inactive();
     d->kin = kin;
@@ -100,15 +92,17 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
     body_.forces(t, kin, y, dy, d, seat_F_E, seat_M, AirState{});
     return;
   }
-  const bool deploying = drogue_out() || word_.burning();
+  const bool deploying = drogue_out() || word_burning();
   if (!body_.active() && (!man_free() || !deploying)) return;
   // One atmosphere evaluation for the seat/man (man after separation) and the bodies
-  // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3).
+  // deployed from it, as the report does (rho_S, T_S in sec. III.D-G; docs G-3): its
+  // drogue, WORD and recovery chute read it (principal_air).
   const double y_principal = body_.active() ? y[layout_.seat + 11] : man_state(y)[11];
   air_ = atmosphere(model_.settings.atmosphere, y_principal);
   const AirState& air = air_;
-  if (deploying) deployment(t, y, dy, d, seat_F_E, seat_M, air);
-  if (outside_.seat_man) {  // lines of other components on the seat/man (EFCS at its C.G.; SMCS)
+  // lines and canopies of other components on the seat/man (EFCS at its C.G.; SMCS): its
+  // drogue's bridle, its WORD's lanyard at the head box, its canopy's strip-out
+  if (outside_.seat_man) {
     seat_F_E += outside_.seat_man->force_E;
     seat_M += outside_.seat_man->moment_B;
   }
@@ -116,15 +110,12 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
 }
 
 // Guard functions of the state events, each the witness of the unit that declared it
-// (sim/seat/witnesses.hpp); inactive guards are left untouched. Some are computed here
-// because they join two units (a line between the seat and the WORD or the canopy).
+// (sim/seat/witnesses.hpp); inactive guards are left untouched.
 
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
-  for (int i = first_line_kink_; i < static_cast<int>(witnesses_.size()); ++i)
-    if (guard_active(i)) gv[i] = line_stretch_ft(i, y);
   if (body_.moving()) {
     const double* s = y + layout_.seat;
-    if (word_.released() && !sequencer_.container_open())
+    if (word_released() && !sequencer_.container_open())
       gv[sequencer_.witnesses().container_altitude] =
           sequencer_.container_guard_psf(atmosphere(model_.settings.atmosphere, s[11]).pressure_psf);
   }
@@ -132,27 +123,10 @@ void SeatManDynamics::guards(double t, const double* y, double* gv) const {
     body_.guards(t, y, carrier_kinematics(t, y), gv);
 }
 
-double SeatManDynamics::line_stretch_ft(int i, const double* y) const {
-  auto pos = [&](int off) { return Vec3(y[off], y[off + 1], y[off + 2]); };
-  auto body_pt = [&](int off, const Vec3& rho) {  // a point fixed in a rigid body, EFCS
-    const double* b = y + off;
-    return seat::body_point(b, dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])), rho).r;
-  };
-  if (i == word_.witnesses().lanyard) {
-    // to the canopy once it hangs on it (its component's state), to the head box before
-    const Vec3 other = chute_on_lanyard() ? pos(chute_at_) : body_pt(layout_.seat, sys_.word.r_SRCC);
-    return (pos(layout_.word) - other).norm() - sys_.word.l_WRDL_ft;
-  }
-  return 0.0;
-}
-
 bool SeatManDynamics::guard_active(int i) const {
-  if (i == word_.witnesses().lanyard)
-    return word_.burning() && !word_.lanyard_cut() &&
-           ((!sequencer_.container_open() && body_.active()) || chute_on_lanyard());
   const bool free_seat = body_.moving();
   if (i == sequencer_.witnesses().container_altitude)
-    return free_seat && word_.released() && !sequencer_.container_open();
+    return free_seat && word_released() && !sequencer_.container_open();
   return body_.guard_active(i);  // catapult separation, slider blocks, DART, ground
 }
 

@@ -1,7 +1,9 @@
 #pragma once
-// The ODE system of a run: carrier states followed by the seat/man's 13 states and its
-// WORD's slice, its units (sim/seat/: each owns its stage), the
-// right-hand side and the guard functions of the state events. simulate() drives it; tests and benchmarks may call it directly.
+// The ODE system of a run: carrier states followed by the seat/man's 13 states, its
+// units (sim/seat/: each owns its stage), the right-hand side and the guard functions
+// of the state events. simulate() drives it; tests and benchmarks may call it directly.
+// Its drogue, WORD, recovery chute, man alone and seat alone are components of their own
+// beside it (sim/components/), which it reads where it needs them.
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +25,7 @@ namespace icarus {
 // Offsets of each unit's slice in the flat state vector: the carrier's states, then
 // each unit's own (its state_size), in this order.
 struct StateLayout {
-  int carrier = 0, seat = 0, word = 0, size = 0;
+  int carrier = 0, seat = 0, size = 0;
   explicit StateLayout(int nc);
 };
 // A unit's slice: its body's name, offset and size (13: a rigid body, 6: a point mass).
@@ -51,9 +53,6 @@ struct Outputs {
   Wrench catapult, sbr, slider, aero_w, dart, aps, total;
   CarrierKinematics kin;
   double carrier_speed = 0.0;
-  // WORD (NaN-free only when active)
-  Vec3 word_r, word_v_E;
-  double lanyard_tension_lbf = 0.0, word_thrust_lbf = 0.0;
   // Every body channel NaN (written as an empty cell): the state of an absent body.
   static Outputs inactive();
 };
@@ -78,10 +77,9 @@ class SeatManDynamics {
   int size() const { return layout_.size; }
   int carrier_size() const { return nc_; }
   const StateLayout& layout() const { return layout_; }
-  // The units' slices in layout order (seat/man, WORD).
+  // The units' slices in layout order (the seat/man).
   std::vector<SeatSlice> slices() const;
-  // Every output channel its units declare (sim/seat/channels.hpp), in their order:
-  // seat/man body, WORD.
+  // Every output channel its units declare (sim/seat/channels.hpp): the seat/man body's.
   static const SeatChannelTable& channel_table();
   const Model& model() const { return model_; }
 
@@ -107,9 +105,6 @@ class SeatManDynamics {
   // The sequencer: decision-table row and recovery container (sim/seat/sequencer.*).
   SequencerDynamics& sequencer() { return sequencer_; }
   const SequencerDynamics& sequencer() const { return sequencer_; }
-  // The WORD rocket and its lanyard (sim/seat/word.*).
-  WordDynamics& word() { return word_; }
-  const WordDynamics& word() const { return word_; }
   // The man alone after separation: a component of his own (sim/components/man_alone.*).
   // It reads his state where his component keeps it (`man_at`: its offset from the y
   // this dynamics is given, set when the assembly connects them) for the principal
@@ -121,34 +116,15 @@ class SeatManDynamics {
   }
   bool man_free() const { return man_ && man_->free(); }
   const double* man_state(const double* y) const { return y + man_at_; }
-  // The recovery chute: a component of its own (sim/components/recovery_chute.*), the
-  // WORD lanyard's other end in its phases 1-2. Read where its component keeps its state
-  // (`chute_at`, as the man's). Not connected: it never leaves its container.
-  void connect_chute(const RecoveryChuteDynamics* chute, int chute_at) {
-    chute_ = chute;
-    chute_at_ = chute_at;
-  }
-  // The canopy on the WORD lanyard (phases 1-2; with a bag, 3).
-  bool chute_on_lanyard() const { return chute_ && chute_->out() && chute_->on_lanyard(); }
-  // The WORD lanyard's pull on the canopy (F_WRC, EFCS) of the last evaluation (zero
-  // when it is not on the lanyard): its component integrates itself after the sequence.
-  const Vec3& lanyard_on_chute() const { return lanyard_on_chute_; }
-  // The drogue: a component of its own (sim/components/drogue.*), on its bridle to the
-  // seat before WORD ignition and to the WORD after it. Read where its component keeps
-  // its state (`drogue_at`) for the Drogue-WORD (its mode and aim, sec. III.F); its
-  // bridle's pull on the WORD is its component's (`bridle_on_word`, a fixed address).
-  // Not connected: it is never projected.
-  void connect_drogue(const DrogueDynamics* drogue, int drogue_at, const Vec3* bridle_on_word) {
-    drogue_ = drogue;
-    drogue_at_ = drogue_at;
-    bridle_on_word_ = bridle_on_word;
-  }
+  // The drogue and the WORD: components of their own (sim/components/drogue.*, word.*).
+  // The sequence reads whether the drogue is out and whether the WORD is released (the
+  // container's altitude witness) or burning (with the drogue out: the principal body's
+  // air, which they share). Not connected: never projected, never released.
+  void connect_drogue(const DrogueDynamics* drogue) { drogue_ = drogue; }
+  void connect_word(const WordDynamics* word) { word_ = word; }
   bool drogue_out() const { return drogue_ && drogue_->out(); }
-  // The drogue chute's position when its line has stretched (the Drogue-WORD's aim).
-  std::optional<Vec3> drogue_on_its_line(const double* y) const {
-    if (!drogue_ || !drogue_->line_stretched()) return std::nullopt;
-    return Vec3(y[drogue_at_], y[drogue_at_ + 1], y[drogue_at_ + 2]);
-  }
+  bool word_released() const { return word_ && word_->released(); }
+  bool word_burning() const { return word_ && word_->burning(); }
   // The air of the last evaluation at the seat/man (the man after separation) that its
   // deployed bodies share (docs G-3); not set while the seat rides its carrier.
   const AirState& principal_air() const { return air_; }
@@ -165,35 +141,23 @@ class SeatManDynamics {
   void restore_stages(const SeatManDynamics& from) {
     body_.restore(from.body_.state());
     sequencer_.restore(from.sequencer_.state());
-    word_.restore(from.word_.state());
   }
   // Guard values of the active state events (inactive entries are left untouched).
   void guards(double t, const double* y, double* g) const;
   bool guard_active(int i) const;
-  // Length minus free length of a tension-only line's witness `i` (> 0: taut), ft.
-  double line_stretch_ft(int i, const double* y) const;
 
  private:
-  // The WORD and its lanyard; adds the lanyard's pull on the seat/man into seat_F_E
-  // (EFCS) and seat_M (SMCS), and keeps its pull on the canopy.
-  void deployment(double t, const double* y, double* dy, Outputs* d, Vec3& seat_F_E, Vec3& seat_M,
-                  const AirState& air);
   const Model& model_;
   const SeatSystem& sys_;
   int nc_;
   StateLayout layout_;
   SeatManBodyDynamics body_;
   SequencerDynamics sequencer_;
-  WordDynamics word_;
   const ManAloneDynamics* man_ = nullptr;
   int man_at_ = 0;
-  const RecoveryChuteDynamics* chute_ = nullptr;
-  int chute_at_ = 0;
-  Vec3 lanyard_on_chute_ = Vec3::Zero();
   AirState air_{};
   const DrogueDynamics* drogue_ = nullptr;
-  int drogue_at_ = 0;
-  const Vec3* bridle_on_word_ = nullptr;
+  const WordDynamics* word_ = nullptr;
   std::vector<Witness> witnesses_;
   int first_line_kink_ = 0;
   const CarrierKinematics* carrier_kin_ = nullptr;

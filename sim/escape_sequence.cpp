@@ -15,16 +15,15 @@ namespace {
 
 // The timed events of the sequence (their ids in the integrator's queue).
 enum class Timed : int {
-  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, word_release, word_ignition
+  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, word_release
 };
 
-constexpr int timed_event_count = static_cast<int>(Timed::word_ignition) + 1;
+constexpr int timed_event_count = static_cast<int>(Timed::word_release) + 1;
 
 // What reactions log besides their witnesses' names and the timed events (one name per
 // constant, so the sequence's event list cannot miss one).
 constexpr const char* rail_exit_event = "rail_exit";  // the last slider block's exit
 // What its recovery chute (a component of its own) logs that the sequence reacts to.
-constexpr const char* spreader_gun_fire_event = "spreader_gun_fire";
 constexpr const char* separation_event = "seat_man_separation";
 
 const char* timed_event_name(Timed w) {
@@ -34,7 +33,6 @@ const char* timed_event_name(Timed w) {
     case Timed::sbr_ignition: return "sbr_ignition";
     case Timed::sbr_burnout: return "sbr_burnout";
     case Timed::word_release: return "word_release";
-    case Timed::word_ignition: return "word_ignition";
   }
   return "?";
 }
@@ -131,9 +129,8 @@ void EscapeSequence::container_open_now(EventControl& ctl) {
 }
 
 void EscapeSequence::on_chute_event(const std::string& what) {
-  // docs F-4: the spreader gun cuts the WORD lanyard; with a bag (docs P-7) the WORD is
-  // cut loose at line stretch, which is seat/man separation (riser stretch)
-  if (what == spreader_gun_fire_event || what == separation_event) ode_.word().cut_lanyard();
+  // (the lanyard's cut at spreader-gun fire and at a bag's line stretch is the WORD's
+  // component's reaction to the same events)
   // Seat/man separation at riser stretch (sec. III.H-I): the man alone and the seat
   // alone (components of their own) take the seat/man's state on this event, before the
   // integrator restarts; the seat/man leaves the sequence.
@@ -186,17 +183,11 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
       break;
     }
     case Timed::word_release: {
-      ode_.word().release();
-      ctl.schedule(t + p_[Param::dt_WRDI], static_cast<int>(Timed::word_ignition), timed_event_name(Timed::word_ignition));
+      // the WORD's component reacts to this event: released, it ignites dt_WRDI later
+      // (sim/components/word.*)
       const double p_seat = atmosphere(model_.settings.atmosphere, y[L_.seat + 11]).pressure_psf;
       if (p_seat >= ode_.sequencer().container_opening_pressure_psf())
         container_open_now(ctl);  // below Y_RCO: the container opens
-      break;
-    }
-    case Timed::word_ignition: {
-      // sec. III.F (sim/seat/word.cpp): Drogue-WORD when the drogue's line has stretched
-      ode_.word().ignite(t, y, y + L_.seat, seat_A(y), ode_.drogue_on_its_line(y));
-      choice_.word_mode = ode_.word().drogue_mode() ? "drogue-word" : "inertia-word";
       break;
     }
     case Timed::sbr_burnout: ode_.seat_man_body().sbr_burnout(); break;
@@ -222,7 +213,6 @@ bool EscapeSequence::after_step(double, double* y) {
                                         speed, max_body_speed_ft_s));
   };
   check(ode_.seat_man_body().active(), L_.seat, true, "seat/man");
-  check(ode_.word().burning(), L_.word, false, "WORD rocket");
   return renormalised;
 }
 

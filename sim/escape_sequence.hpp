@@ -1,9 +1,9 @@
 #pragma once
 // The SEU-3/A escape sequence: the right-hand side and guards of SeatManDynamics, the
 // event reactions of sec. II-III (the catapult unlock, the decision table at SBR
-// ignition, the WORD's release and ignition, the container's opening, seat/man
-// separation on its recovery chute's event), and the start of a run at a later stage.
-// Its drogue and recovery chute are components of their own beside it. An EjectionSeatComponent wraps it for the
+// ignition, the WORD's release, the container's opening, seat/man separation on its
+// recovery chute's event), and the start of a run at a later stage. Its drogue, WORD
+// and recovery chute are components of their own beside it. An EjectionSeatComponent wraps it for the
 // assembly (sim/components/ejection_seat.*), which decides its active state slices.
 #include <string>
 #include <vector>
@@ -17,7 +17,6 @@ namespace icarus {
 struct SequencerChoice {
   std::string mode;
   double keas = 0.0, pressure_altitude_ft = 0.0;
-  std::string word_mode;  // "inertia-word" or "drogue-word", at WORD ignition
 };
 
 class EscapeSequence {

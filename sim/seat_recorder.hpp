@@ -51,6 +51,11 @@ class SeatRecorder {
     drogue_ = drogue;
     drogue_out_ = outputs;
   }
+  // Its WORD, a component of its own (sim/components/word.*), as its chute.
+  void read_word_from(const WordDynamics* word, const WordOutputs* outputs) {
+    word_ = word;
+    word_out_ = outputs;
+  }
   // The row of the last evaluated instant, in trajectory_channels() order.
   void fill_row(double t, std::vector<double>& row) const;
 
@@ -72,6 +77,8 @@ class SeatRecorder {
   const RecoveryChuteOutputs* chute_out_ = nullptr;
   const DrogueDynamics* drogue_ = nullptr;
   const DrogueOutputs* drogue_out_ = nullptr;
+  const WordDynamics* word_ = nullptr;
+  const WordOutputs* word_out_ = nullptr;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
   DescentWatch descent_;
 };

@@ -113,8 +113,8 @@ struct Trajectory {
   Summary summary;
   RunStats stats;
   // the assembly's state at t_end (its components' slices; a seat system file run alone:
-  // its carrier's, its sequence's in StateLayout, its drogue's, its recovery chute's,
-  // its man alone's, its seat alone's)
+  // its carrier's, its sequence's in StateLayout, its drogue's, its WORD's, its
+  // recovery chute's, its man alone's, its seat alone's)
   std::vector<double> state_at_end;
 
   std::size_t rows() const { return channels.empty() ? 0 : data.size() / channels.size(); }

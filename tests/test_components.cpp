@@ -359,7 +359,37 @@ class Listener : public Component {
   std::string hears_;
   int state_ = -1;
 };
+// A component whose one timed event, at 0.5 s, is logged under its own name ("a.tick")
+// and whose reaction does nothing else.
+class Ticker : public Component {
+ public:
+  Ticker() : Component("a") { tick_ = declare_event("tick"); }
+  void on_start(double, double*, EventControl& ctl) override { schedule(ctl, 0.5, 0, tick_); }
+
+ private:
+  std::string tick_;
+};
 }  // namespace
+
+// A timed event's name reaches the other components as a logged witness's does
+// (EventControl::cause; a WORD reacts so to its seat's sequencer's `word_release`):
+// the listener hears "a.tick" and answers at the same time. Before, only the owner
+// reacted to its timed events and the listener never answered.
+TEST(Components, ATimedEventReachesTheOthersAtTheSameTime) {
+  std::vector<std::unique_ptr<Component>> parts;
+  parts.push_back(std::make_unique<Ticker>());
+  parts.push_back(std::make_unique<Listener>("b", "a.tick"));
+  Assembly a(std::move(parts), Environment{});
+  HybridOptions ho;
+  ho.t_end_s = 1.0;
+  const HybridResult r = integrate_hybrid(a, 0.0, a.release_state(Release{}), {}, ho, nullptr);
+  ASSERT_EQ(r.events.size(), 2u);
+  EXPECT_EQ(r.events[0].name, "a.tick");
+  EXPECT_EQ(r.events[1].name, "b.answer");
+  EXPECT_EQ(r.events[1].t_s, 0.5);
+  ASSERT_EQ(r.y.size(), 1u);
+  EXPECT_EQ(r.y[0], 1.0);
+}
 
 // An assembly that takes the stages a run left (Assembly::take_stages_of), evaluated at
 // the state that run ended in, is that run at that instant: every channel equals the

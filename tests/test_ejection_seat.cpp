@@ -21,6 +21,7 @@
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
+#include "sim/components/word.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
@@ -185,7 +186,8 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
     }
     if (dynamic_cast<const SeatAloneComponent*>(c.get()) || dynamic_cast<const ManAloneComponent*>(c.get()))
       for (const auto& sl : c->slices()) alone_states += sl.size;
-    if (dynamic_cast<const RecoveryChuteComponent*>(c.get()) || dynamic_cast<const DrogueComponent*>(c.get()))
+    if (dynamic_cast<const RecoveryChuteComponent*>(c.get()) || dynamic_cast<const DrogueComponent*>(c.get()) ||
+        dynamic_cast<const WordComponent*>(c.get()))
       for (const auto& sl : c->slices()) chute_states += sl.size;
     for (const auto& sl : c->slices())
       if (sl.name.find("aircraft") != std::string::npos || sl.name == "carrier") ++aircraft_slices;
@@ -196,8 +198,9 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   const int seat_only = StateLayout(7).size - 7;  // one seat's sequence, no carrier
   EXPECT_EQ(seat_states, 2 * seat_only);
   EXPECT_EQ(alone_states, 2 * 2 * 13);  // each seat's man alone and seat alone, components of their own
-  EXPECT_EQ(chute_states, 2 * 2 * 6);   // and its drogue and recovery chute
-  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 2 * 6 + 2 * 2 * 13);
+  EXPECT_EQ(seat_only, 13);             // the seat/man alone
+  EXPECT_EQ(chute_states, 2 * 3 * 6);   // and its drogue, WORD and recovery chute
+  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 3 * 6 + 2 * 2 * 13);
 
   std::vector<double> y = a.release_state(Release{});
   auto channel = [&](const std::string& name) -> const ChannelSpec* {
@@ -280,9 +283,9 @@ TEST(EjectionSeat, TheLoaderNamesWhatIsWrongWithASystemOfSeats) {
   fs::remove_all(dir);
 }
 
-// The recovery chute and the drogue read, in the derivatives pass, values their seat's
-// sequence computes in that same pass (the WORD lanyard's pull, the air): each must be
-// evaluated after its seat. An assembly built in another order is refused when it is
+// The drogue, the WORD and the recovery chute read, in the derivatives pass, the air
+// their seat's sequence computes in that same pass (docs G-3): each must be evaluated
+// after its seat. An assembly built in another order is refused when it is
 // built, naming the two components, instead of reading the previous evaluation's values.
 TEST(EjectionSeat, AUnitBeforeTheSeatItReadsFromIsRefused) {
   const Model m = config::load_case(src("configs/cases/zero-zero.yaml"));
@@ -298,7 +301,8 @@ TEST(EjectionSeat, AUnitBeforeTheSeatItReadsFromIsRefused) {
     return std::make_unique<Assembly>(std::move(parts), Environment{});
   };
   EXPECT_NO_THROW(build(-1));  // the order add_with_its_units makes
-  for (const auto& [moved, reader] : {std::pair<int, const char*>{1, "the drogue"}, {2, "the recovery chute"}}) {
+  for (const auto& [moved, reader] :
+       {std::pair<int, const char*>{1, "the drogue"}, {2, "the WORD"}, {3, "the recovery chute"}}) {
     try {
       build(moved);
       ADD_FAILURE() << reader << " before its seat was accepted";

@@ -14,6 +14,7 @@
 #include "sim/components/drogue.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
+#include "sim/components/word.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
 
@@ -451,30 +452,31 @@ TEST(WordUnit, ItIgnitesOnItsAxisAtTheSeatPointAndThrustsWithItsTableAgainstDrag
   const ParameterSet p = m.nominal();
   const SeatSystem& sys = m.system;
   const Word& wd = sys.word;
-  WordDynamics word(wd, sys.u_RR + sys.u_LR, p, Vec3::Zero(), 13);
+  WordDynamics word(wd, sys.u_RR + sys.u_LR, p, Vec3::Zero());
   using Stage = WordDynamics::Stage;
   EXPECT_FALSE(word.released());
   word.release();
   EXPECT_EQ(word.stage(), Stage::released);
   EXPECT_FALSE(word.burning());
   // the seat upright at 3000 ft moving at 100 ft/s along x, not rotating
-  std::vector<double> y(19, 0.0), dy(19, 0.0);
+  std::vector<double> y(19, 0.0), dy(19, 0.0);  // the seat's 13 states, then the WORD's 6
   y[0] = 100.0;
   y[6] = 1.0;
   y[11] = 3000.0;
-  word.ignite(0.7, y.data(), y.data(), Mat3::Identity(), std::nullopt);  // Inertia-WORD
+  double* w = y.data() + 13;
+  word.ignite(0.7, w, y.data(), Mat3::Identity(), std::nullopt);  // Inertia-WORD
   EXPECT_TRUE(word.burning());
   EXPECT_FALSE(word.drogue_mode());
   const Vec3 u = wd.inertia_axis_smcs ? Vec3(*wd.inertia_axis_smcs) : Vec3(-(sys.u_RR + sys.u_LR).normalized());
   const Vec3 r0 = Vec3(0, 3000, 0) + wd.r_SWRDA + wd.d_cg_ft * u;
-  const seat::Point at = word.point(y.data());
+  const seat::Point at = seat::particle(w);
   EXPECT_NEAR((at.r - r0).norm(), 0.0, 1e-9);
   EXPECT_NEAR((at.v - Vec3(100, 0, 0)).norm(), 0.0, 1e-12);
 
   // a = (-E V_A + T u + F_lines) / m - g e_y at 0.05 s of burn
   const AirState air = atmosphere(AtmosphereModel::us1976, at.r.y());
   const Vec3 F_lines(-30.0, 0.0, 10.0);
-  word.rocket_forces(0.75, y.data(), dy.data(), F_lines, std::nullopt, air, nullptr);
+  word.rocket_forces(0.75, w, dy.data() + 13, F_lines, std::nullopt, air, nullptr);
   const double E = 0.5 * air.density_slug_ft3 * wd.cd.eval1(100.0 / air.speed_of_sound_ft_s) * wd.area_ft2 * 100.0;
   const Vec3 a = (-E * Vec3(100, 0, 0) + wd.thrust_lbf.eval1(0.05) * u + F_lines) / wd.mass_slug -
                  Vec3(0, units::g0_ft_s2, 0);
@@ -483,7 +485,7 @@ TEST(WordUnit, ItIgnitesOnItsAxisAtTheSeatPointAndThrustsWithItsTableAgainstDrag
 
   // the lanyard pulls the WORD toward the other end when stretched past l_WRDL, by k_SWRD x 2 ft
   const seat::Point box{at.r - (wd.l_WRDL_ft + 2.0) * Vec3::UnitY(), at.v};
-  const LineState ls = word.lanyard(box, y.data());
+  const LineState ls = word.lanyard(box, w);
   EXPECT_NEAR(ls.tension_lbf, 2.0 * p[Param::k_SWRD], 1e-6 * p[Param::k_SWRD]);
   EXPECT_NEAR(ls.force_on_B.normalized().dot(-Vec3::UnitY()), 1.0, 1e-12);
   word.cut_lanyard();
@@ -634,7 +636,10 @@ TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
     if (const auto* dc = dynamic_cast<const DrogueComponent*>(c.get())) drogue = dc;
   ASSERT_TRUE(drogue);
   ASSERT_TRUE(drogue->unit().line_stretched());
-  ASSERT_FALSE(alone.word().burning()) << "a drogue test has no WORD";
+  for (const auto& c : a->components())
+    if (const auto* wc = dynamic_cast<const WordComponent*>(c.get())) {
+      ASSERT_FALSE(wc->unit().burning()) << "a drogue test has no WORD";
+    }
   a->derivatives(t_s, y.data(), dy.data());
   alone(t_s, y.data(), dz.data());
   const int at = alone.layout().seat;
@@ -648,6 +653,51 @@ TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
   ASSERT_GT(stretch, 0.0) << "the bridle is taut at " << t_s << " s";
   EXPECT_NEAR(F.norm(), p[Param::k_SDC] * stretch, 1e-9 * p[Param::k_SDC] * stretch);  // undamped, as printed
   EXPECT_GT(F.dot(to_drogue), 0.0);
+  const Vec3 expected = A_SE * F / m.system.seat_man.mass_slug;
+  const Vec3 got = Vec3(dy[at], dy[at + 1], dy[at + 2]) - Vec3(dz[at], dz[at + 1], dz[at + 2]);
+  EXPECT_NEAR((got - expected).norm(), 0.0, 1e-9 * expected.norm()) << got.transpose() << " vs " << expected.transpose();
+}
+
+// After WORD ignition above 14,000 ft the container stays shut and the WORD hangs on
+// its lanyard from the head box r_SRCC (sec. III.F, F-3): its pull reaches the seat/man
+// through its published body (the WORD's forces pass, sim/components/word.*). At an
+// instant the lanyard is taut (flight-300kt-25000ft), the seat/man's acceleration in
+// the assembly minus that of its sequence evaluated alone (no WORD, drogue or canopy tied
+// to it; the drogue's bridle is on the WORD then and the canopy is packed, so the
+// lanyard is the only difference) is A_SE F / m_S, F = -F_SWRD: k_SWRD times the
+// lanyard's stretch, from the head box toward the WORD.
+TEST(WordComponent, ItsLanyardPullsTheHeadBoxThroughTheSeatsPublishedBody) {
+  const Model m = config::load_case(src("configs/cases/flight-300kt-25000ft.yaml"));
+  const ParameterSet p = m.nominal();
+  // an instant the lanyard is taut, the container still shut
+  const Trajectory rec = simulate(m, p);
+  const int ct = rec.column("line.word_lanyard.tension");
+  const double t_ign = rec.event_time("word_ignition").value(), t_open = rec.event_time("recovery_container_open").value();
+  double t_s = -1.0;
+  for (std::size_t r = 0; r < rec.rows() && t_s < 0.0; ++r)
+    if (rec.at(r, 0) > t_ign + 0.05 && rec.at(r, 0) < t_open && rec.at(r, ct) > 20.0) t_s = rec.at(r, 0);
+  ASSERT_GT(t_s, 0.0) << "the lanyard is never taut between ignition and the container's opening";
+  MidRun run = mid_run(m, p, t_s);
+  const std::unique_ptr<Assembly>& a = run.assembly;
+  SeatManDynamics& alone = *run.alone;
+  std::vector<double>& y = run.y;
+  std::vector<double> dy(y.size()), dz(static_cast<std::size_t>(alone.size()));
+  const WordComponent* word = nullptr;
+  for (const auto& c : a->components())
+    if (const auto* wc = dynamic_cast<const WordComponent*>(c.get())) word = wc;
+  ASSERT_TRUE(word);
+  ASSERT_TRUE(word->unit().burning() && !word->unit().lanyard_cut());
+  a->derivatives(t_s, y.data(), dy.data());
+  alone(t_s, y.data(), dz.data());
+  const int at = alone.layout().seat;
+  const double* s = y.data() + at;
+  const Mat3 A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
+  const seat::Point box = seat::body_point(s, A_SE, m.system.word.r_SRCC);
+  const double* w = word->state(y.data());
+  const Vec3 to_word = Vec3(w[0], w[1], w[2]) - box.r;
+  const double stretch = to_word.norm() - m.system.word.l_WRDL_ft;
+  ASSERT_GT(stretch, 0.0) << "the lanyard is taut at " << t_s << " s";
+  const Vec3 F = p[Param::k_SWRD] * stretch * to_word.normalized();  // -F_SWRD, undamped as printed
   const Vec3 expected = A_SE * F / m.system.seat_man.mass_slug;
   const Vec3 got = Vec3(dy[at], dy[at + 1], dy[at + 2]) - Vec3(dz[at], dz[at + 1], dz[at + 2]);
   EXPECT_NEAR((got - expected).norm(), 0.0, 1e-9 * expected.norm()) << got.transpose() << " vs " << expected.transpose();

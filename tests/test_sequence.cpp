@@ -12,6 +12,7 @@
 
 #include "sim/components/assembly.hpp"
 #include "sim/components/recovery_chute.hpp"
+#include "sim/components/word.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
@@ -246,21 +247,28 @@ TEST(SeatManBodyUnit, ItsStageMovesThroughLockedRailsFreeAndItsForcesFollow) {
   EXPECT_FALSE(body.guard_active(w.ground));
 }
 
-// The seat system's witnesses, declared by its units (sim/seat/witnesses.hpp): the
-// phase boundaries first, each logged one a known event name, then the tension-only
-// lines (silent, either direction); every id given once.
-TEST(SeatWitnesses, EachUnitDeclaresItsOwnAndTheLineKinksComeLast) {
+// The seat system's witnesses, declared by its units (sim/seat/witnesses.hpp): its
+// phase boundaries, each logged one a known event name; every id given once. Its
+// tension-only lines are its components' now (the WORD's lanyard was the last: its
+// component's witness, silent, either direction).
+TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyard) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<Witness>& w = dyn.witnesses();
   const std::vector<std::string>& known = known_event_names();
-  const int kinks[1] = {dyn.word().witnesses().lanyard};
-  const int first_kink = static_cast<int>(w.size()) - 1;
-  for (int k = 0; k < 1; ++k) {
-    EXPECT_EQ(kinks[k], first_kink + k);
-    EXPECT_FALSE(w[kinks[k]].logged);
-    EXPECT_EQ(w[kinks[k]].direction, Crossing::either);
-  }
+  const int first_kink = static_cast<int>(w.size());
+  EXPECT_EQ(dyn.first_line_kink(), first_kink);
+  const auto assembly = make_assembly(m, m.nominal(), Environment{});
+  int lanyards = 0;
+  for (const auto& c : assembly->components())
+    if (dynamic_cast<const WordComponent*>(c.get()))
+      for (const Witness& x : c->witnesses()) {
+        EXPECT_EQ(x.name, "word_lanyard_taut_or_slack");
+        EXPECT_FALSE(x.logged);
+        EXPECT_EQ(x.direction, Crossing::either);
+        ++lanyards;
+      }
+  EXPECT_EQ(lanyards, 1);
   for (int i = 0; i < first_kink; ++i) {
     EXPECT_NE(w[i].direction, Crossing::either) << w[i].name;
     EXPECT_NE(std::find(known.begin(), known.end(), w[i].name), known.end()) << w[i].name;
@@ -331,9 +339,9 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/flight-300kt-5000ft.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<SeatSlice> sl = dyn.slices();
-  // the drogue, the recovery chute, the man alone and the seat alone are components of
-  // their own (sim/components/)
-  ASSERT_EQ(sl.size(), 2u);
+  // the drogue, the WORD, the recovery chute, the man alone and the seat alone are
+  // components of their own (sim/components/)
+  ASSERT_EQ(sl.size(), 1u);
   int next = m.carrier.state_size();
   EXPECT_GT(next, 0) << "an aircraft carrier integrates its own states";
   for (const SeatSlice& s : sl) {
@@ -343,7 +351,7 @@ TEST(SeatSlices, TheLayoutIsTheUnitsSlicesOneAfterAnother) {
   }
   EXPECT_EQ(next, dyn.size());
   EXPECT_EQ(std::string(sl[0].body), "seat/man");
-  EXPECT_EQ(sl[1].offset, dyn.layout().word);
+  EXPECT_EQ(sl[0].offset, dyn.layout().seat);
 }
 
 // Each unit declares its own channels (sim/seat/channels.hpp): the channel list, the
@@ -377,22 +385,26 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
     for (const auto& o : owners) owned = owned || n.rfind(o, 0) == 0;
     EXPECT_TRUE(owned) << n << " belongs to no declared body or line";
   }
-  // seat/man, WORD (the drogue, the recovery chute, the man alone and the seat alone:
-  // their own components)
-  EXPECT_EQ(t.bodies().size(), 2u);
-  EXPECT_EQ(t.lines().size(), 1u);  // the WORD lanyard
+  // the seat/man (the drogue, the WORD, the recovery chute, the man alone and the seat
+  // alone: their own components), and no line of its own
+  EXPECT_EQ(t.bodies().size(), 1u);
+  EXPECT_EQ(t.lines().size(), 0u);
   // a run's channels are the sequence's, then its drogue's (8: its 7 and its bridle), its
-  // recovery chute's (13: its 11 and its two risers), its man alone's (30: his 24, his
-  // aerodynamic force and the risers' on him) and its seat alone's (18), each a
-  // component of its own (sim/components/drogue.*, recovery_chute.*, man_alone.*,
-  // seat_alone.*), and its rows are as wide as that list
+  // WORD's (8: its 7 and its lanyard), its recovery chute's (13: its 11 and its two
+  // risers), its man alone's (30: his 24, his aerodynamic force and the risers' on him)
+  // and its seat alone's (18), each a component of its own (sim/components/drogue.*,
+  // word.*, recovery_chute.*, man_alone.*, seat_alone.*), and its rows are as wide as
+  // that list
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
   const std::vector<Channel> run = model_channels(m);
-  ASSERT_EQ(run.size(), ch.size() + 8 + 13 + 30 + 18);
+  ASSERT_EQ(run.size(), ch.size() + 8 + 8 + 13 + 30 + 18);
   for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(run[i].name, ch[i].name);
   EXPECT_EQ(run[ch.size()].name, "drogue.x");
   EXPECT_EQ(run[ch.size() + 7].name, "line.drogue_bridle.tension");
-  const std::size_t chute = ch.size() + 8;
+  EXPECT_EQ(run[ch.size() + 8].name, "word.x");
+  EXPECT_EQ(run[ch.size() + 14].name, "word.thrust");
+  EXPECT_EQ(run[ch.size() + 15].name, "line.word_lanyard.tension");
+  const std::size_t chute = ch.size() + 16;
   EXPECT_EQ(run[chute].name, "chute.x");
   EXPECT_EQ(run[chute + 12].name, "line.riser_left.tension");
   EXPECT_EQ(run[chute + 13].name, "man.x");

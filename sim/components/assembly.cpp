@@ -181,10 +181,10 @@ std::vector<std::pair<int, int>> Assembly::active_ranges() const {
   return r;
 }
 
-// A reaction, then the event that called it (a logged witness's name, which the
-// integrator logs) and every event the reaction logged, and those the handlers log in
-// turn, handed to every component at the same time, before the integrator restarts.
-// (A timed event's own name is not handed on: what it starts is its owner's reaction.)
+// A reaction, then the event that called it (a logged witness's or a timed event's
+// name, which the integrator logs) and every event the reaction logged, and those the
+// handlers log in turn, handed to every component at the same time, before the
+// integrator restarts (a WORD released by its seat's sequencer's timed event).
 template <class F>
 void Assembly::react(double* y, EventControl& ctl, const std::string* cause, F&& reaction) {
   EventControl inner(ctl.t_s());
@@ -220,7 +220,7 @@ void Assembly::on_timed(int id, double* y, EventControl& ctl) {
   const std::size_t ci = static_cast<std::size_t>(id / timed_ids_per_component);
   if (ci >= components_.size()) throw std::logic_error("a timed event of no component");
   for (auto& c : components_) c->kinematics(ctl.t_s(), y);
-  react(y, ctl, nullptr,
+  react(y, ctl, ctl.cause().empty() ? nullptr : &ctl.cause(),
         [&](EventControl& inner) { components_[ci]->on_timed(id % timed_ids_per_component, y, inner); });
 }
 

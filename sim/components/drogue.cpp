@@ -4,6 +4,7 @@
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/rigid_body.hpp"
+#include "sim/components/word.hpp"
 
 namespace icarus {
 
@@ -40,14 +41,17 @@ void DrogueComponent::connect(Assembly& assembly) {
   const std::string pre = name().empty() ? std::string() : name() + ".";
   seat_body_ = assembly.find_body(pre + "seat");
   if (!seat_body_) throw std::logic_error("drogue of '" + name() + "': its seat publishes no seat/man body");
+  for (const auto& c : assembly.components())
+    if (auto* w = dynamic_cast<const WordComponent*>(c.get()); w && &w->seat() == &seat_) word_ = w;
+  if (!word_) throw std::logic_error("drogue of '" + name() + "': the assembly has no WORD beside it");
   reads_in_the_same_pass(seat_, "the drogue: the air its seat's sequence computed (derivatives pass)");
 }
 
-bool DrogueComponent::word_burning() const { return seat_.sequence().dynamics().word().burning(); }
+bool DrogueComponent::word_burning() const { return word_->unit().burning(); }
 bool DrogueComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }
 
 seat::Point DrogueComponent::anchor(const double* y) const {
-  if (word_burning()) return seat::particle(seat_.word_state(y));
+  if (word_burning()) return seat::particle(word_->state(y));
   const double* s = seat_.seat_man_state(y);
   return seat::body_point(s, A_of(s), sys_.word.r_SWRDR);
 }

@@ -11,12 +11,14 @@
 // divergence check. Its bridle runs to the seat's WORD-drogue attach point r_SWRDR
 // before WORD ignition and to the WORD after it:
 // - forces pass (the state alone): the bridle's pull on its anchor, on the seat/man's
-//   published body, or kept for the WORD (bridle_on_word, which the sequence adds to the
-//   rocket's lines);
+//   published body, or kept for the WORD (bridle_on_word, which the WORD's component adds
+//   to the rocket's lines);
 // - derivatives pass (after the seat's): its own derivative, in the air the sequence
 //   evaluated for the instant (docs G-3: one atmosphere for the seat/man and the bodies
 //   deployed from it).
-// The sequence reads its stage and position for the Drogue-WORD (ignition mode and aim).
+// The sequence reads whether it is out (the principal body's air), the WORD its stage
+// and position for the Drogue-WORD (ignition mode and aim: on_its_line).
+#include <optional>
 #include <string>
 
 #include "sim/components/component.hpp"
@@ -26,6 +28,7 @@
 namespace icarus {
 
 class EjectionSeatComponent;
+class WordComponent;
 
 class DrogueComponent : public Component {
  public:
@@ -44,6 +47,11 @@ class DrogueComponent : public Component {
   // The bridle's pull on the WORD (EFCS) of this evaluation's forces pass (zero while it
   // is tied to the seat or slack); a fixed address, read by the sequence.
   const Vec3& bridle_on_word() const { return bridle_on_word_; }
+  // The drogue chute's position when its line has stretched (the Drogue-WORD's aim).
+  std::optional<Vec3> on_its_line(const double* y) const {
+    if (!unit_.line_stretched()) return std::nullopt;
+    return unit_.position(state(y));
+  }
 
   void connect(Assembly& assembly) override;
   void release(const Release& r, double* y) override;
@@ -78,6 +86,7 @@ class DrogueComponent : public Component {
   int state_ = -1, line_stretch_w_ = -1, bridle_w_ = -1;
   std::string projection_event_, line_stretch_event_, full_inflation_event_;
   Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, its anchor before WORD ignition
+  const WordComponent* word_ = nullptr;  // its anchor after
   Vec3 bridle_on_word_ = Vec3::Zero();
   DrogueOutputs out_ = DrogueOutputs::inactive();
 };

@@ -6,6 +6,7 @@
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
+#include "sim/components/word.hpp"
 
 namespace icarus {
 
@@ -29,11 +30,13 @@ void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, c
 void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
                                                std::vector<std::unique_ptr<Component>>& out) {
   auto drogue = std::make_unique<DrogueComponent>(*seat);
+  auto word = std::make_unique<WordComponent>(*seat);
   auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   out.push_back(std::move(seat));
   out.push_back(std::move(drogue));
+  out.push_back(std::move(word));
   out.push_back(std::move(chute));
   out.push_back(std::move(man));
   out.push_back(std::move(alone));
@@ -105,7 +108,7 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
   const StateLayout& L = seq_.layout();
-  layout_slices_.assign(3, -1);
+  layout_slices_.assign(2, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
@@ -131,6 +134,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
     if (auto* ma = dynamic_cast<const ManAloneComponent*>(c.get()); ma && &ma->seat() == this) man_ = ma;
     if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get()); rc && &rc->seat() == this) chute_ = rc;
     if (auto* dc = dynamic_cast<const DrogueComponent*>(c.get()); dc && &dc->seat() == this) drogue_ = dc;
+    if (auto* wc = dynamic_cast<const WordComponent*>(c.get()); wc && &wc->seat() == this) word_ = wc;
   }
   if (shared_carrier_) {
     for (const auto& c : assembly.components())
@@ -143,15 +147,16 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   if (!man_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no man alone beside it");
   if (!chute_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no recovery chute beside it");
   if (!drogue_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no drogue beside it");
-  // the sequence reads its man and its chute where their components keep their states
-  // (the slices are placed)
+  if (!word_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no WORD beside it");
+  // the sequence reads its man where his component keeps his state (the slices are
+  // placed), its drogue's and its WORD's stages
   seq_.dynamics().connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
-  seq_.dynamics().connect_chute(&chute_->unit(), chute_->slices().front().offset - base_offset());
-  seq_.dynamics().connect_drogue(&drogue_->unit(), drogue_->slices().front().offset - base_offset(),
-                                 &drogue_->bridle_on_word());
+  seq_.dynamics().connect_drogue(&drogue_->unit());
+  seq_.dynamics().connect_word(&word_->unit());
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
   recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
   recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs());
+  recorder_.read_word_from(&word_->unit(), &word_->outputs());
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {
@@ -203,7 +208,6 @@ bool EjectionSeatComponent::slice_active(int slice) const {
   const auto is = [&](int k) { return slice == layout_slices_[static_cast<std::size_t>(k)]; };
   if (is(0)) return true;
   if (is(1)) return seq_.seat_man_body().moving();
-  if (is(2)) return seq_.dynamics().word().burning();
   return false;
 }
 

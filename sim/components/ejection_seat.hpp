@@ -1,10 +1,9 @@
 #pragma once
 // An ejection seat as one component of an assembly (issue 9): the SEU-3/A escape
 // sequence of a seat system file (sim/escape_sequence.hpp: the seat/man on its rails
-// and free, WORD and the sequencer; its drogue and recovery chute, and the man alone and
-// the seat alone that leave it at separation, are components of their own, built beside
-// it) in
-// its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
+// and free, and the sequencer; its drogue, WORD and recovery chute, and the man alone
+// and the seat alone that leave it at separation, are components of their own, built
+// beside it) in its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
 // events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
 // A seat system file run alone is one of them with no name (its channels and events
@@ -19,11 +18,10 @@
 // riser attach points; "<name>.man" and "<name>.seat_alone" are their components'), so a
 // line of another component can be tied to it; what the assembly's force elements put on
 // it enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
-// channels (its recovery chute's reaction in phases 1-3 and its drogue's bridle before
-// WORD ignition come this way too). The
+// channels (its recovery chute's reaction in phases 1-3, its drogue's bridle before
+// WORD ignition and its WORD's lanyard at the head box come this way too). The
 // seat/man takes no outside load while locked to the carrier (it is not published
-// then), and the seat's point mass (the WORD, whose equations carry its air mass) is not
-// published.
+// then).
 //
 // What it is not yet: the sequence inside it is the one hybrid system of sec. II-III
 // rather than a component per subsystem.
@@ -46,14 +44,15 @@ class SeatAloneComponent;
 class ManAloneComponent;
 class RecoveryChuteComponent;
 class DrogueComponent;
+class WordComponent;
 
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   SeatSystem system;  // the seat system file, with this seat's installation
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
-  // the seat, its drogue and recovery chute, then the man alone and the seat alone that
-  // leave it at separation (sim/components/drogue.*, recovery_chute.*, man_alone.*,
-  // seat_alone.*)
+  // the seat, its drogue, WORD and recovery chute, then the man alone and the seat alone
+  // that leave it at separation (sim/components/drogue.*, word.*, recovery_chute.*,
+  // man_alone.*, seat_alone.*)
   void make_into(std::vector<std::unique_ptr<Component>>& out, const ParameterSet& p,
                  const Environment& env) const override;
 };
@@ -65,8 +64,8 @@ class EjectionSeatComponent : public Component {
   // `model` must outlive the component).
   EjectionSeatComponent(const Model& model, const ParameterSet& p);
   // The seat into `out`, then the components built beside it (named like it): its
-  // drogue, its recovery chute, and the man alone and the seat alone that leave it at
-  // separation.
+  // drogue, its WORD, its recovery chute, and the man alone and the seat alone that
+  // leave it at separation.
   static void add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
                                  std::vector<std::unique_ptr<Component>>& out);
 
@@ -106,8 +105,6 @@ class EjectionSeatComponent : public Component {
   const Model& model() const { return model_; }
   const ParameterSet& params() const { return params_; }
   const double* seat_man_state(const double* y) const { return own(y) + seq_.layout().seat; }
-  // The WORD rocket's 6 states (its recovery chute's lanyard witness).
-  const double* word_state(const double* y) const { return own(y) + seq_.layout().word; }
 
   // its sequence's units' stages and the decision it took (its recorder's summary is
   // the run's own)
@@ -149,11 +146,12 @@ class EjectionSeatComponent : public Component {
   OutsideLoad outside_;
   const SeatAloneComponent* seat_alone_ = nullptr;  // the one that leaves it (its summary's peaks)
   const ManAloneComponent* man_ = nullptr;          // its man alone (his air after separation)
-  const RecoveryChuteComponent* chute_ = nullptr;   // its recovery chute (the WORD lanyard's other end)
-  const DrogueComponent* drogue_ = nullptr;         // its drogue (the Drogue-WORD's line)
+  const RecoveryChuteComponent* chute_ = nullptr;   // its recovery chute (its summary's risers)
+  const DrogueComponent* drogue_ = nullptr;         // its drogue (out: the principal air)
+  const WordComponent* word_ = nullptr;             // its WORD (released: the container's witness)
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
-  std::vector<int> layout_slices_;  // slice id of carrier, seat, WORD (-1: none)
+  std::vector<int> layout_slices_;  // slice id of carrier, seat (-1: none)
 };
 
 }  // namespace icarus

@@ -8,6 +8,7 @@
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/rigid_body.hpp"
+#include "sim/components/word.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/elastic_line.hpp"
 #include "sim/seat/points.hpp"
@@ -66,9 +67,12 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components())
     if (auto* m = dynamic_cast<const ManAloneComponent*>(c.get()); m && &m->seat() == &seat_) man_ = m;
   if (!man_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no man alone beside it");
-  // its phase 1-3 derivative reads the WORD lanyard's pull and the air its seat's
-  // sequence computed in the same derivatives pass
-  reads_in_the_same_pass(seat_, "the recovery chute: its seat's WORD lanyard pull and air (derivatives pass)");
+  for (const auto& c : assembly.components())
+    if (auto* w = dynamic_cast<const WordComponent*>(c.get()); w && &w->seat() == &seat_) word_ = w;
+  if (!word_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no WORD beside it");
+  // its phase 1-3 derivative reads the air its seat's sequence computed in the same
+  // derivatives pass (and the WORD lanyard's pull of the forces pass)
+  reads_in_the_same_pass(seat_, "the recovery chute: the air its seat's sequence computed (derivatives pass)");
 }
 
 bool RecoveryChuteComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }
@@ -153,9 +157,8 @@ void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, Rec
     // with the WORD lanyard's pull its seat's sequence computed for this instant (phases
     // 1-2), in the seat/man's air (docs G-3: the sequence's, of this instant too), at
     // the pose its forces pass took
-    const SeatManDynamics& seq = seat_.sequence().dynamics();
-    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, seq.lanyard_on_chute(),
-                                   seq.principal_air(), d);
+    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, word_->lanyard_on_chute(),
+                                   seat_.sequence().dynamics().principal_air(), d);
   }
 }
 
@@ -172,8 +175,8 @@ bool RecoveryChuteComponent::witness_active(int i) const {
   if (!seat_moving()) return false;
   const SeatManDynamics& dyn = seat_.sequence().dynamics();
   if (i == line_stretch_)
-    return dyn.sequencer().container_open() && dyn.word().burning() && unit_.stage() == Stage::packed &&
-           !dyn.word().lanyard_cut();
+    return dyn.sequencer().container_open() && word_->unit().burning() && unit_.stage() == Stage::packed &&
+           !word_->unit().lanyard_cut();
   if (i == canopy_extracted_) return unit_.stage() == Stage::extraction;
   if (i == firing_lanyard_) return unit_.stage() == Stage::firing_lanyard;
   if (i == riser_stretch_) return unit_.stage() == Stage::lines_and_risers;
@@ -185,7 +188,7 @@ void RecoveryChuteComponent::witness_values(double, const double* y, double* g) 
   const double* s = seat_.seat_man_state(y);
   if (witness_active(line_stretch_)) {
     // the WORD lanyard from the head box r_SRCC to the rocket, |r_WRD - r_SRCC| - l_WRDL
-    const double* w = seat_.word_state(y);
+    const double* w = word_->state(y);
     const Vec3 r_W(w[0], w[1], w[2]), r_S(s[10], s[11], s[12]);
     g[line_stretch_] = (r_W - r_S - seat_A(s).transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
   }
@@ -229,9 +232,9 @@ void RecoveryChuteComponent::on_timed(int id, double* y, EventControl& ctl) {
 // the canopy out at once.
 void RecoveryChuteComponent::on_event(const std::string& name, double* y, EventControl& ctl) {
   if (name != container_open_event_ || unit_.stage() != RecoveryChuteDynamics::Stage::packed) return;
-  if (!seat_.sequence().dynamics().word().burning()) return;
+  if (!word_->unit().burning()) return;
   const double* s = seat_.seat_man_state(y);
-  const double* w = seat_.word_state(y);
+  const double* w = word_->state(y);
   const Vec3 box = Vec3(s[10], s[11], s[12]) + seat_A(s).transpose() * sys_.word.r_SRCC;
   if ((Vec3(w[0], w[1], w[2]) - box).norm() >= sys_.word.l_WRDL_ft) leave_container(y, ctl);
 }

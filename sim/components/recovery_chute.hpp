@@ -13,15 +13,15 @@
 //   the pose only then): in the forces pass it puts the reaction of its strip-out
 //   (phase 1) or line-stow force (a bag's phase 3) on the seat/man's published body,
 //   which the sequence adds to its total; in the derivatives pass, after the seat's, it
-//   integrates itself with the WORD lanyard's pull the sequence computed for the instant
-//   (SeatManDynamics::lanyard_on_chute), in the seat's air the sequence evaluated
-//   (principal_air, docs G-3);
+//   integrates itself with the WORD lanyard's pull the WORD's component computed in its
+//   forces pass (WordComponent::lanyard_on_chute), in the seat's air the sequence
+//   evaluated (principal_air, docs G-3);
 // - phases 3-5, on the man alone's risers ("<seat>.man", whose pose and air his
 //   component publishes for it): in the forces pass it computes the risers' wrench on
 //   him (risers_on_man, which his component adds) and its own derivative, in his air.
-// Its reactions that change the sequence are the sequence's own, on the events it logs:
-// `spreader_gun_fire` and `seat_man_separation` cut the WORD's lanyard, and the
-// separation leaves the seat/man to the man alone and the seat alone. It reacts to the
+// What its events change elsewhere is the others' own reactions: `spreader_gun_fire` and
+// `seat_man_separation` cut the WORD's lanyard (its component's), and the separation
+// leaves the seat/man to the man alone and the seat alone (the sequence's). It reacts to the
 // sequence's `recovery_container_open` (a WORD lanyard already taut pulls it out at once).
 #include <string>
 
@@ -33,6 +33,7 @@ namespace icarus {
 
 class EjectionSeatComponent;
 class ManAloneComponent;
+class WordComponent;
 
 class RecoveryChuteComponent : public Component {
  public:
@@ -93,6 +94,7 @@ class RecoveryChuteComponent : public Component {
   Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, published by its seat
   Body* man_body_ = nullptr;   // "<seat>.man": the man alone, published by his component
   const ManAloneComponent* man_ = nullptr;
+  const WordComponent* word_ = nullptr;  // the WORD lanyard's pull in phases 1-2 (its forces pass)
   Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
   Mat3 seat_A_ = Mat3::Identity();  // the seat/man's A_SE of this evaluation (phases 1-3: its forces pass)
   double rate_[RecoveryChuteDynamics::state_size] = {};  // its derivative from the forces pass (phases 3-5)

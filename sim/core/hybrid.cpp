@@ -114,7 +114,7 @@ HybridResult integrate_hybrid(HybridSystem& sys, double t0, std::vector<double> 
       const TimedEventSpec e = timed[next_timed++];
       note_event_time();
       if (!e.name.empty()) log_now(e.name);
-      EventControl ctl(t);
+      EventControl ctl(t, e.name);
       sys.on_timed(e.id, y.data(), ctl);
       absorb(ctl);
     }

@@ -46,8 +46,11 @@ struct TimedEventSpec {
 // slider block leaving its rail is a rail exit), end the run, or move its end earlier.
 class EventControl {
  public:
-  explicit EventControl(double t_s) : t_(t_s) {}
+  // cause: the logged name of the timed event this reaction answers (empty for a witness
+  // or the start), so a system of components can hand it to the others.
+  explicit EventControl(double t_s, std::string cause = {}) : t_(t_s), cause_(std::move(cause)) {}
   double t_s() const { return t_; }
+  const std::string& cause() const { return cause_; }
   void schedule(double t_s, int id, std::string name = {}) { scheduled_.push_back({t_s, id, std::move(name)}); }
   void log(std::string name) { logged_.push_back(std::move(name)); }
   const std::vector<std::string>& logged() const { return logged_; }  // what was logged so far
@@ -71,6 +74,7 @@ class EventControl {
   friend HybridResult integrate_hybrid(HybridSystem&, double, std::vector<double>, std::vector<TimedEventSpec>,
                                        const HybridOptions&, HybridObserver*);
   double t_;
+  std::string cause_;
   std::vector<TimedEventSpec> scheduled_;
   std::vector<std::string> logged_;
   bool stopped_ = false;

@@ -1,18 +1,25 @@
 #include "sim/seat/word.hpp"
-#include "sim/seat/channels.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
 
 namespace icarus {
 
-WordDynamics::WordDynamics(const Word& spec, const Vec3& sustainer_axes_sum_smcs, const ParameterSet& p,
-                           const Vec3& wind_efcs, int slice)
-    : wd_(spec), sustainer_axes_(sustainer_axes_sum_smcs), p_(p), wind_(wind_efcs), slice_(slice) {}
+WordOutputs WordOutputs::inactive() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  WordOutputs o;
+  o.r_E = o.v_E = Vec3::Constant(nan);
+  o.thrust_lbf = o.lanyard_tension_lbf = nan;
+  return o;
+}
 
-void WordDynamics::ignite(double t, double* y, const double* st, const Mat3& A, const std::optional<Vec3>& drogue_r) {
+WordDynamics::WordDynamics(const Word& spec, const Vec3& sustainer_axes_sum_smcs, const ParameterSet& p,
+                           const Vec3& wind_efcs)
+    : wd_(spec), sustainer_axes_(sustainer_axes_sum_smcs), p_(p), wind_(wind_efcs) {}
+
+void WordDynamics::ignite(double t, double* wd, const double* st, const Mat3& A, const std::optional<Vec3>& drogue_r) {
   const Vec3 V(st[0], st[1], st[2]), w(st[3], st[4], st[5]), r(st[10], st[11], st[12]);
   Vec3 u;
   if (drogue_r) {
@@ -28,7 +35,6 @@ void WordDynamics::ignite(double t, double* y, const double* st, const Mat3& A, 
   }
   const Vec3 rw = r + A.transpose() * wd_.r_SWRDA + wd_.d_cg_ft * u;
   const Vec3 vw = A.transpose() * (V + w.cross(wd_.r_SWRDA));
-  double* wd = y + slice_;
   for (int i = 0; i < 3; ++i) {
     wd[i] = rw[i];
     wd[3 + i] = vw[i];
@@ -37,15 +43,15 @@ void WordDynamics::ignite(double t, double* y, const double* st, const Mat3& A, 
   s_.t_ignition_s = t;
 }
 
-LineState WordDynamics::lanyard(const seat::Point& other, const double* y) const {
+LineState WordDynamics::lanyard(const seat::Point& other, const double* wd) const {
   const ElasticLine line{p_[Param::k_SWRD], wd_.l_WRDL_ft, 0.0};
-  const seat::Point word = point(y);
+  const seat::Point word = seat::particle(wd);
   return evaluate_line(line, other.r, word.r, other.v, word.v);
 }
 
-void WordDynamics::rocket_forces(double t, const double* y, double* dy, const Vec3& F_word,
-                                 const std::optional<Vec3>& drogue_r, const AirState& air, Outputs* d) const {
-  const seat::Point word = point(y);
+void WordDynamics::rocket_forces(double t, const double* wd, double* dwd, const Vec3& F_word,
+                                 const std::optional<Vec3>& drogue_r, const AirState& air, WordOutputs* d) const {
+  const seat::Point word = seat::particle(wd);
   const Vec3 V_A = word.v - wind_;
   const double V = V_A.norm();
   const double E = 0.5 * air.density_slug_ft3 * wd_.cd.eval1(V / air.speed_of_sound_ft_s) * wd_.area_ft2 * V;
@@ -56,22 +62,12 @@ void WordDynamics::rocket_forces(double t, const double* y, double* dy, const Ve
   }
   const double T = wd_.thrust_lbf.eval1(t - s_.t_ignition_s);
   const Vec3 a = (-E * V_A + T * u + F_word) / wd_.mass_slug - Vec3(0.0, units::g0_ft_s2, 0.0);
-  seat::particle_rate(dy + slice_, word.v, a);
+  seat::particle_rate(dwd, word.v, a);
   if (d) {
-    d->word_r = word.r;
-    d->word_v_E = word.v;
-    d->word_thrust_lbf = T;
+    d->r_E = word.r;
+    d->v_E = word.v;
+    d->thrust_lbf = T;
   }
-}
-
-// Its channels (sim/seat/channels.hpp): the rocket point mass, its thrust and its lanyard.
-void WordDynamics::declare_channels(SeatChannelTable& table) {
-  using D = const Outputs&;
-  table.body("word", false);
-  table.add3("word.", "x", "y", "z", "ft", [](D d, double* o) { put3(o, d.word_r); });
-  table.add3("word.", "xdot", "ydot", "zdot", "ft/s", [](D d, double* o) { put3(o, d.word_v_E); });
-  table.add("word.thrust", "lbf", [](D d, double* o) { *o = d.word_thrust_lbf; });
-  table.line("word_lanyard", [](D d, double* o) { *o = d.lanyard_tension_lbf; });
 }
 
 }  // namespace icarus
