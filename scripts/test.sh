@@ -14,14 +14,16 @@ cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure -j"$jobs")
 echo "== ${SECONDS} s: AddressSanitizer + UndefinedBehaviorSanitizer build =="
 # -g1: line tables and function names, all a sanitizer report needs, at less compile time.
-# -O0 but the model at -O2 (ICARUS_HOT_CODE_OPT): the sanitizers at -O1/-O2 double the
-# compile time of the template-heavy fit, report, command-line and test code, while a
-# test run spends its time in the model's right-hand sides (measured on a 2-core
-# machine: the build at -O1 660 s, at -O0 486 s; at -O2 everywhere it was 30 % longer
-# than at -O1). The statistical and whole-fit tests that take a minute or more under the
+# -O1 but the model at -O2 (ICARUS_HOT_CODE_OPT): UBSan at -O2 doubles the compile time
+# of the template-heavy fit, report, command-line and test code, while a test run spends
+# its time in the model's right-hand sides (measured: the stage 870 -> 785 s, its build
+# 500 -> 380 s, its tests 10 % slower). Not -O0: it builds 25 % faster (660 -> 486 s on
+# a 2-core machine) but its tests ran 2-4x slower (the fits' sensor and residual code,
+# and inline functions the model shares with the -O0 objects, whose copies the linker
+# may keep). The statistical and whole-fit tests that take a minute or more under the
 # sanitizers skip themselves or run a shorter version there (#ifdef ICARUS_SANITIZED,
 # each with its reason and where the sanitizers still run its code path).
-configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1 -DNDEBUG" \
+configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DICARUS_HOT_CODE_OPT=-O2 -DICARUS_WERROR=ON -DICARUS_SANITIZE=ON -DICARUS_BUILD_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
