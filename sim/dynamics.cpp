@@ -74,7 +74,6 @@ SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
   sequencer_.declare_witnesses(table);
   table.finish();
   witnesses_ = table.witnesses();
-  first_line_kink_ = table.first_line_kink();
 }
 
 void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d) {

@@ -132,10 +132,9 @@ class SeatManDynamics {
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
   void evaluate(double t, const double* y, double* dy, Outputs* out);
-  // The state events its units declared (sim/seat/witnesses.hpp), by id; the
-  // tension-only lines' are [first_line_kink(), end).
+  // The state events its units declared (sim/seat/witnesses.hpp), by id: its phase
+  // boundaries.
   const std::vector<Witness>& witnesses() const { return witnesses_; }
-  int first_line_kink() const { return first_line_kink_; }
   // Every unit's stage as another dynamics of the same system has it (a run's as it
   // ended, SimOptions::at_end): a benchmark or test evaluating mid-run from its state.
   void restore_stages(const SeatManDynamics& from) {
@@ -159,7 +158,6 @@ class SeatManDynamics {
   const DrogueDynamics* drogue_ = nullptr;
   const WordDynamics* word_ = nullptr;
   std::vector<Witness> witnesses_;
-  int first_line_kink_ = 0;
   const CarrierKinematics* carrier_kin_ = nullptr;
   OutsideLoads outside_;
 };

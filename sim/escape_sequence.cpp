@@ -109,8 +109,8 @@ std::vector<std::string> EscapeSequence::event_names() const {
     if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
   };
   // the phase boundaries (logged by the integrator, or by their reactions under the
-  // witness's name), not the tension-only lines' kinks
-  for (int i = 0; i < ode_.first_line_kink(); ++i) add(witnesses_[static_cast<std::size_t>(i)].name);
+  // witness's name)
+  for (const Witness& w : witnesses_) add(w.name);
   for (int k = 0; k < timed_event_count; ++k) add(timed_event_name(static_cast<Timed>(k)));
   add(rail_exit_event);
   return out;

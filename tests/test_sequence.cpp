@@ -256,8 +256,7 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyar
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<Witness>& w = dyn.witnesses();
   const std::vector<std::string>& known = known_event_names();
-  const int first_kink = static_cast<int>(w.size());
-  EXPECT_EQ(dyn.first_line_kink(), first_kink);
+  const int n = static_cast<int>(w.size());
   const auto assembly = make_assembly(m, m.nominal(), Environment{});
   int lanyards = 0;
   for (const auto& c : assembly->components())
@@ -269,7 +268,7 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyar
         ++lanyards;
       }
   EXPECT_EQ(lanyards, 1);
-  for (int i = 0; i < first_kink; ++i) {
+  for (int i = 0; i < n; ++i) {
     EXPECT_NE(w[i].direction, Crossing::either) << w[i].name;
     EXPECT_NE(std::find(known.begin(), known.end(), w[i].name), known.end()) << w[i].name;
   }
@@ -278,7 +277,7 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyar
                                 wb.dart_end, wb.ground, dyn.sequencer().witnesses().container_altitude};
   for (std::size_t a = 0; a < ids.size(); ++a) {
     EXPECT_GE(ids[a], 0);
-    EXPECT_LT(ids[a], first_kink);
+    EXPECT_LT(ids[a], n);
     for (std::size_t b = a + 1; b < ids.size(); ++b) EXPECT_NE(ids[a], ids[b]);
   }
   // the one whose reaction logs its own event (it may be reached another way too)
