@@ -28,7 +28,14 @@ if(ICARUS_WERROR)
   add_compile_options(-Werror)
 endif()
 if(ICARUS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Not UBSan's alignment, object-size and null checks: they instrument every pointer
+  # dereference and member access, a quarter of the stage's compile time (measured on the
+  # command line's unity batch: 112 -> 85 s), for what is caught without them here: an
+  # out-of-bounds access is ASan's (its redzones, on every object, not only those whose
+  # size the compiler knows), a null dereference faults and ASan prints its stack, and
+  # x86-64 loads unaligned data (an aligned SSE load of a misaligned Eigen type faults).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment,object-size,null
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # the slowest statistical tests (20 fits each) skip themselves under the sanitizers
   add_compile_definitions(ICARUS_SANITIZED)

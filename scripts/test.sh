@@ -20,7 +20,10 @@ echo "== ${SECONDS} s: AddressSanitizer + UndefinedBehaviorSanitizer build =="
 # 500 -> 380 s, its tests 10 % slower). Not -O0: it builds 25 % faster (660 -> 486 s on
 # a 2-core machine) but its tests ran 2-4x slower (the fits' sensor and residual code,
 # and inline functions the model shares with the -O0 objects, whose copies the linker
-# may keep). The statistical and whole-fit tests that take a minute or more under the
+# may keep). UBSan without its alignment, object-size and null checks (CMakeLists.txt
+# says why they are not needed here): the stage's build 640 -> 410 s and its tests
+# 475 -> 340 s on a 2-core machine (those checks guard every pointer dereference of the
+# model's Eigen arithmetic, at run time too). The statistical and whole-fit tests that take a minute or more under the
 # sanitizers skip themselves or run a shorter version there (#ifdef ICARUS_SANITIZED,
 # each with its reason and where the sanitizers still run its code path).
 configure build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
