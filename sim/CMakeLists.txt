@@ -41,6 +41,7 @@ add_library(icarus_sim
   components/recovery_chute.cpp
   components/drogue.cpp
   components/word.cpp
+  components/sequencer.cpp
   components/seat_alone.cpp
   components/rigid_body.cpp
   components/canopy.cpp

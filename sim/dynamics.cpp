@@ -65,13 +65,10 @@ const SeatChannelTable& SeatManDynamics::channel_table() {
 }
 
 SeatManDynamics::SeatManDynamics(const Model& m, const ParameterSet& p)
-    : model_(m), sys_(m.system), nc_(m.carrier.state_size()), layout_(nc_), body_(m, p, layout_.seat),
-      sequencer_(m.system.sequencer) {
-  // Each unit declares its own witnesses; this order numbers them as the sequence
-  // always has (so simultaneous events keep their order).
+    : model_(m), sys_(m.system), nc_(m.carrier.state_size()), layout_(nc_), body_(m, p, layout_.seat) {
+  // the seat/man's witnesses (its sequencer's is its component's, declared after them)
   SeatWitnessTable table;
   body_.declare_witnesses(table);
-  sequencer_.declare_witnesses(table);
   table.finish();
   witnesses_ = table.witnesses();
 }
@@ -112,20 +109,11 @@ void SeatManDynamics::evaluate(double t, const double* y, double* dy, Outputs* d
 // (sim/seat/witnesses.hpp); inactive guards are left untouched.
 
 void SeatManDynamics::guards(double t, const double* y, double* gv) const {
-  if (body_.moving()) {
-    const double* s = y + layout_.seat;
-    if (word_released() && !sequencer_.container_open())
-      gv[sequencer_.witnesses().container_altitude] =
-          sequencer_.container_guard_psf(atmosphere(model_.settings.atmosphere, s[11]).pressure_psf);
-  }
   if (body_.moving())  // catapult separation, slider blocks, DART, ground
     body_.guards(t, y, carrier_kinematics(t, y), gv);
 }
 
 bool SeatManDynamics::guard_active(int i) const {
-  const bool free_seat = body_.moving();
-  if (i == sequencer_.witnesses().container_altitude)
-    return free_seat && word_released() && !sequencer_.container_open();
   return body_.guard_active(i);  // catapult separation, slider blocks, DART, ground
 }
 

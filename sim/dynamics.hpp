@@ -17,7 +17,6 @@
 #include "sim/seat/man_alone.hpp"
 #include "sim/seat/recovery_chute.hpp"
 #include "sim/seat/seat_man_body.hpp"
-#include "sim/seat/sequencer.hpp"
 #include "sim/seat/word.hpp"
 
 namespace icarus {
@@ -102,9 +101,6 @@ class SeatManDynamics {
   // The seat/man body: riding the carrier, on the rails, free (sim/seat/seat_man_body.*).
   SeatManBodyDynamics& seat_man_body() { return body_; }
   const SeatManBodyDynamics& seat_man_body() const { return body_; }
-  // The sequencer: decision-table row and recovery container (sim/seat/sequencer.*).
-  SequencerDynamics& sequencer() { return sequencer_; }
-  const SequencerDynamics& sequencer() const { return sequencer_; }
   // The man alone after separation: a component of his own (sim/components/man_alone.*).
   // It reads his state where his component keeps it (`man_at`: its offset from the y
   // this dynamics is given, set when the assembly connects them) for the principal
@@ -117,13 +113,11 @@ class SeatManDynamics {
   bool man_free() const { return man_ && man_->free(); }
   const double* man_state(const double* y) const { return y + man_at_; }
   // The drogue and the WORD: components of their own (sim/components/drogue.*, word.*).
-  // The sequence reads whether the drogue is out and whether the WORD is released (the
-  // container's altitude witness) or burning (with the drogue out: the principal body's
-  // air, which they share). Not connected: never projected, never released.
+  // The sequence reads whether the drogue is out or the WORD burning (the principal
+  // body's air, which they share). Not connected: never projected, never released.
   void connect_drogue(const DrogueDynamics* drogue) { drogue_ = drogue; }
   void connect_word(const WordDynamics* word) { word_ = word; }
   bool drogue_out() const { return drogue_ && drogue_->out(); }
-  bool word_released() const { return word_ && word_->released(); }
   bool word_burning() const { return word_ && word_->burning(); }
   // The air of the last evaluation at the seat/man (the man after separation) that its
   // deployed bodies share (docs G-3); not set while the seat rides its carrier.
@@ -132,15 +126,12 @@ class SeatManDynamics {
   void operator()(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
   // Right-hand side; fills out when non-null (not in the integrator's hot path).
   void evaluate(double t, const double* y, double* dy, Outputs* out);
-  // The state events its units declared (sim/seat/witnesses.hpp), by id: its phase
-  // boundaries.
+  // The state events its unit declared (sim/seat/witnesses.hpp), by id: the seat/man's
+  // phase boundaries.
   const std::vector<Witness>& witnesses() const { return witnesses_; }
   // Every unit's stage as another dynamics of the same system has it (a run's as it
   // ended, SimOptions::at_end): a benchmark or test evaluating mid-run from its state.
-  void restore_stages(const SeatManDynamics& from) {
-    body_.restore(from.body_.state());
-    sequencer_.restore(from.sequencer_.state());
-  }
+  void restore_stages(const SeatManDynamics& from) { body_.restore(from.body_.state()); }
   // Guard values of the active state events (inactive entries are left untouched).
   void guards(double t, const double* y, double* g) const;
   bool guard_active(int i) const;
@@ -151,7 +142,6 @@ class SeatManDynamics {
   int nc_;
   StateLayout layout_;
   SeatManBodyDynamics body_;
-  SequencerDynamics sequencer_;
   const ManAloneDynamics* man_ = nullptr;
   int man_at_ = 0;
   AirState air_{};

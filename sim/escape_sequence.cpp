@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include "sim/forces/elastic_line.hpp"
-#include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus {
@@ -14,11 +13,10 @@ namespace icarus {
 namespace {
 
 // The timed events of the sequence (their ids in the integrator's queue).
-enum class Timed : int {
-  catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout, word_release
-};
+// (the sequencer's word_release is its component's: sim/components/sequencer.*)
+enum class Timed : int { catapult_ignition, catapult_unlock, sbr_ignition, sbr_burnout };
 
-constexpr int timed_event_count = static_cast<int>(Timed::word_release) + 1;
+constexpr int timed_event_count = static_cast<int>(Timed::sbr_burnout) + 1;
 
 // What reactions log besides their witnesses' names and the timed events (one name per
 // constant, so the sequence's event list cannot miss one).
@@ -32,7 +30,6 @@ const char* timed_event_name(Timed w) {
     case Timed::catapult_unlock: return "catapult_unlock";
     case Timed::sbr_ignition: return "sbr_ignition";
     case Timed::sbr_burnout: return "sbr_burnout";
-    case Timed::word_release: return "word_release";
   }
   return "?";
 }
@@ -116,18 +113,6 @@ std::vector<std::string> EscapeSequence::event_names() const {
   return out;
 }
 
-Mat3 EscapeSequence::seat_A(const double* y) const {
-  const double* st = y + L_.seat;
-  return dcm_from_quaternion(Quat4(st[6], st[7], st[8], st[9]));
-}
-
-// The container opens (its recovery chute's component reacts: a WORD lanyard already
-// taut pulls the canopy out at once).
-void EscapeSequence::container_open_now(EventControl& ctl) {
-  ode_.sequencer().open_container();
-  ctl.log("recovery_container_open");
-}
-
 void EscapeSequence::on_chute_event(const std::string& what) {
   // (the lanyard's cut at spreader-gun fire and at a bag's line stretch is the WORD's
   // component's reaction to the same events)
@@ -150,10 +135,7 @@ void EscapeSequence::on_witness(int i, double*, EventControl& ctl) {
     body.dart_end();
   } else if (i == wb.ground) {
     ctl.stop("ground_impact");
-  } else if (i == ode_.sequencer().witnesses().container_altitude) {
-    container_open_now(ctl);
   }
-  // the tension-only lines (taut or slack): a restart only
 }
 
 void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
@@ -163,33 +145,11 @@ void EscapeSequence::on_timed(int id, double* y, EventControl& ctl) {
     case Timed::catapult_unlock:
       ode_.seat_man_body().unlock(ode_.carrier_kinematics(t, y), y + L_.seat);
       break;
-    case Timed::sbr_ignition: {
+    case Timed::sbr_ignition:
+      // (its sequencer's component senses the seat now and takes its decision-table
+      // row: sim/components/sequencer.*)
       ode_.seat_man_body().sbr_ignition();
-      // The sequencer senses the seat's equivalent airspeed and pressure altitude now
-      // and takes its decision-table row (sec. II; docs S-1; sim/seat/sequencer.*).
-      const double* st = y + L_.seat;
-      const Vec3 V_air = Vec3(st[0], st[1], st[2]) - seat_A(y) * model_.settings.wind_efcs_ft_s;
-      const AirState air = atmosphere(model_.settings.atmosphere, st[11]);
-      const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
-      const double keas = units::ft_s_to_kt(V_air.norm() * std::sqrt(air.density_slug_ft3 / rho0));
-      const double alt_p = pressure_altitude_ft(air.pressure_psf);
-      SequencerDynamics& seq = ode_.sequencer();
-      const SequencerRow& r = seq.sense(t, keas, alt_p);
-      choice_.mode = r.name;
-      choice_.keas = keas;
-      choice_.pressure_altitude_ft = alt_p;
-      ctl.schedule(t + p_[seq.delay_parameter()], static_cast<int>(Timed::word_release),
-                   timed_event_name(Timed::word_release));
       break;
-    }
-    case Timed::word_release: {
-      // the WORD's component reacts to this event: released, it ignites dt_WRDI later
-      // (sim/components/word.*)
-      const double p_seat = atmosphere(model_.settings.atmosphere, y[L_.seat + 11]).pressure_psf;
-      if (p_seat >= ode_.sequencer().container_opening_pressure_psf())
-        container_open_now(ctl);  // below Y_RCO: the container opens
-      break;
-    }
     case Timed::sbr_burnout: ode_.seat_man_body().sbr_burnout(); break;
   }
 }

@@ -1,9 +1,9 @@
 #pragma once
 // The SEU-3/A escape sequence: the right-hand side and guards of SeatManDynamics, the
-// event reactions of sec. II-III (the catapult unlock, the decision table at SBR
-// ignition, the WORD's release, the container's opening, seat/man separation on its
-// recovery chute's event), and the start of a run at a later stage. Its drogue, WORD
-// and recovery chute are components of their own beside it. An EjectionSeatComponent wraps it for the
+// seat/man's event reactions of sec. III.A-C (its catapult's and rocket's timed events,
+// the slider blocks, the DART, seat/man separation on its recovery chute's event), and
+// the start of a run at a later stage. Its sequencer, drogue, WORD and recovery chute
+// are components of their own beside it. An EjectionSeatComponent wraps it for the
 // assembly (sim/components/ejection_seat.*), which decides its active state slices.
 #include <string>
 #include <vector>
@@ -12,12 +12,6 @@
 #include "sim/dynamics.hpp"
 
 namespace icarus {
-
-// The decision-table row the sequencer took at SBR ignition and what it sensed (sec. II).
-struct SequencerChoice {
-  std::string mode;
-  double keas = 0.0, pressure_altitude_ft = 0.0;
-};
 
 class EscapeSequence {
  public:
@@ -47,29 +41,21 @@ class EscapeSequence {
   // body faster than any escape-system body can be).
   bool after_step(double t, double* y);
 
-  // Its units' stages and its decision as another sequence of the same system has them
+  // Its units' stages as another sequence of the same system has them
   // (Component::take_stage_of).
-  void take_stage_of(const EscapeSequence& other) {
-    ode_.restore_stages(other.ode_);
-    choice_ = other.choice_;
-  }
+  void take_stage_of(const EscapeSequence& other) { ode_.restore_stages(other.ode_); }
   SeatManDynamics& dynamics() { return ode_; }
   const SeatManDynamics& dynamics() const { return ode_; }
   const SeatManBodyDynamics& seat_man_body() const { return ode_.seat_man_body(); }
   const StateLayout& layout() const { return L_; }
-  const SequencerChoice& sequencer_choice() const { return choice_; }
 
  private:
-  Mat3 seat_A(const double* y) const;
-  void container_open_now(EventControl& ctl);
-
   const Model& model_;
   const SeatSystem& sys_;
   const ParameterSet& p_;
   SeatManDynamics ode_;
   StateLayout L_;
   std::vector<Witness> witnesses_;
-  SequencerChoice choice_;
 };
 
 }  // namespace icarus

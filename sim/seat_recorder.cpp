@@ -138,10 +138,11 @@ void SeatRecorder::finish(double t, const std::string& end_reason) {
     sm_.dri = dri.dri;
     sm_.dri_t_s = dri.t_peak_s;
   }
-  const SequencerChoice& c = seq_.sequencer_choice();
-  sm_.mode = c.mode;
-  sm_.mode_keas = c.keas;
-  sm_.mode_pressure_altitude_ft = c.pressure_altitude_ft;
+  if (sequencer_) {
+    sm_.mode = sequencer_->mode();
+    sm_.mode_keas = sequencer_->sensed_keas();
+    sm_.mode_pressure_altitude_ft = sequencer_->sensed_pressure_altitude_ft();
+  }
   sm_.word_mode = word_ ? word_->mode() : "";
   sm_.t_end_s = t;
   sm_.end_reason = end_reason;

@@ -10,6 +10,7 @@
 
 #include "sim/analysis/descent.hpp"
 #include "sim/escape_sequence.hpp"
+#include "sim/seat/sequencer.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus {
@@ -56,6 +57,9 @@ class SeatRecorder {
     word_ = word;
     word_out_ = outputs;
   }
+  // Its sequencer, a component of its own (sim/components/sequencer.*): the row it took
+  // and what it sensed, for the summary.
+  void read_sequencer_from(const SequencerDynamics* sequencer) { sequencer_ = sequencer; }
   // The row of the last evaluated instant, in trajectory_channels() order.
   void fill_row(double t, std::vector<double>& row) const;
 
@@ -79,6 +83,7 @@ class SeatRecorder {
   const DrogueOutputs* drogue_out_ = nullptr;
   const WordDynamics* word_ = nullptr;
   const WordOutputs* word_out_ = nullptr;
+  const SequencerDynamics* sequencer_ = nullptr;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
   DescentWatch descent_;
 };

@@ -245,11 +245,17 @@ TEST(EjectionSeat, ASequencedEjectionDelaysTheSecondSeatsWholeSequence) {
     if (e.name.rfind("copilot.", 0) == 0) copilot[e.name.substr(8)] = e.t_s;
   }
   // the run ends 2 s after the pilot's full inflation; the copilot's, 0.4 s later, is in it
-  for (const char* e : {"catapult_unlock", "rail_exit", "sbr_burnout", "word_ignition", "seat_man_separation", "full_inflation"}) {
+  // (word_release and recovery_container_open: each seat's own sequencer, which senses
+  // its own seat at its own SBR ignition)
+  for (const char* e : {"catapult_unlock", "rail_exit", "sbr_burnout", "word_release", "recovery_container_open",
+                        "word_ignition", "seat_man_separation", "full_inflation"}) {
     ASSERT_TRUE(pilot.count(e) && copilot.count(e)) << e;
     EXPECT_NEAR(copilot[e], pilot[e] + 0.4, 1e-5) << e;
   }
   EXPECT_NEAR(t.summary.seats[1].dri, t.summary.seats[0].dri, 1e-4);
+  EXPECT_EQ(t.summary.seats[1].mode, t.summary.seats[0].mode);
+  EXPECT_NEAR(t.summary.seats[1].mode_keas, t.summary.seats[0].mode_keas, 1e-3);
+  EXPECT_GT(t.summary.seats[1].mode_keas, 200.0);  // sensed, not the default
   fs::remove_all(dir);
 }
 
@@ -302,7 +308,7 @@ TEST(EjectionSeat, AUnitBeforeTheSeatItReadsFromIsRefused) {
   };
   EXPECT_NO_THROW(build(-1));  // the order add_with_its_units makes
   for (const auto& [moved, reader] :
-       {std::pair<int, const char*>{1, "the drogue"}, {2, "the WORD"}, {3, "the recovery chute"}}) {
+       {std::pair<int, const char*>{2, "the drogue"}, {3, "the WORD"}, {4, "the recovery chute"}}) {
     try {
       build(moved);
       ADD_FAILURE() << reader << " before its seat was accepted";

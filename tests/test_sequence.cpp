@@ -12,6 +12,7 @@
 
 #include "sim/components/assembly.hpp"
 #include "sim/components/recovery_chute.hpp"
+#include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
@@ -57,6 +58,25 @@ TEST_P(DecisionTable, BundledCaseTakesItsRowInTheDocumentedOrder) {
   const Trajectory t = simulate(m, m.nominal(), o);
   EXPECT_EQ(t.summary.mode, e.row) << e.file;
   EXPECT_EQ(t.summary.word_mode, e.word_mode) << e.file;
+  // The sequencer (its own component) sensed the seat at SBR ignition: KEAS = V sqrt(rho /
+  // rho_0) from the seat's recorded airspeed and height at that instant, and released
+  // the WORD its row's delay later.
+  const double t_sbr = *t.event_time("sbr_ignition");
+  std::size_t r_sbr = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r)
+    if (t.at(r, 0) == t_sbr && !std::isnan(t.at(r, t.column("seat.airspeed")))) r_sbr = r;
+  ASSERT_EQ(t.at(r_sbr, 0), t_sbr) << e.file << ": no row at SBR ignition";
+  const double rho = atmosphere(m.settings.atmosphere, t.at(r_sbr, t.column("seat.y"))).density_slug_ft3;
+  const double rho0 = atmosphere(AtmosphereModel::us1976, 0.0).density_slug_ft3;
+  EXPECT_NEAR(t.summary.mode_keas,
+              units::ft_s_to_kt(t.at(r_sbr, t.column("seat.airspeed")) * std::sqrt(rho / rho0)), 1e-9)
+      << e.file;
+  const Param delays[3] = {Param::delay_short, Param::delay_intermediate, Param::delay_long};
+  int delay = -1;
+  for (const SequencerRow& row : m.system.sequencer.rows)
+    if (row.name == e.row) delay = row.delay;
+  ASSERT_GE(delay, 0) << e.file;
+  EXPECT_NEAR(*t.event_time("word_release") - t_sbr, m.nominal()[delays[delay]], 1e-12) << e.file;
   double prev = -1.0;
   for (const char* name : ordered) {
     const auto te = t.event_time(name);
@@ -170,7 +190,8 @@ TEST(SequencerUnit, TakesTheFirstRowHoldingTheSensedStateAndNamesAGap) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
   SequencerDynamics seq(m.system.sequencer);
   EXPECT_EQ(seq.row(), -1);
-  EXPECT_FALSE(seq.container_open());
+  EXPECT_EQ(seq.mode(), "");
+  EXPECT_FALSE(seq.container_open() || seq.word_released());
   EXPECT_EQ(seq.sense(0.16, 224.9, 0.0).name, "low-speed-low-altitude");
   EXPECT_EQ(seq.delay_parameter(), Param::delay_short);
   EXPECT_EQ(seq.sense(0.16, 225.0, 0.0).name, "high-speed-low-altitude");  // 225 opens the next band
@@ -178,6 +199,9 @@ TEST(SequencerUnit, TakesTheFirstRowHoldingTheSensedStateAndNamesAGap) {
   EXPECT_EQ(seq.sense(0.16, 400.0, 7000.0).name, "high-speed-mid-altitude");
   EXPECT_EQ(seq.delay_parameter(), Param::delay_long);
   EXPECT_EQ(seq.row(), 3);
+  EXPECT_EQ(seq.mode(), "high-speed-mid-altitude");
+  EXPECT_EQ(seq.sensed_keas(), 400.0);
+  EXPECT_EQ(seq.sensed_pressure_altitude_ft(), 7000.0);
   const double p14 = atmosphere(AtmosphereModel::us1976, 14000.0).pressure_psf;
   EXPECT_DOUBLE_EQ(seq.container_opening_pressure_psf(), p14);
   EXPECT_DOUBLE_EQ(seq.container_guard_psf(p14 + 5.0), 5.0);  // below 14,000 ft: positive
@@ -250,7 +274,8 @@ TEST(SeatManBodyUnit, ItsStageMovesThroughLockedRailsFreeAndItsForcesFollow) {
 // The seat system's witnesses, declared by its units (sim/seat/witnesses.hpp): its
 // phase boundaries, each logged one a known event name; every id given once. Its
 // tension-only lines are its components' now (the WORD's lanyard was the last: its
-// component's witness, silent, either direction).
+// component's witness, silent, either direction), and so is the sequencer's container
+// altitude (silent: its reaction logs the event, which WORD release may log first).
 TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyard) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
   const SeatManDynamics dyn(m, m.nominal());
@@ -258,8 +283,8 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyar
   const std::vector<std::string>& known = known_event_names();
   const int n = static_cast<int>(w.size());
   const auto assembly = make_assembly(m, m.nominal(), Environment{});
-  int lanyards = 0;
-  for (const auto& c : assembly->components())
+  int lanyards = 0, containers = 0;
+  for (const auto& c : assembly->components()) {
     if (dynamic_cast<const WordComponent*>(c.get()))
       for (const Witness& x : c->witnesses()) {
         EXPECT_EQ(x.name, "word_lanyard_taut_or_slack");
@@ -267,21 +292,28 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyar
         EXPECT_EQ(x.direction, Crossing::either);
         ++lanyards;
       }
+    if (dynamic_cast<const SequencerComponent*>(c.get()))
+      for (const Witness& x : c->witnesses()) {
+        EXPECT_EQ(x.name, "recovery_container_open");
+        EXPECT_FALSE(x.logged);
+        EXPECT_EQ(x.direction, Crossing::rising);  // pressure rises as the seat descends
+        ++containers;
+      }
+  }
   EXPECT_EQ(lanyards, 1);
+  EXPECT_EQ(containers, 1);
   for (int i = 0; i < n; ++i) {
     EXPECT_NE(w[i].direction, Crossing::either) << w[i].name;
     EXPECT_NE(std::find(known.begin(), known.end(), w[i].name), known.end()) << w[i].name;
   }
   const auto& wb = dyn.seat_man_body().witnesses();
   const std::vector<int> ids = {wb.catapult_separation, wb.block_exit[0], wb.block_exit[5], wb.dart_start,
-                                wb.dart_end, wb.ground, dyn.sequencer().witnesses().container_altitude};
+                                wb.dart_end, wb.ground};
   for (std::size_t a = 0; a < ids.size(); ++a) {
     EXPECT_GE(ids[a], 0);
     EXPECT_LT(ids[a], n);
     for (std::size_t b = a + 1; b < ids.size(); ++b) EXPECT_NE(ids[a], ids[b]);
   }
-  // the one whose reaction logs its own event (it may be reached another way too)
-  EXPECT_FALSE(w[dyn.sequencer().witnesses().container_altitude].logged);
 }
 
 // The recovery chute's witnesses, declared by its component (sim/components/

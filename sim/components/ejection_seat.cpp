@@ -6,6 +6,7 @@
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
+#include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
 
 namespace icarus {
@@ -29,12 +30,14 @@ void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, c
 
 void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
                                                std::vector<std::unique_ptr<Component>>& out) {
+  auto sequencer = std::make_unique<SequencerComponent>(*seat);
   auto drogue = std::make_unique<DrogueComponent>(*seat);
   auto word = std::make_unique<WordComponent>(*seat);
   auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   out.push_back(std::move(seat));
+  out.push_back(std::move(sequencer));
   out.push_back(std::move(drogue));
   out.push_back(std::move(word));
   out.push_back(std::move(chute));
@@ -135,6 +138,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
     if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get()); rc && &rc->seat() == this) chute_ = rc;
     if (auto* dc = dynamic_cast<const DrogueComponent*>(c.get()); dc && &dc->seat() == this) drogue_ = dc;
     if (auto* wc = dynamic_cast<const WordComponent*>(c.get()); wc && &wc->seat() == this) word_ = wc;
+    if (auto* sc = dynamic_cast<const SequencerComponent*>(c.get()); sc && &sc->seat() == this) sequencer_ = sc;
   }
   if (shared_carrier_) {
     for (const auto& c : assembly.components())
@@ -148,6 +152,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   if (!chute_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no recovery chute beside it");
   if (!drogue_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no drogue beside it");
   if (!word_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no WORD beside it");
+  if (!sequencer_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no sequencer beside it");
   // the sequence reads its man where his component keeps his state (the slices are
   // placed), its drogue's and its WORD's stages
   seq_.dynamics().connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
@@ -157,6 +162,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
   recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs());
   recorder_.read_word_from(&word_->unit(), &word_->outputs());
+  recorder_.read_sequencer_from(&sequencer_->unit());
 }
 
 void EjectionSeatComponent::release(const Release&, double* y) {

@@ -45,6 +45,7 @@ class ManAloneComponent;
 class RecoveryChuteComponent;
 class DrogueComponent;
 class WordComponent;
+class SequencerComponent;
 
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
@@ -148,7 +149,8 @@ class EjectionSeatComponent : public Component {
   const ManAloneComponent* man_ = nullptr;          // its man alone (his air after separation)
   const RecoveryChuteComponent* chute_ = nullptr;   // its recovery chute (its summary's risers)
   const DrogueComponent* drogue_ = nullptr;         // its drogue (out: the principal air)
-  const WordComponent* word_ = nullptr;             // its WORD (released: the container's witness)
+  const WordComponent* word_ = nullptr;             // its WORD (burning: the principal air)
+  const SequencerComponent* sequencer_ = nullptr;   // its sequencer (its summary's mode)
   const CarrierComponent* carrier_ = nullptr;  // the shared carrier (null: its own)
   bool shared_carrier_ = false;
   std::vector<int> layout_slices_;  // slice id of carrier, seat (-1: none)

@@ -8,6 +8,7 @@
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/rigid_body.hpp"
+#include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/elastic_line.hpp"
@@ -69,7 +70,11 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   if (!man_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no man alone beside it");
   for (const auto& c : assembly.components())
     if (auto* w = dynamic_cast<const WordComponent*>(c.get()); w && &w->seat() == &seat_) word_ = w;
+  for (const auto& c : assembly.components())
+    if (auto* q = dynamic_cast<const SequencerComponent*>(c.get()); q && &q->seat() == &seat_) sequencer_ = q;
   if (!word_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no WORD beside it");
+  if (!sequencer_)
+    throw std::logic_error("recovery chute of '" + name() + "': the assembly has no sequencer beside it");
   // its phase 1-3 derivative reads the air its seat's sequence computed in the same
   // derivatives pass (and the WORD lanyard's pull of the forces pass)
   reads_in_the_same_pass(seat_, "the recovery chute: the air its seat's sequence computed (derivatives pass)");
@@ -173,9 +178,8 @@ bool RecoveryChuteComponent::witness_active(int i) const {
   using Stage = RecoveryChuteDynamics::Stage;
   if (i == riser_[0] || i == riser_[1]) return on_man() && unit_.stage() == Stage::on_risers;
   if (!seat_moving()) return false;
-  const SeatManDynamics& dyn = seat_.sequence().dynamics();
   if (i == line_stretch_)
-    return dyn.sequencer().container_open() && word_->unit().burning() && unit_.stage() == Stage::packed &&
+    return sequencer_->unit().container_open() && word_->unit().burning() && unit_.stage() == Stage::packed &&
            !word_->unit().lanyard_cut();
   if (i == canopy_extracted_) return unit_.stage() == Stage::extraction;
   if (i == firing_lanyard_) return unit_.stage() == Stage::firing_lanyard;

@@ -34,6 +34,7 @@ namespace icarus {
 class EjectionSeatComponent;
 class ManAloneComponent;
 class WordComponent;
+class SequencerComponent;
 
 class RecoveryChuteComponent : public Component {
  public:
@@ -95,6 +96,7 @@ class RecoveryChuteComponent : public Component {
   Body* man_body_ = nullptr;   // "<seat>.man": the man alone, published by his component
   const ManAloneComponent* man_ = nullptr;
   const WordComponent* word_ = nullptr;  // the WORD lanyard's pull in phases 1-2 (its forces pass)
+  const SequencerComponent* sequencer_ = nullptr;  // the container open: line stretch may come
   Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
   Mat3 seat_A_ = Mat3::Identity();  // the seat/man's A_SE of this evaluation (phases 1-3: its forces pass)
   double rate_[RecoveryChuteDynamics::state_size] = {};  // its derivative from the forces pass (phases 3-5)

@@ -5,6 +5,7 @@
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
+#include "sim/components/sequencer.hpp"
 
 namespace icarus {
 
@@ -42,15 +43,17 @@ void WordComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components()) {
     if (auto* d = dynamic_cast<const DrogueComponent*>(c.get()); d && &d->seat() == &seat_) drogue_ = d;
     if (auto* r = dynamic_cast<const RecoveryChuteComponent*>(c.get()); r && &r->seat() == &seat_) chute_ = r;
+    if (auto* q = dynamic_cast<const SequencerComponent*>(c.get()); q && &q->seat() == &seat_) sequencer_ = q;
   }
   if (!drogue_) throw std::logic_error("WORD of '" + name() + "': the assembly has no drogue beside it");
   if (!chute_) throw std::logic_error("WORD of '" + name() + "': the assembly has no recovery chute beside it");
+  if (!sequencer_) throw std::logic_error("WORD of '" + name() + "': the assembly has no sequencer beside it");
   reads_in_the_same_pass(seat_, "the WORD: the air its seat's sequence computed (derivatives pass)");
 }
 
 WordComponent::LanyardEnd WordComponent::lanyard_end() const {
   if (!unit_.burning() || unit_.lanyard_cut()) return LanyardEnd::none;
-  if (!seat_.sequence().dynamics().sequencer().container_open() && seat_.sequence().seat_man_body().moving())
+  if (!sequencer_->unit().container_open() && seat_.sequence().seat_man_body().moving())
     return LanyardEnd::head_box;
   if (chute_->unit().out() && chute_->unit().on_lanyard()) return LanyardEnd::canopy;
   return LanyardEnd::none;
@@ -130,7 +133,7 @@ void WordComponent::output_derivatives(double t, const double* y, double* dy) {
 bool WordComponent::witness_active(int i) const {
   if (i != lanyard_w_ || !unit_.burning() || unit_.lanyard_cut()) return false;
   const bool chute_on_lanyard = chute_->unit().out() && chute_->unit().on_lanyard();
-  return (!seat_.sequence().dynamics().sequencer().container_open() && seat_.sequence().seat_man_body().active()) ||
+  return (!sequencer_->unit().container_open() && seat_.sequence().seat_man_body().active()) ||
          chute_on_lanyard;
 }
 

@@ -6,8 +6,8 @@
 // ("word_ignition") keep their names.
 //
 // It owns its 6 states (a point mass, EFCS), its stage, its lanyard's witness (taut or
-// slack), its timed ignition dt_WRDI after the sequencer releases it (the sequence's
-// `word_release`, to which it reacts) and its divergence check. Its lanyard runs from
+// slack), its timed ignition dt_WRDI after the sequencer releases it (its sequencer's
+// component's `word_release`, to which it reacts) and its divergence check. Its lanyard runs from
 // the seat's head box r_SRCC while the container is shut, and from the canopy in the
 // recovery chute's phases 1-2, until the spreader gun (or a bag's line stretch, docs
 // P-7) cuts it:
@@ -18,8 +18,9 @@
 //   (its forces pass: bridle_on_word) and the lanyard, in the air the sequence
 //   evaluated for the instant (docs G-3), aimed at the drogue chute once its line has
 //   stretched (Drogue-WORD).
-// The sequence reads its stage (released: the container's altitude witness; burning:
-// the principal body's air), the drogue its stage and position (the bridle's anchor).
+// The sequence reads its stage (burning: the principal body's air), the drogue its stage
+// and position (the bridle's anchor); it reads its sequencer's container (shut: the
+// lanyard holds the head box).
 #include <string>
 
 #include "sim/components/component.hpp"
@@ -31,6 +32,7 @@ namespace icarus {
 class EjectionSeatComponent;
 class DrogueComponent;
 class RecoveryChuteComponent;
+class SequencerComponent;
 
 class WordComponent : public Component {
  public:
@@ -80,6 +82,7 @@ class WordComponent : public Component {
   Body* seat_body_ = nullptr;  // "<seat>.seat": the head box's body
   const DrogueComponent* drogue_ = nullptr;
   const RecoveryChuteComponent* chute_ = nullptr;
+  const SequencerComponent* sequencer_ = nullptr;  // the container shut: the lanyard on the head box
   // the lanyard of this evaluation's forces pass
   Vec3 lanyard_on_word_ = Vec3::Zero(), lanyard_on_chute_ = Vec3::Zero();
   double lanyard_tension_lbf_ = 0.0;

@@ -21,8 +21,15 @@ const SequencerRow& SequencerDynamics::sense(double t, double keas, double alt_p
                                       "(sbr_ignition, t = {:.4f} s)", keas, alt_p, t));
   const auto& r = spec_.rows[row];
   s_.row = row;
+  s_.keas = keas;
+  s_.pressure_altitude_ft = alt_p;
   s_.Y_RCO_psf = atmosphere(AtmosphereModel::us1976, r.Y_RCO_ft).pressure_psf;
   return r;
+}
+
+const std::string& SequencerDynamics::mode() const {
+  static const std::string none;
+  return s_.row < 0 ? none : spec_.rows[static_cast<std::size_t>(s_.row)].name;
 }
 
 Param SequencerDynamics::delay_parameter() const {

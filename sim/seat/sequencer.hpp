@@ -3,13 +3,12 @@
 // ignition it senses the seat's equivalent airspeed and pressure altitude and takes the
 // first row of its decision table that holds them (the WORD release delay and the
 // recovery container's opening altitude); the container opens below that altitude. It
-// owns its row and the container's state, changed only by its own reactions; the
-// sequence (sim/escape_sequence.cpp) schedules what a row sets.
+// owns its row, what it sensed and the container's state, changed only by its own
+// reactions; its component (sim/components/sequencer.*) schedules what a row sets.
 #include <string>
 
 #include "sim/model.hpp"
 #include "sim/params.hpp"
-#include "sim/seat/witnesses.hpp"
 
 namespace icarus {
 
@@ -17,34 +16,32 @@ class SequencerDynamics {
  public:
   struct RunState {
     int row = -1;              // decision-table row taken at SBR ignition
+    double keas = 0.0, pressure_altitude_ft = 0.0;  // what it sensed then
     double Y_RCO_psf = 0.0;    // pressure at which the recovery container opens
+    bool word_released = false;  // the row's delay after SBR ignition has run out
     bool container_open = false;
   };
 
   explicit SequencerDynamics(const Sequencer& spec) : spec_(spec) {}
 
-  // Its witness: the seat descends through the row's container-opening altitude (the
-  // reaction logs recovery_container_open, which WORD release may reach first).
-  struct Witnesses {
-    int container_altitude = -1;
-  };
-  void declare_witnesses(SeatWitnessTable& table) {
-    table.event(&w_.container_altitude, "recovery_container_open", Crossing::rising, false);
-  }
-  const Witnesses& witnesses() const { return w_; }
-
   const RunState& state() const { return s_; }
   void restore(const RunState& s) { s_ = s; }
   int row() const { return s_.row; }
+  // The row's name ("" before SBR ignition) and what it sensed.
+  const std::string& mode() const;
+  double sensed_keas() const { return s_.keas; }
+  double sensed_pressure_altitude_ft() const { return s_.pressure_altitude_ft; }
+  bool word_released() const { return s_.word_released; }
   bool container_open() const { return s_.container_open; }
   double container_opening_pressure_psf() const { return s_.Y_RCO_psf; }
 
-  // SBR ignition at t: the row holding (keas, pressure altitude); throws SimulationError
-  // naming both when no row covers them. Returns the row; its delay parameter is
-  // delay_parameter().
+  // SBR ignition at t: the row holding (keas, pressure altitude), kept with what it
+  // sensed; throws SimulationError naming both when no row covers them. Returns the row;
+  // its delay parameter is delay_parameter().
   const SequencerRow& sense(double t, double keas, double pressure_altitude_ft);
   // The WORD release delay of the row taken (delay_short, _intermediate or _long).
   Param delay_parameter() const;
+  void release_word() { s_.word_released = true; }
   void open_container() { s_.container_open = true; }
   // Pressure minus the opening pressure (rises through 0 as the seat descends through
   // the row's opening altitude).
@@ -53,7 +50,6 @@ class SequencerDynamics {
  private:
   const Sequencer& spec_;
   RunState s_;
-  Witnesses w_;
 };
 
 }  // namespace icarus
