@@ -28,7 +28,7 @@ Trajectory run_and_restore(const Model& m, const ParameterSet& p, double t_end_s
   o.at_end = [&dyn](const Assembly& a) {
     for (const auto& c : a.components())
       if (const auto* seat = dynamic_cast<const EjectionSeatComponent*>(c.get()))
-        dyn.restore_stages(seat->sequence().dynamics());
+        dyn.restore_stages(seat->dynamics());
   };
   return simulate(m, p, o);
 }

@@ -33,7 +33,6 @@ add_library(icarus_sim
   config/yaml_reader.cpp
   config/loader.cpp
   params.cpp
-  escape_sequence.cpp
   seat_recorder.cpp
   components/assembly.cpp
   components/carrier.cpp

@@ -70,15 +70,15 @@ const std::vector<Channel>& trajectory_channels() {
   return c;
 }
 
-SeatRecorder::SeatRecorder(EscapeSequence& seq, Summary& summary, std::string event_prefix)
-    : seq_(seq), ode_(seq.dynamics()), L_(seq.layout()), sm_(summary), prefix_(std::move(event_prefix)),
+SeatRecorder::SeatRecorder(SeatManDynamics& dynamics, Summary& summary, std::string event_prefix)
+    : ode_(dynamics), L_(dynamics.layout()), sm_(summary), prefix_(std::move(event_prefix)),
       dy_(static_cast<std::size_t>(ode_.size())) {}
 
 // The outputs at t under the phase in force now, with the angular accelerations from
 // the derivative (zero for the seat while locked to the carrier).
 void SeatRecorder::evaluate(double t, const double* y) {
   ode_.evaluate(t, y, dy_.data(), &diag_);
-  const SeatManBodyDynamics& body = seq_.seat_man_body();
+  const SeatManBodyDynamics& body = ode_.seat_man_body();
   auto rates = [&](const double* v, int body) { return Vec3(v[body + 3], v[body + 4], v[body + 5]); };
   if (body.active()) diag_.w_dot_S = body.locked() ? Vec3::Zero() : rates(dy_.data(), L_.seat);
 }
@@ -102,7 +102,7 @@ void SeatRecorder::track_descent(double t) {
 void SeatRecorder::sample(double t) {
   update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_, word_, word_out_);
   track_descent(t);
-  if (seq_.seat_man_body().active()) {
+  if (ode_.seat_man_body().active()) {
     dri_t_.push_back(t);
     dri_a_.push_back(-diag_.accel_g.z());
   }
@@ -130,7 +130,7 @@ void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
 }
 
 void SeatRecorder::finish(double t, const std::string& end_reason) {
-  if (seq_.seat_man_body().active()) sm_.final_state = snapshot(t, diag_);
+  if (ode_.seat_man_body().active()) sm_.final_state = snapshot(t, diag_);
   sm_.final_descent_rate_ft_s = man_free() ? -man_out_->v_E.y() : -diag_.v_E.y();
   descent_.finish(t, sm_);
   if (dri_t_.size() >= 2) {

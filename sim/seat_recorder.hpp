@@ -1,6 +1,6 @@
 #pragma once
-// What a run records of one SEU-3/A escape sequence (sim/escape_sequence.hpp): its
-// outputs at an instant (one evaluation with the angular accelerations from the
+// What a run records of one SEU-3/A ejection seat (sim/components/ejection_seat.hpp, its
+// seat/man's dynamics sim/dynamics.hpp and the units beside it): its outputs at an instant (one evaluation with the angular accelerations from the
 // derivative), the channel row of them (trajectory_channels() lists its columns), and
 // the summary's peaks, DRI and snapshots at named events. simulate()'s recorder of a
 // seat system and an ejection-seat component of an assembly both use it.
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sim/analysis/descent.hpp"
-#include "sim/escape_sequence.hpp"
+#include "sim/dynamics.hpp"
 #include "sim/seat/sequencer.hpp"
 #include "sim/simulate.hpp"
 
@@ -17,11 +17,11 @@ namespace icarus {
 
 class SeatRecorder {
  public:
-  // `event_prefix`: how the sequence's events are named in the run ("" alone, or
-  // "pilot." as a component of an assembly).
-  SeatRecorder(EscapeSequence& seq, Summary& summary, std::string event_prefix = {});
+  // `event_prefix`: how the seat's events are named in the run ("" alone, or "pilot." as
+  // a component of an assembly).
+  SeatRecorder(SeatManDynamics& dynamics, Summary& summary, std::string event_prefix = {});
 
-  // The outputs at t under the phase in force now (the sequence's own state y), with the
+  // The outputs at t under the phase in force now (the seat's own state y), with the
   // angular accelerations from the derivative. Each call below reads the last one.
   void evaluate(double t, const double* y);
   // An instant of the output grid: peaks, the DRI's sample.
@@ -67,7 +67,6 @@ class SeatRecorder {
   // Canopy carrying the man and steady descent (Summary) from one output row.
   void track_descent(double t);
 
-  EscapeSequence& seq_;
   SeatManDynamics& ode_;
   const StateLayout L_;
   Summary& sm_;

@@ -8,7 +8,7 @@
 #include "sim/analysis/descent.hpp"
 #include "sim/analysis/dri.hpp"
 #include "sim/dynamics.hpp"
-#include "sim/escape_sequence.hpp"
+#include "sim/dynamics.hpp"
 #include "sim/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
 #include "sim/components/carrier.hpp"

@@ -107,7 +107,7 @@ double max_abs(const Trajectory& t, int col) {
 }  // namespace
 
 // The same bodies, lines and equations through two architectures: the SEU-3/A path's
-// man_chute start (EscapeSequence) and the assembly of components. Same integrator and
+// man_chute start (its ejection seat component) and the assembly of components. Same integrator and
 // tolerance; only the order of some sums differs, so every channel agrees to the
 // integration tolerance and the events to the location accuracy.
 TEST(Components, ManAndChuteAsComponentsReproduceTheSeatPathDropTest) {

@@ -573,7 +573,7 @@ MidRun mid_run(const Model& m, const ParameterSet& p, double t_end_s) {
     r.assembly->take_stages_of(ran);
     for (const auto& c : ran.components())
       if (const auto* es = dynamic_cast<const EjectionSeatComponent*>(c.get()))
-        r.alone->restore_stages(es->sequence().dynamics());
+        r.alone->restore_stages(es->dynamics());
   };
   r.y = simulate(m, p, o).state_at_end;
   return r;

@@ -48,7 +48,7 @@ void DrogueComponent::connect(Assembly& assembly) {
 }
 
 bool DrogueComponent::word_burning() const { return word_->unit().burning(); }
-bool DrogueComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }
+bool DrogueComponent::seat_moving() const { return seat_.seat_man_body().moving(); }
 
 seat::Point DrogueComponent::anchor(const double* y) const {
   if (word_burning()) return seat::particle(word_->state(y));
@@ -106,7 +106,7 @@ void DrogueComponent::forces(double, const double* y) {
 void DrogueComponent::evaluate(double t, const double* y, double* dy, DrogueOutputs* d) {
   if (!unit_.out()) return;
   // in the air its seat's sequence evaluated for this instant (docs G-3)
-  unit_.forces(t, state(y), slice(dy, state_), anchor(y), seat_.sequence().dynamics().principal_air(), d);
+  unit_.forces(t, state(y), slice(dy, state_), anchor(y), seat_.dynamics().principal_air(), d);
 }
 
 void DrogueComponent::derivatives(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }

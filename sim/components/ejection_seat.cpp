@@ -1,5 +1,6 @@
 #include "sim/components/ejection_seat.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include "sim/components/drogue.hpp"
@@ -8,6 +9,7 @@
 #include "sim/components/seat_alone.hpp"
 #include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
+#include "sim/bodies/rigid_body.hpp"
 
 namespace icarus {
 
@@ -16,6 +18,27 @@ namespace {
 const Carrier& no_carrier() {
   static const Carrier c = Carrier::make_stand({0.0, 0.0});
   return c;
+}
+
+// What a reaction logs besides its witness's name and the timed events.
+constexpr const char* rail_exit_name = "rail_exit";  // the last slider block's exit
+// What its recovery chute (a component of its own) logs that the seat/man reacts to.
+constexpr const char* separation_name = "seat_man_separation";
+
+Mat3 release_upright(const DropStart& d, double* b, Vec3& v_E) {
+  return icarus::release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, b, v_E);
+}
+
+// The name of state y[i] of the dynamics for messages: its body and the component.
+std::string state_name(const SeatManDynamics& dyn, int i) {
+  static const char* rigid[13] = {"u (body x velocity)", "v (body y velocity)", "w (body z velocity)", "p (roll rate)",
+                                  "q (pitch rate)", "r (yaw rate)", "lambda0", "lambda1", "lambda2", "lambda3",
+                                  "x (EFCS)", "y (EFCS, altitude)", "z (EFCS)"};
+  static const char* point[6] = {"x", "y (altitude)", "z", "x velocity", "y velocity", "z velocity"};
+  for (const SeatSlice& sl : dyn.slices())
+    if (i >= sl.offset && i < sl.offset + sl.size)
+      return fmt::format("{} {}", sl.body, sl.size == 13 ? rigid[i - sl.offset] : point[i - sl.offset]);
+  return fmt::format("carrier state {}", i);
 }
 }  // namespace
 
@@ -53,8 +76,8 @@ EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const
       model_(*owned_model_),
       params_(p),
       prefix_(spec.name + "."),
-      seq_(model_, params_),
-      recorder_(seq_, summary_, prefix_),
+      ode_(model_, params_),
+      recorder_(ode_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
   summary_.component = spec.name;
   declare(env.carrier != nullptr);
@@ -65,8 +88,8 @@ EjectionSeatComponent::EjectionSeatComponent(const Model& model, const Parameter
     : Component(""),
       model_(model),
       params_(p),
-      seq_(model_, params_),
-      recorder_(seq_, summary_, prefix_),
+      ode_(model_, params_),
+      recorder_(ode_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
   declare(true);
   publish_bodies(prefix_);
@@ -84,21 +107,21 @@ void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
 }
 
 // Its body's pose for the force elements tied to it (only when tied: otherwise it costs
-// nothing), from the sequence's state.
+// nothing), from its state.
 void EjectionSeatComponent::kinematics(double, const double* y) {
   Body& b = seat_body_;
-  b.active = seq_.seat_man_body().moving();
-  if (b.referenced && b.active) b.set_rigid_state(own(y) + seq_.layout().seat, model_.settings.atmosphere);
+  b.active = ode_.seat_man_body().moving();
+  if (b.referenced && b.active) b.set_rigid_state(seat_man_state(y), model_.settings.atmosphere);
 }
 
 void EjectionSeatComponent::take_outside_loads() {
   const Body& b = seat_body_;
   if (!b.active || (b.force_E.isZero(0.0) && b.moment_B.isZero(0.0))) return;
   outside_ = {b.force_E, b.moment_B};
-  seq_.dynamics().take_outside_loads({&outside_});
+  ode_.take_outside_loads({&outside_});
 }
 
-void EjectionSeatComponent::clear_outside_loads() { seq_.dynamics().take_outside_loads({}); }
+void EjectionSeatComponent::clear_outside_loads() { ode_.take_outside_loads({}); }
 
 // Its seat alone's specific force into its summary, at the instants its recorder takes
 // its own peaks (the assembly evaluated the seat alone just before).
@@ -107,23 +130,27 @@ void EjectionSeatComponent::seat_alone_peaks(double t) {
 }
 
 void EjectionSeatComponent::declare(bool shared_carrier) {
-  // The sequence's state in its own layout (StateLayout), one slice per body, so the
+  // Its dynamics' state in its own layout (StateLayout), one slice per body, so the
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
-  const StateLayout& L = seq_.layout();
+  const StateLayout& L = ode_.layout();
   layout_slices_.assign(2, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);
   // each unit's slice as it declares it (sim/seat/*: state_size, body_name)
   int k = 1;
-  for (const SeatSlice& sl : seq_.dynamics().slices())
+  for (const SeatSlice& sl : ode_.slices())
     layout_slices_[static_cast<std::size_t>(k++)] = declare_state(
         fmt::format("{} ({})", sl.body, sl.size == 13 ? "u v w p q r lambda0-3 x y z" : "x y z xdot ydot zdot"),
         sl.size);
-  // witnesses in the sequence's guard order (its reactions are found by index)
-  for (const Witness& w : seq_.witnesses()) declare_witness(w.name, w.direction, w.logged);
-  // every other event it can log, under its name (the logged witnesses' are declared
-  // with them; each is listed once)
-  for (const std::string& e : seq_.event_names()) declare_event(e);
+  // witnesses in its unit's guard order (its reactions are found by index): the
+  // seat/man's phase boundaries (their names, logged or not, are its events too)
+  for (const Witness& w : ode_.witnesses()) declare_witness(w.name, w.direction, w.logged);
+  for (const Witness& w : ode_.witnesses()) declare_event(w.name);
+  // its timed events and what its reactions log besides, under its name
+  const char* timed_names[timed_count] = {"catapult_ignition", "catapult_unlock", "sbr_ignition", "sbr_burnout"};
+  for (int k = 0; k < timed_count; ++k) timed_event_[k] = declare_event(timed_names[k]);
+  rail_exit_event_ = declare_event(rail_exit_name);
+  separation_event_ = event_name(separation_name);  // its recovery chute's
   // channels: the seat system's, under its name ("pilot.seat.ax"), read from the row
   // its recorder fills at each instant the run records
   const auto& ch = trajectory_channels();
@@ -144,20 +171,20 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
     for (const auto& c : assembly.components())
       if (auto* cc = dynamic_cast<const CarrierComponent*>(c.get())) carrier_ = cc;
     if (!carrier_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no carrier component");
-    if (carrier_->state_size() != seq_.dynamics().carrier_size())
+    if (carrier_->state_size() != ode_.carrier_size())
       throw std::logic_error("ejection seat '" + name() + "': its carrier is not the assembly's");
-    seq_.dynamics().read_carrier_from(&carrier_->published());  // a fixed address: its component's
+    ode_.read_carrier_from(&carrier_->published());  // a fixed address: its component's
   }
   if (!man_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no man alone beside it");
   if (!chute_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no recovery chute beside it");
   if (!drogue_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no drogue beside it");
   if (!word_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no WORD beside it");
   if (!sequencer_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no sequencer beside it");
-  // the sequence reads its man where his component keeps his state (the slices are
+  // its dynamics reads its man where his component keeps his state (the slices are
   // placed), its drogue's and its WORD's stages
-  seq_.dynamics().connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
-  seq_.dynamics().connect_drogue(&drogue_->unit());
-  seq_.dynamics().connect_word(&word_->unit());
+  ode_.connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
+  ode_.connect_drogue(&drogue_->unit());
+  ode_.connect_word(&word_->unit());
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
   recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
   recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs());
@@ -165,61 +192,134 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   recorder_.read_sequencer_from(&sequencer_->unit());
 }
 
+// The initial state of its dynamics (carrier, then the seat/man) for the case's start
+// stage. `man`: the 13 states of its man alone (his component's slice), which a start at
+// man_chute places.
+std::vector<double> EjectionSeatComponent::initial_state(double* man) {
+  const SeatSystem& sys = model_.system;
+  std::vector<double> y(static_cast<std::size_t>(ode_.size()), 0.0);
+  model_.carrier.initial_state(y.data());
+  const DropStart& d = model_.settings.drop;
+  const int seat = ode_.layout().seat;
+  switch (model_.settings.start) {
+    case StartStage::handle_pull:
+      locked_seat_state(sys, model_.carrier.kinematics(0.0, y.data()), y.data() + seat);
+      if (params_[Param::t_CU] < sys.t_CI_s)
+        throw SimulationError(fmt::format("t_CU = {} s is before catapult ignition t_CI = {} s", params_[Param::t_CU],
+                                          sys.t_CI_s));
+      break;
+    case StartStage::man_chute: {
+      // a drop or sled test of the recovery subsystem: the man upright at the start
+      // velocity (his recovery chute's component trails the canopy behind him)
+      ode_.seat_man_body().start_absent();
+      Vec3 v_E;
+      release_upright(d, man, v_E);
+      break;
+    }
+    case StartStage::line_stretch:
+    case StartStage::release:
+      throw std::logic_error("a seat system does not start at line_stretch or release (the loader refuses it)");
+    case StartStage::seat_drogue: {
+      // a drogue test: the seat/man in free flight, out of the cockpit (its drogue's
+      // component trails the drogue behind it at line stretch)
+      ode_.seat_man_body().start_free();
+      Vec3 v_E;
+      release_upright(d, y.data() + seat, v_E);
+      break;
+    }
+  }
+  return y;
+}
+
 void EjectionSeatComponent::release(const Release&, double* y) {
-  // the sequence's initial state holds the carrier's too; a shared carrier's is its own
-  const std::vector<double> y0 = seq_.initial_state(man_->state(y));
-  const std::size_t skip = carrier_ ? static_cast<std::size_t>(seq_.dynamics().carrier_size()) : 0;
+  // its dynamics' initial state holds the carrier's too; a shared carrier's is its own
+  const std::vector<double> y0 = initial_state(man_->state(y));
+  const std::size_t skip = carrier_ ? static_cast<std::size_t>(ode_.carrier_size()) : 0;
   std::copy(y0.begin() + static_cast<long>(skip), y0.end(), own(y) + skip);
 }
 
-// The sequence's reactions run on its own state and control; what they log or schedule
-// is passed on under the component's name and timed ids.
-template <class F>
-void EjectionSeatComponent::react(double* y, EventControl& ctl, F&& f) {
-  EventControl inner(ctl.t_s());
-  f(own(y), inner);
-  ctl.forward(inner, prefix_, timed_base());
+// From handle pull, its timed events (appendix B times and the fitted delays).
+void EjectionSeatComponent::on_start(double, double*, EventControl& ctl) {
+  if (model_.settings.start != StartStage::handle_pull) return;
+  const SeatSystem& sys = model_.system;
+  const double t0 = sys.t_handle_pull_s;  // 0 alone; a sequenced ejection's delay
+  const double at[timed_count] = {t0 + sys.t_CI_s, t0 + params_[Param::t_CU], t0 + params_[Param::t_RI],
+                                  t0 + (params_[Param::t_RI] + sys.sbr_burn_time_s)};
+  for (int k = 0; k < timed_count; ++k) schedule(ctl, at[k], k, timed_event_[k]);
 }
 
-void EjectionSeatComponent::on_start(double, double* y, EventControl& ctl) {
-  react(y, ctl, [&](double*, EventControl& c) {
-    for (const TimedEventSpec& e : seq_.initial_timed_events()) c.schedule(e.t_s, e.id, e.name);
-  });
-}
-
-void EjectionSeatComponent::on_witness(int i, double* y, EventControl& ctl) {
-  react(y, ctl, [&](double* s, EventControl& c) { seq_.on_witness(i, s, c); });
+void EjectionSeatComponent::on_witness(int i, double*, EventControl& ctl) {
+  SeatManBodyDynamics& body = ode_.seat_man_body();
+  const SeatManBodyDynamics::Witnesses& wb = body.witnesses();
+  if (i == wb.catapult_separation) {
+    body.catapult_separation();
+  } else if (const int b = body.block_of(i); b >= 0) {
+    if (body.block_exit(b)) ctl.log(rail_exit_event_);
+  } else if (i == wb.dart_start) {
+    body.dart_start();
+  } else if (i == wb.dart_end) {
+    body.dart_end();
+  } else if (i == wb.ground) {
+    ctl.stop("ground_impact");
+  }
 }
 
 void EjectionSeatComponent::on_timed(int id, double* y, EventControl& ctl) {
-  react(y, ctl, [&](double* s, EventControl& c) { seq_.on_timed(id, s, c); });
+  SeatManBodyDynamics& body = ode_.seat_man_body();
+  switch (id) {
+    case catapult_ignition: break;  // thrust builds against the lock
+    case catapult_unlock: body.unlock(ode_.carrier_kinematics(ctl.t_s(), own(y)), own(y) + ode_.layout().seat); break;
+    // (its sequencer's component senses the seat now and takes its decision-table row:
+    // sim/components/sequencer.*)
+    case sbr_ignition: body.sbr_ignition(); break;
+    case sbr_burnout: body.sbr_burnout(); break;
+    default: break;
+  }
 }
 
+// Seat/man separation at riser stretch (sec. III.H-I): the man alone and the seat alone
+// (components of their own) take the seat/man's state on this event, before the
+// integrator restarts; the seat/man leaves the run. (The lanyard's cut at spreader-gun
+// fire and at a bag's line stretch is the WORD's component's reaction.)
 void EjectionSeatComponent::on_event(const std::string& name, double*, EventControl&) {
-  if (name.size() > prefix_.size() && name.compare(0, prefix_.size(), prefix_) == 0)
-    seq_.on_chute_event(name.substr(prefix_.size()));
+  if (name == separation_event_) ode_.seat_man_body().separate();
 }
 
 void EjectionSeatComponent::derivatives(double t, const double* y, double* dy) {
   take_outside_loads();
-  seq_.derivatives(t, own(y), own(dy));
+  ode_(t, own(y), own(dy));
   clear_outside_loads();
 }
 
 void EjectionSeatComponent::witness_values(double t, const double* y, double* g) const {
-  seq_.witness_values(t, own(y), g);
+  ode_.guards(t, own(y), g);
 }
 
 bool EjectionSeatComponent::slice_active(int slice) const {
   const auto is = [&](int k) { return slice == layout_slices_[static_cast<std::size_t>(k)]; };
   if (is(0)) return true;
-  if (is(1)) return seq_.seat_man_body().moving();
+  if (is(1)) return ode_.seat_man_body().moving();
   return false;
 }
 
-bool EjectionSeatComponent::after_step(double t, double* y) {
+// Quaternion normalisation (sec. III.B; rare, since A_SE is built from lambda/|lambda|)
+// and the divergence check (finite states, no body faster than any escape-system body
+// can be), its own slice only (a shared carrier's state is its component's to check).
+bool EjectionSeatComponent::after_step(double, double* y) {
   try {
-    return seq_.after_step(t, own(y));
+    double* s = own(y);
+    const bool renormalised = normalise_quaternion(s + ode_.layout().seat);
+    for (int i = ode_.carrier_shared() ? ode_.carrier_size() : 0; i < ode_.size(); ++i)
+      if (!std::isfinite(s[i]))
+        throw SimulationError(fmt::format("the state {} became {} (first non-finite quantity)", state_name(ode_, i), s[i]));
+    if (ode_.seat_man_body().active()) {
+      const double* v = s + ode_.layout().seat;  // u v w in body axes (a rotation keeps the norm)
+      const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (speed > max_body_speed_ft_s)
+        throw SimulationError(fmt::format("the seat/man reached {:.4g} ft/s (more than {:g} ft/s): the run diverged",
+                                          speed, max_body_speed_ft_s));
+    }
+    return renormalised;
   } catch (const SimulationError& e) {
     if (name().empty()) throw;
     throw SimulationError(fmt::format("{}: {}", name(), e.what()));

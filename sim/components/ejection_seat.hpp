@@ -1,10 +1,12 @@
 #pragma once
-// An ejection seat as one component of an assembly (issue 9): the SEU-3/A escape
-// sequence of a seat system file (sim/escape_sequence.hpp: the seat/man on its rails
-// and free, and the sequencer; its drogue, WORD and recovery chute, and the man alone
-// and the seat alone that leave it at separation, are components of their own, built
-// beside it) in its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses and
-// events ("<name>.rail_exit", ...) and its own summary. Two crew members are two of
+// An ejection seat as one component of an assembly (issue 9): the seat/man of a seat
+// system file, riding its carrier, on its rails and free (its unit SeatManDynamics,
+// sim/dynamics.hpp, over SeatManBodyDynamics, sim/seat/seat_man_body.hpp: the catapult,
+// the slider blocks, the SBR, the DART), in its own state slices, with its own channels
+// ("<name>.seat.ax", ...), witnesses, timed events (its catapult's and rocket's, appendix
+// B) and their reactions, events ("<name>.rail_exit", ...) and its own summary. Its
+// sequencer, drogue, WORD and recovery chute, and the man alone and the seat alone that
+// leave it at separation, are components of their own, built beside it. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
 // A seat system file run alone is one of them with no name (its channels and events
 // are the sequence's own: "seat.ax", "rail_exit"), so every run goes through an
@@ -23,8 +25,8 @@
 // seat/man takes no outside load while locked to the carrier (it is not published
 // then).
 //
-// What it is not yet: the sequence inside it is the one hybrid system of sec. II-III
-// rather than a component per subsystem.
+// (The escape sequence that wrapped the seat/man and its units is gone: each unit is a
+// component, and this one is the seat/man's; docs/architecture.md.)
 #include <array>
 #include <memory>
 #include <optional>
@@ -33,7 +35,7 @@
 
 #include "sim/components/carrier.hpp"
 #include "sim/components/component.hpp"
-#include "sim/escape_sequence.hpp"
+#include "sim/dynamics.hpp"
 #include "sim/model.hpp"
 #include "sim/seat_recorder.hpp"
 #include "sim/simulate.hpp"
@@ -79,15 +81,14 @@ class EjectionSeatComponent : public Component {
   void on_start(double t0, double* y, EventControl& ctl) override;
   void derivatives(double t, const double* y, double* dy) override;
   void witness_values(double t, const double* y, double* g) const override;
-  bool witness_active(int i) const override { return seq_.witness_active(i); }
+  bool witness_active(int i) const override { return ode_.guard_active(i); }
   void on_witness(int i, double* y, EventControl& ctl) override;
   void on_timed(int id, double* y, EventControl& ctl) override;
-  // Its recovery chute's events that change the sequence (the WORD's lanyard cut, the
-  // seat/man leaving it at separation).
+  // Its recovery chute's seat/man separation (the seat/man leaves the run).
   void on_event(const std::string& name, double* y, EventControl& ctl) override;
   bool slice_active(int slice) const override;
   bool after_step(double t, double* y) override;
-  // An instant the run records: its recorder evaluates the sequence (its outputs, the
+  // An instant the run records: its recorder evaluates the seat/man (its outputs, the
   // angular accelerations from its own derivative; dy is left as inactive bodies are).
   void output_derivatives(double t, const double* y, double* dy) override;
 
@@ -98,31 +99,32 @@ class EjectionSeatComponent : public Component {
   void after_events(double t, const std::vector<HybridEvent>& now);
   void finish(double t, const std::string& end_reason);
   const Summary& summary() const { return summary_; }
-  // The sequence inside (its units' stages at the end of a run).
-  const EscapeSequence& sequence() const { return seq_; }
-  EscapeSequence& sequence() { return seq_; }  // (a test setting a unit's stage)
+  // The seat/man's dynamics (its stages at the end of a run) and its body unit.
+  const SeatManDynamics& dynamics() const { return ode_; }
+  SeatManDynamics& dynamics() { return ode_; }  // (a test setting a unit's stage)
+  const SeatManBodyDynamics& seat_man_body() const { return ode_.seat_man_body(); }
   // What the seat alone that leaves it reads: its model and parameters, and the
   // seat/man's 13 states within the assembly's state y.
   const Model& model() const { return model_; }
   const ParameterSet& params() const { return params_; }
-  const double* seat_man_state(const double* y) const { return own(y) + seq_.layout().seat; }
+  const double* seat_man_state(const double* y) const { return own(y) + ode_.layout().seat; }
 
-  // its sequence's units' stages and the decision it took (its recorder's summary is
-  // the run's own)
+  // the seat/man's stage and switches (its recorder's summary is the run's own)
   void take_stage_of(const Component& other) override {
-    seq_.take_stage_of(same_kind<EjectionSeatComponent>(other).seq_);
+    ode_.restore_stages(same_kind<EjectionSeatComponent>(other).ode_);
   }
 
  private:
-  // The sequence's state vector: its slices laid out as StateLayout has them. With a
-  // shared carrier the first nc entries of that vector are not its own (the sequence
+  // Its dynamics' state vector: its slices laid out as StateLayout has them. With a
+  // shared carrier the first nc entries of that vector are not its own (the dynamics
   // reads the carrier from the carrier component's slice and never touches them), so
   // the vector starts nc before its first slice.
   const double* own(const double* y) const { return y + base_offset(); }
   double* own(double* y) const { return y + base_offset(); }
-  int base_offset() const { return slices().front().offset - (carrier_ ? seq_.dynamics().carrier_size() : 0); }
-  template <class F>
-  void react(double* y, EventControl& ctl, F&& f);
+  int base_offset() const { return slices().front().offset - (carrier_ ? ode_.carrier_size() : 0); }
+  // Its timed events (appendix B: the catapult's and the rocket's times from handle pull).
+  enum Timed : int { catapult_ignition = 0, catapult_unlock, sbr_ignition, sbr_burnout, timed_count };
+  std::vector<double> initial_state(double* man);
 
   void declare(bool shared_carrier);
 
@@ -130,7 +132,8 @@ class EjectionSeatComponent : public Component {
   const Model& model_;
   ParameterSet params_;
   std::string prefix_;  // "pilot." ("" for a seat run alone)
-  EscapeSequence seq_;
+  SeatManDynamics ode_;
+  std::string timed_event_[timed_count], rail_exit_event_, separation_event_;
   Summary summary_;
   SeatRecorder recorder_;
   const std::vector<double>& row() const;

@@ -80,7 +80,7 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   reads_in_the_same_pass(seat_, "the recovery chute: the air its seat's sequence computed (derivatives pass)");
 }
 
-bool RecoveryChuteComponent::seat_moving() const { return seat_.sequence().seat_man_body().moving(); }
+bool RecoveryChuteComponent::seat_moving() const { return seat_.seat_man_body().moving(); }
 bool RecoveryChuteComponent::on_man() const { return unit_.out() && man_ && man_->free(); }
 
 // The V of t_fRC = k_RC / V: the airspeed of the body carrying the risers, from its
@@ -163,7 +163,7 @@ void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, Rec
     // 1-2), in the seat/man's air (docs G-3: the sequence's, of this instant too), at
     // the pose its forces pass took
     unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, word_->lanyard_on_chute(),
-                                   seat_.sequence().dynamics().principal_air(), d);
+                                   seat_.dynamics().principal_air(), d);
   }
 }
 

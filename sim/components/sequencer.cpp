@@ -51,7 +51,7 @@ void SequencerComponent::on_timed(int id, double* y, EventControl& ctl) {
 }
 
 bool SequencerComponent::witness_active(int i) const {
-  return i == container_w_ && seat_.sequence().seat_man_body().moving() && unit_.word_released() &&
+  return i == container_w_ && seat_.seat_man_body().moving() && unit_.word_released() &&
          !unit_.container_open();
 }
 

@@ -53,7 +53,7 @@ void WordComponent::connect(Assembly& assembly) {
 
 WordComponent::LanyardEnd WordComponent::lanyard_end() const {
   if (!unit_.burning() || unit_.lanyard_cut()) return LanyardEnd::none;
-  if (!sequencer_->unit().container_open() && seat_.sequence().seat_man_body().moving())
+  if (!sequencer_->unit().container_open() && seat_.seat_man_body().moving())
     return LanyardEnd::head_box;
   if (chute_->unit().out() && chute_->unit().on_lanyard()) return LanyardEnd::canopy;
   return LanyardEnd::none;
@@ -119,7 +119,7 @@ void WordComponent::evaluate(double t, const double* y, double* dy, WordOutputs*
   F_lines += lanyard_on_word_;
   // in the air its seat's sequence evaluated for this instant (docs G-3)
   unit_.rocket_forces(t, state(y), slice(dy, state_), F_lines, drogue_->on_its_line(y),
-                      seat_.sequence().dynamics().principal_air(), d);
+                      seat_.dynamics().principal_air(), d);
 }
 
 void WordComponent::derivatives(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
@@ -133,7 +133,7 @@ void WordComponent::output_derivatives(double t, const double* y, double* dy) {
 bool WordComponent::witness_active(int i) const {
   if (i != lanyard_w_ || !unit_.burning() || unit_.lanyard_cut()) return false;
   const bool chute_on_lanyard = chute_->unit().out() && chute_->unit().on_lanyard();
-  return (!sequencer_->unit().container_open() && seat_.sequence().seat_man_body().active()) ||
+  return (!sequencer_->unit().container_open() && seat_.seat_man_body().active()) ||
          chute_on_lanyard;
 }
 
