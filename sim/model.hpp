@@ -85,6 +85,10 @@ struct Drogue {
   double l_DCL_ft = 0.0, l_SLDC_ft = 0.0;
   double D0_ft = 0.0, mass_slug = 0.0, k_SQ = 16.0;
   Table coefficients;          // C_TP, C_NP vs alpha [deg]
+  // where its bridle is tied to the seat before anything takes it over (r_SWRDR, SMCS):
+  // the WORD's drogue-line attach point (word.drogue_line_attach_ccs_ft), or without a
+  // WORD the drogue block's bridle_attach_ccs_ft
+  Vec3 r_bridle_attach = Vec3::Zero();
 };
 
 // WORD rocket (sec. III.F), a point mass from ignition.
@@ -159,6 +163,8 @@ struct SeatSystem {
   RecoveryChute recovery_chute;
   SeatAlone seat_alone;
   Drogue drogue;
+  // false: no `word:` block, the drogue extracts the recovery canopy (docs P-8)
+  bool has_word = true;
   Word word;
   Sequencer sequencer;
 

@@ -144,6 +144,7 @@ void SeatRecorder::finish(double t, const std::string& end_reason) {
     sm_.mode_pressure_altitude_ft = sequencer_->sensed_pressure_altitude_ft();
   }
   sm_.word_mode = word_ ? word_->mode() : "";
+  sm_.has_word = word_ != nullptr;
   sm_.t_end_s = t;
   sm_.end_reason = end_reason;
 }

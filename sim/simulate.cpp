@@ -328,7 +328,7 @@ std::vector<Param> bound_parameters(const Model& model) {
   if (model.assembly) return model.assembly->bound;
   std::vector<Param> b;
   for (const auto& info : all_params())
-    if (read_by_seat_system(info.id)) b.push_back(info.id);
+    if (read_by_seat_system(info.id) && (model.system.has_word || !word_parameter(info.id))) b.push_back(info.id);
   return b;
 }
 

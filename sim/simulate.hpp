@@ -94,6 +94,7 @@ struct Summary {
   double apex_altitude_ft = -1e300;  // highest seat/man or man C.G.
   PeakSet seat_alone;
   PeakValue bridle_tension_lbf, lanyard_tension_lbf;
+  bool has_word = true;  // false: a seat without a WORD (docs P-8): no lanyard, no word_mode
   StateSnapshot rail_exit;
   StateSnapshot final_state;
   // A system of components: the peaks of each body and line under its own name (the

@@ -9,6 +9,7 @@ add_executable(icarus_tests
   test_deployment.cpp
   test_units.cpp
   test_ejection_seat.cpp
+  test_drogue_extraction.cpp
   test_physics_laws.cpp
   test_synth_noise.cpp
   test_rigid_body.cpp

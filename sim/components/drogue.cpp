@@ -3,7 +3,9 @@
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
+#include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
 
 namespace icarus {
@@ -28,6 +30,9 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
   projection_event_ = declare_event("drogue_projection");
   line_stretch_event_ = declare_event("drogue_line_stretch");  // a drogue test's start logs it too
   full_inflation_event_ = declare_event("drogue_full_inflation");
+  // its recovery chute's, which cut its bridle when it has no WORD (docs P-8)
+  spreader_gun_event_ = event_name("spreader_gun_fire");
+  separation_event_ = event_name("seat_man_separation");
   const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
   const std::string n = pre + body_name + ".";
   const DrogueOutputs& o = out_;
@@ -41,19 +46,33 @@ void DrogueComponent::connect(Assembly& assembly) {
   const std::string pre = name().empty() ? std::string() : name() + ".";
   seat_body_ = assembly.find_body(pre + "seat");
   if (!seat_body_) throw std::logic_error("drogue of '" + name() + "': its seat publishes no seat/man body");
-  for (const auto& c : assembly.components())
+  for (const auto& c : assembly.components()) {
     if (auto* w = dynamic_cast<const WordComponent*>(c.get()); w && &w->seat() == &seat_) word_ = w;
-  if (!word_) throw std::logic_error("drogue of '" + name() + "': the assembly has no WORD beside it");
+    if (auto* r = dynamic_cast<const RecoveryChuteComponent*>(c.get()); r && &r->seat() == &seat_) chute_ = r;
+    if (auto* q = dynamic_cast<const SequencerComponent*>(c.get()); q && &q->seat() == &seat_) sequencer_ = q;
+  }
+  if (!word_ && sys_.has_word) throw std::logic_error("drogue of '" + name() + "': the assembly has no WORD beside it");
+  if (!chute_) throw std::logic_error("drogue of '" + name() + "': the assembly has no recovery chute beside it");
+  if (!sequencer_) throw std::logic_error("drogue of '" + name() + "': the assembly has no sequencer beside it");
   reads_in_the_same_pass(seat_, "the drogue: the air its seat's sequence computed (derivatives pass)");
 }
 
-bool DrogueComponent::word_burning() const { return word_->unit().burning(); }
+bool DrogueComponent::word_burning() const { return word_ && word_->unit().burning(); }
 bool DrogueComponent::seat_moving() const { return seat_.seat_man_body().moving(); }
 
+DrogueComponent::BridleEnd DrogueComponent::bridle_end() const {
+  if (word_) return word_burning() ? BridleEnd::word : BridleEnd::seat_attach;
+  if (!sequencer_->unit().container_open()) return BridleEnd::seat_attach;
+  return chute_->unit().out() && chute_->unit().on_lanyard() ? BridleEnd::chute : BridleEnd::seat_container;
+}
+
 seat::Point DrogueComponent::anchor(const double* y) const {
-  if (word_burning()) return seat::particle(word_->state(y));
+  const BridleEnd end = bridle_end();
+  if (end == BridleEnd::word) return seat::particle(word_->state(y));
+  if (end == BridleEnd::chute) return seat::particle(chute_->state(y));
   const double* s = seat_.seat_man_state(y);
-  return seat::body_point(s, A_of(s), sys_.word.r_SWRDR);
+  return seat::body_point(s, A_of(s), end == BridleEnd::seat_container ? sys_.recovery_chute.r_SRC_ft
+                                                                         : sys_.drogue.r_bridle_attach);
 }
 
 // A drogue test (the case's seat_drogue start): the seat/man released upright in free
@@ -65,7 +84,7 @@ void DrogueComponent::release(const Release&, double* y) {
   double seat13[13];  // the seat/man's pose as its sequence placed it
   Vec3 v_E;
   const Mat3 A_SE = release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, seat13, v_E);
-  const Vec3 at = Vec3(0.0, d.altitude_ft, 0.0) + A_SE.transpose() * sys_.word.r_SWRDR;
+  const Vec3 at = Vec3(0.0, d.altitude_ft, 0.0) + A_SE.transpose() * sys_.drogue.r_bridle_attach;
   const Vec3 r = at - sys_.drogue.l_DCL_ft * v_E.normalized();
   double* c = state(y);
   for (int i = 0; i < 3; ++i) {
@@ -92,14 +111,19 @@ void DrogueComponent::line_stretch(double t, const double* y, EventControl& ctl)
 
 void DrogueComponent::forces(double, const double* y) {
   bridle_on_word_.setZero();
+  bridle_on_chute_.setZero();
   if (!unit_.line_stretched()) return;
   const Vec3 F = unit_.pull_on_anchor(state(y), anchor(y));
-  if (word_burning()) {
+  const BridleEnd end = bridle_end();
+  if (end == BridleEnd::word) {
     bridle_on_word_ = F;  // F_DCW = -F_WDC
-  } else if (seat_moving()) {  // F_DCS = -A_SE F_SDC, at r_SWRDR
+  } else if (end == BridleEnd::chute) {
+    bridle_on_chute_ = F;  // docs P-8: the drogue extracts the canopy
+  } else if (seat_moving()) {  // F_DCS = -A_SE F_SDC, at r_SWRDR (or the container point r_SRC)
+    const Vec3& at = end == BridleEnd::seat_container ? sys_.recovery_chute.r_SRC_ft : sys_.drogue.r_bridle_attach;
     const double* s = seat_.seat_man_state(y);
     seat_body_->force_E += F;
-    seat_body_->moment_B += sys_.word.r_SWRDR.cross(A_of(s) * F);
+    seat_body_->moment_B += at.cross(A_of(s) * F);
   }
 }
 
@@ -132,8 +156,14 @@ void DrogueComponent::on_witness(int i, double* y, EventControl& ctl) {
   // its bridle (taut or slack): a restart only
 }
 
+// docs P-8: without a WORD its bridle is cut when the WORD's lanyard would be (spreader-
+// gun fire; a bag's line stretch, at seat/man separation).
+void DrogueComponent::on_event(const std::string& name, double*, EventControl&) {
+  if (!word_ && unit_.out() && (name == spreader_gun_event_ || name == separation_event_)) unit_.release();
+}
+
 void DrogueComponent::on_timed(int id, double* y, EventControl&) {
-  if (id == timed_projection) {
+  if (id == timed_projection && unit_.stage() == DrogueDynamics::Stage::stowed) {
     // sec. III.D: r_DC = r_S + A_SE^T r_SDC, rdot_DC = A_SE^T (V_S + w_S x r_SDC + V_DP)
     const double* s = seat_.seat_man_state(y);
     const Mat3 A = A_of(s);

@@ -9,7 +9,9 @@
 // bridle taut or slack), its timed events (its projection t_DP after handle pull, its
 // full inflation t_fDC after line stretch) and their reactions, its channels and its
 // divergence check. Its bridle runs to the seat's WORD-drogue attach point r_SWRDR
-// before WORD ignition and to the WORD after it:
+// before WORD ignition and to the WORD after it (a seat without a WORD, docs P-8: from
+// the container's opening to the recovery canopy's pack, which it extracts, until the
+// spreader gun or a bag's line stretch cuts it and it leaves the run):
 // - forces pass (the state alone): the bridle's pull on its anchor, on the seat/man's
 //   published body, or kept for the WORD (bridle_on_word, which the WORD's component adds
 //   to the rocket's lines);
@@ -29,6 +31,8 @@ namespace icarus {
 
 class EjectionSeatComponent;
 class WordComponent;
+class RecoveryChuteComponent;
+class SequencerComponent;
 
 class DrogueComponent : public Component {
  public:
@@ -47,6 +51,10 @@ class DrogueComponent : public Component {
   // The bridle's pull on the WORD (EFCS) of this evaluation's forces pass (zero while it
   // is tied to the seat or slack); a fixed address, read by the sequence.
   const Vec3& bridle_on_word() const { return bridle_on_word_; }
+  // A seat without a WORD (docs P-8): the bridle's pull on the recovery canopy (EFCS) of
+  // this evaluation's forces pass (zero unless it holds the canopy); a fixed address,
+  // read by the recovery chute in phases 1-2.
+  const Vec3& bridle_on_chute() const { return bridle_on_chute_; }
   // The drogue chute's position when its line has stretched (the Drogue-WORD's aim).
   std::optional<Vec3> on_its_line(const double* y) const {
     if (!unit_.line_stretched()) return std::nullopt;
@@ -63,6 +71,7 @@ class DrogueComponent : public Component {
   bool witness_active(int i) const override;
   void on_witness(int i, double* y, EventControl& ctl) override;
   void on_timed(int id, double* y, EventControl& ctl) override;
+  void on_event(const std::string& name, double* y, EventControl& ctl) override;
   bool slice_active(int) const override { return unit_.out(); }
   bool after_step(double t, double* y) override;
 
@@ -72,7 +81,11 @@ class DrogueComponent : public Component {
   enum Timed : int { timed_projection = 0, timed_full_inflation = 1 };
   bool word_burning() const;
   bool seat_moving() const;
-  // the bridle's anchor: the WORD once it burns, the seat's point r_SWRDR before
+  // Who holds the bridle's other end: the seat at r_SWRDR, the WORD once it burns; with
+  // no WORD (docs P-8), from the container's opening the canopy's pack (in the
+  // container: the seat at r_SRC; out: the canopy, while it hangs on its extractor)
+  enum class BridleEnd { seat_attach, word, seat_container, chute };
+  BridleEnd bridle_end() const;
   seat::Point anchor(const double* y) const;
   void line_stretch(double t, const double* y, EventControl& ctl);
   void evaluate(double t, const double* y, double* dy, DrogueOutputs* d);
@@ -84,10 +97,12 @@ class DrogueComponent : public Component {
   StartStage start_;
   double t_projection_s_;  // handle pull + t_DP
   int state_ = -1, line_stretch_w_ = -1, bridle_w_ = -1;
-  std::string projection_event_, line_stretch_event_, full_inflation_event_;
+  std::string projection_event_, line_stretch_event_, full_inflation_event_, spreader_gun_event_, separation_event_;
   Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, its anchor before WORD ignition
-  const WordComponent* word_ = nullptr;  // its anchor after
-  Vec3 bridle_on_word_ = Vec3::Zero();
+  const WordComponent* word_ = nullptr;  // its anchor after (null: a seat without a WORD)
+  const RecoveryChuteComponent* chute_ = nullptr;  // without a WORD: what it extracts
+  const SequencerComponent* sequencer_ = nullptr;  // without a WORD: the container's opening
+  Vec3 bridle_on_word_ = Vec3::Zero(), bridle_on_chute_ = Vec3::Zero();
   DrogueOutputs out_ = DrogueOutputs::inactive();
 };
 

@@ -55,14 +55,15 @@ void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatCompo
                                                std::vector<std::unique_ptr<Component>>& out) {
   auto sequencer = std::make_unique<SequencerComponent>(*seat);
   auto drogue = std::make_unique<DrogueComponent>(*seat);
-  auto word = std::make_unique<WordComponent>(*seat);
+  // (a seat without a WORD: its drogue extracts the recovery canopy, docs P-8)
+  auto word = seat->model().system.has_word ? std::make_unique<WordComponent>(*seat) : nullptr;
   auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   out.push_back(std::move(seat));
   out.push_back(std::move(sequencer));
   out.push_back(std::move(drogue));
-  out.push_back(std::move(word));
+  if (word) out.push_back(std::move(word));
   out.push_back(std::move(chute));
   out.push_back(std::move(man));
   out.push_back(std::move(alone));
@@ -148,7 +149,7 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   for (const Witness& w : ode_.witnesses()) declare_event(w.name);
   // its timed events and what its reactions log besides, under its name
   const char* timed_names[timed_count] = {"catapult_ignition", "catapult_unlock", "sbr_ignition", "sbr_burnout"};
-  for (int k = 0; k < timed_count; ++k) timed_event_[k] = declare_event(timed_names[k]);
+  for (int e = 0; e < timed_count; ++e) timed_event_[e] = declare_event(timed_names[e]);
   rail_exit_event_ = declare_event(rail_exit_name);
   separation_event_ = event_name(separation_name);  // its recovery chute's
   // channels: the seat system's, under its name ("pilot.seat.ax"), read from the row
@@ -178,17 +179,18 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   if (!man_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no man alone beside it");
   if (!chute_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no recovery chute beside it");
   if (!drogue_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no drogue beside it");
-  if (!word_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no WORD beside it");
+  if (!word_ && model_.system.has_word)
+    throw std::logic_error("ejection seat '" + name() + "': the assembly has no WORD beside it");
   if (!sequencer_) throw std::logic_error("ejection seat '" + name() + "': the assembly has no sequencer beside it");
   // its dynamics reads its man where his component keeps his state (the slices are
   // placed), its drogue's and its WORD's stages
   ode_.connect_man(&man_->unit(), man_->slices().front().offset - base_offset());
   ode_.connect_drogue(&drogue_->unit());
-  ode_.connect_word(&word_->unit());
+  ode_.connect_word(word_ ? &word_->unit() : nullptr);
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
   recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
   recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs());
-  recorder_.read_word_from(&word_->unit(), &word_->outputs());
+  if (word_) recorder_.read_word_from(&word_->unit(), &word_->outputs());
   recorder_.read_sequencer_from(&sequencer_->unit());
 }
 

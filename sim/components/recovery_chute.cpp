@@ -5,6 +5,7 @@
 
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/components/assembly.hpp"
+#include "sim/components/drogue.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/rigid_body.hpp"
@@ -70,9 +71,13 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   if (!man_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no man alone beside it");
   for (const auto& c : assembly.components())
     if (auto* w = dynamic_cast<const WordComponent*>(c.get()); w && &w->seat() == &seat_) word_ = w;
-  for (const auto& c : assembly.components())
+  for (const auto& c : assembly.components()) {
     if (auto* q = dynamic_cast<const SequencerComponent*>(c.get()); q && &q->seat() == &seat_) sequencer_ = q;
-  if (!word_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no WORD beside it");
+    if (auto* d = dynamic_cast<const DrogueComponent*>(c.get()); d && &d->seat() == &seat_) drogue_ = d;
+  }
+  if (!word_ && sys_.has_word)
+    throw std::logic_error("recovery chute of '" + name() + "': the assembly has no WORD beside it");
+  if (!drogue_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no drogue beside it");
   if (!sequencer_)
     throw std::logic_error("recovery chute of '" + name() + "': the assembly has no sequencer beside it");
   // its phase 1-3 derivative reads the air its seat's sequence computed in the same
@@ -90,6 +95,20 @@ double RecoveryChuteComponent::airspeed_of(const double* b) const {
 }
 
 Mat3 RecoveryChuteComponent::seat_A(const double* b) { return dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])); }
+
+// What pulls the canopy out in phases 1-2 (of this evaluation's forces pass): the WORD's
+// lanyard, or without a WORD its drogue's bridle (docs P-8).
+const Vec3& RecoveryChuteComponent::extractor_pull() const {
+  return word_ ? word_->lanyard_on_chute() : drogue_->bridle_on_chute();
+}
+
+// docs P-8: the drogue's bridle to the pack in its container, |r_DC - r_SRC| - (l_DCL +
+// l_SLDC), positive when taut.
+double RecoveryChuteComponent::drogue_bridle_to_pack_ft(const double* y) const {
+  const double* s = seat_.seat_man_state(y);
+  const Vec3 pack = Vec3(s[10], s[11], s[12]) + seat_A(s).transpose() * sys_.recovery_chute.r_SRC_ft;
+  return drogue_->unit().bridle_stretch_ft(drogue_->state(y), pack);
+}
 
 // A man_chute start (a drop or sled test of the recovery subsystem): the canopy on the
 // man's risers at line stretch, trailing behind their midpoint at the start velocity,
@@ -162,7 +181,7 @@ void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, Rec
     // with the WORD lanyard's pull its seat's sequence computed for this instant (phases
     // 1-2), in the seat/man's air (docs G-3: the sequence's, of this instant too), at
     // the pose its forces pass took
-    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, word_->lanyard_on_chute(),
+    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, extractor_pull(),
                                    seat_.dynamics().principal_air(), d);
   }
 }
@@ -178,9 +197,11 @@ bool RecoveryChuteComponent::witness_active(int i) const {
   using Stage = RecoveryChuteDynamics::Stage;
   if (i == riser_[0] || i == riser_[1]) return on_man() && unit_.stage() == Stage::on_risers;
   if (!seat_moving()) return false;
-  if (i == line_stretch_)
-    return sequencer_->unit().container_open() && word_->unit().burning() && unit_.stage() == Stage::packed &&
-           !word_->unit().lanyard_cut();
+  if (i == line_stretch_) {
+    if (!sequencer_->unit().container_open() || unit_.stage() != Stage::packed) return false;
+    if (!word_) return drogue_->unit().line_stretched();  // docs P-8: its bridle, once the drogue has stretched
+    return word_->unit().burning() && !word_->unit().lanyard_cut();
+  }
   if (i == canopy_extracted_) return unit_.stage() == Stage::extraction;
   if (i == firing_lanyard_) return unit_.stage() == Stage::firing_lanyard;
   if (i == riser_stretch_) return unit_.stage() == Stage::lines_and_risers;
@@ -191,10 +212,14 @@ void RecoveryChuteComponent::witness_values(double, const double* y, double* g) 
   using Stage = RecoveryChuteDynamics::Stage;
   const double* s = seat_.seat_man_state(y);
   if (witness_active(line_stretch_)) {
-    // the WORD lanyard from the head box r_SRCC to the rocket, |r_WRD - r_SRCC| - l_WRDL
-    const double* w = word_->state(y);
-    const Vec3 r_W(w[0], w[1], w[2]), r_S(s[10], s[11], s[12]);
-    g[line_stretch_] = (r_W - r_S - seat_A(s).transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
+    if (word_) {
+      // the WORD lanyard from the head box r_SRCC to the rocket, |r_WRD - r_SRCC| - l_WRDL
+      const double* w = word_->state(y);
+      const Vec3 r_W(w[0], w[1], w[2]), r_S(s[10], s[11], s[12]);
+      g[line_stretch_] = (r_W - r_S - seat_A(s).transpose() * sys_.word.r_SRCC).norm() - sys_.word.l_WRDL_ft;
+    } else {
+      g[line_stretch_] = drogue_bridle_to_pack_ft(y);  // docs P-8
+    }
   }
   if (seat_moving() && unit_.before_separation()) {  // the guard ending phase 1, 2 or 3
     const int i = unit_.stage() == Stage::extraction       ? canopy_extracted_
@@ -236,6 +261,10 @@ void RecoveryChuteComponent::on_timed(int id, double* y, EventControl& ctl) {
 // the canopy out at once.
 void RecoveryChuteComponent::on_event(const std::string& name, double* y, EventControl& ctl) {
   if (name != container_open_event_ || unit_.stage() != RecoveryChuteDynamics::Stage::packed) return;
+  if (!word_) {  // docs P-8: a drogue already pulling on a taut bridle takes the pack out now
+    if (drogue_->unit().line_stretched() && drogue_bridle_to_pack_ft(y) >= 0.0) leave_container(y, ctl);
+    return;
+  }
   if (!word_->unit().burning()) return;
   const double* s = seat_.seat_man_state(y);
   const double* w = word_->state(y);

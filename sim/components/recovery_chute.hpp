@@ -21,8 +21,10 @@
 //   him (risers_on_man, which his component adds) and its own derivative, in his air.
 // What its events change elsewhere is the others' own reactions: `spreader_gun_fire` and
 // `seat_man_separation` cut the WORD's lanyard (its component's), and the separation
-// leaves the seat/man to the man alone and the seat alone (the sequence's). It reacts to the
-// sequence's `recovery_container_open` (a WORD lanyard already taut pulls it out at once).
+// leaves the seat/man to the man alone and the seat alone (the seat's). It reacts to its
+// sequencer's `recovery_container_open` (a WORD lanyard already taut pulls it out at
+// once). A seat without a WORD (docs P-8): its drogue's bridle extracts it instead
+// (DrogueComponent::bridle_on_chute), from the opening, once taut.
 #include <string>
 
 #include "sim/components/component.hpp"
@@ -35,6 +37,7 @@ class EjectionSeatComponent;
 class ManAloneComponent;
 class WordComponent;
 class SequencerComponent;
+class DrogueComponent;
 
 class RecoveryChuteComponent : public Component {
  public:
@@ -73,6 +76,8 @@ class RecoveryChuteComponent : public Component {
   void take_stage_of(const Component& other) override { unit_.restore(same_kind<RecoveryChuteComponent>(other).unit_.state()); }
 
  private:
+  const Vec3& extractor_pull() const;
+  double drogue_bridle_to_pack_ft(const double* y) const;
   enum Timed : int { timed_full_inflation = 0, timed_canopy_stretch = 1 };
   bool seat_moving() const;
   bool on_man() const;  // phases 3-5 on the man alone's risers (he is free)
@@ -95,7 +100,8 @@ class RecoveryChuteComponent : public Component {
   Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, published by its seat
   Body* man_body_ = nullptr;   // "<seat>.man": the man alone, published by his component
   const ManAloneComponent* man_ = nullptr;
-  const WordComponent* word_ = nullptr;  // the WORD lanyard's pull in phases 1-2 (its forces pass)
+  const WordComponent* word_ = nullptr;  // the WORD lanyard's pull in phases 1-2 (its forces pass; null: none)
+  const DrogueComponent* drogue_ = nullptr;  // without a WORD, its extractor (docs P-8)
   const SequencerComponent* sequencer_ = nullptr;  // the container open: line stretch may come
   Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
   Mat3 seat_A_ = Mat3::Identity();  // the seat/man's A_SE of this evaluation (phases 1-3: its forces pass)

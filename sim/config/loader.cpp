@@ -530,15 +530,32 @@ void read_drogue(MapReader& root, SeatSystem& s) {
   s.nominal[Param::m_DC_scale] = d.number_or("mass_scale", 1.0, param_range(Param::m_DC_scale));
   dr.k_SQ = d.number("collapsed_drag_factor", Range{1.0, 1e300, true, false});
   dr.coefficients = read_canopy_table(d.map("coefficients"));
+  // docs P-8: a seat without a WORD ties the bridle here (with one, the WORD's block
+  // gives the point: one place for it)
+  if (!root.has("word")) dr.r_bridle_attach = to_smcs(s, d.vec3("bridle_attach_ccs_ft"));
+  else if (d.has("bridle_attach_ccs_ft"))
+    d.error("bridle_attach_ccs_ft", "a seat with a WORD ties the drogue's bridle at word.drogue_line_attach_ccs_ft "
+                                    "(give it there, or remove the word: block)");
   d.finish();
 }
 
 // The `word:` block: the WORD rocket and its lanyard (sim/seat/word.*; sec. III.F; docs P-5).
+// Absent: a seat without a WORD, whose drogue extracts the recovery canopy (docs P-8).
 void read_word(MapReader& root, SeatSystem& s) {
+  s.has_word = root.has("word");
+  if (!s.has_word) {
+    // its parameters have no effect then: an unbound parameter's value (read_components)
+    for (Param p : {Param::dt_WRDI, Param::k_SWRD}) {
+      const ParamInfo& info = param_info(p);
+      s.nominal[p] = info.contains(1.0) ? 1.0 : info.lo;
+    }
+    return;
+  }
   MapReader w = root.map("word");
   auto& wd = s.word;
   wd.r_SWRDA = to_smcs(s, w.vec3("attach_point_ccs_ft"));
   wd.r_SWRDR = to_smcs(s, w.vec3("drogue_line_attach_ccs_ft"));
+  s.drogue.r_bridle_attach = wd.r_SWRDR;
   wd.r_SRCC = to_smcs(s, w.vec3("lanyard_container_point_ccs_ft"));
   wd.mass_slug = w.number("weight_lbf", positive()) / units::g0_ft_s2;
   wd.area_ft2 = w.number("reference_area_ft2", positive());
@@ -787,8 +804,11 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
     es->system.r_AC_ft = *r_AC;
     es->system.r_CA_ft = -es->system.D_CA * *r_AC;
   }
-  // its seat system binds every parameter of the escape sequence
-  for (const auto& info : all_params()) binder.bind(m, "system", info.id, es->system.nominal[info.id], es->name);
+  // its seat system binds every parameter of the escape sequence (but the WORD's when it
+  // has none: docs P-8)
+  for (const auto& info : all_params())
+    if (es->system.has_word || !word_parameter(info.id))
+      binder.bind(m, "system", info.id, es->system.nominal[info.id], es->name);
   return es;
 }
 

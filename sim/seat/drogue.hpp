@@ -23,7 +23,9 @@ struct DrogueOutputs {
 
 class DrogueDynamics {
  public:
-  enum class Stage : int { stowed = 0, container = 1, chute = 2 };
+  // released: a seat without a WORD cuts its bridle once it has extracted the recovery
+  // canopy (docs P-8); it leaves the run (nothing the model follows is tied to it)
+  enum class Stage : int { stowed = 0, container = 1, chute = 2, released = 3 };
   // Its state: a point mass (x y z xdot ydot zdot, EFCS).
   static constexpr int state_size = 6;
   struct RunState {
@@ -40,7 +42,7 @@ class DrogueDynamics {
   const RunState& state() const { return s_; }
   void restore(const RunState& s) { s_ = s; }
   Stage stage() const { return s_.stage; }
-  bool out() const { return s_.stage != Stage::stowed; }           // its slice is integrated
+  bool out() const { return s_.stage == Stage::container || s_.stage == Stage::chute; }  // its slice is integrated
   bool line_stretched() const { return s_.stage == Stage::chute; }  // a drogue chute on its bridle
   Vec3 position(const double* y) const { return Vec3(y[slice_], y[slice_ + 1], y[slice_ + 2]); }
 
@@ -54,6 +56,8 @@ class DrogueDynamics {
   // Line stretch (sec. III.E): the drogue chute fills, t_fDC = k_DC / V_AS with V_AS the
   // seat's airspeed now. Returns t_fDC; the caller schedules drogue_full_inflation.
   double line_stretch(double t, double seat_airspeed_ft_s);
+  // docs P-8: its bridle cut (a seat without a WORD, the recovery canopy extracted).
+  void release() { s_.stage = Stage::released; }
 
   // --- forces ------------------------------------------------------------------------------
   // Writes the drogue's derivative and returns the bridle's force on its anchor (EFCS;
