@@ -9,6 +9,9 @@
 #include "sim/components/drogue.hpp"
 #include "sim/components/word.hpp"
 #include "sim/components/line.hpp"
+#include "sim/components/man_alone.hpp"
+#include "sim/components/assembly.hpp"
+#include "sim/simulate.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
@@ -113,24 +116,40 @@ ModelNames seat_system_names() {
   return {n.rigid, n.particles, n.lines, known_event_names()};
 }
 
+// The bodies and lines of the components the model's assembly has, each where its
+// component declares it (a seat system run alone is one unnamed ejection seat: "seat",
+// "chute"; one of a system of components carries its name: "pilot.seat"). A seat
+// without a WORD has no "word" body and no "word_lanyard" line (docs P-8).
 ModelNames model_names(const Model& model) {
-  if (!model.assembly) return seat_system_names();
   ModelNames n;
-  const Assembly a(*model.assembly, model.nominal(), Environment{});
-  for (const auto& c : a.components()) {
-    if (dynamic_cast<const RigidBodyComponent*>(c.get())) n.rigid_bodies.push_back(c->name());
-    else if (dynamic_cast<const CanopyComponent*>(c.get())) n.particles.push_back(c->name());
-    else if (dynamic_cast<const LineComponent*>(c.get())) n.lines.push_back(c->name());
-    else if (dynamic_cast<const EjectionSeatComponent*>(c.get())) {
-      // a seat's bodies and lines under its name: pilot.seat, pilot.chute, pilot.riser_right
-      const std::string pre = c->name() + ".";
-      const SeatNames& seat = seat_names();
-      for (const auto& b : seat.rigid) n.rigid_bodies.push_back(pre + b);
-      for (const auto& b : seat.particles) n.particles.push_back(pre + b);
-      for (const auto& l : seat.lines) n.lines.push_back(pre + l);
+  const std::unique_ptr<Assembly> a = make_assembly(model, model.nominal(), Environment{});
+  for (const auto& c : a->components()) {
+    const std::string pre = c->name().empty() ? std::string() : c->name() + ".";
+    if (dynamic_cast<const RigidBodyComponent*>(c.get())) {
+      n.rigid_bodies.push_back(c->name());
+    } else if (dynamic_cast<const CanopyComponent*>(c.get())) {
+      n.particles.push_back(c->name());
+    } else if (dynamic_cast<const LineComponent*>(c.get())) {
+      n.lines.push_back(c->name());
+    } else if (dynamic_cast<const EjectionSeatComponent*>(c.get())) {
+      // the seat/man's own (its channel table: sim/seat/channels.hpp)
+      const SeatChannelTable& t = SeatManDynamics::channel_table();
+      for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? n.rigid_bodies : n.particles).push_back(pre + name);
+      for (const auto& l : t.lines()) n.lines.push_back(pre + l);
+    } else if (dynamic_cast<const ManAloneComponent*>(c.get())) {
+      n.rigid_bodies.push_back(pre + "man");
+    } else if (dynamic_cast<const DrogueComponent*>(c.get())) {
+      n.particles.push_back(pre + DrogueComponent::body_name);
+      n.lines.push_back(pre + DrogueComponent::bridle_name);
+    } else if (dynamic_cast<const WordComponent*>(c.get())) {
+      n.particles.push_back(pre + WordComponent::body_name);
+      n.lines.push_back(pre + WordComponent::lanyard_name);
+    } else if (dynamic_cast<const RecoveryChuteComponent*>(c.get())) {
+      n.particles.push_back(pre + RecoveryChuteComponent::body_name);
+      for (const char* r : RecoveryChuteComponent::riser_names) n.lines.push_back(pre + r);
     }
   }
-  n.events = a.event_names();
+  n.events = a->event_names();
   return n;
 }
 

@@ -58,8 +58,9 @@ struct SensorSpec {
   double static_pressure_error = 0.0;
 };
 
-// The bodies, lines and events a record may name: the model's own (a seat system's
-// fixed SEU-3/A names, or what a system of components declares).
+// The bodies, lines and events a record may name: what the components of the model's
+// assembly declare (model_names), or before its case is read the fixed SEU-3/A names
+// (seat_system_names: the bundled seat's, the same sets).
 struct ModelNames {
   std::vector<std::string> rigid_bodies, particles, lines, events;
   bool any = false;  // the model is unknown (its case did not load): every name passes

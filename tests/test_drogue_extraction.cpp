@@ -8,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 
+#include "fit/measurement.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/drogue.hpp"
 #include "sim/components/recovery_chute.hpp"
@@ -155,6 +157,32 @@ TEST(DrogueExtraction, TheBridlesPointIsRequiredWithoutAWordAndRefusedBesideOne)
   const std::string twice = error_of(both);
   EXPECT_NE(twice.find("drogue.bridle_attach_ccs_ft"), std::string::npos) << twice;
   EXPECT_NE(twice.find("word.drogue_line_attach_ccs_ft"), std::string::npos) << twice;
+  fs::remove_all(dir);
+}
+
+// What a record may name is what the model's components declare (fit/measurement.cpp:
+// model_names): the bundled seat's bodies, lines and events are the fixed SEU-3/A names
+// a record is checked against before its case is read (the same sets), and a seat
+// without a WORD has no `word` body, no `word_lanyard` line and no `word_ignition`.
+TEST(DrogueExtraction, ARecordOfASeatWithoutAWordCannotNameAWord) {
+  using Set = std::set<std::string>;
+  auto set = [](const std::vector<std::string>& v) { return Set(v.begin(), v.end()); };
+  const fit::ModelNames fixed = fit::seat_system_names();
+  const fit::ModelNames with = fit::model_names(config::load_case(src("configs/cases/sled-300kt.yaml")));
+  EXPECT_EQ(set(with.rigid_bodies), set(fixed.rigid_bodies));
+  EXPECT_EQ(set(with.particles), set(fixed.particles));
+  EXPECT_EQ(set(with.lines), set(fixed.lines));
+  EXPECT_EQ(set(with.events), set(fixed.events));
+  const fs::path dir = test::temp_dir("no_word_names");
+  const fit::ModelNames without =
+      fit::model_names(config::load_case(test::case_with_system(dir, "configs/cases/sled-300kt.yaml", seat_without_word())));
+  EXPECT_TRUE(without.is_rigid_body("seat") && without.is_rigid_body("man"));
+  EXPECT_TRUE(without.is_particle("drogue") && without.is_particle("chute"));
+  EXPECT_TRUE(without.is_line("drogue_bridle") && without.is_line("riser_left"));
+  EXPECT_FALSE(without.is_particle("word"));
+  EXPECT_FALSE(without.is_line("word_lanyard"));
+  EXPECT_FALSE(without.has_event("word_ignition"));
+  EXPECT_TRUE(without.has_event("recovery_container_open"));
   fs::remove_all(dir);
 }
 
