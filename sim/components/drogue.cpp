@@ -76,12 +76,12 @@ seat::Point DrogueComponent::anchor(const double* y) const {
 }
 
 // A drogue test (the case's seat_drogue start): the seat/man released upright in free
-// flight by its sequence, the drogue trailing it at line stretch, |r_WRDDC| = l_DCL.
+// flight by its seat, the drogue trailing it at line stretch, |r_WRDDC| = l_DCL.
 void DrogueComponent::release(const Release&, double* y) {
   if (start_ != StartStage::seat_drogue) return;
   unit_.start_trailing();
   const DropStart& d = seat_.model().settings.drop;
-  double seat13[13];  // the seat/man's pose as its sequence placed it
+  double seat13[13];  // the seat/man's pose as its seat placed it
   Vec3 v_E;
   const Mat3 A_SE = release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, seat13, v_E);
   const Vec3 at = Vec3(0.0, d.altitude_ft, 0.0) + A_SE.transpose() * sys_.drogue.r_bridle_attach;
@@ -129,7 +129,7 @@ void DrogueComponent::forces(double, const double* y) {
 
 void DrogueComponent::evaluate(double t, const double* y, double* dy, DrogueOutputs* d) {
   if (!unit_.out()) return;
-  // in the air its seat's sequence evaluated for this instant (docs G-3)
+  // in the air its seat evaluated for this instant (docs G-3)
   unit_.forces(t, state(y), slice(dy, state_), anchor(y), seat_.dynamics().principal_air(), d);
 }
 

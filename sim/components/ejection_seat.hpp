@@ -9,17 +9,17 @@
 // leave it at separation, are components of their own, built beside it. Two crew members are two of
 // them in one system file, each at its own cockpit position in the case's carrier.
 // A seat system file run alone is one of them with no name (its channels and events
-// are the sequence's own: "seat.ax", "rail_exit"), so every run goes through an
+// are the seat system's own: "seat.ax", "rail_exit"), so every run goes through an
 // assembly (simulate()).
 //
 // Its carrier is the assembly's carrier component, shared by every seat installed in it
-// (the sequence reads the carrier's state from that component's slice); with no
+// (its dynamics reads the carrier's state from that component's slice); with no
 // carrier in the environment (the channel and event lists alone) it keeps its own.
 //
 // Its rigid body is published to the assembly ("<name>.seat", the seat/man, with the
 // riser attach points; "<name>.man" and "<name>.seat_alone" are their components'), so a
 // line of another component can be tied to it; what the assembly's force elements put on
-// it enters the sequence's equations (SeatManDynamics::take_outside_loads) and its
+// it enters the seat/man's equations (SeatManDynamics::take_outside_loads) and its
 // channels (its recovery chute's reaction in phases 1-3, its drogue's bridle before
 // WORD ignition and its WORD's lanyard at the head box come this way too). The
 // seat/man takes no outside load while locked to the carrier (it is not published
@@ -139,8 +139,8 @@ class EjectionSeatComponent : public Component {
   const std::vector<double>& row() const;
   mutable std::vector<double> row_;
   mutable std::optional<double> row_stale_at_;  // the time of an evaluation not yet in row_
-  // the loads the assembly's force elements put on its published bodies, into the
-  // sequence for one evaluation (then cleared)
+  // the loads the assembly's force elements put on its published bodies, into its
+  // dynamics for one evaluation (then cleared)
   void take_outside_loads();
   void clear_outside_loads();
   void seat_alone_peaks(double t);

@@ -4,7 +4,7 @@
 // `seat_man_separation` he takes the seat/man's state (MACS = SMCS there: V_M = V_S +
 // w x r_SM, w_M = w_S, the seat's quaternion, r_M = r_S + A^T r_SM; sim/seat/man_alone.*);
 // at a `man_chute` start (a drop test of the recovery subsystem) he is free from the
-// start, placed by his seat's sequence with the canopy behind him. His derivative is his
+// start, placed by his seat with the canopy behind him. His derivative is his
 // own: his aerodynamics and rate damping in his air, the risers' wrench his seat's
 // recovery chute puts on him (its component computes it in the forces pass, before
 // every derivative), and what lines of other components put on his published body. He is

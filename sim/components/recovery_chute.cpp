@@ -80,7 +80,7 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   if (!drogue_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no drogue beside it");
   if (!sequencer_)
     throw std::logic_error("recovery chute of '" + name() + "': the assembly has no sequencer beside it");
-  // its phase 1-3 derivative reads the air its seat's sequence computed in the same
+  // its phase 1-3 derivative reads the air its seat computed in the same
   // derivatives pass (and the WORD lanyard's pull of the forces pass)
   reads_in_the_same_pass(seat_, "the recovery chute: the air its seat's sequence computed (derivatives pass)");
 }
@@ -112,12 +112,12 @@ double RecoveryChuteComponent::drogue_bridle_to_pack_ft(const double* y) const {
 
 // A man_chute start (a drop or sled test of the recovery subsystem): the canopy on the
 // man's risers at line stretch, trailing behind their midpoint at the start velocity,
-// neither riser stretched (docs P-4). His seat's sequence placed him (released upright).
+// neither riser stretched (docs P-4). His seat placed him (released upright).
 void RecoveryChuteComponent::release(const Release&, double* y) {
   if (!starts_on_risers_) return;
   unit_.start_on_risers();
   const DropStart& d = seat_.model().settings.drop;
-  double man[13];  // his pose as his seat's sequence placed him
+  double man[13];  // his pose as his seat placed him
   Vec3 v_E;
   const Mat3 A_ME = release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, man, v_E);
   const Vec3 r_M(0.0, d.altitude_ft, 0.0);
@@ -178,8 +178,8 @@ void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, Rec
     std::copy(rate_, rate_ + RecoveryChuteDynamics::state_size, rate);
     if (d) *d = risers_out_;
   } else if (unit_.before_separation() && seat_moving()) {
-    // with the WORD lanyard's pull its seat's sequence computed for this instant (phases
-    // 1-2), in the seat/man's air (docs G-3: the sequence's, of this instant too), at
+    // with the WORD lanyard's pull its seat computed for this instant (phases
+    // 1-2), in the seat/man's air (docs G-3: its seat's, of this instant too), at
     // the pose its forces pass took
     unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, extractor_pull(),
                                    seat_.dynamics().principal_air(), d);
@@ -244,7 +244,7 @@ void RecoveryChuteComponent::on_witness(int i, double* y, EventControl& ctl) {
       fire_spreader_gun(airspeed_of(seat_.seat_man_state(y)), ctl);  // t_fRC = k_RC / V_S (its seat cuts the WORD lanyard)
     }
   } else if (i == riser_stretch_) {
-    unit_.separate();  // on the man's risers (phase 4); the seat/man leaves its seat's sequence on this event
+    unit_.separate();  // on the man's risers (phase 4); the seat/man leaves the run on this event
     // docs P-7: line stretch; the canopy strips out of its bag for t_BS, then fills
     if (unit_.bagged())
       schedule(ctl, ctl.t_s() + sys_.recovery_chute.t_BS_s, timed_canopy_stretch, canopy_stretch_event_);

@@ -23,7 +23,7 @@ WordComponent::WordComponent(const EjectionSeatComponent& seat)
   // its lanyard taut or slack (a restart only)
   lanyard_w_ = declare_witness(std::string(lanyard_name) + "_taut_or_slack", Crossing::either, false);
   ignition_event_ = declare_event("word_ignition");
-  // what its seat's sequence and recovery chute log that it reacts to
+  // what its seat's sequencer and recovery chute log that it reacts to
   release_event_ = event_name("word_release");
   spreader_gun_event_ = event_name("spreader_gun_fire");
   separation_event_ = event_name("seat_man_separation");
@@ -117,7 +117,7 @@ void WordComponent::evaluate(double t, const double* y, double* dy, WordOutputs*
   Vec3 F_lines = Vec3::Zero();
   F_lines += drogue_->bridle_on_word();  // F_DCW = -F_WDC
   F_lines += lanyard_on_word_;
-  // in the air its seat's sequence evaluated for this instant (docs G-3)
+  // in the air its seat evaluated for this instant (docs G-3)
   unit_.rocket_forces(t, state(y), slice(dy, state_), F_lines, drogue_->on_its_line(y),
                       seat_.dynamics().principal_air(), d);
 }
