@@ -195,7 +195,7 @@ void Assembly::react(double* y, EventControl& ctl, const std::string* cause, F&&
     const std::string name = inner.logged()[k];  // a copy: handlers may log more
     for (auto& c : components_) c->on_event(name, y, inner);
   }
-  ctl.forward(inner, "", 0);
+  ctl.forward(inner);
 }
 
 void Assembly::on_start(double t0, double* y, EventControl& ctl) {

@@ -59,13 +59,11 @@ class EventControl {
     reason_ = std::move(reason);
   }
   void end_no_later_than(double t_s) { end_s_ = std::min(end_s_, t_s); }
-  // Passes what a reaction asked of `inner` on to this control, its logged and
-  // scheduled names under `prefix` and its timed ids offset by `id_base` (a wrapped
-  // system's reactions, as a component of an assembly: sim/components/ejection_seat).
-  void forward(const EventControl& inner, const std::string& prefix, int id_base) {
-    for (const auto& e : inner.scheduled_)
-      scheduled_.push_back({e.t_s, id_base + e.id, e.name.empty() ? std::string() : prefix + e.name});
-    for (const auto& name : inner.logged_) logged_.push_back(prefix + name);
+  // Passes what a reaction asked of `inner` on to this control (an assembly's reactions,
+  // whose components schedule and log under their full names and ids already).
+  void forward(const EventControl& inner) {
+    scheduled_.insert(scheduled_.end(), inner.scheduled_.begin(), inner.scheduled_.end());
+    logged_.insert(logged_.end(), inner.logged_.begin(), inner.logged_.end());
     if (inner.stopped_ && !stopped_) stop(inner.reason_);
     end_no_later_than(inner.end_s_);
   }
