@@ -139,11 +139,9 @@ ModelNames model_names(const Model& model) {
     } else if (dynamic_cast<const ManAloneComponent*>(c.get())) {
       n.rigid_bodies.push_back(pre + "man");
     } else if (dynamic_cast<const DrogueComponent*>(c.get())) {
-      n.particles.push_back(pre + DrogueComponent::body_name);
-      n.lines.push_back(pre + DrogueComponent::bridle_name);
+      n.particles.push_back(pre + DrogueComponent::body_name);  // (its bridle is a line component)
     } else if (dynamic_cast<const WordComponent*>(c.get())) {
-      n.particles.push_back(pre + WordComponent::body_name);
-      n.lines.push_back(pre + WordComponent::lanyard_name);
+      n.particles.push_back(pre + WordComponent::body_name);  // (its lanyard is a line component)
     } else if (dynamic_cast<const RecoveryChuteComponent*>(c.get())) {
       n.particles.push_back(pre + RecoveryChuteComponent::body_name);
       for (const char* r : RecoveryChuteComponent::riser_names) n.lines.push_back(pre + r);

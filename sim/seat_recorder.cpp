@@ -40,19 +40,19 @@ StateSnapshot snapshot(double t, const Outputs& d) {
 
 // Peaks of every active body and line from one evaluated instant.
 // man: his outputs while he is free (null: in the seat); chute: its outputs (null: none)
-// drogue, word: their units and outputs (null: none)
+// drogue: its unit (null: none); bridle, lanyard: the drogue's and the WORD's lines (null: none)
 void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn, const ManAloneOutputs* man,
-                  const RecoveryChuteOutputs* chute, const DrogueDynamics* drogue, const DrogueOutputs* drogue_out,
-                  const WordDynamics* word, const WordOutputs* word_out) {
+                  const RecoveryChuteOutputs* chute, const DrogueDynamics* drogue, const LineComponent* bridle,
+                  const LineComponent* lanyard) {
   if (dyn.seat_man_body().active()) {
     sm.seat_man.update(t, d.accel_g);
     sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, d.r_S.y());
   }
   if (man) sm.apex_altitude_ft = std::max(sm.apex_altitude_ft, man->r_E.y());
-  if (drogue && drogue->line_stretched() && drogue_out->bridle_tension_lbf > sm.bridle_tension_lbf.value)
-    sm.bridle_tension_lbf = {drogue_out->bridle_tension_lbf, t};
-  if (word && word->burning() && !word->lanyard_cut() && word_out->lanyard_tension_lbf > sm.lanyard_tension_lbf.value)
-    sm.lanyard_tension_lbf = {word_out->lanyard_tension_lbf, t};
+  if (drogue && bridle && drogue->line_stretched() && bridle->tension_lbf() > sm.bridle_tension_lbf.value)
+    sm.bridle_tension_lbf = {bridle->tension_lbf(), t};
+  if (lanyard && lanyard->stage() == LineComponent::Stage::in && lanyard->tension_lbf() > sm.lanyard_tension_lbf.value)
+    sm.lanyard_tension_lbf = {lanyard->tension_lbf(), t};
   if (man) {
     sm.man_alone.update(t, man->accel_g);
     if (chute)
@@ -100,7 +100,7 @@ void SeatRecorder::track_descent(double t) {
 }
 
 void SeatRecorder::sample(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_, word_, word_out_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, bridle_, lanyard_);
   track_descent(t);
   if (ode_.seat_man_body().active()) {
     dri_t_.push_back(t);
@@ -109,12 +109,12 @@ void SeatRecorder::sample(double t) {
 }
 
 void SeatRecorder::before_events(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_, word_, word_out_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, bridle_, lanyard_);
   before_ = diag_;
 }
 
 void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, drogue_out_, word_, word_out_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, bridle_, lanyard_);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
     const std::string what = e.name.substr(prefix_.size());

@@ -11,6 +11,7 @@
 #include "sim/analysis/descent.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/seat/sequencer.hpp"
+#include "sim/components/line.hpp"
 #include "sim/simulate.hpp"
 
 namespace icarus {
@@ -48,14 +49,18 @@ class SeatRecorder {
     chute_out_ = outputs;
   }
   // Its drogue, a component of its own (sim/components/drogue.*), as its chute.
-  void read_drogue_from(const DrogueDynamics* drogue, const DrogueOutputs* outputs) {
+  // (and its bridle: its peak tension is the seat's)
+  void read_drogue_from(const DrogueDynamics* drogue, const DrogueOutputs* outputs, const LineComponent* bridle) {
     drogue_ = drogue;
     drogue_out_ = outputs;
+    bridle_ = bridle;
   }
   // Its WORD, a component of its own (sim/components/word.*), as its chute.
-  void read_word_from(const WordDynamics* word, const WordOutputs* outputs) {
+  // (and its lanyard: its peak tension is the seat's)
+  void read_word_from(const WordDynamics* word, const WordOutputs* outputs, const LineComponent* lanyard) {
     word_ = word;
     word_out_ = outputs;
+    lanyard_ = lanyard;
   }
   // Its sequencer, a component of its own (sim/components/sequencer.*): the row it took
   // and what it sensed, for the summary.
@@ -82,6 +87,8 @@ class SeatRecorder {
   const DrogueOutputs* drogue_out_ = nullptr;
   const WordDynamics* word_ = nullptr;
   const WordOutputs* word_out_ = nullptr;
+  const LineComponent* bridle_ = nullptr;
+  const LineComponent* lanyard_ = nullptr;
   const SequencerDynamics* sequencer_ = nullptr;
   std::vector<double> dri_t_, dri_a_;  // headward acceleration of the seat/man for the DRI
   DescentWatch descent_;

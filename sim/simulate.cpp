@@ -111,7 +111,8 @@ class AssemblyRecorder : public HybridObserver {
         bodies_.push_back(rb);
         traj.summary.body_peaks.push_back({rb->name(), PeakSet{}});
       }
-      if (auto* l = dynamic_cast<const LineComponent*>(c.get())) {
+      // (a seat's lines: their peaks are its summary's)
+      if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && !l->spec().owner_has_its_peak) {
         lines_.push_back(l);
         traj.summary.line_peaks.push_back({l->name(), PeakValue{}});
       }

@@ -15,6 +15,7 @@
 
 #include "fit/record.hpp"
 #include "sim/components/assembly.hpp"
+#include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
@@ -370,6 +371,111 @@ class Ticker : public Component {
   std::string tick_;
 };
 }  // namespace
+
+namespace {
+// Three point masses at rest: p at the origin, q 12 ft along x, r 5 ft up (no state).
+class Points : public Component {
+ public:
+  Points() : Component("points") {
+    const std::pair<const char*, Vec3> at[3] = {{"p", Vec3::Zero()}, {"q", Vec3(12, 0, 0)}, {"r", Vec3(0, 5, 0)}};
+    for (int i = 0; i < 3; ++i) {
+      b_[i].name = at[i].first;
+      b_[i].rigid = false;
+      b_[i].active = true;
+      b_[i].r_E = at[i].second;
+    }
+  }
+  std::vector<Body*> bodies() override { return {&b_[0], &b_[1], &b_[2]}; }
+
+ private:
+  Body b_[3];
+};
+}  // namespace
+
+// A line that changes its ends by events (an ejection seat's bridle and lanyard,
+// sim/components/line.hpp): stowed until its entry event (no reading, no force), then
+// k (L - L0) along its first ends; loose ends read zero and pull nothing; later ends
+// are taken at their event and never given back (an earlier pair's event that comes
+// late changes nothing), and a cut line reads nothing ever after. Its stage and ends
+// are what take_stage_of copies. k = 100 lbf/ft, L0 = 10 ft: p-q is 12 ft (200 lbf),
+// r-q 13 ft (300 lbf).
+TEST(Components, ALineTakesItsLaterEndsAtTheirEventsAndNeverGivesThemBack) {
+  LineSpec spec("tether");
+  spec.from = "p";
+  spec.to = "q";
+  spec.enters_on = {"x.in"};
+  spec.later_ends = {{{"x.open"}, "", ""}, {{"x.out"}, "r", "q"}};
+  spec.cut_on = {"x.cut"};
+  spec.free_length_ft = 10.0;
+  spec.stiffness_lbf_ft = 100.0;
+  auto build = [&] {
+    std::vector<std::unique_ptr<Component>> parts;
+    parts.push_back(std::make_unique<Points>());
+    parts.push_back(std::make_unique<LineComponent>(spec, ParameterSet{}));
+    return std::make_unique<Assembly>(std::move(parts), Environment{});
+  };
+  const auto a = build();
+  auto& line = dynamic_cast<LineComponent&>(*a->components()[1]);
+  Body* q = a->find_body("q");
+  Body* p = a->find_body("p");
+  const int ch = 1;  // channels: t, line.tether.tension
+  ASSERT_EQ(a->channels()[ch].name, "line.tether.tension");
+  EventControl ctl(0.0);
+  auto event = [&](const char* e) {
+    line.on_event(e, nullptr, ctl);
+    a->evaluate(0.0, nullptr);
+  };
+  a->evaluate(0.0, nullptr);
+  EXPECT_EQ(line.stage(), LineComponent::Stage::stowed);
+  EXPECT_TRUE(std::isnan(a->channels()[ch].value()));
+  EXPECT_EQ(q->force_E, Vec3::Zero());
+
+  event("x.in");
+  EXPECT_EQ(line.stage(), LineComponent::Stage::in);
+  EXPECT_DOUBLE_EQ(a->channels()[ch].value(), 200.0);
+  EXPECT_EQ(q->force_E, Vec3(-200.0, 0.0, 0.0));  // toward p
+  EXPECT_EQ(p->force_E, Vec3(200.0, 0.0, 0.0));
+  EXPECT_TRUE(line.witness_active(0));
+
+  event("x.open");  // loose
+  EXPECT_EQ(a->channels()[ch].value(), 0.0);
+  EXPECT_EQ(q->force_E, Vec3::Zero());
+  EXPECT_FALSE(line.witness_active(0));
+
+  event("x.out");  // r to q
+  EXPECT_NEAR(a->channels()[ch].value(), 300.0, 1e-12);
+  EXPECT_NEAR((q->force_E - 300.0 * Vec3(-12, 5, 0) / 13.0).norm(), 0.0, 1e-12);
+  EXPECT_EQ(line.from_position(), Vec3(0, 5, 0));
+
+  event("x.open");  // late: changes nothing
+  EXPECT_NEAR(a->channels()[ch].value(), 300.0, 1e-12);
+  event("x.in");
+  EXPECT_EQ(line.stage(), LineComponent::Stage::in);
+
+  // a second run's line takes this one's stage and ends
+  const auto b = build();
+  b->take_stages_of(*a);
+  b->evaluate(0.0, nullptr);
+  EXPECT_NEAR(b->channels()[ch].value(), 300.0, 1e-12);
+
+  event("x.cut");
+  EXPECT_EQ(line.stage(), LineComponent::Stage::cut);
+  EXPECT_TRUE(std::isnan(a->channels()[ch].value()));
+  EXPECT_EQ(q->force_E, Vec3::Zero());
+  event("x.in");
+  EXPECT_EQ(line.stage(), LineComponent::Stage::cut) << "a cut line does not come back";
+
+  // ends taken while stowed hold when it enters: a seat's container opening before its
+  // WORD ignites, the lanyard enters loose
+  const auto c = build();
+  auto& late = dynamic_cast<LineComponent&>(*c->components()[1]);
+  late.on_event("x.open", nullptr, ctl);
+  c->evaluate(0.0, nullptr);
+  EXPECT_TRUE(std::isnan(c->channels()[ch].value()));
+  late.on_event("x.in", nullptr, ctl);
+  c->evaluate(0.0, nullptr);
+  EXPECT_EQ(c->channels()[ch].value(), 0.0);
+}
 
 // A timed event's name reaches the other components as a logged witness's does
 // (EventControl::cause; a WORD reacts so to its seat's sequencer's `word_release`):

@@ -123,7 +123,7 @@ TEST(DrogueExtraction, ASeatWithoutAWordIsConfigurationItsDrogueExtractsTheCanop
     const Vec3 along = (Vec3(yd[0], yd[1], yd[2]) - Vec3(yc[0], yc[1], yc[2])).normalized();
     const double T = run.at(0, run.column("line.drogue_bridle.tension"));
     EXPECT_NEAR(T, T_max, 1e-6 * T_max) << file << ": the rerun to t_mid is not the run";
-    const Vec3 F = drogue->bridle_on_chute();
+    const Vec3 F = mid->find_body("chute")->force_E;  // what the canopy integrates (its lines' sum)
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(F[i], T * along[i], 1e-9 * T) << file << " axis " << i;
     // after the cut: the drogue has left the run (its channels empty)
     const int dx = t.column("drogue.x");

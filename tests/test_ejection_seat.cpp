@@ -308,7 +308,7 @@ TEST(EjectionSeat, AUnitBeforeTheSeatItReadsFromIsRefused) {
   };
   EXPECT_NO_THROW(build(-1));  // the order add_with_its_units makes
   for (const auto& [moved, reader] :
-       {std::pair<int, const char*>{2, "the drogue"}, {3, "the WORD"}, {4, "the recovery chute"}}) {
+       {std::pair<int, const char*>{2, "the drogue"}, {4, "the WORD"}, {6, "the recovery chute"}}) {
     try {
       build(moved);
       ADD_FAILURE() << reader << " before its seat was accepted";

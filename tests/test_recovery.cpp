@@ -419,9 +419,9 @@ TEST(DrogueUnit, TheContainerFliesOnItsOwnDragAndTheBridlePullsItsAnchorAsHardAs
   const AirState air = atmosphere(AtmosphereModel::us1976, 2000.0);
   const seat::Point anchor{Vec3(-5.0, 2000.0, 0.0), Vec3(150.0, 0.0, 0.0)};
 
-  // sec. III.D: a = -E_C V_A - g e_y, E_C = 1/2 rho C_DC(M) S_C |V_A| / m_C
-  const Vec3 none = drogue.forces(0.0, y.data(), dy.data(), anchor, air, nullptr);
-  EXPECT_EQ(none, Vec3::Zero());  // no line yet
+  // sec. III.D: a = -E_C V_A - g e_y, E_C = 1/2 rho C_DC(M) S_C |V_A| / m_C; no line yet
+  // (a bridle force given before line stretch is not the container's)
+  drogue.forces(0.0, y.data(), dy.data(), Vec3(1e4, 0.0, 0.0), anchor.r, air, nullptr);
   const Vec3 V(150.0, 20.0, 0.0);
   const double E_C = 0.5 * air.density_slug_ft3 * dr.container_cd.eval1(V.norm() / air.speed_of_sound_ft_s) *
                      dr.container_area_ft2 * V.norm() / dr.container_mass_slug;
@@ -429,20 +429,25 @@ TEST(DrogueUnit, TheContainerFliesOnItsOwnDragAndTheBridlePullsItsAnchorAsHardAs
   EXPECT_NEAR(dy[4], -E_C * 20.0 - units::g0_ft_s2, 1e-9);
   EXPECT_DOUBLE_EQ(drogue.line_stretch_guard_ft(y.data(), anchor.r), 5.0 - dr.l_DCL_ft);
 
-  // Line stretch: t_fDC = k_DC / V_AS; then the bridle (taut 1 ft past l_DCL + l_SLDC)
-  // pulls the anchor toward the drogue with its tension k_SDC x 1 ft, and the drogue back.
+  // Line stretch: t_fDC = k_DC / V_AS; then the bridle's pull (the bridle is a line of
+  // its own: sim/components/line.*) enters the drogue chute's equation as one more force,
+  // a = (F_canopy + F_bridle - m g) / (m_DC + m_a): the same derivative with and without
+  // it differs by F_bridle / (m_DC + m_a), along it and no more than F_bridle / m_DC.
   EXPECT_DOUBLE_EQ(drogue.line_stretch(0.5, 200.0), p[Param::k_DC] / 200.0);
   EXPECT_TRUE(drogue.line_stretched());
   const double L = dr.l_DCL_ft + dr.l_SLDC_ft;
   y[0] = anchor.r.x() + L + 1.0;
-  y[3] = 150.0; y[4] = 0.0;  // moving with the anchor: no closing speed
+  y[3] = 150.0; y[4] = 0.0;  // moving with the anchor
   DrogueOutputs out = DrogueOutputs::inactive();
-  const Vec3 on_anchor = drogue.forces(0.5, y.data(), dy.data(), anchor, air, &out);
-  EXPECT_NEAR(on_anchor.x(), p[Param::k_SDC] * 1.0, 1e-9 * p[Param::k_SDC]);
-  EXPECT_NEAR(on_anchor.y(), 0.0, 1e-12);
-  EXPECT_NEAR(out.bridle_tension_lbf, p[Param::k_SDC], 1e-9 * p[Param::k_SDC]);
-  EXPECT_DOUBLE_EQ(out.tau, 0.0);
-  EXPECT_EQ(drogue.pull_on_anchor(y.data(), anchor), on_anchor);  // the anchor's share, alone  // filling starts at line stretch
+  std::vector<double> dy0(6, 0.0);
+  const Vec3 F_bridle = -p[Param::k_SDC] * 1.0 * Vec3::UnitX();  // taut 1 ft: toward the anchor
+  drogue.forces(0.5, y.data(), dy0.data(), Vec3::Zero(), anchor.r, air, nullptr);
+  drogue.forces(0.5, y.data(), dy.data(), F_bridle, anchor.r, air, &out);
+  const Vec3 da(dy[3] - dy0[3], dy[4] - dy0[4], dy[5] - dy0[5]);
+  EXPECT_NEAR(da.normalized().dot(F_bridle.normalized()), 1.0, 1e-12);
+  EXPECT_GT(da.norm(), 0.0);
+  EXPECT_LE(da.norm() * p[Param::m_DC_scale] * dr.mass_slug, F_bridle.norm() * (1.0 + 1e-12));
+  EXPECT_DOUBLE_EQ(out.tau, 0.0);  // filling starts at line stretch
   EXPECT_DOUBLE_EQ(drogue.bridle_stretch_ft(y.data(), anchor.r), 1.0);
 }
 
@@ -483,13 +488,6 @@ TEST(WordUnit, ItIgnitesOnItsAxisAtTheSeatPointAndThrustsWithItsTableAgainstDrag
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(dy[13 + 3 + i], a[i], 1e-9 * a.norm());
   EXPECT_GT(wd.thrust_lbf.eval1(0.05), 0.0);  // burning, so the test sees the thrust
 
-  // the lanyard pulls the WORD toward the other end when stretched past l_WRDL, by k_SWRD x 2 ft
-  const seat::Point box{at.r - (wd.l_WRDL_ft + 2.0) * Vec3::UnitY(), at.v};
-  const LineState ls = word.lanyard(box, w);
-  EXPECT_NEAR(ls.tension_lbf, 2.0 * p[Param::k_SWRD], 1e-6 * p[Param::k_SWRD]);
-  EXPECT_NEAR(ls.force_on_B.normalized().dot(-Vec3::UnitY()), 1.0, 1e-12);
-  word.cut_lanyard();
-  EXPECT_TRUE(word.lanyard_cut());
 }
 
 // The seat alone as a unit of its own (sim/seat/seat_alone.*).
@@ -618,7 +616,7 @@ TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedB
 }
 
 // Before WORD ignition the drogue's bridle pulls the seat/man at r_SWRDR, through its
-// published body (the drogue's forces pass, sim/components/drogue.*): in a drogue test
+// published body (the bridle, a line of its own: sim/components/line.*): in a drogue test
 // (the drogue on the seat from line stretch, no WORD) the seat/man's acceleration in
 // the assembly minus that of its sequence evaluated alone (no drogue tied to it) is
 // A_SE F / m_S, F the bridle's pull (k_SDC times its stretch, toward the drogue).
@@ -646,13 +644,12 @@ TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
   const double* s = y.data() + at;
   const Mat3 A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
   const seat::Point anchor = seat::body_point(s, A_SE, m.system.word.r_SWRDR);
-  const Vec3 F = drogue->unit().pull_on_anchor(drogue->state(y.data()), anchor);
   const double* dc = drogue->state(y.data());
   const Vec3 to_drogue = Vec3(dc[0], dc[1], dc[2]) - anchor.r;
   const double stretch = to_drogue.norm() - (m.system.drogue.l_DCL_ft + m.system.drogue.l_SLDC_ft);
   ASSERT_GT(stretch, 0.0) << "the bridle is taut at " << t_s << " s";
-  EXPECT_NEAR(F.norm(), p[Param::k_SDC] * stretch, 1e-9 * p[Param::k_SDC] * stretch);  // undamped, as printed
-  EXPECT_GT(F.dot(to_drogue), 0.0);
+  const Vec3 F = p[Param::k_SDC] * stretch * to_drogue.normalized();  // -F_SDC: undamped, as printed
+  EXPECT_NEAR(drogue->bridle().tension_lbf(), F.norm(), 1e-9 * F.norm());
   const Vec3 expected = A_SE * F / m.system.seat_man.mass_slug;
   const Vec3 got = Vec3(dy[at], dy[at + 1], dy[at + 2]) - Vec3(dz[at], dz[at + 1], dz[at + 2]);
   EXPECT_NEAR((got - expected).norm(), 0.0, 1e-9 * expected.norm()) << got.transpose() << " vs " << expected.transpose();
@@ -660,7 +657,7 @@ TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
 
 // After WORD ignition above 14,000 ft the container stays shut and the WORD hangs on
 // its lanyard from the head box r_SRCC (sec. III.F, F-3): its pull reaches the seat/man
-// through its published body (the WORD's forces pass, sim/components/word.*). At an
+// through its published body (the lanyard, a line of its own: sim/components/line.*). At an
 // instant the lanyard is taut (flight-300kt-25000ft), the seat/man's acceleration in
 // the assembly minus that of its sequence evaluated alone (no WORD, drogue or canopy tied
 // to it; the drogue's bridle is on the WORD then and the canopy is packed, so the
@@ -686,7 +683,7 @@ TEST(WordComponent, ItsLanyardPullsTheHeadBoxThroughTheSeatsPublishedBody) {
   for (const auto& c : a->components())
     if (const auto* wc = dynamic_cast<const WordComponent*>(c.get())) word = wc;
   ASSERT_TRUE(word);
-  ASSERT_TRUE(word->unit().burning() && !word->unit().lanyard_cut());
+  ASSERT_TRUE(word->unit().burning() && word->lanyard().stage() == LineComponent::Stage::in);
   a->derivatives(t_s, y.data(), dy.data());
   alone(t_s, y.data(), dz.data());
   const int at = alone.layout().seat;

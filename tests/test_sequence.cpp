@@ -11,6 +11,8 @@
 #include <tuple>
 
 #include "sim/components/assembly.hpp"
+#include "sim/components/drogue.hpp"
+#include "sim/components/line.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
@@ -273,25 +275,33 @@ TEST(SeatManBodyUnit, ItsStageMovesThroughLockedRailsFreeAndItsForcesFollow) {
 
 // The seat system's witnesses, declared by its units (sim/seat/witnesses.hpp): its
 // phase boundaries, each logged one a known event name; every id given once. Its
-// tension-only lines are its components' now (the WORD's lanyard was the last: its
-// component's witness, silent, either direction), and so is the sequencer's container
-// altitude (silent: its reaction logs the event, which WORD release may log first).
-TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyard) {
+// tension-only lines are line components of their own now (the drogue's bridle and the
+// WORD's lanyard: each one silent witness, either direction, its kink), and the
+// sequencer's container altitude is its component's (silent: its reaction logs the
+// event, which WORD release may log first).
+TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndEachLineItsKink) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
   const SeatManDynamics dyn(m, m.nominal());
   const std::vector<Witness>& w = dyn.witnesses();
   const std::vector<std::string>& known = known_event_names();
   const int n = static_cast<int>(w.size());
   const auto assembly = make_assembly(m, m.nominal(), Environment{});
-  int lanyards = 0, containers = 0;
+  int lines = 0, containers = 0;
+  std::vector<std::string> line_names;
   for (const auto& c : assembly->components()) {
-    if (dynamic_cast<const WordComponent*>(c.get()))
+    if (dynamic_cast<const WordComponent*>(c.get()) || dynamic_cast<const DrogueComponent*>(c.get()))
       for (const Witness& x : c->witnesses()) {
-        EXPECT_EQ(x.name, "word_lanyard_taut_or_slack");
-        EXPECT_FALSE(x.logged);
-        EXPECT_EQ(x.direction, Crossing::either);
-        ++lanyards;
+        EXPECT_NE(x.direction, Crossing::either) << x.name << ": a line's kink";
       }
+    if (dynamic_cast<const LineComponent*>(c.get())) {
+      line_names.push_back(c->name());
+      ASSERT_EQ(c->witnesses().size(), 1u) << c->name();
+      const Witness& x = c->witnesses()[0];
+      EXPECT_EQ(x.name, c->name() + ".taut");
+      EXPECT_FALSE(x.logged);
+      EXPECT_EQ(x.direction, Crossing::either);
+      ++lines;
+    }
     if (dynamic_cast<const SequencerComponent*>(c.get()))
       for (const Witness& x : c->witnesses()) {
         EXPECT_EQ(x.name, "recovery_container_open");
@@ -300,7 +310,8 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndTheWordItsLanyar
         ++containers;
       }
   }
-  EXPECT_EQ(lanyards, 1);
+  EXPECT_EQ(lines, 2);
+  EXPECT_EQ(line_names, (std::vector<std::string>{"drogue_bridle", "word_lanyard"}));
   EXPECT_EQ(containers, 1);
   for (int i = 0; i < n; ++i) {
     EXPECT_NE(w[i].direction, Crossing::either) << w[i].name;

@@ -49,6 +49,11 @@ CanopyComponent::CanopyComponent(const CanopySpec& spec, const ParameterSet& p, 
 }
 
 void CanopyComponent::tie(Body* other, const Vec3& other_point_ft, double free_length_ft) {
+  // it flies in the air at the body its pack is on (docs G-3)
+  if (ties_.empty() && !other->publishes_air)
+    throw std::invalid_argument(fmt::format(
+        "canopy '{}' cannot hang on '{}': that body flies in its ejection seat's air, which it does not publish",
+        name(), other->name));
   ties_.push_back({other, other_point_ft, free_length_ft});
   // the pack sits at the mean of the tie points on the first body tied to it
   carrier_ = ties_.front().other;

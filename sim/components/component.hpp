@@ -57,6 +57,10 @@ struct Body {
   bool rigid = true;    // false: a point mass (no attitude; every point is its C.G.)
   bool active = false;  // present in the run now
   bool referenced = false;  // a line or canopy of the assembly is tied to it (Assembly::attachment)
+  // false: its component publishes its pose alone, not the air at it (an ejection seat's
+  // bodies: their units fly in the seat/man's principal air, docs G-3), so no canopy may
+  // hang on it
+  bool publishes_air = true;
   std::map<std::string, Vec3> points_ft;  // named attachment points from the C.G., body axes
 
   // kinematics of this evaluation
@@ -85,12 +89,21 @@ struct Body {
   // A rigid body's pose and velocity from its 13 states (u v w p q r lambda0-3 x y z,
   // sim/bodies/rigid_body.hpp) and the air at its C.G.
   void set_rigid_state(const double* s, AtmosphereModel atm) {
+    set_rigid_pose(s);
+    air = atmosphere(atm, r_E.y());
+  }
+  // The pose and velocity alone (a body that does not publish its air).
+  void set_rigid_pose(const double* s) {
     A_BE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));
     V_B = Vec3(s[0], s[1], s[2]);
     w_B = Vec3(s[3], s[4], s[5]);
     r_E = Vec3(s[10], s[11], s[12]);
     v_E = A_BE.transpose() * V_B;
-    air = atmosphere(atm, r_E.y());
+  }
+  // A point mass's position and velocity from its 6 states (x y z xdot ydot zdot, EFCS).
+  void set_point_state(const double* s) {
+    r_E = Vec3(s[0], s[1], s[2]);
+    v_E = Vec3(s[3], s[4], s[5]);
   }
   void clear_loads() {
     force_E = moment_B = line_anchor_sum = Vec3::Zero();

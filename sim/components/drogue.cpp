@@ -5,7 +5,6 @@
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
-#include "sim/components/sequencer.hpp"
 #include "sim/components/word.hpp"
 
 namespace icarus {
@@ -13,6 +12,7 @@ namespace icarus {
 namespace {
 Mat3 A_of(const double* b) { return dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])); }
 }  // namespace
+
 
 DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
     : Component(seat.name()),
@@ -23,10 +23,9 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
       start_(seat.model().settings.start),
       t_projection_s_(sys_.t_handle_pull_s + seat.params()[Param::t_DP]) {
   state_ = declare_state("drogue chute (x y z xdot ydot zdot)", DrogueDynamics::state_size);
-  // sec. III.E: line stretch (|r_WRDDC| reaches l_DCL), then its bridle taut or slack (a
-  // restart only)
+  // sec. III.E: line stretch (|r_WRDDC| reaches l_DCL); its bridle's taut or slack is
+  // the bridle's own witness
   line_stretch_w_ = declare_witness("drogue_line_stretch", Crossing::rising, true);
-  bridle_w_ = declare_witness(std::string(bridle_name) + "_taut_or_slack", Crossing::either, false);
   projection_event_ = declare_event("drogue_projection");
   line_stretch_event_ = declare_event("drogue_line_stretch");  // a drogue test's start logs it too
   full_inflation_event_ = declare_event("drogue_full_inflation");
@@ -39,40 +38,49 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
   declare_channel3(n, "x", "y", "z", "ft", [&o] { return o.r_E; });
   declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", [&o] { return o.v_E; });
   declare_channel(n + "tau", "-", [&o] { return o.tau; });
-  declare_channel(pre + "line." + bridle_name + ".tension", "lbf", [&o] { return o.bridle_tension_lbf; });
+  body_.name = pre + body_name;
+  body_.rigid = false;
+  body_.publishes_air = false;  // it flies in its seat's principal air (docs G-3)
+}
+
+LineSpec DrogueComponent::bridle_spec(const EjectionSeatComponent& seat) {
+  const SeatSystem& sys = seat.model().system;
+  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
+  LineSpec l(bridle_name);
+  l.owner = seat.name();
+  l.owner_has_its_peak = true;  // its seat's summary: peak_line_tension_lbf.drogue_bridle
+  l.from = pre + "seat.drogue_bridle";  // r_SWRDR
+  l.to = pre + body_name;
+  // out with its container (a drogue test: at line stretch)
+  l.enters_on = {pre + "drogue_projection", pre + "drogue_line_stretch"};
+  if (sys.has_word) {
+    l.later_ends = {{{pre + "word_ignition"}, pre + WordComponent::body_name, pre + body_name}};  // F_DCW = -F_WDC
+  } else {
+    // docs P-8: from the container's opening the pack in it (r_SRC), then the canopy out
+    // of it; cut where the WORD's lanyard would be (spreader-gun fire, a bag's line
+    // stretch at seat/man separation)
+    l.later_ends = {{{pre + "recovery_container_open"}, pre + "seat.recovery_container", pre + body_name},
+                    {{pre + "recovery_line_stretch"}, pre + RecoveryChuteComponent::body_name, pre + body_name}};
+    l.cut_on = {pre + "spreader_gun_fire", pre + "seat_man_separation"};
+  }
+  l.free_length_ft = sys.drogue.l_DCL_ft + sys.drogue.l_SLDC_ft;
+  l.stiffness_param = Param::k_SDC;
+  return l;
 }
 
 void DrogueComponent::connect(Assembly& assembly) {
-  const std::string pre = name().empty() ? std::string() : name() + ".";
-  seat_body_ = assembly.find_body(pre + "seat");
-  if (!seat_body_) throw std::logic_error("drogue of '" + name() + "': its seat publishes no seat/man body");
-  for (const auto& c : assembly.components()) {
-    if (auto* w = dynamic_cast<const WordComponent*>(c.get()); w && &w->seat() == &seat_) word_ = w;
-    if (auto* r = dynamic_cast<const RecoveryChuteComponent*>(c.get()); r && &r->seat() == &seat_) chute_ = r;
-    if (auto* q = dynamic_cast<const SequencerComponent*>(c.get()); q && &q->seat() == &seat_) sequencer_ = q;
-  }
-  if (!word_ && sys_.has_word) throw std::logic_error("drogue of '" + name() + "': the assembly has no WORD beside it");
-  if (!chute_) throw std::logic_error("drogue of '" + name() + "': the assembly has no recovery chute beside it");
-  if (!sequencer_) throw std::logic_error("drogue of '" + name() + "': the assembly has no sequencer beside it");
-  reads_in_the_same_pass(seat_, "the drogue: the air its seat's sequence computed (derivatives pass)");
+  const std::string bridle = (name().empty() ? std::string() : name() + ".") + bridle_name;
+  for (const auto& c : assembly.components())
+    if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == bridle) bridle_ = l;
+  if (!bridle_) throw std::logic_error("drogue of '" + name() + "': the assembly has no bridle '" + bridle + "'");
+  reads_in_the_same_pass(seat_, "the drogue: the air its seat computed (derivatives pass)");
 }
 
-bool DrogueComponent::word_burning() const { return word_ && word_->unit().burning(); }
 bool DrogueComponent::seat_moving() const { return seat_.seat_man_body().moving(); }
 
-DrogueComponent::BridleEnd DrogueComponent::bridle_end() const {
-  if (word_) return word_burning() ? BridleEnd::word : BridleEnd::seat_attach;
-  if (!sequencer_->unit().container_open()) return BridleEnd::seat_attach;
-  return chute_->unit().out() && chute_->unit().on_lanyard() ? BridleEnd::chute : BridleEnd::seat_container;
-}
-
-seat::Point DrogueComponent::anchor(const double* y) const {
-  const BridleEnd end = bridle_end();
-  if (end == BridleEnd::word) return seat::particle(word_->state(y));
-  if (end == BridleEnd::chute) return seat::particle(chute_->state(y));
-  const double* s = seat_.seat_man_state(y);
-  return seat::body_point(s, A_of(s), end == BridleEnd::seat_container ? sys_.recovery_chute.r_SRC_ft
-                                                                         : sys_.drogue.r_bridle_attach);
+void DrogueComponent::kinematics(double, const double* y) {
+  body_.active = unit_.out();
+  if (body_.active && body_.referenced) body_.set_point_state(state(y));
 }
 
 // A drogue test (the case's seat_drogue start): the seat/man released upright in free
@@ -109,28 +117,18 @@ void DrogueComponent::line_stretch(double t, const double* y, EventControl& ctl)
   schedule(ctl, t + t_fill_s, timed_full_inflation, full_inflation_event_);
 }
 
-void DrogueComponent::forces(double, const double* y) {
-  bridle_on_word_.setZero();
-  bridle_on_chute_.setZero();
-  if (!unit_.line_stretched()) return;
-  const Vec3 F = unit_.pull_on_anchor(state(y), anchor(y));
-  const BridleEnd end = bridle_end();
-  if (end == BridleEnd::word) {
-    bridle_on_word_ = F;  // F_DCW = -F_WDC
-  } else if (end == BridleEnd::chute) {
-    bridle_on_chute_ = F;  // docs P-8: the drogue extracts the canopy
-  } else if (seat_moving()) {  // F_DCS = -A_SE F_SDC, at r_SWRDR (or the container point r_SRC)
-    const Vec3& at = end == BridleEnd::seat_container ? sys_.recovery_chute.r_SRC_ft : sys_.drogue.r_bridle_attach;
-    const double* s = seat_.seat_man_state(y);
-    seat_body_->force_E += F;
-    seat_body_->moment_B += at.cross(A_of(s) * F);
-  }
-}
-
 void DrogueComponent::evaluate(double t, const double* y, double* dy, DrogueOutputs* d) {
   if (!unit_.out()) return;
-  // in the air its seat evaluated for this instant (docs G-3)
-  unit_.forces(t, state(y), slice(dy, state_), anchor(y), seat_.dynamics().principal_air(), d);
+  // what its bridle put on it in the forces pass, its canopy along the bridle from the
+  // bridle's other end (on line stretch only), in the air its seat evaluated for this
+  // instant (docs G-3)
+  Vec3 anchor = Vec3::Zero();
+  if (unit_.line_stretched()) {
+    if (!bridle_->present())
+      throw std::logic_error("drogue of '" + name() + "': its chute fills on a bridle with no other end");
+    anchor = bridle_->from_position();
+  }
+  unit_.forces(t, state(y), slice(dy, state_), body_.force_E, anchor, seat_.dynamics().principal_air(), d);
 }
 
 void DrogueComponent::derivatives(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }
@@ -141,25 +139,23 @@ void DrogueComponent::output_derivatives(double t, const double* y, double* dy) 
 }
 
 bool DrogueComponent::witness_active(int i) const {
-  if (i == line_stretch_w_) return seat_moving() && unit_.stage() == DrogueDynamics::Stage::container;
-  if (i == bridle_w_) return unit_.line_stretched() && (word_burning() || seat_moving());
-  return false;
+  return i == line_stretch_w_ && seat_moving() && unit_.stage() == DrogueDynamics::Stage::container;
 }
 
+// |r_WRDDC| - l_DCL from its bridle's other end now (the seat's r_SWRDR, the WORD once it
+// burns; without a WORD the pack once the container opens)
 void DrogueComponent::witness_values(double, const double* y, double* g) const {
-  if (witness_active(line_stretch_w_)) g[line_stretch_w_] = unit_.line_stretch_guard_ft(state(y), anchor(y).r);
-  if (witness_active(bridle_w_)) g[bridle_w_] = unit_.bridle_stretch_ft(state(y), anchor(y).r);
+  if (witness_active(line_stretch_w_)) g[line_stretch_w_] = unit_.line_stretch_guard_ft(state(y), bridle_->from_position());
 }
 
 void DrogueComponent::on_witness(int i, double* y, EventControl& ctl) {
   if (i == line_stretch_w_) line_stretch(ctl.t_s(), y, ctl);  // Drogue-WORD mode (sec. III.E)
-  // its bridle (taut or slack): a restart only
 }
 
 // docs P-8: without a WORD its bridle is cut when the WORD's lanyard would be (spreader-
-// gun fire; a bag's line stretch, at seat/man separation).
+// gun fire; a bag's line stretch, at seat/man separation), and it leaves the run.
 void DrogueComponent::on_event(const std::string& name, double*, EventControl&) {
-  if (!word_ && unit_.out() && (name == spreader_gun_event_ || name == separation_event_)) unit_.release();
+  if (!sys_.has_word && unit_.out() && (name == spreader_gun_event_ || name == separation_event_)) unit_.release();
 }
 
 void DrogueComponent::on_timed(int id, double* y, EventControl&) {

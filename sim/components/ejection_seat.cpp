@@ -55,15 +55,22 @@ void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatCompo
                                                std::vector<std::unique_ptr<Component>>& out) {
   auto sequencer = std::make_unique<SequencerComponent>(*seat);
   auto drogue = std::make_unique<DrogueComponent>(*seat);
+  auto bridle = std::make_unique<LineComponent>(DrogueComponent::bridle_spec(*seat), seat->params());
   // (a seat without a WORD: its drogue extracts the recovery canopy, docs P-8)
-  auto word = seat->model().system.has_word ? std::make_unique<WordComponent>(*seat) : nullptr;
+  const bool has_word = seat->model().system.has_word;
+  auto word = has_word ? std::make_unique<WordComponent>(*seat) : nullptr;
+  auto lanyard = has_word ? std::make_unique<LineComponent>(WordComponent::lanyard_spec(*seat), seat->params()) : nullptr;
   auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
+  // (each line right after its owner: what the lines add into a body sums in this
+  // order, the bridle's before the lanyard's)
   out.push_back(std::move(seat));
   out.push_back(std::move(sequencer));
   out.push_back(std::move(drogue));
+  out.push_back(std::move(bridle));
   if (word) out.push_back(std::move(word));
+  if (lanyard) out.push_back(std::move(lanyard));
   out.push_back(std::move(chute));
   out.push_back(std::move(man));
   out.push_back(std::move(alone));
@@ -104,7 +111,10 @@ void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
   seat_body_.points_ft = {{"riser_right", s.man.r_SM + s.man.r_MRR},
                           {"riser_left", s.man.r_SM + s.man.r_MLR},
                           {"recovery_container", s.recovery_chute.r_SRC_ft},
-                          {"drogue_container", s.drogue.r_SDC}};
+                          {"drogue_container", s.drogue.r_SDC},
+                          {"drogue_bridle", s.drogue.r_bridle_attach}};  // r_SWRDR
+  if (s.has_word) seat_body_.points_ft["head_box"] = s.word.r_SRCC;  // the WORD lanyard's
+  seat_body_.publishes_air = false;  // its units fly in its principal air (docs G-3)
 }
 
 // Its body's pose for the force elements tied to it (only when tied: otherwise it costs
@@ -112,7 +122,7 @@ void EjectionSeatComponent::publish_bodies(const std::string& prefix) {
 void EjectionSeatComponent::kinematics(double, const double* y) {
   Body& b = seat_body_;
   b.active = ode_.seat_man_body().moving();
-  if (b.referenced && b.active) b.set_rigid_state(seat_man_state(y), model_.settings.atmosphere);
+  if (b.referenced && b.active) b.set_rigid_pose(seat_man_state(y));
 }
 
 void EjectionSeatComponent::take_outside_loads() {
@@ -189,8 +199,14 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   ode_.connect_word(word_ ? &word_->unit() : nullptr);
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
   recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
-  recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs());
-  if (word_) recorder_.read_word_from(&word_->unit(), &word_->outputs());
+  // (its lines by name: the drogue and the WORD find theirs after it connects)
+  auto line = [&](const char* line_name) -> const LineComponent* {
+    for (const auto& c : assembly.components())
+      if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == prefix_ + line_name) return l;
+    throw std::logic_error("ejection seat '" + name() + "': the assembly has no line '" + prefix_ + line_name + "'");
+  };
+  recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs(), line(DrogueComponent::bridle_name));
+  if (word_) recorder_.read_word_from(&word_->unit(), &word_->outputs(), line(WordComponent::lanyard_name));
   recorder_.read_sequencer_from(&sequencer_->unit());
 }
 

@@ -12,57 +12,113 @@ std::unique_ptr<Component> LineSpec::make(const ParameterSet& p, const Environme
   return std::make_unique<LineComponent>(*this, p);
 }
 
-LineComponent::LineComponent(const LineSpec& spec, const ParameterSet& p)
-    : Component(spec.name), spec_(spec),
-      line_{spec.stiffness_param ? p[*spec.stiffness_param] : spec.stiffness_lbf_ft, spec.free_length_ft, 0.0,
-            spec.hysteresis_param ? p[*spec.hysteresis_param] : spec.hysteresis, spec.hysteresis_velocity_ft_s} {
+LineComponent::LineComponent(LineSpec spec, const ParameterSet& p)
+    : Component(spec.component_name()), spec_(std::move(spec)),
+      line_{spec_.stiffness_param ? p[*spec_.stiffness_param] : spec_.stiffness_lbf_ft, spec_.free_length_ft, 0.0,
+            spec_.hysteresis_param ? p[*spec_.hysteresis_param] : spec_.hysteresis, spec_.hysteresis_velocity_ft_s},
+      ends_(1 + spec_.later_ends.size()),
+      stage_(spec_.enters_on.empty() ? Stage::in : Stage::stowed) {
   declare_witness("taut", Crossing::either, false);
-  // a load cell on a line reads zero while the line is packed (a canopy not yet out of
-  // its pack: one end absent), and nothing only when neither end exists
-  declare_channel("line." + spec.name + ".tension", "lbf", [this] {
-    return (a_ && a_->active) || (b_ && b_->active) ? tension_lbf_ : nan();
-  });
+  const std::string pre = spec_.owner.empty() ? std::string() : spec_.owner + ".";
+  declare_channel(pre + "line." + spec_.name + ".tension", "lbf", [this] { return reading(); });
+}
+
+// What a load cell on it reads: nothing while stowed or cut; zero while its other end
+// is loose; a line of a system file reads zero while packed (a canopy not yet out of
+// its pack: one end absent) and nothing only when neither end exists.
+double LineComponent::reading() const {
+  if (stage_ != Stage::in) return nan();
+  const End& e = end();
+  if (!e.a && !e.b) return 0.0;
+  return (e.a && e.a->active) || (e.b && e.b->active) ? tension_lbf_ : nan();
 }
 
 void LineComponent::connect(Assembly& a) {
-  auto end = [&](const std::string& ref, const char* key) {
+  auto tie = [&](const std::string& ref, const char* key) -> std::pair<Body*, Vec3> {
+    if (ref.empty()) return {nullptr, Vec3::Zero()};
     try {
       return a.attachment(ref);
     } catch (const std::invalid_argument& e) {
       throw ConnectionError(name(), key, fmt::format("line '{}': {}", name(), e.what()));
     }
   };
-  std::tie(a_, rho_a_) = end(spec_.from, "from");
-  std::tie(b_, rho_b_) = end(spec_.to, "to");
-  // a canopy learns which way its lines run (its suspension point) and how long they are
+  std::tie(ends_[0].a, ends_[0].rho_a) = tie(spec_.from, "from");
+  std::tie(ends_[0].b, ends_[0].rho_b) = tie(spec_.to, "to");
+  for (std::size_t i = 0; i < spec_.later_ends.size(); ++i) {
+    std::tie(ends_[i + 1].a, ends_[i + 1].rho_a) = tie(spec_.later_ends[i].from, "from");
+    std::tie(ends_[i + 1].b, ends_[i + 1].rho_b) = tie(spec_.later_ends[i].to, "to");
+  }
+  // a canopy learns which way its first lines run (its suspension point) and how long
+  // they are
+  const End& e = ends_[0];
+  if (!e.a || !e.b) return;
   for (const auto& c : a.components()) {
     auto* canopy = dynamic_cast<CanopyComponent*>(c.get());
     if (!canopy) continue;
-    if (canopy->name() == b_->name) canopy->tie(a_, rho_a_, spec_.free_length_ft);
-    if (canopy->name() == a_->name) canopy->tie(b_, rho_b_, spec_.free_length_ft);
+    try {
+      if (canopy->name() == e.b->name) canopy->tie(e.a, e.rho_a, spec_.free_length_ft);
+      if (canopy->name() == e.a->name) canopy->tie(e.b, e.rho_b, spec_.free_length_ft);
+    } catch (const std::invalid_argument& x) {
+      throw ConnectionError(name(), "from", fmt::format("line '{}': {}", name(), x.what()));
+    }
   }
 }
 
+void LineComponent::on_event(const std::string& name, double*, EventControl&) {
+  auto named = [&](const std::vector<std::string>& v) { return std::find(v.begin(), v.end(), name) != v.end(); };
+  if (stage_ == Stage::cut) return;
+  if (named(spec_.cut_on)) {
+    stage_ = Stage::cut;
+    return;
+  }
+  if (stage_ == Stage::stowed && named(spec_.enters_on)) stage_ = Stage::in;
+  // later ends: forward only (stowed or not: a seat's container may open before its
+  // WORD ignites, and the lanyard then enters the run loose)
+  for (std::size_t i = spec_.later_ends.size(); i-- > 0;)
+    if (static_cast<int>(i) + 1 > current_ && named(spec_.later_ends[i].on)) {
+      current_ = static_cast<int>(i) + 1;
+      break;
+    }
+}
+
+void LineComponent::take_stage_of(const Component& other) {
+  const LineComponent& o = same_kind<LineComponent>(other);
+  stage_ = o.stage_;
+  current_ = o.current_;
+}
+
+double LineComponent::length_ft() const { return (end().b->point_position(end().rho_b) - from_position()).norm(); }
+
+Vec3 LineComponent::from_position() const {
+  const End& e = end();
+  if (!e.a) throw std::logic_error(fmt::format("line '{}' has no body at its from end now", name()));
+  return e.a->point_position(e.rho_a);
+}
+
 void LineComponent::forces(double, const double*) {
+  force_on_to_.setZero();
   if (!present()) {
     tension_lbf_ = 0.0;
     return;
   }
-  const Vec3 pA = a_->point_position(rho_a_), pB = b_->point_position(rho_b_);
-  const LineState s = evaluate_line(line_, pA, pB, a_->point_velocity(rho_a_), b_->point_velocity(rho_b_));
+  const End& e = end();
+  const Vec3 pA = e.a->point_position(e.rho_a), pB = e.b->point_position(e.rho_b);
+  const LineState s = evaluate_line(line_, pA, pB, e.a->point_velocity(e.rho_a), e.b->point_velocity(e.rho_b));
   tension_lbf_ = s.tension_lbf;
+  force_on_to_ = s.force_on_B;
   // F on B along the line; A is pulled the other way at its point (F_RCRR = -A F_MRR)
-  b_->add_force_at(rho_b_, s.force_on_B);
-  a_->add_force_at(rho_a_, -s.force_on_B);
-  a_->line_anchor_sum += pB;
-  ++a_->line_anchors;
-  b_->line_anchor_sum += pA;
-  ++b_->line_anchors;
+  e.b->add_force_at(e.rho_b, s.force_on_B);
+  e.a->add_force_at(e.rho_a, -s.force_on_B);
+  e.a->line_anchor_sum += pB;
+  ++e.a->line_anchors;
+  e.b->line_anchor_sum += pA;
+  ++e.b->line_anchors;
 }
 
 void LineComponent::witness_values(double, const double*, double* g) const {
   if (!present()) return;
-  g[0] = (b_->point_position(rho_b_) - a_->point_position(rho_a_)).norm() - spec_.free_length_ft;
+  const End& e = end();
+  g[0] = (e.b->point_position(e.rho_b) - e.a->point_position(e.rho_a)).norm() - spec_.free_length_ft;
 }
 
 }  // namespace icarus

@@ -4,7 +4,18 @@
 // (TR-3098 sec. III.E-G, erratum 6) acting while both bodies are present; a silent
 // witness marks it going taut or slack (a kink in the force: the integrator restarts
 // there instead of stepping across it).
+//
+// A line may change its ends by events (issue 9): an ejection seat's drogue bridle runs
+// from the seat's attach point r_SWRDR to the drogue, and from the WORD once it ignites;
+// its WORD lanyard from the head box, then (the container open) from nothing, then from
+// the recovery canopy, until the spreader gun cuts it. Its ends are a list, each after
+// the first taken at one of its events and never given back (an event of an earlier
+// pair of ends that comes late changes nothing); ends with no bodies are a line whose
+// other end is loose (slack, no force). It may enter the run at an event (stowed
+// before: no reading) and leave it at one (cut).
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "sim/components/component.hpp"
 #include "sim/forces/elastic_line.hpp"
@@ -12,34 +23,76 @@
 namespace icarus {
 
 struct LineSpec : ComponentSpec {
+  // ComponentSpec::name: the line's name ("riser_right", "drogue_bridle")
   using ComponentSpec::ComponentSpec;
-  std::string from, to;  // "body" or "body.point"
+  // The component it belongs to ("pilot": an ejection seat's line, the component
+  // "pilot.drogue_bridle" with the channel "pilot.line.drogue_bridle.tension"; "": a
+  // line of a system file or of a seat system run alone)
+  std::string owner;
+  std::string from, to;  // "body" or "body.point": its first ends
+  // later ends, each taken at the first of its events (full names); empty from and to:
+  // its other end loose
+  struct Ends {
+    std::vector<std::string> on;
+    std::string from, to;
+  };
+  std::vector<Ends> later_ends;
+  std::vector<std::string> enters_on;  // stowed until one of these (empty: in from the start)
+  std::vector<std::string> cut_on;     // cut at the first of these
+  bool owner_has_its_peak = false;     // its owner's summary reports its peak (a seat's lines)
   double free_length_ft = 0.0;
   double stiffness_lbf_ft = 0.0;           // used when no parameter is bound
   std::optional<Param> stiffness_param;    // a fit parameter (the risers' k_SRC)
   double hysteresis = 0.0;                 // eta (docs P-1; 0: the printed spring)
   std::optional<Param> hysteresis_param;   // a fit parameter (the risers' eta_RC)
   double hysteresis_velocity_ft_s = 1.0;   // v_h
+  std::string component_name() const { return owner.empty() ? name : owner + "." + name; }
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 
 class LineComponent : public Component {
  public:
-  LineComponent(const LineSpec& spec, const ParameterSet& p);
+  LineComponent(LineSpec spec, const ParameterSet& p);
+  enum class Stage : int { stowed = 0, in = 1, cut = 2 };
+
   void connect(Assembly& a) override;
   void forces(double t, const double* y) override;
   void witness_values(double t, const double* y, double* g) const override;
   bool witness_active(int) const override { return present(); }
+  void on_event(const std::string& name, double* y, EventControl& ctl) override;
+  void take_stage_of(const Component& other) override;
+
+  const LineSpec& spec() const { return spec_; }
+  Stage stage() const { return stage_; }
+  // the tension of this evaluation's forces pass (zero while slack, loose or absent)
   double tension_lbf() const { return tension_lbf_; }
-  bool ties(const Body* b) const { return a_ == b || b_ == b; }  // one of its two ends
+  // its pull on the body at its `to` end (EFCS) of this evaluation's forces pass (the
+  // `from` end is pulled the other way)
+  const Vec3& force_on_to() const { return force_on_to_; }
+  bool ties(const Body* b) const { return end().a == b || end().b == b; }  // one of its two ends now
+  // Its ends now (null bodies: loose or not yet tied), as the bodies publish them.
+  struct End {
+    Body *a = nullptr, *b = nullptr;  // from, to
+    Vec3 rho_a = Vec3::Zero(), rho_b = Vec3::Zero();
+  };
+  const End& end() const { return ends_[static_cast<std::size_t>(current_)]; }
+  // The length between its ends now (both must be tied: a logic error otherwise).
+  double length_ft() const;
+  Vec3 from_position() const;
+  bool present() const {
+    const End& e = end();
+    return stage_ == Stage::in && e.a && e.b && e.a->active && e.b->active;
+  }
 
  private:
-  bool present() const { return a_ && b_ && a_->active && b_->active; }
-  const LineSpec& spec_;
+  double reading() const;
+  const LineSpec spec_;  // (a copy: an ejection seat builds its lines' specs for each run)
   ElasticLine line_;
-  Body *a_ = nullptr, *b_ = nullptr;
-  Vec3 rho_a_ = Vec3::Zero(), rho_b_ = Vec3::Zero();
+  std::vector<End> ends_;  // [0]: the first; then spec_.later_ends
+  int current_ = 0;
+  Stage stage_ = Stage::in;
   double tension_lbf_ = 0.0;
+  Vec3 force_on_to_ = Vec3::Zero();
 };
 
 }  // namespace icarus

@@ -55,6 +55,14 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
   for (int side = 0; side < 2; ++side)
     declare_channel(pre + "line." + riser_names[side] + ".tension", "lbf",
                     [&o, side] { return o.riser_tension_lbf[side]; });
+  body_.name = pre + body_name;
+  body_.rigid = false;
+  body_.publishes_air = false;  // before separation it flies in its seat's principal air (docs G-3)
+}
+
+void RecoveryChuteComponent::kinematics(double, const double* y) {
+  body_.active = unit_.out();
+  if (body_.active && body_.referenced) body_.set_point_state(state(y));
 }
 
 void RecoveryChuteComponent::connect(Assembly& assembly) {
@@ -77,12 +85,19 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   }
   if (!word_ && sys_.has_word)
     throw std::logic_error("recovery chute of '" + name() + "': the assembly has no WORD beside it");
+  if (word_) {
+    const std::string lanyard = pre + WordComponent::lanyard_name;
+    for (const auto& c : assembly.components())
+      if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == lanyard) lanyard_ = l;
+    if (!lanyard_)
+      throw std::logic_error("recovery chute of '" + name() + "': the assembly has no lanyard '" + lanyard + "'");
+  }
   if (!drogue_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no drogue beside it");
   if (!sequencer_)
     throw std::logic_error("recovery chute of '" + name() + "': the assembly has no sequencer beside it");
   // its phase 1-3 derivative reads the air its seat computed in the same
   // derivatives pass (and the WORD lanyard's pull of the forces pass)
-  reads_in_the_same_pass(seat_, "the recovery chute: the air its seat's sequence computed (derivatives pass)");
+  reads_in_the_same_pass(seat_, "the recovery chute: the air its seat computed (derivatives pass)");
 }
 
 bool RecoveryChuteComponent::seat_moving() const { return seat_.seat_man_body().moving(); }
@@ -95,12 +110,6 @@ double RecoveryChuteComponent::airspeed_of(const double* b) const {
 }
 
 Mat3 RecoveryChuteComponent::seat_A(const double* b) { return dcm_from_quaternion(Quat4(b[6], b[7], b[8], b[9])); }
-
-// What pulls the canopy out in phases 1-2 (of this evaluation's forces pass): the WORD's
-// lanyard, or without a WORD its drogue's bridle (docs P-8).
-const Vec3& RecoveryChuteComponent::extractor_pull() const {
-  return word_ ? word_->lanyard_on_chute() : drogue_->bridle_on_chute();
-}
 
 // docs P-8: the drogue's bridle to the pack in its container, |r_DC - r_SRC| - (l_DCL +
 // l_SLDC), positive when taut.
@@ -178,10 +187,10 @@ void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, Rec
     std::copy(rate_, rate_ + RecoveryChuteDynamics::state_size, rate);
     if (d) *d = risers_out_;
   } else if (unit_.before_separation() && seat_moving()) {
-    // with the WORD lanyard's pull its seat computed for this instant (phases
-    // 1-2), in the seat/man's air (docs G-3: its seat's, of this instant too), at
-    // the pose its forces pass took
-    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, extractor_pull(),
+    // with what its extractor's line put on it in the forces pass (the WORD's lanyard,
+    // docs P-8 the drogue's bridle; phases 1-2), in the seat/man's air (docs G-3: its
+    // seat's, of this instant too), at the pose its forces pass took
+    unit_.before_separation_forces(t, state(y), rate, seat_.seat_man_state(y), seat_A_, body_.force_E,
                                    seat_.dynamics().principal_air(), d);
   }
 }
@@ -200,7 +209,7 @@ bool RecoveryChuteComponent::witness_active(int i) const {
   if (i == line_stretch_) {
     if (!sequencer_->unit().container_open() || unit_.stage() != Stage::packed) return false;
     if (!word_) return drogue_->unit().line_stretched();  // docs P-8: its bridle, once the drogue has stretched
-    return word_->unit().burning() && !word_->unit().lanyard_cut();
+    return lanyard_->stage() == LineComponent::Stage::in;  // the WORD ignited, its lanyard not cut
   }
   if (i == canopy_extracted_) return unit_.stage() == Stage::extraction;
   if (i == firing_lanyard_) return unit_.stage() == Stage::firing_lanyard;

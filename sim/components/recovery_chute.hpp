@@ -12,22 +12,22 @@
 // - phases 1-3, on the seat/man ("<seat>.seat", read from its seat's state: it needs
 //   the pose only then): in the forces pass it puts the reaction of its strip-out
 //   (phase 1) or line-stow force (a bag's phase 3) on the seat/man's published body,
-//   which the sequence adds to its total; in the derivatives pass, after the seat's, it
-//   integrates itself with the WORD lanyard's pull the WORD's component computed in its
-//   forces pass (WordComponent::lanyard_on_chute), in the seat's air the sequence
-//   evaluated (principal_air, docs G-3);
+//   which the seat adds to its total; in the derivatives pass, after the seat's, it
+//   integrates itself with what the WORD's lanyard put on its body ("<seat>.chute", a
+//   point mass) in the forces pass, in the seat's air (principal_air, docs G-3);
 // - phases 3-5, on the man alone's risers ("<seat>.man", whose pose and air his
 //   component publishes for it): in the forces pass it computes the risers' wrench on
 //   him (risers_on_man, which his component adds) and its own derivative, in his air.
 // What its events change elsewhere is the others' own reactions: `spreader_gun_fire` and
-// `seat_man_separation` cut the WORD's lanyard (its component's), and the separation
+// `seat_man_separation` cut the WORD's lanyard (the lanyard's own cut_on), and the separation
 // leaves the seat/man to the man alone and the seat alone (the seat's). It reacts to its
 // sequencer's `recovery_container_open` (a WORD lanyard already taut pulls it out at
 // once). A seat without a WORD (docs P-8): its drogue's bridle extracts it instead
-// (DrogueComponent::bridle_on_chute), from the opening, once taut.
+// (tied to its body from its line stretch), from the opening, once taut.
 #include <string>
 
 #include "sim/components/component.hpp"
+#include "sim/components/line.hpp"
 #include "sim/seat/recovery_chute.hpp"
 #include "sim/simulate.hpp"
 
@@ -59,7 +59,9 @@ class RecoveryChuteComponent : public Component {
   // The risers' wrench on the man alone (MACS) of the forces pass of this evaluation.
   const Wrench& risers_on_man() const { return risers_on_man_; }
 
+  std::vector<Body*> bodies() override { return {&body_}; }
   void connect(Assembly& assembly) override;
+  void kinematics(double t, const double* y) override;
   void release(const Release& r, double* y) override;
   void on_start(double t0, double* y, EventControl& ctl) override;
   void forces(double t, const double* y) override;
@@ -76,7 +78,6 @@ class RecoveryChuteComponent : public Component {
   void take_stage_of(const Component& other) override { unit_.restore(same_kind<RecoveryChuteComponent>(other).unit_.state()); }
 
  private:
-  const Vec3& extractor_pull() const;
   double drogue_bridle_to_pack_ft(const double* y) const;
   enum Timed : int { timed_full_inflation = 0, timed_canopy_stretch = 1 };
   bool seat_moving() const;
@@ -100,7 +101,9 @@ class RecoveryChuteComponent : public Component {
   Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, published by its seat
   Body* man_body_ = nullptr;   // "<seat>.man": the man alone, published by his component
   const ManAloneComponent* man_ = nullptr;
-  const WordComponent* word_ = nullptr;  // the WORD lanyard's pull in phases 1-2 (its forces pass; null: none)
+  const WordComponent* word_ = nullptr;  // its extractor (null: none, docs P-8)
+  const LineComponent* lanyard_ = nullptr;  // the WORD's lanyard (in the run: ignited, not cut)
+  Body body_;  // the canopy (a point mass), as published for the lines that extract it
   const DrogueComponent* drogue_ = nullptr;  // without a WORD, its extractor (docs P-8)
   const SequencerComponent* sequencer_ = nullptr;  // the container open: line stretch may come
   Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};

@@ -5,25 +5,22 @@
 // ("word.x", "word.thrust", "line.word_lanyard.tension") and its event
 // ("word_ignition") keep their names.
 //
-// It owns its 6 states (a point mass, EFCS), its stage, its lanyard's witness (taut or
-// slack), its timed ignition dt_WRDI after the sequencer releases it (its sequencer's
-// component's `word_release`, to which it reacts) and its divergence check. Its lanyard runs from
-// the seat's head box r_SRCC while the container is shut, and from the canopy in the
-// recovery chute's phases 1-2, until the spreader gun (or a bag's line stretch, docs
-// P-7) cuts it:
-// - forces pass (the state alone): the lanyard; its pull on the head box into the
-//   seat/man's published body, its pull on the canopy kept for the recovery chute
-//   (lanyard_on_chute, which the chute reads in its derivatives pass);
-// - derivatives pass (after the seat's): its own derivative, with the drogue's bridle
-//   (its forces pass: bridle_on_word) and the lanyard, in the air the sequence
-//   evaluated for the instant (docs G-3), aimed at the drogue chute once its line has
-//   stretched (Drogue-WORD).
-// The sequence reads its stage (burning: the principal body's air), the drogue its stage
-// and position (the bridle's anchor); it reads its sequencer's container (shut: the
-// lanyard holds the head box).
+// It owns its 6 states (a point mass, EFCS: its body "word", which its lanyard and its
+// drogue's bridle are tied to), its stage, its timed ignition dt_WRDI after the
+// sequencer releases it (its sequencer's `word_release`, to which it reacts) and its
+// divergence check. Its lanyard is a line of its own (LineComponent, built beside it:
+// lanyard_spec): from the seat's head box r_SRCC while the container is shut, loose once
+// it opens, from the canopy in the recovery chute's phases 1-2 (a bag's 3), until the
+// spreader gun (or a bag's line stretch, docs P-7) cuts it. In the derivatives pass
+// (after the seat's) it integrates itself with what its lines put on its body in the
+// forces pass (the drogue's bridle, then the lanyard), in the air its seat evaluated for
+// the instant (docs G-3), aimed at the drogue chute once its line has stretched
+// (Drogue-WORD). Its seat reads its stage (burning: the principal body's air), the
+// drogue its position (the Drogue-WORD's aim).
 #include <string>
 
 #include "sim/components/component.hpp"
+#include "sim/components/line.hpp"
 #include "sim/seat/word.hpp"
 #include "sim/simulate.hpp"
 
@@ -31,8 +28,6 @@ namespace icarus {
 
 class EjectionSeatComponent;
 class DrogueComponent;
-class RecoveryChuteComponent;
-class SequencerComponent;
 
 class WordComponent : public Component {
  public:
@@ -41,6 +36,9 @@ class WordComponent : public Component {
 
   // `seat`: the ejection seat it is mounted on (its system, parameters and case).
   explicit WordComponent(const EjectionSeatComponent& seat);
+  // Its lanyard (sec. III.F-G: k_SWRD past l_WRDL), its ends and the events that change
+  // them, for `seat`.
+  static LineSpec lanyard_spec(const EjectionSeatComponent& seat);
 
   const EjectionSeatComponent& seat() const { return seat_; }
   const WordDynamics& unit() const { return unit_; }
@@ -49,43 +47,31 @@ class WordComponent : public Component {
   double* state(double* y) const { return slice(y, state_); }
   // What its last recorded evaluation gave (its channels, its seat's summary).
   const WordOutputs& outputs() const { return out_; }
-  // The lanyard's pull on the canopy (F_WRC, EFCS) of this evaluation's forces pass (zero
-  // when the canopy is not on it): a fixed address, read by the recovery chute.
-  const Vec3& lanyard_on_chute() const { return lanyard_on_chute_; }
+  const LineComponent& lanyard() const { return *lanyard_; }
+  std::vector<Body*> bodies() override { return {&body_}; }
   void connect(Assembly& assembly) override;
+  void kinematics(double t, const double* y) override;
   void on_event(const std::string& name, double* y, EventControl& ctl) override;
   void on_timed(int id, double* y, EventControl& ctl) override;
-  void forces(double t, const double* y) override;
   void derivatives(double t, const double* y, double* dy) override;
   void output_derivatives(double t, const double* y, double* dy) override;
-  void witness_values(double t, const double* y, double* g) const override;
-  bool witness_active(int i) const override;
   bool slice_active(int) const override { return unit_.burning(); }
   bool after_step(double t, double* y) override;
   void take_stage_of(const Component& other) override { unit_.restore(same_kind<WordComponent>(other).unit_.state()); }
 
  private:
   enum Timed : int { timed_ignition = 0 };
-  // the lanyard's other end: the head box while the container is shut and the seat/man
-  // flies, the canopy while it hangs on it (phases 1-2; a bag's 3), else none
-  enum class LanyardEnd { none, head_box, canopy };
-  LanyardEnd lanyard_end() const;
-  seat::Point head_box(const double* y) const;
   void evaluate(double t, const double* y, double* dy, WordOutputs* d);
 
   const EjectionSeatComponent& seat_;
   const SeatSystem& sys_;
   const ParameterSet& p_;
   WordDynamics unit_;
-  int state_ = -1, lanyard_w_ = -1;
-  std::string release_event_, ignition_event_, spreader_gun_event_, separation_event_;
-  Body* seat_body_ = nullptr;  // "<seat>.seat": the head box's body
+  int state_ = -1;
+  std::string release_event_, ignition_event_;
+  Body body_;  // the WORD (a point mass), as published for its lines
   const DrogueComponent* drogue_ = nullptr;
-  const RecoveryChuteComponent* chute_ = nullptr;
-  const SequencerComponent* sequencer_ = nullptr;  // the container shut: the lanyard on the head box
-  // the lanyard of this evaluation's forces pass
-  Vec3 lanyard_on_word_ = Vec3::Zero(), lanyard_on_chute_ = Vec3::Zero();
-  double lanyard_tension_lbf_ = 0.0;
+  const LineComponent* lanyard_ = nullptr;
   WordOutputs out_ = WordOutputs::inactive();
 };
 

@@ -14,7 +14,7 @@ DrogueOutputs DrogueOutputs::inactive() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   DrogueOutputs o;
   o.r_E = o.v_E = Vec3::Constant(nan);
-  o.tau = o.bridle_tension_lbf = nan;
+  o.tau = nan;
   return o;
 }
 
@@ -42,25 +42,14 @@ double DrogueDynamics::bridle_stretch_ft(const double* y, const Vec3& anchor_r) 
   return (position(y) - anchor_r).norm() - (dr_.l_DCL_ft + dr_.l_SLDC_ft);
 }
 
-// Bridle: F_SDC = -k_SDC (|r_WRDDC| - l_DCL - l_SLDC) r/|r| when taut.
-LineState DrogueDynamics::bridle(const seat::Point& dc, const seat::Point& anchor) const {
-  const ElasticLine line{p_[Param::k_SDC], dr_.l_DCL_ft + dr_.l_SLDC_ft, 0.0};
-  return evaluate_line(line, anchor.r, dc.r, anchor.v, dc.v);
-}
-
-Vec3 DrogueDynamics::pull_on_anchor(const double* y, const seat::Point& anchor) const {
-  if (s_.stage != Stage::chute) return Vec3::Zero();
-  return -bridle(seat::particle(y + slice_), anchor).force_on_B;
-}
-
-Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::Point& anchor, const AirState& air,
-                            DrogueOutputs* d) const {
+void DrogueDynamics::forces(double t, const double* y, double* dy, const Vec3& bridle, const Vec3& anchor_r,
+                            const AirState& air, DrogueOutputs* d) const {
   const seat::Point dc = seat::particle(y + slice_);
   const double rho = air.density_slug_ft3;
   const Vec3 V_A = dc.v - wind_;  // V_ADC (erratum 5: ydot_DC, not ydot_A)
   const auto& dr = dr_;
   const double k_m = p_[Param::m_DC_scale];  // a test's unknown (1: the file's weights)
-  Vec3 a, on_anchor = Vec3::Zero();
+  Vec3 a;
   if (s_.stage == Stage::container) {
     // E_C = .5 rho C_DC S_C V_ADC / m_C (the printed E_C omits S_C)
     const double V = V_A.norm();
@@ -68,28 +57,21 @@ Vec3 DrogueDynamics::forces(double t, const double* y, double* dy, const seat::P
                        (k_m * dr.container_mass_slug);
     a = -E_C * V_A - Vec3(0.0, units::g0_ft_s2, 0.0);
   } else {
-    // the bridle; its reaction F_DCS = -A_SE F_SDC on the seat, or F_DCW = -F_WDC on the
-    // WORD (pull_on_anchor)
-    const LineState ls = bridle(dc, anchor);
-    on_anchor = -ls.force_on_B;
+    // on its bridle (its reaction F_DCS = -A_SE F_SDC on the seat, or F_DCW = -F_WDC on
+    // the WORD, is the bridle's)
     const double tau = std::clamp((t - s_.t_line_stretch_s) / s_.t_fill_s, 0.0, 1.0);
     const parachute::CanopyLoad cl = parachute::canopy_load(dr.D0_ft, dr.k_SQ, dr.coefficients, 1.0, tau, tau >= 1.0,
-                                                            s_.t_fill_s, rho, V_A, dc.r - anchor.r,
+                                                            s_.t_fill_s, rho, V_A, dc.r - anchor_r,
                                                             p_[Param::CDS_DC_scale]);
     const double m_DC = k_m * dr.mass_slug;
-    a = (cl.force + ls.force_on_B - Vec3(0.0, m_DC * units::g0_ft_s2, 0.0)) / (m_DC + cl.added_mass_slug);
-    if (d) {
-      d->tau = tau;
-      d->bridle_tension_lbf = ls.tension_lbf;
-    }
+    a = (cl.force + bridle - Vec3(0.0, m_DC * units::g0_ft_s2, 0.0)) / (m_DC + cl.added_mass_slug);
+    if (d) d->tau = tau;
   }
   seat::particle_rate(dy + slice_, dc.v, a);
   if (d) {
     d->r_E = dc.r;
     d->v_E = dc.v;
-    if (s_.stage == Stage::container) d->bridle_tension_lbf = 0.0;
   }
-  return on_anchor;
 }
 
 }  // namespace icarus

@@ -2,7 +2,8 @@
 // The SEU-3/A drogue (TR-3098 sec. III.D-E) as a unit of its own: the container
 // projected from the seat, flying as a point mass until its line stretches, then the
 // drogue chute filling on its bridle (to the seat's WORD-drogue attach point before
-// WORD ignition, to the WORD after it). Its physics; its component (sim/components/
+// WORD ignition, to the WORD after it: the bridle is a line of its own, sim/components/
+// line.*, built beside its component). Its physics; its component (sim/components/
 // drogue.*) owns it for a run and declares its state, witnesses, events and channels.
 #include "sim/core/atmosphere.hpp"
 #include "sim/core/frames.hpp"
@@ -17,7 +18,7 @@ namespace icarus {
 // stowed).
 struct DrogueOutputs {
   Vec3 r_E, v_E;  // EFCS
-  double tau = 0.0, bridle_tension_lbf = 0.0;
+  double tau = 0.0;
   static DrogueOutputs inactive();
 };
 
@@ -60,13 +61,12 @@ class DrogueDynamics {
   void release() { s_.stage = Stage::released; }
 
   // --- forces ------------------------------------------------------------------------------
-  // Writes the drogue's derivative and returns the bridle's force on its anchor (EFCS;
-  // zero before line stretch). anchor: the WORD, or the seat's attach point r_SWRDR.
-  Vec3 forces(double t, const double* y, double* dy, const seat::Point& anchor, const AirState& air,
+  // Writes the drogue's derivative. After line stretch: bridle, the bridle's pull on the
+  // drogue chute (EFCS, F_SDC's reaction on it); anchor_r, the bridle's other end (the
+  // WORD, or the seat's attach point r_SWRDR), along which its canopy lies. Before line
+  // stretch both are ignored (the container flies free).
+  void forces(double t, const double* y, double* dy, const Vec3& bridle, const Vec3& anchor_r, const AirState& air,
               DrogueOutputs* d) const;
-  // The bridle's force on its anchor alone (EFCS; zero before line stretch): a function
-  // of the state, for the anchor's equations before the drogue's own.
-  Vec3 pull_on_anchor(const double* y, const seat::Point& anchor) const;
 
   // --- guards ------------------------------------------------------------------------------
   // |r_WRDDC| - l_DCL: the drogue line stretches (before line stretch).
@@ -80,7 +80,6 @@ class DrogueDynamics {
   Vec3 wind_;
   int slice_;
   RunState s_;
-  LineState bridle(const seat::Point& dc, const seat::Point& anchor) const;
 };
 
 }  // namespace icarus

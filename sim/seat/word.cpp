@@ -11,7 +11,7 @@ WordOutputs WordOutputs::inactive() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   WordOutputs o;
   o.r_E = o.v_E = Vec3::Constant(nan);
-  o.thrust_lbf = o.lanyard_tension_lbf = nan;
+  o.thrust_lbf = nan;
   return o;
 }
 
@@ -41,12 +41,6 @@ void WordDynamics::ignite(double t, double* wd, const double* st, const Mat3& A,
   }
   s_.stage = Stage::burning;
   s_.t_ignition_s = t;
-}
-
-LineState WordDynamics::lanyard(const seat::Point& other, const double* wd) const {
-  const ElasticLine line{p_[Param::k_SWRD], wd_.l_WRDL_ft, 0.0};
-  const seat::Point word = seat::particle(wd);
-  return evaluate_line(line, other.r, word.r, other.v, word.v);
 }
 
 void WordDynamics::rocket_forces(double t, const double* wd, double* dwd, const Vec3& F_word,

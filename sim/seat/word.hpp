@@ -2,10 +2,11 @@
 // The SEU-3/A WORD rocket (TR-3098 sec. III.F: the "withdrawal of recovery device") as
 // a unit of its own: released by the sequencer, ignited dt_WRDI later as a point mass
 // thrusting along its line to the drogue chute (Drogue-WORD) or along a fixed axis
-// (Inertia-WORD), its lanyard to the head box (container shut) or to the canopy
-// (phases 1-2 of the recovery chute) until the spreader gun cuts it. Its physics; its
-// component (sim/components/word.*) owns it for a run and declares its state, witness,
-// events and channels. Its functions are given the rocket's own 6 states.
+// (Inertia-WORD), pulled by its lanyard (to the head box with the container shut, to the
+// canopy in phases 1-2 of the recovery chute, until the spreader gun cuts it: a line of
+// its own, sim/components/line.*) and the drogue's bridle. Its physics; its component
+// (sim/components/word.*) owns it for a run and declares its state, events and
+// channels. Its functions are given the rocket's own 6 states.
 #include <optional>
 
 #include "sim/core/atmosphere.hpp"
@@ -18,10 +19,10 @@
 namespace icarus {
 
 // What one evaluation of the WORD gives its channels and its seat's summary (NaN while
-// it is not burning; the lanyard's tension NaN once cut).
+// it is not burning).
 struct WordOutputs {
   Vec3 r_E, v_E;  // EFCS
-  double thrust_lbf = 0.0, lanyard_tension_lbf = 0.0;
+  double thrust_lbf = 0.0;
   static WordOutputs inactive();
 };
 
@@ -35,7 +36,6 @@ class WordDynamics {
     bool drogue_mode = false;          // Drogue-WORD: thrust along r_WRDDC
     double t_ignition_s = 0.0;         // t_WRDI
     Vec3 u_inertia = Vec3::Zero();     // EFCS, fixed at ignition (Inertia-WORD)
-    bool lanyard_cut = false;          // at spreader-gun fire (docs F-4)
   };
 
   // sustainer_axes_sum_smcs: u_RR + u_LR, the seat rockets' thrust lines (eq. 6); the
@@ -47,7 +47,6 @@ class WordDynamics {
   Stage stage() const { return s_.stage; }
   bool released() const { return s_.stage != Stage::stowed; }
   bool burning() const { return s_.stage == Stage::burning; }  // its slice is integrated
-  bool lanyard_cut() const { return s_.lanyard_cut; }
   bool drogue_mode() const { return s_.drogue_mode; }
   // "inertia-word" or "drogue-word" once ignited (the summary's word_mode), else "".
   const char* mode() const { return !burning() ? "" : s_.drogue_mode ? "drogue-word" : "inertia-word"; }
@@ -59,12 +58,8 @@ class WordDynamics {
   // its line has stretched (drogue_r), else the Inertia-WORD axis. word: its 6 states
   // (written); seat: the seat/man's 13.
   void ignite(double t, double* word, const double* seat, const Mat3& A_SE, const std::optional<Vec3>& drogue_r);
-  void cut_lanyard() { s_.lanyard_cut = true; }
 
   // --- forces ------------------------------------------------------------------------------
-  // The lanyard between `other` (the head box or the canopy) and the WORD; force_on_B is
-  // its pull on the WORD (EFCS).
-  LineState lanyard(const seat::Point& other, const double* word) const;
   // Writes the rocket's derivative (dword: its 6): drag, thrust, the lines' forces
   // F_lines (EFCS) and weight. drogue_r: the drogue chute when its line has stretched
   // (Drogue-WORD's aim).
