@@ -49,8 +49,6 @@ constexpr std::array<ParamInfo, param_count> registry{{
 
 const ParamInfo& param_info(Param p) { return registry[static_cast<int>(p)]; }
 const std::array<ParamInfo, param_count>& all_params() { return registry; }
-bool read_by_seat_system(Param p) { return p != Param::m_P_scale && p != Param::t_deploy; }
-bool word_parameter(Param p) { return p == Param::dt_WRDI || p == Param::k_SWRD; }
 
 std::optional<Param> find_param(std::string_view name) {
   for (const auto& p : registry)

@@ -71,13 +71,8 @@ struct ParamInfo {
 const ParamInfo& param_info(Param p);
 const std::array<ParamInfo, param_count>& all_params();
 std::optional<Param> find_param(std::string_view name);
-// Whether the SEU-3/A seat system (sim/dynamics.*, sim/seat/*) reads the parameter: all
-// but the components' own (a payload's mass m_P_scale, a canopy's deployment t_deploy).
-// A parameter added for components only belongs in this list too.
-bool read_by_seat_system(Param p);
-// The WORD's own parameters (its ignition delay dt_WRDI, its lanyard's k_SWRD), which a
-// seat system without a WORD does not read (docs P-8).
-bool word_parameter(Param p);
+// (Which parameters a system reads is its components' declaration: Component::
+// declare_parameter, bound_parameters.)
 
 struct ParameterSet {
   std::array<double, param_count> value{};

@@ -325,12 +325,10 @@ std::vector<Channel> model_channels(const Model& model) {
   return out;
 }
 
+// The parameters the model's components read (each declares its own), for a seat
+// system run alone as for a system of components.
 std::vector<Param> bound_parameters(const Model& model) {
-  if (model.assembly) return model.assembly->bound;
-  std::vector<Param> b;
-  for (const auto& info : all_params())
-    if (read_by_seat_system(info.id) && (model.system.has_word || !word_parameter(info.id))) b.push_back(info.id);
-  return b;
+  return make_assembly(model, model.nominal(), Environment{})->parameters();
 }
 
 const std::string& system_name(const Model& model) {

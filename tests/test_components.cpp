@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -272,8 +273,9 @@ TEST(Components, ARecordIsCheckedAgainstTheBodiesLinesAndEventsOfItsModel) {
 }
 
 // The command line on a system of components: `params` lists the parameters its
-// components bind, a fit of one they do not bind is refused before any run (it would
-// move nothing), and --set moves the fit's start.
+// components bind (in the registry's order, as `icarus params` lists them), a fit of
+// one they do not bind is refused before any run (it would move nothing), and --set
+// moves the fit's start.
 TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   const auto p = test::run_icarus("params " + src("configs/cases/drop-test-c9.yaml"));
   ASSERT_EQ(p.status, 0) << p.out;
@@ -285,7 +287,7 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
                                   (temp_dir("unbound_set") / "out").string());
   EXPECT_EQ(s.status, 2) << s.out;
   EXPECT_NE(s.out.find("--set F_ADART=500: F_ADART has no effect on the system"), std::string::npos) << s.out;
-  EXPECT_NE(s.out.find("its parameters: m_P_scale, k_RC"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("its parameters: k_SRC, k_RC, n, CDS_RC_scale, m_P_scale"), std::string::npos) << s.out;
   EXPECT_FALSE(fs::exists(temp_dir("unbound_set") / "out"));
   const fs::path dir = temp_dir("unbound");
   std::string spec = test::slurp(src("configs/fits/drop-test-c9.yaml"));
@@ -295,7 +297,7 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   const auto f = test::run_icarus("fit " + (dir / "fit.yaml").string() + " -o " + (dir / "out").string());
   EXPECT_EQ(f.status, 2) << f.out;
   EXPECT_NE(f.out.find("F_ADART has no effect on the system of test drop-test-c9-synth"), std::string::npos) << f.out;
-  EXPECT_NE(f.out.find("its parameters: m_P_scale, k_RC, n, CDS_RC_scale, m_RC_scale, t_deploy, k_SRC"), std::string::npos) << f.out;
+  EXPECT_NE(f.out.find("its parameters: k_SRC, k_RC, n, CDS_RC_scale, m_P_scale, m_RC_scale, t_deploy"), std::string::npos) << f.out;
   EXPECT_FALSE(fs::exists(dir / "out"));
   // --set reaches a system of components: the start moves, so the first cost does
   const fs::path spec2 = dir / "fit2.yaml";
@@ -475,6 +477,62 @@ TEST(Components, ALineTakesItsLaterEndsAtTheirEventsAndNeverGivesThemBack) {
   late.on_event("x.in", nullptr, ctl);
   c->evaluate(0.0, nullptr);
   EXPECT_EQ(c->channels()[ch].value(), 0.0);
+}
+
+// A system's parameters are those its components declare (Component::declare_parameter,
+// bound_parameters: a fit or a --set of any other is refused). One they do not declare
+// changes nothing, to the bit: a component that reads a parameter it forgot to declare
+// fails here (the cases cover the seat's decision-table rows, short at 300 KEAS / low
+// altitude, long at 25,000 ft, and a drop test's pilot-chute deployment). And each one a
+// drop test's components declare does change its run. The two-crew system no longer
+// lists a payload's mass scale or a canopy's deployment delay (its seats bound every
+// parameter before).
+TEST(Components, AParameterNoComponentDeclaresChangesNothingAndOneDeclaredDoes) {
+  auto same_run = [](const Trajectory& a, const Trajectory& b) {
+    if (a.data.size() != b.data.size() || a.events.size() != b.events.size()) return false;
+    for (std::size_t i = 0; i < a.events.size(); ++i)
+      if (a.events[i].name != b.events[i].name || a.events[i].t_s != b.events[i].t_s) return false;
+    return std::memcmp(a.data.data(), b.data.data(), a.data.size() * sizeof(double)) == 0;
+  };
+  // another value in the parameter's range
+  auto other = [](const ParamInfo& info, double v) {
+    for (double x : {1.5, 0.5, 0.3})
+      if (info.contains(x) && x != v) return x;
+    ADD_FAILURE() << info.name << ": no other value";
+    return v;
+  };
+  for (const auto& [file, end_s] : {std::pair<const char*, double>{"configs/cases/sled-300kt.yaml", 0.0},
+                                    {"configs/cases/flight-300kt-25000ft.yaml", 20.0},
+                                    {"configs/cases/drop-test-c9-release.yaml", 0.0},
+                                    {"configs/cases/two-crew-250kt.yaml", 0.0}}) {
+    const Model m = config::load_case(src(file));
+    const std::vector<Param> bound = bound_parameters(m);
+    SimOptions o;
+    if (end_s > 0.0) o.end_time_s = end_s;
+    const ParameterSet p0 = m.nominal();
+    const Trajectory t0 = simulate(m, p0, o);
+    int undeclared = 0;
+    for (const auto& info : all_params()) {
+      const bool declared = std::find(bound.begin(), bound.end(), info.id) != bound.end();
+      const bool drop = std::string(file).find("drop-test") != std::string::npos;
+      if (declared && !drop) continue;  // (the seat's 30-odd: each matters in some case, not each in every one)
+      ParameterSet p = p0;
+      p[info.id] = other(info, p0[info.id]);
+      const Trajectory t = simulate(m, p, o);
+      if (declared) {
+        EXPECT_FALSE(same_run(t, t0)) << file << ": " << info.name << " is declared and changes nothing";
+      } else {
+        EXPECT_TRUE(same_run(t, t0)) << file << ": " << info.name << " is read but not declared";
+        ++undeclared;
+      }
+    }
+    EXPECT_GT(undeclared, 0) << file;
+  }
+  const Model crew = config::load_case(src("configs/cases/two-crew-250kt.yaml"));
+  const std::vector<Param> b = bound_parameters(crew);
+  EXPECT_EQ(std::count(b.begin(), b.end(), Param::m_P_scale), 0);
+  EXPECT_EQ(std::count(b.begin(), b.end(), Param::t_deploy), 0);
+  EXPECT_EQ(std::count(b.begin(), b.end(), Param::k_RC), 1);
 }
 
 // A timed event's name reaches the other components as a logged witness's does

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -72,6 +73,14 @@ TEST(DrogueExtraction, ASeatWithoutAWordIsConfigurationItsDrogueExtractsTheCanop
     EXPECT_EQ(std::count(bound.begin(), bound.end(), Param::k_DC), 1) << file;
     const ParameterSet p = m.nominal();
     const Trajectory t = simulate(m, p);
+    {  // the WORD's parameters, which no component of it declares, change nothing
+      ParameterSet pw = p;
+      pw[Param::dt_WRDI] = 0.5;
+      pw[Param::k_SWRD] = 3.0 * p[Param::k_SWRD];
+      const Trajectory tw = simulate(m, pw);
+      ASSERT_EQ(tw.data.size(), t.data.size()) << file;
+      EXPECT_EQ(std::memcmp(tw.data.data(), t.data.data(), t.data.size() * sizeof(double)), 0) << file;
+    }
     EXPECT_EQ(t.column("word.x"), -1) << file;
     EXPECT_EQ(t.column("line.word_lanyard.tension"), -1) << file;
     EXPECT_FALSE(t.event_time("word_ignition")) << file;

@@ -119,6 +119,17 @@ std::vector<std::string> Assembly::event_names() const {
   return out;
 }
 
+std::vector<Param> Assembly::parameters() const {
+  std::vector<Param> out;
+  for (const auto& info : all_params())
+    for (const auto& c : components_)
+      if (std::find(c->parameters().begin(), c->parameters().end(), info.id) != c->parameters().end()) {
+        out.push_back(info.id);
+        break;
+      }
+  return out;
+}
+
 std::vector<double> Assembly::release_state(const Release& r) {
   std::vector<double> y(static_cast<std::size_t>(size_), 0.0);
   // in order: a canopy trails behind the bodies released before it (their poses published)

@@ -16,8 +16,7 @@ namespace icarus {
 struct AssemblySpec {
   std::string name;
   std::vector<std::shared_ptr<const ComponentSpec>> components;
-  ParameterSet nominal;     // nominal values of the fit parameters its components bind
-  std::vector<Param> bound;  // those parameters (the others have no effect: 1.0)
+  ParameterSet nominal;     // nominal values of the fit parameters its components bind (the others: 1.0)
   bool seats = false;        // it holds ejection seats: a case starts it in a carrier (or at a seat's stage)
 };
 
@@ -47,6 +46,8 @@ class Assembly : public HybridSystem {
   // channels[0] is t[s]
   const std::vector<ChannelSpec>& channels() const { return channels_; }
   std::vector<std::string> event_names() const;
+  // The fit parameters its components read, in the registry's order (sim/params.cpp).
+  std::vector<Param> parameters() const;
 
   std::vector<double> release_state(const Release& r);
   // Every component's stage as `ran`'s, an assembly built from the same system (a run's

@@ -25,6 +25,11 @@ CanopyComponent::CanopyComponent(const CanopySpec& spec, const ParameterSet& p, 
     : Component(spec.name), spec_(spec), env_(env), k_fill_ft_(p[spec.fill_distance]), n_fill_(p[spec.fill_exponent]),
       area_scale_(p[spec.drag_area_scale]), mass_slug_(p[spec.mass_scale] * spec.mass_slug),
       t_deploy_s_(p[spec.deploy_delay]) {
+  declare_parameters({spec.fill_distance, spec.fill_exponent, spec.drag_area_scale, spec.mass_scale});
+  // its deployment delay: a pilot chute's pack opening after release (a static line
+  // deploys by its own length)
+  if (spec.deployment && spec.deployment->method == CanopyDeployment::Method::pilot_chute)
+    declare_parameter(spec.deploy_delay);
   body_.name = spec.name;
   body_.rigid = false;
   state_ = declare_state("point mass (x y z xdot ydot zdot)", 6);

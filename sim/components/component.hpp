@@ -13,6 +13,7 @@
 // stays pure and safe in parallel.
 #include <algorithm>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <memory>
@@ -137,6 +138,9 @@ class Component {
   const std::vector<ChannelSpec>& channels() const { return channels_; }
   const std::vector<Witness>& witnesses() const { return witnesses_; }
   const std::vector<std::string>& event_names() const { return event_names_; }  // every event it can log
+  // The fit parameters it reads (a system's parameters are its components': a fit or a
+  // --set of any other is refused, as it would change nothing).
+  const std::vector<Param>& parameters() const { return parameters_; }
 
   // The bodies it owns (registered in the assembly under their names).
   virtual std::vector<Body*> bodies() { return {}; }
@@ -224,6 +228,12 @@ class Component {
                                    "', a component of another kind");
     return *o;
   }
+  void declare_parameter(Param p) {
+    if (std::find(parameters_.begin(), parameters_.end(), p) == parameters_.end()) parameters_.push_back(p);
+  }
+  void declare_parameters(std::initializer_list<Param> ps) {
+    for (Param p : ps) declare_parameter(p);
+  }
   void reads_in_the_same_pass(const Component& other, std::string what) {
     reads_from_.push_back({&other, std::move(what)});
   }
@@ -240,6 +250,7 @@ class Component {
   std::vector<ChannelSpec> channels_;
   std::vector<Witness> witnesses_;
   std::vector<std::string> event_names_;
+  std::vector<Param> parameters_;
   std::vector<ReadsFrom> reads_from_;
   int witness_base_ = 0, timed_base_ = 0;
 };

@@ -23,6 +23,9 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
       start_(seat.model().settings.start),
       t_projection_s_(sys_.t_handle_pull_s + seat.params()[Param::t_DP]) {
   state_ = declare_state("drogue chute (x y z xdot ydot zdot)", DrogueDynamics::state_size);
+  // its projection time (sec. III.D), fill distance, drag-area and mass scales (III.E);
+  // its bridle's k_SDC is the bridle's
+  declare_parameters({Param::t_DP, Param::k_DC, Param::CDS_DC_scale, Param::m_DC_scale});
   // sec. III.E: line stretch (|r_WRDDC| reaches l_DCL); its bridle's taut or slack is
   // the bridle's own witness
   line_stretch_w_ = declare_witness("drogue_line_stretch", Crossing::rising, true);

@@ -144,6 +144,11 @@ void EjectionSeatComponent::declare(bool shared_carrier) {
   // Its dynamics' state in its own layout (StateLayout), one slice per body, so the
   // integrator moves only the bodies present; the carrier's only when not shared.
   shared_carrier_ = shared_carrier;
+  // the seat/man's parameters (sec. III.B-C, appendix B): its catapult's and rocket's
+  // thrust scales and times, its slider blocks (k_x, k_z, mu_f; their damping c_SB, docs
+  // P-2), its DART, its aerodynamics' scales
+  declare_parameters({Param::k_x, Param::k_z, Param::mu_f, Param::c_SB, Param::F_ADART, Param::T_C_scale,
+                      Param::T_R_scale, Param::t_CU, Param::t_RI, Param::CF_S_scale, Param::CM_S_scale});
   const StateLayout& L = ode_.layout();
   layout_slices_.assign(2, -1);
   if (L.seat > 0 && !shared_carrier) layout_slices_[0] = declare_state("carrier", L.seat);

@@ -19,6 +19,8 @@ LineComponent::LineComponent(LineSpec spec, const ParameterSet& p)
       ends_(1 + spec_.later_ends.size()),
       stage_(spec_.enters_on.empty() ? Stage::in : Stage::stowed) {
   declare_witness("taut", Crossing::either, false);
+  if (spec_.stiffness_param) declare_parameter(*spec_.stiffness_param);
+  if (spec_.hysteresis_param) declare_parameter(*spec_.hysteresis_param);
   const std::string pre = spec_.owner.empty() ? std::string() : spec_.owner + ".";
   declare_channel(pre + "line." + spec_.name + ".tension", "lbf", [this] { return reading(); });
 }

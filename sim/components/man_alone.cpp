@@ -22,6 +22,8 @@ ManAloneComponent::ManAloneComponent(const EjectionSeatComponent& seat)
       terrain_ft_(seat.model().settings.terrain_elevation_ft),
       starts_free_(seat.model().settings.start == StartStage::man_chute) {
   state_ = declare_state("man alone (u v w p q r lambda0-3 x y z)", ManAloneDynamics::state_size);
+  // his aerodynamics' scales and his rate damping's (sec. III.H, docs P-3)
+  declare_parameters({Param::CF_M_scale, Param::CM_M_scale, Param::damp_M_scale});
   // his landing ends the run, as the seat/man's does (one event name: listed once)
   ground_ = declare_witness("ground_impact", Crossing::falling, true);
   body_.name = prefix_ + "man";

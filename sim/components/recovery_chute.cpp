@@ -25,6 +25,10 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
       unit_(sys_.recovery_chute, sys_.man, seat.params(), wind_, 0),
       starts_on_risers_(seat.model().settings.start == StartStage::man_chute) {
   state_ = declare_state("recovery chute (x y z xdot ydot zdot)", RecoveryChuteDynamics::state_size);
+  // its fill (k_RC, n), drag-area and mass scales, its risers (k_SRC, their hysteresis
+  // eta_RC: docs P-1) and the harness damper about their confluence (c_H, P-6)
+  declare_parameters({Param::k_SRC, Param::k_RC, Param::n_RC, Param::eta_RC, Param::c_H, Param::CDS_RC_scale,
+                      Param::m_RC_scale});
   // sec. III.G: recovery line stretch (the WORD lanyard taut with the container open:
   // its reaction logs it, as the container's opening may), the ends of phases 1, 2
   // (spreader-gun fire, logged by its reaction) and 3 (riser stretch: seat/man

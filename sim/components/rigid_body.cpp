@@ -15,6 +15,8 @@ std::unique_ptr<Component> RigidBodySpec::make(const ParameterSet& p, const Envi
 
 RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const ParameterSet& p, const Environment& env)
     : Component(spec.name), spec_(spec), env_(env) {
+  for (const auto& q : {spec.force_scale, spec.moment_scale, spec.damping_scale, spec.mass_scale})
+    if (q) declare_parameter(*q);
   if (spec.force_scale) kF_ = p[*spec.force_scale];
   if (spec.moment_scale) kM_ = p[*spec.moment_scale];
   if (spec.damping_scale) kD_ = p[*spec.damping_scale];

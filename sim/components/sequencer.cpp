@@ -9,6 +9,9 @@ namespace icarus {
 
 SequencerComponent::SequencerComponent(const EjectionSeatComponent& seat)
     : Component(seat.name()), seat_(seat), unit_(seat.model().system.sequencer) {
+  // the WORD release delays its decision table's rows name (sec. II)
+  for (const SequencerRow& r : seat.model().system.sequencer.rows)
+    declare_parameter(SequencerDynamics::delay_parameter_of(r.delay));
   // the seat descends through the row's container-opening altitude (silent: the reaction
   // logs recovery_container_open, which WORD release may reach first)
   container_w_ = declare_witness("recovery_container_open", Crossing::rising, false);

@@ -19,6 +19,7 @@ WordComponent::WordComponent(const EjectionSeatComponent& seat)
       p_(seat.params()),
       unit_(sys_.word, sys_.u_RR + sys_.u_LR, seat.params(), seat.model().settings.wind_efcs_ft_s) {
   state_ = declare_state("WORD rocket (x y z xdot ydot zdot)", WordDynamics::state_size);
+  declare_parameter(Param::dt_WRDI);  // its ignition after release (docs F-2); k_SWRD is its lanyard's
   ignition_event_ = declare_event("word_ignition");
   release_event_ = event_name("word_release");  // its seat's sequencer's
   const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";

@@ -659,10 +659,7 @@ struct Binder {
       return;
     }
     spec.nominal[p] = value;
-    if (it == bound_by.end()) {
-      bound_by[p] = who;
-      spec.bound.push_back(p);
-    }
+    if (it == bound_by.end()) bound_by[p] = who;
   }
   std::optional<Param> param_key(MapReader& m, const std::string& key) {
     const std::string name = m.string_or(key, "");
@@ -804,11 +801,12 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
     es->system.r_AC_ft = *r_AC;
     es->system.r_CA_ft = -es->system.D_CA * *r_AC;
   }
-  // its seat system binds every parameter of the escape sequence (but the WORD's when it
-  // has none: docs P-8)
-  for (const auto& info : all_params())
-    if (es->system.has_word || !word_parameter(info.id))
-      binder.bind(m, "system", info.id, es->system.nominal[info.id], es->name);
+  // it binds the parameters its components read (a seat without a WORD: not the WORD's,
+  // docs P-8), at its seat system's nominal values
+  std::vector<std::unique_ptr<Component>> parts;
+  es->make_into(parts, es->system.nominal, Environment{});
+  for (const auto& c : parts)
+    for (Param p : c->parameters()) binder.bind(m, "system", p, es->system.nominal[p], es->name);
   return es;
 }
 

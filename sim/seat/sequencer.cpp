@@ -32,9 +32,11 @@ const std::string& SequencerDynamics::mode() const {
   return s_.row < 0 ? none : spec_.rows[static_cast<std::size_t>(s_.row)].name;
 }
 
-Param SequencerDynamics::delay_parameter() const {
+Param SequencerDynamics::delay_parameter_of(int delay) {
   const Param delays[3] = {Param::delay_short, Param::delay_intermediate, Param::delay_long};
-  return delays[spec_.rows.at(s_.row).delay];
+  return delays[delay];
 }
+
+Param SequencerDynamics::delay_parameter() const { return delay_parameter_of(spec_.rows.at(s_.row).delay); }
 
 }  // namespace icarus

@@ -41,6 +41,7 @@ class SequencerDynamics {
   const SequencerRow& sense(double t, double keas, double pressure_altitude_ft);
   // The WORD release delay of the row taken (delay_short, _intermediate or _long).
   Param delay_parameter() const;
+  static Param delay_parameter_of(int delay);  // a row's delay: 0 short, 1 intermediate, 2 long
   void release_word() { s_.word_released = true; }
   void open_container() { s_.container_open = true; }
   // Pressure minus the opening pressure (rises through 0 as the seat descends through
