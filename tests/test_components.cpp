@@ -378,7 +378,8 @@ namespace {
 // Three point masses at rest: p at the origin, q 12 ft along x, r 5 ft up (no state).
 class Points : public Component {
  public:
-  Points() : Component("points") {
+  Points() : Component("x") {
+    for (const char* e : {"in", "open", "out", "cut"}) declare_event(e);  // what moves the line
     const std::pair<const char*, Vec3> at[3] = {{"p", Vec3::Zero()}, {"q", Vec3(12, 0, 0)}, {"r", Vec3(0, 5, 0)}};
     for (int i = 0; i < 3; ++i) {
       b_[i].name = at[i].first;
@@ -533,6 +534,67 @@ TEST(Components, AParameterNoComponentDeclaresChangesNothingAndOneDeclaredDoes) 
   EXPECT_EQ(std::count(b.begin(), b.end(), Param::m_P_scale), 0);
   EXPECT_EQ(std::count(b.begin(), b.end(), Param::t_deploy), 0);
   EXPECT_EQ(std::count(b.begin(), b.end(), Param::k_RC), 1);
+}
+
+// A line of a system file changes its ends by events too (docs/configuration.md):
+// the C-9 drop test with both risers cut at the canopy's full inflation (a cutaway).
+// From then the risers read nothing and pull nothing: the payload's specific force is
+// its drag alone, |a| W = 1/2 rho V^2 (C_D S) with its 6 ft^2 and its airspeed channel,
+// to 1e-9 (before, it hangs on the opening load: many times that). A misspelt event and
+// a later end's unknown point are refused at the file's line, naming the key.
+TEST(Components, ALineOfASystemFileIsCutOrMovedByEvents) {
+  const fs::path dir = temp_dir("line_events");
+  const std::string sys = test::slurp(src("configs/systems/drop-test-c9.yaml"));
+  const std::string cut =
+      test::replace_all(sys, "      to: canopy\n", "      to: canopy\n      cut_on: canopy.full_inflation\n");  // both risers
+  const Model m = config::load_case(test::case_with_system(dir, "configs/cases/drop-test-c9.yaml", cut));
+  const Trajectory t = simulate(m, m.nominal());
+  const double t_cut = t.event_time("canopy.full_inflation").value();
+  const int T = t.column("line.riser_right.tension"), ax = t.column("payload.ax"), ay = t.column("payload.ay"),
+            az = t.column("payload.az"), V = t.column("payload.airspeed"), y = t.column("payload.y");
+  ASSERT_GE(std::min({T, ax, ay, az, V, y}), 0);
+  int after = 0;
+  double before_g = 0.0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const double tr = t.at(r, 0);
+    const double a_g = Vec3(t.at(r, ax), t.at(r, ay), t.at(r, az)).norm();
+    if (tr < t_cut - 1e-9) {
+      EXPECT_FALSE(std::isnan(t.at(r, T))) << tr;
+      before_g = std::max(before_g, a_g);
+      continue;
+    }
+    if (tr <= t_cut + 1e-9 || tr > t_cut + 2.0) continue;
+    EXPECT_TRUE(std::isnan(t.at(r, T))) << "a cut riser reads nothing at " << tr;
+    const double rho = atmosphere(m.settings.atmosphere, t.at(r, y)).density_slug_ft3;
+    const double drag_lbf = 0.5 * rho * t.at(r, V) * t.at(r, V) * 6.0;
+    EXPECT_NEAR(a_g * 200.0, drag_lbf, 1e-9 * drag_lbf + 1e-9) << tr;
+    ++after;
+  }
+  EXPECT_GT(after, 100);
+  EXPECT_GT(before_g, 3.0) << "the payload hangs on the opening load before the cut";
+
+  // bad input, at its line and key
+  auto refused = [&](const std::string& text, const std::string& key, const std::string& what) {
+    const fs::path f = dir / "sys.yaml";
+    std::ofstream(f) << text;
+    const auto errors = config::check_file(f.string(), nullptr);
+    ASSERT_FALSE(errors.empty()) << what;
+    const std::string all = errors.format();
+    EXPECT_NE(all.find(key), std::string::npos) << all;
+    EXPECT_NE(all.find(what), std::string::npos) << all;
+    EXPECT_NE(all.find("sys.yaml:"), std::string::npos) << all;
+  };
+  refused(test::replace_all(cut, "cut_on: canopy.full_inflation", "cut_on: canopy.full_inflaton"), "line.cut_on",
+          "no component logs the event 'canopy.full_inflaton' (events: payload.ground_impact, canopy.deployment");
+  refused(test::replace_all(sys, "      to: canopy\n",
+                            "      to: canopy\n      later_ends:\n        - {on: canopy.full_inflation, "
+                            "from: payload.harness, to: canopy}\n"),
+          "line.later_ends.0.from", "body 'payload' has no attachment point 'harness'");
+  refused(test::replace_all(sys, "      to: canopy\n",
+                            "      to: canopy\n      later_ends:\n        - {on: canopy.full_inflation, "
+                            "from: payload.riser_left}\n"),
+          "later_ends.0.to", "give both ends, or neither");
+  fs::remove_all(dir);
 }
 
 // A timed event's name reaches the other components as a logged witness's does

@@ -36,7 +36,7 @@ double LineComponent::reading() const {
 }
 
 void LineComponent::connect(Assembly& a) {
-  auto tie = [&](const std::string& ref, const char* key) -> std::pair<Body*, Vec3> {
+  auto tie = [&](const std::string& ref, const std::string& key) -> std::pair<Body*, Vec3> {
     if (ref.empty()) return {nullptr, Vec3::Zero()};
     try {
       return a.attachment(ref);
@@ -47,9 +47,26 @@ void LineComponent::connect(Assembly& a) {
   std::tie(ends_[0].a, ends_[0].rho_a) = tie(spec_.from, "from");
   std::tie(ends_[0].b, ends_[0].rho_b) = tie(spec_.to, "to");
   for (std::size_t i = 0; i < spec_.later_ends.size(); ++i) {
-    std::tie(ends_[i + 1].a, ends_[i + 1].rho_a) = tie(spec_.later_ends[i].from, "from");
-    std::tie(ends_[i + 1].b, ends_[i + 1].rho_b) = tie(spec_.later_ends[i].to, "to");
+    const std::string at = fmt::format("later_ends.{}.", i);
+    std::tie(ends_[i + 1].a, ends_[i + 1].rho_a) = tie(spec_.later_ends[i].from, at + "from");
+    std::tie(ends_[i + 1].b, ends_[i + 1].rho_b) = tie(spec_.later_ends[i].to, at + "to");
   }
+  // the events that move it are events of the assembly (a misspelt one would leave the
+  // line as it is, silently)
+  const std::vector<std::string> known = a.event_names();
+  auto check = [&](const std::vector<std::string>& events, const std::string& key) {
+    for (std::size_t k = 0; k < events.size(); ++k)
+      if (std::find(known.begin(), known.end(), events[k]) == known.end()) {
+        std::string list;
+        for (const auto& n : known) list += (list.empty() ? "" : ", ") + n;
+        throw ConnectionError(name(), key, fmt::format("line '{}': no component logs the event '{}' (events: {})",
+                                                       name(), events[k], list.empty() ? "none" : list));
+      }
+  };
+  check(spec_.enters_on, "enters_on");
+  check(spec_.cut_on, "cut_on");
+  for (std::size_t i = 0; i < spec_.later_ends.size(); ++i)
+    check(spec_.later_ends[i].on, fmt::format("later_ends.{}.on", i));
   // a canopy learns which way its first lines run (its suspension point) and how long
   // they are
   const End& e = ends_[0];
@@ -89,8 +106,6 @@ void LineComponent::take_stage_of(const Component& other) {
   current_ = o.current_;
 }
 
-double LineComponent::length_ft() const { return (end().b->point_position(end().rho_b) - from_position()).norm(); }
-
 Vec3 LineComponent::from_position() const {
   const End& e = end();
   if (!e.a) throw std::logic_error(fmt::format("line '{}' has no body at its from end now", name()));
@@ -98,7 +113,6 @@ Vec3 LineComponent::from_position() const {
 }
 
 void LineComponent::forces(double, const double*) {
-  force_on_to_.setZero();
   if (!present()) {
     tension_lbf_ = 0.0;
     return;
@@ -107,7 +121,6 @@ void LineComponent::forces(double, const double*) {
   const Vec3 pA = e.a->point_position(e.rho_a), pB = e.b->point_position(e.rho_b);
   const LineState s = evaluate_line(line_, pA, pB, e.a->point_velocity(e.rho_a), e.b->point_velocity(e.rho_b));
   tension_lbf_ = s.tension_lbf;
-  force_on_to_ = s.force_on_B;
   // F on B along the line; A is pulled the other way at its point (F_RCRR = -A F_MRR)
   e.b->add_force_at(e.rho_b, s.force_on_B);
   e.a->add_force_at(e.rho_a, -s.force_on_B);

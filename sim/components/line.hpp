@@ -66,9 +66,6 @@ class LineComponent : public Component {
   Stage stage() const { return stage_; }
   // the tension of this evaluation's forces pass (zero while slack, loose or absent)
   double tension_lbf() const { return tension_lbf_; }
-  // its pull on the body at its `to` end (EFCS) of this evaluation's forces pass (the
-  // `from` end is pulled the other way)
-  const Vec3& force_on_to() const { return force_on_to_; }
   bool ties(const Body* b) const { return end().a == b || end().b == b; }  // one of its two ends now
   // Its ends now (null bodies: loose or not yet tied), as the bodies publish them.
   struct End {
@@ -76,8 +73,7 @@ class LineComponent : public Component {
     Vec3 rho_a = Vec3::Zero(), rho_b = Vec3::Zero();
   };
   const End& end() const { return ends_[static_cast<std::size_t>(current_)]; }
-  // The length between its ends now (both must be tied: a logic error otherwise).
-  double length_ft() const;
+  // Where its `from` end is now, as its body publishes it (a logic error when loose).
   Vec3 from_position() const;
   bool present() const {
     const End& e = end();
@@ -92,7 +88,6 @@ class LineComponent : public Component {
   int current_ = 0;
   Stage stage_ = Stage::in;
   double tension_lbf_ = 0.0;
-  Vec3 force_on_to_ = Vec3::Zero();
 };
 
 }  // namespace icarus

@@ -752,10 +752,50 @@ std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::
   return cs;
 }
 
+// An event name or a list of them (full names: "main.line_stretch").
+std::vector<std::string> read_events(MapReader& m, const std::string& key) {
+  std::vector<std::string> out;
+  const auto n = m.optional_node(key);
+  if (!n) return out;
+  auto one = [&](const YAML::Node& e) {
+    if (!e.IsScalar() || e.Scalar().empty()) m.error_at(e, key, "expected an event name (component.event)");
+    else out.push_back(e.Scalar());
+  };
+  if (n->IsSequence()) {
+    for (const auto& e : *n) one(e);
+    if (n->size() == 0) m.error_at(*n, key, "expected at least one event name");
+  } else {
+    one(*n);
+  }
+  return out;
+}
+
 std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<std::string>& taken) {
   auto ls = std::make_shared<LineSpec>(read_component_name(l, taken));
   ls->from = l.string("from");
   ls->to = l.string("to");
+  // ends changed by events (sim/components/line.hpp): in the run from one of enters_on,
+  // later ends each from one of its `on` events, cut at one of cut_on
+  ls->enters_on = read_events(l, "enters_on");
+  if (const auto later = l.optional_node("later_ends")) {
+    if (!later->IsSequence() || later->size() == 0) {
+      l.error_at(*later, "later_ends", "expected a list of {on, from, to}");
+    } else {
+      for (std::size_t i = 0; i < later->size(); ++i) {
+        MapReader e((*later)[i], l.key_path("later_ends") + "." + std::to_string(i), l.file(), l.errors());
+        LineSpec::Ends ends;
+        ends.on = read_events(e, "on");
+        if (ends.on.empty()) e.error("on", "missing required key 'on' (the event that moves the line's ends)");
+        ends.from = e.string_or("from", "");
+        ends.to = e.string_or("to", "");
+        if (ends.from.empty() != ends.to.empty())
+          e.error(ends.from.empty() ? "from" : "to", "give both ends, or neither (the line's other end loose)");
+        e.finish();
+        ls->later_ends.push_back(ends);
+      }
+    }
+  }
+  ls->cut_on = read_events(l, "cut_on");
   ls->free_length_ft = l.number("length_ft", positive());
   ls->stiffness_param = binder.param_key(l, "stiffness_param");
   const Range r = ls->stiffness_param ? param_range(*ls->stiffness_param) : positive();
@@ -862,10 +902,23 @@ void read_components(MapReader root, AssemblySpec& spec) {
     const Assembly probe(spec, spec.nominal, Environment{});
   } catch (const ConnectionError& e) {
     // at the key that names the missing body or point (the line's `from:` or `to:`)
+    // (a key path: "later_ends.1.from", "cut_on")
     const auto it = block_of.find(e.component);
-    const YAML::Node block = it != block_of.end() ? it->second.first : YAML::Node();
-    if (block.IsMap() && block[e.key])
-      root.error_at(block[e.key], it->second.second + "." + e.key, e.what());
+    // (yaml-cpp nodes are references: reset() moves one, `=` would write into the file's tree)
+    YAML::Node at;
+    if (it != block_of.end()) at.reset(it->second.first);
+    for (std::size_t b = 0, d = 0; at.IsDefined() && b <= e.key.size(); b = d + 1) {
+      d = std::min(e.key.find('.', b), e.key.size());
+      const std::string part = e.key.substr(b, d - b);
+      const YAML::Node here = at;
+      if (here.IsMap() && here[part]) at.reset(here[part]);
+      else if (here.IsSequence() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos &&
+               std::stoul(part) < here.size())
+        at.reset(here[std::stoul(part)]);
+      else at.reset(YAML::Node(YAML::NodeType::Undefined));
+    }
+    if (at.IsDefined())
+      root.error_at(at, it->second.second + "." + e.key, e.what());
     else
       root.error_at(list, "components", e.what());
   } catch (const std::invalid_argument& e) {
