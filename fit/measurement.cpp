@@ -143,8 +143,7 @@ ModelNames model_names(const Model& model) {
     } else if (dynamic_cast<const WordComponent*>(c.get())) {
       n.particles.push_back(pre + WordComponent::body_name);  // (its lanyard is a line component)
     } else if (dynamic_cast<const RecoveryChuteComponent*>(c.get())) {
-      n.particles.push_back(pre + RecoveryChuteComponent::body_name);
-      for (const char* r : RecoveryChuteComponent::riser_names) n.lines.push_back(pre + r);
+      n.particles.push_back(pre + RecoveryChuteComponent::body_name);  // (its risers are line components)
     }
   }
   n.events = a->event_names();

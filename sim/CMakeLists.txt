@@ -45,6 +45,7 @@ add_library(icarus_sim
   components/rigid_body.cpp
   components/canopy.cpp
   components/line.cpp
+  components/harness.cpp
   components/ejection_seat.cpp
   simulate.cpp
 )

@@ -62,6 +62,7 @@ struct Outputs {
 struct OutsideLoad {
   Vec3 force_E = Vec3::Zero();
   Vec3 moment_B = Vec3::Zero();
+  Vec3 force_B = Vec3::Zero();  // force_E in body axes, each load turned on its own (Body::force_B)
 };
 // null: none (a seat system on its own). The seat/man takes one only when off its lock
 // (locked, the carrier carries it).

@@ -42,7 +42,7 @@ StateSnapshot snapshot(double t, const Outputs& d) {
 // man: his outputs while he is free (null: in the seat); chute: its outputs (null: none)
 // drogue: its unit (null: none); bridle, lanyard: the drogue's and the WORD's lines (null: none)
 void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics& dyn, const ManAloneOutputs* man,
-                  const RecoveryChuteOutputs* chute, const DrogueDynamics* drogue, const LineComponent* bridle,
+                  const LineComponent* const* risers, const DrogueDynamics* drogue, const LineComponent* bridle,
                   const LineComponent* lanyard) {
   if (dyn.seat_man_body().active()) {
     sm.seat_man.update(t, d.accel_g);
@@ -55,10 +55,10 @@ void update_peaks(Summary& sm, double t, const Outputs& d, const SeatManDynamics
     sm.lanyard_tension_lbf = {lanyard->tension_lbf(), t};
   if (man) {
     sm.man_alone.update(t, man->accel_g);
-    if (chute)
+    if (risers[0])
       for (int i = 0; i < 2; ++i)
-        if (chute->riser_tension_lbf[i] > sm.riser_tension_lbf[i].value)
-          sm.riser_tension_lbf[i] = {chute->riser_tension_lbf[i], t};
+        if (risers[i]->present() && risers[i]->tension_lbf() > sm.riser_tension_lbf[i].value)
+          sm.riser_tension_lbf[i] = {risers[i]->tension_lbf(), t};
   }
 }
 
@@ -90,7 +90,7 @@ void SeatRecorder::track_descent(double t) {
   r.t_s = t;
   r.canopy_altitude_ft = chute_out_->r_E.y();
   r.body_altitude_ft = man_out_->r_E.y();
-  r.line_tension_lbf = chute_out_->riser_tension_lbf[0] + chute_out_->riser_tension_lbf[1];
+  r.line_tension_lbf = risers_[0]->tension_lbf() + risers_[1]->tension_lbf();
   r.body_weight_lbf = m.system.man.weight_lbf;
   r.system_weight_lbf = m.system.man.weight_lbf + m.system.recovery_chute.weight_lbf;
   r.drag_area_ft2 = chute_out_->drag_area_ft2;
@@ -100,7 +100,7 @@ void SeatRecorder::track_descent(double t) {
 }
 
 void SeatRecorder::sample(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, bridle_, lanyard_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, risers_, drogue_, bridle_, lanyard_);
   track_descent(t);
   if (ode_.seat_man_body().active()) {
     dri_t_.push_back(t);
@@ -109,12 +109,12 @@ void SeatRecorder::sample(double t) {
 }
 
 void SeatRecorder::before_events(double t) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, bridle_, lanyard_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, risers_, drogue_, bridle_, lanyard_);
   before_ = diag_;
 }
 
 void SeatRecorder::after_events(double t, const std::vector<HybridEvent>& now) {
-  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, chute_out_, drogue_, bridle_, lanyard_);
+  update_peaks(sm_, t, diag_, ode_, man_free() ? man_out_ : nullptr, risers_, drogue_, bridle_, lanyard_);
   for (const auto& e : now) {
     if (e.name.size() <= prefix_.size() || e.name.compare(0, prefix_.size(), prefix_) != 0) continue;
     const std::string what = e.name.substr(prefix_.size());

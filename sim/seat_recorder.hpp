@@ -44,9 +44,13 @@ class SeatRecorder {
   }
   // Its recovery chute, a component of its own (sim/components/recovery_chute.*): its
   // stage and the outputs of its evaluation of the same instant (after the seat's).
-  void read_chute_from(const RecoveryChuteDynamics* chute, const RecoveryChuteOutputs* outputs) {
+  // (and its risers: their peak tensions are the seat's)
+  void read_chute_from(const RecoveryChuteDynamics* chute, const RecoveryChuteOutputs* outputs,
+                       const LineComponent* riser_right, const LineComponent* riser_left) {
     chute_ = chute;
     chute_out_ = outputs;
+    risers_[0] = riser_right;
+    risers_[1] = riser_left;
   }
   // Its drogue, a component of its own (sim/components/drogue.*), as its chute.
   // (and its bridle: its peak tension is the seat's)
@@ -87,6 +91,7 @@ class SeatRecorder {
   const DrogueOutputs* drogue_out_ = nullptr;
   const WordDynamics* word_ = nullptr;
   const WordOutputs* word_out_ = nullptr;
+  const LineComponent* risers_[2] = {nullptr, nullptr};
   const LineComponent* bridle_ = nullptr;
   const LineComponent* lanyard_ = nullptr;
   const SequencerDynamics* sequencer_ = nullptr;

@@ -1,6 +1,7 @@
 // Man alone + recovery chute (sec. III.G phases 3-5, III.H): drop tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/config/loader.hpp"
@@ -12,6 +13,8 @@
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/drogue.hpp"
+#include "sim/components/harness.hpp"
+#include "sim/components/line.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/word.hpp"
@@ -232,7 +235,7 @@ TEST(RecoveryChuteUnit, ItsStageMovesOnlyThroughItsFivePhases) {
   const ParameterSet p = m.nominal();
   RecoveryChute printed = m.system.recovery_chute;
   printed.bag = false;  // the printed canopy-first extraction (docs P-7 off)
-  RecoveryChuteDynamics rc(printed, m.system.man, p, Vec3::Zero(), 0);
+  RecoveryChuteDynamics rc(printed, p, Vec3::Zero(), 0);
   using Stage = RecoveryChuteDynamics::Stage;
   EXPECT_EQ(rc.stage(), Stage::packed);
   EXPECT_FALSE(rc.out());
@@ -265,7 +268,7 @@ TEST(RecoveryChuteUnit, PhaseTwoIsTheCollapsedCanopysDragAndWeightAndPhaseOneRea
   std::vector<double> y(19, 0.0), dy(19, 0.0);
   y[6] = 1.0;  // lambda0: SMCS = EFCS
   y[11] = 1000.0;
-  RecoveryChuteDynamics rc(spec, m.system.man, p, Vec3::Zero(), 13);
+  RecoveryChuteDynamics rc(spec, p, Vec3::Zero(), 13);
   double pack[6];
   const Vec3 pack_r = Vec3(0, 1000, 0) + spec.r_SRC_ft;
   for (int i = 0; i < 3; ++i) pack[i] = pack_r[i];
@@ -311,7 +314,7 @@ TEST(RecoveryChuteUnit, ABaggedCanopyFliesOnTheBagsDragUntilItFills) {
   std::vector<double> y(19, 0.0), dy(19, 0.0);
   y[6] = 1.0;  // the seat/man upright at rest at 1000 ft: SMCS = EFCS
   y[11] = 1000.0;
-  RecoveryChuteDynamics rc(spec, m.system.man, p, Vec3::Zero(), 13);
+  RecoveryChuteDynamics rc(spec, p, Vec3::Zero(), 13);
   using Stage = RecoveryChuteDynamics::Stage;
   const Vec3 pack_r = Vec3(0, 1000, 0) + spec.r_SRC_ft;
   double pack[6] = {pack_r.x(), pack_r.y(), pack_r.z(), 0.0, -120.0, 0.0};  // falling at 120 ft/s
@@ -351,15 +354,16 @@ TEST(RecoveryChuteUnit, ABaggedCanopyFliesOnTheBagsDragUntilItFills) {
   z[6] = 1.0; z[11] = 1000.0;
   z[13 + 1] = 1010.0; z[13 + 4] = -120.0;  // 10 ft above him: the risers slack
   RecoveryChuteOutputs out = RecoveryChuteOutputs::inactive();
-  const Wrench w = rc.on_risers_forces(0.05, z.data(), dz.data(), z.data(), I, air, &out);
-  EXPECT_EQ(w.force, Vec3::Zero());
+  // (its risers are lines of their own: slack, they put nothing on it)
+  const Vec3 riser_mid = Vec3(0, 1000, 0) + 0.5 * (m.system.man.r_MRR + m.system.man.r_MLR);
+  rc.on_risers_forces(0.05, z.data(), dz.data(), Vec3::Zero(), riser_mid, air, &out);
   EXPECT_NEAR(dz[13 + 4], drag / m_RC - g, 1e-9 * g);
   EXPECT_EQ(out.added_mass_slug, 0.0);
   EXPECT_EQ(out.tau, 0.0);
   EXPECT_DOUBLE_EQ(out.drag_area_ft2, spec.bag_drag_area_ft2);
   // canopy stretch: the fill starts, t_fRC = k_RC / V
   EXPECT_DOUBLE_EQ(rc.fire_spreader_gun(0.05, 200.0), p[Param::k_RC] / 200.0);
-  rc.on_risers_forces(0.05 + 0.5 * p[Param::k_RC] / 200.0, z.data(), dz.data(), z.data(), I, air, &out);
+  rc.on_risers_forces(0.05 + 0.5 * p[Param::k_RC] / 200.0, z.data(), dz.data(), Vec3::Zero(), riser_mid, air, &out);
   EXPECT_NEAR(out.tau, 0.5, 1e-12);
   EXPECT_GT(out.added_mass_slug, 0.0);
 }
@@ -538,11 +542,16 @@ TEST(ManAloneUnit, TheRisersWrenchAndGravityAloneMoveHimWhenHisAerodynamicsAreOf
   EXPECT_TRUE(ma.free());
   for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(y[10 + i], (Vec3(0, 3000, 0) + man.r_SM)[i]);
   EXPECT_DOUBLE_EQ(y[0], 80.0);
-  // a riser pull F at the C.G. plus a moment M: V_dot = F / m_M + gravity (body axes =
-  // EFCS here), w_dot = I^-1 M (w = 0: no gyroscopic term)
+  // a riser pull F at the C.G. plus a moment M, as the risers (line components) and his
+  // harness put them on his body: V_dot = F / m_M + gravity (body axes = EFCS here),
+  // w_dot = I^-1 M (w = 0: no gyroscopic term); his force.risers outputs are their share
   const Wrench risers{Vec3(-50.0, 400.0, 10.0), Vec3(5.0, -20.0, 3.0)};
+  const OutsideLoad on_body{risers.force, risers.moment, risers.force};
   const AirState air = atmosphere(AtmosphereModel::us1976, 3000.0);
-  ma.forces(y.data(), dy.data(), ma.A_ME(y.data()), risers, air, nullptr);
+  ManAloneOutputs out = ManAloneOutputs::inactive();
+  ma.forces(y.data(), dy.data(), ma.A_ME(y.data()), risers, air, &out, &on_body);
+  EXPECT_EQ(out.risers.force, risers.force);
+  EXPECT_EQ(out.risers.moment, risers.moment);
   const Vec3 a = risers.force / man.mass.mass_slug - Vec3(0, units::g0_ft_s2, 0);
   const Vec3 w_dot = man.mass.inertia.ldlt().solve(risers.moment);
   for (int i = 0; i < 3; ++i) {
@@ -575,6 +584,61 @@ MidRun mid_run(const Model& m, const ParameterSet& p, double t_end_s) {
   };
   r.y = simulate(m, p, o).state_at_end;
   return r;
+}
+
+// Phases 4-5 across components: the risers are line components and the harness damper
+// a force element of its own (sim/components/line.*, harness.*). At an instant the
+// risers carry the man (sled-300kt, 0.4 s after separation), re-derived from the
+// state: each riser's tension is k_SRC (L - L0) (1 + eta tanh(Ldot / v_h)) from the
+// man's attach point to the canopy (docs P-1), to 1e-9; what the risers and the harness
+// put on the canopy and on the man cancel (Newton's third law across three components:
+// the canopy's total force plus the man's, turned to EFCS, is zero to 1e-9 of the
+// tension); the man's body carries nothing else (his force in his axes is the harness's
+// risers_on_man, to 1e-12), and the channels read the lines' tensions.
+TEST(RecoveryChuteComponent, TheRisersAndTheHarnessCarryTheManAndPullTheCanopyBack) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const ParameterSet p = m.nominal();
+  const double t_sep = simulate(m, p).event_time("seat_man_separation").value();
+  const double t_s = t_sep + 0.4;
+  MidRun run = mid_run(m, p, t_s);
+  Assembly& a = *run.assembly;
+  a.evaluate(t_s, run.y.data());
+  const LineComponent* riser[2] = {nullptr, nullptr};
+  const HarnessComponent* harness = nullptr;
+  for (const auto& c : a.components()) {
+    if (auto* l = dynamic_cast<const LineComponent*>(c.get())) {
+      if (l->name() == "riser_right") riser[0] = l;
+      if (l->name() == "riser_left") riser[1] = l;
+    }
+    if (auto* h = dynamic_cast<const HarnessComponent*>(c.get())) harness = h;
+  }
+  ASSERT_TRUE(riser[0] && riser[1] && harness);
+  const Body* man = a.find_body("man");
+  const Body* chute = a.find_body("chute");
+  ASSERT_TRUE(man && chute && man->active && chute->active);
+  const auto& rc = m.system.recovery_chute;
+  const double L0 = rc.l_SL_ft + rc.l_riser_ft;
+  double T_sum = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const Vec3 rho = side == 0 ? m.system.man.r_MRR : m.system.man.r_MLR;
+    const Vec3 d = chute->r_E - man->point_position(rho);
+    const double L = d.norm(), Ldot = d.dot(chute->v_E - man->point_velocity(rho)) / L;
+    ASSERT_GT(L, L0) << "riser " << side << " is taut at " << t_s << " s";
+    const double T = p[Param::k_SRC] * (L - L0) * (1.0 + p[Param::eta_RC] * std::tanh(Ldot / rc.riser_hysteresis_velocity_ft_s));
+    EXPECT_NEAR(riser[side]->tension_lbf(), T, 1e-9 * T) << side;
+    const int ch = static_cast<int>(std::find_if(a.channels().begin(), a.channels().end(), [&](const ChannelSpec& c) {
+                                      return c.name == std::string("line.") + (side == 0 ? "riser_right" : "riser_left") +
+                                                           ".tension";
+                                    }) - a.channels().begin());
+    ASSERT_LT(ch, static_cast<int>(a.channels().size()));
+    EXPECT_EQ(a.channels()[static_cast<std::size_t>(ch)].value(), riser[side]->tension_lbf());
+    T_sum += T;
+  }
+  const Vec3 on_man_E = man->A_BE.transpose() * harness->risers_on_man().force;
+  EXPECT_NEAR((chute->force_E + on_man_E).norm(), 0.0, 1e-9 * T_sum);
+  EXPECT_NEAR((man->force_B - harness->risers_on_man().force).norm(), 0.0, 1e-12 * T_sum);
+  EXPECT_NEAR((man->moment_B - harness->risers_on_man().moment).norm(), 0.0, 1e-12 * T_sum);
+  EXPECT_GT(p[Param::c_H], 0.0) << "the bundled harness damps: its share is in the sums above";
 }
 
 // Phase 1 across components (sim/components/recovery_chute.*): the canopy's strip-out

@@ -275,8 +275,8 @@ TEST(SeatManBodyUnit, ItsStageMovesThroughLockedRailsFreeAndItsForcesFollow) {
 
 // The seat system's witnesses, declared by its units (sim/seat/witnesses.hpp): its
 // phase boundaries, each logged one a known event name; every id given once. Its
-// tension-only lines are line components of their own now (the drogue's bridle and the
-// WORD's lanyard: each one silent witness, either direction, its kink), and the
+// tension-only lines are line components of their own now (the drogue's bridle, the
+// WORD's lanyard and the risers: each one silent witness, either direction, its kink), and the
 // sequencer's container altitude is its component's (silent: its reaction logs the
 // event, which WORD release may log first).
 TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndEachLineItsKink) {
@@ -310,8 +310,8 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndEachLineItsKink)
         ++containers;
       }
   }
-  EXPECT_EQ(lines, 2);
-  EXPECT_EQ(line_names, (std::vector<std::string>{"drogue_bridle", "word_lanyard"}));
+  EXPECT_EQ(lines, 4);
+  EXPECT_EQ(line_names, (std::vector<std::string>{"drogue_bridle", "word_lanyard", "riser_right", "riser_left"}));
   EXPECT_EQ(containers, 1);
   for (int i = 0; i < n; ++i) {
     EXPECT_NE(w[i].direction, Crossing::either) << w[i].name;
@@ -330,8 +330,9 @@ TEST(SeatWitnesses, EachUnitDeclaresItsOwnPhaseBoundariesOnceAndEachLineItsKink)
 // The recovery chute's witnesses, declared by its component (sim/components/
 // recovery_chute.*): recovery line stretch and spreader-gun fire silent (their
 // reactions log them, and another event may too), canopy extracted and riser stretch
-// (seat/man separation) logged under their known names, then its two risers' kinks.
-TEST(SeatWitnesses, TheRecoveryChuteDeclaresItsPhaseEndsAndItsRisers) {
+// (seat/man separation) logged under their known names; its two risers' kinks are the
+// risers' own (line components, right after it).
+TEST(SeatWitnesses, TheRecoveryChuteDeclaresItsPhaseEnds) {
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-300kt.yaml");
   const Environment env{m.settings.atmosphere, m.settings.wind_efcs_ft_s, m.settings.terrain_elevation_ft,
                         &m.carrier, &m.settings};
@@ -341,11 +342,10 @@ TEST(SeatWitnesses, TheRecoveryChuteDeclaresItsPhaseEndsAndItsRisers) {
     if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
   ASSERT_TRUE(chute);
   const std::vector<Witness>& w = chute->witnesses();
-  ASSERT_EQ(w.size(), 6u);
+  ASSERT_EQ(w.size(), 4u);  // (its risers' kinks are theirs: line components)
   const std::vector<std::tuple<std::string, Crossing, bool>> expected = {
       {"recovery_line_stretch", Crossing::rising, false},   {"recovery_canopy_extracted", Crossing::rising, true},
-      {"spreader_gun_fire", Crossing::rising, false},       {"seat_man_separation", Crossing::rising, true},
-      {"riser_right_taut_or_slack", Crossing::either, false}, {"riser_left_taut_or_slack", Crossing::either, false}};
+      {"spreader_gun_fire", Crossing::rising, false},       {"seat_man_separation", Crossing::rising, true}};
   const std::vector<std::string>& known = known_event_names();
   for (std::size_t i = 0; i < w.size(); ++i) {
     EXPECT_EQ(w[i].name, std::get<0>(expected[i]));

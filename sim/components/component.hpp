@@ -73,6 +73,9 @@ struct Body {
   // loads of this evaluation
   Vec3 force_E = Vec3::Zero();   // lbf, EFCS
   Vec3 moment_B = Vec3::Zero();  // ft lbf about the C.G., body axes
+  // a rigid body's force_E in body axes, summed as each load was turned (TR-3098 turns
+  // each riser's pull into the man's axes, F_RCRR = -A_ME F_MRR, and sums there)
+  Vec3 force_B = Vec3::Zero();
   // where the lines tied to this body lead (their other ends): a canopy's suspension
   // point is their mean (the r_RRC of sec. III.G runs from it to the canopy)
   Vec3 line_anchor_sum = Vec3::Zero();
@@ -85,7 +88,17 @@ struct Body {
   // A force F (EFCS) applied at body point rho (body axes): moment rho x (A_BE F).
   void add_force_at(const Vec3& rho_B, const Vec3& F_E) {
     force_E += F_E;
-    if (rigid) moment_B += rho_B.cross(A_BE * F_E);
+    if (rigid) {
+      const Vec3 F_B = A_BE * F_E;
+      force_B += F_B;
+      moment_B += rho_B.cross(F_B);
+    }
+  }
+  // A force and a moment about the C.G. given in body axes (a rigid body).
+  void add_body_wrench(const Vec3& F_B, const Vec3& M_B) {
+    force_E += A_BE.transpose() * F_B;
+    force_B += F_B;
+    moment_B += M_B;
   }
   // A rigid body's pose and velocity from its 13 states (u v w p q r lambda0-3 x y z,
   // sim/bodies/rigid_body.hpp) and the air at its C.G.
@@ -107,7 +120,7 @@ struct Body {
     v_E = Vec3(s[3], s[4], s[5]);
   }
   void clear_loads() {
-    force_E = moment_B = line_anchor_sum = Vec3::Zero();
+    force_E = moment_B = force_B = line_anchor_sum = Vec3::Zero();
     line_anchors = 0;
   }
 };

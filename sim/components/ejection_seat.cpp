@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "sim/components/drogue.hpp"
+#include "sim/components/harness.hpp"
 #include "sim/components/man_alone.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/seat_alone.hpp"
@@ -61,6 +62,9 @@ void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatCompo
   auto word = has_word ? std::make_unique<WordComponent>(*seat) : nullptr;
   auto lanyard = has_word ? std::make_unique<LineComponent>(WordComponent::lanyard_spec(*seat), seat->params()) : nullptr;
   auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
+  auto riser_right = std::make_unique<LineComponent>(RecoveryChuteComponent::riser_spec(*seat, 0), seat->params());
+  auto riser_left = std::make_unique<LineComponent>(RecoveryChuteComponent::riser_spec(*seat, 1), seat->params());
+  auto harness = std::make_unique<HarnessComponent>(*seat);
   auto man = std::make_unique<ManAloneComponent>(*seat);
   auto alone = std::make_unique<SeatAloneComponent>(*seat);
   // (each line right after its owner: what the lines add into a body sums in this
@@ -72,6 +76,9 @@ void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatCompo
   if (word) out.push_back(std::move(word));
   if (lanyard) out.push_back(std::move(lanyard));
   out.push_back(std::move(chute));
+  out.push_back(std::move(riser_right));  // (right, then left, then the harness: as the man's body sums them)
+  out.push_back(std::move(riser_left));
+  out.push_back(std::move(harness));
   out.push_back(std::move(man));
   out.push_back(std::move(alone));
 }
@@ -203,13 +210,14 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   ode_.connect_drogue(&drogue_->unit());
   ode_.connect_word(word_ ? &word_->unit() : nullptr);
   recorder_.read_man_from(&man_->unit(), &man_->outputs());
-  recorder_.read_chute_from(&chute_->unit(), &chute_->outputs());
   // (its lines by name: the drogue and the WORD find theirs after it connects)
   auto line = [&](const char* line_name) -> const LineComponent* {
     for (const auto& c : assembly.components())
       if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == prefix_ + line_name) return l;
     throw std::logic_error("ejection seat '" + name() + "': the assembly has no line '" + prefix_ + line_name + "'");
   };
+  recorder_.read_chute_from(&chute_->unit(), &chute_->outputs(), line(RecoveryChuteComponent::riser_names[0]),
+                            line(RecoveryChuteComponent::riser_names[1]));
   recorder_.read_drogue_from(&drogue_->unit(), &drogue_->outputs(), line(DrogueComponent::bridle_name));
   if (word_) recorder_.read_word_from(&word_->unit(), &word_->outputs(), line(WordComponent::lanyard_name));
   recorder_.read_sequencer_from(&sequencer_->unit());

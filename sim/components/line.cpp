@@ -113,6 +113,7 @@ Vec3 LineComponent::from_position() const {
 }
 
 void LineComponent::forces(double, const double*) {
+  force_on_to_.setZero();
   if (!present()) {
     tension_lbf_ = 0.0;
     return;
@@ -121,6 +122,7 @@ void LineComponent::forces(double, const double*) {
   const Vec3 pA = e.a->point_position(e.rho_a), pB = e.b->point_position(e.rho_b);
   const LineState s = evaluate_line(line_, pA, pB, e.a->point_velocity(e.rho_a), e.b->point_velocity(e.rho_b));
   tension_lbf_ = s.tension_lbf;
+  force_on_to_ = s.force_on_B;
   // F on B along the line; A is pulled the other way at its point (F_RCRR = -A F_MRR)
   e.b->add_force_at(e.rho_b, s.force_on_B);
   e.a->add_force_at(e.rho_a, -s.force_on_B);

@@ -66,6 +66,9 @@ class LineComponent : public Component {
   Stage stage() const { return stage_; }
   // the tension of this evaluation's forces pass (zero while slack, loose or absent)
   double tension_lbf() const { return tension_lbf_; }
+  // its pull on the body at its `to` end (EFCS) of this evaluation's forces pass (the
+  // `from` end is pulled the other way)
+  const Vec3& force_on_to() const { return force_on_to_; }
   bool ties(const Body* b) const { return end().a == b || end().b == b; }  // one of its two ends now
   // Its ends now (null bodies: loose or not yet tied), as the bodies publish them.
   struct End {
@@ -88,6 +91,7 @@ class LineComponent : public Component {
   int current_ = 0;
   Stage stage_ = Stage::in;
   double tension_lbf_ = 0.0;
+  Vec3 force_on_to_ = Vec3::Zero();
 };
 
 }  // namespace icarus

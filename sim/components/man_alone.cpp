@@ -6,6 +6,7 @@
 #include "sim/bodies/rigid_body.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/ejection_seat.hpp"
+#include "sim/components/harness.hpp"
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
@@ -49,7 +50,7 @@ ManAloneComponent::ManAloneComponent(const EjectionSeatComponent& seat)
 
 void ManAloneComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components())
-    if (auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get()); rc && &rc->seat() == &seat_) chute_ = rc;
+    if (auto* h = dynamic_cast<const HarnessComponent*>(c.get()); h && &h->seat() == &seat_) harness_ = h;
 }
 
 // A man_chute start: free from the start (his seat's sequence placed him, released
@@ -73,8 +74,8 @@ void ManAloneComponent::evaluate(const double* y, double* dy, ManAloneOutputs* d
   const double* m = slice(y, state_);
   OutsideLoad outside;
   const bool loaded = body_.referenced && !(body_.force_E.isZero(0.0) && body_.moment_B.isZero(0.0));
-  if (loaded) outside = {body_.force_E, body_.moment_B};
-  unit_.forces(m, slice(dy, state_), ManAloneDynamics::A_ME(m), chute_ ? chute_->risers_on_man() : none,
+  if (loaded) outside = {body_.force_E, body_.moment_B, body_.force_B};
+  unit_.forces(m, slice(dy, state_), ManAloneDynamics::A_ME(m), harness_ ? harness_->risers_on_man() : none,
                body_.referenced ? body_.air : atmosphere(atmosphere_, m[11]), d, loaded ? &outside : nullptr);
 }
 

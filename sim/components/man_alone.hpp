@@ -5,9 +5,10 @@
 // w x r_SM, w_M = w_S, the seat's quaternion, r_M = r_S + A^T r_SM; sim/seat/man_alone.*);
 // at a `man_chute` start (a drop test of the recovery subsystem) he is free from the
 // start, placed by his seat with the canopy behind him. His derivative is his
-// own: his aerodynamics and rate damping in his air, the risers' wrench his seat's
-// recovery chute puts on him (its component computes it in the forces pass, before
-// every derivative), and what lines of other components put on his published body. He is
+// own: his aerodynamics and rate damping in his air, and what the force elements put
+// on his published body in the forces pass (his risers, line components of their own,
+// his harness's damper, and lines of other components); his `force.risers` channels
+// are the risers' and harness's share (HarnessComponent::risers_on_man). He is
 // named like his seat, so his channels and events keep their names ("man.ax",
 // "ground_impact"; "pilot.man.ax" in a system of seats); his landing ends the run.
 #include <string>
@@ -19,7 +20,7 @@
 namespace icarus {
 
 class EjectionSeatComponent;
-class RecoveryChuteComponent;
+class HarnessComponent;
 
 class ManAloneComponent : public Component {
  public:
@@ -54,7 +55,7 @@ class ManAloneComponent : public Component {
   void evaluate(const double* y, double* dy, ManAloneOutputs* d);
 
   const EjectionSeatComponent& seat_;
-  const RecoveryChuteComponent* chute_ = nullptr;  // the canopy on his risers
+  const HarnessComponent* harness_ = nullptr;  // where his risers meet him
   std::string prefix_;  // its seat's ("" alone, "pilot.")
   ManAloneDynamics unit_;
   AtmosphereModel atmosphere_;

@@ -22,30 +22,27 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
       seat_(seat),
       sys_(seat.model().system),
       wind_(seat.model().settings.wind_efcs_ft_s),
-      unit_(sys_.recovery_chute, sys_.man, seat.params(), wind_, 0),
+      unit_(sys_.recovery_chute, seat.params(), wind_, 0),
       starts_on_risers_(seat.model().settings.start == StartStage::man_chute) {
   state_ = declare_state("recovery chute (x y z xdot ydot zdot)", RecoveryChuteDynamics::state_size);
-  // its fill (k_RC, n), drag-area and mass scales, its risers (k_SRC, their hysteresis
-  // eta_RC: docs P-1) and the harness damper about their confluence (c_H, P-6)
-  declare_parameters({Param::k_SRC, Param::k_RC, Param::n_RC, Param::eta_RC, Param::c_H, Param::CDS_RC_scale,
-                      Param::m_RC_scale});
+  // its fill (k_RC, n), drag-area and mass scales (its risers' k_SRC and eta_RC are
+  // theirs, the harness damper's c_H the harness's)
+  declare_parameters({Param::k_RC, Param::n_RC, Param::CDS_RC_scale, Param::m_RC_scale});
   // sec. III.G: recovery line stretch (the WORD lanyard taut with the container open:
   // its reaction logs it, as the container's opening may), the ends of phases 1, 2
   // (spreader-gun fire, logged by its reaction) and 3 (riser stretch: seat/man
-  // separation), and each riser going taut or slack in phases 4-5 (a restart only)
+  // separation); each riser's taut or slack in phases 4-5 is the riser's own witness
   line_stretch_ = declare_witness("recovery_line_stretch", Crossing::rising, false);
   canopy_extracted_ = declare_witness("recovery_canopy_extracted", Crossing::rising, true);
   firing_lanyard_ = declare_witness("spreader_gun_fire", Crossing::rising, false);
   riser_stretch_ = declare_witness("seat_man_separation", Crossing::rising, true);
-  for (int side = 0; side < 2; ++side)
-    riser_[side] = declare_witness(std::string(riser_names[side]) + "_taut_or_slack", Crossing::either, false);
   line_stretch_event_ = declare_event("recovery_line_stretch");
   spreader_gun_event_ = declare_event("spreader_gun_fire");
   firing_lanyard_stretch_event_ = declare_event("firing_lanyard_stretch");  // docs P-7 (a bagged canopy)
   full_inflation_event_ = declare_event("full_inflation");
   canopy_stretch_event_ = declare_event("canopy_stretch");  // docs P-7
   container_open_event_ = event_name("recovery_container_open");  // its seat's sequencer's
-  // its channels, NaN while packed (the risers' until they carry the man)
+  // its channels, NaN while packed (the risers' are theirs)
   const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
   const std::string n = pre + body_name + ".";
   const RecoveryChuteOutputs& o = out_;
@@ -56,12 +53,25 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
   declare_channel(n + "drag_area", "ft^2", [&o] { return o.drag_area_ft2; });
   declare_channel(n + "alpha", "deg", [&o] { return o.alpha_rad / units::deg; });
   declare_channel(n + "added_mass", "slug", [&o] { return o.added_mass_slug; });
-  for (int side = 0; side < 2; ++side)
-    declare_channel(pre + "line." + riser_names[side] + ".tension", "lbf",
-                    [&o, side] { return o.riser_tension_lbf[side]; });
   body_.name = pre + body_name;
   body_.rigid = false;
   body_.publishes_air = false;  // before separation it flies in its seat's principal air (docs G-3)
+}
+
+LineSpec RecoveryChuteComponent::riser_spec(const EjectionSeatComponent& seat, int side) {
+  const SeatSystem& sys = seat.model().system;
+  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
+  LineSpec l(riser_names[side]);
+  l.owner = seat.name();
+  l.owner_has_its_peak = true;  // its seat's summary: peak_line_tension_lbf.riser_right
+  l.from = pre + "man." + riser_names[side];  // r_MRR, r_MLR
+  l.to = pre + body_name;
+  if (seat.model().settings.start != StartStage::man_chute) l.enters_on = {pre + "seat_man_separation"};
+  l.free_length_ft = sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft;
+  l.stiffness_param = Param::k_SRC;
+  l.hysteresis_param = Param::eta_RC;  // docs P-1
+  l.hysteresis_velocity_ft_s = sys.recovery_chute.riser_hysteresis_velocity_ft_s;
+  return l;
 }
 
 void RecoveryChuteComponent::kinematics(double, const double* y) {
@@ -95,6 +105,12 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
       if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == lanyard) lanyard_ = l;
     if (!lanyard_)
       throw std::logic_error("recovery chute of '" + name() + "': the assembly has no lanyard '" + lanyard + "'");
+  }
+  for (int side = 0; side < 2; ++side) {
+    const std::string n = pre + riser_names[side];
+    for (const auto& c : assembly.components())
+      if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == n) riser_[side] = l;
+    if (!riser_[side]) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no riser '" + n + "'");
   }
   if (!drogue_) throw std::logic_error("recovery chute of '" + name() + "': the assembly has no drogue beside it");
   if (!sequencer_)
@@ -167,15 +183,10 @@ void RecoveryChuteComponent::leave_container(double* y, EventControl& ctl) {
 }
 
 // What depends on the state alone: the reaction on the seat/man (phases 1-3) into its
-// published body, or the risers' wrench on the man and its own derivative (phases 3-5).
-void RecoveryChuteComponent::forces(double t, const double* y) {
-  risers_on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
-  if (!unit_.out()) return;
-  if (on_man()) {  // (its outputs too: they cost only their copies, and an output instant reads them)
-    risers_out_ = RecoveryChuteOutputs::inactive();
-    risers_on_man_ =
-        unit_.on_risers_forces(t, state(y), rate_, man_->state(y), man_body_->A_BE, man_body_->air, &risers_out_);
-  } else if (unit_.before_separation() && seat_moving()) {
+// published body (phases 3-5: its risers and the harness are their own components).
+void RecoveryChuteComponent::forces(double, const double* y) {
+  if (!unit_.out() || on_man()) return;
+  if (unit_.before_separation() && seat_moving()) {
     const double* s = seat_.seat_man_state(y);
     seat_A_ = seat_A(s);
     const Wrench w = unit_.reaction_on_seat(state(y), s, seat_A_);
@@ -187,9 +198,11 @@ void RecoveryChuteComponent::forces(double t, const double* y) {
 void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, RecoveryChuteOutputs* d) {
   if (!unit_.out()) return;
   double* rate = slice(dy, state_);
-  if (on_man()) {  // computed in this evaluation's forces pass
-    std::copy(rate_, rate_ + RecoveryChuteDynamics::state_size, rate);
-    if (d) *d = risers_out_;
+  if (on_man()) {
+    // on the man's risers: what they and the harness damper's reaction put on it (their
+    // forces pass), along the line from their attach midpoint, in his air (docs G-3)
+    const Vec3 suspension = 0.5 * (riser_[0]->from_position() + riser_[1]->from_position());
+    unit_.on_risers_forces(t, state(y), rate, body_.force_E, suspension, man_body_->air, d);
   } else if (unit_.before_separation() && seat_moving()) {
     // with what its extractor's line put on it in the forces pass (the WORD's lanyard,
     // docs P-8 the drogue's bridle; phases 1-2), in the seat/man's air (docs G-3: its
@@ -208,7 +221,6 @@ void RecoveryChuteComponent::output_derivatives(double t, const double* y, doubl
 
 bool RecoveryChuteComponent::witness_active(int i) const {
   using Stage = RecoveryChuteDynamics::Stage;
-  if (i == riser_[0] || i == riser_[1]) return on_man() && unit_.stage() == Stage::on_risers;
   if (!seat_moving()) return false;
   if (i == line_stretch_) {
     if (!sequencer_->unit().container_open() || unit_.stage() != Stage::packed) return false;
@@ -240,8 +252,6 @@ void RecoveryChuteComponent::witness_values(double, const double* y, double* g) 
                                                            : riser_stretch_;
     g[i] = unit_.phase_end_guard_ft(state(y), s, seat_A(s));
   }
-  if (witness_active(riser_[0]))
-    for (int side = 0; side < 2; ++side) g[riser_[side]] = unit_.riser_stretch_ft(side, state(y), man_->state(y));
 }
 
 void RecoveryChuteComponent::on_witness(int i, double* y, EventControl& ctl) {
@@ -262,7 +272,6 @@ void RecoveryChuteComponent::on_witness(int i, double* y, EventControl& ctl) {
     if (unit_.bagged())
       schedule(ctl, ctl.t_s() + sys_.recovery_chute.t_BS_s, timed_canopy_stretch, canopy_stretch_event_);
   }
-  // the risers (taut or slack): a restart only
 }
 
 void RecoveryChuteComponent::on_timed(int id, double* y, EventControl& ctl) {

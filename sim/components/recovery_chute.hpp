@@ -16,8 +16,11 @@
 //   integrates itself with what the WORD's lanyard put on its body ("<seat>.chute", a
 //   point mass) in the forces pass, in the seat's air (principal_air, docs G-3);
 // - phases 3-5, on the man alone's risers ("<seat>.man", whose pose and air his
-//   component publishes for it): in the forces pass it computes the risers' wrench on
-//   him (risers_on_man, which his component adds) and its own derivative, in his air.
+//   component publishes for it): the risers are line components of their own
+//   (riser_spec, built right after it, then his harness: sim/components/harness.*),
+//   from his attach points to its body; in the derivatives pass it integrates itself
+//   with what they and the harness damper's reaction put on its body, along the line
+//   from their attach midpoint, in his air.
 // What its events change elsewhere is the others' own reactions: `spreader_gun_fire` and
 // `seat_man_separation` cut the WORD's lanyard (the lanyard's own cut_on), and the separation
 // leaves the seat/man to the man alone and the seat alone (the seat's). It reacts to its
@@ -56,8 +59,10 @@ class RecoveryChuteComponent : public Component {
   double* state(double* y) const { return slice(y, state_); }
   // What its last recorded evaluation gave (its channels, its seat's summary).
   const RecoveryChuteOutputs& outputs() const { return out_; }
-  // The risers' wrench on the man alone (MACS) of the forces pass of this evaluation.
-  const Wrench& risers_on_man() const { return risers_on_man_; }
+  // Its riser `side` (0 right, 1 left: sec. III.G, F_MRR = -k_SRC (|r_RRRC| - l_SLRC -
+  // l_RISER) r/|r|, with the hysteresis of docs P-1) from the man's attach point to the
+  // canopy, in the run from seat/man separation (a man_chute start: from the start).
+  static LineSpec riser_spec(const EjectionSeatComponent& seat, int side);
 
   std::vector<Body*> bodies() override { return {&body_}; }
   void connect(Assembly& assembly) override;
@@ -95,7 +100,7 @@ class RecoveryChuteComponent : public Component {
   bool starts_on_risers_;  // a man_chute start (a drop test of the recovery subsystem)
   int state_ = -1;
   // its witnesses (local ids)
-  int line_stretch_ = -1, canopy_extracted_ = -1, firing_lanyard_ = -1, riser_stretch_ = -1, riser_[2] = {-1, -1};
+  int line_stretch_ = -1, canopy_extracted_ = -1, firing_lanyard_ = -1, riser_stretch_ = -1;
   std::string line_stretch_event_, spreader_gun_event_, firing_lanyard_stretch_event_, full_inflation_event_,
       canopy_stretch_event_, container_open_event_;
   Body* seat_body_ = nullptr;  // "<seat>.seat": the seat/man, published by its seat
@@ -106,10 +111,8 @@ class RecoveryChuteComponent : public Component {
   Body body_;  // the canopy (a point mass), as published for the lines that extract it
   const DrogueComponent* drogue_ = nullptr;  // without a WORD, its extractor (docs P-8)
   const SequencerComponent* sequencer_ = nullptr;  // the container open: line stretch may come
-  Wrench risers_on_man_{Vec3::Zero(), Vec3::Zero()};
+  const LineComponent* riser_[2] = {nullptr, nullptr};
   Mat3 seat_A_ = Mat3::Identity();  // the seat/man's A_SE of this evaluation (phases 1-3: its forces pass)
-  double rate_[RecoveryChuteDynamics::state_size] = {};  // its derivative from the forces pass (phases 3-5)
-  RecoveryChuteOutputs risers_out_ = RecoveryChuteOutputs::inactive();  // and its outputs
   RecoveryChuteOutputs out_ = RecoveryChuteOutputs::inactive();
 };
 

@@ -62,7 +62,7 @@ void SeatAloneComponent::derivatives(double, const double* y, double* dy) {
   }
   OutsideLoad outside;
   const bool loaded = body_.referenced && !(body_.force_E.isZero(0.0) && body_.moment_B.isZero(0.0));
-  if (loaded) outside = {body_.force_E, body_.moment_B};
+  if (loaded) outside = {body_.force_E, body_.moment_B, body_.force_B};
   double* ds = slice(dy, state_);
   unit_.forces(slice(y, state_), ds, &out_, loaded ? &outside : nullptr);
   w_dot_ = Vec3(ds[3], ds[4], ds[5]);

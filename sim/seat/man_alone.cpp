@@ -37,8 +37,8 @@ void ManAloneDynamics::forces(const double* m, double* dm, const Mat3& A_ME, con
   const Wrench aero = body_aero_wrench(man.aero, man.aero.r_ref, A_ME, m, wind_, air, 1.0, p_[Param::CF_M_scale],
                                        p_[Param::CM_M_scale], d ? &ast : nullptr);
   Wrench total = aero;
-  total += risers;
-  if (outside) total += Wrench{A_ME * outside->force_E, outside->moment_B};
+  // in his axes as each load was turned (the risers' F_RCRR = -A_ME F_MRR, sec. III.G)
+  if (outside) total += Wrench{outside->force_B, outside->moment_B};
   total.moment += rate_damping_moment(man.aero, A_ME, m, wind_, air.density_slug_ft3, p_[Param::damp_M_scale]);
   rigid_body_derivative(man.mass, m, A_ME, total.force, total.moment, units::g0_ft_s2, dm);
   if (d) {

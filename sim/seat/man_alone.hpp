@@ -48,9 +48,11 @@ class ManAloneDynamics {
   void start_free() { stage_ = Stage::free; }
 
   // --- forces ------------------------------------------------------------------------------
-  // Writes his derivative dm: aerodynamics (erratum 2, 9), rate damping and the risers'
-  // wrench (MACS), in the air given (at his C.G.: his seat system's one atmosphere after
-  // separation, docs G-3). `outside`: a load from another component (null: none).
+  // Writes his derivative dm: aerodynamics (erratum 2, 9), rate damping and the loads
+  // the assembly's force elements put on his body (`outside`, null: none: his risers,
+  // sec. III.G-H, and his harness, docs P-6, and any other line), in the air given (at
+  // his C.G.: his seat system's one atmosphere after separation, docs G-3). `risers`:
+  // the risers' and harness's share of them (MACS), for his outputs.
   void forces(const double* m, double* dm, const Mat3& A_ME, const Wrench& risers, const AirState& air,
               ManAloneOutputs* d, const OutsideLoad* outside = nullptr) const;
   // His C.G. above the terrain, ft.

@@ -5,8 +5,6 @@
 #include <limits>
 
 #include "sim/core/units.hpp"
-#include "sim/forces/elastic_line.hpp"
-#include "sim/forces/harness.hpp"
 #include "sim/forces/parachute.hpp"
 #include "sim/seat/points.hpp"
 
@@ -24,13 +22,12 @@ RecoveryChuteOutputs RecoveryChuteOutputs::inactive() {
   RecoveryChuteOutputs o;
   o.r_E = o.v_E = Vec3::Constant(nan);
   o.airspeed_ft_s = o.tau = o.drag_area_ft2 = o.alpha_rad = o.added_mass_slug = nan;
-  o.riser_tension_lbf[0] = o.riser_tension_lbf[1] = nan;
   return o;
 }
 
-RecoveryChuteDynamics::RecoveryChuteDynamics(const RecoveryChute& spec, const ManAlone& man, const ParameterSet& p,
-                                             const Vec3& wind_efcs, int slice)
-    : rc_(spec), man_(man), p_(p), wind_(wind_efcs), slice_(slice) {}
+RecoveryChuteDynamics::RecoveryChuteDynamics(const RecoveryChute& spec, const ParameterSet& p, const Vec3& wind_efcs,
+                                             int slice)
+    : rc_(spec), p_(p), wind_(wind_efcs), slice_(slice) {}
 
 double RecoveryChuteDynamics::mass_slug() const {
   return p_[Param::m_RC_scale] * rc_.mass_slug;  // a test's unknown (1: the file's weight)
@@ -71,12 +68,6 @@ double RecoveryChuteDynamics::phase_end_guard_ft(const double* y, const double* 
     case Stage::lines_and_risers: return gap - (rc_.l_SL_ft + rc_.l_riser_ft);             // separation
     default: return 0.0;
   }
-}
-
-double RecoveryChuteDynamics::riser_stretch_ft(int side, const double* y, const double* m) const {
-  const Mat3 A = dcm_from_quaternion(Quat4(m[6], m[7], m[8], m[9]));
-  const Vec3 attach = Vec3(m[10], m[11], m[12]) + A.transpose() * (side == 0 ? man_.r_MRR : man_.r_MLR);
-  return (Vec3(y[slice_], y[slice_ + 1], y[slice_ + 2]) - attach).norm() - (rc_.l_SL_ft + rc_.l_riser_ft);
 }
 
 Vec3 RecoveryChuteDynamics::strip_out_force(const Vec3& dv) const {
@@ -176,46 +167,22 @@ void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, 
   }
 }
 
-Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double* dy, const double* m,
-                                               const Mat3& A_ME, const AirState& air, RecoveryChuteOutputs* d) const {
+void RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double* dy, const Vec3& F_lines,
+                                             const Vec3& suspension_E, const AirState& air,
+                                             RecoveryChuteOutputs* d) const {
   // sec. III.G phases 3-5: the chute as a point mass with included + apparent air mass,
-  // the risers as tension-only springs to the man's attach points.
-  const ManAlone& man = man_;
+  // on its risers (F_MRC: tension-only springs to the man's attach points, line
+  // components of their own, and the harness damper's reaction, docs P-6: F_lines)
   const RecoveryChute& rc = rc_;
   const double* c = y + slice_;
-  const Vec3 V_M(m[0], m[1], m[2]), w_M(m[3], m[4], m[5]), r_M(m[10], m[11], m[12]);
   const Vec3 r_RC(c[0], c[1], c[2]), v_RC(c[3], c[4], c[5]);
-
-  // Risers: r_RRRC = r_RC - A_ME^T r_MRR - r_M; F_MRR = -k_SRC (|r| - l_SLRC - l_RISER) r/|r|.
-  // with the hysteresis of docs P-1 (eta_RC = 0: the printed law)
-  const ElasticLine riser{p_[Param::k_SRC], rc.l_SL_ft + rc.l_riser_ft, 0.0, p_[Param::eta_RC],
-                          rc.riser_hysteresis_velocity_ft_s};
-  const Vec3 pR = r_M + A_ME.transpose() * man.r_MRR, pL = r_M + A_ME.transpose() * man.r_MLR;
-  const Vec3 vR = A_ME.transpose() * (V_M + w_M.cross(man.r_MRR));
-  const Vec3 vL = A_ME.transpose() * (V_M + w_M.cross(man.r_MLR));
-  const LineState lr = evaluate_line(riser, pR, r_RC, vR, v_RC);
-  const LineState ll = evaluate_line(riser, pL, r_RC, vL, v_RC);
-  // F_RCRR = -A_ME F_MRR: the chute pulls the man at the attach points.
-  const Vec3 F_RCRR = -(A_ME * lr.force_on_B), F_RCLR = -(A_ME * ll.force_on_B);
-  Wrench risers{F_RCRR + F_RCLR, man.r_MRR.cross(F_RCRR) + man.r_MLR.cross(F_RCLR)};
-  Vec3 F_on_chute = lr.force_on_B + ll.force_on_B;  // F_MRC
-  if (p_[Param::c_H] > 0.0) {
-    // the harness damper about the riser midpoint (docs P-6), reacted by the canopy
-    const Vec3 conf_B = 0.5 * (man.r_MRR + man.r_MLR);
-    const HarnessLoad h = harness_load(p_[Param::c_H], A_ME.transpose() * w_M, 0.5 * (pR + pL), 0.5 * (vR + vL), r_RC,
-                                       v_RC, lr.tension_lbf + ll.tension_lbf, man.weight_lbf);
-    F_on_chute += h.force_on_canopy_E;
-    const Vec3 F_B = -(A_ME * h.force_on_canopy_E);
-    risers.force += F_B;
-    risers.moment += A_ME * h.moment_E + conf_B.cross(F_B);
-  }
 
   // Canopy aerodynamics. V_ARC = rdot_RC - W; alpha_RC from r_RRC (riser midpoint to
   // canopy); S C_D = S_p tau^n C_D while filling (S_p = D0^2/pi), collapsed outside the
   // table; the air of the man alone (docs G-3).
   const double rho = air.density_slug_ft3;
   const Vec3 V_A = v_RC - wind_;
-  const Vec3 r_RRC = r_RC - 0.5 * (pR + pL);
+  const Vec3 r_RRC = r_RC - suspension_E;
   const double tau = s_.full ? 1.0 : std::clamp((t - s_.t_fill_start_s) / s_.t_fill_s, 0.0, 1.0);
   parachute::CanopyLoad cl;
   const bool out_of_bag = s_.filling || s_.full;
@@ -228,7 +195,7 @@ Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double
     cl.alpha_rad = parachute::canopy_alpha_rad(V_A, r_RRC);
   }
   const double m_RC = mass_slug();
-  const Vec3 a_RC = (cl.force + F_on_chute - Vec3(0.0, m_RC * units::g0_ft_s2, 0.0)) / (m_RC + cl.added_mass_slug);
+  const Vec3 a_RC = (cl.force + F_lines - Vec3(0.0, m_RC * units::g0_ft_s2, 0.0)) / (m_RC + cl.added_mass_slug);
   particle_rate(dy + slice_, v_RC, a_RC);
   if (d) {
     d->r_E = r_RC;
@@ -238,10 +205,7 @@ Wrench RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double
     d->drag_area_ft2 = cl.drag_area_ft2;
     d->alpha_rad = cl.alpha_rad;
     d->added_mass_slug = cl.added_mass_slug;
-    d->riser_tension_lbf[0] = lr.tension_lbf;
-    d->riser_tension_lbf[1] = ll.tension_lbf;
   }
-  return risers;
 }
 
 }  // namespace icarus

@@ -1,8 +1,9 @@
 #pragma once
 // The SEU-3/A recovery chute (TR-3098 sec. III.G), its five phases in one place: its
 // stage (changed only by its own reactions), its point-mass slice of the seat system's
-// state, the forces of each phase, the guard values that end phases 1-3, the riser
-// witnesses of phases 4-5, and what it publishes to the outputs.
+// state, the forces of each phase, the guard values that end phases 1-3, and what it
+// publishes to the outputs (its risers of phases 4-5 are line components of their own,
+// sim/components/line.*, and the harness damper a force element: harness.*).
 //   phase 1, extraction: the canopy unfurls from its container on the WORD lanyard
 //   phase 2, firing lanyard: collapsed, on the lanyard until the spreader gun fires
 //   phase 3, lines and risers: filling from spreader-gun fire, free of the seat until
@@ -21,11 +22,10 @@
 namespace icarus {
 
 // What one evaluation of the chute gives its channels and its seat's summary (NaN
-// while it is in its container; riser tensions 0 before they carry the man).
+// while it is in its container). (Its risers are line components of their own.)
 struct RecoveryChuteOutputs {
   Vec3 r_E, v_E;  // EFCS
   double airspeed_ft_s = 0.0, tau = 0.0, drag_area_ft2 = 0.0, alpha_rad = 0.0, added_mass_slug = 0.0;
-  double riser_tension_lbf[2] = {0.0, 0.0};  // right, left
   static RecoveryChuteOutputs inactive();
 };
 
@@ -47,8 +47,7 @@ class RecoveryChuteDynamics {
 
   // `slice`: offset of the chute's 6 states (x y z, xdot ydot zdot; EFCS) in the `y`
   // its functions are given (0: y is its own state).
-  RecoveryChuteDynamics(const RecoveryChute& spec, const ManAlone& man, const ParameterSet& p, const Vec3& wind_efcs,
-                        int slice);
+  RecoveryChuteDynamics(const RecoveryChute& spec, const ParameterSet& p, const Vec3& wind_efcs, int slice);
 
   int slice() const { return slice_; }
   const RunState& state() const { return s_; }
@@ -100,22 +99,20 @@ class RecoveryChuteDynamics {
   // strip-out force (phase 1, at r_SRC) or of the lines paying out of a bag (phase 3, at
   // r_SR): force EFCS, moment about its C.G. in SMCS. A function of the state alone.
   Wrench reaction_on_seat(const double* y, const double* seat, const Mat3& A_SE) const;
-  // Phases 3-5 on the man alone (state m, A_ME): writes the chute's derivative and
-  // returns the risers' (and harness damper's) wrench on the man, MACS.
-  Wrench on_risers_forces(double t, const double* y, double* dy, const double* man_state, const Mat3& A_ME,
-                          const AirState& air, RecoveryChuteOutputs* d) const;
+  // Phases 3-5 on the man alone's risers: writes the chute's derivative. F_lines: what
+  // its risers and the harness damper's reaction put on it (EFCS); suspension_E: the
+  // risers' attach midpoint on the man (r_RRC runs from it to the canopy).
+  void on_risers_forces(double t, const double* y, double* dy, const Vec3& F_lines, const Vec3& suspension_E,
+                        const AirState& air, RecoveryChuteOutputs* d) const;
 
   // --- guards ------------------------------------------------------------------------------
   // |r_RRC|: the seat's riser midpoint r_SR to the canopy, ft.
   double riser_gap_ft(const double* y, const double* seat, const Mat3& A_SE) const;
   // The guard ending the current phase 1-3 (gap minus the length that ends it).
   double phase_end_guard_ft(const double* y, const double* seat, const Mat3& A_SE) const;
-  // Riser `side` (0 right, 1 left) length minus free length (> 0: taut), phases 4-5.
-  double riser_stretch_ft(int side, const double* y, const double* man_state) const;
 
  private:
   const RecoveryChute& rc_;
-  const ManAlone& man_;
   const ParameterSet& p_;
   Vec3 wind_;
   int slice_;

@@ -1,0 +1,58 @@
+#include "sim/components/harness.hpp"
+
+#include "sim/components/assembly.hpp"
+#include "sim/components/ejection_seat.hpp"
+#include "sim/components/line.hpp"
+#include "sim/components/recovery_chute.hpp"
+
+namespace icarus {
+
+HarnessComponent::HarnessComponent(const EjectionSeatComponent& seat)
+    : Component(seat.name()),
+      seat_(seat),
+      c_H_(seat.params()[Param::c_H]),
+      reference_tension_lbf_(seat.model().system.man.weight_lbf),
+      r_MRR_(seat.model().system.man.r_MRR),
+      r_MLR_(seat.model().system.man.r_MLR) {
+  declare_parameter(Param::c_H);  // docs P-6
+}
+
+void HarnessComponent::connect(Assembly& assembly) {
+  const std::string pre = name().empty() ? std::string() : name() + ".";
+  man_ = assembly.find_body(pre + "man");
+  chute_ = assembly.find_body(pre + RecoveryChuteComponent::body_name);
+  if (!man_ || !chute_) throw std::logic_error("harness of '" + name() + "': no man or recovery canopy body");
+  for (int side = 0; side < 2; ++side) {
+    const std::string n = pre + RecoveryChuteComponent::riser_names[side];
+    for (const auto& c : assembly.components())
+      if (auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->name() == n) riser_[side] = l;
+    if (!riser_[side]) throw std::logic_error("harness of '" + name() + "': the assembly has no riser '" + n + "'");
+    reads_in_the_same_pass(*riser_[side], "the harness: its riser's pull and tension (forces pass)");
+  }
+}
+
+void HarnessComponent::forces(double, const double*) {
+  on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
+  if (!riser_[0]->present() || !riser_[1]->present()) return;
+  // the risers' pull on the man in his axes, each turned on its own (F_RCRR = -A_ME
+  // F_MRR), as his body summed them
+  const Mat3& A_ME = man_->A_BE;
+  const Vec3 F_RCRR = -(A_ME * riser_[0]->force_on_to()), F_RCLR = -(A_ME * riser_[1]->force_on_to());
+  on_man_ = Wrench{F_RCRR + F_RCLR, r_MRR_.cross(F_RCRR) + r_MLR_.cross(F_RCLR)};
+  if (c_H_ <= 0.0) return;
+  // the damper about the riser midpoint (docs P-6), reacted by the canopy
+  const Vec3 pR = man_->point_position(r_MRR_), pL = man_->point_position(r_MLR_);
+  const Vec3 vR = man_->point_velocity(r_MRR_), vL = man_->point_velocity(r_MLR_);
+  const Vec3 conf_B = 0.5 * (r_MRR_ + r_MLR_);
+  const HarnessLoad h = harness_load(c_H_, A_ME.transpose() * man_->w_B, 0.5 * (pR + pL), 0.5 * (vR + vL), chute_->r_E,
+                                     chute_->v_E, riser_[0]->tension_lbf() + riser_[1]->tension_lbf(),
+                                     reference_tension_lbf_);
+  chute_->force_E += h.force_on_canopy_E;
+  const Vec3 F_B = -(A_ME * h.force_on_canopy_E);
+  const Vec3 M_B = A_ME * h.moment_E + conf_B.cross(F_B);
+  man_->add_body_wrench(F_B, M_B);
+  on_man_.force += F_B;
+  on_man_.moment += M_B;
+}
+
+}  // namespace icarus

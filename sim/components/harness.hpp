@@ -1,0 +1,44 @@
+#pragma once
+// The man's harness (issue 9), where his recovery chute's risers meet him: a force
+// element of its own, built beside his seat after the two risers (line components) and
+// before the man alone, named like them. In the forces pass, once the risers carry him
+// (phases 4-5), it
+// - adds its rotational damper about the riser confluence (docs P-6, not in TR-3098:
+//   sim/forces/harness.*, c_H) into the man's body and, its reaction, into the canopy's,
+//   from the risers' tensions of the same pass;
+// - keeps what the risers and the damper put on the man, in his axes (risers_on_man:
+//   F_RCRR + F_RCLR = -A_ME (F_MRR + F_MLR), their moments about his C.G., and the
+//   damper's), for his `force.risers` channels: the load the harness takes from the
+//   risers and hands to him.
+#include <string>
+
+#include "sim/components/component.hpp"
+#include "sim/forces/harness.hpp"
+
+namespace icarus {
+
+class EjectionSeatComponent;
+class LineComponent;
+
+class HarnessComponent : public Component {
+ public:
+  explicit HarnessComponent(const EjectionSeatComponent& seat);
+  const EjectionSeatComponent& seat() const { return seat_; }
+  void connect(Assembly& assembly) override;
+  void forces(double t, const double* y) override;
+  // The risers' and the damper's wrench on the man (MACS) of this evaluation's forces
+  // pass (zero while they do not carry him).
+  const Wrench& risers_on_man() const { return on_man_; }
+
+ private:
+  const EjectionSeatComponent& seat_;
+  double c_H_;
+  double reference_tension_lbf_;  // the man's weight: s(T) = T / (T + W)
+  Vec3 r_MRR_, r_MLR_;            // his riser attach points (MACS)
+  Body* man_ = nullptr;
+  Body* chute_ = nullptr;
+  const LineComponent* riser_[2] = {nullptr, nullptr};
+  Wrench on_man_{Vec3::Zero(), Vec3::Zero()};
+};
+
+}  // namespace icarus
