@@ -129,7 +129,7 @@ void DrogueComponent::evaluate(double t, const double* y, double* dy, DrogueOutp
   if (unit_.line_stretched()) {
     if (!bridle_->present())
       throw std::logic_error("drogue of '" + name() + "': its chute fills on a bridle with no other end");
-    anchor = bridle_->from_position();
+    anchor = bridle_->from_r();  // (its forces pass)
   }
   unit_.forces(t, state(y), slice(dy, state_), body_.force_E, anchor, seat_.dynamics().principal_air(), d);
 }

@@ -32,27 +32,31 @@ void HarnessComponent::connect(Assembly& assembly) {
 }
 
 void HarnessComponent::forces(double, const double*) {
-  on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
-  if (!riser_[0]->present() || !riser_[1]->present()) return;
-  // the risers' pull on the man in his axes, each turned on its own (F_RCRR = -A_ME
-  // F_MRR), as his body summed them
+  damper_on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
+  if (c_H_ <= 0.0 || !riser_[0]->present() || !riser_[1]->present()) return;
+  // the damper about the riser midpoint (docs P-6), reacted by the canopy; the risers'
+  // attach points as their lines took them in this pass
   const Mat3& A_ME = man_->A_BE;
-  const Vec3 F_RCRR = -(A_ME * riser_[0]->force_on_to()), F_RCLR = -(A_ME * riser_[1]->force_on_to());
-  on_man_ = Wrench{F_RCRR + F_RCLR, r_MRR_.cross(F_RCRR) + r_MLR_.cross(F_RCLR)};
-  if (c_H_ <= 0.0) return;
-  // the damper about the riser midpoint (docs P-6), reacted by the canopy
-  const Vec3 pR = man_->point_position(r_MRR_), pL = man_->point_position(r_MLR_);
-  const Vec3 vR = man_->point_velocity(r_MRR_), vL = man_->point_velocity(r_MLR_);
   const Vec3 conf_B = 0.5 * (r_MRR_ + r_MLR_);
-  const HarnessLoad h = harness_load(c_H_, A_ME.transpose() * man_->w_B, 0.5 * (pR + pL), 0.5 * (vR + vL), chute_->r_E,
-                                     chute_->v_E, riser_[0]->tension_lbf() + riser_[1]->tension_lbf(),
-                                     reference_tension_lbf_);
+  const HarnessLoad h = harness_load(c_H_, A_ME.transpose() * man_->w_B, 0.5 * (riser_[0]->from_r() + riser_[1]->from_r()),
+                                     0.5 * (riser_[0]->from_v() + riser_[1]->from_v()), chute_->r_E, chute_->v_E,
+                                     riser_[0]->tension_lbf() + riser_[1]->tension_lbf(), reference_tension_lbf_);
   chute_->force_E += h.force_on_canopy_E;
   const Vec3 F_B = -(A_ME * h.force_on_canopy_E);
-  const Vec3 M_B = A_ME * h.moment_E + conf_B.cross(F_B);
-  man_->add_body_wrench(F_B, M_B);
-  on_man_.force += F_B;
-  on_man_.moment += M_B;
+  damper_on_man_ = Wrench{F_B, A_ME * h.moment_E + conf_B.cross(F_B)};
+  man_->add_body_wrench(damper_on_man_.force, damper_on_man_.moment);
+}
+
+Wrench HarnessComponent::risers_on_man() const {
+  if (!riser_[0]->present() || !riser_[1]->present()) return Wrench{Vec3::Zero(), Vec3::Zero()};
+  // the risers' pull on the man in his axes, each turned on its own (F_RCRR = -A_ME
+  // F_MRR), as his body summed them, then the damper's
+  const Mat3& A_ME = man_->A_BE;
+  const Vec3 F_RCRR = -(A_ME * riser_[0]->force_on_to()), F_RCLR = -(A_ME * riser_[1]->force_on_to());
+  Wrench w{F_RCRR + F_RCLR, r_MRR_.cross(F_RCRR) + r_MLR_.cross(F_RCLR)};
+  w.force += damper_on_man_.force;
+  w.moment += damper_on_man_.moment;
+  return w;
 }
 
 }  // namespace icarus

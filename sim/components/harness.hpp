@@ -6,7 +6,7 @@
 // - adds its rotational damper about the riser confluence (docs P-6, not in TR-3098:
 //   sim/forces/harness.*, c_H) into the man's body and, its reaction, into the canopy's,
 //   from the risers' tensions of the same pass;
-// - keeps what the risers and the damper put on the man, in his axes (risers_on_man:
+// - gives what the risers and the damper put on the man, in his axes (risers_on_man:
 //   F_RCRR + F_RCLR = -A_ME (F_MRR + F_MLR), their moments about his C.G., and the
 //   damper's), for his `force.risers` channels: the load the harness takes from the
 //   risers and hands to him.
@@ -27,8 +27,8 @@ class HarnessComponent : public Component {
   void connect(Assembly& assembly) override;
   void forces(double t, const double* y) override;
   // The risers' and the damper's wrench on the man (MACS) of this evaluation's forces
-  // pass (zero while they do not carry him).
-  const Wrench& risers_on_man() const { return on_man_; }
+  // pass (zero while they do not carry him): his outputs' (computed when asked).
+  Wrench risers_on_man() const;
 
  private:
   const EjectionSeatComponent& seat_;
@@ -38,7 +38,7 @@ class HarnessComponent : public Component {
   Body* man_ = nullptr;
   Body* chute_ = nullptr;
   const LineComponent* riser_[2] = {nullptr, nullptr};
-  Wrench on_man_{Vec3::Zero(), Vec3::Zero()};
+  Wrench damper_on_man_{Vec3::Zero(), Vec3::Zero()};  // MACS, of this forces pass
 };
 
 }  // namespace icarus

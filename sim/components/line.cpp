@@ -120,7 +120,9 @@ void LineComponent::forces(double, const double*) {
   }
   const End& e = end();
   const Vec3 pA = e.a->point_position(e.rho_a), pB = e.b->point_position(e.rho_b);
-  const LineState s = evaluate_line(line_, pA, pB, e.a->point_velocity(e.rho_a), e.b->point_velocity(e.rho_b));
+  from_r_ = pA;
+  from_v_ = e.a->point_velocity(e.rho_a);
+  const LineState s = evaluate_line(line_, pA, pB, from_v_, e.b->point_velocity(e.rho_b));
   tension_lbf_ = s.tension_lbf;
   force_on_to_ = s.force_on_B;
   // F on B along the line; A is pulled the other way at its point (F_RCRR = -A F_MRR)

@@ -78,6 +78,10 @@ class LineComponent : public Component {
   const End& end() const { return ends_[static_cast<std::size_t>(current_)]; }
   // Where its `from` end is now, as its body publishes it (a logic error when loose).
   Vec3 from_position() const;
+  // Its ends' positions and velocities (EFCS) of this evaluation's forces pass, while
+  // present (what a force element beside it or its owner's derivative reads again).
+  const Vec3& from_r() const { return from_r_; }
+  const Vec3& from_v() const { return from_v_; }
   bool present() const {
     const End& e = end();
     return stage_ == Stage::in && e.a && e.b && e.a->active && e.b->active;
@@ -92,6 +96,7 @@ class LineComponent : public Component {
   Stage stage_ = Stage::in;
   double tension_lbf_ = 0.0;
   Vec3 force_on_to_ = Vec3::Zero();
+  Vec3 from_r_ = Vec3::Zero(), from_v_ = Vec3::Zero();
 };
 
 }  // namespace icarus

@@ -75,7 +75,8 @@ void ManAloneComponent::evaluate(const double* y, double* dy, ManAloneOutputs* d
   OutsideLoad outside;
   const bool loaded = body_.referenced && !(body_.force_E.isZero(0.0) && body_.moment_B.isZero(0.0));
   if (loaded) outside = {body_.force_E, body_.moment_B, body_.force_B};
-  unit_.forces(m, slice(dy, state_), ManAloneDynamics::A_ME(m), harness_ ? harness_->risers_on_man() : none,
+  // (the risers' and harness's share of it: his outputs' only)
+  unit_.forces(m, slice(dy, state_), ManAloneDynamics::A_ME(m), d && harness_ ? harness_->risers_on_man() : none,
                body_.referenced ? body_.air : atmosphere(atmosphere_, m[11]), d, loaded ? &outside : nullptr);
 }
 

@@ -201,7 +201,7 @@ void RecoveryChuteComponent::evaluate(double t, const double* y, double* dy, Rec
   if (on_man()) {
     // on the man's risers: what they and the harness damper's reaction put on it (their
     // forces pass), along the line from their attach midpoint, in his air (docs G-3)
-    const Vec3 suspension = 0.5 * (riser_[0]->from_position() + riser_[1]->from_position());
+    const Vec3 suspension = 0.5 * (riser_[0]->from_r() + riser_[1]->from_r());  // (their forces pass)
     unit_.on_risers_forces(t, state(y), rate, body_.force_E, suspension, man_body_->air, d);
   } else if (unit_.before_separation() && seat_moving()) {
     // with what its extractor's line put on it in the forces pass (the WORD's lanyard,
