@@ -125,6 +125,17 @@ struct Body {
   }
 };
 
+// A point mass an ejection seat deploys (its drogue, its WORD, its canopy), as published
+// for the lines tied to it: no attitude, and no air of its own (it flies in the seat's
+// principal air, docs G-3).
+inline Body seat_point_mass(std::string name) {
+  Body b;
+  b.name = std::move(name);
+  b.rigid = false;
+  b.publishes_air = false;
+  return b;
+}
+
 // One output channel: declared once by the component that computes it.
 struct ChannelSpec {
   std::string name, unit;

@@ -41,17 +41,13 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
   declare_channel3(n, "x", "y", "z", "ft", [&o] { return o.r_E; });
   declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", [&o] { return o.v_E; });
   declare_channel(n + "tau", "-", [&o] { return o.tau; });
-  body_.name = pre + body_name;
-  body_.rigid = false;
-  body_.publishes_air = false;  // it flies in its seat's principal air (docs G-3)
+  body_ = seat_point_mass(pre + body_name);
 }
 
 LineSpec DrogueComponent::bridle_spec(const EjectionSeatComponent& seat) {
   const SeatSystem& sys = seat.model().system;
-  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
-  LineSpec l(bridle_name);
-  l.owner = seat.name();
-  l.owner_has_its_peak = true;  // its seat's summary: peak_line_tension_lbf.drogue_bridle
+  LineSpec l = LineSpec::of_seat(seat.name(), bridle_name);  // summary.json: peak_line_tension_lbf.drogue_bridle
+  const std::string pre = l.prefix();
   l.from = pre + "seat.drogue_bridle";  // r_SWRDR
   l.to = pre + body_name;
   // out with its container (a drogue test: at line stretch)

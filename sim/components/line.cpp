@@ -21,8 +21,7 @@ LineComponent::LineComponent(LineSpec spec, const ParameterSet& p)
   declare_witness("taut", Crossing::either, false);
   if (spec_.stiffness_param) declare_parameter(*spec_.stiffness_param);
   if (spec_.hysteresis_param) declare_parameter(*spec_.hysteresis_param);
-  const std::string pre = spec_.owner.empty() ? std::string() : spec_.owner + ".";
-  declare_channel(pre + "line." + spec_.name + ".tension", "lbf", [this] { return reading(); });
+  declare_channel(spec_.prefix() + "line." + spec_.name + ".tension", "lbf", [this] { return reading(); });
 }
 
 // What a load cell on it reads: nothing while stowed or cut; zero while its other end

@@ -46,7 +46,16 @@ struct LineSpec : ComponentSpec {
   double hysteresis = 0.0;                 // eta (docs P-1; 0: the printed spring)
   std::optional<Param> hysteresis_param;   // a fit parameter (the risers' eta_RC)
   double hysteresis_velocity_ft_s = 1.0;   // v_h
-  std::string component_name() const { return owner.empty() ? name : owner + "." + name; }
+  std::string component_name() const { return prefix() + name; }
+  std::string prefix() const { return owner.empty() ? std::string() : owner + "."; }  // its owner's names' start
+  // A line of an ejection seat (its bridle, lanyard, risers): named under the seat, its
+  // peak the seat's summary's.
+  static LineSpec of_seat(const std::string& seat_name, std::string line_name) {
+    LineSpec l(std::move(line_name));
+    l.owner = seat_name;
+    l.owner_has_its_peak = true;
+    return l;
+  }
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 

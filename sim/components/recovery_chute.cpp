@@ -53,17 +53,13 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
   declare_channel(n + "drag_area", "ft^2", [&o] { return o.drag_area_ft2; });
   declare_channel(n + "alpha", "deg", [&o] { return o.alpha_rad / units::deg; });
   declare_channel(n + "added_mass", "slug", [&o] { return o.added_mass_slug; });
-  body_.name = pre + body_name;
-  body_.rigid = false;
-  body_.publishes_air = false;  // before separation it flies in its seat's principal air (docs G-3)
+  body_ = seat_point_mass(pre + body_name);
 }
 
 LineSpec RecoveryChuteComponent::riser_spec(const EjectionSeatComponent& seat, int side) {
   const SeatSystem& sys = seat.model().system;
-  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
-  LineSpec l(riser_names[side]);
-  l.owner = seat.name();
-  l.owner_has_its_peak = true;  // its seat's summary: peak_line_tension_lbf.riser_right
+  LineSpec l = LineSpec::of_seat(seat.name(), riser_names[side]);  // summary.json: peak_line_tension_lbf.riser_*
+  const std::string pre = l.prefix();
   l.from = pre + "man." + riser_names[side];  // r_MRR, r_MLR
   l.to = pre + body_name;
   if (seat.model().settings.start != StartStage::man_chute) l.enters_on = {pre + "seat_man_separation"};

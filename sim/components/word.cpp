@@ -28,17 +28,13 @@ WordComponent::WordComponent(const EjectionSeatComponent& seat)
   declare_channel3(n, "x", "y", "z", "ft", [&o] { return o.r_E; });
   declare_channel3(n, "xdot", "ydot", "zdot", "ft/s", [&o] { return o.v_E; });
   declare_channel(n + "thrust", "lbf", [&o] { return o.thrust_lbf; });
-  body_.name = pre + body_name;
-  body_.rigid = false;
-  body_.publishes_air = false;  // it flies in its seat's principal air (docs G-3)
+  body_ = seat_point_mass(pre + body_name);
 }
 
 LineSpec WordComponent::lanyard_spec(const EjectionSeatComponent& seat) {
   const SeatSystem& sys = seat.model().system;
-  const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
-  LineSpec l(lanyard_name);
-  l.owner = seat.name();
-  l.owner_has_its_peak = true;  // its seat's summary: peak_line_tension_lbf.word_lanyard
+  LineSpec l = LineSpec::of_seat(seat.name(), lanyard_name);  // summary.json: peak_line_tension_lbf.word_lanyard
+  const std::string pre = l.prefix();
   l.enters_on = {pre + "word_ignition"};
   l.from = pre + "seat.head_box";  // r_SRCC: F_WRDS = -A_SE F_SWRD on the seat/man
   l.to = pre + body_name;
