@@ -56,6 +56,7 @@ std::string man_and_chute_as_components(const fs::path& dir) {
   body["inertia_slug_ft2"] = man["inertia_slug_ft2"];
   body["attach_points_ft"]["riser_right"] = vec(sys.man.r_MRR);
   body["attach_points_ft"]["riser_left"] = vec(sys.man.r_MLR);
+  body["line_stretch_attitude"] = "upright";  // as the man_chute start places him (docs P-9)
   YAML::Node aero;
   for (const auto& kv : man["aerodynamics"])
     if (kv.first.as<std::string>() != "reference_point_ccs_ft") aero[kv.first.as<std::string>()] = kv.second;
@@ -85,6 +86,7 @@ std::string man_and_chute_as_components(const fs::path& dir) {
     line["length_ft"] = sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft;
     line["stiffness_lbf_ft"] = rc["riser_stiffness_lbf_ft"];
     line["stiffness_param"] = "k_SRC";
+    line["hysteresis"] = 0.0;  // the printed spring (a system file's line is textile by default, docs P-9)
     YAML::Node li;
     li["line"] = line;
     root["components"].push_back(li);

@@ -178,7 +178,7 @@ TEST(Config, AngleOutOfRange) {
 
 TEST(Config, DirectionCosinesMustFormAUnitVector) {
   TempDir d;
-  const std::string text = system_with("thrust_direction_angles_deg: [80.0, 10.0, 90.0]",
+  const std::string text = system_with("thrust_direction_angles_deg: [75.96375653446, 14.03624346554, 90.0]",
                                        "thrust_direction_angles_deg: [80.0, 30.0, 90.0]");
   const std::string p = d.write("sys.yaml", text);
   expect_error(config::check_file(p), p, line_of(text, "[80.0, 30.0"),

@@ -40,9 +40,10 @@ TEST(SustainerRocket, ThrustAlongEq6UnitVectors) {
   EXPECT_NEAR(s.u_RR.norm(), 1.0, 1e-12);
   const Wrench w = sbr_wrench(s, 2000.0, 2000.0);
   EXPECT_NEAR(w.force.norm(), 4000.0, 1e-9);  // parallel motors
-  // the thrust line is 10 deg forward of the rails: it pushes up the spine (-z_S)
-  EXPECT_LT(w.force.z(), -3900.0);
-  EXPECT_NEAR(std::atan2(w.force.x(), -w.force.z()) / deg, 10.0, 1e-9);
+  // the thrust line is atan(0.3 / 1.2) = 14.04 deg forward of the rails, through the
+  // seat/man C.G. (docs P-9): it pushes up the spine (-z_S)
+  EXPECT_LT(w.force.z(), -3850.0);
+  EXPECT_NEAR(std::atan2(w.force.x(), -w.force.z()), std::atan2(0.3, 1.2), 1e-9);
 }
 
 TEST(SliderBlocks, SpringForceOpposesDisplacementAndActsAtTheContactPoint) {

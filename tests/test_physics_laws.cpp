@@ -187,11 +187,12 @@ TEST(WordAxis, ConfiguredUpTheSpineTheWordClimbsAboveTheSeat) {
   ASSERT_NE(test::slurp(src("configs/systems/seu3a.yaml")).find("inertia_thrust_axis_ccs: [0.0, 1.0, 0.0]"), std::string::npos);
   const std::string printed_case =
       test::case_with_system(dir, "configs/cases/zero-zero.yaml", test::seat_file_with_printed_word_axis());
-  // released at 1.16 s, while the seat rises nose up (the bundled 1.5 s delay fires it
-  // at 1.68 s, with the seat pitched through -38 deg by then: up its spine is no longer up)
+  // released at 0.58 s, while the seat rises upright and before its drogue stretches its
+  // line (0.84 s; docs P-9): the bundled 1.5 s delay fires it at 1.70 s, on the drogue's
+  // bridle, as a Drogue-WORD
   auto word_above_seat = [](const Model& m) {
     ParameterSet p = m.nominal();
-    p[Param::delay_short] = 1.0;
+    p[Param::delay_short] = 0.4;
     const Trajectory t = simulate(m, p);
     const double ti = t.event_time("word_ignition").value();
     const int wy = t.column("word.y"), sy = t.column("seat.y");
@@ -247,9 +248,10 @@ TEST(HarnessDamper, TheManStopsTumblingTwoSecondsAfterTheSnatch) {
     return worst;
   };
   // the printed model still tumbles (2,267 deg/s with the printed seat data, 370 with the
-  // recalibrated sequence); the damper takes it under 200 deg/s
+  // recalibrated sequence, 178 since its rockets push through its C.G., docs P-9); the
+  // damper takes it under 200 deg/s and halves it
   const double tumbling = late_rate(0.0), damped = late_rate(50.0);
-  EXPECT_GT(tumbling, 300.0);
+  EXPECT_GT(tumbling, 150.0) << "damped " << damped;
   EXPECT_LT(damped, 200.0);
   EXPECT_LT(damped, 0.5 * tumbling);
 }

@@ -651,7 +651,7 @@ TEST(RecoveryChuteComponent, TheRisersAndTheHarnessCarryTheManAndPullTheCanopyBa
 TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedBody) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
   const ParameterSet p = m.nominal();
-  MidRun run = mid_run(m, p, 1.25);
+  MidRun run = mid_run(m, p, 1.30);
   const std::unique_ptr<Assembly>& a = run.assembly;
   SeatManDynamics& alone = *run.alone;
   std::vector<double>& y = run.y;
@@ -661,8 +661,8 @@ TEST(RecoveryChuteComponent, TheStripOutReactionPullsTheSeatThroughItsPublishedB
     if (const auto* rc = dynamic_cast<const RecoveryChuteComponent*>(c.get())) chute = rc;
   ASSERT_TRUE(chute);
   ASSERT_EQ(chute->unit().stage(), RecoveryChuteDynamics::Stage::extraction);
-  a->derivatives(1.25, y.data(), dy.data());
-  alone(1.25, y.data(), dz.data());  // its layout is the assembly's first states
+  a->derivatives(1.30, y.data(), dy.data());
+  alone(1.30, y.data(), dz.data());  // its layout is the assembly's first states
   const int at = alone.layout().seat;
   const double* s = y.data() + at;
   const Mat3 A_SE = dcm_from_quaternion(Quat4(s[6], s[7], s[8], s[9]));

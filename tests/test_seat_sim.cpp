@@ -128,7 +128,7 @@ TEST(Events, BundledCasesProduceTheNamedSequence) {
                  de = at("dart_end"), re = at("rail_exit");
     EXPECT_LT(ci, cu) << c;
     EXPECT_LT(cu, ri) << c;
-    EXPECT_LT(ri, cs) << c;  // the SBR ignites before catapult separation (sec. II)
+    EXPECT_GT(ri, cs) << c;  // the SBR ignites after catapult separation (docs P-9: not on the rails)
     EXPECT_LE(cs, re) << c;
     EXPECT_LT(ds, de) << c;
     EXPECT_LT(ds, bo) << c;

@@ -117,10 +117,11 @@ TEST_P(DecisionTable, BundledCaseTakesItsRowInTheDocumentedOrder) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rows, DecisionTable,
-    // the short delay of the recalibrated seat (1.0 s, for the canopy to fill above the
+    // the short delay of the recalibrated seat (1.5 s, for the canopy to fill above the
     // man at zero/zero) lets the drogue stretch first at 150-200 KEAS (0.6-0.7 s): those
-    // take the Drogue-WORD; only at zero/zero does the Inertia-WORD fire
-    ::testing::Values(Expect{"zero-zero", "low-speed-low-altitude", "inertia-word", false, true},
+    // take the Drogue-WORD; and at zero/zero too since the seat no longer somersaults
+    // (docs P-9: its drogue stretches at 0.84 s, the WORD ignites at 1.70 s)
+    ::testing::Values(Expect{"zero-zero", "low-speed-low-altitude", "drogue-word", true, true},
                       Expect{"sled-150kt", "low-speed-low-altitude", "drogue-word", true, true},
                       Expect{"flight-200kt-20000ft", "low-speed-high-altitude", "drogue-word", true, false},
                       Expect{"flight-300kt-5000ft", "high-speed-low-altitude", "drogue-word", true, true},

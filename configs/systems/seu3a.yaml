@@ -64,15 +64,22 @@ catapult:
     thrust_lbf: [0.0, 2700., 2430., 0.0]
 
 sustainer_rocket:                # seat-back rockets (SBR)
-  ignition_time_s: 0.160         # t_RI: at catapult separation (0.170 s; sec. II); assumed
+  # t_RI: 10 ms after catapult separation (0.170 s at zero/zero, 0.168-0.172 s in every
+  # bundled case), so that the rocket does not add to the catapult on the rails (docs
+  # P-9: at 0.160 s the two added to 19-21 g); assumed
+  ignition_time_s: 0.180
   right:
     nozzle_ccs_ft: [0.3, 0.8, 0.5]        # r_CRSBR; assumed
-    thrust_direction_angles_deg: [80.0, 10.0, 90.0]  # (alpha, beta, gamma)_RSBR wrt CCS
+    # (alpha, beta, gamma)_RSBR wrt CCS: the thrust line in the nozzles' x-y plane
+    # through the seat/man C.G. r_CS (tan(beta) = 0.3 / 1.2 ft), so that the pair
+    # pitches the seat by nothing over its burn (docs P-9; was [80, 10, 90]: 0.087 ft
+    # below it, 350 deg/s of pitch at burnout); as real seats cant their rockets
+    thrust_direction_angles_deg: [75.96375653446, 14.03624346554, 90.0]
     time_s:     [0.0, 0.010, 0.240, 0.250]
     thrust_lbf: [0.0, 2000., 2000., 0.0]  # assumed: ~10 g for 0.25 s
   left:
     nozzle_ccs_ft: [0.3, 0.8, -0.5]
-    thrust_direction_angles_deg: [80.0, 10.0, 90.0]
+    thrust_direction_angles_deg: [75.96375653446, 14.03624346554, 90.0]
     time_s:     [0.0, 0.010, 0.240, 0.250]
     thrust_lbf: [0.0, 2000., 2000., 0.0]
 

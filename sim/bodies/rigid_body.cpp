@@ -64,6 +64,23 @@ Mat3 release_upright(double true_airspeed_ft_s, double altitude_ft, double fligh
   return A_BE;
 }
 
+Mat3 turn_point_toward(double* b, const Vec3& point_B, const Vec3& dir_E) {
+  const Quat4 q0(b[6], b[7], b[8], b[9]);
+  const Mat3 A_BE = dcm_from_quaternion(q0);
+  if (point_B.norm() <= 1e-12 || dir_E.norm() <= 1e-12) return A_BE;
+  const Vec3 v_E = A_BE.transpose() * Vec3(b[0], b[1], b[2]);
+  // R (EFCS) takes the point's present direction onto dir_E; the new body axes are
+  // A_BE R^T, so that (A_BE R^T)^T point_B = R A_BE^T point_B lies along dir_E
+  const Mat3 R =
+      Eigen::Quaterniond::FromTwoVectors(A_BE.transpose() * point_B, dir_E).toRotationMatrix();
+  const Mat3 A_new = A_BE * R.transpose();
+  const Quat4 q = quaternion_from_dcm(A_new);
+  const Vec3 V = A_new * v_E;
+  b[0] = V.x(); b[1] = V.y(); b[2] = V.z();
+  b[6] = q[0]; b[7] = q[1]; b[8] = q[2]; b[9] = q[3];
+  return A_new;
+}
+
 bool normalise_quaternion(double* s) {
   double* q = s + RigidBodyState::lambda;
   const double qn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);

@@ -59,6 +59,12 @@ void rigid_body_derivative(const MassProperties& mp, const double* state, const 
 Mat3 release_upright(double true_airspeed_ft_s, double altitude_ft, double flight_path_rad, double heading_rad,
                      double* state13, Vec3& v_E);
 
+// Turns a released body (its 13 states, velocity v_E unchanged in EFCS) by the least
+// rotation that points its body-axis direction point_B along dir_E: a body at line
+// stretch trails its lines (docs/formulation.md P-9). Returns the new A_BE; a zero
+// point_B or dir_E leaves the body as it was.
+Mat3 turn_point_toward(double* state13, const Vec3& point_B, const Vec3& dir_E);
+
 // Point mass: x y z xdot ydot zdot in EFCS.
 struct PointMassState {
   static constexpr int size = 6;

@@ -60,6 +60,7 @@ void CanopyComponent::tie(Body* other, const Vec3& other_point_ft, double free_l
         "canopy '{}' cannot hang on '{}': that body flies in its ejection seat's air, which it does not publish",
         name(), other->name));
   ties_.push_back({other, other_point_ft, free_length_ft});
+  other->canopy_points_ft.push_back(other_point_ft);
   // the pack sits at the mean of the tie points on the first body tied to it
   carrier_ = ties_.front().other;
   Vec3 sum = Vec3::Zero();

@@ -63,6 +63,9 @@ struct Body {
   // hang on it
   bool publishes_air = true;
   std::map<std::string, Vec3> points_ft;  // named attachment points from the C.G., body axes
+  // the points a canopy's lines are tied to (body axes), told by the canopies at connect:
+  // a body released at line stretch trails them (docs/formulation.md P-9)
+  std::vector<Vec3> canopy_points_ft;
 
   // kinematics of this evaluation
   Vec3 r_E = Vec3::Zero(), v_E = Vec3::Zero();  // C.G., EFCS

@@ -22,6 +22,13 @@
 
 namespace icarus {
 
+// A system file's line is textile unless it says otherwise (docs P-1, P-9): hysteresis
+// eta 0.3, as the bundled seat's risers (eta_RC), so that a line loaded from zero and
+// back loses 2 eta / (1 + eta) = 46 % of the energy it stored. Assumed, of the size of
+// the load-unload loops measured on nylon webbing and cord (Poole, NASA TM-X-2592, ref.
+// 13 of TR-3098; McCarty, AFFDL-TR-78-169); `hysteresis: 0` is the printed spring.
+inline constexpr double default_line_hysteresis = 0.3;
+
 struct LineSpec : ComponentSpec {
   // ComponentSpec::name: the line's name ("riser_right", "drogue_bridle")
   using ComponentSpec::ComponentSpec;

@@ -50,9 +50,20 @@ RigidBodyComponent::RigidBodyComponent(const RigidBodySpec& spec, const Paramete
 double RigidBodyComponent::weight_lbf() const { return mass_.mass_slug * units::g0_ft_s2; }
 
 // Released upright in straight flight at the release point (sim/bodies/rigid_body.hpp).
+// At line stretch it trails the lines of the canopies tied to it (docs P-9): the lines
+// that paid out behind it have turned it, so the mean of their points faces back along
+// the flight path, where the canopy trails (CanopyComponent::release); packed, it
+// leaves the aircraft upright.
 void RigidBodyComponent::release(const Release& r, double* y) {
   Vec3 v_E;
-  release_upright(r.true_airspeed_ft_s, r.altitude_ft, r.flight_path_rad, r.heading_rad, slice(y, state_), v_E);
+  double* s = slice(y, state_);
+  release_upright(r.true_airspeed_ft_s, r.altitude_ft, r.flight_path_rad, r.heading_rad, s, v_E);
+  if (!r.packed && !body_.canopy_points_ft.empty() && spec_.trail_lines_at_line_stretch) {
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& q : body_.canopy_points_ft) mean += q;
+    mean /= static_cast<double>(body_.canopy_points_ft.size());
+    if (v_E.norm() > 1e-9) turn_point_toward(s, mean, -v_E.normalized());
+  }
   body_.active = true;
 }
 

@@ -692,6 +692,12 @@ std::shared_ptr<RigidBodySpec> read_rigid_body(MapReader m, Binder& binder, cons
     for (const std::string& pn : pts->keys()) b->points_ft[pn] = pts->vec3(pn);
     pts->finish();
   }
+  // docs P-9: at a line-stretch start the body trails its canopy's lines (default) or
+  // starts upright as the releases before it did
+  const std::string attitude = m.string_or("line_stretch_attitude", "trailing");
+  if (attitude == "upright") b->trail_lines_at_line_stretch = false;
+  else if (attitude != "trailing")
+    m.error("line_stretch_attitude", fmt::format("expected 'trailing' or 'upright', found '{}'", attitude));
   MapReader a = m.map("aerodynamics");
   if (a.has("drag_area_ft2")) {
     b->drag_area_ft2 = a.number("drag_area_ft2", positive());
@@ -803,7 +809,9 @@ std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<
   if (ls->stiffness_param) binder.bind(l, "stiffness_lbf_ft", *ls->stiffness_param, ls->stiffness_lbf_ft, ls->name);
   // docs P-1: hysteresis eta (0: the printed linear spring), optionally a fit parameter
   ls->hysteresis_param = binder.param_key(l, "hysteresis_param");
-  ls->hysteresis = l.number_or("hysteresis", 0.0, ls->hysteresis_param ? param_range(*ls->hysteresis_param) : between(0, 0.95));
+  // a textile line's default (docs P-1, P-9): nylon loads and unloads along two curves
+  ls->hysteresis = l.number_or("hysteresis", default_line_hysteresis,
+                               ls->hysteresis_param ? param_range(*ls->hysteresis_param) : between(0, 0.95));
   if (ls->hysteresis_param) binder.bind(l, "hysteresis", *ls->hysteresis_param, ls->hysteresis, ls->name);
   ls->hysteresis_velocity_ft_s = l.number_or("hysteresis_velocity_ft_s", 1.0, positive());
   l.finish();

@@ -1,0 +1,205 @@
+// Bodies that turn as real ones do (issue 30; docs/formulation.md P-9): the seat's
+// rockets push through its C.G. and fire off the rails; a payload released at line
+// stretch trails its lines; textile lines damp the rocking of a payload on its risers.
+// Every rate here is the total |(p, q, r)|, not one axis.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "sim/config/loader.hpp"
+#include "sim/forces/seat_forces.hpp"
+#include "sim/simulate.hpp"
+#include "tests/test_util.hpp"
+
+// Each test file in its own namespace: the unity build compiles several as one unit.
+namespace body_rates_tests {
+
+using namespace icarus;
+using test::src;
+namespace fs = std::filesystem;
+
+namespace {
+// Peak and mean of a body's total rate |(p, q, r)| (deg/s) over rows with t in [t0, t1].
+struct RateStats {
+  double peak = 0.0, mean = 0.0;
+};
+RateStats total_rate(const Trajectory& t, const std::string& body, double t0, double t1) {
+  const int ct = t.column("t"), cp = t.column(body + ".p"), cq = t.column(body + ".q"), cr = t.column(body + ".r");
+  EXPECT_GE(cp, 0) << body;
+  RateStats s;
+  int n = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const double ts = t.at(r, ct);
+    if (ts < t0 || ts > t1 || !std::isfinite(t.at(r, cp))) continue;
+    const double w = std::sqrt(t.at(r, cp) * t.at(r, cp) + t.at(r, cq) * t.at(r, cq) + t.at(r, cr) * t.at(r, cr));
+    s.peak = std::max(s.peak, w);
+    s.mean += w;
+    ++n;
+  }
+  if (n > 0) s.mean /= n;
+  return s;
+}
+
+struct TempDir {
+  fs::path dir;
+  TempDir() {
+    dir = fs::temp_directory_path() / ("icarus-test-" + std::to_string(::getpid()) + "-" +
+                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir);
+  }
+  ~TempDir() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+};
+
+// A 100 kg box on four risers (its corners 0.2 m from its axes, 0.3 m above its C.G.)
+// under a 7.3 m reserve, built as docs/configuration.md describes, in SI: stiff lines
+// (10 kN/m) on a light body make stiff rocking modes (2 k d^2 on I of 2 kg m^2: about
+// 20 rad/s, a 0.3 s period), which the snatch of a box upright at line stretch (the lines
+// trailing horizontally) excites. `line_extra` is added to each line.
+std::string four_riser_box(const std::string& line_extra) {
+  std::string s = R"(schema: icarus-system/1
+name: a box under a reserve, four risers
+components:
+  - rigid_body:
+      name: payload
+      line_stretch_attitude: upright
+      mass_kg: 100.0
+      inertia_kg_m2: {Ixx: 2.0, Iyy: 2.0, Izz: 1.5, Ixy: 0, Ixz: 0, Iyz: 0}
+      attach_points_m:
+        fr: [0.2, 0.2, -0.3]
+        fl: [0.2, -0.2, -0.3]
+        rr: [-0.2, 0.2, -0.3]
+        rl: [-0.2, -0.2, -0.3]
+      aerodynamics:
+        drag_area_m2: 0.4
+  - canopy:
+      name: canopy
+      nominal_diameter_m: 7.3
+      mass_kg: 4.0
+      fill_distance_m: 30.0
+      fill_exponent: 2.0
+      coefficients:
+        alpha_deg: [0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 90.0]
+        C_TP: [1.974, 1.944, 1.859, 1.727, 1.480, 1.234, 1.053, 0.987]
+        C_NP: [0.000, 0.103, 0.193, 0.260, 0.300, 0.260, 0.150, 0.000]
+)";
+  for (const char* n : {"fr", "fl", "rr", "rl"})
+    s += std::string("  - line:\n      name: ") + n + "\n      from: payload." + n +
+         "\n      to: canopy\n      length_m: 7.0\n      stiffness_N_m: 10000.0\n" + line_extra;
+  return s;
+}
+const char* box_case = R"(schema: icarus-case/1
+name: box
+system: box.yaml
+start: {stage: line_stretch, speed_ktas: 70.0, altitude_ft: 3000.0, flight_path_deg: -30.0}
+terrain_elevation_ft: 0.0
+end: {time_s: 20.0}
+output: {rate_hz: 100}
+)";
+}  // namespace
+
+// The sustainer rockets' thrust line through the seat/man C.G. (their moment about it
+// vanishes), as seats cant their rockets to: off it by 0.087 ft, the pair of 2,000 lbf
+// pitched the bundled seat at 1,300 deg/s^2 through its burn (343 ft lbf).
+TEST(BodyRates, TheSeatRocketsPushThroughTheSeatManCg) {
+  const SeatSystem sys = config::load_system(src("configs/systems/seu3a.yaml"));
+  const Wrench w = sbr_wrench(sys, 2000.0, 2000.0);
+  EXPECT_NEAR(w.force.norm(), 4000.0, 1e-9);
+  EXPECT_LT(w.moment.norm(), 1e-9 * w.force.norm());  // ft lbf: rounding of the angles' cosines
+}
+
+// It fires off the rails (after catapult separation, so the two do not add), and the
+// seat/man then turns by less than half a turn between rail exit and separation in
+// every bundled ejection: the pitch rate integrated from rail exit (the issue's bound:
+// 180 deg; 730 deg, twice round, at zero/zero before).
+TEST(BodyRates, TheRocketFiresOffTheRailsAndTheSeatTurnsLessThanHalfATurnBeforeSeparation) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "nine whole ejections (30 s under the sanitizers): the optimized build runs them; each case runs "
+                  "under them in Rows/DecisionTable and Events";
+#endif
+  for (const std::string c : {"zero-zero", "sled-150kt", "sled-300kt", "sled-450kt", "flight-250kt-10000ft",
+                              "flight-300kt-5000ft", "flight-400kt-12000ft", "flight-200kt-20000ft",
+                              "flight-300kt-25000ft"}) {
+    const Model m = config::load_case(src("configs/cases/" + c + ".yaml"));
+    const Trajectory t = simulate(m, m.nominal());
+    const auto sep_cat = t.event_time("catapult_separation"), sbr = t.event_time("sbr_ignition");
+    const auto rail = t.event_time("rail_exit"), sep = t.event_time("seat_man_separation");
+    ASSERT_TRUE(sep_cat && sbr && rail && sep) << c;
+    EXPECT_GT(*sbr, *sep_cat) << c;
+    const int ct = t.column("t"), cq = t.column("seat.q");
+    double turned = 0.0, worst = 0.0, t_prev = *rail, q_prev = 0.0;
+    bool first = true;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      const double ts = t.at(r, ct);
+      if (ts < *rail || ts > *sep || !std::isfinite(t.at(r, cq))) continue;
+      if (!first) turned += 0.5 * (t.at(r, cq) + q_prev) * (ts - t_prev);  // deg
+      first = false;
+      t_prev = ts;
+      q_prev = t.at(r, cq);
+      worst = std::max(worst, std::abs(turned));
+    }
+    EXPECT_LE(worst, 180.0) << c;
+  }
+}
+
+// At line stretch the payload trails its lines (the mean of its canopy's attach points
+// faces back along the flight path), so the snatch does not yank it round: the bundled
+// drop test's peak total rate after line stretch is at most the issue's 250 deg/s
+// (64 measured); released upright with the lines trailing horizontally behind it, the
+// same snatch spins it at 681 deg/s.
+TEST(BodyRates, APayloadAtLineStretchTrailsItsLinesAndIsNotSnatchedIntoASpin) {
+  const Model m = config::load_case(src("configs/cases/drop-test-c9.yaml"));
+  const Trajectory t = simulate(m, m.nominal());
+  EXPECT_LE(total_rate(t, "payload", 0.0, 20.0).peak, 250.0);
+  // the lines start along the flight path: the canopy dead astern of the payload
+  const int cx = t.column("payload.x"), cy = t.column("payload.y");
+  const Vec3 v(t.at(0, t.column("payload.xdot")), t.at(0, t.column("payload.ydot")),
+               t.at(0, t.column("payload.zdot")));
+  const Vec3 d(t.at(0, t.column("canopy.x")) - t.at(0, cx), t.at(0, t.column("canopy.y")) - t.at(0, cy),
+               t.at(0, t.column("canopy.z")) - t.at(0, t.column("payload.z")));
+  EXPECT_NEAR(d.normalized().dot(-v.normalized()), 1.0, 1e-9);
+
+  TempDir dir;
+  const std::string sys = test::slurp(src("configs/systems/drop-test-c9.yaml"));
+  const std::string upright = test::replace_all(sys, "      name: payload\n",
+                                                "      name: payload\n      line_stretch_attitude: upright\n");
+  ASSERT_NE(upright, sys);
+  dir.write("drop.yaml", upright);
+  const std::string c = test::replace_all(test::slurp(src("configs/cases/drop-test-c9.yaml")),
+                                          "system: ../systems/drop-test-c9.yaml", "system: drop.yaml");
+  const Model mu = config::load_case(dir.write("case.yaml", c));
+  EXPECT_GT(total_rate(simulate(mu, mu.nominal()), "payload", 0.0, 2.0).peak, 500.0);
+}
+
+// A line of a system file is textile by default (hysteresis eta 0.3, docs P-1, P-9): the
+// stiff rocking of a light box on four risers, which the snatch excites, dies out in
+// seconds (mean total rate 10-20 s after line stretch: 3 deg/s measured, peak 8 deg/s
+// after 5 s); as plain springs (`hysteresis: 0`, the printed line) the same box still
+// rocks at 117 deg/s mean there, the gyro-defying ring of real-telemetry fits the issue
+// reports.
+TEST(BodyRates, TextileLinesDampTheRockingOfABoxOnFourRisers) {
+  TempDir dir;
+  dir.write("box.yaml", four_riser_box(""));
+  const Model m = config::load_case(dir.write("case.yaml", box_case));
+  const Trajectory t = simulate(m, m.nominal());
+  EXPECT_LT(total_rate(t, "payload", 10.0, 20.0).mean, 20.0);
+  EXPECT_LT(total_rate(t, "payload", 5.0, 20.0).peak, 60.0);
+
+  dir.write("springs.yaml", four_riser_box("      hysteresis: 0.0\n"));
+  const Model ms = config::load_case(
+      dir.write("springs-case.yaml", test::replace_all(box_case, "system: box.yaml", "system: springs.yaml")));
+  EXPECT_GT(total_rate(simulate(ms, ms.nominal()), "payload", 10.0, 20.0).mean, 60.0);
+}
+
+}  // namespace body_rates_tests
