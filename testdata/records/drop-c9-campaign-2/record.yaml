@@ -27,7 +27,7 @@ channels:
 observations:
   opening_peak:
     kind: peak
-    value: 7.77216044263
+    value: 6.0137373023
     window_s: [0, 3]
     rate_hz: 200
     quantity: specific_force
@@ -38,7 +38,7 @@ observations:
     sigma: 0.1
   descent_rate:
     kind: mean
-    value: -6.12802164966
+    value: -6.12626706767
     window_s: [12, 18]
     quantity: velocity
     body: payload
@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/drop-2.csv --map testdata/logs/drop-2-map.yaml -o testdata/records/drop-c9-campaign-2
   log: testdata/logs/drop-2.csv
-  log_hash: fnv1a64:cca4d52349f359bf
+  log_hash: fnv1a64:3f556b42a3d01e83
   map: testdata/logs/drop-2-map.yaml
-  map_hash: fnv1a64:41aaab22a23064bf
+  map_hash: fnv1a64:93b2758834eafb94
   rows: 401 read, 401 kept
