@@ -25,3 +25,8 @@ channels:
 optimizer:
   method: levenberg_marquardt
   max_iterations: 60
+  # six seeded starts: since a payload at line stretch trails its lines (docs P-9) its
+  # opening peak is sharp, and at 20 Hz the clock lags' cost has local minima (from one
+  # start at lag 0, drops 1 and 3 kept lag 0 and s^2 was 6.6; with six, every truth
+  # within its interval, s^2 1.03)
+  multistart: 6
