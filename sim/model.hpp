@@ -42,6 +42,8 @@ struct ManAlone {
   MassProperties mass;
   Vec3 r_SM = Vec3::Zero();   // seat/man C.G. to man C.G., SMCS
   Vec3 r_MRR = Vec3::Zero(), r_MLR = Vec3::Zero();  // riser attach points, MACS
+  // a man_chute start: turned to trail his risers (docs P-9), or upright as before
+  bool trail_risers_at_line_stretch = true;
   BodyAero aero;              // C_XM ... C_nM; r_ref = r_MMCG
 };
 

@@ -182,6 +182,26 @@ TEST(BodyRates, APayloadAtLineStretchTrailsItsLinesAndIsNotSnatchedIntoASpin) {
   EXPECT_GT(total_rate(simulate(mu, mu.nominal()), "payload", 0.0, 2.0).peak, 500.0);
 }
 
+// The seat path's man_chute start (a drop of the recovery subsystem) trails the man's
+// risers the same way: the snatch bound of 500 deg/s holds (38 measured), and
+// the man started upright (`man_alone.line_stretch_attitude: upright`) is yanked round
+// at 872 deg/s.
+TEST(BodyRates, AManAtLineStretchTrailsHisRisersAndIsNotSnatchedIntoASpin) {
+  const Model m = config::load_case(src("configs/cases/drop-man-chute.yaml"));
+  EXPECT_LE(total_rate(simulate(m, m.nominal()), "man", 0.0, 1.0).peak, 500.0);
+  TempDir dir;
+  const std::string sys = test::slurp(src("configs/systems/seu3a.yaml"));
+  const std::string upright =
+      test::replace_all(sys, "man_alone:                       # sec. III.H; MACS = SMCS at separation\n",
+                        "man_alone:\n  line_stretch_attitude: upright\n");
+  ASSERT_NE(upright, sys);
+  const std::string sys_file = dir.write("seat.yaml", upright);
+  const std::string c = test::replace_all(test::slurp(src("configs/cases/drop-man-chute.yaml")),
+                                          "system: ../systems/seu3a.yaml", "system: " + sys_file);
+  const Model mu = config::load_case(dir.write("case.yaml", c));
+  EXPECT_GT(total_rate(simulate(mu, mu.nominal()), "man", 0.0, 1.0).peak, 500.0);
+}
+
 // A line of a system file is textile by default (hysteresis eta 0.3, docs P-1, P-9): the
 // stiff rocking of a light box on four risers, which the snatch excites, dies out in
 // seconds (mean total rate 10-20 s after line stretch: 3 deg/s measured, peak 8 deg/s

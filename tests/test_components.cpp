@@ -56,7 +56,6 @@ std::string man_and_chute_as_components(const fs::path& dir) {
   body["inertia_slug_ft2"] = man["inertia_slug_ft2"];
   body["attach_points_ft"]["riser_right"] = vec(sys.man.r_MRR);
   body["attach_points_ft"]["riser_left"] = vec(sys.man.r_MLR);
-  body["line_stretch_attitude"] = "upright";  // as the man_chute start places him (docs P-9)
   YAML::Node aero;
   for (const auto& kv : man["aerodynamics"])
     if (kv.first.as<std::string>() != "reference_point_ccs_ft") aero[kv.first.as<std::string>()] = kv.second;

@@ -2,6 +2,8 @@
 // parallel Jacobians, global search, uncertainty flags and spec errors.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -28,11 +30,12 @@ struct SynthRecord {
   SynthRecord(const std::string& name, const std::string& case_file, const std::string& spec_file,
               const std::vector<std::pair<Param, double>>& truth, double time_offset, bool noise, std::uint64_t seed = 1) {
     dir = fs::temp_directory_path() / ("icarus_fit_" + name);
-    Model m = config::load_case(src(case_file));
+    const std::string case_path = case_file.front() == '/' ? case_file : src(case_file);  // a test's own case
+    Model m = config::load_case(case_path);
     ParameterSet p = m.nominal();
     for (const auto& [id, v] : truth) p[id] = v;
     fit::TestRecord spec = fit::load_record_spec(src(spec_file));
-    spec.case_path = src(case_file);
+    spec.case_path = case_path;
     spec.id = name;
     fit::SynthRequest req;
     req.noise = noise;
@@ -229,7 +232,19 @@ TEST(Fit, GlobalSearchWithPolishFindsWhatLevenbergMarquardtMisses) {
   std::vector<std::pair<Param, double>> printed = truth;
   for (Param q : {Param::eta_RC, Param::c_SB, Param::c_H, Param::damp_M_scale, Param::damp_SA_scale})
     printed.push_back({q, 0.0});
-  const SynthRecord rec("drop_multi", "configs/cases/drop-man-chute.yaml", "testdata/specs/drop.yaml", printed, 0.0, false);
+  // the man started upright at line stretch (docs P-9: the former start), whose snatch
+  // spins him and makes the cost multimodal; trailing his risers, LM from this start
+  // finds the truth (measured: k_RC to 7e-8)
+  const fs::path dir = fs::temp_directory_path() / ("icarus_fit_upright_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string seat = test::replace_all(
+      test::slurp(src("configs/systems/seu3a.yaml")),
+      "man_alone:                       # sec. III.H; MACS = SMCS at separation\n",
+      "man_alone:\n  line_stretch_attitude: upright\n");
+  std::ofstream(dir / "seat.yaml") << seat;
+  std::ofstream(dir / "case.yaml") << test::replace_all(test::slurp(src("configs/cases/drop-man-chute.yaml")),
+                                                        "system: ../systems/seu3a.yaml", "system: seat.yaml");
+  const SynthRecord rec("drop_multi", (dir / "case.yaml").string(), "testdata/specs/drop.yaml", printed, 0.0, false);
   auto printed_tests = [](const fit::FitSpec& s) {
     auto tests = fit::load_tests(s);
     for (auto& t : tests) t.second.set_nominal(test::printed_terms_off(t.second.nominal()));
@@ -255,6 +270,7 @@ channels:
     EXPECT_LE(std::abs(est / v - 1.0), 1e-4) << param_info(id).name << " = " << est << ", truth " << v;
   }
   EXPECT_LT(b.result.final_cost, 1e-3 * a.result.final_cost);
+  fs::remove_all(dir);
 }
 
 // Parallel Jacobian columns are the serial ones, byte for byte.

@@ -240,11 +240,15 @@ std::vector<double> EjectionSeatComponent::initial_state(double* man) {
                                           sys.t_CI_s));
       break;
     case StartStage::man_chute: {
-      // a drop or sled test of the recovery subsystem: the man upright at the start
-      // velocity (his recovery chute's component trails the canopy behind him)
+      // a drop or sled test of the recovery subsystem: the man at the start velocity,
+      // turned to trail his risers (docs P-9: the midpoint of their attach points faces
+      // back along the flight path, where his recovery chute's component trails the
+      // canopy) unless the seat file starts him upright
       ode_.seat_man_body().start_absent();
       Vec3 v_E;
       release_upright(d, man, v_E);
+      if (sys.man.trail_risers_at_line_stretch && v_E.norm() > 1e-9)
+        turn_point_toward(man, 0.5 * (sys.man.r_MRR + sys.man.r_MLR), -v_E.normalized());
       break;
     }
     case StartStage::line_stretch:

@@ -137,15 +137,15 @@ double RecoveryChuteComponent::drogue_bridle_to_pack_ft(const double* y) const {
 
 // A man_chute start (a drop or sled test of the recovery subsystem): the canopy on the
 // man's risers at line stretch, trailing behind their midpoint at the start velocity,
-// neither riser stretched (docs P-4). His seat placed him (released upright).
+// neither riser stretched (docs P-4). His seat placed him (his state is in y: the seat,
+// released before this, writes his slice), trailing his risers or upright (docs P-9).
 void RecoveryChuteComponent::release(const Release&, double* y) {
   if (!starts_on_risers_) return;
   unit_.start_on_risers();
-  const DropStart& d = seat_.model().settings.drop;
-  double man[13];  // his pose as his seat placed him
-  Vec3 v_E;
-  const Mat3 A_ME = release_upright(d.true_airspeed_ft_s, d.altitude_ft, d.flight_path_rad, d.heading_rad, man, v_E);
-  const Vec3 r_M(0.0, d.altitude_ft, 0.0);
+  const double* man = man_->state(y);  // his pose as his seat placed him
+  const Mat3 A_ME = dcm_from_quaternion(Quat4(man[6], man[7], man[8], man[9]));
+  const Vec3 v_E = A_ME.transpose() * Vec3(man[0], man[1], man[2]);
+  const Vec3 r_M(man[10], man[11], man[12]);
   const Vec3 pR = r_M + A_ME.transpose() * sys_.man.r_MRR, pL = r_M + A_ME.transpose() * sys_.man.r_MLR;
   const Vec3 mid = 0.5 * (pR + pL);
   const double len = sys_.recovery_chute.l_SL_ft + sys_.recovery_chute.l_riser_ft;

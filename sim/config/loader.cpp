@@ -429,6 +429,11 @@ void read_man_alone(MapReader& root, SeatSystem& s) {
   auto to_macs = [&](const Vec3& r_C) -> Vec3 { return s.D_SC0 * (r_C - r_CM); };
   s.man.r_MRR = to_macs(m.vec3("riser_attach_right_ccs_ft"));  // r_MRR = r_SRR - r_SM
   s.man.r_MLR = to_macs(m.vec3("riser_attach_left_ccs_ft"));
+  // docs P-9: a man_chute start turns him to trail his risers (default) or starts him upright
+  const std::string attitude = m.string_or("line_stretch_attitude", "trailing");
+  if (attitude == "upright") s.man.trail_risers_at_line_stretch = false;
+  else if (attitude != "trailing")
+    m.error("line_stretch_attitude", fmt::format("expected 'trailing' or 'upright', found '{}'", attitude));
   MapReader a = m.map("aerodynamics");
   read_aero_table(a, s.man.aero);
   s.nominal[Param::CF_M_scale] = a.number_or("force_scale", 1.0, param_range(Param::CF_M_scale));
