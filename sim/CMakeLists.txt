@@ -46,6 +46,7 @@ add_library(icarus_sim
   components/canopy.cpp
   components/line.cpp
   components/harness.cpp
+  components/twist.cpp
   components/ejection_seat.cpp
   simulate.cpp
 )

@@ -55,6 +55,10 @@ struct RecoveryChute {
   double l_SL_ft = 0.0;        // l_SLRC: suspension-line confluence to canopy C.G.
   double l_riser_ft = 0.0;     // l_RISER
   double riser_hysteresis_velocity_ft_s = 1.0;  // v_h of the riser hysteresis (docs P-1)
+  // docs P-10: the risers twist when the man yaws under the canopy (false: his yaw about
+  // them free, as printed), from a skirt of this radius (default D0 / pi)
+  bool line_twist = true;
+  double skirt_radius_ft = 0.0;
   Table coefficients;          // C_TP, C_NP (projected area) vs alpha [deg]
   // Deployment (phases 1-2)
   Vec3 r_SRC_ft = Vec3::Zero(); // seat/man C.G. to the canopy in its container, SMCS

@@ -2,6 +2,7 @@
 // rockets push through its C.G. and fire off the rails; a payload released at line
 // stretch trails its lines; textile lines damp the rocking of a payload on its risers.
 // Every rate here is the total |(p, q, r)|, not one axis.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "sim/config/loader.hpp"
+#include "sim/components/twist.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
@@ -62,14 +64,14 @@ struct TempDir {
   }
 };
 
-// A 100 kg box on four risers (its corners 0.2 m from its axes, 0.3 m above its C.G.)
-// under a 7.3 m reserve, built as docs/configuration.md describes, in SI: stiff lines
-// (10 kN/m) on a light body make stiff rocking modes (2 k d^2 on I of 2 kg m^2: about
-// 20 rad/s, a 0.3 s period), which the snatch of a box upright at line stretch (the lines
-// trailing horizontally) excites. `line_extra` is added to each line.
-std::string four_riser_box(const std::string& line_extra) {
+// A 100 kg box upright at line stretch (the lines trailing horizontally behind it) under
+// a 7.3 m reserve, built as docs/configuration.md describes, in SI, on 10 kN/m lines from
+// the named points (m, body axes), 0.3 m above its C.G.; `line_extra` is added to each
+// line, `canopy_extra` to the canopy.
+std::string box_system(const std::vector<std::pair<std::string, Vec3>>& points, const std::string& line_extra,
+                       const std::string& canopy_extra = "") {
   std::string s = R"(schema: icarus-system/1
-name: a box under a reserve, four risers
+name: a box under a reserve
 components:
   - rigid_body:
       name: payload
@@ -77,11 +79,9 @@ components:
       mass_kg: 100.0
       inertia_kg_m2: {Ixx: 2.0, Iyy: 2.0, Izz: 1.5, Ixy: 0, Ixz: 0, Iyz: 0}
       attach_points_m:
-        fr: [0.2, 0.2, -0.3]
-        fl: [0.2, -0.2, -0.3]
-        rr: [-0.2, 0.2, -0.3]
-        rl: [-0.2, -0.2, -0.3]
-      aerodynamics:
+)";
+  for (const auto& [n, r] : points) s += fmt::format("        {}: [{}, {}, {}]\n", n, r.x(), r.y(), r.z());
+  s += R"(      aerodynamics:
         drag_area_m2: 0.4
   - canopy:
       name: canopy
@@ -93,11 +93,23 @@ components:
         alpha_deg: [0.0, 10.0, 20.0, 30.0, 45.0, 60.0, 75.0, 90.0]
         C_TP: [1.974, 1.944, 1.859, 1.727, 1.480, 1.234, 1.053, 0.987]
         C_NP: [0.000, 0.103, 0.193, 0.260, 0.300, 0.260, 0.150, 0.000]
-)";
-  for (const char* n : {"fr", "fl", "rr", "rl"})
-    s += std::string("  - line:\n      name: ") + n + "\n      from: payload." + n +
+)" + canopy_extra;
+  for (const auto& [n, r] : points)
+    s += "  - line:\n      name: " + n + "\n      from: payload." + n +
          "\n      to: canopy\n      length_m: 7.0\n      stiffness_N_m: 10000.0\n" + line_extra;
   return s;
+}
+// Four risers from its corners 0.2 m off its axes: stiff lines on a light body make stiff
+// rocking modes (2 k d^2 on I of 2 kg m^2: about 20 rad/s, a 0.3 s period), which the
+// snatch excites.
+std::string four_riser_box(const std::string& line_extra) {
+  return box_system({{"fr", {0.2, 0.2, -0.3}}, {"fl", {0.2, -0.2, -0.3}}, {"rr", {-0.2, 0.2, -0.3}},
+                     {"rl", {-0.2, -0.2, -0.3}}},
+                    line_extra);
+}
+// Two risers at its sides, 0.2 m off its axis.
+std::string two_riser_box(const std::string& canopy_extra) {
+  return box_system({{"riser_right", {0.0, 0.2, -0.3}}, {"riser_left", {0.0, -0.2, -0.3}}}, "", canopy_extra);
 }
 const char* box_case = R"(schema: icarus-case/1
 name: box
@@ -220,6 +232,64 @@ TEST(BodyRates, TextileLinesDampTheRockingOfABoxOnFourRisers) {
   const Model ms = config::load_case(
       dir.write("springs-case.yaml", test::replace_all(box_case, "system: box.yaml", "system: springs.yaml")));
   EXPECT_GT(total_rate(simulate(ms, ms.nominal()), "payload", 10.0, 20.0).mean, 60.0);
+}
+
+// docs P-10: the twist law re-derived. k_t = T r_a R_s / L (a multifilar suspension);
+// the moment restores the twist, k_t theta (1 + eta) while it twists further and
+// k_t theta (1 - eta) while it untwists (the lines' hysteresis, tanh saturated here);
+// the canopy's yaw relaxes it at k_t theta / c_c; slack lines hold nothing.
+TEST(BodyRates, TheTwistLawIsAMultifilarSpringWithTheLinesHysteresis) {
+  const double T = 220.0, r_a = 0.6, R = 8.9, L = 24.0, eta = 0.3, v_h = 1.0, c_c = 400.0, theta = 0.2;
+  const double k = T * r_a * R / L;
+  const TwistLoad twisting = twist_load(theta, 50.0, T, r_a, R, L, eta, v_h, c_c);
+  EXPECT_NEAR(twisting.stiffness_ftlbf_rad, k, 1e-12 * k);
+  EXPECT_NEAR(twisting.moment_ftlbf, -k * theta * (1.0 + eta), 1e-9 * k);
+  EXPECT_NEAR(twisting.relax_rad_s, k * theta / c_c, 1e-15);
+  const TwistLoad untwisting = twist_load(theta, -50.0, T, r_a, R, L, eta, v_h, c_c);
+  EXPECT_NEAR(untwisting.moment_ftlbf, -k * theta * (1.0 - eta), 1e-9 * k);
+  const TwistLoad negative = twist_load(-theta, -50.0, T, r_a, R, L, eta, v_h, c_c);  // twisting further the other way
+  EXPECT_NEAR(negative.moment_ftlbf, k * theta * (1.0 + eta), 1e-9 * k);
+  const TwistLoad slack = twist_load(theta, 50.0, 0.0, r_a, R, L, eta, v_h, c_c);
+  EXPECT_EQ(slack.moment_ftlbf, 0.0);
+  EXPECT_EQ(slack.relax_rad_s, 0.0);
+}
+
+// docs P-10 in a run: a point-mass canopy's lines meet at one point, so nothing resisted
+// the yaw of the body under it; the box of two risers, started upright at line stretch
+// in a 15 ft/s crosswind, kept the 32 deg/s of yaw the snatch gave it for the whole
+// descent (line_twist: free). With the lines twisting (the default) its yaw rate dies out
+// (the largest |r| 10-30 s after the snatch: 6.5 deg/s measured, at most 10 here) and
+// its heading stays within 10 deg of where it started.
+TEST(BodyRates, TheLinesTwistBackABodyThatYawsUnderItsCanopy) {
+  const std::string sys = two_riser_box("");
+  const std::string c = test::replace_all(box_case, "output: {rate_hz: 100}\n",
+                                          "output: {rate_hz: 100}\nwind_ft_s: {x: 0.0, z: 15.0}\n");
+  auto yaw = [&](const std::string& system, double& heading_change_deg) {
+    TempDir dir;
+    dir.write("box.yaml", system);
+    Model m = config::load_case(dir.write("case.yaml", c));
+    m.settings.end_time_s = 30.0;
+    const Trajectory t = simulate(m, m.nominal());
+    const int ct = t.column("t"), cr = t.column("payload.r"), cpsi = t.column("payload.psi");
+    double worst = 0.0, psi0 = std::nan(""), psi_worst = 0.0;
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      if (t.at(r, ct) < 2.0) continue;
+      if (std::isnan(psi0)) psi0 = t.at(r, cpsi);
+      double d = std::abs(t.at(r, cpsi) - psi0);
+      psi_worst = std::max(psi_worst, std::min(d, 360.0 - d));
+      if (t.at(r, ct) >= 10.0) worst = std::max(worst, std::abs(t.at(r, cr)));
+    }
+    heading_change_deg = psi_worst;
+    return worst;
+  };
+  double turned = 0.0, turned_free = 0.0;
+  const double twisting = yaw(sys, turned);
+  EXPECT_LT(twisting, 10.0) << "heading change " << turned;
+  EXPECT_LT(turned, 10.0);
+  const std::string free = two_riser_box("      line_twist: free\n");
+  const double spinning = yaw(free, turned_free);
+  EXPECT_GT(spinning, 20.0) << "twisting: " << twisting << " deg/s";
+  EXPECT_GT(turned_free, 90.0);  // it spins round
 }
 
 }  // namespace body_rates_tests

@@ -150,9 +150,10 @@ TEST(Components, ManAndChuteAsComponentsReproduceTheSeatPathDropTest) {
     }
     EXPECT_LT(worst / scale, 1e-6) << b.channels[cb].name << ": worst difference " << worst << " of " << scale;
   }
-  // every channel of the components (man 24, chute 11, risers 2) has its seat-path twin
+  // every channel of the components (man 24, chute 11, risers 2, the lines' twist 1) has
+  // its seat-path twin
   EXPECT_EQ(compared, static_cast<int>(b.channels.size()) - 1);
-  EXPECT_EQ(compared, 37);
+  EXPECT_EQ(compared, 38);
   // summaries: the same peaks under the components' names
   ASSERT_EQ(b.summary.body_peaks.size(), 1u);
   EXPECT_NEAR(b.summary.body_peaks[0].second.magnitude.value, a.summary.man_alone.magnitude.value,

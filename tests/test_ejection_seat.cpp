@@ -200,7 +200,7 @@ TEST(EjectionSeat, TwoCrewLeaveOneAircraftIntegratedOnce) {
   EXPECT_EQ(alone_states, 2 * 2 * 13);  // each seat's man alone and seat alone, components of their own
   EXPECT_EQ(seat_only, 13);             // the seat/man alone
   EXPECT_EQ(chute_states, 2 * 3 * 6);   // and its drogue, WORD and recovery chute
-  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 3 * 6 + 2 * 2 * 13);
+  EXPECT_EQ(a.size(), 7 + 2 * seat_only + 2 * 3 * 6 + 2 * 2 * 13 + 2);  // + each harness's riser twist (docs P-10)
 
   std::vector<double> y = a.release_state(Release{});
   auto channel = [&](const std::string& name) -> const ChannelSpec* {

@@ -433,14 +433,14 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
   EXPECT_EQ(t.bodies().size(), 1u);
   EXPECT_EQ(t.lines().size(), 0u);
   // a run's channels are the sequence's, then its drogue's (8: its 7 and its bridle), its
-  // WORD's (8: its 7 and its lanyard), its recovery chute's (13: its 11 and its two
-  // risers), its man alone's (30: his 24, his aerodynamic force and the risers' on him)
+  // WORD's (8: its 7 and its lanyard), its recovery chute's (14: its 11, its two risers
+  // and its harness's riser twist, docs P-10), its man alone's (30: his 24, his aerodynamic force and the risers' on him)
   // and its seat alone's (18), each a component of its own (sim/components/drogue.*,
   // word.*, recovery_chute.*, man_alone.*, seat_alone.*), and its rows are as wide as
   // that list
   const Model m = config::load_case(std::string(ICARUS_SOURCE_DIR) + "/configs/cases/sled-150kt.yaml");
   const std::vector<Channel> run = model_channels(m);
-  ASSERT_EQ(run.size(), ch.size() + 8 + 8 + 13 + 30 + 18);
+  ASSERT_EQ(run.size(), ch.size() + 8 + 8 + 14 + 30 + 18);
   for (std::size_t i = 0; i < ch.size(); ++i) EXPECT_EQ(run[i].name, ch[i].name);
   EXPECT_EQ(run[ch.size()].name, "drogue.x");
   EXPECT_EQ(run[ch.size() + 7].name, "line.drogue_bridle.tension");
@@ -450,9 +450,10 @@ TEST(SeatChannels, EachUnitDeclaresItsChannelsOnce) {
   const std::size_t chute = ch.size() + 16;
   EXPECT_EQ(run[chute].name, "chute.x");
   EXPECT_EQ(run[chute + 12].name, "line.riser_left.tension");
-  EXPECT_EQ(run[chute + 13].name, "man.x");
-  EXPECT_EQ(run[chute + 13 + 29].name, "force.risers.z");
-  EXPECT_EQ(run[chute + 13 + 30].name, "seat_alone.x");
+  EXPECT_EQ(run[chute + 13].name, "chute.twist");
+  EXPECT_EQ(run[chute + 14].name, "man.x");
+  EXPECT_EQ(run[chute + 14 + 29].name, "force.risers.z");
+  EXPECT_EQ(run[chute + 14 + 30].name, "seat_alone.x");
   EXPECT_EQ(run.back().name, "seat_alone.rdot");
   SimOptions opt;
   opt.end_time_s = 0.2;

@@ -47,6 +47,10 @@ struct CanopySpec : ComponentSpec {
   Param fill_distance = Param::k_RC, fill_exponent = Param::n_RC, drag_area_scale = Param::CDS_RC_scale,
         mass_scale = Param::m_RC_scale, deploy_delay = Param::t_deploy;
   std::optional<CanopyDeployment> deployment;
+  // docs P-10: its lines twist when the body under it yaws (a twist element after them),
+  // from a skirt of this radius (default the projected radius D0 / pi); false: yaw free
+  bool line_twist = true;
+  double skirt_radius_ft = 0.0;
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
 };
 

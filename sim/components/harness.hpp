@@ -29,8 +29,18 @@ class HarnessComponent : public Component {
   // The risers' and the damper's wrench on the man (MACS) of this evaluation's forces
   // pass (zero while they do not carry him): his outputs' (computed when asked).
   Wrench risers_on_man() const;
+  void derivatives(double t, const double* y, double* dy) override;
 
  private:
+  // docs P-10: the risers' twist about their axis (sim/components/twist.hpp's law), its
+  // state while they carry him
+  void twist_forces(const double* y);
+  bool twist_ = false;
+  int twist_state_ = -1;
+  double skirt_radius_ft_ = 0.0, eta_ = 0.0, v_h_ft_s_ = 1.0;
+  bool twisting_ = false, risers_in_ = false;
+  double twist_rad_ = 0.0;
+  double twist_rate_rad_s_ = 0.0;  // of this forces pass: d theta / dt
   const EjectionSeatComponent& seat_;
   double c_H_;
   double reference_tension_lbf_;  // the man's weight: s(T) = T / (T + W)

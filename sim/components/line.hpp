@@ -82,6 +82,7 @@ class LineComponent : public Component {
   Stage stage() const { return stage_; }
   // the tension of this evaluation's forces pass (zero while slack, loose or absent)
   double tension_lbf() const { return tension_lbf_; }
+  double hysteresis() const { return line_.hysteresis; }  // this run's eta (docs P-1)
   // its pull on the body at its `to` end (EFCS) of this evaluation's forces pass (the
   // `from` end is pulled the other way)
   const Vec3& force_on_to() const { return force_on_to_; }

@@ -10,6 +10,7 @@
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/line.hpp"
 #include "sim/components/rigid_body.hpp"
+#include "sim/components/twist.hpp"
 #include "sim/dynamics.hpp"
 #include "sim/simulate.hpp"
 #include <map>
@@ -460,6 +461,11 @@ void read_recovery_chute(MapReader& root, SeatSystem& s) {
   s.nominal[Param::eta_RC] = c.number_or("riser_hysteresis", 0.0, param_range(Param::eta_RC));
   rc.riser_hysteresis_velocity_ft_s = c.number_or("riser_hysteresis_velocity_ft_s", 1.0, positive());
   s.nominal[Param::c_H] = c.number_or("harness_damping_ftlbf_s", 0.0, param_range(Param::c_H));  // docs P-6
+  // docs P-10: the risers' twist (default), or his yaw about them free as printed
+  const std::string twist = c.string_or("line_twist", "lines");
+  if (twist == "free") rc.line_twist = false;
+  else if (twist != "lines") c.error("line_twist", fmt::format("expected 'lines' or 'free', found '{}'", twist));
+  rc.skirt_radius_ft = c.number_or("skirt_radius_ft", rc.D0_ft / 3.14159265358979323846, positive());
   s.nominal[Param::CDS_RC_scale] = c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale));
   s.nominal[Param::m_P_scale] = 1.0;  // a component payload's; a seat system has none
   s.nominal[Param::t_deploy] = 0.0;   // a component canopy's; the seat's sequencer deploys its own
@@ -740,6 +746,11 @@ std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::
               c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale)), cs->name);
   binder.bind(c, "mass_scale", cs->mass_scale, c.number_or("mass_scale", 1.0, param_range(Param::m_RC_scale)), cs->name);
   cs->coefficients = read_canopy_table(c.map("coefficients"));
+  // docs P-10: the twist of its lines (default), or a yaw-free point mass as before
+  const std::string twist = c.string_or("line_twist", "lines");
+  if (twist == "free") cs->line_twist = false;
+  else if (twist != "lines") c.error("line_twist", fmt::format("expected 'lines' or 'free', found '{}'", twist));
+  cs->skirt_radius_ft = c.number_or("skirt_radius_ft", cs->D0_ft / 3.14159265358979323846, positive());
   // docs R-1: how it leaves its pack when a case starts at release
   if (auto d = c.optional_map("deployment")) {
     CanopyDeployment dep;
@@ -906,7 +917,30 @@ void read_components(MapReader root, AssemblySpec& spec) {
   }
   root.finish();
   spec.seats = !seats.empty();
-  for (auto* group : {&seats, &bodies, &canopies, &lines})
+  // docs P-10: each canopy on two or more lines from one rigid body twists them, a force
+  // element after the lines (it reads their tensions in the same pass)
+  std::vector<std::shared_ptr<const ComponentSpec>> twists;
+  std::set<std::string> rigid;
+  for (const auto& b : bodies) rigid.insert(b->name);
+  for (const auto& c : canopies) {
+    const auto* cs = static_cast<const CanopySpec*>(c.get());
+    if (!cs->line_twist) continue;
+    std::map<std::string, int> per_body;
+    for (const auto& l : lines) {
+      const auto* ls = static_cast<const LineSpec*>(l.get());
+      const std::string other = ls->to == cs->name ? ls->from : ls->from == cs->name ? ls->to : std::string();
+      const std::string body = other.substr(0, other.find('.'));
+      if (!other.empty() && rigid.count(body)) ++per_body[body];
+    }
+    for (const auto& [body, n] : per_body)
+      if (n >= 2 && per_body.size() == 1 && !taken.count(cs->name + "_twist")) {
+        auto t = std::make_shared<TwistSpec>(cs->name + "_twist");
+        t->canopy = cs->name;
+        t->skirt_radius_ft = cs->skirt_radius_ft;
+        twists.push_back(t);
+      }
+  }
+  for (auto* group : {&seats, &bodies, &canopies, &lines, &twists})
     spec.components.insert(spec.components.end(), group->begin(), group->end());
   if (!root.errors().empty()) return;
   // connect once now, so a line to a body or point that does not exist is an error of

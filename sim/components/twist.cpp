@@ -1,0 +1,103 @@
+#include "sim/components/twist.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <stdexcept>
+
+#include "sim/components/assembly.hpp"
+#include "sim/components/canopy.hpp"
+#include "sim/components/line.hpp"
+#include "sim/core/units.hpp"
+
+namespace icarus {
+
+std::unique_ptr<Component> TwistSpec::make(const ParameterSet&, const Environment& env) const {
+  return std::make_unique<TwistComponent>(*this, env);
+}
+
+TwistLoad twist_load(double theta, double body_rate, double T, double r_a, double R_s, double L, double eta, double v_h,
+                     double c_c) {
+  TwistLoad w;
+  if (T <= 0.0 || L <= 0.0) return w;
+  w.stiffness_ftlbf_rad = T * r_a * R_s / L;  // k_t: the multifilar suspension's restoring moment per radian
+  // the lines' hysteresis on the twist's restoring moment (docs P-1's law, at the attach
+  // radius's speed): more while it twists further, less while it untwists
+  const double untwisting_rate = body_rate - (c_c > 0.0 ? w.stiffness_ftlbf_rad * theta / c_c : 0.0);
+  w.moment_ftlbf = -w.stiffness_ftlbf_rad * theta * (1.0 + eta * std::tanh(r_a * untwisting_rate / v_h) *
+                                                             (theta >= 0.0 ? 1.0 : -1.0));
+  w.relax_rad_s = c_c > 0.0 ? w.stiffness_ftlbf_rad * theta / c_c : 0.0;
+  return w;
+}
+
+TwistComponent::TwistComponent(const TwistSpec& spec, const Environment& env)
+    : Component(spec.name), spec_(spec), env_(env) {
+  state_ = declare_state("line twist (theta)", 1);
+  // the twist held in the lines (deg): while the canopy is out of its pack (held while slack)
+  declare_channel(spec.canopy + ".twist", "deg", [this] { return out_ ? theta_rad_ / units::deg : nan(); });
+}
+
+void TwistComponent::connect(Assembly& assembly) {
+  for (const auto& c : assembly.components())
+    if (const auto* k = dynamic_cast<const CanopyComponent*>(c.get()); k && k->name() == spec_.canopy) canopy_ = k;
+  if (!canopy_) throw std::logic_error(fmt::format("twist '{}': no canopy '{}'", name(), spec_.canopy));
+  body_ = const_cast<Body*>(canopy_->carrier());
+  if (!body_ || !body_->rigid) throw std::logic_error(fmt::format("twist '{}': the canopy hangs from no rigid body", name()));
+  double eta = 0.0, vh = 0.0;
+  for (const auto& c : assembly.components())
+    if (const auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->ties(body_) && l->ties(&canopy_->body())) {
+      lines_.push_back(l);
+      eta += l->hysteresis();
+      vh += l->spec().hysteresis_velocity_ft_s;
+      reads_in_the_same_pass(*l, "the line twist: its tension and its attach point (forces pass)");
+    }
+  if (lines_.size() < 2) throw std::logic_error(fmt::format("twist '{}': fewer than two lines", name()));
+  eta_ = eta / static_cast<double>(lines_.size());
+  v_h_ft_s_ = vh / static_cast<double>(lines_.size());
+}
+
+void TwistComponent::forces(double, const double* y) {
+  carrying_ = false;
+  moment_ftlbf_ = rate_rad_s_ = relax_rad_s_ = stiffness_ = 0.0;
+  theta_rad_ = slice(y, state_)[0];
+  out_ = body_->active && canopy_->body().active && canopy_->stage() != CanopyComponent::Stage::packed &&
+         canopy_->stage() != CanopyComponent::Stage::deploying;
+  if (!out_) return;
+  double T = 0.0;
+  Vec3 mean = Vec3::Zero();
+  int n = 0;
+  for (const LineComponent* l : lines_)
+    if (l->present()) {
+      T += l->tension_lbf();
+      mean += l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b);
+      ++n;
+    }
+  if (n < 2 || T <= 0.0) return;
+  mean /= n;
+  const Vec3 axis = canopy_->body().r_E - mean;
+  const double L = axis.norm();
+  if (L <= 1e-9) return;
+  const Vec3 e = axis / L;
+  double r2 = 0.0;
+  for (const LineComponent* l : lines_)
+    if (l->present()) {
+      const Vec3 d = (l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b)) - mean;
+      r2 += (d - e * e.dot(d)).squaredNorm();
+    }
+  const double r_a = std::sqrt(r2 / n);
+  const double V = (canopy_->body().v_E - env_.wind_efcs_ft_s).norm();
+  const double R = spec_.skirt_radius_ft;
+  const double c_c = 0.5 * canopy_->body().air.density_slug_ft3 * 3.14159265358979323846 * R * R * V * R * R;
+  rate_rad_s_ = (body_->A_BE.transpose() * body_->w_B).dot(e);
+  const TwistLoad w = twist_load(theta_rad_, rate_rad_s_, T, r_a, R, L, eta_, v_h_ft_s_, c_c);
+  carrying_ = true;
+  moment_ftlbf_ = w.moment_ftlbf;
+  relax_rad_s_ = w.relax_rad_s;
+  stiffness_ = w.stiffness_ftlbf_rad;
+  body_->add_body_wrench(Vec3::Zero(), body_->A_BE * (w.moment_ftlbf * e));
+}
+
+void TwistComponent::derivatives(double, const double*, double* dy) {
+  slice(dy, state_)[0] = carrying_ ? rate_rad_s_ - relax_rad_s_ : 0.0;
+}
+
+}  // namespace icarus
