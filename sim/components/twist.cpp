@@ -15,23 +15,10 @@ std::unique_ptr<Component> TwistSpec::make(const ParameterSet&, const Environmen
   return std::make_unique<TwistComponent>(*this, env);
 }
 
-TwistLoad twist_load(double theta, double body_rate, double T, double r_a, double R_s, double L, double eta, double v_h,
-                     double c_c) {
-  TwistLoad w;
-  if (T <= 0.0 || L <= 0.0) return w;
-  w.stiffness_ftlbf_rad = T * r_a * R_s / L;  // k_t: the multifilar suspension's restoring moment per radian
-  // the lines' hysteresis on the twist's restoring moment (docs P-1's law, at the attach
-  // radius's speed): more while it twists further, less while it untwists
-  const double untwisting_rate = body_rate - (c_c > 0.0 ? w.stiffness_ftlbf_rad * theta / c_c : 0.0);
-  w.moment_ftlbf = -w.stiffness_ftlbf_rad * theta * (1.0 + eta * std::tanh(r_a * untwisting_rate / v_h) *
-                                                             (theta >= 0.0 ? 1.0 : -1.0));
-  w.relax_rad_s = c_c > 0.0 ? w.stiffness_ftlbf_rad * theta / c_c : 0.0;
-  return w;
-}
-
 TwistComponent::TwistComponent(const TwistSpec& spec, const Environment& env)
     : Component(spec.name), spec_(spec), env_(env) {
   state_ = declare_state("line twist (theta)", 1);
+
   // the twist held in the lines (deg): while the canopy is out of its pack (held while slack)
   declare_channel(spec.canopy + ".twist", "deg", [this] { return out_ ? theta_rad_ / units::deg : nan(); });
 }
@@ -62,14 +49,17 @@ void TwistComponent::forces(double, const double* y) {
   out_ = body_->active && canopy_->body().active && canopy_->stage() != CanopyComponent::Stage::packed &&
          canopy_->stage() != CanopyComponent::Stage::deploying;
   if (!out_) return;
+  // the lines' attach points on the body as they took them in this pass, and their tension
+  constexpr int max_lines = 16;
+  Vec3 at[max_lines];
   double T = 0.0;
   Vec3 mean = Vec3::Zero();
   int n = 0;
   for (const LineComponent* l : lines_)
-    if (l->present()) {
+    if (n < max_lines && l->present()) {
       T += l->tension_lbf();
-      mean += l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b);
-      ++n;
+      at[n] = l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b);
+      mean += at[n++];
     }
   if (n < 2 || T <= 0.0) return;
   mean /= n;
@@ -78,17 +68,16 @@ void TwistComponent::forces(double, const double* y) {
   if (L <= 1e-9) return;
   const Vec3 e = axis / L;
   double r2 = 0.0;
-  for (const LineComponent* l : lines_)
-    if (l->present()) {
-      const Vec3 d = (l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b)) - mean;
-      r2 += (d - e * e.dot(d)).squaredNorm();
-    }
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = at[i] - mean;
+    r2 += (d - e * e.dot(d)).squaredNorm();
+  }
   const double r_a = std::sqrt(r2 / n);
   const double V = (canopy_->body().v_E - env_.wind_efcs_ft_s).norm();
   const double R = spec_.skirt_radius_ft;
   const double c_c = 0.5 * canopy_->body().air.density_slug_ft3 * 3.14159265358979323846 * R * R * V * R * R;
   rate_rad_s_ = (body_->A_BE.transpose() * body_->w_B).dot(e);
-  const TwistLoad w = twist_load(theta_rad_, rate_rad_s_, T, r_a, R, L, eta_, v_h_ft_s_, c_c);
+  const TwistLoad w = twist_load(theta_rad_, rate_rad_s_, T, r_a, spec_.skirt_radius_ft, L, eta_, v_h_ft_s_, c_c);
   carrying_ = true;
   moment_ftlbf_ = w.moment_ftlbf;
   relax_rad_s_ = w.relax_rad_s;

@@ -16,6 +16,7 @@
 // canopy's yaw damping c_c = rho S_p V R_s^2 / 2 (the air flowing through its disk at V
 // takes the canopy's swirl with it), so
 //   theta_dot = omega_body . e - k_t theta / c_c.
+#include <cmath>
 #include <vector>
 
 #include "sim/components/component.hpp"
@@ -39,8 +40,20 @@ struct TwistLoad {
   double moment_ftlbf = 0.0;         // about e, on the body
   double relax_rad_s = 0.0;          // k_t theta / c_c
 };
-TwistLoad twist_load(double theta_rad, double body_rate_rad_s, double tension_lbf, double r_a_ft, double R_s_ft,
-                     double L_ft, double eta, double v_h_ft_s, double c_c_ftlbf_s);
+inline TwistLoad twist_load(double theta, double body_rate, double T, double r_a, double R_s, double L, double eta,
+                            double v_h, double c_c) {
+  TwistLoad w;
+  if (T <= 0.0 || L <= 0.0) return w;
+  w.stiffness_ftlbf_rad = T * r_a * R_s / L;  // k_t: the multifilar suspension's restoring moment per radian
+  // the lines' hysteresis on the twist's restoring moment (docs P-1's law, at the attach
+  // radius's speed): more while it twists further, less while it untwists
+  const double untwisting_rate = body_rate - (c_c > 0.0 ? w.stiffness_ftlbf_rad * theta / c_c : 0.0);
+  w.moment_ftlbf = -w.stiffness_ftlbf_rad * theta * (1.0 + eta * std::tanh(r_a * untwisting_rate / v_h) *
+                                                             (theta >= 0.0 ? 1.0 : -1.0));
+  w.relax_rad_s = c_c > 0.0 ? w.stiffness_ftlbf_rad * theta / c_c : 0.0;
+  return w;
+}
+
 
 class TwistComponent : public Component {
  public:
