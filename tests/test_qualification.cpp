@@ -6,8 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <future>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "sim/config/loader.hpp"
 #include "sim/core/atmosphere.hpp"
@@ -99,6 +104,100 @@ TEST(Qualification, ManAlonePeakLoadAtMost25gFrom300To450Keas) {
     EXPECT_LE(t.summary.man_alone.magnitude.value, 25.0) << c << " at " << t.summary.man_alone.magnitude.t_s << " s";
     EXPECT_GT(t.summary.man_alone.magnitude.value, 10.0) << c << ": the canopy opened with no load";
   }
+}
+
+// The qualification matrix of issue 30, the rows that hold (docs/formulation.md, "Issue
+// 30, first steps": the table of one change at a time, with the rows that do not hold
+// and why): each change from the bundled values, one at a time, keeps DRI <= 18 and the
+// man-alone peak <= 25 g at 300-450 KEAS, and at zero/zero a full canopy above the man and
+// a landing at 24 ft/s or less. Runs in parallel; the margins measured are in the docs.
+TEST(Qualification, TheMatrixRowsThatHoldKeepTheirLimits) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "twenty ejections (a minute under the sanitizers): the optimized build runs them";
+#endif
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("icarus-qualification-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // a bundled case with its text changed (`from` -> `to`, or appended when `from` is empty)
+  auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = test::slurp(src("configs/cases/" + name + ".yaml"));
+    text = test::replace_all(text, "system: ../systems/", "system: " + src("configs/systems/"));
+    if (from.empty()) text += to;
+    else {
+      EXPECT_NE(text.find(from), std::string::npos) << name << ": " << from;
+      text = test::replace_all(text, from, to);
+    }
+    const fs::path p = dir / (name + "-" + std::to_string(std::hash<std::string>{}(from + to)) + ".yaml");
+    std::ofstream(p) << text;
+    return p.string();
+  };
+  struct Row {
+    std::string label, case_file;
+    std::vector<std::pair<Param, double>> set;
+    bool zero_zero;
+  };
+  std::vector<Row> rows;
+  const std::string zz = src("configs/cases/zero-zero.yaml");
+  for (double d : {1.3, 1.7}) rows.push_back({"WORD delay " + std::to_string(d), zz, {{Param::delay_short, d}}, true});
+  for (double kt : {10.0, 20.0})
+    rows.push_back({"crosswind " + std::to_string(kt) + " kt",
+                    variant("zero-zero", "", "wind_ft_s: {x: 0.0, z: " + std::to_string(kt * 1.6878098571) + "}\n"),
+                    {},
+                    true});
+  rows.push_back({"stand pitch +20 deg", variant("zero-zero", "pitch_deg: 0.0", "pitch_deg: 20.0"), {}, true});
+  for (const char* c : {"sled-300kt", "sled-450kt", "flight-400kt-12000ft"}) {
+    const std::string f = src(std::string("configs/cases/") + c + ".yaml");
+    for (double k : {0.95, 1.05}) rows.push_back({std::string(c) + " T_R_scale " + std::to_string(k), f, {{Param::T_R_scale, k}}, false});
+    rows.push_back({std::string(c) + " T_C_scale 0.95", f, {{Param::T_C_scale, 0.95}}, false});
+    rows.push_back({std::string(c) + " k_RC 180", f, {{Param::k_RC, 180.0}}, false});
+  }
+  rows.push_back({"300 KEAS dive -30 deg at 1,000 ft",
+                  variant("flight-400kt-12000ft", "speed_keas: 400.0\n    altitude_ft: 12000.0\n    flight_path_deg: 0.0",
+                          "speed_keas: 300.0\n    altitude_ft: 1000.0\n    flight_path_deg: -30.0"),
+                  {},
+                  false});
+  auto run_row = [](const Row& r) {
+    Model m = config::load_case(r.case_file);
+    if (!r.zero_zero) m.settings.end_time_s = 6.0;  // the opening is over by then
+    ParameterSet p = m.nominal();
+    for (const auto& [id, v] : r.set) p[id] = v;
+    SimOptions o;
+    o.output_rate_hz = r.zero_zero ? 1000.0 : 200.0;
+    return simulate(m, p, o);
+  };
+  std::vector<std::future<Trajectory>> runs;
+  std::size_t next = 0;
+  std::vector<Trajectory> done(rows.size());
+  // two at a time (the CI machine's cores)
+  while (next < rows.size()) {
+    const std::size_t a = next++;
+    auto fa = std::async(std::launch::async, run_row, std::cref(rows[a]));
+    if (next < rows.size()) done[next] = run_row(rows[next]), ++next;
+    done[a] = fa.get();
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Summary& s = done[i].summary;
+    const std::string& label = rows[i].label;
+    EXPECT_LE(s.dri, 18.0) << label;
+    ASSERT_TRUE(s.full_inflation) << label;
+    if (rows[i].zero_zero) {
+      EXPECT_LE(s.final_descent_rate_ft_s, 24.0) << label;
+      const Trajectory& t = done[i];
+      const int cy = t.column("chute.y"), my = t.column("man.y");
+      bool seen = false;
+      for (std::size_t r = 0; r < t.rows() && !seen; ++r)
+        if (t.at(r, 0) >= s.full_inflation_t_s - 1e-9 && std::isfinite(t.at(r, cy))) {
+          EXPECT_GT(t.at(r, cy) - t.at(r, my), 10.0) << label << ": the canopy above the man at full inflation";
+          seen = true;
+        }
+      EXPECT_TRUE(seen) << label;
+    } else {
+      ASSERT_TRUE(s.man_alone.seen) << label;
+      EXPECT_LE(s.man_alone.magnitude.value, 25.0) << label;
+      EXPECT_GT(s.full_inflation_altitude_ft, 50.0) << label;  // above the ground (at 0 in these cases)
+    }
+  }
+  fs::remove_all(dir);
 }
 
 // Two seconds after the risers first carry the man under his canopy, the man swings,
