@@ -315,7 +315,11 @@ recovery_chute:                  # sec. III.G
   riser_length_ft: 3.0           # l_RISER; assumed
   riser_stiffness_lbf_ft: 400.0  # k_SRC, each riser; assumed (nylon lines, ~25% stretch at peak load)
   riser_hysteresis: 0.3          # eta_RC (docs P-1): nylon unloads along a lower curve (Poole, NASA TM-X-2592); assumed
-  harness_damping_ftlbf_s: 50.0  # c_H (docs P-6): the harness about the riser confluence; assumed
+  # c_H (docs P-6): the harness about the riser confluence; assumed. 300 ft lbf s/rad is
+  # 0.8 of critical for the man's swing about his shoulders at a 450 KEAS snatch
+  # (2 sqrt(T h I) = 367 at T 4,500 lbf, h 1 ft, I 7.5 slug ft^2), so the harness stops his
+  # rotation within one swing (docs P-9: 50 let the snatch turn him at 800-1,500 deg/s)
+  harness_damping_ftlbf_s: 300.0
   fill_distance_ft: 150.0        # k_RC: t_f = k_RC / V at spreader-gun fire; assumed
   fill_exponent: 2.0             # n; the report allows 1-4
   coefficients:                  # on the projected area D0^2/pi
