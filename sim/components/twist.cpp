@@ -26,9 +26,9 @@ TwistComponent::TwistComponent(const TwistSpec& spec, const Environment& env)
 void TwistComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components())
     if (const auto* k = dynamic_cast<const CanopyComponent*>(c.get()); k && k->name() == spec_.canopy) canopy_ = k;
-  if (!canopy_) throw std::logic_error(fmt::format("twist '{}': no canopy '{}'", name(), spec_.canopy));
+  if (!canopy_) throw std::invalid_argument(fmt::format("twist '{}': no canopy '{}'", name(), spec_.canopy));
   body_ = const_cast<Body*>(canopy_->carrier());
-  if (!body_ || !body_->rigid) throw std::logic_error(fmt::format("twist '{}': the canopy hangs from no rigid body", name()));
+  if (!body_ || !body_->rigid) throw std::invalid_argument(fmt::format("twist '{}': the canopy hangs from no rigid body", name()));
   double eta = 0.0, vh = 0.0;
   for (const auto& c : assembly.components())
     if (const auto* l = dynamic_cast<const LineComponent*>(c.get()); l && l->ties(body_) && l->ties(&canopy_->body())) {
@@ -37,7 +37,7 @@ void TwistComponent::connect(Assembly& assembly) {
       vh += l->spec().hysteresis_velocity_ft_s;
       reads_in_the_same_pass(*l, "the line twist: its tension and its attach point (forces pass)");
     }
-  if (lines_.size() < 2) throw std::logic_error(fmt::format("twist '{}': fewer than two lines", name()));
+  if (lines_.size() < 2) throw std::invalid_argument(fmt::format("twist '{}': fewer than two lines", name()));
   eta_ = eta / static_cast<double>(lines_.size());
   v_h_ft_s_ = vh / static_cast<double>(lines_.size());
 }

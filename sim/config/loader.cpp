@@ -926,14 +926,18 @@ void read_components(MapReader root, AssemblySpec& spec) {
     const auto* cs = static_cast<const CanopySpec*>(c.get());
     if (!cs->line_twist) continue;
     std::map<std::string, int> per_body;
+    int tied = 0;  // every line tied to it, whatever its other end
     for (const auto& l : lines) {
       const auto* ls = static_cast<const LineSpec*>(l.get());
       const std::string other = ls->to == cs->name ? ls->from : ls->from == cs->name ? ls->to : std::string();
+      if (other.empty()) continue;
+      ++tied;
       const std::string body = other.substr(0, other.find('.'));
-      if (!other.empty() && rigid.count(body)) ++per_body[body];
+      if (rigid.count(body)) ++per_body[body];
     }
+    // only a canopy all of whose lines run to one rigid body (that body carries it)
     for (const auto& [body, n] : per_body)
-      if (n >= 2 && per_body.size() == 1 && !taken.count(cs->name + "_twist")) {
+      if (n >= 2 && n == tied && !taken.count(cs->name + "_twist")) {
         auto t = std::make_shared<TwistSpec>(cs->name + "_twist");
         t->canopy = cs->name;
         t->skirt_radius_ft = cs->skirt_radius_ft;
