@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -49,18 +48,13 @@ RateStats total_rate(const Trajectory& t, const std::string& body, double t0, do
   return s;
 }
 
+// A scratch folder of this test (test::temp_dir), removed at its end.
 struct TempDir {
-  fs::path dir;
-  TempDir() {
-    dir = fs::temp_directory_path() / ("icarus-test-" + std::to_string(::getpid()) + "-" +
-                                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir);
-  }
+  fs::path dir = test::temp_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
   ~TempDir() { fs::remove_all(dir); }
   std::string write(const std::string& name, const std::string& text) const {
-    const fs::path p = dir / name;
-    std::ofstream(p) << text;
-    return p.string();
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
   }
 };
 

@@ -19,7 +19,7 @@ HarnessComponent::HarnessComponent(const EjectionSeatComponent& seat)
   declare_parameter(Param::c_H);  // docs P-6
   const RecoveryChute& rc = seat.model().system.recovery_chute;
   if (rc.line_twist) {  // docs P-10
-    twist_ = true;
+    twist_on_ = true;
     twist_state_ = declare_state("riser twist (theta)", 1);
     // the twist held in the risers (deg), while they are in the run (held while slack)
     const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
@@ -46,7 +46,7 @@ void HarnessComponent::connect(Assembly& assembly) {
 
 void HarnessComponent::forces(double, const double* y) {
   damper_on_man_ = Wrench{Vec3::Zero(), Vec3::Zero()};
-  if (twist_) twist_forces(y);
+  if (twist_on_) twist_forces(y);
   if (c_H_ <= 0.0 || !riser_[0]->present() || !riser_[1]->present()) return;
   // the damper about the riser midpoint (docs P-6), reacted by the canopy; the risers'
   // attach points as their lines took them in this pass
@@ -67,35 +67,22 @@ void HarnessComponent::forces(double, const double* y) {
 // sim/components/twist.hpp: k_t = T r_a R_s / L with the risers' hysteresis eta_RC, the
 // canopy's yaw relaxing it), a moment about their axis on him alone.
 void HarnessComponent::twist_forces(const double* y) {
-  twisting_ = false;
-  twist_rate_rad_s_ = 0.0;
+  twist_ = LineTwist{};
   twist_rad_ = y[slices()[static_cast<std::size_t>(twist_state_)].offset];
   risers_in_ = riser_[0]->present() && riser_[1]->present();
   if (!risers_in_) return;
-  const double T = riser_[0]->tension_lbf() + riser_[1]->tension_lbf();
-  if (T <= 0.0) return;
-  const Vec3 mid = 0.5 * (riser_[0]->from_r() + riser_[1]->from_r());
-  const Vec3 axis = chute_->r_E - mid;
-  const double L = axis.norm();
-  if (L <= 1e-9) return;
-  const Vec3 e = axis / L;
-  const Vec3 d = 0.5 * (riser_[0]->from_r() - riser_[1]->from_r());
-  const double r_a = (d - e * e.dot(d)).norm();  // each attach point's distance from the axis
-  const double R = skirt_radius_ft_;
-  const double V = (chute_->v_E - seat_.model().settings.wind_efcs_ft_s).norm();
-  const double c_c = 0.5 * man_->air.density_slug_ft3 * 3.14159265358979323846 * R * R * V * R * R;
-  const double rate = (man_->A_BE.transpose() * man_->w_B).dot(e);
-  const TwistLoad w = twist_load(twist_rad_, rate, T, r_a, R, L, eta_,
-                                 v_h_ft_s_, c_c);
-  twisting_ = true;
-  twist_rate_rad_s_ = rate - w.relax_rad_s;
-  const Vec3 M_B = man_->A_BE * (w.moment_ftlbf * e);
+  const Vec3 at[2] = {riser_[0]->from_r(), riser_[1]->from_r()};
+  twist_ = line_twist(at, 2, riser_[0]->tension_lbf() + riser_[1]->tension_lbf(), chute_->r_E,
+                      (chute_->v_E - seat_.model().settings.wind_efcs_ft_s).norm(), man_->air.density_slug_ft3, *man_,
+                      twist_rad_, skirt_radius_ft_, eta_, v_h_ft_s_);
+  if (!twist_.carrying) return;
+  const Vec3 M_B = twist_.moment_B(*man_);
   damper_on_man_.moment += M_B;  // his force.risers channels carry it with the damper's
   man_->add_body_wrench(Vec3::Zero(), M_B);
 }
 
 void HarnessComponent::derivatives(double, const double*, double* dy) {
-  if (twist_) dy[slices()[static_cast<std::size_t>(twist_state_)].offset] = twisting_ ? twist_rate_rad_s_ : 0.0;
+  if (twist_on_) dy[slices()[static_cast<std::size_t>(twist_state_)].offset] = twist_.theta_dot_rad_s();
 }
 
 Wrench HarnessComponent::risers_on_man() const {

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "sim/components/component.hpp"
+#include "sim/components/twist.hpp"
 #include "sim/forces/harness.hpp"
 
 namespace icarus {
@@ -35,12 +36,12 @@ class HarnessComponent : public Component {
   // docs P-10: the risers' twist about their axis (sim/components/twist.hpp's law), its
   // state while they carry him
   void twist_forces(const double* y);
-  bool twist_ = false;
+  bool twist_on_ = false;
   int twist_state_ = -1;
   double skirt_radius_ft_ = 0.0, eta_ = 0.0, v_h_ft_s_ = 1.0;
-  bool twisting_ = false, risers_in_ = false;
+  bool risers_in_ = false;
   double twist_rad_ = 0.0;
-  double twist_rate_rad_s_ = 0.0;  // of this forces pass: d theta / dt
+  LineTwist twist_;  // of this forces pass
   const EjectionSeatComponent& seat_;
   double c_H_;
   double reference_tension_lbf_;  // the man's weight: s(T) = T / (T + W)

@@ -8,6 +8,7 @@
 #include "sim/components/canopy.hpp"
 #include "sim/components/line.hpp"
 #include "sim/core/units.hpp"
+#include "sim/forces/parachute.hpp"
 
 namespace icarus {
 
@@ -27,7 +28,7 @@ void TwistComponent::connect(Assembly& assembly) {
   for (const auto& c : assembly.components())
     if (const auto* k = dynamic_cast<const CanopyComponent*>(c.get()); k && k->name() == spec_.canopy) canopy_ = k;
   if (!canopy_) throw std::invalid_argument(fmt::format("twist '{}': no canopy '{}'", name(), spec_.canopy));
-  body_ = const_cast<Body*>(canopy_->carrier());
+  body_ = canopy_->carrier() ? assembly.find_body(canopy_->carrier()->name) : nullptr;
   if (!body_ || !body_->rigid) throw std::invalid_argument(fmt::format("twist '{}': the canopy hangs from no rigid body", name()));
   double eta = 0.0, vh = 0.0;
   for (const auto& c : assembly.components())
@@ -42,9 +43,33 @@ void TwistComponent::connect(Assembly& assembly) {
   v_h_ft_s_ = vh / static_cast<double>(lines_.size());
 }
 
+LineTwist line_twist(const Vec3* at, int n, double T, const Vec3& canopy_E, double V, double rho, const Body& body,
+                     double theta, double R_s, double eta, double v_h) {
+  LineTwist w;
+  if (n < 2 || T <= 0.0) return w;
+  Vec3 mean = Vec3::Zero();
+  for (int i = 0; i < n; ++i) mean += at[i];
+  mean /= n;
+  const Vec3 axis = canopy_E - mean;
+  const double L = axis.norm();
+  if (L <= 1e-9) return w;
+  const Vec3 e = axis / L;
+  double r2 = 0.0;  // r_a: the rms distance of the attach points from the axis
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = at[i] - mean;
+    r2 += (d - e * e.dot(d)).squaredNorm();
+  }
+  const double r_a = std::sqrt(r2 / n);
+  const double c_c = 0.5 * rho * parachute::pi * R_s * R_s * V * R_s * R_s;
+  w.carrying = true;
+  w.axis_E = e;
+  w.rate_rad_s = (body.A_BE.transpose() * body.w_B).dot(e);
+  w.load = twist_load(theta, w.rate_rad_s, T, r_a, R_s, L, eta, v_h, c_c);
+  return w;
+}
+
 void TwistComponent::forces(double, const double* y) {
-  carrying_ = false;
-  moment_ftlbf_ = rate_rad_s_ = relax_rad_s_ = stiffness_ = 0.0;
+  twist_ = LineTwist{};
   theta_rad_ = slice(y, state_)[0];
   out_ = body_->active && canopy_->body().active && canopy_->stage() != CanopyComponent::Stage::packed &&
          canopy_->stage() != CanopyComponent::Stage::deploying;
@@ -53,40 +78,18 @@ void TwistComponent::forces(double, const double* y) {
   constexpr int max_lines = 16;
   Vec3 at[max_lines];
   double T = 0.0;
-  Vec3 mean = Vec3::Zero();
   int n = 0;
   for (const LineComponent* l : lines_)
     if (n < max_lines && l->present()) {
       T += l->tension_lbf();
-      at[n] = l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b);
-      mean += at[n++];
+      at[n++] = l->end().a == body_ ? l->from_r() : body_->point_position(l->end().rho_b);
     }
-  if (n < 2 || T <= 0.0) return;
-  mean /= n;
-  const Vec3 axis = canopy_->body().r_E - mean;
-  const double L = axis.norm();
-  if (L <= 1e-9) return;
-  const Vec3 e = axis / L;
-  double r2 = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 d = at[i] - mean;
-    r2 += (d - e * e.dot(d)).squaredNorm();
-  }
-  const double r_a = std::sqrt(r2 / n);
-  const double V = (canopy_->body().v_E - env_.wind_efcs_ft_s).norm();
-  const double R = spec_.skirt_radius_ft;
-  const double c_c = 0.5 * canopy_->body().air.density_slug_ft3 * 3.14159265358979323846 * R * R * V * R * R;
-  rate_rad_s_ = (body_->A_BE.transpose() * body_->w_B).dot(e);
-  const TwistLoad w = twist_load(theta_rad_, rate_rad_s_, T, r_a, spec_.skirt_radius_ft, L, eta_, v_h_ft_s_, c_c);
-  carrying_ = true;
-  moment_ftlbf_ = w.moment_ftlbf;
-  relax_rad_s_ = w.relax_rad_s;
-  stiffness_ = w.stiffness_ftlbf_rad;
-  body_->add_body_wrench(Vec3::Zero(), body_->A_BE * (w.moment_ftlbf * e));
+  const Body& c = canopy_->body();
+  twist_ = line_twist(at, n, T, c.r_E, (c.v_E - env_.wind_efcs_ft_s).norm(), c.air.density_slug_ft3, *body_,
+                      theta_rad_, spec_.skirt_radius_ft, eta_, v_h_ft_s_);
+  if (twist_.carrying) body_->add_body_wrench(Vec3::Zero(), twist_.moment_B(*body_));
 }
 
-void TwistComponent::derivatives(double, const double*, double* dy) {
-  slice(dy, state_)[0] = carrying_ ? rate_rad_s_ - relax_rad_s_ : 0.0;
-}
+void TwistComponent::derivatives(double, const double*, double* dy) { slice(dy, state_)[0] = twist_.theta_dot_rad_s(); }
 
 }  // namespace icarus

@@ -54,6 +54,22 @@ inline TwistLoad twist_load(double theta, double body_rate, double T, double r_a
   return w;
 }
 
+// The twist of lines from n attach points on a body (EFCS, where the lines took them this
+// pass), with total tension T, to a canopy at canopy_E moving through the air at V (air
+// density rho): the axis from the points' mean to the canopy, the body's rate about it,
+// the canopy's yaw damping c_c = rho (pi R_s^2) V R_s^2 / 2 and the law's load; not
+// carrying (slack, or the canopy on the points) leaves everything zero. The one place both
+// the twist element and the seat's harness take it from.
+struct LineTwist {
+  bool carrying = false;
+  Vec3 axis_E = Vec3::Zero();
+  double rate_rad_s = 0.0;  // omega_body . e
+  TwistLoad load;
+  double theta_dot_rad_s() const { return carrying ? rate_rad_s - load.relax_rad_s : 0.0; }
+  Vec3 moment_B(const Body& body) const { return body.A_BE * (load.moment_ftlbf * axis_E); }
+};
+LineTwist line_twist(const Vec3* attach_E, int n, double T, const Vec3& canopy_E, double V, double rho,
+                     const Body& body, double theta, double R_s, double eta, double v_h);
 
 class TwistComponent : public Component {
  public:
@@ -61,7 +77,7 @@ class TwistComponent : public Component {
   void connect(Assembly& assembly) override;
   void forces(double t, const double* y) override;
   void derivatives(double t, const double* y, double* dy) override;
-  bool slice_active(int) const override { return carrying_; }
+  bool slice_active(int) const override { return twist_.carrying; }
 
  private:
   const TwistSpec& spec_;
@@ -72,8 +88,9 @@ class TwistComponent : public Component {
   std::vector<const LineComponent*> lines_;
   double eta_ = 0.0, v_h_ft_s_ = 1.0;
   // of this evaluation's forces pass
-  bool carrying_ = false, out_ = false;
-  double theta_rad_ = 0.0, rate_rad_s_ = 0.0, relax_rad_s_ = 0.0, moment_ftlbf_ = 0.0, stiffness_ = 0.0;
+  bool out_ = false;
+  double theta_rad_ = 0.0;
+  LineTwist twist_;
 };
 
 }  // namespace icarus
