@@ -22,7 +22,8 @@ const std::vector<std::string>& known_event_names() {
       "sbr_burnout",         "dart_end",            "ground_impact",       "spreader_gun_fire",
       "full_inflation",      "drogue_projection",   "word_release",        "word_ignition",
       "drogue_line_stretch", "recovery_container_open", "recovery_line_stretch", "recovery_canopy_extracted",
-      "seat_man_separation", "seat_alone_ground_impact", "drogue_full_inflation", "firing_lanyard_stretch", "canopy_stretch"};
+      "seat_man_separation", "seat_alone_ground_impact", "drogue_full_inflation", "firing_lanyard_stretch", "canopy_stretch",
+      "drogue_not_deployed"};
   return names;
 }
 

@@ -111,6 +111,7 @@ struct Drogue {
 struct Word {
   Vec3 r_SWRDA = Vec3::Zero(), r_SWRDR = Vec3::Zero(), r_SRCC = Vec3::Zero();  // SMCS
   double mass_slug = 0.0, area_ft2 = 0.0, d_cg_ft = 0.0, l_WRDL_ft = 0.0;
+  double lanyard_hysteresis_velocity_ft_s = 1.0;  // v_h of its lanyard's hysteresis (eta_WRD; docs P-1)
   Table cd;                    // C_DWRD vs Mach
   Table thrust_lbf;            // T_WRD vs time since ignition
   // Inertia-WORD thrust axis, SMCS unit vector (docs P-5): absent, the printed F-1

@@ -48,6 +48,7 @@ constexpr std::array<ParamInfo, param_count> registry{{
     {Param::damp_S_scale, "damp_S_scale", "-", "seat/man rate-damping coefficient scale (C_lp, C_mq, C_nr; P-3)", "-", 0, 10, false},
     {Param::Cx, "Cx", "-", "canopy overinflation factor: the drag area reaches Cx times its steady value at full inflation (CPAS; P-13)", "-", 1, 4, false},
     {Param::t_Cx, "t_Cx", "s", "canopy overinflation ramp-down time: from Cx times the steady drag area back to it (CPAS t_k; P-13)", "-", 0, 60, false},
+    {Param::eta_WRD, "eta_WRD", "-", "WORD lanyard hysteresis: energy lost per stretch cycle eta k A^2 (not in TR-3098; P-1, E-3)", "-", 0, 0.95, false},
 }};
 }  // namespace
 

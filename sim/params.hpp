@@ -55,6 +55,8 @@ enum class Param : int {
   // Issue 35: the CPAS opening parameters beyond k and n (docs/formulation.md P-13)
   Cx,            // a canopy's overinflation factor: its drag area peaks at Cx times its steady value
   t_Cx,          // the ramp-down time from that peak to the steady drag area
+  // Issue 30 (docs/formulation.md E-3): the WORD lanyard, textile as the risers
+  eta_WRD,       // WORD lanyard hysteresis, as eta_RC for the risers
   count
 };
 inline constexpr int param_count = static_cast<int>(Param::count);

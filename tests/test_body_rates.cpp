@@ -156,6 +156,50 @@ TEST(BodyRates, TheRocketFiresOffTheRailsAndTheSeatTurnsLessThanHalfATurnBeforeS
       worst = std::max(worst, std::abs(turned));
     }
     EXPECT_LE(worst, 180.0) << c;
+    if (c == "zero-zero") {
+      EXPECT_LE(worst, 90.0) << "the issue's bound at zero/zero (28.7 deg since docs E-3)";
+    }
+  }
+}
+
+// docs E-3: the report's low-speed mode. At zero/zero the WORD fires before the drogue's
+// line stretches (the Inertia-WORD), the recovery container open: the drogue is not
+// deployed (sec. III.D) and the WORD takes the bagged canopy up the spine, to line
+// stretch above the seat, for any short delay from 0.1 to 0.5 s (the bundled 0.3 s +-0.2;
+// with the drogue deployed it fired the canopy down its line to a drogue trailing below
+// the rising seat). The sequence then completes: the canopy full above the ground and a
+// landing at most 24 ft/s. With the printed WORD's 250 lbf the bag fell back short of line
+// stretch at 0.1-0.3 s (the bundled 400 lbf).
+TEST(BodyRates, AtZeroZeroTheInertiaWordTakesTheCanopyUpWithoutTheDrogue) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "three whole zero/zero runs: the optimized build runs them";
+#endif
+  const Model m = config::load_case(src("configs/cases/zero-zero.yaml"));
+  for (const double delay : {0.1, 0.3, 0.5}) {
+    ParameterSet p = m.nominal();
+    p[Param::delay_short] = delay;
+    const Trajectory t = simulate(m, p);
+    EXPECT_EQ(t.summary.word_mode, "inertia-word") << delay;
+    const auto ign = t.event_time("word_ignition"), nd = t.event_time("drogue_not_deployed");
+    ASSERT_TRUE(ign && nd) << delay;
+    EXPECT_EQ(*nd, *ign) << delay;
+    EXPECT_FALSE(t.event_time("drogue_line_stretch")) << delay;
+    const int cd = t.column("drogue.y");
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (t.at(r, 0) > *ign + 1e-9) {
+        ASSERT_TRUE(std::isnan(t.at(r, cd))) << delay << ": the drogue in the run at " << t.at(r, 0);
+      }
+    const auto sep = t.event_time("seat_man_separation");
+    ASSERT_TRUE(sep) << delay << ": the bag never reached line stretch";
+    // at line stretch (separation) the canopy is above the seat/man, by about the line
+    double chute_above = std::nan("");
+    const int cc = t.column("chute.y"), cs = t.column("seat.y");
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      if (t.at(r, 0) <= *sep && std::isfinite(t.at(r, cc)) && std::isfinite(t.at(r, cs))) chute_above = t.at(r, cc) - t.at(r, cs);
+    EXPECT_GT(chute_above, 15.0) << delay;
+    EXPECT_TRUE(t.summary.full_inflation) << delay;
+    EXPECT_GT(t.summary.full_inflation_altitude_ft, m.settings.terrain_elevation_ft) << delay;
+    EXPECT_LE(std::abs(t.summary.final_descent_rate_ft_s), 24.0) << delay;
   }
 }
 
@@ -177,9 +221,14 @@ TEST(BodyRates, TheDrogueHoldsTheSeatOnTwoLegsAndTheManIsNotSnatchedIntoASpin) {
     const Trajectory t = simulate(m, m.nominal());
     const auto full = t.event_time("drogue_full_inflation"), sep = t.event_time("seat_man_separation");
     const auto parted = t.event_time("word_release");
-    ASSERT_TRUE(full && sep && parted) << c;
-    EXPECT_LE(total_rate(t, "seat", *full, std::min(*sep, *parted)).peak, 300.0) << c;
+    ASSERT_TRUE(sep && parted) << c;
     EXPECT_LE(total_rate(t, "man", *sep, *sep + 1.0).peak, 500.0) << c;
+    if (!full) {
+      // docs E-3: the Inertia-WORD with the container open (zero/zero, 150 KEAS): no drogue
+      EXPECT_TRUE(t.event_time("drogue_not_deployed")) << c;
+      continue;
+    }
+    EXPECT_LE(total_rate(t, "seat", *full, std::min(*sep, *parted)).peak, 300.0) << c;
     // the lower leg is cut at the WORD's release: no pull on it after
     const int lower = t.column("line.drogue_bridle_lower.tension");
     ASSERT_GE(lower, 0);

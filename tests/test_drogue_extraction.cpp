@@ -191,6 +191,7 @@ TEST(DrogueExtraction, ARecordOfASeatWithoutAWordCannotNameAWord) {
   EXPECT_FALSE(without.is_particle("word"));
   EXPECT_FALSE(without.is_line("word_lanyard"));
   EXPECT_FALSE(without.has_event("word_ignition"));
+  EXPECT_FALSE(without.has_event("drogue_not_deployed"));  // docs E-3: a WORD's mode
   EXPECT_TRUE(without.has_event("recovery_container_open"));
   fs::remove_all(dir);
 }

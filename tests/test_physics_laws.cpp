@@ -127,7 +127,7 @@ TEST(PrintedModel, TheNewTermsOffGiveTheSameRunBitForBit) {
   const fs::path dir = test::temp_dir("printed_model");
   std::string bare = test::seat_file_with_printed_geometry();
   for (const char* key : {"\n  damping_lbf_s_ft:", "\n    rate_damping:", "\n  riser_hysteresis:", "\n  harness_damping_ftlbf_s:",
-                          "\n  bridle_hysteresis:"})
+                          "\n  bridle_hysteresis:", "\n  lanyard_hysteresis:"})
     for (std::size_t at = bare.find(key); at != std::string::npos; at = bare.find(key))
       bare.erase(at, bare.find('\n', at + 1) - at);
   const Model keys_removed = config::load_case(test::case_with_system(dir, "configs/cases/sled-150kt.yaml", bare));
@@ -135,7 +135,8 @@ TEST(PrintedModel, TheNewTermsOffGiveTheSameRunBitForBit) {
   const Model keys_zeroed = config::load_case(
       test::case_with_system(dir / "with_keys", "configs/cases/sled-150kt.yaml", test::seat_file_with_printed_geometry()));
   const ParameterSet p0 = keys_removed.nominal();
-  for (Param q : {Param::eta_RC, Param::c_SB, Param::c_H, Param::eta_SDC}) EXPECT_EQ(p0[q], 0.0) << param_info(q).name;
+  for (Param q : {Param::eta_RC, Param::c_SB, Param::c_H, Param::eta_SDC, Param::eta_WRD})
+    EXPECT_EQ(p0[q], 0.0) << param_info(q).name;
   EXPECT_NE(keys_zeroed.nominal()[Param::c_SB], 0.0) << "the bundled seat has the terms on";
   SimOptions opt;
   opt.end_time_s = 3.0;

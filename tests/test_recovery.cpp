@@ -376,6 +376,17 @@ TEST(RecoveryChuteUnit, ABaggedCanopyFliesOnTheBagsDragUntilItFills) {
   EXPECT_NEAR(dy[13 + 4], (drag + 40.0 + F_LS) / m_RC - g, 1e-9 * g);
   EXPECT_NEAR(F_seat.y(), -F_LS, 1e-9 * F_LS);
   EXPECT_NEAR((M_seat - spec.r_SR_ft.cross(F_seat)).norm(), 0.0, 1e-9 * F_LS);
+  // docs E-3: the stows only resist payout. The bag coming back toward the seat (rising
+  // at 5 ft/s, 10 ft below it) feels no stow force and the seat no reaction: a slack
+  // line is not pulled back into its stow (with tanh both ways the stows towed the bag
+  // at a fixed gap and it never reached line stretch at zero/zero)
+  y[13 + 4] = 5.0;
+  F_seat.setZero(); M_seat.setZero();
+  before_separation(rc, y, dy, I, F_lanyard, air, F_seat, M_seat);
+  const double drag_up = -0.5 * rho * spec.bag_drag_area_ft2 * 5.0 * 5.0;
+  EXPECT_NEAR(dy[13 + 4], (drag_up + 40.0) / m_RC - g, 1e-9 * g);
+  EXPECT_EQ(F_seat, Vec3::Zero());
+  y[13 + 4] = -120.0;
   // on the risers before canopy stretch: the bag's drag, no air mass, tau 0
   rc.separate();
   std::vector<double> z(20, 0.0), dz(20, 0.0);  // man's 13 upright at 1000 ft, then the chute (and its tau, docs P-11)
@@ -790,7 +801,8 @@ TEST(DrogueComponent, TheBridlePullsTheSeatThroughItsPublishedBody) {
 // lanyard's stretch, from the head box toward the WORD.
 TEST(WordComponent, ItsLanyardPullsTheHeadBoxThroughTheSeatsPublishedBody) {
   const Model m = config::load_case(src("configs/cases/flight-300kt-25000ft.yaml"));
-  const ParameterSet p = m.nominal();
+  ParameterSet p = m.nominal();
+  p[Param::eta_WRD] = 0.0;  // the printed spring (its hysteresis, docs E-3, is the line's own test)
   // an instant the lanyard is taut, the container still shut
   const Trajectory rec = simulate(m, p);
   const int ct = rec.column("line.word_lanyard.tension");

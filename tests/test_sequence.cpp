@@ -91,8 +91,19 @@ TEST_P(DecisionTable, BundledCaseTakesItsRowInTheDocumentedOrder) {
   if (e.drogue_before_word) {
     ASSERT_TRUE(dls) << e.file;
     EXPECT_LT(*dls, wi) << e.file;
-  } else if (dls) {
-    EXPECT_GT(*dls, wi) << e.file;  // Inertia-WORD: the line stretches only behind the fired WORD
+  } else if (e.container_at_release) {
+    // docs E-3: the Inertia-WORD with the container open: the drogue is not deployed
+    // (sec. III.D, "the drogue chute opening equations are not computed")
+    EXPECT_FALSE(dls) << e.file;
+    const auto nd = t.event_time("drogue_not_deployed");
+    ASSERT_TRUE(nd) << e.file;
+    EXPECT_EQ(*nd, wi) << e.file;
+  } else {
+    // docs E-3: the container shut (above 14,000 ft), the drogue stays on its line to the
+    // fired WORD and stretches behind it (sec. II)
+    ASSERT_TRUE(dls) << e.file;
+    EXPECT_GT(*dls, wi) << e.file;
+    EXPECT_FALSE(t.event_time("drogue_not_deployed")) << e.file;
   }
   const double open = *t.event_time("recovery_container_open");
   if (e.container_at_release) {
@@ -117,13 +128,13 @@ TEST_P(DecisionTable, BundledCaseTakesItsRowInTheDocumentedOrder) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rows, DecisionTable,
-    // the short delay of the recalibrated seat (1.5 s, for the canopy to fill above the
-    // man at zero/zero) lets the drogue stretch first at 150-200 KEAS (0.6-0.7 s): those
-    // take the Drogue-WORD; and at zero/zero too since the seat no longer somersaults
-    // (docs P-9: its drogue stretches at 0.84 s, the WORD ignites at 1.70 s)
-    ::testing::Values(Expect{"zero-zero", "low-speed-low-altitude", "drogue-word", true, true},
-                      Expect{"sled-150kt", "low-speed-low-altitude", "drogue-word", true, true},
-                      Expect{"flight-200kt-20000ft", "low-speed-high-altitude", "drogue-word", true, false},
+    // the short delay of the recalibrated seat (0.3 s since docs E-3; 1.5 s before, which
+    // let the drogue stretch first and gave every low-speed row the Drogue-WORD) fires
+    // the WORD before the drogue's line stretches at 0-200 KEAS: the report's low-speed
+    // Inertia-WORD (sec. II)
+    ::testing::Values(Expect{"zero-zero", "low-speed-low-altitude", "inertia-word", false, true},
+                      Expect{"sled-150kt", "low-speed-low-altitude", "inertia-word", false, true},
+                      Expect{"flight-200kt-20000ft", "low-speed-high-altitude", "inertia-word", false, false},
                       Expect{"flight-300kt-5000ft", "high-speed-low-altitude", "drogue-word", true, true},
                       Expect{"sled-450kt", "high-speed-low-altitude", "drogue-word", true, true},
                       Expect{"flight-250kt-10000ft", "high-speed-mid-altitude", "drogue-word", true, true},

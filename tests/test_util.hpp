@@ -100,6 +100,7 @@ inline ParameterSet printed_terms_off(ParameterSet p) {
   p[Param::damp_SA_scale] = 0.0;
   p[Param::damp_S_scale] = 0.0;
   p[Param::eta_SDC] = 0.0;
+  p[Param::eta_WRD] = 0.0;
   return p;
 }
 // The bundled seat file with the Inertia-WORD firing as F-1 prints it (P-5 is a key,

@@ -472,19 +472,25 @@ word:                            # sec. III.F (Wind Oriented Rocket Deployment)
   ignition_delay_s: 0.02         # firing-pin pull after release; assumed (docs F-2)
   lanyard_length_ft: 10.0        # l_WRDL; assumed
   lanyard_stiffness_lbf_ft: 600.0  # k_SWRD; assumed
-  time_s:     [0.0, 0.005, 0.15, 0.16]          # T_WRD vs time since ignition; assumed
-  thrust_lbf: [0.0, 250.0, 250.0, 0.0]
+  lanyard_hysteresis: 0.3        # eta_WRD (docs P-1, E-3): nylon webbing, as the risers' eta_RC; assumed
+  # T_WRD vs time since ignition; assumed. 400 lbf (60 lbf s; 250 lbf before E-3): in the
+  # Inertia-WORD mode at zero/zero it must take the bagged canopy (14.5 lb) out to line
+  # stretch ahead of a seat rising at 100 ft/s for any release in the short delay's
+  # +-0.2 s; 350 lbf does so, 300 lbf misses at a 0.1 s delay (docs E-3)
+  time_s:     [0.0, 0.005, 0.15, 0.16]
+  thrust_lbf: [0.0, 400.0, 400.0, 0.0]
   inertia_thrust_axis_ccs: [0.0, 1.0, 0.0]   # docs P-5: up the rails (the spine), not down it as F-1 prints
 
 sequencer:                       # sec. II decision table, as data (docs S-1)
   # speed: equivalent airspeed of the seat at SBR ignition (a pitot-sensed
   # threshold); altitude: pressure altitude of the seat then (aneroids).
-  # WORD release after t_RI; assumed. short 1.5 s (0.1 s as first bundled, 1.0 s with
-  # the printed extraction): with the deployment bag (docs P-7) a canopy released at
-  # 1.0 s reaches line stretch while the man still rises at 57 ft/s; he rises past it
-  # and it is level with him when full. From 1.3 to 1.8 s it is 25-28 ft above him at
-  # full inflation (docs/formulation.md, "Representative performance": the sweep)
-  delays_s: {short: 1.50, intermediate: 1.00, long: 1.60}
+  # WORD release after t_RI; assumed. short 0.3 s (0.1 s as first bundled, 1.0 s with
+  # the printed extraction, 1.5 s with the deployment bag, docs P-7): the report's
+  # low-speed mode is the Inertia-WORD, the WORD fired before the drogue's line
+  # stretches (0.84 s at zero/zero), so that it takes the canopy up the spine instead of
+  # down the line to a drogue trailing below a rising seat; 0.1-0.5 s all give it
+  # (docs E-3, "Issue 30, E-3": the sweep)
+  delays_s: {short: 0.30, intermediate: 1.00, long: 1.60}
   rows:
     - {name: low-speed-low-altitude, speed_keas: [0, 225], pressure_altitude_ft: [-5000, 14000],
        delay: short, recovery_container_opens_below_ft: 14000}

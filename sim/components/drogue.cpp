@@ -34,12 +34,17 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
   projection_event_ = declare_event("drogue_projection");
   line_stretch_event_ = declare_event("drogue_line_stretch");  // a drogue test's start logs it too
   full_inflation_event_ = declare_event("drogue_full_inflation");
+  // docs E-3: the Inertia-WORD mode with the recovery container open (sec. III.D: "the
+  // drogue chute opening equations are not computed")
+  if (sys_.has_word) not_deployed_event_ = declare_event("drogue_not_deployed");
   // docs P-11: filling by distance, it is full when its tau reaches 1 (the clock: a
   // timed event t_fDC after line stretch)
   if (unit_.distance_fill()) full_w_ = declare_witness("drogue_full_inflation", Crossing::rising, true);
   // its recovery chute's, which cut its bridle when it has no WORD (docs P-8)
   spreader_gun_event_ = event_name("spreader_gun_fire");
   separation_event_ = event_name("seat_man_separation");
+  container_open_event_ = event_name("recovery_container_open");
+  word_ignition_event_ = event_name("word_ignition");
   const std::string pre = seat.name().empty() ? std::string() : seat.name() + ".";
   const std::string n = pre + body_name + ".";
   const DrogueOutputs& o = out_;
@@ -59,6 +64,7 @@ LineSpec DrogueComponent::bridle_spec(const EjectionSeatComponent& seat) {
   l.enters_on = {pre + "drogue_projection", pre + "drogue_line_stretch"};
   if (sys.has_word) {
     l.later_ends = {{{pre + "word_ignition"}, pre + WordComponent::body_name, pre + body_name}};  // F_DCW = -F_WDC
+    l.cut_on = {pre + "drogue_not_deployed"};  // docs E-3
   } else {
     // docs P-8: from the container's opening the pack in it (r_SRC), then the canopy out
     // of it; cut where the WORD's lanyard would be (spreader-gun fire, a bag's line
@@ -191,8 +197,19 @@ void DrogueComponent::on_witness(int i, double* y, EventControl& ctl) {
 
 // docs P-8: without a WORD its bridle is cut when the WORD's lanyard would be (spreader-
 // gun fire; a bag's line stretch, at seat/man separation), and it leaves the run.
-void DrogueComponent::on_event(const std::string& name, double*, EventControl&) {
+// docs E-3: a WORD that ignites before the drogue's line has stretched (the Inertia-WORD,
+// sec. III.D) with the recovery container open (the low-altitude rows: it opens at the
+// WORD's release) leaves the drogue unopened, as the report computes it: the WORD takes
+// the recovery canopy up alone. With the container shut (above 14,000 ft) the drogue
+// stays on its line to the WORD and is pulled out by it (sec. II).
+void DrogueComponent::on_event(const std::string& name, double*, EventControl& ctl) {
   if (!sys_.has_word && unit_.out() && (name == spreader_gun_event_ || name == separation_event_)) unit_.release();
+  if (name == container_open_event_) unit_.recovery_container_opened();
+  if (sys_.has_word && name == word_ignition_event_ && unit_.recovery_container_open() &&
+      (unit_.stage() == DrogueDynamics::Stage::stowed || unit_.stage() == DrogueDynamics::Stage::container)) {
+    unit_.release();
+    ctl.log(not_deployed_event_);
+  }
 }
 
 void DrogueComponent::on_timed(int id, double* y, EventControl&) {

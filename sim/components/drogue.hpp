@@ -92,7 +92,8 @@ class DrogueComponent : public Component {
   StartStage start_;
   double t_projection_s_;  // handle pull + t_DP
   int state_ = -1, line_stretch_w_ = -1, full_w_ = -1;  // full_w_: docs P-11, the fill by distance
-  std::string projection_event_, line_stretch_event_, full_inflation_event_, spreader_gun_event_, separation_event_;
+  std::string projection_event_, line_stretch_event_, full_inflation_event_, not_deployed_event_;
+  std::string spreader_gun_event_, separation_event_, container_open_event_, word_ignition_event_;  // its seat's
   Body body_;  // the drogue (a point mass), as published for its bridle
   const LineComponent* bridle_ = nullptr;
   const LineComponent* lower_bridle_ = nullptr;  // its second leg (docs P-12), if the seat has one

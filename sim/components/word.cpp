@@ -45,6 +45,8 @@ LineSpec WordComponent::lanyard_spec(const EjectionSeatComponent& seat) {
   l.cut_on = {pre + "spreader_gun_fire", pre + "seat_man_separation"};
   l.free_length_ft = sys.word.l_WRDL_ft;
   l.stiffness_param = Param::k_SWRD;
+  l.hysteresis_param = Param::eta_WRD;  // docs E-3, P-1 (0: the printed spring)
+  l.hysteresis_velocity_ft_s = sys.word.lanyard_hysteresis_velocity_ft_s;
   return l;
 }
 

@@ -576,7 +576,7 @@ void read_word(MapReader& root, SeatSystem& s) {
   s.has_word = root.has("word");
   if (!s.has_word) {
     // its parameters have no effect then: an unbound parameter's value (read_components)
-    for (Param p : {Param::dt_WRDI, Param::k_SWRD}) {
+    for (Param p : {Param::dt_WRDI, Param::k_SWRD, Param::eta_WRD}) {
       const ParamInfo& info = param_info(p);
       s.nominal[p] = info.contains(1.0) ? 1.0 : info.lo;
     }
@@ -595,6 +595,9 @@ void read_word(MapReader& root, SeatSystem& s) {
   s.nominal[Param::dt_WRDI] = w.number("ignition_delay_s", param_range(Param::dt_WRDI));
   wd.l_WRDL_ft = w.number("lanyard_length_ft", positive());
   s.nominal[Param::k_SWRD] = w.number("lanyard_stiffness_lbf_ft", param_range(Param::k_SWRD));
+  // docs E-3, P-1: nylon webbing (absent: the printed spring)
+  s.nominal[Param::eta_WRD] = w.number_or("lanyard_hysteresis", 0.0, param_range(Param::eta_WRD));
+  wd.lanyard_hysteresis_velocity_ft_s = w.number_or("lanyard_hysteresis_velocity_ft_s", 1.0, positive());
   wd.thrust_lbf = read_time_table(w, "thrust_lbf", "lbf", Extrapolation::zero);
   if (w.has("inertia_thrust_axis_ccs")) {  // docs P-5: a direction in CCS, as installed
     const Vec3 a = w.vec3("inertia_thrust_axis_ccs");

@@ -36,6 +36,9 @@ class DrogueDynamics {
     Stage stage = Stage::stowed;
     parachute::FillProgress fill;  // from t_LSDC, t_fDC = k_DC / V_AS at line stretch
     bool full = false;             // docs P-11: the fill by distance's tau reached 1
+    // docs E-3: its seat's recovery container has opened (a WORD ignited before the
+    // drogue's line stretch then leaves the drogue unopened)
+    bool recovery_container_open = false;
   };
 
   // `slice`: offset of the drogue's 6 states (x y z, xdot ydot zdot; EFCS) in the `y`
@@ -66,8 +69,11 @@ class DrogueDynamics {
     y[slice_ + point_states] = 1.0;
   }
   bool full() const { return s_.full; }
-  // docs P-8: its bridle cut (a seat without a WORD, the recovery canopy extracted).
+  // docs P-8: its bridle cut (a seat without a WORD, the recovery canopy extracted);
+  // docs E-3: not deployed (the Inertia-WORD with the recovery container open).
   void release() { s_.stage = Stage::released; }
+  void recovery_container_opened() { s_.recovery_container_open = true; }
+  bool recovery_container_open() const { return s_.recovery_container_open; }
 
   // --- forces ------------------------------------------------------------------------------
   // Writes the drogue's derivative. After line stretch: bridle, the bridle's pull on the

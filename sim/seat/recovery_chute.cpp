@@ -76,8 +76,12 @@ Vec3 RecoveryChuteDynamics::strip_out_force(const Vec3& dv) const {
   return rc_.F_OSO_lbf * std::tanh(dv.norm() / 0.1) * dv.normalized();
 }
 
+// docs P-7, E-3: the stows resist the lines' payout only. A line whose end comes back
+// (payout < 0) forms a slack loop; it is not pulled back into its stow, and the stow
+// cannot tow the bag (with tanh both ways the bag was held at a fixed gap by the stows'
+// friction, towed by the seat at up to F_LS, and never reached line stretch at zero/zero).
 Vec3 RecoveryChuteDynamics::line_stow_force(const Vec3& u, double payout_ft_s) const {
-  return rc_.F_LS_lbf * std::tanh(payout_ft_s / 0.1) * u;
+  return rc_.F_LS_lbf * std::tanh(std::max(payout_ft_s, 0.0) / 0.1) * u;
 }
 
 Wrench RecoveryChuteDynamics::reaction_on_seat(const double* y, const double* s, const Mat3& A_SE) const {
