@@ -5,6 +5,9 @@
 # DART force, seat/man aero force scale, drogue filling distance and bridle rate for
 # all nine; each record's clock offset and seat accelerometer biases on their own.
 # Stage 2 (seu3a-recovery.yaml) holds these values. Truth: testdata/README.md.
+# The man's and his risers' channels are stage 2's: at zero/zero the man now leaves the
+# seat at 1.0 s (the Inertia-WORD, docs E-3), inside this window, and his riser snatch
+# is the recovery chute's k_SRC, which this stage does not fit.
 schema: icarus-fit/1
 name: seu3a-escape
 tests:
@@ -31,6 +34,9 @@ parameters:
   - {id: bias.seat_az, lower: -0.5, upper: 0.5, scale: 0.01}
 channels:
   default: {window_s: [0.0, 1.0]}
+  riser_right_load: {weight: 0}
+  riser_left_load: {weight: 0}
+  man_az: {weight: 0}
   events: {window_s: [0.0, 1.0]}
 optimizer:
   method: levenberg_marquardt

@@ -25,6 +25,9 @@ parameters:
   - {id: bias.seat_az, lower: -0.5, upper: 0.5, scale: 0.01}
 channels:
   default: {window_s: [0.0, 1.0]}
+  riser_right_load: {weight: 0}
+  riser_left_load: {weight: 0}
+  man_az: {weight: 0}
   events: {window_s: [0.0, 1.0]}
 optimizer:
   method: levenberg_marquardt
