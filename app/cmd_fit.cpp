@@ -177,7 +177,29 @@ int run_fit_cmd(const FitArgs& a) {
                                      : spec.interval_method == "newey_west" ? fit::IntervalMethod::newey_west
                                      : spec.interval_method == "bootstrap"  ? fit::IntervalMethod::bootstrap
                                                                             : fit::IntervalMethod::automatic;
-  fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated);
+  // docs/fitting.md "System validation": the held values of an earlier stage (--params) carry
+  // their accepted covariance into this stage's intervals (a consider covariance); a
+  // --set value is exact and carries none
+  fit::HeldCovariance carried;
+  if (!a.params_dir.empty() && method != fit::IntervalMethod::bootstrap) {
+    std::vector<std::pair<std::string, double>> from_case;
+    for (const HeldValue& h : held)
+      if (h.why == "--params " + a.params_dir) from_case.push_back({h.id, h.value});
+    try {
+      carried = fit::held_covariance(spec, tests, run.fixed, from_case, fit::load_validated(a.params_dir), run.result.z,
+                                     J, threads);
+    } catch (const std::exception& e) {
+      carried.failure = e.what();
+    }
+  }
+  fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated,
+                                                 carried.ids.empty() ? nullptr : &carried.cov_z);
+  if (!carried.ids.empty())
+    u.method_reason += fmt::format("{}with the covariance of {} held from {} carried in (consider covariance)",
+                                   u.method_reason.empty() ? "" : "; ", fmt::join(carried.ids, ", "), a.params_dir);
+  if (!carried.failure.empty())
+    u.flags.push_back(fmt::format("the held values' uncertainty from {} is not in the intervals: {}", a.params_dir,
+                                  carried.failure));
   if (method == fit::IntervalMethod::bootstrap) {
     // percentile intervals and standard errors from refits of resampled residuals
     try {
@@ -230,6 +252,12 @@ int run_fit_cmd(const FitArgs& a) {
     // every test: fit.json says so, and `icarus accept` keeps it with the accepted set
     // (an earlier stage of a staged fit); for a fitted one it was only the start
     for (const HeldValue& h : held) outs.fit_json["fixed"].push_back({{"id", h.id}, {"value", h.value}, {"why", h.why}});
+    if (!carried.ids.empty()) {
+      nlohmann::json c = {{"from", a.params_dir}, {"method", "consider covariance: S C_h S^T added, S = -(J^T J)^+ J^T J_h"}};
+      for (std::size_t k = 0; k < carried.ids.size(); ++k)
+        c["parameters"].push_back({{"id", carried.ids[k]}, {"std_error", carried.std_error[k]}});
+      outs.fit_json["held_covariance"] = c;
+    }
     fj = outs.fit_json;
     outs.files.insert(outs.files.begin(), {"fit.json", outs.fit_json.dump(2) + "\n"});
     {

@@ -130,7 +130,8 @@ BoundedInterval interval_inside(double x, double se, double t95, double lo, doub
 }
 
 Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>& z, const std::vector<double>& r,
-                                 const std::vector<double>& Jv, IntervalMethod method, bool any_correlated) {
+                                 const std::vector<double>& Jv, IntervalMethod method, bool any_correlated,
+                                 const Eigen::MatrixXd* held_cov_z) {
   Uncertainty u;
   if (method == IntervalMethod::automatic) {
     u.method = any_correlated ? IntervalMethod::newey_west : IntervalMethod::classic;
@@ -197,6 +198,7 @@ Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>&
     // the sandwich, with the small-sample factor N / (N - p) of the classic s^2
     cov_z = inv_z * omega * inv_z * (u.dof > 0 ? static_cast<double>(u.n_residuals) / u.dof : 1.0);
   }
+  if (held_cov_z) cov_z += *held_cov_z;  // the held values' uncertainty (consider_covariance_z)
   const std::vector<double> x = p.to_x(z.data());
   u.estimate = x;
   u.covariance.assign(np, std::vector<double>(np, 0.0));
@@ -242,6 +244,61 @@ Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>&
         u.flags.push_back(fmt::format("{} and {} are correlated (rho = {:.3f})", p.free_params()[a].label,
                                       p.free_params()[b].label, u.correlation[a][b]));
   return u;
+}
+
+Eigen::MatrixXd consider_covariance_z(const std::vector<double>& J_rowmajor, int np, const std::vector<double>& J_h,
+                                      const Eigen::MatrixXd& C_h) {
+  const Eigen::Index m = C_h.rows();
+  const Eigen::Index N = static_cast<Eigen::Index>(J_rowmajor.size()) / std::max(np, 1);
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const Eigen::Map<const RowMajor> J(J_rowmajor.data(), N, np), Jh(J_h.data(), N, m);
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  // the pseudo-inverse: a direction the data cannot see moves with nothing
+  const Eigen::MatrixXd S = -JtJ.completeOrthogonalDecomposition().solve(J.transpose() * Jh);
+  return S * C_h * S.transpose();
+}
+
+HeldCovariance held_covariance(const FitSpec& spec, const std::vector<std::pair<TestRecord, Model>>& tests,
+                               const std::vector<std::pair<std::string, double>>& fixed,
+                               const std::vector<std::pair<std::string, double>>& held, const ValidatedCase& v,
+                               const std::vector<double>& z, const std::vector<double>& J, int threads) {
+  HeldCovariance out;
+  std::vector<std::size_t> at;  // rows of v.covariance
+  std::vector<double> value;
+  for (const auto& [id, h] : held)
+    for (std::size_t i = 0; i < v.parameters.size(); ++i)
+      if (v.parameters[i].label == id && v.parameters[i].test.empty() && i < v.covariance.size()) {
+        out.ids.push_back(id);
+        out.std_error.push_back(v.parameters[i].std_error);
+        at.push_back(i);
+        value.push_back(h);
+      }
+  const Eigen::Index m = static_cast<Eigen::Index>(at.size());
+  if (m == 0) return out;
+  Eigen::MatrixXd C_h(m, m);
+  for (Eigen::Index a = 0; a < m; ++a)
+    for (Eigen::Index b = 0; b < m; ++b) C_h(a, b) = v.covariance[at[a]][at[b]];
+  const int np = static_cast<int>(z.size());
+  const std::size_t N = J.size() / static_cast<std::size_t>(std::max(np, 1));
+  std::vector<double> J_h(N * static_cast<std::size_t>(m)), rp(N), rm(N);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const double d = spec.optimizer.relative_step * std::max(std::abs(value[k]), 1e-3);
+    for (const double sign : {1.0, -1.0}) {
+      auto f = fixed;
+      f.push_back({out.ids[k], value[k] + sign * d});
+      const FitProblem moved(spec, tests, f);
+      if (static_cast<std::size_t>(moved.num_residuals()) != N || moved.num_params() != np ||
+          !moved.residuals(z.data(), (sign > 0 ? rp : rm).data(), threads)) {
+        out.failure = fmt::format("a run with {} at {:.9g} failed", out.ids[k], value[k] + sign * d);
+        out.ids.clear();
+        out.std_error.clear();
+        return out;
+      }
+    }
+    for (std::size_t i = 0; i < N; ++i) J_h[i * static_cast<std::size_t>(m) + static_cast<std::size_t>(k)] = (rp[i] - rm[i]) / (2.0 * d);
+  }
+  out.cov_z = consider_covariance_z(J, np, J_h, C_h);
+  return out;
 }
 
 }  // namespace icarus::fit

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "fit/problem.hpp"
+#include "fit/validated.hpp"
 
 namespace icarus::fit {
 
@@ -47,9 +48,36 @@ struct Uncertainty {
 
 // J: row-major N x p Jacobian dr/dz at z (z = x / scale); r the residuals there.
 // method automatic takes any_correlated: whether a channel failed the whiteness tests.
+// held_cov_z (optional, p x p, z units): a covariance added to the estimate's before the
+// errors, intervals, flags and correlations are made from it: the uncertainty of values
+// the fit held, carried in (consider_covariance_z).
 Uncertainty estimate_uncertainty(const FitProblem& p, const std::vector<double>& z, const std::vector<double>& r,
                                  const std::vector<double>& J, IntervalMethod method = IntervalMethod::classic,
-                                 bool any_correlated = false);
+                                 bool any_correlated = false, const Eigen::MatrixXd* held_cov_z = nullptr);
+// The uncertainty of held values carried into a fit that holds them (a staged fit's
+// earlier stage, `icarus fit --params`): the "consider" covariance of sequential
+// estimation (Tapley, Schutz and Born, Statistical Orbit Determination, 2004, sec. 6.3;
+// Bierman's consider analysis). The least-squares estimate moves with the held values h
+// by S = dz/dh = -(J^T J)^+ J^T J_h, so their covariance C_h adds S C_h S^T to its own.
+// J: N x p (row-major) dr/dz at the estimate; J_h: N x m (row-major) dr/dh, h in its
+// units; C_h: m x m. Returns S C_h S^T (p x p, z units).
+Eigen::MatrixXd consider_covariance_z(const std::vector<double>& J, int n_params, const std::vector<double>& J_h,
+                                      const Eigen::MatrixXd& C_h);
+// The held values of a fit whose covariance an accepted case carries (`--params DIR`):
+// J_h by central differences (each value moved by relative_step max(|h|, 1e-3), the
+// problem rebuilt with it held there, at the same z), then consider_covariance_z.
+// held: (id, value) as the fit held them; fixed: the problem's own held values (the
+// discrete ones chosen). A parameter the case has no covariance for is not carried.
+struct HeldCovariance {
+  std::vector<std::string> ids;  // carried, in the order of C_h
+  std::vector<double> std_error; // theirs, from the case
+  Eigen::MatrixXd cov_z;         // S C_h S^T (p x p, z units); empty when nothing is carried
+  std::string failure;           // why it could not be computed (a run failed), or empty
+};
+HeldCovariance held_covariance(const FitSpec& spec, const std::vector<std::pair<TestRecord, Model>>& tests,
+                               const std::vector<std::pair<std::string, double>>& fixed,
+                               const std::vector<std::pair<std::string, double>>& held, const ValidatedCase& v,
+                               const std::vector<double>& z, const std::vector<double>& J, int threads);
 
 // Residuals that carry information: a sample where the model has no value gives r = 0
 // and a zero Jacobian row.

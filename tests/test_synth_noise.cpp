@@ -334,3 +334,45 @@ TEST(Bootstrap, StandardErrorsMatchTheClassicOnWhiteErrorsAndGrowUnderCorrelated
   EXPECT_EQ(*std::max_element(bw.block_lengths.begin(), bw.block_lengths.end()) <= 3, true);
 }
 }  // namespace synth_noise_tests
+
+namespace synth_noise_tests {
+
+// docs/fitting.md "System validation": the consider covariance of a held value. For a linear
+// model r_i = (a + b t_i + c t_i^2 - y_i) / sigma fitted in (a, b) with c held, the
+// least-squares estimate moves with c by exactly S = d(a, b)/dc, so refitting with c
+// moved by dc (an independent normal-equations solve) moves it by S dc, and the carried
+// covariance is S var(c) S^T: checked against those refits.
+TEST(HeldCovariance, TheConsiderCovarianceIsHowTheEstimateMovesWithTheHeldValue) {
+  const int N = 50;
+  const double sigma = 0.3, var_c = 0.04;
+  std::vector<double> t(N), J(2 * N), Jh(N);
+  for (int i = 0; i < N; ++i) {
+    t[i] = 0.1 * i;
+    J[2 * i] = 1.0 / sigma;
+    J[2 * i + 1] = t[i] / sigma;
+    Jh[i] = t[i] * t[i] / sigma;
+  }
+  // the refit: minimise sum (a + b t + c t^2 - y)^2 over (a, b), y = 0, at c and c + dc
+  auto refit = [&](double c) {
+    Eigen::MatrixXd A(N, 2);
+    Eigen::VectorXd rhs(N);
+    for (int i = 0; i < N; ++i) {
+      A(i, 0) = 1.0;
+      A(i, 1) = t[i];
+      rhs[i] = -c * t[i] * t[i];
+    }
+    return Eigen::VectorXd(A.colPivHouseholderQr().solve(rhs));
+  };
+  const double dc = 0.5;
+  const Eigen::VectorXd S = (refit(1.0 + dc) - refit(1.0)) / dc;
+  Eigen::MatrixXd C(1, 1);
+  C(0, 0) = var_c;
+  const Eigen::MatrixXd got = fit::consider_covariance_z(J, 2, Jh, C);
+  const Eigen::MatrixXd want = S * var_c * S.transpose();
+  ASSERT_EQ(got.rows(), 2);
+  EXPECT_LT((got - want).norm(), 1e-10 * want.norm()) << got << "\nvs\n" << want;
+  // a held value the residuals do not depend on carries nothing
+  EXPECT_LT(fit::consider_covariance_z(J, 2, std::vector<double>(N, 0.0), C).norm(), 1e-300);
+}
+
+}  // namespace synth_noise_tests
