@@ -43,6 +43,10 @@ int run_import(const ImportArgs& a) {
       {"map", a.map},
       {"map_hash", file_hash(a.map)},
       {"rows", fmt::format("{} read, {} kept", res.rows_read, res.rows_kept)}};
+  for (std::size_t k = 0; k < res.joined.size(); ++k) {  // the map's join: files, read beside the log
+    prov.push_back({fmt::format("join_{}", k), res.joined[k]});
+    prov.push_back({fmt::format("join_{}_hash", k), file_hash(res.joined[k])});
+  }
   if (res.release_s) prov.push_back({"release", fmt::format("detected at {:.6g} s of the log (time_zero_s)", *res.release_s)});
   if (res.window_s) prov.push_back({"window", fmt::format("{:.6g} to {:.6g} s of the log", res.window_s->first, res.window_s->second)});
   if (!res.dropped.empty())

@@ -29,13 +29,36 @@ constexpr std::size_t max_errors = 25;
 
 enum class TimeFormat { seconds, clock, epoch_counter };
 
-struct MapFile {
+// One log file: its layout, its clock and the channels it holds (the map's top level for
+// the main file; an entry of `join:` for another logged beside it, on the same clock).
+struct Column {
+  std::string name, raw_unit;
+  // the header names it reads: one (`column`), the axes of a `magnitude_of`, the terms of a `sum_of`
+  std::vector<std::string> columns;
+  enum class Combine { single, magnitude, sum } combine = Combine::single;
+  double scale = 1.0, offset = 0.0;
+  // from_pressure: the source is a static pressure in this unit (its factor to psf),
+  // converted to the standard atmosphere's pressure altitude in the channel's unit
+  double pressure_to_psf = 0.0;  // 0: no conversion
+  std::string pressure_unit;
+  double altitude_from_ft = 1.0;  // ft -> the channel's unit
+  std::size_t channel = 0;        // its channel in the record
+};
+struct Source {
+  std::string log_path;  // the file
+  std::string prefix;    // the map's keys of its blocks: "" (the main file) or "join[k]."
   char separator = ',', decimal = '.';
   int header_lines = 1, names_line = 1, units_line = 0;
   bool latin1 = false;
   std::string time_column, counter_column;
   TimeFormat time_format = TimeFormat::seconds;
   double time_scale = 1.0, counter_rate_hz = 0.0;
+  double offset_s = 0.0;  // join: its clock minus the main file's
+  std::vector<Column> columns;  // its channels, in map order
+};
+
+struct MapFile {
+  std::vector<Source> sources;  // the main file first, then the joined ones
   // window_s: each end a record time, or an instant found in the data plus an offset
   // (`release - 1.5`, `peak(box_a) + 3.5`)
   struct WindowEnd {
@@ -45,25 +68,11 @@ struct MapFile {
     std::string text;     // as the map gives it (messages)
   };
   std::optional<std::pair<WindowEnd, WindowEnd>> window;
-  struct Column {
-    std::string name, raw_unit;
-    // the header names it reads: one (`column`), the axes of a `magnitude_of`, the terms of a `sum_of`
-    std::vector<std::string> columns;
-    enum class Combine { single, magnitude, sum } combine = Combine::single;
-    double scale = 1.0, offset = 0.0;
-    // from_pressure: the source is a static pressure in this unit (its factor to psf),
-    // converted to the standard atmosphere's pressure altitude in the channel's unit
-    double pressure_to_psf = 0.0;  // 0: no conversion
-    std::string pressure_unit;
-    double altitude_from_ft = 1.0;  // ft -> the channel's unit
-  };
-  std::vector<Column> columns;  // one per channel, in map order
   std::string release_channel;
   // the free fall after release: |f| under threshold_g for hold_s, a spike above it of
   // at most spike_s tolerated; the release itself where |f| last fell through onset_g
   double release_threshold_g = 0.5, release_hold_s = 0.2, release_spike_s = 0.1, release_onset_g = 0.6;
 };
-
 
 char separator_of(const std::string& s, bool& ok) {
   ok = true;
@@ -253,52 +262,58 @@ std::optional<double> detect_release(const std::vector<double>& t, const std::ve
   return std::nullopt;
 }
 
+// A file's `format` (optional) and `time` blocks.
+void read_layout(MapReader& r, Source& src) {
+  if (auto f = r.optional_map("format")) {
+    bool ok = true;
+    const std::string sep = f->string_or("separator", ",");
+    src.separator = separator_of(sep, ok);
+    if (!ok) f->error("separator", fmt::format("'{}' is not a separator (one of: ',', ';', tab, space)", sep));
+    const std::string dec = f->string_or("decimal", ".");
+    if (dec == "." || dec == ",") src.decimal = dec[0];
+    else f->error("decimal", fmt::format("'{}' is not a decimal mark (one of: '.', ',')", dec));
+    if (src.decimal == ',' && src.separator == ',') f->error("decimal", "a decimal comma needs another separator (';' or tab)");
+    src.header_lines = static_cast<int>(f->number_or("header_lines", 1, config::between(0, 100)));
+    src.names_line = static_cast<int>(f->number_or("names_line", 1, config::between(1, 100)));
+    src.units_line = static_cast<int>(f->number_or("units_line", 0, config::between(0, 100)));
+    if (src.names_line > src.header_lines) f->error("names_line", "must be one of the header lines (1 to header_lines)");
+    if (src.units_line > src.header_lines) f->error("units_line", "must be one of the header lines (1 to header_lines)");
+    const std::string enc = f->string_or("encoding", "utf-8");
+    if (enc == "latin1" || enc == "iso-8859-1") src.latin1 = true;
+    else if (enc != "utf-8") f->error("encoding", fmt::format("'{}' is not an encoding this reads (utf-8, latin1)", enc));
+    f->finish();
+  }
+  {
+    MapReader t = r.map("time");
+    src.time_column = t.string("column");
+    const std::string fm = t.string_or("format", "seconds");
+    if (fm == "seconds") src.time_format = TimeFormat::seconds;
+    else if (fm == "clock") src.time_format = TimeFormat::clock;
+    else if (fm == "epoch_counter") src.time_format = TimeFormat::epoch_counter;
+    else t.error("format", fmt::format("unknown time format '{}' (one of: seconds, clock, epoch_counter)", fm));
+    if (src.time_format == TimeFormat::seconds) {
+      const std::string u = t.string_or("unit", "s");
+      if (u == "s") src.time_scale = 1.0;
+      else if (u == "ms") src.time_scale = 1e-3;
+      else if (u == "us") src.time_scale = 1e-6;
+      else t.error("unit", fmt::format("'{}' is not a time unit (one of: s, ms, us)", u));
+    }
+    if (src.time_format == TimeFormat::epoch_counter) {
+      src.counter_column = t.string("counter_column");
+      src.counter_rate_hz = t.number("counter_rate_hz", config::Range{0.0, 1e6, true, false});
+    }
+    t.finish();
+  }
+}
+
 MapFile read_map(MapReader& r, const std::string& map_path, TestRecord& rec, ModelNames& names,
                  std::vector<std::pair<std::string, YAML::Node>>& channel_nodes) {
   MapFile m;
   const std::string schema = r.string("schema");
   if (!schema.empty() && schema != "icarus-import/1")
     r.error("schema", fmt::format("expected 'icarus-import/1', found '{}'", schema));
-  if (auto f = r.optional_map("format")) {
-    bool ok = true;
-    const std::string sep = f->string_or("separator", ",");
-    m.separator = separator_of(sep, ok);
-    if (!ok) f->error("separator", fmt::format("'{}' is not a separator (one of: ',', ';', tab, space)", sep));
-    const std::string dec = f->string_or("decimal", ".");
-    if (dec == "." || dec == ",") m.decimal = dec[0];
-    else f->error("decimal", fmt::format("'{}' is not a decimal mark (one of: '.', ',')", dec));
-    if (m.decimal == ',' && m.separator == ',') f->error("decimal", "a decimal comma needs another separator (';' or tab)");
-    m.header_lines = static_cast<int>(f->number_or("header_lines", 1, config::between(0, 100)));
-    m.names_line = static_cast<int>(f->number_or("names_line", 1, config::between(1, 100)));
-    m.units_line = static_cast<int>(f->number_or("units_line", 0, config::between(0, 100)));
-    if (m.names_line > m.header_lines) f->error("names_line", "must be one of the header lines (1 to header_lines)");
-    if (m.units_line > m.header_lines) f->error("units_line", "must be one of the header lines (1 to header_lines)");
-    const std::string enc = f->string_or("encoding", "utf-8");
-    if (enc == "latin1" || enc == "iso-8859-1") m.latin1 = true;
-    else if (enc != "utf-8") f->error("encoding", fmt::format("'{}' is not an encoding this reads (utf-8, latin1)", enc));
-    f->finish();
-  }
-  {
-    MapReader t = r.map("time");
-    m.time_column = t.string("column");
-    const std::string fm = t.string_or("format", "seconds");
-    if (fm == "seconds") m.time_format = TimeFormat::seconds;
-    else if (fm == "clock") m.time_format = TimeFormat::clock;
-    else if (fm == "epoch_counter") m.time_format = TimeFormat::epoch_counter;
-    else t.error("format", fmt::format("unknown time format '{}' (one of: seconds, clock, epoch_counter)", fm));
-    if (m.time_format == TimeFormat::seconds) {
-      const std::string u = t.string_or("unit", "s");
-      if (u == "s") m.time_scale = 1.0;
-      else if (u == "ms") m.time_scale = 1e-3;
-      else if (u == "us") m.time_scale = 1e-6;
-      else t.error("unit", fmt::format("'{}' is not a time unit (one of: s, ms, us)", u));
-    }
-    if (m.time_format == TimeFormat::epoch_counter) {
-      m.counter_column = t.string("counter_column");
-      m.counter_rate_hz = t.number("counter_rate_hz", config::Range{0.0, 1e6, true, false});
-    }
-    t.finish();
-  }
+  m.sources.emplace_back();
+  read_layout(r, m.sources.front());
   if (const auto w = r.optional_node("window_s")) {
     // [start, end] or {from: start, to: end}; each a record time or an instant of the data
     std::vector<std::pair<YAML::Node, std::string>> ends;
@@ -382,20 +397,20 @@ MapFile read_map(MapReader& r, const std::string& map_path, TestRecord& rec, Mod
 }  // namespace
 
 namespace {
-ImportResult import_unguarded(const std::string& log_path, const std::string& map_path) {
-  ErrorList errors;
-  ImportResult out;
-  TestRecord& rec = out.record;
-  const auto root = config::load_yaml_file(map_path, errors);
-  if (!root) throw config::ConfigException(errors);
-  MapReader r(*root, "", map_path, errors);
-  ModelNames names;
-  std::vector<std::pair<std::string, YAML::Node>> channel_nodes;
-  MapFile m = read_map(r, map_path, rec, names, channel_nodes);
-  for (const auto& [name, node] : channel_nodes) {
-    MapReader cr(node, "channels." + name, map_path, errors);
+// A source's channels (the map's `channels:` of its block): each column, or the
+// magnitude or the sum of several, its scale, offset and pressure conversion, then the
+// record's channel keys; appended to rec.channels.
+void read_channels(const std::vector<std::pair<std::string, YAML::Node>>& nodes, Source& src, TestRecord& rec,
+                   ModelNames& names, const std::string& map_path, ErrorList& errors) {
+  for (const auto& [name, node] : nodes) {
+    const std::string key = src.prefix + "channels." + name;
+    MapReader cr(node, key, map_path, errors);
     if (!cr.valid()) continue;
-    MapFile::Column col;
+    if (rec.channel_index(name) >= 0) {
+      errors.add(map_path, node.Mark(), key, fmt::format("channel '{}' is named twice in the map", name));
+      continue;
+    }
+    Column col;
     col.name = name;
     // its source: one column, or the magnitude or the sum of several
     const int given = int(cr.has("column")) + int(cr.has("magnitude_of")) + int(cr.has("sum_of"));
@@ -404,16 +419,16 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
     } else if (cr.has("column")) {
       col.columns = {cr.string("column")};
     } else {
-      const std::string key = cr.has("magnitude_of") ? "magnitude_of" : "sum_of";
-      col.combine = key == "magnitude_of" ? MapFile::Column::Combine::magnitude : MapFile::Column::Combine::sum;
-      const YAML::Node list = cr.node(key);
+      const std::string k = cr.has("magnitude_of") ? "magnitude_of" : "sum_of";
+      col.combine = k == "magnitude_of" ? Column::Combine::magnitude : Column::Combine::sum;
+      const YAML::Node list = cr.node(k);
       if (list.IsSequence() && list.size() >= 2 && list.size() <= 16)
         for (const auto& x : list) {
           if (x.IsScalar() && !x.Scalar().empty()) col.columns.push_back(x.Scalar());
-          else cr.error_at(x, key, "expected a column name");
+          else cr.error_at(x, k, "expected a column name");
         }
       else
-        cr.error_at(list, key, "expected a list of 2 to 16 column names");
+        cr.error_at(list, k, "expected a list of 2 to 16 column names");
     }
     col.scale = cr.number_or("scale", 1.0, config::between(-1e12, 1e12));
     col.offset = cr.number_or("offset", 0.0, config::between(-1e12, 1e12));
@@ -432,34 +447,42 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
       if (col.pressure_to_psf == 0.0)
         cr.error("from_pressure", fmt::format("'{}' is not a pressure unit (one of: Pa, hPa, mbar, kPa, psf, psi, inHg)", pu));
     }
-    m.columns.push_back(col);
     ChannelSpec c = read_channel_spec(name, cr, names);  // the record's keys; finishes cr
     if (col.pressure_to_psf != 0.0) {
       if (c.sensor.quantity != Quantity::pressure_altitude)
-        errors.add(map_path, node.Mark(), "channels." + name + ".from_pressure",
+        errors.add(map_path, node.Mark(), key + ".from_pressure",
                    "a pressure converts to a pressure_altitude channel (quantity: pressure_altitude)");
       else
         col.altitude_from_ft = c.to_model != 0.0 ? 1.0 / c.to_model : 1.0;  // the channel's unit from ft
     }
-    m.columns.back() = col;
     if (c.sampling.rate_hz > 0.0)
-      errors.add(map_path, node.Mark(), "channels." + name + ".sampling", "an imported channel takes its samples from the log");
+      errors.add(map_path, node.Mark(), key + ".sampling", "an imported channel takes its samples from the log");
+    col.channel = rec.channels.size();
+    src.columns.push_back(col);
     rec.channels.push_back(std::move(c));
   }
-  // scalar observations from elsewhere (a peak logger's readout, tracking): as record.yaml's
-  rec.observations = read_observations(r, names, true);
-  r.finish();
-  if (!m.release_channel.empty()) {
-    const int c = rec.channel_index(m.release_channel);
-    if (c < 0)
-      errors.add(map_path, r.mark(), "release.channel", fmt::format("'{}' is not a channel of the map", m.release_channel));
-    else if (rec.channels[static_cast<std::size_t>(c)].sensor.quantity != Quantity::specific_force)
-      errors.add(map_path, r.mark(), "release.channel",
-                 fmt::format("'{}' is not a specific force: the release is the free fall of |f|", m.release_channel));
-  }
-  if (!errors.empty()) throw config::ConfigException(errors);
+}
 
-  // ---- the log file
+// A row that cannot be read, kept aside with where it stood among the good rows: one
+// outside every window is dropped (and listed), one inside it refused (the policy of
+// docs/fitting.md, "Importing a logger file").
+struct BadRow {
+  int line, column;
+  std::string key, message;
+  std::size_t good_before;
+};
+// What one file gives: its good rows' times (its own clock, from `base`: the first
+// row's epoch second, or its date's midnight; 0 for seconds and undated clocks) and
+// values (one per column of the source), and its bad rows.
+struct SourceRows {
+  std::vector<double> t_raw;
+  double base = 0.0;
+  std::vector<std::vector<double>> vals;
+  std::vector<BadRow> bad;
+};
+
+SourceRows read_rows(const Source& src, const std::string& map_path, const MapReader& r, ErrorList& errors) {
+  const std::string& log_path = src.log_path;
   auto log_error = [&](int line, int column, const std::string& key, const std::string& msg) {
     config::ConfigError e;
     e.file = log_path;
@@ -469,6 +492,7 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
     e.message = msg;
     errors.add(e);
   };
+  SourceRows out;
   std::unique_ptr<io::LineReader> in;
   try {
     in = std::make_unique<io::LineReader>(log_path);
@@ -479,43 +503,44 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
   std::vector<Field> header, units;
   int line_no = 0;
   char* line = nullptr;
-  for (; line_no < m.header_lines; ++line_no) {
+  for (; line_no < src.header_lines; ++line_no) {
     line = in->next_line();
     if (!line) {
-      log_error(line_no + 1, 0, "(header)", fmt::format("the file ends within its {} header lines", m.header_lines));
+      log_error(line_no + 1, 0, "(header)", fmt::format("the file ends within its {} header lines", src.header_lines));
       throw config::ConfigException(errors);
     }
     std::string text = line;
-    if (m.latin1) text = latin1_to_utf8(text);
-    if (line_no + 1 == m.names_line) header = split(text, m.separator);
-    if (line_no + 1 == m.units_line) units = split(text, m.separator);
+    if (src.latin1) text = latin1_to_utf8(text);
+    if (line_no + 1 == src.names_line) header = split(text, src.separator);
+    if (line_no + 1 == src.units_line) units = split(text, src.separator);
   }
   auto column_of = [&](const std::string& name, const std::string& key) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i].text == name) return static_cast<int>(i);
     std::string list;
     for (std::size_t i = 0; i < header.size() && i < 30; ++i) list += (i ? ", " : "") + header[i].text;
-    errors.add(map_path, r.mark(), key,
-               fmt::format("{} (line {}) has no column '{}' (its columns: {})", log_path, m.names_line, name, list));
+    errors.add(map_path, r.mark(), src.prefix + key,
+               fmt::format("{} (line {}) has no column '{}' (its columns: {})", log_path, src.names_line, name, list));
     return -1;
   };
-  const int t_col = column_of(m.time_column, "time.column");
-  const int k_col = m.time_format == TimeFormat::epoch_counter ? column_of(m.counter_column, "time.counter_column") : -2;
-  std::vector<std::vector<int>> cols;  // per channel, the header index of each column it reads
-  for (const auto& c : m.columns) {
+  const int t_col = column_of(src.time_column, "time.column");
+  const int k_col = src.time_format == TimeFormat::epoch_counter ? column_of(src.counter_column, "time.counter_column") : -2;
+  std::vector<std::vector<int>> cols;  // per column, the header index of each column it reads
+  for (const auto& c : src.columns) {
     const std::string key = "channels." + c.name + "." +
-                            (c.combine == MapFile::Column::Combine::single      ? "column"
-                             : c.combine == MapFile::Column::Combine::magnitude ? "magnitude_of"
-                                                                                : "sum_of");
+                            (c.combine == Column::Combine::single      ? "column"
+                             : c.combine == Column::Combine::magnitude ? "magnitude_of"
+                                                                       : "sum_of");
     cols.emplace_back();
     for (const std::string& name : c.columns) {
       const int i = column_of(name, key);
       cols.back().push_back(i);
-      if (i >= 0 && !c.raw_unit.empty() && m.units_line > 0) {
+      if (i >= 0 && !c.raw_unit.empty() && src.units_line > 0) {
         const std::string u = static_cast<std::size_t>(i) < units.size() ? units[static_cast<std::size_t>(i)].text : "";
         if (u != c.raw_unit)
-          log_error(m.units_line, static_cast<std::size_t>(i) < units.size() ? units[static_cast<std::size_t>(i)].column : 0,
-                    "channels." + c.name + ".raw_unit",
+          log_error(src.units_line,
+                    static_cast<std::size_t>(i) < units.size() ? units[static_cast<std::size_t>(i)].column : 0,
+                    src.prefix + "channels." + c.name + ".raw_unit",
                     fmt::format("column '{}' is in '{}' here, the map says '{}'", name, u, c.raw_unit));
       }
     }
@@ -523,62 +548,53 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
   if (!errors.empty()) throw config::ConfigException(errors);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  // a row that cannot be read is kept aside with where it stood among the good rows: one
-  // outside every window is dropped (and listed), one inside it refused (the policy of
-  // docs/fitting.md, "Importing a logger file")
-  struct BadRow {
-    int line, column;
-    std::string key, message;
-    std::size_t good_before;
-  };
-  std::vector<BadRow> bad_rows;
   constexpr std::size_t max_bad_rows = 100'000;
-  std::vector<double> t_raw;
-  std::vector<std::vector<double>> vals(m.columns.size());
-  std::vector<int> line_of;
+  std::vector<double>& t_raw = out.t_raw;
+  std::vector<std::vector<double>>& vals = out.vals;
+  vals.assign(src.columns.size(), {});
   bool first_has_date = false;
   double day_shift = 0.0, prev_clock = nan, epoch0 = nan;
   long day0 = 0;
   auto row_error = [&](int l, int column, const std::string& key, const std::string& msg) {
-    bad_rows.push_back({l, column, key, msg, t_raw.size()});
+    out.bad.push_back({l, column, src.prefix + key, msg, t_raw.size()});
   };
   while ((line = in->next_line()) != nullptr) {
     ++line_no;
     std::string text = line;
     if (text.empty() || text == "\r") continue;  // a blank line (often the last)
     if (errors.size() >= max_errors) break;
-    if (bad_rows.size() >= max_bad_rows) {
+    if (out.bad.size() >= max_bad_rows) {
       log_error(line_no, 1, "(rows)", fmt::format("more than {} rows that cannot be read: is the map's format right?", max_bad_rows));
       break;
     }
-    const std::vector<Field> f = split(text, m.separator);
+    const std::vector<Field> f = split(text, src.separator);
     if (f.size() != header.size()) {
-      row_error(line_no, 1, "(row)", fmt::format("{} fields; the header (line {}) has {}", f.size(), m.names_line, header.size()));
+      row_error(line_no, 1, "(row)", fmt::format("{} fields; the header (line {}) has {}", f.size(), src.names_line, header.size()));
       continue;
     }
     double t = nan;
     const Field& tf = f[static_cast<std::size_t>(t_col)];
-    if (m.time_format == TimeFormat::seconds) {
+    if (src.time_format == TimeFormat::seconds) {
       double v;
-      if (!parse_number(tf.text, m.decimal, v)) {
+      if (!parse_number(tf.text, src.decimal, v)) {
         row_error(line_no, tf.column, "time", fmt::format("'{}' is not a time in seconds", tf.text));
         continue;
       }
-      t = v * m.time_scale;
-    } else if (m.time_format == TimeFormat::epoch_counter) {
+      t = v * src.time_scale;
+    } else if (src.time_format == TimeFormat::epoch_counter) {
       double e, k;
       const Field& kf = f[static_cast<std::size_t>(k_col)];
-      if (!parse_number(tf.text, m.decimal, e)) {
+      if (!parse_number(tf.text, src.decimal, e)) {
         row_error(line_no, tf.column, "time", fmt::format("'{}' is not epoch seconds", tf.text));
         continue;
       }
-      if (!parse_number(kf.text, m.decimal, k) || k < 0) {
+      if (!parse_number(kf.text, src.decimal, k) || k < 0) {
         row_error(line_no, kf.column, "time.counter_column", fmt::format("'{}' is not a sample counter", kf.text));
         continue;
       }
       // from the first row's epoch second: 1.7e9 s would keep only 0.2 us of the counter
-      if (std::isnan(epoch0)) epoch0 = e;
-      t = (e - epoch0) + k / m.counter_rate_hz;
+      if (std::isnan(epoch0)) epoch0 = out.base = e;
+      t = (e - epoch0) + k / src.counter_rate_hz;
     } else {
       bool has_date = false;
       double c;
@@ -591,8 +607,8 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
       if (t_raw.empty()) {
         first_has_date = has_date;
         day0 = day;
-      }
-      else if (has_date != first_has_date) {
+        out.base = has_date ? static_cast<double>(day0) * 86400.0 : 0.0;
+      } else if (has_date != first_has_date) {
         row_error(line_no, tf.column, "time", "a clock time with a date among times without one, or the other way round");
         continue;
       }
@@ -609,9 +625,9 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
       continue;
     }
     bool bad = false;
-    std::vector<double> row(m.columns.size(), nan);
-    for (std::size_t c = 0; c < m.columns.size() && !bad; ++c) {
-      const MapFile::Column& mc = m.columns[c];
+    std::vector<double> row(src.columns.size(), nan);
+    for (std::size_t c = 0; c < src.columns.size() && !bad; ++c) {
+      const Column& mc = src.columns[c];
       double acc = 0.0;
       bool missing = false;
       for (std::size_t k = 0; k < cols[c].size(); ++k) {
@@ -621,16 +637,16 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
           continue;
         }
         double v;
-        if (!parse_number(cf.text, m.decimal, v)) {
+        if (!parse_number(cf.text, src.decimal, v)) {
           row_error(line_no, cf.column, "channels." + mc.name,
                     fmt::format("column '{}': '{}' is not a number", mc.columns[k], cf.text));
           bad = true;
           break;
         }
-        acc += mc.combine == MapFile::Column::Combine::magnitude ? v * v : v;
+        acc += mc.combine == Column::Combine::magnitude ? v * v : v;
       }
       if (bad || missing) continue;
-      if (mc.combine == MapFile::Column::Combine::magnitude) acc = std::sqrt(acc);
+      if (mc.combine == Column::Combine::magnitude) acc = std::sqrt(acc);
       row[c] = acc * mc.scale + mc.offset;
       if (mc.pressure_to_psf != 0.0) {
         const double p_psf = row[c] * mc.pressure_to_psf;
@@ -645,24 +661,117 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
     }
     if (bad) continue;
     t_raw.push_back(t);
-    line_of.push_back(line_no);
-    for (std::size_t c = 0; c < m.columns.size(); ++c) vals[c].push_back(row[c]);
+    for (std::size_t c = 0; c < src.columns.size(); ++c) vals[c].push_back(row[c]);
     if (t_raw.size() > max_rows) {
       log_error(line_no, 1, "(rows)", fmt::format("more than {} rows: cut the file with window_s, or split it", max_rows));
       break;
     }
   }
-  if (errors.empty() && t_raw.empty() && bad_rows.empty()) log_error(line_no, 0, "(rows)", "no data rows after the header");
+  if (errors.empty() && t_raw.empty() && out.bad.empty()) log_error(line_no, 0, "(rows)", "no data rows after the header");
   if (errors.empty() && t_raw.empty())
-    log_error(bad_rows.front().line, bad_rows.front().column, bad_rows.front().key,
-              bad_rows.front().message + " (and no row of the file can be read)");
+    log_error(out.bad.front().line, out.bad.front().column, out.bad.front().key,
+              out.bad.front().message + " (and no row of the file can be read)");
   if (!errors.empty()) throw config::ConfigException(errors);
-  out.rows_read = t_raw.size();
+  return out;
+}
 
-  // record time: from the first row read
-  const double t0 = t_raw.front();
-  std::vector<double> t_rec(t_raw.size());
-  for (std::size_t i = 0; i < t_raw.size(); ++i) t_rec[i] = t_raw[i] - t0;
+ImportResult import_unguarded(const std::string& log_path, const std::string& map_path) {
+  ErrorList errors;
+  ImportResult out;
+  TestRecord& rec = out.record;
+  const auto root = config::load_yaml_file(map_path, errors);
+  if (!root) throw config::ConfigException(errors);
+  MapReader r(*root, "", map_path, errors);
+  ModelNames names;
+  std::vector<std::pair<std::string, YAML::Node>> channel_nodes;
+  MapFile m = read_map(r, map_path, rec, names, channel_nodes);
+  m.sources.front().log_path = log_path;
+  read_channels(channel_nodes, m.sources.front(), rec, names, map_path, errors);
+  // docs/fitting.md "Importing a logger file": other files logged beside it on the same
+  // clock (a flight computer's barometer file beside its IMU's), each with its own layout,
+  // time column and channels, joined on time
+  if (const auto j = r.optional_node("join")) {
+    if (!j->IsSequence() || j->size() == 0 || j->size() > 8) {
+      r.error_at(*j, "join", "expected a list of 1 to 8 files: {file, format, time, time_offset_s, channels}");
+    } else {
+      for (std::size_t k = 0; k < j->size(); ++k) {
+        const std::string prefix = fmt::format("join[{}]", k);
+        MapReader jr((*j)[k], prefix, map_path, errors);
+        if (!jr.valid()) continue;
+        Source src;
+        src.prefix = prefix + ".";
+        const std::string file = jr.string("file");
+        if (!file.empty())
+          src.log_path = (fs::path(file).is_absolute() ? fs::path(file) : fs::path(map_path).parent_path() / file)
+                             .lexically_normal()
+                             .string();
+        read_layout(jr, src);
+        src.offset_s = jr.number_or("time_offset_s", 0.0, config::between(-86400.0, 86400.0));
+        std::vector<std::pair<std::string, YAML::Node>> nodes;
+        if (const auto ch = jr.optional_node("channels"); ch && ch->IsMap() && ch->size() > 0)
+          for (const auto& kv : *ch) nodes.push_back({kv.first.as<std::string>(), kv.second});
+        else
+          jr.error("channels", "expected a mapping of channel name to {column, scale, offset, and the record's channel keys}");
+        jr.finish();
+        read_channels(nodes, src, rec, names, map_path, errors);
+        if (!file.empty()) m.sources.push_back(std::move(src));
+      }
+    }
+  }
+  // scalar observations from elsewhere (a peak logger's readout, tracking): as record.yaml's
+  rec.observations = read_observations(r, names, true);
+  r.finish();
+  if (!m.release_channel.empty()) {
+    const int c = rec.channel_index(m.release_channel);
+    if (c < 0)
+      errors.add(map_path, r.mark(), "release.channel", fmt::format("'{}' is not a channel of the map", m.release_channel));
+    else if (rec.channels[static_cast<std::size_t>(c)].sensor.quantity != Quantity::specific_force)
+      errors.add(map_path, r.mark(), "release.channel",
+                 fmt::format("'{}' is not a specific force: the release is the free fall of |f|", m.release_channel));
+  }
+  if (!errors.empty()) throw config::ConfigException(errors);
+
+  // ---- the log files
+  for (std::size_t k = 1; k < m.sources.size(); ++k) out.joined.push_back(m.sources[k].log_path);
+  std::vector<SourceRows> rows;
+  for (const Source& src : m.sources) rows.push_back(read_rows(src, map_path, r, errors));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.rows_read = 0;
+  for (const SourceRows& sr : rows) out.rows_read += sr.t_raw.size();
+
+  // record time: from the main file's first row read; a joined file's rows on the same
+  // clock (its base's difference is exact: whole seconds), moved by its time_offset_s
+  const SourceRows& main = rows.front();
+  std::vector<std::vector<double>> t_src(rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const double shift = rows[k].base - main.base;
+    for (const double t : rows[k].t_raw) t_src[k].push_back((shift + (t - main.t_raw.front())) + m.sources[k].offset_s);
+  }
+  // one row per instant of any file (the same instant within 1 ns: one row), a channel
+  // empty where its file has no sample
+  std::vector<double> t_rec;
+  std::vector<std::vector<double>> vals(rec.channels.size());
+  {
+    std::vector<std::size_t> next(rows.size(), 0);
+    for (;;) {
+      double t = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        if (next[k] < t_src[k].size()) t = std::min(t, t_src[k][next[k]]);
+      if (std::isinf(t)) break;
+      t_rec.push_back(t);
+      for (auto& v : vals) v.push_back(nan);
+      for (std::size_t k = 0; k < rows.size(); ++k)
+        if (next[k] < t_src[k].size() && t_src[k][next[k]] <= t + 1e-9) {
+          for (std::size_t c = 0; c < m.sources[k].columns.size(); ++c)
+            vals[m.sources[k].columns[c].channel].back() = rows[k].vals[c][next[k]];
+          ++next[k];
+        }
+      if (t_rec.size() > max_rows) {
+        errors.add(map_path, r.mark(), "join", fmt::format("more than {} rows joined: cut the files with window_s", max_rows));
+        throw config::ConfigException(errors);
+      }
+    }
+  }
   using Anchor = MapFile::WindowEnd::Anchor;
   const bool numeric_window = m.window && m.window->first.anchor == Anchor::time && m.window->second.anchor == Anchor::time;
   auto in_numeric_window = [&](double t) {
@@ -728,42 +837,54 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
   }
   if (!errors.empty()) throw config::ConfigException(errors);
 
-  // the rows that cannot be read: dropped outside the window, refused inside it
-  for (const BadRow& b : bad_rows) {
-    bool outside = false;
-    if (window) {
-      const bool after_all = b.good_before == t_rec.size(), before_all = b.good_before == 0;
-      const double t_prev = before_all ? -1e300 : t_rec[b.good_before - 1];
-      const double t_next = after_all ? 1e300 : t_rec[b.good_before];
-      outside = t_next < window->first || t_prev > window->second;
-    }
-    if (outside) {
-      out.dropped.push_back(fmt::format("{}:{}:{}: {}: {}", log_path, b.line, b.column, b.key, b.message));
-    } else if (errors.size() < max_errors) {
-      log_error(b.line, b.column, b.key,
-                b.message + (window ? " (inside window_s)" : " (a row outside a window_s would be dropped)"));
+  // the rows that cannot be read: dropped outside the window, refused inside it (each
+  // placed among its own file's good rows)
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const std::vector<double>& tk = t_src[k];
+    for (const BadRow& b : rows[k].bad) {
+      bool outside = false;
+      if (window) {
+        const bool after_all = b.good_before == tk.size(), before_all = b.good_before == 0;
+        const double t_prev = before_all ? -1e300 : tk[b.good_before - 1];
+        const double t_next = after_all ? 1e300 : tk[b.good_before];
+        outside = t_next < window->first || t_prev > window->second;
+      }
+      config::ConfigError e;
+      e.file = m.sources[k].log_path;
+      e.line = b.line;
+      e.column = b.column;
+      e.key_path = b.key;
+      if (outside) {
+        out.dropped.push_back(fmt::format("{}:{}:{}: {}: {}", e.file, b.line, b.column, b.key, b.message));
+      } else if (errors.size() < max_errors) {
+        e.message = b.message + (window ? " (inside window_s)" : " (a row outside a window_s would be dropped)");
+        errors.add(e);
+      }
     }
   }
   if (!errors.empty()) throw config::ConfigException(errors);
 
-  rec.values.assign(m.columns.size(), {});
+  rec.values.assign(rec.channels.size(), {});
   for (std::size_t i = 0; i < t_rec.size(); ++i) {
     const double t = t_rec[i];
     if (window && (t < window->first || t > window->second)) continue;
     rec.t_s.push_back(t);
-    for (std::size_t c = 0; c < m.columns.size(); ++c) rec.values[c].push_back(vals[c][i]);
+    for (std::size_t c = 0; c < rec.channels.size(); ++c) rec.values[c].push_back(vals[c][i]);
   }
   out.rows_kept = rec.t_s.size();
   if (window) out.window_s = window;
   if (rec.t_s.empty()) {
     errors.add(map_path, r.mark(), "window_s", fmt::format("keeps none of the {} rows (record time {:g} to {:g} s)",
-                                                           t_raw.size(), 0.0, t_rec.back()));
+                                                           t_rec.size(), 0.0, t_rec.back()));
     throw config::ConfigException(errors);
   }
-  for (std::size_t c = 0; c < rec.channels.size(); ++c)
-    if (std::none_of(rec.values[c].begin(), rec.values[c].end(), [](double v) { return !std::isnan(v); }))
-      errors.add(map_path, r.mark(), "channels." + rec.channels[c].name,
-                 fmt::format("column '{}' holds no sample in the rows kept", fmt::join(m.columns[c].columns, "', '")));
+  for (const Source& src : m.sources)
+    for (const Column& col : src.columns)
+      if (std::none_of(rec.values[col.channel].begin(), rec.values[col.channel].end(),
+                       [](double v) { return !std::isnan(v); }))
+        errors.add(map_path, r.mark(), src.prefix + "channels." + col.name,
+                   fmt::format("column '{}' of {} holds no sample in the rows kept", fmt::join(col.columns, "', '"),
+                               src.log_path));
   if (!errors.empty()) throw config::ConfigException(errors);
   return out;
 }

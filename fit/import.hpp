@@ -24,9 +24,11 @@ struct ImportResult {
   std::optional<std::pair<double, double>> window_s;  // the rows kept, record time (the map's window_s resolved)
   // rows that could not be read and lay outside the window: "file:line:column: key: message"
   std::vector<std::string> dropped;
+  std::vector<std::string> joined;  // the map's `join:` files, as read (their paths)
 };
 
-// Throws config::ConfigException with every problem found (map or log file).
+// Throws config::ConfigException with every problem found (map or log file). The map's
+// `join:` files (relative to the map) are read beside log_path, on its clock.
 ImportResult import_log(const std::string& log_path, const std::string& map_path);
 
 }  // namespace icarus::fit

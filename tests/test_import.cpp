@@ -307,6 +307,104 @@ TEST(Import, APressureColumnImportsAsPressureAltitude) {
   }
 }
 
+// A flight computer's two files joined on its clock (docs/fitting.md, "Importing a logger
+// file", `join:`): an IMU file at 100 Hz in ms since boot, opening with 511 pad rows that
+// share one time stamp, and a barometer file at 20 Hz logging pressure in Pa, 0.005 s off
+// the IMU's samples. The record has one row per instant of either file (a channel empty
+// where its file has no sample), the pad rows dropped outside the window, the pressure
+// as its altitude, the release found on the IMU's |f| and the window from it.
+TEST(Import, AnImuFileAndABarometerFileAreJoinedOnTheirClock) {
+  Dir d("join");
+  const auto h_ft = [](double t) { return 4000.0 - 30.0 * t; };
+  {
+    std::ofstream f(d.p / "imu.csv", std::ios::binary);
+    f << "t_ms,ax,ay,az,gx\n";
+    for (int k = 0; k < 511; ++k) f << "1000,0,0,1,0\n";  // the pad rows: one stamp, far before the data
+    for (int k = 0; k <= 500; ++k) {  // 5 s at 100 Hz from 10 s: hanging (1 g) to 2 s, then falling
+      const double t = 10.0 + 0.01 * k;
+      const double g = t < 12.0 ? 1.0 : 0.05;
+      f << fmt::format("{:.0f},0,0,{:.3f},{:.3f}\n", t * 1000.0, g, 0.5 * k);
+    }
+  }
+  {
+    std::ofstream f(d.p / "baro.csv", std::ios::binary);
+    f << "time_ms;p_Pa\n";
+    for (int k = 0; k < 100; ++k) {  // 10.005 s on, 20 Hz
+      const double t = 10.005 + 0.05 * k;
+      const double p_pa = atmosphere(AtmosphereModel::us1976, h_ft(t)).pressure_psf / 0.0208854342;
+      f << fmt::format("{:.0f};{:.3f}\n", t * 1000.0, p_pa);
+    }
+  }
+  const std::string map = fmt::format(R"(schema: icarus-import/1
+time: {{column: t_ms, unit: ms}}
+window_s: {{from: release - 1.0, to: release + 2.0}}
+release: {{channel: box_a}}
+record: {{id: fc-joined, kind: drop, case: {}}}
+channels:
+  box_a: {{magnitude_of: [ax, ay, az], quantity: specific_force, body: payload, axis: magnitude, unit: g, sigma: 0.05}}
+  box_p: {{column: gx, quantity: angular_rate, body: payload, axis: x, unit: deg/s, sigma: 1.0}}
+join:
+  - file: baro.csv
+    format: {{separator: ';'}}
+    time: {{column: time_ms, unit: ms}}
+    channels:
+      baro_alt: {{column: p_Pa, from_pressure: Pa, quantity: pressure_altitude, body: payload, unit: ft, sigma: 2.0}}
+)",
+                                      src("configs/cases/drop-test-c9.yaml"));
+  std::ofstream(d.p / "map.yaml") << map;
+  const fit::ImportResult res = fit::import_log((d.p / "imu.csv").string(), (d.p / "map.yaml").string());
+  const fit::TestRecord& rec = res.record;
+  // record time from the IMU's first row (its pad stamp, 1 s): the data from 9 s, the
+  // release at 11 s of record time (between the samples at 1 g and 0.05 g)
+  ASSERT_TRUE(res.release_s);
+  EXPECT_GT(*res.release_s, 10.99);
+  EXPECT_LT(*res.release_s, 11.0 + 1e-9);
+  EXPECT_EQ(res.dropped.size(), 510u) << "the pad rows after the first: outside the window";
+  const int a = rec.channel_index("box_a"), b = rec.channel_index("baro_alt");
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  int imu = 0, baro = 0;
+  for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
+    if (i > 0) {
+      ASSERT_GT(rec.t_s[i], rec.t_s[i - 1]);
+    }
+    const bool has_a = !std::isnan(rec.values[static_cast<std::size_t>(a)][i]);
+    const bool has_b = !std::isnan(rec.values[static_cast<std::size_t>(b)][i]);
+    EXPECT_NE(has_a, has_b) << "row " << i << ": the files never share an instant (5 ms apart)";
+    imu += has_a;
+    baro += has_b;
+    if (has_b) {  // the pressure altitude of the standard atmosphere at the logged instant
+      const double t_log = rec.t_s[i] + 1.0;
+      EXPECT_NEAR(rec.values[static_cast<std::size_t>(b)][i], h_ft(t_log), 0.05) << "row " << i;
+      EXPECT_NEAR(std::fmod(t_log * 1000.0 + 1e-6, 50.0), 5.0, 1e-3) << "row " << i;
+    }
+  }
+  // the window [release - 1, release + 2] s, the release at 10.9942 s of record time (where
+  // |f| fell through 0.6 g between 10.99 and 11.00): the IMU's samples at 10.00-12.99 s, the
+  // barometer's at 10.005-12.955 s
+  EXPECT_EQ(imu, 300);
+  EXPECT_EQ(baro, 60);
+  // a time offset moves the joined file on the main one's clock
+  std::ofstream(d.p / "map.yaml") << test::replace_all(map, "    time: {column: time_ms, unit: ms}",
+                                                       "    time: {column: time_ms, unit: ms}\n    time_offset_s: 0.005");
+  const fit::ImportResult moved = fit::import_log((d.p / "imu.csv").string(), (d.p / "map.yaml").string());
+  int shared = 0;
+  for (std::size_t i = 0; i < moved.record.t_s.size(); ++i)
+    shared += !std::isnan(moved.record.values[static_cast<std::size_t>(a)][i]) &&
+              !std::isnan(moved.record.values[static_cast<std::size_t>(b)][i]);
+  EXPECT_EQ(shared, 60) << "every barometer sample now on an IMU instant: one row";
+  // a channel named twice, and a joined file's missing column, named by their keys
+  std::ofstream(d.p / "map.yaml") << test::replace_all(map, "      baro_alt:", "      box_p:");
+  EXPECT_NE(first_errors(d.p / "imu.csv", d.p / "map.yaml").find("join[0].channels.box_p: channel 'box_p' is named twice"),
+            std::string::npos)
+      << first_errors(d.p / "imu.csv", d.p / "map.yaml");
+  std::ofstream(d.p / "map.yaml") << test::replace_all(map, "column: p_Pa", "column: p_hPa");
+  const std::string missing = first_errors(d.p / "imu.csv", d.p / "map.yaml");
+  EXPECT_NE(missing.find("join[0].channels.baro_alt.column"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("baro.csv (line 1) has no column 'p_hPa' (its columns: time_ms, p_Pa)"), std::string::npos)
+      << missing;
+}
+
 // The bad-row policy: a row that cannot be read (a duplicated instant, a cell that is not
 // a number) outside the window is dropped and listed with file:line:column; inside it,
 // refused with file:line:column. Windows from the data: [release - 1.0, peak(box_a) + 2.0].
