@@ -159,6 +159,14 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
   };
   const std::string& b = spec.body;
   const bool point = spec.location_ft.squaredNorm() > 0.0;
+  // the columns a point off the C.G. needs, when the body has them, for a fit that moves
+  // the point (lever.BOX.*): required only when the spec puts it off the C.G.
+  auto opt = [&](const std::string& name) {
+    if (point) return col(name);
+    for (std::size_t i = 0; i < channels.size(); ++i)
+      if (channels[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
   if (spec.mounted()) {
     const Vec3 m = spec.mounting_deg * units::deg;
     mount_ = modified_euler_dcm(m.x(), m.y(), m.z());  // body axes -> the box's axes
@@ -166,13 +174,14 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
   switch (spec.quantity) {
     case Quantity::specific_force:
       accel_ = col(b + ".ax");
-      if (point) { rate_ = col(b + ".p"); rate_dot_ = col(b + ".pdot"); }
+      rate_ = opt(b + ".p");
+      rate_dot_ = opt(b + ".pdot");
       break;
     case Quantity::angular_rate: rate_ = col(b + ".p"); break;
     case Quantity::angular_acceleration: rate_dot_ = col(b + ".pdot"); break;
     case Quantity::position:
       pos_ = col(b + ".x");
-      if (point) euler_ = col(b + ".psi");
+      euler_ = opt(b + ".psi");
       if (spec.relative_to_carrier) {
         carrier_ = col("carrier.x");
         carrier_euler_ = col("carrier.psi");
@@ -180,7 +189,8 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
       break;
     case Quantity::velocity:
       vel_ = col(b + ".xdot");
-      if (point) { euler_ = col(b + ".psi"); rate_ = col(b + ".p"); }
+      euler_ = opt(b + ".psi");
+      rate_ = opt(b + ".p");
       if (spec.relative_to_carrier) throw std::invalid_argument("velocity relative to the carrier is not modelled");
       break;
     case Quantity::attitude: euler_ = col(b + ".psi"); break;
@@ -188,7 +198,8 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
     case Quantity::vertical_speed:
       pos_ = col(b + ".x");
       vel_ = col(b + ".xdot");
-      if (point) { euler_ = col(b + ".psi"); rate_ = col(b + ".p"); }
+      euler_ = opt(b + ".psi");
+      rate_ = opt(b + ".p");
       // the port's static error scales with qbar: its body's airspeed (a fit may free the
       // error, so look it up whenever the body has one)
       if (spec.static_pressure_error != 0.0) airspeed_ = col(b + ".airspeed");
@@ -206,10 +217,24 @@ SensorModel::SensorModel(const SensorSpec& spec, const std::vector<Channel>& cha
   }
 }
 
-double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount, const double* static_error) const {
+double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount, const double* static_error,
+                          const Vec3* location_ft) const {
   using units::deg;
   const int a = spec_.axis;
-  const Vec3& rho = spec_.location_ft;
+  const Vec3& rho = location_ft ? *location_ft : spec_.location_ft;
+  // off the C.G.: the lever-arm terms below (at the C.G. they are skipped, not added as 0)
+  const bool off = rho.squaredNorm() > 0.0;
+  if (off && location_ft) {
+    const bool has = spec_.quantity == Quantity::specific_force ? rate_ >= 0 && rate_dot_ >= 0
+                     : spec_.quantity == Quantity::position     ? euler_ >= 0
+                     : spec_.quantity == Quantity::velocity || spec_.quantity == Quantity::pressure_altitude ||
+                             spec_.quantity == Quantity::vertical_speed
+                         ? euler_ >= 0 && rate_ >= 0
+                         : true;
+    if (!has)
+      throw std::invalid_argument("a sensor of body '" + spec_.body +
+                                  "' placed off its C.G.: the body has no attitude or rates (a point mass)");
+  }
   auto v3 = [&](int c) { return Vec3(t.at(r, c), t.at(r, c + 1), t.at(r, c + 2)); };
   // body-to-earth rotation from the output angles (psi, theta, phi), sec. III.B
   auto A_BE = [&]() {
@@ -226,7 +251,7 @@ double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount,
     case Quantity::specific_force: {
       // f_P = f_CG + (wdot x rho + w x (w x rho)) / g: an accelerometer off the C.G.
       Vec3 f = v3(accel_);
-      if (rate_ >= 0) {
+      if (off && rate_ >= 0 && rate_dot_ >= 0) {
         const Vec3 w = v3(rate_) * deg, wd = v3(rate_dot_) * deg;
         f += (wd.cross(rho) + w.cross(w.cross(rho))) / units::g0_ft_s2;
       }
@@ -236,7 +261,7 @@ double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount,
     case Quantity::angular_acceleration: return read(v3(rate_dot_));
     case Quantity::position: {
       Vec3 p = v3(pos_);
-      if (euler_ >= 0) p += A_BE().transpose() * rho;
+      if (off && euler_ >= 0) p += A_BE().transpose() * rho;
       if (carrier_ >= 0) {  // seen from the carrier: its axes (APCS), from its reference point
         const Vec3 e = v3(carrier_euler_) * deg;
         p = modified_euler_dcm(e.x(), e.y(), e.z()) * (p - v3(carrier_));
@@ -245,7 +270,7 @@ double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount,
     }
     case Quantity::velocity: {
       Vec3 v = v3(vel_);
-      if (euler_ >= 0) v += A_BE().transpose() * (v3(rate_) * deg).cross(rho);
+      if (off && euler_ >= 0 && rate_ >= 0) v += A_BE().transpose() * (v3(rate_) * deg).cross(rho);
       return v[a];
     }
     case Quantity::attitude: return t.at(r, euler_ + a);
@@ -255,7 +280,7 @@ double SensorModel::value(const Trajectory& t, std::size_t r, const Mat3* mount,
       // the port's height and climb rate (EFCS y is up)
       double h = t.at(r, pos_ + 1), hdot = t.at(r, vel_ + 1);
       if (std::isnan(h)) return h;
-      if (euler_ >= 0) {
+      if (off && euler_ >= 0 && rate_ >= 0) {
         const Mat3 A_EB = A_BE().transpose();
         h += (A_EB * rho).y();
         hdot += (A_EB * (v3(rate_) * deg).cross(rho)).y();

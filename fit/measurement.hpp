@@ -84,8 +84,12 @@ class SensorModel {
               AtmosphereModel atmosphere = AtmosphereModel::us1976);
   // The model value at trajectory row r in model units; NaN when the body is absent.
   // mount: the box's rotation from body axes, instead of the spec's mounting_deg;
-  // static_error: a barometer's static-pressure error, instead of the spec's (a fit's).
-  double value(const Trajectory& t, std::size_t r, const Mat3* mount = nullptr, const double* static_error = nullptr) const;
+  // static_error: a barometer's static-pressure error, instead of the spec's (a fit's);
+  // location_ft: the sensor's point from the body's C.G. (body axes), instead of the
+  // spec's (a fit's `lever.BOX.*`; throws std::invalid_argument off the C.G. of a body
+  // without rates, a point mass).
+  double value(const Trajectory& t, std::size_t r, const Mat3* mount = nullptr, const double* static_error = nullptr,
+               const Vec3* location_ft = nullptr) const;
   const SensorSpec& spec() const { return spec_; }
 
  private:

@@ -128,9 +128,12 @@ double reduce_observation(const Observation& ob, const std::vector<double>& v, d
 Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s, const SimOptions& base,
                                      const std::vector<char>& needed, double stop_record_s,
                                      const std::vector<Vec3>& mounting_deg,
-                                     const std::vector<double>& static_error, const DropStart* start) const {
+                                     const std::vector<double>& static_error, const DropStart* start,
+                                     const std::vector<Vec3>& location_ft) const {
   const TestRecord& rec = *record_;
   const std::size_t nch = rec.channels.size();
+  if (!location_ft.empty() && location_ft.size() != nch) throw std::invalid_argument("predict: one location per channel");
+  auto at = [&](std::size_t c) { return location_ft.empty() ? nullptr : &location_ft[c]; };
   // the boxes' rotations, once per prediction, when a fit frees a mounting
   std::vector<Mat3> mounts;
   if (!mounting_deg.empty()) {
@@ -308,7 +311,7 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
       if (f && !node) continue;  // resolved at the next node
       if (!f && rr < 0) continue;
       const double* k_ps = c < static_error.size() && !std::isnan(static_error[c]) ? &static_error[c] : nullptr;
-      const double u = sensors_[c].value(t, r, mounts.empty() ? nullptr : &mounts[c], k_ps);
+      const double u = sensors_[c].value(t, r, mounts.empty() ? nullptr : &mounts[c], k_ps, at(c));
       if (!f) {
         out.value[c][rows_used[static_cast<std::size_t>(rr)]] = u / rec.channels[c].to_model;
         continue;
@@ -362,7 +365,7 @@ Prediction RecordPredictor::predict(const ParameterSet& p, double time_offset_s,
       for (std::size_t c = 0; c < nch; ++c) {
         const double* k_ps = c < static_error.size() && !std::isnan(static_error[c]) ? &static_error[c] : nullptr;
         out.value[c][rows_before[k]] =
-            sensors_[c].value(carried, k, mounts.empty() ? nullptr : &mounts[c], k_ps) / rec.channels[c].to_model;
+            sensors_[c].value(carried, k, mounts.empty() ? nullptr : &mounts[c], k_ps, at(c)) / rec.channels[c].to_model;
       }
   }
   for (const auto& e : rec.events) {

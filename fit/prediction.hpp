@@ -36,10 +36,13 @@ class RecordPredictor {
   // (empty: each channel's record.yaml mounting). static_error: per channel, a
   // barometer's static-pressure error when a fit frees it (NaN or empty: the record's).
   // start: the case's start in place of its own (a fit's start.* parameters).
+  // location_ft: per channel, its point from its body's C.G. (body axes) when a fit frees
+  // its box's (lever.BOX.*; empty: each channel's record.yaml location_ft).
   Prediction predict(const ParameterSet& p, double time_offset_s, const SimOptions& base = {},
                      const std::vector<char>& needed = {}, double stop_record_s = -1e300,
                      const std::vector<Vec3>& mounting_deg = {},
-                     const std::vector<double>& static_error = {}, const DropStart* start = nullptr) const;
+                     const std::vector<double>& static_error = {}, const DropStart* start = nullptr,
+                     const std::vector<Vec3>& location_ft = {}) const;
   const TestRecord& record() const { return *record_; }
   const Model& model() const { return *model_; }
 

@@ -135,7 +135,8 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
              ps.kind == ParamKind::static_error) &&
             tests_[k].record.channel_index(ps.channel) < 0)
           continue;  // this test has no such channel
-        if (ps.kind == ParamKind::mounting && tests_[k].record.box_channel(ps.channel) < 0) continue;  // nor box
+        if ((ps.kind == ParamKind::mounting || ps.kind == ParamKind::lever) && tests_[k].record.box_channel(ps.channel) < 0)
+          continue;  // nor box
         free_.push_back({i, k, fmt::format("{}[{}]", ps.id, tests_[k].record.id), initial_for(k), ps.lower, ps.upper, ps.scale});
       }
     } else {
@@ -165,12 +166,21 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
         }
       }
       if (!any) throw std::invalid_argument(fmt::format("{}: no test has a channel '{}'", ps.id, ps.channel));
-    } else if (ps.kind == ParamKind::mounting) {
+    } else if (ps.kind == ParamKind::mounting || ps.kind == ParamKind::lever) {
       bool any = false;
       for (const auto& t : tests_) any |= t.record.box_channel(ps.channel) >= 0;
       if (!any)
         throw std::invalid_argument(fmt::format("{}: no test has a sensor box '{}' (a channel's 'box:' in record.yaml)",
                                                 ps.id, ps.channel));
+      if (ps.kind == ParamKind::lever)  // a point off the C.G. needs the body's attitude and rates
+        for (const auto& t : tests_) {
+          const ModelNames names = model_names(t.model);
+          for (const auto& ch : t.record.channels)
+            if (ch.sensor.box == ps.channel && !names.is_rigid_body(ch.sensor.body))
+              throw std::invalid_argument(fmt::format(
+                  "{}: box '{}' of test {} is on '{}', a point mass: a sensor's lever arm needs a rigid body", ps.id,
+                  ps.channel, t.record.id, ch.sensor.body));
+        }
     }
 
   // The residual layout depends on the records only: it is fixed for the whole fit.
@@ -244,6 +254,10 @@ double FitProblem::nominal_of(int spec_index, int test) const {
     const auto& rec = tests_[k].record;
     return rec.channels[static_cast<std::size_t>(rec.box_channel(ps.channel))].sensor.mounting_deg[ps.angle];
   }
+  if (ps.kind == ParamKind::lever) {  // the record's own point of the box (its first channel's)
+    const auto& rec = tests_[k].record;
+    return rec.channels[static_cast<std::size_t>(rec.box_channel(ps.channel))].sensor.location_ft[ps.angle];
+  }
   if (ps.kind == ParamKind::start) {  // the case's own start (after the record's known values)
     const DropStart& d = tests_[k].model.settings.drop;
     switch (ps.start_field) {
@@ -282,10 +296,12 @@ std::vector<double> FitProblem::to_x(const double* z) const {
 void FitProblem::test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset,
                              std::vector<double>& bias, std::vector<double>& scale,
                              std::vector<Vec3>* mounting_deg, std::vector<double>* static_error,
-                             std::optional<DropStart>* start) const {
+                             std::optional<DropStart>* start,
+                             std::vector<Vec3>* location_ft) const {
   const Test& t = tests_[k];
   if (start) start->reset();
   if (mounting_deg) mounting_deg->clear();
+  if (location_ft) location_ft->clear();
   if (static_error) static_error->assign(t.record.channels.size(), std::numeric_limits<double>::quiet_NaN());
   p = t.model.nominal();
   offset = 0.0;
@@ -325,6 +341,13 @@ void FitProblem::test_inputs(int k, const std::vector<double>& x, ParameterSet& 
         for (std::size_t c = 0; c < t.record.channels.size(); ++c)
           if (t.record.channels[c].sensor.box == ps.channel) (*mounting_deg)[c][ps.angle] = x[j];
         break;
+      case ParamKind::lever:  // every channel of the box at the one point
+        if (!location_ft) break;
+        if (location_ft->empty())
+          for (const auto& ch : t.record.channels) location_ft->push_back(ch.sensor.location_ft);
+        for (std::size_t c = 0; c < t.record.channels.size(); ++c)
+          if (t.record.channels[c].sensor.box == ps.channel) (*location_ft)[c][ps.angle] = x[j];
+        break;
     }
   }
 }
@@ -334,10 +357,10 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   ParameterSet p;
   double offset;
   std::vector<double> bias, scale;
-  std::vector<Vec3> mounting;
+  std::vector<Vec3> mounting, location;
   std::vector<double> static_error;
   std::optional<DropStart> start;
-  test_inputs(k, x, p, offset, bias, scale, &mounting, &static_error, &start);
+  test_inputs(k, x, p, offset, bias, scale, &mounting, &static_error, &start, &location);
   ++sims_;
   Prediction pred;
   const auto t0 = std::chrono::steady_clock::now();
@@ -346,7 +369,7 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   };
   try {
     pred = t.predictor->predict(p, offset, {}, needed_[k], stop_record_s_[k], mounting, static_error,
-                                start ? &*start : nullptr);
+                                start ? &*start : nullptr, location);
   } catch (const std::exception&) {  // SimulationError, TableRangeError, a bad parameter value
     account();
     ++failed_;
@@ -540,14 +563,14 @@ FitProblem::Detail FitProblem::detail(const double* z) const {
     ParameterSet p;
     double offset;
     std::vector<double> bias, scale;
-    std::vector<Vec3> mounting;
+    std::vector<Vec3> mounting, location;
     std::vector<double> static_error;
     std::optional<DropStart> start;
-    test_inputs(k, x, p, offset, bias, scale, &mounting, &static_error, &start);
+    test_inputs(k, x, p, offset, bias, scale, &mounting, &static_error, &start, &location);
     d.params.push_back(p);
     d.time_offset.push_back(offset);
-    d.predictions.push_back(
-        tests_[k].predictor->predict(p, offset, {}, {}, -1e300, mounting, static_error, start ? &*start : nullptr));
+    d.predictions.push_back(tests_[k].predictor->predict(p, offset, {}, {}, -1e300, mounting, static_error,
+                                                         start ? &*start : nullptr, location));
   }
   return d;
 }

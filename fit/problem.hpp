@@ -91,10 +91,12 @@ class FitProblem {
   // Test k's parameter set, time offset and channel bias / scale at x; with
   // mounting_deg, each channel's box mounting when the fit frees one (else left empty);
   // with static_error, each channel's static-pressure error when freed (else NaN); with
-  // start, the case's start with the freed start.* numbers (else left empty).
+  // start, the case's start with the freed start.* numbers (else left empty); with
+  // location_ft, each channel's point when the fit frees its box's lever (else left empty).
   void test_inputs(int k, const std::vector<double>& x, ParameterSet& p, double& offset, std::vector<double>& bias,
                    std::vector<double>& scale, std::vector<Vec3>* mounting_deg = nullptr,
-                   std::vector<double>* static_error = nullptr, std::optional<DropStart>* start = nullptr) const;
+                   std::vector<double>* static_error = nullptr, std::optional<DropStart>* start = nullptr,
+                   std::vector<Vec3>* location_ft = nullptr) const;
 
  private:
   double nominal_of(int spec_index, int test) const;

@@ -138,6 +138,17 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
           ps.unit = "deg";
           if (ps.channel.empty() || ps.angle < 0)
             p.error("id", fmt::format("'{}': expected mount.BOX.psi, mount.BOX.theta or mount.BOX.phi", ps.id));
+        } else if (ps.id.rfind("lever.", 0) == 0) {
+          // lever.BOX.x|y|z: the point of a sensor box from its body's C.G. (ft, body axes),
+          // a per-test nuisance: an IMU's lever arm (w x (w x r) at high rates)
+          const auto dot = ps.id.rfind('.');
+          const std::string axis = ps.id.substr(dot + 1);
+          ps.kind = ParamKind::lever;
+          ps.channel = dot > 6 ? ps.id.substr(6, dot - 6) : "";
+          ps.angle = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+          ps.unit = "ft";
+          if (ps.channel.empty() || ps.angle < 0)
+            p.error("id", fmt::format("'{}': expected lever.BOX.x, lever.BOX.y or lever.BOX.z", ps.id));
         } else if (ps.id.rfind("static_error.", 0) == 0 && ps.id.size() > 13) {
           // a barometer's static-pressure error, p_sensed = p + k qbar (docs/fitting.md)
           ps.kind = ParamKind::static_error;
@@ -167,7 +178,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
             ps.unit = std::string(param_info(*mp).unit);
           } else if (!ps.id.empty()) {
             p.error("id", fmt::format("unknown parameter '{}' (a model parameter listed by 'icarus params', "
-                                      "time_offset, bias.CHANNEL, scale.CHANNEL, static_error.CHANNEL, mount.BOX.psi|theta|phi or start.*)", ps.id));
+                                      "time_offset, bias.CHANNEL, scale.CHANNEL, static_error.CHANNEL, mount.BOX.psi|theta|phi, lever.BOX.x|y|z or start.*)", ps.id));
           }
         }
         ps.has_initial = p.has("initial");

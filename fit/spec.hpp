@@ -18,7 +18,9 @@ namespace icarus::fit {
 // start: one number of a drop or release case's start (`start.speed_ktas`,
 // `start.true_airspeed_ft_s`, `start.altitude_ft`, `start.flight_path_deg`,
 // `start.heading_deg`), a per-test nuisance
-enum class ParamKind { model, time_offset, channel_bias, channel_scale, mounting, static_error, start };
+// lever: `lever.BOX.x|y|z`, the point of a sensor box from its body's C.G. (ft, body
+// axes), a per-test nuisance (an IMU's lever arm)
+enum class ParamKind { model, time_offset, channel_bias, channel_scale, mounting, static_error, start, lever };
 enum class StartField : int { speed_ktas, true_airspeed_ft_s, altitude_ft, flight_path_deg, heading_deg };
 
 struct ParamSpec {
@@ -26,7 +28,7 @@ struct ParamSpec {
   ParamKind kind = ParamKind::model;
   Param model_param = Param::count;  // kind == model
   std::string channel;       // kind == channel_bias / channel_scale; the box of a mounting
-  int angle = -1;            // kind == mounting: psi, theta, phi (0 1 2) of the box's mounting_deg
+  int angle = -1;            // kind == mounting: psi, theta, phi (0 1 2) of the box's mounting_deg; lever: x, y, z
   StartField start_field = StartField::speed_ktas;  // kind == start
   std::string unit;
   double initial = 0.0, lower = -1e300, upper = 1e300;

@@ -212,6 +212,56 @@ optimizer: {threads: 2}
   EXPECT_NEAR(estimate_of(run, "mount.imu.phi[drop_box_mount]"), 110.0, 1e-3);
 }
 
+// The same box with its point on the payload unknown (docs/fitting.md, `lever.BOX.x|y|z`):
+// its accelerometers read f + (wdot x r + w x (w x r)) / g at the box's point r from
+// the C.G., 0.1-0.3 g at the payload's 100-250 deg/s under the opening. Started at the
+// C.G. (0, 0, 0) with the canopy 20 % off, the fit of the box's channels recovers the
+// lever arm (0.3, 0.2, -0.4) ft and the canopy (noise-free record).
+TEST(Fit, RecoversTheLeverArmOfASensorBoxAndTheCanopy) {
+  const std::vector<std::pair<Param, double>> truth = {{Param::k_RC, 120.0}, {Param::n_RC, 2.5}};
+  const SynthRecord rec("drop_box_lever", "configs/cases/drop-test-c9.yaml", "testdata/specs/drop-c9-box.yaml", truth,
+                        0.0, false);
+  const std::string params = R"(parameters:
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+  - {id: lever.imu.x, initial: 0, lower: -3, upper: 3, scale: 0.01}
+  - {id: lever.imu.y, initial: 0, lower: -3, upper: 3, scale: 0.01}
+  - {id: lever.imu.z, initial: 0, lower: -3, upper: 3, scale: 0.01}
+channels:
+  default: {window_s: [0.0, 8.0]}
+optimizer: {threads: 2}
+)";
+  const fit::FitSpec spec = make_spec("drop_box_lever", {&rec}, params);
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  expect_truth(run, truth, 1e-4);
+  EXPECT_NEAR(estimate_of(run, "lever.imu.x[drop_box_lever]"), 0.3, 1e-4);
+  EXPECT_NEAR(estimate_of(run, "lever.imu.z[drop_box_lever]"), -0.4, 1e-4);
+  // the drop is planar (no wind across it): the payload turns about its body y axis only,
+  // and a point moved along the axis it turns about feels nothing: the data cannot see
+  // lever.imu.y (its Jacobian column is zero; the fit's rank test names it), which stays
+  // where it started
+  const fit::FitProblem& p = *run.problem;
+  std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));
+  std::vector<double> J(r.size() * static_cast<std::size_t>(p.num_params()));
+  ASSERT_TRUE(p.residuals(run.result.z.data(), r.data(), 2));
+  ASSERT_TRUE(p.jacobian(run.result.z.data(), r.data(), J.data(), 2));
+  const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J);
+  ASSERT_EQ(u.null_directions.size(), 1u);
+  EXPECT_NE(u.null_directions[0].find("lever.imu.y"), std::string::npos) << u.null_directions[0];
+  EXPECT_EQ(estimate_of(run, "lever.imu.y[drop_box_lever]"), 0.0);
+  // the record's point is the start when the spec gives none
+  const fit::FitSpec from_record = make_spec("drop_box_lever", {&rec}, test::replace_all(params, "initial: 0, ", ""));
+  const fit::FitProblem problem(from_record, fit::load_tests(from_record));
+  int found = 0;
+  for (int a = 0; a < problem.num_params(); ++a)
+    if (problem.free_params()[a].label == "lever.imu.z[drop_box_lever]") {
+      EXPECT_DOUBLE_EQ(problem.free_params()[a].initial, -0.4);
+      ++found;
+    }
+  EXPECT_EQ(found, 1);
+}
+
 // With the riser spring rate also unknown, the ringing of the risers in the printed model
 // (undamped springs, no harness: P-1, P-3, P-6 off) makes the cost multi-modal:
 // Levenberg-Marquardt from 30 % off stalls in a local minimum, CRS2-LM followed by the
