@@ -284,7 +284,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   double sim_max_output_mb = 2048;
   auto* sim = app.add_subcommand("sim", "Simulate a case; write trajectory.csv, events.csv, summary.json");
   sim->add_option("CASE", sim_case, "case file")->required()->check(CLI::ExistingFile);
-  sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)");
+  sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)")->check(output_folder);
   sim->add_option("--set", sim_sets, "override a parameter: ID=VALUE (repeatable; see 'icarus params')");
   sim->add_option("--params", sim_validated, "a validated case's folder: run with its accepted parameters (--set on top)")
       ->check(CLI::ExistingDirectory);

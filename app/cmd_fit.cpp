@@ -452,7 +452,7 @@ Runner add_fit(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
   auto* c = app.add_subcommand("fit", "Fit model parameters to test records (Ceres / NLopt); write fit.json");
   add_common(c, *a);
-  c->add_option("-o,--output", a->out, "output folder (default: out/fit-<spec name>), replaced atomically");
+  c->add_option("-o,--output", a->out, "output folder (default: out/fit-<spec name>), replaced atomically")->check(output_folder);
   c->add_option("--params", a->params_dir,
                 "a validated case's folder: hold its accepted values (an earlier stage), --set on top")
       ->check(CLI::ExistingDirectory);

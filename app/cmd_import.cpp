@@ -83,7 +83,7 @@ Runner add_import(CLI::App& app) {
   c->add_option("--map", a->map, "the map (schema icarus-import/1): layout, time, columns to channels")
       ->required()
       ->check(CLI::ExistingFile);
-  c->add_option("-o,--output", a->out, "the record folder to write, replaced atomically")->required();
+  c->add_option("-o,--output", a->out, "the record folder to write, replaced atomically")->required()->check(output_folder);
   c->add_option("--id", a->id, "the record's id (default: the map's record.id)");
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   c->footer("Example:\n  icarus import testdata/logs/drop-1.csv --map testdata/logs/drop-1-map.yaml -o out/drop-1\n"

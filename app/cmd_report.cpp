@@ -77,7 +77,7 @@ Runner add_report(CLI::App& app) {
   c->add_option("FITDIR", a->dir, "a folder written by icarus fit")->required()->check(CLI::ExistingDirectory);
   c->add_option("-o,--output", a->out,
                 "write only the self-contained HTML, to this file (default: report.html, report.md and plots/ into "
-                "FITDIR)");
+                "FITDIR)")->check(output_folder);
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   c->footer("Example:\n  icarus report out/fit-sled-joint\n  icarus report out/fit-sled-joint -o sled-joint.html\n"
             "The report is made from the folder alone: an archived fit folder gives the same bytes.\n"

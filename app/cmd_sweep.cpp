@@ -101,7 +101,7 @@ Runner add_sweep(CLI::App& app) {
   c->add_option("SWEEP", a->spec, "sweep specification (schema icarus-sweep/1; docs/envelope.md)")
       ->required()
       ->check(CLI::ExistingFile);
-  c->add_option("-o,--output", a->out, "output folder (default: out/sweep-<name>), replaced atomically");
+  c->add_option("-o,--output", a->out, "output folder (default: out/sweep-<name>), replaced atomically")->check(output_folder);
   c->add_option("--threads", a->threads, "points run in parallel on this many threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
   c->add_option("--monte-carlo", a->monte_carlo,

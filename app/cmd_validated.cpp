@@ -177,27 +177,46 @@ int run_accept(const AcceptArgs& a) {
     for (const auto& s : why) w += (w.empty() ? "" : "; ") + s;
     v.forced = "--force over: " + w;
   }
-  const auto& ps = j.at("parameters");
-  std::vector<double> se;
-  for (const auto& p : ps) {
-    fit::AcceptedParameter ap;
-    ap.label = p.at("id").get<std::string>();
-    ap.unit = p.value("unit", "");
-    ap.value = p.at("estimate").get<double>();
-    ap.std_error = p["std_error"].is_number() ? p["std_error"].get<double>() : 0.0;
-    ap.test = p["test"].is_string() ? p["test"].get<std::string>() : "";
-    se.push_back(ap.std_error);
-    v.parameters.push_back(ap);
-  }
-  const auto& corr = j.at("correlation");
-  for (std::size_t r = 0; r < ps.size(); ++r) {
-    v.covariance.emplace_back();
-    for (std::size_t c = 0; c < ps.size(); ++c) {
-      const double rho = r < corr.size() && c < corr[r].size() && corr[r][c].is_number() ? corr[r][c].get<double>() : 0.0;
-      v.covariance.back().push_back(rho * se[r] * se[c]);
+  // fit.json as icarus fit writes it: a value of another JSON type, a number out of its
+  // range, is a damaged or hand-edited file (bad input), never an abort
+  try {
+    const auto& ps = j.at("parameters");
+    std::vector<double> se;
+    for (const auto& p : ps) {
+      fit::AcceptedParameter ap;
+      ap.label = p.at("id").get<std::string>();
+      ap.unit = p.value("unit", "");
+      ap.value = p.at("estimate").get<double>();
+      ap.std_error = p["std_error"].is_number() ? p["std_error"].get<double>() : 0.0;
+      ap.test = p["test"].is_string() ? p["test"].get<std::string>() : "";
+      se.push_back(ap.std_error);
+      v.parameters.push_back(ap);
     }
+    const auto& corr = j.at("correlation");
+    for (std::size_t r = 0; r < ps.size(); ++r) {
+      v.covariance.emplace_back();
+      for (std::size_t c = 0; c < ps.size(); ++c) {
+        const double rho = r < corr.size() && c < corr[r].size() && corr[r][c].is_number() ? corr[r][c].get<double>() : 0.0;
+        v.covariance.back().push_back(rho * se[r] * se[c]);
+      }
+    }
+    for (const auto& f : j.value("fixed", nlohmann::json::array())) v.held.push_back({f.at("id"), f.at("value")});
+    for (std::size_t k = 0; k < v.parameters.size(); ++k) {
+      const fit::AcceptedParameter& ap = v.parameters[k];
+      const auto& p = ps[k];
+      if (!std::isfinite(ap.value) || !std::isfinite(ap.std_error) || ap.std_error < 0.0)
+        throw std::runtime_error(fmt::format("parameter {}: estimate {} +- {}: not a finite value with a standard error "
+                                             ">= 0",
+                                             ap.label, ap.value, ap.std_error));
+      const double lo = p.value("lower", -1e300), hi = p.value("upper", 1e300);
+      if (ap.value < lo || ap.value > hi)
+        throw std::runtime_error(fmt::format("parameter {}: estimate {} outside its bounds [{}, {}]", ap.label, ap.value,
+                                             lo, hi));
+    }
+  } catch (const std::exception& e) {  // nlohmann::json::exception, or the checks above
+    std::cerr << fmt::format("icarus: {}/fit.json: {}\n", a.fit_dir, e.what());
+    return exit_bad_input;
   }
-  for (const auto& f : j.value("fixed", nlohmann::json::array())) v.held.push_back({f.at("id"), f.at("value")});
   YAML::Emitter ye;
   ye << spec;
   const std::string spec_text = "# The fit spec of this validated case, as run (from " + v.from_fit +
@@ -377,7 +396,7 @@ Runner add_accept(CLI::App& app) {
   auto a = std::make_shared<AcceptArgs>();
   auto* c = app.add_subcommand("accept", "Accept a finished fit as a validated case (configs/validated/NAME)");
   c->add_option("FITDIR", a->fit_dir, "a folder written by icarus fit")->required()->check(CLI::ExistingDirectory);
-  c->add_option("-o,--output", a->out, "the validated case's folder (configs/validated/NAME)")->required();
+  c->add_option("-o,--output", a->out, "the validated case's folder (configs/validated/NAME)")->required()->check(output_folder);
   c->add_option("--criteria", a->criteria, "acceptance criteria (YAML: rms_over_sigma, theil_u, theil_u_min_snr, "
                                            "event_dt_sigma, observation_z, channels.NAME)")
       ->check(CLI::ExistingFile);
@@ -398,7 +417,7 @@ Runner add_rerun(CLI::App& app) {
   auto a = std::make_shared<RerunArgs>();
   auto* c = app.add_subcommand("rerun", "Re-run validated cases against their records and score them");
   c->add_option("CASES", a->cases, "validated case folders or names under configs/validated/ (default: all of them)");
-  c->add_option("-o,--output", a->out, "where rerun.json, rerun.html and rerun.md go (default: out/rerun)");
+  c->add_option("-o,--output", a->out, "where rerun.json, rerun.html and rerun.md go (default: out/rerun)")->check(output_folder);
   c->add_option("--threads", a->threads, "cases run in parallel on this many threads (0: all cores)")
       ->check(CLI::Range(0, 1024));
   c->add_flag("--progress", a->progress, "print a line per finished case even when stderr is not a terminal");

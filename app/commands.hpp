@@ -13,6 +13,12 @@
 
 namespace icarus::app {
 
+// -o: a folder name; an empty one is bad input (it names no folder: the current one,
+// or an abort in a filesystem call)
+inline const CLI::Validator output_folder(
+    [](std::string& s) { return s.empty() ? std::string("an empty folder name: give the folder to write") : std::string(); },
+    "FOLDER");
+
 constexpr int exit_ok = 0;
 constexpr int exit_check_failed = 1;
 constexpr int exit_bad_input = 2;

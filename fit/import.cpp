@@ -503,8 +503,18 @@ SourceRows read_rows(const Source& src, const std::string& map_path, const MapRe
   std::vector<Field> header, units;
   int line_no = 0;
   char* line = nullptr;
+  // the reader's own failures (a line longer than its 16 MiB limit, a read error) are the
+  // file's, with its line
+  auto next = [&]() -> char* {
+    try {
+      return in->next_line();
+    } catch (const io::error::base& e) {
+      log_error(line_no + 1, 1, "(file)", e.what());
+      throw config::ConfigException(errors);
+    }
+  };
   for (; line_no < src.header_lines; ++line_no) {
-    line = in->next_line();
+    line = next();
     if (!line) {
       log_error(line_no + 1, 0, "(header)", fmt::format("the file ends within its {} header lines", src.header_lines));
       throw config::ConfigException(errors);
@@ -558,7 +568,7 @@ SourceRows read_rows(const Source& src, const std::string& map_path, const MapRe
   auto row_error = [&](int l, int column, const std::string& key, const std::string& msg) {
     out.bad.push_back({l, column, src.prefix + key, msg, t_raw.size()});
   };
-  while ((line = in->next_line()) != nullptr) {
+  while ((line = next()) != nullptr) {
     ++line_no;
     std::string text = line;
     if (text.empty() || text == "\r") continue;  // a blank line (often the last)

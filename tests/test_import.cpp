@@ -307,6 +307,19 @@ TEST(Import, APressureColumnImportsAsPressureAltitude) {
   }
 }
 
+// A line longer than the CSV reader's limit (16 MiB) is the file's error with its line,
+// not an abort.
+TEST(Import, ALineLongerThanTheReadersLimitIsRefusedWithItsLine) {
+  Dir d("long_line");
+  {
+    std::ofstream f(d.p / "log.csv", std::ios::binary);
+    f << "Time,AccAbs,GyroX,Height\n0,1,0,100\n0.05," << std::string(std::size_t{1} << 24, '7') << ",0,100\n";
+  }
+  std::ofstream(d.p / "map.yaml") << map_text("{separator: ','}", "{column: Time}");
+  const std::string e = first_errors(d.p / "log.csv", d.p / "map.yaml");
+  EXPECT_NE(e.find("log.csv:3:1: (file): Line number 3"), std::string::npos) << e.substr(0, 400);
+}
+
 // A flight computer's two files joined on its clock (docs/fitting.md, "Importing a logger
 // file", `join:`): an IMU file at 100 Hz in ms since boot, opening with 511 pad rows that
 // share one time stamp, and a barometer file at 20 Hz logging pressure in Pa, 0.005 s off

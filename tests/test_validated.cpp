@@ -326,6 +326,36 @@ TEST(Validated, AcceptThenRerunReproducesTheFitsOwnMetrics) {
   }
   EXPECT_GT(compared, 10);
 }
+// Issue 33: a damaged fit.json is bad input, never an abort, and nothing is written: a
+// value of another JSON type, an estimate outside its bounds, a negative standard error;
+// and an empty -o names no folder.
+TEST(Validated, ADamagedFitJsonOrAnEmptyOutputIsBadInputNotAnAbort) {
+  Dir d("damaged");
+  std::ofstream(d.p / "spec.yaml") << records_from_source(slurp(src("configs/fits/drop-test-c9.yaml")));
+  ASSERT_EQ(run_icarus("fit " + (d.p / "spec.yaml").string() + " --no-report -q -o " + (d.p / "fit").string()).status, 0);
+  const std::string good = slurp(d.p / "fit" / "fit.json");
+  const auto empty_out = run_icarus("accept " + (d.p / "fit").string() + " -q --by tester -o ''");
+  EXPECT_EQ(empty_out.status, 2) << empty_out.out;
+  EXPECT_NE(empty_out.out.find("an empty folder name"), std::string::npos) << empty_out.out;
+  const std::vector<std::pair<std::string, std::string>> damage = {
+      {"a string for a number", "type must be number"},
+      {"out of bounds", "outside its bounds"},
+      {"negative se", "standard error >= 0"}};
+  for (const auto& [what, message] : damage) {
+    nlohmann::json j = nlohmann::json::parse(good);
+    auto& p0 = j["parameters"][0];
+    if (what == "a string for a number") p0["estimate"] = "135";
+    if (what == "out of bounds") p0["estimate"] = p0["upper"].get<double>() * 2.0;
+    if (what == "negative se") p0["std_error"] = -1.0;
+    std::ofstream(d.p / "fit" / "fit.json") << j.dump(2);
+    const auto r = run_icarus("accept " + (d.p / "fit").string() + " -q --force --by tester -o " + (d.p / "case").string());
+    EXPECT_EQ(r.status, 2) << what << ": " << r.out;
+    EXPECT_NE(r.out.find("fit.json: "), std::string::npos) << what << ": " << r.out;
+    EXPECT_NE(r.out.find(message), std::string::npos) << what << ": " << r.out;
+    EXPECT_FALSE(fs::exists(d.p / "case")) << what;
+  }
+}
+
 // An acceptance is a QA record (issue 34): accept names its reviewer or refuses (no --by
 // and no $USER: exit 2, nothing written); a folder that holds an accepted case is not
 // replaced unless --replace is given (exit 2, the case untouched, its reviewer named), and
