@@ -182,6 +182,9 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
   } catch (const std::domain_error& e) {
     std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
     return exit_bad_input;
+  } catch (const std::exception& e) {  // a model the inputs make impossible that check could not see: never an abort
+    std::cerr << fmt::format("icarus: {}: simulation failed: {}\n", path, e.what());
+    return exit_bad_input;
   }
   try {
     // everything is computed before anything is written, then published as one folder

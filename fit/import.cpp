@@ -493,6 +493,12 @@ SourceRows read_rows(const Source& src, const std::string& map_path, const MapRe
     errors.add(e);
   };
   SourceRows out;
+  // a FIFO or a device would block the read for ever: only a regular file is a log
+  if (std::error_code ec; fs::exists(log_path, ec) && !fs::is_regular_file(log_path, ec)) {
+    log_error(0, 0, "(log)", fs::is_directory(log_path, ec) ? "is a folder; expected the logger's file"
+                                                            : "is not a regular file (a FIFO, a device); expected the logger's file");
+    throw config::ConfigException(errors);
+  }
   std::unique_ptr<io::LineReader> in;
   try {
     in = std::make_unique<io::LineReader>(log_path);

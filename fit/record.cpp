@@ -433,6 +433,13 @@ void read_telemetry(const std::string& csv_path, TestRecord& rec, ErrorList& err
     err(0, 0, "(file)", "is a folder; expected the telemetry CSV file");
     return;
   }
+  // a FIFO or a device would block the read for ever (or read without end): only a
+  // regular file is a record's telemetry
+  if (const fs::file_status st = fs::status(csv_path, ec); !ec && st.type() != fs::file_type::regular &&
+                                                            st.type() != fs::file_type::not_found) {
+    err(0, 0, "(file)", "is not a regular file (a FIFO, a device); expected the telemetry CSV file");
+    return;
+  }
   const std::uintmax_t bytes = fs::file_size(csv_path, ec);
   if (!ec && bytes > max_telemetry_bytes) {
     err(0, 0, "(file)", fmt::format("is {:.0f} MB; a telemetry file is at most {:.0f} MB (about {} million rows of ten "

@@ -48,6 +48,13 @@ TEST(Cli, CheckReportsErrorsWithExitTwo) {
   EXPECT_NE(c.out.find("sys.yaml:"), std::string::npos) << c.out;
   EXPECT_NE(c.out.find("slider_blocks.mu_f"), std::string::npos) << c.out;
   EXPECT_EQ(run("check " + src("configs/cases/zero-zero.yaml")).status, 0);
+  // issue 33: a file whose read fails (an I/O error: /proc/self/mem reads nothing at
+  // offset 0) is the file's error, not an abort
+  if (fs::exists("/proc/self/mem")) {
+    const CmdResult m = run("check /proc/self/mem");
+    EXPECT_EQ(m.status, 2) << m.out;
+    EXPECT_NE(m.out.find("/proc/self/mem: (file): cannot read file"), std::string::npos) << m.out;
+  }
   fs::remove_all(d);
 }
 

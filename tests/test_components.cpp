@@ -239,6 +239,13 @@ TEST(Components, TheLoaderNamesAMissingBodyPointAndAnUnknownKind) {
   std::string s4 = sys;  // docs P-11: the fill law is one of two words
   s4.replace(s4.find("fill_law: distance"), 18, "fill_law: seconds");
   check(s4, "fill_law: expected 'distance' or 'clock', found 'seconds'");
+  // issue 33: what passed check and then aborted sim: a canopy no line names, a line
+  // from a body to itself
+  std::string s5 = sys.substr(0, sys.find("  - line:\n      name: riser_right"));
+  check(s5, "components[1].canopy: canopy 'canopy': no line runs to it");
+  std::string s6 = sys;
+  s6.replace(s6.find("from: payload.riser_right\n      to: canopy"), 42, "from: payload.riser_right\n      to: payload");
+  check(s6, "].line.to: 'payload' is on 'payload', the body its other end 'payload.riser_right' is on");
   fs::remove_all(dir);
 }
 

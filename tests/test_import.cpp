@@ -2,6 +2,7 @@
 // layout round-trips a record to the same times and values; the release is found from
 // the free fall of |f|; every malformed log or map is refused with file, line, column.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
@@ -318,6 +319,32 @@ TEST(Import, ALineLongerThanTheReadersLimitIsRefusedWithItsLine) {
   std::ofstream(d.p / "map.yaml") << map_text("{separator: ','}", "{column: Time}");
   const std::string e = first_errors(d.p / "log.csv", d.p / "map.yaml");
   EXPECT_NE(e.find("log.csv:3:1: (file): Line number 3"), std::string::npos) << e.substr(0, 400);
+}
+
+// A FIFO where the log is expected would block the read for ever: refused at once.
+TEST(Import, AFifoInPlaceOfTheLogIsRefusedNotWaitedOn) {
+  Dir d("fifo");
+  ASSERT_EQ(::mkfifo((d.p / "log.csv").c_str(), 0600), 0);
+  std::ofstream(d.p / "map.yaml") << map_text("{separator: ','}", "{column: Time}");
+  const std::string e = first_errors(d.p / "log.csv", d.p / "map.yaml");
+  EXPECT_NE(e.find("log.csv: (log): is not a regular file (a FIFO, a device)"), std::string::npos) << e;
+}
+
+// ... and so is a FIFO where a record's telemetry.csv is expected.
+TEST(Import, AFifoInPlaceOfARecordsTelemetryIsRefusedNotWaitedOn) {
+  Dir d("fifo_record");
+  fs::create_directories(d.p / "rec");
+  std::string yaml = test::slurp(src("testdata/records/drop-test-c9/record.yaml"));
+  yaml = test::replace_all(yaml, "../../../configs/cases/drop-test-c9.yaml", src("configs/cases/drop-test-c9.yaml"));
+  std::ofstream(d.p / "rec" / "record.yaml") << yaml;
+  ASSERT_EQ(::mkfifo((d.p / "rec" / "telemetry.csv").c_str(), 0600), 0);
+  try {
+    fit::load_record((d.p / "rec").string());
+    ADD_FAILURE() << "a FIFO read as telemetry";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(e.errors().format().find("telemetry.csv: (file): is not a regular file"), std::string::npos)
+        << e.errors().format();
+  }
 }
 
 // A flight computer's two files joined on its clock (docs/fitting.md, "Importing a logger

@@ -830,6 +830,11 @@ std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<
   auto ls = std::make_shared<LineSpec>(read_component_name(l, taken));
   ls->from = l.string("from");
   ls->to = l.string("to");
+  // a line between two points of one body pulls the body on itself: no force, a model error
+  auto body_of = [](const std::string& end) { return end.substr(0, end.find('.')); };
+  if (!ls->from.empty() && !ls->to.empty() && body_of(ls->from) == body_of(ls->to))
+    l.error("to", fmt::format("'{}' is on '{}', the body its other end '{}' is on: a line runs between two bodies",
+                              ls->to, body_of(ls->to), ls->from));
   // ends changed by events (sim/components/line.hpp): in the run from one of enters_on,
   // later ends each from one of its `on` events, cut at one of cut_on
   ls->enters_on = read_events(l, "enters_on");
@@ -951,6 +956,20 @@ void read_components(MapReader root, AssemblySpec& spec) {
   }
   root.finish();
   spec.seats = !seats.empty();
+  // a canopy hangs from its lines: one that no line names cannot be released or deployed
+  for (const auto& c : canopies) {
+    bool named = false;
+    for (const auto& l : lines) {
+      const auto* ls = static_cast<const LineSpec*>(l.get());
+      named |= ls->to == c->name || ls->from == c->name;
+    }
+    if (!named) {
+      const auto it = block_of.find(c->name);
+      if (it != block_of.end())
+        root.errors().add(root.file(), it->second.first.Mark(), it->second.second,
+                          fmt::format("canopy '{}': no line runs to it (a line's from: or to: names it)", c->name));
+    }
+  }
   // docs P-10: each canopy on two or more lines from one rigid body twists them, a force
   // element after the lines (it reads their tensions in the same pass)
   std::vector<std::shared_ptr<const ComponentSpec>> twists;

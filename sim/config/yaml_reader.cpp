@@ -145,7 +145,13 @@ std::optional<YAML::Node> load_yaml_file(const std::string& path, ErrorList& err
     return file_error(fmt::format("is {} bytes; a configuration file is at most {} bytes", size, max_yaml_bytes));
   std::ifstream in(path, std::ios::binary);
   if (!in) return file_error("cannot open file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  try {  // a read that fails (an I/O error, a special file) throws out of the stream buffer
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {
+    return file_error(fmt::format("cannot read file: {}", e.what()));
+  }
+  if (in.bad()) return file_error("cannot read file");
   if (text.find('\0') != std::string::npos) return file_error("holds a NUL byte: not a YAML text file");
   // Count the documents with the event parser, never YAML::LoadAll: yaml-cpp 0.7's
   // LoadAll loops for ever on some malformed input (a stray ',' gives an endless run of
