@@ -12,6 +12,7 @@
 #include <optional>
 
 #include "app/commands.hpp"
+#include "app/fit_report.hpp"
 #include "fit/sweep.hpp"
 #include "fit/validated.hpp"
 #include "app/output.hpp"
@@ -293,7 +294,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
       ->check(CLI::ExistingDirectory);
   sim->add_flag("-q,--quiet", sim_quiet, "print nothing on success");
   sim->add_option("--max-output-mb", sim_max_output_mb, "resource guard: stop a run whose trajectory outgrows this")
-      ->default_val(2048)->check(CLI::Range(1.0, 1048576.0));
+      ->default_val(2048)->check(CLI::Range(1.0, 1048576.0))->check(finite_number);
   sim->footer("Example:\n  icarus sim configs/cases/zero-zero.yaml -o out/zz --set T_C_scale=1.05\n"
               "Exit status: 0 success, 2 bad input (configuration, --set, or a run the inputs make impossible).");
 
@@ -319,18 +320,60 @@ int run_cli(int argc, char** argv, bool parse_only) {
         if (!apply_override(ps, s).empty()) return exit_bad_input;
     return exit_ok;
   }
-  if (*check) return cmd_check(check_files);
-  if (*params) return cmd_params(params_case, params_sets, params_validated);
-  if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet, sim_max_output_mb, sim_validated);
-  if (app.got_subcommand("synth")) return synth();
-  if (app.got_subcommand("fit")) return fit();
-  if (app.got_subcommand("jaccheck")) return jaccheck();
-  if (app.got_subcommand("report")) return report();
-  if (app.got_subcommand("import")) return import();
-  if (app.got_subcommand("accept")) return accept();
-  if (app.got_subcommand("rerun")) return rerun();
-  if (app.got_subcommand("sweep")) return sweep();
-  return exit_bad_input;
+  auto dispatch = [&]() -> int {
+    // tests only (as fit/files.cpp's ICARUS_FAULT_AT): an exception no command expects
+    if (const char* f = std::getenv("ICARUS_FAULT_THROW")) {
+      const std::string kind = f;
+      if (kind == "bad_alloc") throw std::bad_alloc();
+      if (kind == "logic_error") throw std::logic_error("injected by ICARUS_FAULT_THROW");
+      if (kind == "unknown") throw 42;
+    }
+    if (*check) return cmd_check(check_files);
+    if (*params) return cmd_params(params_case, params_sets, params_validated);
+    if (*sim) return cmd_sim(sim_case, sim_out, sim_sets, sim_quiet, sim_max_output_mb, sim_validated);
+    if (app.got_subcommand("synth")) return synth();
+    if (app.got_subcommand("fit")) return fit();
+    if (app.got_subcommand("jaccheck")) return jaccheck();
+    if (app.got_subcommand("report")) return report();
+    if (app.got_subcommand("import")) return import();
+    if (app.got_subcommand("accept")) return accept();
+    if (app.got_subcommand("rerun")) return rerun();
+    if (app.got_subcommand("sweep")) return sweep();
+    return exit_bad_input;
+  };
+  // issue 33: no exception reaches std::terminate. Each command turns what it expects
+  // into its message and exit; what is left is out of memory (the inputs ask for more
+  // than the machine has: bad input, with the remedy) or a bug (exit 3, with what to
+  // report). Outputs are untouched either way: every command publishes its folder whole,
+  // after its work.
+  auto report_inputs = [&]() {
+    std::string list;
+    for (int i = 1; i < argc; ++i) {
+      std::error_code ec;
+      if (fs::is_regular_file(argv[i], ec)) list += fmt::format("\n  {} ({})", argv[i], app::file_hash(argv[i]));
+    }
+    return list;
+  };
+  std::string command;
+  for (int i = 0; i < argc; ++i) command += (i ? " " : "") + std::string(argv[i]);
+  try {
+    return dispatch();
+  } catch (const std::bad_alloc&) {
+    std::cerr << fmt::format("icarus: out of memory: `{}` needs more memory than this machine gives it; ask for less "
+                             "(a shorter run or window, a lower output rate, fewer points or samples)\n",
+                             command);
+    return exit_bad_input;
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("icarus: internal error: {}\nPlease report it with the command `{}` and its input "
+                             "files:{}\n",
+                             e.what(), command, report_inputs());
+    return exit_internal_error;
+  } catch (...) {
+    std::cerr << fmt::format("icarus: internal error (an unknown exception)\nPlease report it with the command `{}` "
+                             "and its input files:{}\n",
+                             command, report_inputs());
+    return exit_internal_error;
+  }
 }
 
 }  // namespace icarus::app

@@ -1,6 +1,7 @@
 #pragma once
 // Subcommands of `icarus` beyond check, params and sim, each in its own file.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string_view>
@@ -15,6 +16,19 @@ namespace icarus::app {
 
 // -o: a folder name; an empty one is bad input (it names no folder: the current one,
 // or an abort in a filesystem call)
+// a number option: NaN and infinities are refused (CLI::Range lets NaN through: every
+// comparison with it is false)
+inline const CLI::Validator finite_number(
+    [](std::string& s) {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(s, &used);
+        if (used == s.size() && std::isfinite(v)) return std::string();
+      } catch (const std::exception&) {
+      }
+      return std::string("'") + s + "' is not a finite number";
+    },
+    "NUMBER");
 inline const CLI::Validator output_folder(
     [](std::string& s) { return s.empty() ? std::string("an empty folder name: give the folder to write") : std::string(); },
     "FOLDER");
@@ -22,6 +36,7 @@ inline const CLI::Validator output_folder(
 constexpr int exit_ok = 0;
 constexpr int exit_check_failed = 1;
 constexpr int exit_bad_input = 2;
+constexpr int exit_internal_error = 3;  // an exception no command expected: a bug to report (issue 33)
 
 // Loads a case and applies --set overrides; prints errors and returns false on failure.
 // validated_dir: a validated case (configs/validated/NAME) whose accepted set applies first.

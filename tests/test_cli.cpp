@@ -58,6 +58,33 @@ TEST(Cli, CheckReportsErrorsWithExitTwo) {
   fs::remove_all(d);
 }
 
+// Issue 33: no exception reaches std::terminate. One no command expects is an internal
+// error (exit 3) that says what to report (the command and its input files' hashes);
+// out of memory is bad input with the remedy (exit 2); nothing is written either way.
+TEST(Cli, AnUnexpectedExceptionIsAnInternalErrorNotAnAbort) {
+  const fs::path d = temp("fault-throw");
+  const std::string c = src("configs/cases/zero-zero.yaml");
+  const CmdResult logic = icarus::test::run_shell("ICARUS_FAULT_THROW=logic_error " + std::string(ICARUS_BINARY) +
+                                                  " sim -q " + c + " -o " + d.string() + " 2>&1");
+  EXPECT_EQ(logic.status, 3) << logic.out;
+  EXPECT_NE(logic.out.find("icarus: internal error: injected by ICARUS_FAULT_THROW"), std::string::npos) << logic.out;
+  EXPECT_NE(logic.out.find("Please report it with the command"), std::string::npos) << logic.out;
+  EXPECT_NE(logic.out.find(c + " ("), std::string::npos) << "the case file and its hash: " << logic.out;
+  const CmdResult unknown = icarus::test::run_shell("ICARUS_FAULT_THROW=unknown " + std::string(ICARUS_BINARY) +
+                                                    " check " + c + " 2>&1");
+  EXPECT_EQ(unknown.status, 3) << unknown.out;
+  EXPECT_NE(unknown.out.find("an unknown exception"), std::string::npos) << unknown.out;
+  const CmdResult oom = icarus::test::run_shell("ICARUS_FAULT_THROW=bad_alloc " + std::string(ICARUS_BINARY) +
+                                                " sim -q " + c + " -o " + d.string() + " 2>&1");
+  EXPECT_EQ(oom.status, 2) << oom.out;
+  EXPECT_NE(oom.out.find("icarus: out of memory"), std::string::npos) << oom.out;
+  EXPECT_FALSE(fs::exists(d));
+  const CmdResult nan = run("sim -q " + c + " -o " + d.string() + " --max-output-mb nan");
+  EXPECT_EQ(nan.status, 2) << nan.out;
+  EXPECT_NE(nan.out.find("'nan' is not a finite number"), std::string::npos) << nan.out;
+  EXPECT_FALSE(fs::exists(d));
+}
+
 TEST(Cli, SimWritesAllOutputsDeterministically) {
   const fs::path a = temp("sim-a"), b = temp("sim-b");
   const std::string c = src("configs/cases/zero-zero.yaml");
