@@ -246,6 +246,26 @@ TEST(Components, TheLoaderNamesAMissingBodyPointAndAnUnknownKind) {
   std::string s6 = sys;
   s6.replace(s6.find("from: payload.riser_right\n      to: canopy"), 42, "from: payload.riser_right\n      to: payload");
   check(s6, "].line.to: 'payload' is on 'payload', the body its other end 'payload.riser_right' is on");
+  // a negative axial force coefficient would pull the canopy into the wind
+  std::string s7 = sys;
+  s7.replace(s7.find("C_TP: [1.974,"), 13, "C_TP: [-1.974,");
+  check(s7, "canopy.coefficients.C_TP: entry 0 (-1.974, at alpha 0 deg) is negative");
+  fs::remove_all(dir);
+}
+
+// Issue 33: a drop that starts at or below its terrain is refused at the case's key.
+TEST(Components, ADropStartingBelowItsTerrainIsRefused) {
+  const fs::path dir = temp_dir("below_terrain");
+  std::string c = test::slurp(src("configs/cases/drop-test-c9.yaml"));
+  c = test::replace_all(c, "system: ../systems/", "system: " + src("configs/systems/"));
+  c = test::replace_all(c, "terrain_elevation_ft: 0.0", "terrain_elevation_ft: 3500.0");
+  std::ofstream(dir / "case.yaml") << c;
+  std::string what;
+  const auto errors = config::check_file((dir / "case.yaml").string(), &what);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors.format().find("terrain_elevation_ft: 3500 ft is at or above the start's altitude_ft (3000 ft)"),
+            std::string::npos)
+      << errors.format();
   fs::remove_all(dir);
 }
 

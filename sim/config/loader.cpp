@@ -248,6 +248,14 @@ Table read_canopy_table(MapReader m) {
             fmt::format("table has the wrong shape: {} alpha breakpoints, {} C_TP and {} C_NP values", a.size(), ct.size(), cn.size()));
     ok = false;
   }
+  // C_TP is the drag along the canopy's axis: it opposes the flow (a negative entry would
+  // pull a canopy into the wind)
+  for (std::size_t i = 0; ok && i < ct.size(); ++i)
+    if (!(ct[i] >= 0.0)) {
+      m.error("C_TP", fmt::format("entry {} ({:g}, at alpha {:g} deg) is negative: the axial force coefficient is a drag, >= 0",
+                                  i, ct[i], a[i]));
+      ok = false;
+    }
   if (!ok) return Table();
   std::vector<double> v;
   for (std::size_t i = 0; i < a.size(); ++i) { v.push_back(ct[i]); v.push_back(cn[i]); }
@@ -1154,6 +1162,12 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     w->finish();
   }
   model.settings.terrain_elevation_ft = root.number_or("terrain_elevation_ft", 0.0, between(-1500, 100000));
+  // a drop or a release starts in the air: at or below the terrain it would start in the ground
+  if (model.settings.start != StartStage::handle_pull && errors.empty() &&
+      model.settings.drop.altitude_ft <= model.settings.terrain_elevation_ft)
+    root.error("terrain_elevation_ft",
+               fmt::format("{:g} ft is at or above the start's altitude_ft ({:g} ft): a drop starts above the terrain",
+                           model.settings.terrain_elevation_ft, model.settings.drop.altitude_ft));
   if (root.has("carrier") && errors.empty()) {
     // a carrier's elevation or altitude is of its C.G. above sea level, not above the
     // terrain: a stand at 5 ft over terrain at 5,000 ft would fire the seat underground
