@@ -1,5 +1,6 @@
 // icarus fit and icarus jaccheck.
 #include <algorithm>
+#include <set>
 #include <unistd.h>
 
 #include <chrono>
@@ -68,6 +69,8 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
     inputs.push_back((fs::path(a.params_dir) / "validated.yaml").string());
   }
   bool ok = true;
+  std::set<Param> bound_any;              // what some test's system binds
+  std::set<std::string> bound_systems;
   for (const auto& t : spec.tests) {
     try {
       fit::TestRecord rec = fit::load_record(t.record_dir);
@@ -96,6 +99,8 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
           if (same == held->end()) held->push_back(h);
           else *same = h;
         }
+      for (Param q : bound_parameters(m)) bound_any.insert(q);
+      bound_systems.insert(m.system_file);
       m.set_nominal(nominal);
       inputs.push_back(rec.yaml_path);
       inputs.push_back(rec.csv_path);
@@ -132,6 +137,17 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       ok = false;
     }
   }
+  // as sim, synth and params: a --set of a parameter no test's system binds changes nothing
+  if (ok && !tests.empty())
+    for (const auto& s : a.sets)
+      if (const auto id = find_param(s.substr(0, s.find('='))); id && !bound_any.count(*id)) {
+        std::string list, systems;
+        for (Param q : bound_any) list += (list.empty() ? "" : ", ") + std::string(param_info(q).name);
+        for (const auto& f : bound_systems) systems += (systems.empty() ? "" : ", ") + f;
+        std::cerr << fmt::format("icarus: --set {}: {} has no effect on the tests' systems ({}; their parameters: {})\n",
+                                 s, param_info(*id).name, systems, list.empty() ? "none" : list);
+        ok = false;
+      }
   return ok;
 }
 

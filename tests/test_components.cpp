@@ -348,6 +348,11 @@ TEST(Components, ParamsListsTheBoundParametersAndAFitOfAnUnboundOneIsRefused) {
   ASSERT_EQ(b.status, 0) << b.out;
   auto first_cost = [](const std::string& out) { return out.substr(out.find("cost "), 20); };
   EXPECT_NE(first_cost(a.out), first_cost(b.out));
+  // issue 33: --set of a parameter no test's system binds is refused, as sim refuses it
+  const auto c = test::run_icarus("fit " + spec2.string() + " --set T_C_scale=1.1 -o " + (dir / "c").string());
+  EXPECT_EQ(c.status, 2) << c.out;
+  EXPECT_NE(c.out.find("--set T_C_scale=1.1: T_C_scale has no effect on the tests' systems"), std::string::npos) << c.out;
+  EXPECT_FALSE(fs::exists(dir / "c"));
   fs::remove_all(dir);
 }
 
