@@ -87,20 +87,31 @@ ValidatedCase load_validated(const std::string& dir) {
           ap.value = p.number("value");
           ap.std_error = p.number_or("std_error", 0.0, config::between(0.0, 1e300));
           ap.test = p.string_or("test", "");
+          // a model parameter's accepted value lies in its range (issue 33: bad input, not
+          // a rerun that fails)
+          if (const auto mp = find_param(ap.label); mp && !param_info(*mp).contains(ap.value))
+            p.error("value", fmt::format("{} = {:g} is outside its range {} {}", ap.label, ap.value, describe_range(param_info(*mp)), param_info(*mp).unit));
           p.finish();
           v.parameters.push_back(ap);
         }
     } else {
       r.error("parameters", "missing required key 'parameters'");
     }
-    if (const auto hs = r.optional_node("held"); hs && hs->IsSequence())
+    if (const auto hs = r.optional_node("held"); hs && !hs->IsSequence() && !hs->IsNull()) {
+      r.error_at(*hs, "held", "expected a list of {id, value}");
+    } else if (hs && hs->IsSequence()) {
       for (std::size_t i = 0; i < hs->size(); ++i) {
         MapReader h((*hs)[i], fmt::format("held[{}]", i), path, errors);
         const std::string id = h.string("id");
         const double val = h.number("value");
+        if (const auto mp = find_param(id); !id.empty() && !mp)
+          h.error("id", fmt::format("'{}' is not a model parameter (see 'icarus params')", id));
+        else if (mp && !param_info(*mp).contains(val))
+          h.error("value", fmt::format("{} = {:g} is outside its range {} {}", id, val, describe_range(param_info(*mp)), param_info(*mp).unit));
         h.finish();
         v.held.push_back({id, val});
       }
+    }
     if (const auto cv = r.optional_node("covariance"); cv && cv->IsSequence()) {
       for (std::size_t i = 0; i < cv->size(); ++i) {
         const auto row = config::read_numbers((*cv)[i], fmt::format("covariance[{}]", i), path, errors);

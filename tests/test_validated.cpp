@@ -299,6 +299,26 @@ TEST(Validated, AMissingRecordOrAnUnknownParameterIsBadInput) {
     EXPECT_NE(r.out.find("validated.yaml"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("parameters[2].label: 'k_XYZ' is no parameter the spec"), std::string::npos) << r.out;
   }
+  {
+    // issue 33: a value outside its parameter's range is bad input (2), not a failed rerun (1)
+    CaseCopy c;
+    std::string y = slurp(c.cas / "validated.yaml");
+    const std::size_t at = y.find("value: ", y.find("label: k_RC"));
+    y.replace(at, y.find(',', at) - at, "value: -5");
+    std::ofstream(c.cas / "validated.yaml") << y;
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("validated.yaml:"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(".value: k_RC = -5 is outside its range (0, 100000] ft"), std::string::npos) << r.out;
+  }
+  {
+    // and `held:` of another YAML type is refused, not ignored
+    CaseCopy c;
+    std::ofstream(c.cas / "validated.yaml", std::ios::app) << "held: {id: n, value: 2}\n";
+    const auto r = c.rerun();
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("held: expected a list of {id, value}"), std::string::npos) << r.out;
+  }
 }
 
 // Accepting a fit and rerunning it gives the fit's own channel metrics (rms/sigma, Theil
