@@ -108,7 +108,7 @@ Runner add_sweep(CLI::App& app) {
                 "N samples per point: the validated case's parameters drawn from its covariance, with the spec's "
                 "dispersions (docs/envelope.md)")
       ->check(CLI::Range(1, 1000000));
-  c->add_option("--seed", a->seed, "the Monte Carlo's seed (sample i of point j draws from (seed, j, i) alone)")
+  c->add_option("--seed", a->seed, "the Monte Carlo's seed (sample i of point j draws from (seed, j, i) alone)")->check(seed_number)
       ->each([a](const std::string&) { a->seed_given = true; });
   c->add_flag("--progress", a->progress, "print a line per finished point even when stderr is not a terminal");
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");

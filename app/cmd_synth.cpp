@@ -116,7 +116,7 @@ Runner add_synth(CLI::App& app) {
   c->add_option("--like", a->like, "record folder (its channels, time base and noise) or a channel spec YAML")
       ->required()->check(CLI::ExistingPath);
   c->add_option("-o,--output", a->out, "record folder to write (replaced atomically)")->required()->check(output_folder);
-  c->add_option("--seed", a->seed, "noise seed (same seed, same bytes)")->default_val(1);
+  c->add_option("--seed", a->seed, "noise seed (same seed, same bytes)")->check(seed_number)->default_val(1);
   c->add_option("--set", a->sets, "the true parameter values: ID=VALUE (repeatable)");
   c->add_option("--time-offset", a->time_offset_s, "record clock lag, s (truth of the time_offset nuisance)")->default_val(0.0);
   c->add_option("--id", a->id, "record id (default: the template's)");

@@ -29,6 +29,15 @@ inline const CLI::Validator finite_number(
       return std::string("'") + s + "' is not a finite number";
     },
     "NUMBER");
+// a seed: a whole number from 0 to 2^64 - 1, digits only (CLI11 reads "-1" into an
+// unsigned as 2^64 - 1, and 2^64 as ... whatever strtoull clamps it to)
+inline const CLI::Validator seed_number(
+    [](std::string& s) {
+      const bool digits = !s.empty() && s.size() <= 20 && s.find_first_not_of("0123456789") == std::string::npos;
+      if (digits && (s.size() < 20 || s <= "18446744073709551615")) return std::string();
+      return std::string("'") + s + "' is not a seed: a whole number from 0 to 18446744073709551615";
+    },
+    "SEED");
 inline const CLI::Validator output_folder(
     [](std::string& s) { return s.empty() ? std::string("an empty folder name: give the folder to write") : std::string(); },
     "FOLDER");

@@ -79,6 +79,12 @@ TEST(Cli, AnUnexpectedExceptionIsAnInternalErrorNotAnAbort) {
   EXPECT_EQ(oom.status, 2) << oom.out;
   EXPECT_NE(oom.out.find("icarus: out of memory"), std::string::npos) << oom.out;
   EXPECT_FALSE(fs::exists(d));
+  for (const char* seed : {"-1", "18446744073709551616", "1.5", "x"}) {
+    const CmdResult r = run("synth " + src("configs/cases/drop-test-c9.yaml") + " --like " +
+                            src("testdata/specs/drop-c9.yaml") + " -q -o " + d.string() + " --seed " + seed);
+    EXPECT_EQ(r.status, 2) << seed << ": " << r.out;
+    EXPECT_NE(r.out.find("is not a seed"), std::string::npos) << seed << ": " << r.out;
+  }
   const CmdResult nan = run("sim -q " + c + " -o " + d.string() + " --max-output-mb nan");
   EXPECT_EQ(nan.status, 2) << nan.out;
   EXPECT_NE(nan.out.find("'nan' is not a finite number"), std::string::npos) << nan.out;
