@@ -2,6 +2,9 @@
 // freedom and the whiteness tests per channel, on residual vectors of known law laid
 // out as a real fit's (the bundled sled-300kt record, escape phase).
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
 
 #include <cmath>
 #include <random>
@@ -167,5 +170,31 @@ TEST(Sandwich, AgreesWithTheClassicIntervalOnWhiteResiduals) {
   for (int k = 0; k < 2; ++k) EXPECT_NEAR(std::sqrt(sandwich(k, k) / classic(k, k)), 1.0, 0.15) << k;
   ASSERT_EQ(bw.size(), 2u);
   for (int L : bw) EXPECT_LE(L, 3);  // rho_1 ~ 0: the plug-in bandwidth is a lag or two
+}
+
+// Issue 34: the README's first fit (configs/fits/sled-300kt-catapult.yaml on the bundled
+// sled record) is adequate (`--require-adequate` exits 0) and each shared parameter's 95 %
+// interval holds the record's truth (testdata/README.md). With the x and y accelerometer
+// biases left unfitted it was not (s^2 1.09; CF_S_scale's interval missed 1.05).
+TEST(Adequacy, TheReadmesFirstFitIsAdequateAndHoldsTheTruth) {
+  const std::filesystem::path d = test::temp_dir("readme_fit");
+  const auto r = test::run_icarus_in(test::src(""), "fit configs/fits/sled-300kt-catapult.yaml --no-report -q "
+                                                    "--require-adequate -o " + (d / "fit").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(test::slurp(d / "fit" / "fit.json"));
+  EXPECT_TRUE(j["adequacy"]["adequate"].get<bool>());
+  const std::vector<std::pair<std::string, double>> truth = {{"T_C_scale", 1.03}, {"T_R_scale", 0.96},
+                                                             {"F_ADART", 560.0},  {"CF_S_scale", 1.05},
+                                                             {"k_DC", 46.0},      {"k_SDC", 850.0}};
+  int checked = 0;
+  for (const auto& p : j["parameters"])
+    for (const auto& [id, value] : truth)
+      if (p["id"] == id) {
+        EXPECT_LE(p["ci95"][0].get<double>(), value) << id;
+        EXPECT_GE(p["ci95"][1].get<double>(), value) << id;
+        ++checked;
+      }
+  EXPECT_EQ(checked, 6);
+  std::filesystem::remove_all(d);
 }
 }  // namespace adequacy_tests
