@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "app/commands.hpp"
+#include "sim/core/units.hpp"
 #include "app/fit_report.hpp"
 #include "reports/report.hpp"
 #include <fstream>
@@ -317,16 +318,23 @@ int run_fit_cmd(const FitArgs& a) {
     std::size_t w = 9;
     for (const auto& f : p.free_params()) w = std::max(w, f.label.size());
     std::cout << fmt::format("  intervals: {} ({})\n", fit::to_string(u.method), u.method_reason);
-    std::cout << fmt::format("  {:<{}} {:>14} {:>12} {:>27}\n", "parameter", w, "estimate", "std error", "95% interval");
-    for (int j = 0; j < p.num_params(); ++j)
-      std::cout << fmt::format("  {:<{}} {:>14.7g} {:>12.4g}   [{:>11.6g}, {:>11.6g}]{}{}\n", p.free_params()[j].label, w,
-                               u.estimate[j], u.std_error[j], u.ci95[j].first, u.ci95[j].second,
+    std::cout << fmt::format("  {:<{}} {:>14} {:>12} {:>27} {:<12}\n", "parameter", w, "estimate", "std error",
+                             "95% interval", "unit");
+    for (int j = 0; j < p.num_params(); ++j) {
+      // in the spec's units (`units: si`): the model's estimate times its unit's factor
+      const std::string& unit = spec.parameters[static_cast<std::size_t>(p.free_params()[j].spec_index)].unit;
+      const auto si = spec.units == "si" ? units::si_unit_of(unit) : std::nullopt;
+      const double k = si ? si->factor : 1.0;
+      std::cout << fmt::format("  {:<{}} {:>14.7g} {:>12.4g}   [{:>11.6g}, {:>11.6g}] {:<12}{}{}\n", p.free_params()[j].label, w,
+                               u.estimate[j] * k, u.std_error[j] * k, u.ci95[j].first * k, u.ci95[j].second * k,
+                               si ? si->unit : unit,
                                u.at_bound[j]                                          ? "  AT BOUND"
                                : j < static_cast<int>(u.near_bound.size()) && u.near_bound[j] ? "  NEAR BOUND"
                                                                                                : "",
                                j < static_cast<int>(u.ci95_kind.size()) && (u.ci95_kind[j] == "logit" || u.ci95_kind[j] == "log")
                                    ? fmt::format("  ({} interval: the t-interval crossed a bound)", u.ci95_kind[j])
                                    : "");
+    }
     std::cout << fmt::format("  cost {:.6e} -> {:.6e}; s^2 = {:.4g} (dof {}); {} simulations in {:.1f} s\n",
                              run.result.initial_cost, run.result.final_cost, u.s2, u.dof, p.simulations(), wall);
     // fit quality: rms / sigma near 1 is a fit to the noise; markers in sigmas

@@ -1,4 +1,5 @@
 #include "app/fit_report.hpp"
+#include "sim/core/units.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -78,8 +79,25 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                       {"lower", num(f.lower)}, {"upper", num(f.upper)}, {"at_bound", static_cast<bool>(u.at_bound[a])},
                       {"near_bound", a < static_cast<int>(u.near_bound.size()) && u.near_bound[a]},
                       {"test", f.test < 0 ? nlohmann::json(nullptr) : nlohmann::json(p.tests()[f.test].record.id)}});
+    // issue 35: the spec's units (`units: si`) beside the model's; estimate, accept and
+    // rerun keep the model's
+    if (spec.units == "si")
+      if (const auto d = units::si_unit_of(ps.unit)) {
+        nlohmann::json& pj = params.back();
+        auto conv = [&](const nlohmann::json& v) { return v.is_number() ? nlohmann::json(v.get<double>() * d->factor) : v; };
+        pj["display"] = {{"unit", d->unit},
+                         {"factor", d->factor},
+                         {"initial", conv(pj["initial"])},
+                         {"nominal", conv(pj["nominal"])},
+                         {"estimate", conv(pj["estimate"])},
+                         {"std_error", conv(pj["std_error"])},
+                         {"ci95", {conv(pj["ci95"][0]), conv(pj["ci95"][1])}},
+                         {"lower", conv(pj["lower"])},
+                         {"upper", conv(pj["upper"])}};
+      }
   }
   j["parameters"] = params;
+  j["units"] = spec.units;
   nlohmann::json fixed = nlohmann::json::array();
   for (const auto& [id, v] : run.fixed) fixed.push_back({{"id", id}, {"value", v}, {"why", "discrete: best of the values tried"}});
   j["fixed"] = fixed;

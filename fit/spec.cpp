@@ -287,6 +287,10 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
     spec.integrator = sc;
     i->finish();
   }
+  // issue 35: results in the user's units (fit.json `display`, the report, the terminal)
+  spec.units = r.string_or("units", "imperial");
+  if (spec.units != "imperial" && spec.units != "si")
+    r.error("units", fmt::format("expected 'imperial' (the model's: ft, lbf, slug) or 'si', found '{}'", spec.units));
   if (auto un = r.optional_map("uncertainty")) {
     spec.interval_method = un->string_or("method", "auto");
     if (spec.interval_method != "auto" && spec.interval_method != "classic" && spec.interval_method != "newey_west" &&

@@ -100,6 +100,9 @@ struct FitSpec {
   StepControl integrator = fit_step_control();
   // uncertainty.method: classic, newey_west or auto (the default; fit/uncertainty.hpp)
   std::string interval_method = "auto";
+  // how results are shown (fit.json's `display`, the report, the terminal): "imperial"
+  // (the model's units) or "si"; the estimates themselves stay in the model's units
+  std::string units = "imperial";
   // method bootstrap: refits and their seed (fit/bootstrap.hpp)
   int bootstrap_replicates = 200;
   std::uint64_t bootstrap_seed = 1;

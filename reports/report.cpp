@@ -428,9 +428,10 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
                                             "95 % low", "95 % high", "lower bound", "upper bound", "flags"};
     std::vector<Row> par_rows;
     for (std::size_t i = 0; i < params.size(); ++i) {
-      const json& p = params[i];
+      // in the spec's units when it asked for them (fit.json's `display`, `units: si`)
+      const json& p = params[i].contains("display") && params[i]["display"].is_object() ? params[i]["display"] : params[i];
       const json ci = p.value("ci95", json::array());
-      par_rows.push_back({{jstr(p, "id"), jstr(p, "unit"), g7(jnum(p, "initial")), g7(jnum(p, "nominal")),
+      par_rows.push_back({{jstr(params[i], "id"), jstr(p, "unit"), g7(jnum(p, "initial")), g7(jnum(p, "nominal")),
                            g7(jnum(p, "estimate")), g7(jnum(p, "std_error")), g7(ci.size() > 0 ? jnum(ci[0]) : NAN),
                            g7(ci.size() > 1 ? jnum(ci[1]) : NAN), g7(jnum(p, "lower")), g7(jnum(p, "upper")), flags[i]},
                           flags[i].empty() ? "" : "warn"});

@@ -1,5 +1,6 @@
 // The command line as an engineer uses it: exit codes, messages, outputs.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/test_util.hpp"
 
@@ -89,6 +90,49 @@ TEST(Cli, AnUnexpectedExceptionIsAnInternalErrorNotAnAbort) {
   EXPECT_EQ(nan.status, 2) << nan.out;
   EXPECT_NE(nan.out.find("'nan' is not a finite number"), std::string::npos) << nan.out;
   EXPECT_FALSE(fs::exists(d));
+}
+
+// Issue 35: results in the user's units. A spec's `units: si` shows every dimensioned
+// parameter in SI in the terminal, fit.json (`display`, beside the model's own) and the
+// report, with the factors of docs/configuration.md; the estimate stays the model's, so
+// accept and rerun are unchanged. Another word is refused at its key.
+TEST(Cli, AFitsResultsAreShownInTheUnitsItsSpecAsksFor) {
+  const fs::path d = temp("units-si");
+  fs::create_directories(d);
+  std::string spec = slurp(src("configs/fits/drop-test-c9.yaml"));
+  spec = icarus::test::replace_all(spec, "../../testdata", src("testdata"));
+  spec = icarus::test::replace_all(spec, "name: drop-test-c9\n", "name: drop-test-c9\nunits: si\n");
+  std::ofstream(d / "spec.yaml") << spec;
+  const CmdResult r = run("fit " + (d / "spec.yaml").string() + " -o " + (d / "fit").string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("N/m"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(d / "fit" / "fit.json"));
+  EXPECT_EQ(j["units"], "si");
+  int seen = 0;
+  for (const auto& p : j["parameters"]) {
+    const std::string id = p["id"];
+    if (id == "k_SRC" || id == "k_RC") {
+      const double f = id == "k_SRC" ? 4.4482216152605 / 0.3048 : 0.3048;
+      ASSERT_TRUE(p.contains("display")) << id;
+      EXPECT_EQ(p["display"]["unit"], id == "k_SRC" ? "N/m" : "m");
+      EXPECT_DOUBLE_EQ(p["display"]["estimate"].get<double>(), p["estimate"].get<double>() * f) << id;
+      EXPECT_DOUBLE_EQ(p["display"]["std_error"].get<double>(), p["std_error"].get<double>() * f) << id;
+      EXPECT_EQ(p["unit"], id == "k_SRC" ? "lbf/ft" : "ft") << "the model's own unit stays";
+      ++seen;
+    }
+    if (id == "n") {
+      EXPECT_FALSE(p.contains("display")) << "a number without a unit has no other";
+    }
+  }
+  EXPECT_EQ(seen, 2);
+  EXPECT_NE(slurp(d / "fit" / "report.md").find("| k_SRC | N/m |"), std::string::npos);
+  std::ofstream(d / "spec.yaml") << icarus::test::replace_all(spec, "units: si", "units: metric");
+  const CmdResult bad = run("fit " + (d / "spec.yaml").string() + " -o " + (d / "fit2").string());
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("units: expected 'imperial' (the model's: ft, lbf, slug) or 'si', found 'metric'"),
+            std::string::npos)
+      << bad.out;
+  fs::remove_all(d);
 }
 
 TEST(Cli, SimWritesAllOutputsDeterministically) {
