@@ -309,9 +309,7 @@ void read_layout(MapReader& r, Source& src) {
 MapFile read_map(MapReader& r, const std::string& map_path, TestRecord& rec, ModelNames& names,
                  std::vector<std::pair<std::string, YAML::Node>>& channel_nodes) {
   MapFile m;
-  const std::string schema = r.string("schema");
-  if (!schema.empty() && schema != "icarus-import/1")
-    r.error("schema", fmt::format("expected 'icarus-import/1', found '{}'", schema));
+  config::expect_schema(r, "icarus-import/1");
   m.sources.emplace_back();
   read_layout(r, m.sources.front());
   if (const auto w = r.optional_node("window_s")) {

@@ -302,9 +302,7 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   const auto root = config::load_yaml_file(yaml_path, errors);
   if (!root) throw config::ConfigException(errors);
   MapReader r(*root, "", yaml_path, errors);
-  const std::string schema = r.string("schema");
-  if (!schema.empty() && schema != "icarus-record/1")
-    r.error("schema", fmt::format("expected 'icarus-record/1', found '{}'", schema));
+  config::expect_schema(r, "icarus-record/1");
   rec.id = r.string("id");
   if (r.has("id")) {
     // the id names this test's folder in a fit's outputs: a plain name, never a path

@@ -83,9 +83,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
   if (!root) throw config::ConfigException(errors);
   const fs::path dir = fs::path(path).parent_path();
   MapReader r(*root, "", path, errors);
-  const std::string schema = r.string("schema");
-  if (!schema.empty() && schema != "icarus-fit/1")
-    r.error("schema", fmt::format("expected 'icarus-fit/1', found '{}'", schema));
+  config::expect_schema(r, "icarus-fit/1");
   spec.name = r.string_or("name", fs::path(path).stem().string());
 
   const YAML::Node tests = r.node("tests");

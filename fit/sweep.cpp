@@ -55,9 +55,7 @@ SweepSpec load_unguarded(const std::string& path) {
   if (!root) throw config::ConfigException(errors);
   const fs::path dir = fs::path(path).parent_path();
   MapReader r(*root, "", path, errors);
-  const std::string schema = r.string("schema");
-  if (!schema.empty() && schema != "icarus-sweep/1")
-    r.error("schema", fmt::format("expected 'icarus-sweep/1', found '{}'", schema));
+  config::expect_schema(r, "icarus-sweep/1");
   s.name = r.string_or("name", fs::path(path).stem().string());
   auto resolve = [&](const std::string& p) {
     return (fs::path(p).is_absolute() ? fs::path(p) : dir / p).lexically_normal().string();

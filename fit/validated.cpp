@@ -64,9 +64,7 @@ ValidatedCase load_validated(const std::string& dir) {
     const auto root = config::load_yaml_file(path, errors);
     if (!root) throw config::ConfigException(errors);
     MapReader r(*root, "", path, errors);
-    const std::string schema = r.string("schema");
-    if (!schema.empty() && schema != "icarus-validated/1")
-      r.error("schema", fmt::format("expected 'icarus-validated/1', found '{}'", schema));
+    config::expect_schema(r, "icarus-validated/1");
     v.name = r.string("name");
     if (auto a = r.optional_map("accepted")) {
       v.accepted_by = a->string_or("by", "");

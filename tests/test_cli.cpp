@@ -135,6 +135,23 @@ TEST(Cli, AFitsResultsAreShownInTheUnitsItsSpecAsksFor) {
   fs::remove_all(d);
 }
 
+// Issue 34: a file of another kind (a record where a case is expected, a case where a
+// fit spec is) is one error that says what the file is and what reads it, not a cascade
+// of missing keys.
+TEST(Cli, AWrongKindOfFileIsOneErrorThatSaysWhatItIs) {
+  const CmdResult sim = run("sim " + src("testdata/records/sled-300kt/record.yaml") + " -o " + temp("wrong-kind").string());
+  EXPECT_EQ(sim.status, 2) << sim.out;
+  EXPECT_NE(sim.out.find("schema: expected 'icarus-case/1', found 'icarus-record/1': this file is a test record's "
+                         "record.yaml"),
+            std::string::npos)
+      << sim.out;
+  EXPECT_NE(sim.out.find("icarus: 1 error(s)"), std::string::npos) << sim.out;
+  const CmdResult fit = run("fit " + src("configs/cases/zero-zero.yaml") + " -o " + temp("wrong-kind-2").string());
+  EXPECT_EQ(fit.status, 2) << fit.out;
+  EXPECT_NE(fit.out.find("found 'icarus-case/1': this file is a case (icarus sim"), std::string::npos) << fit.out;
+  EXPECT_EQ(fit.out.find("missing required key"), std::string::npos) << fit.out;
+}
+
 TEST(Cli, SimWritesAllOutputsDeterministically) {
   const fs::path a = temp("sim-a"), b = temp("sim-b");
   const std::string c = src("configs/cases/zero-zero.yaml");

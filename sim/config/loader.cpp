@@ -662,9 +662,7 @@ void read_sequencer(MapReader& root, SeatSystem& s) {
 // file's order (the seat/man body several; the installation before any point given in
 // CCS).
 void read_system(MapReader root, SeatSystem& s) {
-  const std::string schema = root.string("schema");
-  if (!schema.empty() && schema != system_schema)
-    root.error("schema", fmt::format("expected '{}', found '{}'", system_schema, schema));
+  expect_schema(root, system_schema);
   s.name = root.string("name");
   root.string_or("notes", "");
   read_seat_man_mass(root, s);
@@ -922,9 +920,7 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
 }
 
 void read_components(MapReader root, AssemblySpec& spec) {
-  const std::string schema = root.string("schema");
-  if (!schema.empty() && schema != system_schema)
-    root.error("schema", fmt::format("expected '{}', found '{}'", system_schema, schema));
+  expect_schema(root, system_schema);
   spec.name = root.string("name");
   root.string_or("notes", "");
   // a parameter no component binds has no effect: 1.0, or its range's lower end when
@@ -1127,9 +1123,7 @@ bool has_key(const YAML::Node& n, const char* key) {
 
 void read_case(MapReader root, Model& model, const std::string& file, ErrorList& errors) {
   std::optional<YAML::Node> end_event_node;
-  const std::string schema = root.string("schema");
-  if (!schema.empty() && schema != case_schema)
-    root.error("schema", fmt::format("expected '{}', found '{}'", case_schema, schema));
+  expect_schema(root, case_schema);
   model.settings.name = root.string("name");
   root.string_or("notes", "");
   const std::string sys_rel = root.string("system");

@@ -480,4 +480,23 @@ void MapReader::finish() {
   }
 }
 
+void expect_schema(MapReader& r, const std::string& expected) {
+  const std::string schema = r.string("schema");
+  if (schema.empty() || schema == expected) return;
+  static const std::pair<const char*, const char*> kinds[] = {
+      {"icarus-case/1", "a case (icarus sim, icarus params; a record's case:)"},
+      {"icarus-system/1", "a system (a case's system:)"},
+      {"icarus-record/1", "a test record's record.yaml (icarus check RECORD_DIR; a fit spec's tests:)"},
+      {"icarus-fit/1", "a fit spec (icarus fit, icarus jaccheck)"},
+      {"icarus-import/1", "an import map (icarus import LOG --map MAP)"},
+      {"icarus-validated/1", "a validated case's validated.yaml (icarus rerun DIR, --params DIR)"},
+      {"icarus-sweep/1", "a sweep spec (icarus sweep)"}};
+  for (const auto& [name, what] : kinds)
+    if (schema == name) {
+      r.error("schema", fmt::format("expected '{}', found '{}': this file is {}", expected, schema, what));
+      throw ConfigException(r.errors());
+    }
+  r.error("schema", fmt::format("expected '{}', found '{}'", expected, schema));
+}
+
 }  // namespace icarus::config

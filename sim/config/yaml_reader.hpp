@@ -173,4 +173,11 @@ std::optional<std::vector<double>> read_nested(const YAML::Node& n, const std::v
                                                const std::string& path, const std::string& file,
                                                ErrorList& errors);
 
+// A file's `schema` against the one the reader expects (empty: not checked here). Another
+// icarus schema is a file of another kind given by mistake (a record where a case is
+// expected): one error that says what the file is and what reads it, and it throws
+// ConfigException with the errors so far, instead of a cascade of missing keys. An
+// unknown word is an error and the reading goes on.
+void expect_schema(MapReader& r, const std::string& expected);
+
 }  // namespace icarus::config
