@@ -253,6 +253,25 @@ TEST(Components, TheLoaderNamesAMissingBodyPointAndAnUnknownKind) {
   fs::remove_all(dir);
 }
 
+// Issue 33: the cost known before the work: a max_step_s that implies more steps than a
+// run may take (the integrator's guard) is refused at its key, with the least that works.
+TEST(Components, AMaxStepThatImpliesTooManyStepsIsRefusedBeforeTheRun) {
+  const fs::path dir = temp_dir("max_step");
+  std::string c = test::slurp(src("configs/cases/drop-test-c9.yaml"));
+  c = test::replace_all(c, "system: ../systems/", "system: " + src("configs/systems/"));
+  std::ofstream(dir / "case.yaml") << c << "integrator: {max_step_s: 1.0e-7}\n";
+  std::string what;
+  const auto errors = config::check_file((dir / "case.yaml").string(), &what);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_NE(errors.format().find("integrator.max_step_s: 1e-07 s over the run's 20 s is 2e+08 steps at least"),
+            std::string::npos)
+      << errors.format();
+  EXPECT_NE(errors.format().find("raise max_step_s to at least 1e-06 s"), std::string::npos) << errors.format();
+  std::ofstream(dir / "case.yaml") << c << "integrator: {max_step_s: 1.0e-5}\n";
+  EXPECT_TRUE(config::check_file((dir / "case.yaml").string(), &what).empty()) << "2e6 steps: allowed";
+  fs::remove_all(dir);
+}
+
 // Issue 33: a drop that starts at or below its terrain is refused at the case's key.
 TEST(Components, ADropStartingBelowItsTerrainIsRefused) {
   const fs::path dir = temp_dir("below_terrain");

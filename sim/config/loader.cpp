@@ -1,3 +1,4 @@
+#include "sim/core/hybrid.hpp"
 #include "sim/config/loader.hpp"
 
 #include <algorithm>
@@ -1193,6 +1194,16 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     model.settings.step.rtol = i->number_or("rtol", model.settings.step.rtol, Range{0, 1e-2, true, false});
     model.settings.step.atol = i->number_or("atol", model.settings.step.atol, Range{0, 1, true, false});
     model.settings.step.h_max = i->number_or("max_step_s", model.settings.step.h_max, Range{0, 1, true, false});
+    // issue 33: the cost known before the work. A run needs at least end time / max_step_s
+    // steps; over the integrator's guard (HybridOptions::max_steps) it would stop
+    // only after minutes of work
+    const double max_steps = static_cast<double>(HybridOptions{}.max_steps);
+    if (model.settings.step.h_max > 0.0 && model.settings.end_time_s / model.settings.step.h_max > max_steps)
+      i->error("max_step_s", fmt::format("{:g} s over the run's {:g} s is {:.3g} steps at least, more than the {:.0e} a "
+                                         "run may take: raise max_step_s to at least {:.3g} s or shorten end.time_s",
+                                         model.settings.step.h_max, model.settings.end_time_s,
+                                         model.settings.end_time_s / model.settings.step.h_max, max_steps,
+                                         model.settings.end_time_s / max_steps));
     i->finish();
   }
   {
