@@ -334,20 +334,17 @@ void FitProblem::test_inputs(int k, const std::vector<double>& x, ParameterSet& 
         }
         break;
       }
-      case ParamKind::mounting:
-        if (!mounting_deg) break;
-        if (mounting_deg->empty())
-          for (const auto& ch : t.record.channels) mounting_deg->push_back(ch.sensor.mounting_deg);
+      case ParamKind::mounting:  // the box's rotation, or (lever) its point: every channel of it
+      case ParamKind::lever: {
+        const bool mount = ps.kind == ParamKind::mounting;
+        std::vector<Vec3>* per_channel = mount ? mounting_deg : location_ft;
+        if (!per_channel) break;
+        if (per_channel->empty())
+          for (const auto& ch : t.record.channels) per_channel->push_back(mount ? ch.sensor.mounting_deg : ch.sensor.location_ft);
         for (std::size_t c = 0; c < t.record.channels.size(); ++c)
-          if (t.record.channels[c].sensor.box == ps.channel) (*mounting_deg)[c][ps.angle] = x[j];
+          if (t.record.channels[c].sensor.box == ps.channel) (*per_channel)[c][ps.angle] = x[j];
         break;
-      case ParamKind::lever:  // every channel of the box at the one point
-        if (!location_ft) break;
-        if (location_ft->empty())
-          for (const auto& ch : t.record.channels) location_ft->push_back(ch.sensor.location_ft);
-        for (std::size_t c = 0; c < t.record.channels.size(); ++c)
-          if (t.record.channels[c].sensor.box == ps.channel) (*location_ft)[c][ps.angle] = x[j];
-        break;
+      }
     }
   }
 }

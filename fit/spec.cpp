@@ -1,5 +1,7 @@
 #include "fit/spec.hpp"
 
+#include <array>
+
 #include <filesystem>
 #include <fmt/format.h>
 #include <set>
@@ -126,27 +128,23 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
           ps.kind = ParamKind::channel_bias;
           ps.channel = ps.id.substr(5);
           ps.unit = "channel unit";
-        } else if (ps.id.rfind("mount.", 0) == 0) {
-          // mount.BOX.psi|theta|phi: the mounting of a sensor box (deg), a per-test nuisance
+        } else if (ps.id.rfind("mount.", 0) == 0 || ps.id.rfind("lever.", 0) == 0) {
+          // mount.BOX.psi|theta|phi: the mounting of a sensor box (deg); lever.BOX.x|y|z: its
+          // point from its body's C.G. (ft, body axes: an IMU's lever arm, w x (w x r) at high
+          // rates). Per-test nuisances, one axis of the box each.
+          const bool mount = ps.id[0] == 'm';
+          const std::string prefix = mount ? "mount." : "lever.";
+          const std::array<const char*, 3> axes = mount ? std::array<const char*, 3>{"psi", "theta", "phi"}
+                                                        : std::array<const char*, 3>{"x", "y", "z"};
           const auto dot = ps.id.rfind('.');
-          const std::string angle = ps.id.substr(dot + 1);
-          ps.kind = ParamKind::mounting;
-          ps.channel = dot > 6 ? ps.id.substr(6, dot - 6) : "";
-          ps.angle = angle == "psi" ? 0 : angle == "theta" ? 1 : angle == "phi" ? 2 : -1;
-          ps.unit = "deg";
+          ps.kind = mount ? ParamKind::mounting : ParamKind::lever;
+          ps.channel = dot > prefix.size() ? ps.id.substr(prefix.size(), dot - prefix.size()) : "";
+          for (int k = 0; k < 3; ++k)
+            if (ps.id.compare(dot + 1, std::string::npos, axes[static_cast<std::size_t>(k)]) == 0) ps.angle = k;
+          ps.unit = mount ? "deg" : "ft";
           if (ps.channel.empty() || ps.angle < 0)
-            p.error("id", fmt::format("'{}': expected mount.BOX.psi, mount.BOX.theta or mount.BOX.phi", ps.id));
-        } else if (ps.id.rfind("lever.", 0) == 0) {
-          // lever.BOX.x|y|z: the point of a sensor box from its body's C.G. (ft, body axes),
-          // a per-test nuisance: an IMU's lever arm (w x (w x r) at high rates)
-          const auto dot = ps.id.rfind('.');
-          const std::string axis = ps.id.substr(dot + 1);
-          ps.kind = ParamKind::lever;
-          ps.channel = dot > 6 ? ps.id.substr(6, dot - 6) : "";
-          ps.angle = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-          ps.unit = "ft";
-          if (ps.channel.empty() || ps.angle < 0)
-            p.error("id", fmt::format("'{}': expected lever.BOX.x, lever.BOX.y or lever.BOX.z", ps.id));
+            p.error("id", fmt::format("'{}': expected {}BOX.{}, {}BOX.{} or {}BOX.{}", ps.id, prefix, axes[0], prefix,
+                                      axes[1], prefix, axes[2]));
         } else if (ps.id.rfind("static_error.", 0) == 0 && ps.id.size() > 13) {
           // a barometer's static-pressure error, p_sensed = p + k qbar (docs/fitting.md)
           ps.kind = ParamKind::static_error;
