@@ -1,41 +1,82 @@
 #include "app/output.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 #include <unistd.h>
+#include <vector>
 
 namespace icarus::io {
 
 const char* version() { return ICARUS_VERSION; }
 const char* git_revision() { return ICARUS_GIT_REVISION; }
 
-std::string trajectory_csv(const Trajectory& t) {
-  std::string s;
+namespace {
+// Rows [begin, end) of trajectory.csv. A row at a time into a buffer sized for its worst
+// case (a %.10g number is at most 17 characters: sign, 10 digits, point, e-XXX).
+// std::to_chars with a precision is printf's %.10g in the C locale: the bytes fmt's
+// {:.10g} gave, at less than half the cost.
+std::string csv_rows(const Trajectory& t, std::size_t begin, std::size_t end) {
   const std::size_t nc = t.channels.size();
-  s.reserve(t.data.size() * 14 + nc * 16);
+  constexpr std::size_t kMaxCell = 24;
+  std::vector<char> row_buf(nc * kMaxCell + 1);
+  char* const row_end = row_buf.data() + row_buf.size();
+  std::string s;
+  s.reserve((end - begin) * (nc * 12 + 1));
+  for (std::size_t r = begin; r < end; ++r) {
+    const double* row = t.data.data() + r * nc;
+    char* out = row_buf.data();
+    for (std::size_t c = 0; c < nc; ++c) {
+      if (c) *out++ = ',';
+      const double v = row[c];
+      if (std::isnan(v)) continue;  // an absent body: empty cell (a missing sample)
+      // %.10g: round-trips the time grid and keeps ~1e-10 relative precision; -0 as 0.
+      out = std::to_chars(out, row_end, v == 0.0 ? 0.0 : v, std::chars_format::general, 10).ptr;
+    }
+    *out++ = '\n';
+    s.append(row_buf.data(), out);
+  }
+  return s;
+}
+}  // namespace
+
+std::string trajectory_csv(const Trajectory& t) {
+  const std::size_t nc = t.channels.size();
+  std::string s;
   for (std::size_t c = 0; c < nc; ++c) {
     if (c) s += ',';
     s += t.channels[c].header();
   }
   s += '\n';
-  fmt::memory_buffer buf;
-  for (std::size_t r = 0; r < t.rows(); ++r) {
-    buf.clear();
-    for (std::size_t c = 0; c < nc; ++c) {
-      if (c) buf.push_back(',');
-      const double v = t.data[r * nc + c];
-      if (std::isnan(v)) continue;  // an absent body: empty cell (a missing sample)
-      // %.10g: round-trips the time grid and keeps ~1e-10 relative precision.
-      fmt::format_to(std::back_inserter(buf), "{:.10g}", v == 0.0 ? 0.0 : v);
-    }
-    buf.push_back('\n');
-    s.append(buf.data(), buf.size());
+  // Long runs are formatted in blocks of rows on the machine's cores and joined in order
+  // (the same bytes for any number of threads; issue 31: `icarus sim` spent two thirds
+  // of its instructions formatting this file). Short ones stay on the calling thread.
+  constexpr std::size_t kRowsPerBlock = 4096;
+  const std::size_t rows = t.rows();
+  const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t blocks = std::min(hw, (rows + kRowsPerBlock - 1) / kRowsPerBlock);
+  if (blocks <= 1) return s + csv_rows(t, 0, rows);
+  std::vector<std::string> parts(blocks);
+  std::vector<std::thread> workers;
+  workers.reserve(blocks - 1);
+  auto block_range = [&](std::size_t k) { return std::pair{rows * k / blocks, rows * (k + 1) / blocks}; };
+  for (std::size_t k = 1; k < blocks; ++k)
+    workers.emplace_back([&, k] { const auto [b, e] = block_range(k); parts[k] = csv_rows(t, b, e); });
+  {
+    const auto [b, e] = block_range(0);
+    parts[0] = csv_rows(t, b, e);
   }
+  for (auto& w : workers) w.join();
+  std::size_t total = s.size();
+  for (const auto& p : parts) total += p.size();
+  s.reserve(total);
+  for (const auto& p : parts) s += p;
   return s;
 }
 

@@ -13,6 +13,9 @@
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/word.hpp"
 #include "sim/simulate.hpp"
+#include "app/output.hpp"
+
+#include <fmt/format.h>
 
 using namespace icarus;
 
@@ -173,6 +176,47 @@ BENCHMARK(BM_HandlePullTo1p5s_Sled300)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_Flight250)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_ZeroZero)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HandlePullTo1p5s_Sled300_NoRows)->Unit(benchmark::kMillisecond);
+
+// trajectory.csv of the longest bundled case (flight-200kt-20000ft: 40,001 rows of 134
+// columns, 38 MB), against the fmt "{:.10g}" writer it replaced (issue 31: at least 3x
+// faster, the same bytes; tests/test_output.cpp checks the bytes).
+const Trajectory& flight200_trajectory() {
+  static const Trajectory t = [] {
+    const Model m = config::load_case(src("configs/cases/flight-200kt-20000ft.yaml"));
+    return simulate(m, m.nominal());
+  }();
+  return t;
+}
+void BM_TrajectoryCsv_Flight200(benchmark::State& state) {
+  const Trajectory& t = flight200_trajectory();
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::string s = io::trajectory_csv(t);
+    bytes = s.size();
+    benchmark::DoNotOptimize(s.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
+}
+BENCHMARK(BM_TrajectoryCsv_Flight200)->Unit(benchmark::kMillisecond);
+void BM_TrajectoryCsv_Flight200_FmtBaseline(benchmark::State& state) {
+  const Trajectory& t = flight200_trajectory();
+  const std::size_t nc = t.channels.size();
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    fmt::memory_buffer buf;
+    for (std::size_t r = 0; r < t.rows(); ++r)
+      for (std::size_t c = 0; c < nc; ++c) {
+        if (c) buf.push_back(',');
+        const double v = t.data[r * nc + c];
+        if (!std::isnan(v)) fmt::format_to(std::back_inserter(buf), "{:.10g}", v == 0.0 ? 0.0 : v);
+        if (c + 1 == nc) buf.push_back('\n');
+      }
+    bytes = buf.size();
+    benchmark::DoNotOptimize(buf.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(bytes) * state.iterations());
+}
+BENCHMARK(BM_TrajectoryCsv_Flight200_FmtBaseline)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@ add_executable(icarus_tests
   test_components.cpp
   test_deployment.cpp
   test_units.cpp
+  test_output.cpp
   test_ejection_seat.cpp
   test_drogue_extraction.cpp
   test_physics_laws.cpp
