@@ -73,6 +73,8 @@ find_package(fmt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math (header-only): quantiles, Brent, root bracketing
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # SHA-256 of provenance (nettle-dev)
 
 # Revision baked into outputs for provenance.
 execute_process(COMMAND git rev-parse --short=12 HEAD

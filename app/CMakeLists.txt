@@ -3,7 +3,7 @@ add_library(icarus_io
   fit_report.cpp
 )
 target_include_directories(icarus_io PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(icarus_io PUBLIC icarus_sim icarus_fit nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(icarus_io PUBLIC icarus_sim icarus_fit nlohmann_json::nlohmann_json fmt::fmt PRIVATE PkgConfig::NETTLE)
 target_compile_definitions(icarus_io PRIVATE
   ICARUS_VERSION="${PROJECT_VERSION}" ICARUS_GIT_REVISION="${ICARUS_GIT_REVISION}")
 

@@ -34,7 +34,7 @@ struct FitArgs {
   std::string spec, out;
   std::string params_dir;  // --params: a validated case's accepted values, under --set
   std::vector<std::string> sets;
-  bool quiet = false, progress = false, no_report = false;
+  bool quiet = false, progress = false, no_report = false, whole_records = false;
   bool require_adequate = false;  // exit 1 when the fit's adequacy tests flag it (a CI job's check)
   int threads = -1;
   std::vector<std::string> words;
@@ -287,7 +287,7 @@ int run_fit_cmd(const FitArgs& a) {
   nlohmann::json fj;
   double report_s = -1;
   try {
-    FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads);
+    FitOutputs outs = build_fit_outputs(run, u, r, profiles, wall, cmd, inputs, threads, a.whole_records);
     outs.fit_json["adequacy"] = adequacy_json(adequacy, p);
     // a value of --params or --set for a parameter the spec does not fit held it for
     // every test: fit.json says so, and `icarus accept` keeps it with the accepted set
@@ -526,6 +526,9 @@ Runner add_fit(CLI::App& app) {
   c->add_flag("--progress", a->progress, "print a line per iteration even when stderr is not a terminal");
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");
   c->add_flag("--no-report", a->no_report, "skip report.html, report.md and plots/ (icarus report FITDIR makes them later)");
+  c->add_flag("--whole-records", a->whole_records,
+              "write each test's trajectory, residuals and report over its whole record (default: through the end of "
+              "what the fit reads, plus a quarter of that span, at least 0.5 s)");
   c->add_flag("--require-adequate", a->require_adequate,
               "exit 1 when the fit is flagged NOT ADEQUATE (its outputs are still written): for a batch or CI job");
   c->footer("Example:\n  icarus fit configs/fits/sled-300kt-catapult.yaml -o out/fit-catapult\n"
@@ -539,6 +542,7 @@ Runner add_fit(CLI::App& app) {
     if (!a->params_dir.empty()) { a->words.push_back("--params"); a->words.push_back(a->params_dir); }
     for (const auto& s : a->sets) { a->words.push_back("--set"); a->words.push_back(s); }
     if (a->no_report) a->words.push_back("--no-report");
+    if (a->whole_records) a->words.push_back("--whole-records");
     return run_fit_cmd(*a);
   };
 }

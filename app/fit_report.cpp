@@ -5,11 +5,15 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <thread>
 #include <sys/utsname.h>
 #include <unistd.h>
+#include <vector>
+
+#include <nettle/sha2.h>
 
 #include "app/output.hpp"
 
@@ -18,18 +22,24 @@ namespace fs = std::filesystem;
 namespace icarus::app {
 
 std::string file_hash(const std::string& path) {
+  // SHA-256 (nettle), as QA records expect (issue 34; was FNV-1a 64, which earlier
+  // records and fits still show as fnv1a64:...)
   std::ifstream f(path, std::ios::binary);
   if (!f) return "missing";
-  std::uint64_t h = 1469598103934665603ull;
-  char buf[65536];
+  sha256_ctx ctx;
+  sha256_init(&ctx);
+  std::vector<char> buf(1 << 16);
   while (f) {
-    f.read(buf, sizeof buf);
-    for (std::streamsize i = 0; i < f.gcount(); ++i) {
-      h ^= static_cast<unsigned char>(buf[i]);
-      h *= 1099511628211ull;
-    }
+    f.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    if (f.gcount() > 0)
+      sha256_update(&ctx, static_cast<std::size_t>(f.gcount()), reinterpret_cast<const std::uint8_t*>(buf.data()));
   }
-  return fmt::format("fnv1a64:{:016x}", h);
+  if (f.bad()) return "missing";
+  std::uint8_t digest[SHA256_DIGEST_SIZE];
+  sha256_digest(&ctx, SHA256_DIGEST_SIZE, digest);
+  std::string hex = "sha256:";
+  for (std::uint8_t b : digest) hex += fmt::format("{:02x}", b);
+  return hex;
 }
 
 namespace {
@@ -58,7 +68,7 @@ nlohmann::json adequacy_json(const fit::Adequacy& a, const fit::FitProblem& p) {
 
 FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, const std::vector<double>& r,
                              const std::vector<Profile>& profiles, double wall_s, const std::string& command_line,
-                             const std::vector<std::string>& input_files, int threads) {
+                             const std::vector<std::string>& input_files, int threads, bool whole_records) {
   const fit::FitProblem& p = *run.problem;
   const fit::FitSpec& spec = p.spec();
   const fit::SolveResult& res = run.result;
@@ -119,11 +129,12 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                                  "singular values below 1e-7 of the largest dropped"}};
 
   // per test and channel; the model at the initial point too, for the report's overlay
-  const fit::FitProblem::Detail d = p.detail(res.z.data());
+  const auto span = whole_records ? fit::FitProblem::Span::whole : fit::FitProblem::Span::report;
+  const fit::FitProblem::Detail d = p.detail(res.z.data(), span);
   const std::vector<double> z0 = p.initial_z();
   std::optional<fit::FitProblem::Detail> d0;
   try {
-    d0 = p.detail(z0.data());
+    d0 = p.detail(z0.data(), span);
   } catch (const std::exception&) {
     d0.reset();  // the initial point does not simulate: the report shows no initial model
   }
@@ -135,6 +146,8 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   for (int k = 0; k < static_cast<int>(p.tests().size()); ++k) {
     const fit::Test& t = p.tests()[k];
     const fit::Prediction& pred = d.predictions[k];
+    // the record time through which this test's files show it (issue 31)
+    const double horizon = whole_records ? std::numeric_limits<double>::infinity() : p.report_end_record_s(k);
     nlohmann::json chans = nlohmann::json::array();
     std::ostringstream rcsv;
     // every sample of every channel: used 0 marks one outside the channel's windows (no
@@ -160,6 +173,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
       for (std::size_t row = 0; row < t.record.t_s.size(); ++row) {
         const double y = t.record.values[c][row];
         if (std::isnan(y)) continue;  // no sample of this channel in this row
+        if (t.record.t_s[row] > horizon) continue;  // past the span the fit shows
         const double mf0 = pred.value[c][row];
         const double mf = std::isnan(mf0) ? mf0 : scale[c] * mf0 + bias[c];
         double mi = NAN;
@@ -182,7 +196,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
       if (fitted)
         for (const auto& [row, ri] : rows_of[c]) compare_rows.push_back(static_cast<int>(row));
       else
-        for (std::size_t row = 0; row < t.record.t_s.size(); ++row)
+        for (std::size_t row = 0; row < t.record.t_s.size() && t.record.t_s[row] <= horizon; ++row)
           if (!std::isnan(t.record.values[c][row])) compare_rows.push_back(static_cast<int>(row));
       for (const int row : compare_rows) {
         const double y = t.record.values[c][static_cast<std::size_t>(row)];
@@ -237,9 +251,12 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                               {"residual_over_sigma", num((m - ob.value) / ob.sensor.sigma)}});
     }
     tests.push_back({{"id", t.record.id}, {"record", t.record.dir}, {"case", t.model.case_file},
-                     {"time_zero_s", t.record.time_zero_s}, {"time_offset_s", offset}, {"channels", chans}});
-    // the fitted run at the case's own output rate, and its residuals
+                     {"time_zero_s", t.record.time_zero_s}, {"time_offset_s", offset},
+                     {"shown_to_record_s", num(horizon)}, {"channels", chans}});
+    // the fitted run at the case's own output rate through the shown span, and its residuals
     SimOptions so;
+    if (const double end = horizon - t.record.time_zero_s - offset; end < t.model.settings.end_time_s)
+      so.end_time_s = std::max(end, 1e-6);
     const Trajectory full = simulate(t.model, ps, so);
     out.files.push_back({t.record.id + "/trajectory.csv", io::trajectory_csv(full)});
     out.files.push_back({t.record.id + "/events.csv", io::events_csv(full)});

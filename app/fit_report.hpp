@@ -19,14 +19,18 @@ struct FitOutputs {
   std::vector<std::pair<std::string, std::string>> files;
 };
 
+// Each test's files and the report cover its record through FitProblem::report_end_record_s
+// (the fitted span and some context); whole_records: every record to its end, and the
+// trajectory to the case's end (`icarus fit --whole-records`).
 FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, const std::vector<double>& r,
                              const std::vector<Profile>& profiles, double wall_s, const std::string& command_line,
-                             const std::vector<std::string>& input_files, int threads);
+                             const std::vector<std::string>& input_files, int threads,
+                             bool whole_records = false);
 
 // fit.json's "adequacy": the chi-square test and each channel's whiteness tests.
 nlohmann::json adequacy_json(const fit::Adequacy& a, const fit::FitProblem& p);
 
-// FNV-1a 64 of a file's bytes, hex; "missing" when it cannot be read.
+// SHA-256 of a file's bytes, "sha256:" and hex; "missing" when it cannot be read.
 std::string file_hash(const std::string& path);
 
 }  // namespace icarus::app

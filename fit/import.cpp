@@ -122,6 +122,9 @@ std::vector<Field> split(std::string_view line, char sep) {
 }
 
 bool parse_number(std::string s, char decimal, double& v) {
+  // with a decimal comma, a point is another file's number, not this one's (issue 33:
+  // "3.04" among "3,04" was read silently)
+  if (decimal == ',' && s.find('.') != std::string::npos) return false;
   if (decimal == ',') std::replace(s.begin(), s.end(), ',', '.');
   std::string_view f(s);
   if (!f.empty() && f.front() == '+') f.remove_prefix(1);
@@ -198,8 +201,12 @@ bool parse_clock(const std::string& s, long& day, double& t, bool& has_date) {
     int y = 0, mo = 0, d = 0;
     if (std::from_chars(v.data(), v.data() + 4, y).ec != std::errc() ||
         std::from_chars(v.data() + 5, v.data() + 7, mo).ec != std::errc() ||
-        std::from_chars(v.data() + 8, v.data() + 10, d).ec != std::errc() || mo < 1 || mo > 12 || d < 1 || d > 31)
+        std::from_chars(v.data() + 8, v.data() + 10, d).ec != std::errc() || mo < 1 || mo > 12 || d < 1)
       return false;
+    // no 30 February (issue 33: days_from_civil would have run it into March)
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    static constexpr int month_days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (d > month_days[mo - 1] + (mo == 2 && leap ? 1 : 0)) return false;
     days = days_from_civil(y, static_cast<unsigned>(mo), static_cast<unsigned>(d));
     has_date = true;
     v.remove_prefix(10);
@@ -615,7 +622,9 @@ SourceRows read_rows(const Source& src, const std::string& map_path, const MapRe
       long day = 0;
       if (!parse_clock(tf.text, day, c, has_date)) {
         row_error(line_no, tf.column, "time",
-                  fmt::format("'{}' is not a clock time (HH:MM:SS.fff, or YYYY-MM-DD HH:MM:SS.fff)", tf.text));
+                  fmt::format("'{}' is not a clock time (HH:MM:SS.fff, or YYYY-MM-DD HH:MM:SS.fff with a date "
+                              "of the calendar)",
+                              tf.text));
         continue;
       }
       if (t_raw.empty()) {
@@ -653,7 +662,8 @@ SourceRows read_rows(const Source& src, const std::string& map_path, const MapRe
         double v;
         if (!parse_number(cf.text, src.decimal, v)) {
           row_error(line_no, cf.column, "channels." + mc.name,
-                    fmt::format("column '{}': '{}' is not a number", mc.columns[k], cf.text));
+                    fmt::format("column '{}': '{}' is not a number (decimal mark '{}')", mc.columns[k], cf.text,
+                                src.decimal));
           bad = true;
           break;
         }

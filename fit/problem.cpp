@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <stdexcept>
 #include <thread>
@@ -553,7 +554,23 @@ bool FitProblem::jacobian(const double* z, const double* r0, double* J, int thre
   return all_ok;
 }
 
-FitProblem::Detail FitProblem::detail(const double* z) const {
+double FitProblem::report_end_record_s(int k) const {
+  const Test& t = tests_[static_cast<std::size_t>(k)];
+  const std::vector<char>& needed = needed_[static_cast<std::size_t>(k)];
+  double first = 1e300, last = -1e300;
+  for (std::size_t i = 0; i < needed.size(); ++i)
+    if (needed[i]) {
+      first = std::min(first, t.record.t_s[i]);
+      last = std::max(last, t.record.t_s[i]);
+    }
+  const double stop = stop_record_s_[static_cast<std::size_t>(k)];
+  const double end = std::max(last, stop);
+  if (!(end > -1e300) || end >= 1e300) return std::numeric_limits<double>::infinity();
+  if (first > end) first = t.record.t_s.empty() ? end : std::min(t.record.t_s.front(), end);
+  return end + std::max(0.5, 0.25 * (end - first));
+}
+
+FitProblem::Detail FitProblem::detail(const double* z, Span span) const {
   Detail d;
   const std::vector<double> x = to_x(z);
   for (int k = 0; k < static_cast<int>(tests_.size()); ++k) {
@@ -566,7 +583,18 @@ FitProblem::Detail FitProblem::detail(const double* z) const {
     test_inputs(k, x, p, offset, bias, scale, &mounting, &static_error, &start, &location);
     d.params.push_back(p);
     d.time_offset.push_back(offset);
-    d.predictions.push_back(tests_[k].predictor->predict(p, offset, {}, {}, -1e300, mounting, static_error,
+    const TestRecord& rec = tests_[static_cast<std::size_t>(k)].record;
+    std::vector<char> needed;
+    double stop = -1e300;
+    if (span == Span::fitted) {
+      needed = needed_[static_cast<std::size_t>(k)];
+      stop = stop_record_s_[static_cast<std::size_t>(k)];
+    } else if (const double end = report_end_record_s(k); span == Span::report && std::isfinite(end)) {
+      needed.assign(rec.t_s.size(), 0);
+      for (std::size_t i = 0; i < rec.t_s.size(); ++i) needed[i] = rec.t_s[i] <= end;
+      stop = end;
+    }
+    d.predictions.push_back(tests_[k].predictor->predict(p, offset, {}, needed, stop, mounting, static_error,
                                                          start ? &*start : nullptr, location));
   }
   return d;

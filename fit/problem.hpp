@@ -74,7 +74,17 @@ class FitProblem {
     std::vector<ParameterSet> params;
     std::vector<double> time_offset;
   };
-  Detail detail(const double* z) const;
+  // How much of each record a Detail predicts: `fitted`, exactly the rows and run length
+  // the residuals read (a rerun's checks); `report`, every row through the report's end
+  // (report_end_record_s); `whole`, the whole record.
+  enum class Span { fitted, report, whole };
+  Detail detail(const double* z, Span span = Span::report) const;
+  // The record time through which a fit's outputs show test k (its residuals.csv, its
+  // trajectory.csv, the report): the end of what its residuals read (the last used
+  // sample, the run-on past its event markers and observations) plus a quarter of that
+  // span for context, at least 0.5 s; +inf when a residual needs the run to its end.
+  // Issue 31: a fit of a 0-1 s window wrote 40 s trajectories.
+  double report_end_record_s(int k) const;
 
   long simulations() const { return sims_.load(); }
   long failed_simulations() const { return failed_.load(); }

@@ -1,5 +1,6 @@
 #include "fit/spec.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include <filesystem>
@@ -182,6 +183,11 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
         if (p.has("discrete")) {
           ps.discrete = p.numbers("discrete", 1);
           if (nuisance) p.error("discrete", "only a model parameter may take discrete values");
+          // a value twice would be fitted twice and listed twice (issue 33)
+          for (std::size_t i = 0; i < ps.discrete.size(); ++i)
+            for (std::size_t j = 0; j < i; ++j)
+              if (ps.discrete[i] == ps.discrete[j])
+                p.error("discrete", fmt::format("{:g} is listed twice (values {} and {})", ps.discrete[i], j + 1, i + 1));
         }
         const bool need_bounds = ps.discrete.empty();
         ps.lower = need_bounds ? p.number("lower") : p.number_or("lower", -1e300);
@@ -332,6 +338,8 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
         }
         const std::string id = n.Scalar();
         if (!seen.count(id)) errors.add(path, n.Mark(), "profiles", fmt::format("'{}' is not a fitted parameter", id));
+        else if (std::find(spec.profiles.begin(), spec.profiles.end(), id) != spec.profiles.end())
+          errors.add(path, n.Mark(), "profiles", fmt::format("'{}' is listed twice (each profile is computed once)", id));
         spec.profiles.push_back(id);
       }
   }

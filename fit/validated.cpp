@@ -241,7 +241,7 @@ RerunResult rerun(const ValidatedCase& v) {
   RerunResult out;
   FitProblem::Detail d;
   try {
-    d = p.detail(z.data());
+    d = p.detail(z.data(), FitProblem::Span::fitted);  // the checks read the residuals' rows only
   } catch (const std::exception& e) {
     out.simulated = false;
     out.error = e.what();

@@ -1,5 +1,7 @@
 #include "reports/fit_folder.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -98,6 +100,46 @@ void read_events(const std::string& text, const std::string& file, double record
   }
 }
 
+// The numbers a report prints must be numbers (null where fit.json has none: a
+// non-finite value): a fit.json edited or damaged by hand is refused at its JSON pointer
+// instead of becoming a report of dashes (issue 33).
+void check_types(const nlohmann::json& fit, const std::string& file) {
+  using nlohmann::json;
+  auto kind = [](const json& v) -> std::string {
+    return v.is_string() ? "a string" : v.is_boolean() ? "a boolean" : v.is_array() ? "a list" : v.is_object() ? "an object"
+                                                                                                    : "null";
+  };
+  auto number = [&](const json& obj, const std::string& at, const char* key, bool nullable) {
+    if (!obj.contains(key)) throw ReportError(fmt::format("{}: {}/{}: missing", file, at, key));
+    const json& v = obj.at(key);
+    if (v.is_number() || (nullable && v.is_null())) return;
+    throw ReportError(fmt::format("{}: {}/{}: {} where a number{} is expected", file, at, key, kind(v),
+                                  nullable ? " (or null)" : ""));
+  };
+  if (!fit.at("parameters").is_array()) throw ReportError(fmt::format("{}: /parameters: not a list", file));
+  for (std::size_t a = 0; a < fit.at("parameters").size(); ++a) {
+    const json& p = fit["parameters"][a];
+    const std::string at = fmt::format("/parameters/{}", a);
+    if (!p.is_object() || !p.contains("id") || !p["id"].is_string())
+      throw ReportError(fmt::format("{}: {}: a parameter needs a string id", file, at));
+    number(p, at, "estimate", false);
+    for (const char* key : {"initial", "nominal", "std_error", "lower", "upper"})
+      if (p.contains(key)) number(p, at, key, true);
+    if (p.contains("ci95")) {
+      const json& ci = p["ci95"];
+      if (!ci.is_array() || ci.size() != 2 || !std::all_of(ci.begin(), ci.end(), [](const json& v) {
+            return v.is_number() || v.is_null();
+          }))
+        throw ReportError(fmt::format("{}: {}/ci95: expected [low, high], numbers or null", file, at));
+    }
+  }
+  if (!fit.at("uncertainty").is_object()) throw ReportError(fmt::format("{}: /uncertainty: not an object", file));
+  for (const char* key : {"s2", "ssr"})
+    if (fit["uncertainty"].contains(key)) number(fit["uncertainty"], "/uncertainty", key, true);
+  for (const char* key : {"tests", "events", "cost_history"})
+    if (!fit.at(key).is_array()) throw ReportError(fmt::format("{}: /{}: not a list", file, key));
+}
+
 }  // namespace
 
 FitFolder load_fit_folder(const FileReader& read, const std::string& where) {
@@ -114,6 +156,7 @@ FitFolder load_fit_folder(const FileReader& read, const std::string& where) {
   try {
     for (const char* key : {"parameters", "tests", "events", "result", "uncertainty", "correlation", "cost_history"})
       if (!f.fit.contains(key)) throw ReportError(fmt::format("{}: key '{}' is missing", fit_file, key));
+    check_types(f.fit, fit_file);
     for (const auto& tj : f.fit.at("tests")) {
       TestData t;
       t.id = tj.at("id").get<std::string>();

@@ -302,6 +302,11 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
     for (const auto& t : folder.tests) test_list += (test_list.empty() ? "" : ", ") + t.id;
 
     // ---- per-test markers (record time) and the page data
+    std::size_t n_channels = 0;
+    for (const auto& t : folder.tests) n_channels += t.channels.size();
+    const int page_points = std::clamp(
+        static_cast<int>(opt.page_total_points / static_cast<long>(std::max<std::size_t>(n_channels, 1))),
+        std::min(opt.page_min_points, opt.page_points), opt.page_points);
     json data = json::object();
     data["tests"] = json::array();
     std::vector<std::vector<json>> markers(folder.tests.size());
@@ -316,7 +321,7 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
         std::vector<double> res_used(c.residual.size(), NAN);
         for (std::size_t i = 0; i < c.residual.size(); ++i)
           if (c.used[i]) res_used[i] = c.residual[i];
-        const std::vector<std::size_t> idx = display_indices(c.measured, res_used, opt.page_points);
+        const std::vector<std::size_t> idx = display_indices(c.measured, res_used, page_points);
         json used = json::array();
         for (std::size_t i : idx) used.push_back(c.used[i] ? 1 : 0);
         const Histogram h = histogram(c);
@@ -350,8 +355,19 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
     // ---- SVG figures
     for (std::size_t k = 0; k < folder.tests.size(); ++k)
       for (const auto& c : folder.tests[k].channels)
-        rep.plots.push_back({plot_file_name(folder.tests[k].id, c.name),
-                             svg_channel(folder.tests[k], c, markers[k], opt.svg_points)});
+        if (!c.t_s.empty())
+          rep.plots.push_back({plot_file_name(folder.tests[k].id, c.name),
+                               svg_channel(folder.tests[k], c, markers[k], opt.svg_points)});
+    // a channel with no sample in the span the fit shows (issue 31: a fit's folder holds
+    // each record through fit.json's tests[].shown_to_record_s) is named, not drawn empty
+    auto no_sample_note = [&](std::size_t k) {
+      const json& tj = fit["tests"][k];
+      const std::string to = tj.contains("shown_to_record_s") && tj["shown_to_record_s"].is_number()
+                                 ? fmt::format(" (record time to {} s)", g7(jnum(tj, "shown_to_record_s")))
+                                 : std::string();
+      return "No sample of this channel in the span the fit shows" + to +
+             "; icarus fit --whole-records shows every record whole.";
+    };
     std::vector<std::string> labels;
     for (const auto& p : params) labels.push_back(jstr(p, "id"));
     std::vector<std::vector<double>> corr;
@@ -568,11 +584,12 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
         n_max = std::max(n_max, c["n"].get<std::size_t>());
       }
     const std::string decimation_note =
-        n_max > static_cast<std::size_t>(opt.page_points)
-            ? fmt::format("Plots are decimated for display: a channel longer than {} samples is drawn from the minimum "
-                          "and maximum of each of {} buckets (peaks are kept; the longest channel has {} samples, {} "
-                          "drawn). Every number in the tables comes from all samples.",
-                          opt.page_points, opt.page_points / 4, n_max, shown_max)
+        n_max > static_cast<std::size_t>(page_points)
+            ? fmt::format("Plots are decimated for display: a channel longer than {} samples ({} channels on this "
+                          "page) is drawn from the minimum and maximum of each of {} buckets (peaks are kept; the "
+                          "longest channel has {} samples, {} drawn). Every number in the tables comes from all "
+                          "samples.",
+                          page_points, n_channels, page_points / 4, n_max, shown_max)
             : "Every sample is drawn; the tables come from all samples.";
 
     // ---- HTML
@@ -629,6 +646,11 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       h += html_table(ch_h, channel_rows(tj), fmt::format("channels-{}", k));
       for (std::size_t c = 0; c < t.channels.size(); ++c) {
         const auto& ch = t.channels[c];
+        if (ch.t_s.empty()) {
+          h += fmt::format("<div class=\"channel\" id=\"channel-{}-{}\"><h3>{} [{}]</h3>\n<p class=\"note\">{}</p></div>\n",
+                           k, c, esc(ch.name), esc(ch.unit), esc(no_sample_note(k)));
+          continue;
+        }
         h += fmt::format("<div class=\"channel\" id=\"channel-{0}-{1}\"><h3>{2} [{3}]</h3>\n"
                          "<div class=\"row\"><div class=\"plots\">"
                          "<div class=\"plot main\" id=\"plot-{0}-{1}\" data-test=\"{4}\" data-channel=\"{2}\"></div>"
@@ -688,7 +710,8 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
                        g7(jnum(tj, "time_offset_s")));
       m += md_table(ch_h, channel_rows(tj));
       for (const auto& c : t.channels)
-        m += fmt::format("![{} {}]({}/{})\n\n", t.id, c.name, opt.plots_dir, plot_file_name(t.id, c.name));
+        m += c.t_s.empty() ? fmt::format("{} [{}]: {}\n\n", c.name, c.unit, no_sample_note(k))
+                           : fmt::format("![{} {}]({}/{})\n\n", t.id, c.name, opt.plots_dir, plot_file_name(t.id, c.name));
     }
     m += "## Cost history\n\n" + md_table(cost_h, cost_rows);
     if (!prof_rows.empty()) m += "## Profile likelihood\n\n" + md_table(prof_h, prof_rows);

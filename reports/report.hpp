@@ -17,6 +17,10 @@ struct ReportOptions {
   // points per channel drawn on the page and in an SVG; a longer channel is decimated
   // for display by the min and max of each bucket of samples (peaks are kept)
   int page_points = 4000;
+  // and on the whole page: each channel gets page_total_points / channels, at least
+  // page_min_points (issue 31: 149 channels of a system validation made a 4.9 MB page)
+  int page_total_points = 50000;
+  int page_min_points = 300;
   int svg_points = 1600;
 };
 

@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libfccp-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libboost-math-dev
+  libboost-math-dev nettle-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   clang libclang-rt-14-dev
   libjs-dygraphs chromium

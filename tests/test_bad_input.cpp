@@ -236,4 +236,44 @@ TEST(BadInput, TheWholeFitTimeBudgetSkipsStartsPastTheDeadline) {
   EXPECT_NE(r.termination.find("time budget"), std::string::npos) << r.termination;
   EXPECT_EQ(p.simulations(), 0);
 }
+
+// Issue 33's silent acceptances, each now refused at its key or line: a line's empty end
+// name, a discrete value or a profile listed twice, a date no calendar has, and a decimal
+// point among decimal commas in a logger's file (a damaged fit.json: test_report.cpp).
+TEST(BadInput, SilentAcceptancesOfTheAuditAreRefusedWhereTheyAre) {
+  Scratch s("issue33");
+  // a line with an empty end
+  const std::string sys = replaced(slurp(src("configs/systems/drop-test-c9.yaml")), "      from: payload.riser_right",
+                                   "      from: \"\"");
+  write(s.d / "sys.yaml", sys);
+  write(s.d / "case.yaml", replaced(slurp(src("configs/cases/drop-test-c9.yaml")), "system: ../systems/drop-test-c9.yaml",
+                                    "system: " + s.path("sys.yaml")));
+  expect_refused(run("check " + s.path("case.yaml")), {"sys.yaml:", "from", "a line's end is BODY or BODY.POINT"},
+                 "an empty line end");
+  write(s.d / "sys2.yaml", replaced(slurp(src("configs/systems/drop-test-c9.yaml")), "      to: canopy", "      to: canopy."));
+  write(s.d / "case2.yaml", replaced(slurp(src("configs/cases/drop-test-c9.yaml")), "system: ../systems/drop-test-c9.yaml",
+                                     "system: " + s.path("sys2.yaml")));
+  expect_refused(run("check " + s.path("case2.yaml")), {"sys2.yaml:", "'canopy.'"}, "an end with an empty point name");
+  // a discrete value and a profile twice
+  expect_refused(run("check " + s.spec("disc", "parameters:\n  - {id: n, discrete: [1, 2, 2]}\n")),
+                 {"disc.yaml:", "discrete", "2 is listed twice"}, "a discrete value twice");
+  expect_refused(run("check " + s.spec("prof", "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\nprofiles: [k_DC, k_DC]\n")),
+                 {"prof.yaml:", "profiles", "'k_DC' is listed twice"}, "a profile twice");
+  // a logger's file: 30 February, and a decimal point among commas
+  const std::string map = replaced(slurp(src("testdata/logs/drop-1-map.yaml")), "case: ../../configs/cases/drop-test-c9.yaml",
+                                   "case: " + src("configs/cases/drop-test-c9.yaml"));
+  write(s.d / "map.yaml", map);
+  std::istringstream in(slurp(src("testdata/logs/drop-1.csv")));
+  std::string log, line;
+  for (int i = 0; i < 40 && std::getline(in, line); ++i) log += line + "\n";
+  write(s.d / "date.csv", replaced(log, "2026-11-03 10:15:02,350", "2026-02-30 10:15:02,350"));
+  expect_refused(run("import " + s.path("date.csv") + " --map " + s.path("map.yaml") + " -o " + s.path("imp1")),
+                 {"date.csv:10:1: time:", "'2026-02-30 10:15:02,350' is not a clock time", "a date of the calendar"},
+                 "30 February");
+  write(s.d / "mark.csv", replaced(log, ";3,0457691742;", ";3.0457691742;"));
+  expect_refused(run("import " + s.path("mark.csv") + " --map " + s.path("map.yaml") + " -o " + s.path("imp2")),
+                 {"mark.csv:12:", "'3.0457691742' is not a number (decimal mark ',')"}, "a decimal point among commas");
+  EXPECT_FALSE(fs::exists(s.path("imp1")));
+  EXPECT_FALSE(fs::exists(s.path("imp2")));
+}
 }  // namespace bad_input_tests

@@ -248,7 +248,7 @@ TEST(Cli, FitWritesFitJsonAndIsQuietInAPipe) {
   for (const char* key : {"\"parameters\"", "\"std_error\"", "\"ci95\"", "\"at_bound\"", "\"correlation\"",
                           "\"theil_u\"", "\"nrmse\"", "\"fit_percent\"", "\"events\"", "\"cost_history\"",
                           "\"simulations\"", "\"wall_time_s\"", "\"optimizer\"", "\"provenance\"", "\"git_revision\"",
-                          "\"fnv1a64:"})
+                          "\"sha256:"})
     EXPECT_NE(j.find(key), std::string::npos) << key;
   EXPECT_TRUE(fs::exists(d / test_dir / "residuals.csv"));
   EXPECT_TRUE(fs::exists(d / test_dir / "trajectory.csv"));

@@ -9,8 +9,13 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <unistd.h>
 
+#include "app/fit_report.hpp"
 #include "app/output.hpp"
+
+#include <filesystem>
+#include <fstream>
 
 using namespace icarus;
 
@@ -56,4 +61,25 @@ TEST(TrajectoryCsv, EveryCellIsPrintfsTenDigitGeneralFormatInRowOrder) {
   }
   EXPECT_FALSE(std::getline(in, line));
   EXPECT_EQ(csv.find("-0,"), std::string::npos);  // -0 as 0
+}
+
+// Provenance hashes are SHA-256 (FIPS 180-2's test vectors: "abc" and the empty message;
+// a 1 MB file read in 64 KiB blocks is the one-shot digest of its bytes).
+TEST(FileHash, IsSha256OfTheBytes) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("icarus-hash-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(dir / name, std::ios::binary) << bytes;
+    return (dir / name).string();
+  };
+  EXPECT_EQ(app::file_hash(write("abc", "abc")),
+            "sha256:ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(app::file_hash(write("empty", "")),
+            "sha256:e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  // one million 'a': the FIPS 180-2 long-message vector, across 16 reads
+  EXPECT_EQ(app::file_hash(write("million", std::string(1000000, 'a'))),
+            "sha256:cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_EQ(app::file_hash((dir / "absent").string()), "missing");
+  fs::remove_all(dir);
 }

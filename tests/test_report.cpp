@@ -187,9 +187,18 @@ TEST(Report, FitWritesTheReportAndACopiedFolderGivesTheSameBytes) {
   ASSERT_TRUE(fs::exists(f / "plots" / "correlation.svg"));
   ASSERT_TRUE(fs::exists(f / "plots" / "events.svg"));
   const json j = json::parse(slurp(f / "fit.json"));
+  const std::string html = slurp(f / "report.html");
+  int empty = 0;
   for (const auto& t : j["tests"])
     for (const auto& c : t["channels"]) {
       const fs::path svg = f / "plots" / icarus::reports::plot_file_name(t["id"], c["channel"]);
+      if (c["n"].get<int>() == 0 && c.value("n_compared", 0) == 0) {
+        // no sample in the span the fit shows (the fixture's riser and man channels start
+        // after its 0-0.5 s windows and their context): named on the page, no empty figure
+        EXPECT_FALSE(fs::exists(svg)) << svg;
+        ++empty;
+        continue;
+      }
       ASSERT_TRUE(fs::exists(svg)) << svg;
       const std::string s = slurp(svg);
       // a real vector plot: axes labelled with the channel's unit, a legend, drawn paths
@@ -198,6 +207,12 @@ TEST(Report, FitWritesTheReportAndACopiedFolderGivesTheSameBytes) {
       EXPECT_NE(s.find("fitted model"), std::string::npos);
       EXPECT_NE(s.find("<path d=\"M"), std::string::npos);
     }
+  EXPECT_GT(empty, 0);
+  std::size_t notes = 0;
+  for (auto p = html.find("No sample of this channel in the span the fit shows (record time to ");
+       p != std::string::npos; p = html.find("No sample of this channel in the span the fit shows", p + 1))
+    ++notes;
+  EXPECT_EQ(notes, static_cast<std::size_t>(empty));
   // regenerated from a copy, elsewhere: the same bytes
   const fs::path d = icarus::test::temp_dir("report_copy");
   fs::copy(f, d / "fit", fs::copy_options::recursive);
@@ -379,6 +394,7 @@ TEST(Report, ChromiumDrawsEveryChannelOffline) {
   for (std::size_t k = 0; k < j["tests"].size(); ++k) {
     const auto& t = j["tests"][k];
     for (std::size_t c = 0; c < t["channels"].size(); ++c) {
+      if (t["channels"][c]["n"].get<int>() == 0 && t["channels"][c].value("n_compared", 0) == 0) continue;  // no sample shown
       for (const std::string kind : {"plot", "res"}) {
         if (kind == "res" && t["channels"][c]["n"].get<int>() == 0) continue;  // nothing fitted: no residual
         const std::string id = kind + "-" + std::to_string(k) + "-" + std::to_string(c);
@@ -488,5 +504,23 @@ TEST(SimReport, TheRunReportShowsEveryBodyOfflineInChromium) {
   fs::remove_all(w);
 }
 
-}  // namespace report_tests
+// Issue 33: a fit.json whose estimate is a string (edited or damaged by hand) is refused
+// at its JSON pointer, and the folder's report is not rewritten as a page of dashes.
+TEST(Report, ADamagedFitJsonIsRefusedAtItsPointerAndNothingIsRewritten) {
+  const fs::path d = icarus::test::temp_dir("report_damaged");
+  fs::copy(fit_folder(), d / "fit", fs::copy_options::recursive);
+  std::string j = slurp(d / "fit" / "fit.json");
+  const auto at = j.find("\"estimate\":");
+  ASSERT_NE(at, std::string::npos);
+  j.replace(at, j.find_first_of(",}", at) - at, "\"estimate\":\"abc\"");
+  std::ofstream(d / "fit" / "fit.json", std::ios::binary) << j;
+  const std::string before = slurp(d / "fit" / "report.html");
+  const auto r = run_icarus("report " + (d / "fit").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("fit.json: /parameters/0/estimate: a string where a number is expected"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(slurp(d / "fit" / "report.html"), before);
+  fs::remove_all(d);
+}
 
+}  // namespace report_tests

@@ -107,6 +107,7 @@
   data.tests.forEach(function (test, k) {
     var group = [];
     test.channels.forEach(function (ch, c) {
+      if (ch.t.length === 0) return;  // no sample in the shown span: the page says so, nothing to draw
       var n = ch.t.length, main = [], res = [];
       for (var i = 0; i < n; i++) {
         var u = ch.used[i] === 1;

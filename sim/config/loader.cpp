@@ -837,6 +837,16 @@ std::shared_ptr<LineSpec> read_line(MapReader l, Binder& binder, const std::set<
   auto ls = std::make_shared<LineSpec>(read_component_name(l, taken));
   ls->from = l.string("from");
   ls->to = l.string("to");
+  // an end is BODY, BODY.POINT (or SEAT.BODY.POINT): no empty name or part (issue 33: an
+  // empty `from: ""` passed check and made a line that pulled nothing)
+  for (const char* key : {"from", "to"}) {
+    const std::string& end = key[0] == 'f' ? ls->from : ls->to;
+    bool empty_part = end.empty() || end.front() == '.' || end.back() == '.' || end.find("..") != std::string::npos;
+    if (l.has(key) && empty_part)
+      l.error(key, fmt::format("'{}': a line's end is BODY or BODY.POINT (a body's name, then a point of it), with no "
+                               "empty name",
+                               end));
+  }
   // a line between two points of one body pulls the body on itself: no force, a model error
   auto body_of = [](const std::string& end) { return end.substr(0, end.find('.')); };
   if (!ls->from.empty() && !ls->to.empty() && body_of(ls->from) == body_of(ls->to))
