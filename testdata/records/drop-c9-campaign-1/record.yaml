@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/drop-1.csv --map testdata/logs/drop-1-map.yaml -o testdata/records/drop-c9-campaign-1
   log: testdata/logs/drop-1.csv
-  log_hash: fnv1a64:50fbac8db5dab4cd
+  log_hash: sha256:661cadf0d92bf0f24b26e8d39e697504016cee39c2a057488af2e84bdd0effe4
   map: testdata/logs/drop-1-map.yaml
-  map_hash: fnv1a64:6f44e2446c87c19f
+  map_hash: sha256:3ca28021af3935791f2d2928382bc9a96c7f1978ad3e3bd6e82442c351f5a142
   rows: 401 read, 401 kept

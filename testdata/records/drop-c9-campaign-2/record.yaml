@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/drop-2.csv --map testdata/logs/drop-2-map.yaml -o testdata/records/drop-c9-campaign-2
   log: testdata/logs/drop-2.csv
-  log_hash: fnv1a64:32e4ce57d4bc7bc5
+  log_hash: sha256:b00605b1099b4101963c81569c2482cc65baedab29049ef7c5f99300c24967f2
   map: testdata/logs/drop-2-map.yaml
-  map_hash: fnv1a64:be582637040af303
+  map_hash: sha256:ba62db5221b7aebc8c5de780469dea20dcb25b1e8c7245d22b9092387b1507e4
   rows: 401 read, 401 kept

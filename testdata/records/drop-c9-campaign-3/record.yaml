@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/drop-3.csv --map testdata/logs/drop-3-map.yaml -o testdata/records/drop-c9-campaign-3
   log: testdata/logs/drop-3.csv
-  log_hash: fnv1a64:588651cfd5d2bf84
+  log_hash: sha256:b86ab64ca54c5f1b1deb9fb739c3d95055ac02948aaddf016c9bd486eee39f3b
   map: testdata/logs/drop-3-map.yaml
-  map_hash: fnv1a64:53e59cf55079b3ae
+  map_hash: sha256:dac2c136ab0b73c1afcf8036433853491cb0f0b7e9d9720f87c65bb3a40914d4
   rows: 401 read, 401 kept

@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/pop-1.csv --map testdata/logs/pop-1-map.yaml -o testdata/records/drop-population-1
   log: testdata/logs/pop-1.csv
-  log_hash: fnv1a64:53914deecfd77ec4
+  log_hash: sha256:b864a29c30c1c26157ee64a577af0e22d5d976c800c683b2fc1385b8ef4c1568
   map: testdata/logs/pop-1-map.yaml
-  map_hash: fnv1a64:62ebf2ef50f0920f
+  map_hash: sha256:6724524cc246d1c48e9b6991b826db5d89255cda43088313056c6c693d5631ba
   rows: 401 read, 401 kept

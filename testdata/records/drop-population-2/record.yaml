@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/pop-2.csv --map testdata/logs/pop-2-map.yaml -o testdata/records/drop-population-2
   log: testdata/logs/pop-2.csv
-  log_hash: fnv1a64:b5b6874597b745ac
+  log_hash: sha256:54d4abcb96a329465285c8f6f89dbd9be3a259b8ac6a845bad518fba52092036
   map: testdata/logs/pop-2-map.yaml
-  map_hash: fnv1a64:51db2c07fd59bf4e
+  map_hash: sha256:133f76c3687b592224bcc930e5be9f704828cf22172f938aa36ee24f0c7d791d
   rows: 401 read, 401 kept

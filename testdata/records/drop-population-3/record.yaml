@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/pop-3.csv --map testdata/logs/pop-3-map.yaml -o testdata/records/drop-population-3
   log: testdata/logs/pop-3.csv
-  log_hash: fnv1a64:7d0cc650eda32abb
+  log_hash: sha256:4d347332bdc0b5e3a8a90b05cf3b28fc542ceb0a34dee432dd80f4db681bd3b1
   map: testdata/logs/pop-3-map.yaml
-  map_hash: fnv1a64:0453c42aa381fdf4
+  map_hash: sha256:1a11fee977beaad5720d599e011db4126458ce4d08f29e5734176998a76b94ed
   rows: 401 read, 401 kept

@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/pop-4.csv --map testdata/logs/pop-4-map.yaml -o testdata/records/drop-population-4
   log: testdata/logs/pop-4.csv
-  log_hash: fnv1a64:cbd8423d677c04eb
+  log_hash: sha256:9bcd003cd498e9af1c51cd30a920aaeee9ab7fe5deeec0a28d0b5faeb053a2f9
   map: testdata/logs/pop-4-map.yaml
-  map_hash: fnv1a64:e0091e982c6fb4ab
+  map_hash: sha256:c7ebf47e3b1cd5fee036d89d9f762b872baacaced4f15a79e79a8198e5257bb5
   rows: 401 read, 401 kept

@@ -50,7 +50,7 @@ synth:
   program: icarus 0.1.0
   command: icarus import testdata/logs/pop-5.csv --map testdata/logs/pop-5-map.yaml -o testdata/records/drop-population-5
   log: testdata/logs/pop-5.csv
-  log_hash: fnv1a64:0686380752ffcf4a
+  log_hash: sha256:26164e7482ff3b59ef575f94b2d5f2fb16fa9c0737841ecce7efecdcf8334c70
   map: testdata/logs/pop-5-map.yaml
-  map_hash: fnv1a64:2e6e3507df4ae316
+  map_hash: sha256:b2c89c9ba3d8d1862d364bce409f5acc8d2f272ddbcb14640b71b29bffbd6f58
   rows: 401 read, 401 kept
