@@ -106,6 +106,12 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
     if (schema == "icarus-fit/1") {
       what = "fit specification";
       fit::load_fit_spec(path);
+      // issue 34: check passes nothing fit refuses before it simulates
+      if (!app::check_fit_inputs(path)) {
+        config::ErrorList e;
+        e.add(config::ConfigError{path, 0, 0, "tests", "refused by the checks `icarus fit` makes before it simulates (above)"});
+        return e;
+      }
       return {};
     }
     if (schema == "icarus-sweep/1") {  // what `icarus sweep` refuses before it runs

@@ -515,6 +515,25 @@ void add_common(CLI::App* c, FitArgs& a) {
 
 }  // namespace
 
+bool check_fit_inputs(const std::string& spec_path) {
+  FitArgs a;
+  a.spec = spec_path;
+  fit::FitSpec spec;
+  std::vector<std::pair<fit::TestRecord, Model>> tests;
+  std::vector<std::string> inputs;
+  if (!load_fit_inputs(a, spec, tests, inputs)) return false;
+  try {  // the residuals' windows, events and observations against the records
+    std::vector<std::pair<std::string, double>> fixed;  // a discrete parameter: its first value (as a sub-fit)
+    for (const auto& ps : spec.parameters)
+      if (!ps.discrete.empty()) fixed.push_back({ps.id, ps.discrete.front()});
+    const fit::FitProblem problem(spec, std::move(tests), fixed);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << fmt::format("icarus: {}: {}\n", spec_path, e.what());
+    return false;
+  }
+  return true;
+}
+
 Runner add_fit(CLI::App& app) {
   auto a = std::make_shared<FitArgs>();
   auto* c = app.add_subcommand("fit", "Fit model parameters to test records (Ceres / NLopt); write fit.json");

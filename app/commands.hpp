@@ -66,6 +66,11 @@ namespace icarus::reports { struct Report; }
 namespace icarus::app {
 fit::FileList report_files(const reports::Report& r, const std::string& plots_dir);
 
+// What `icarus check SPEC` runs for a fit spec beyond its own keys: every check `icarus
+// fit` makes before it simulates (its records, their cases and systems, the channel
+// settings against the records, the windows); false with the problems on stderr.
+bool check_fit_inputs(const std::string& spec_path);
+
 // Each add_* registers a subcommand and returns the function that runs it once parsed.
 using Runner = std::function<int()>;
 Runner add_synth(CLI::App& app);

@@ -276,4 +276,20 @@ TEST(BadInput, SilentAcceptancesOfTheAuditAreRefusedWhereTheyAre) {
   EXPECT_FALSE(fs::exists(s.path("imp1")));
   EXPECT_FALSE(fs::exists(s.path("imp2")));
 }
+
+// Issue 34: `check` passes nothing `fit` refuses before it simulates: a channel setting
+// no record has (a misspelt name), windows that hold no sample of the record.
+TEST(BadInput, CheckRefusesWhatFitRefusesBeforeItSimulates) {
+  Scratch s("check-as-fit");
+  const std::string par = "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\n";
+  const std::string misspelt = s.spec("misspelt", par + "channels:\n  seat_axx: {weight: 0}\n");
+  expect_refused(run("check " + misspelt), {"channels.seat_axx: no test record has this channel or observation",
+                                            "misspelt.yaml: tests: refused by the checks `icarus fit` makes"},
+                 "a misspelt channel setting");
+  expect_refused(run("fit " + misspelt + " -q -o " + s.path("fit1")), {"channels.seat_axx"}, "the same, fitted");
+  const std::string late = s.spec("late", par + "channels:\n  default: {window_s: [500, 600]}\n  events: {weight: 0}\n");
+  expect_refused(run("check " + late), {"late.yaml", "no residuals"}, "windows past the record");
+  const CmdResult ok = run("check " + s.spec("good", par));
+  EXPECT_EQ(ok.status, 0) << ok.out;
+}
 }  // namespace bad_input_tests
