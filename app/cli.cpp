@@ -123,7 +123,8 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
       const fs::path dir = fs::path(path).parent_path();
       if (fs::exists(dir / "telemetry.csv", ec)) {
         what = "test record";
-        fit::load_record(dir.string());
+        const fit::TestRecord rec = fit::load_record(dir.string());
+        if (rec.case_found_by != "the record folder") what += "; its case " + rec.case_path + " through " + rec.case_found_by;
       } else {
         what = "channel spec";
         fit::load_record_spec(path);

@@ -251,6 +251,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                               {"residual_over_sigma", num((m - ob.value) / ob.sensor.sigma)}});
     }
     tests.push_back({{"id", t.record.id}, {"record", t.record.dir}, {"case", t.model.case_file},
+                     {"case_found_by", t.record.case_found_by},
                      {"time_zero_s", t.record.time_zero_s}, {"time_offset_s", offset},
                      {"shown_to_record_s", num(horizon)}, {"channels", chans}});
     // the fitted run at the case's own output rate through the shown span, and its residuals

@@ -6,7 +6,9 @@
 
 #include "fit/csv_parser.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdlib>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -321,9 +323,41 @@ static TestRecord load_record_spec_unguarded(const std::string& yaml_path) {
   if (!case_rel.empty()) {
     const fs::path p = fs::path(case_rel).is_absolute() ? fs::path(case_rel) : fs::path(rec.dir) / case_rel;
     rec.case_path = p.lexically_normal().string();
+    rec.case_found_by = "the record folder";
     std::error_code ec;
+    // issue 34: a record folder moved away from its case (to an archive, another machine)
+    // finds it through ICARUS_CASE_PATH: each folder of it, with the path as written and
+    // then the file's name alone; the first that exists, and the record says which
+    std::vector<std::string> tried = {rec.case_path};
+    if (!fs::is_regular_file(rec.case_path, ec) && !fs::path(case_rel).is_absolute())
+      if (const char* env = std::getenv("ICARUS_CASE_PATH"); env && *env) {
+        std::string_view rest(env);
+        bool found = false;
+        while (!found) {
+          const auto colon = rest.find(':');
+          const std::string dir(rest.substr(0, colon));
+          if (!dir.empty())
+            for (const fs::path& cand : {fs::path(dir) / case_rel, fs::path(dir) / fs::path(case_rel).filename()}) {
+              const std::string c = cand.lexically_normal().string();
+              if (std::find(tried.begin(), tried.end(), c) != tried.end()) continue;
+              tried.push_back(c);
+              if (fs::is_regular_file(c, ec)) {
+                rec.case_path = c;
+                rec.case_found_by = "ICARUS_CASE_PATH (" + dir + ")";
+                found = true;
+                break;
+              }
+            }
+          if (colon == std::string_view::npos) break;
+          rest.remove_prefix(colon + 1);
+        }
+      }
     if (!fs::is_regular_file(rec.case_path, ec)) {
-      r.error("case", fmt::format("no case file '{}' (resolved against the record folder)", rec.case_path));
+      std::string list;
+      for (const auto& t : tried) list += (list.empty() ? "" : ", ") + t;
+      r.error("case", fmt::format("no case file '{}' (resolved against the record folder{}; tried {})", case_rel,
+                                  std::getenv("ICARUS_CASE_PATH") ? " and ICARUS_CASE_PATH" : ", and no ICARUS_CASE_PATH is set",
+                                  list));
     } else {
       // the file named must be a case (a system file or a fit spec is a common slip)
       ErrorList case_errors;

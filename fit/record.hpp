@@ -86,7 +86,8 @@ struct TestRecord {
   std::string yaml_path, csv_path;
   std::string id;
   RecordKind kind = RecordKind::sled;
-  std::string case_path;    // resolved against the record.yaml folder
+  std::string case_path;    // resolved against the record.yaml folder, else through ICARUS_CASE_PATH
+  std::string case_found_by;  // "the record folder" or "ICARUS_CASE_PATH (DIR)"
   std::string description;
   double time_zero_s = 0.0; // record time of handle pull (or release): t_sim = t - time_zero_s
   // `known:`, values measured for this test that replace the case's and the system's for

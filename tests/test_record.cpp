@@ -2,6 +2,7 @@
 // message names the file, the line and column, and the key or channel).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -590,6 +591,32 @@ TEST(Record, KnownValuesOfATestReplaceTheCasesForIt) {
     EXPECT_NE(std::string(e.what()).find("m_P_scale is known for test drop-test-c9-synth"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+
+// Issue 34: a record folder moved away from its case finds it through ICARUS_CASE_PATH
+// (the path as written under each folder of it, then the file's name alone) and says so;
+// without it the error lists every place tried.
+TEST(Record, AMovedRecordFindsItsCaseThroughIcarusCasePathAndSaysWhich) {
+  const fs::path d = test::temp_dir("record_moved");
+  fs::copy(src("testdata/records/sled-300kt"), d / "sled-300kt", fs::copy_options::recursive);
+  ::unsetenv("ICARUS_CASE_PATH");
+  try {
+    fit::load_record((d / "sled-300kt").string());
+    ADD_FAILURE() << "a moved record loaded without its case";
+  } catch (const config::ConfigException& e) {
+    const std::string m = e.errors().format();
+    EXPECT_NE(m.find("no case file '../../../configs/cases/sled-300kt.yaml'"), std::string::npos) << m;
+    EXPECT_NE(m.find("no ICARUS_CASE_PATH is set; tried "), std::string::npos) << m;
+  }
+  ::setenv("ICARUS_CASE_PATH", (d.string() + "/nowhere:" + src("configs/cases")).c_str(), 1);
+  const fit::TestRecord rec = fit::load_record((d / "sled-300kt").string());
+  ::unsetenv("ICARUS_CASE_PATH");
+  EXPECT_EQ(fs::canonical(rec.case_path), fs::canonical(src("configs/cases/sled-300kt.yaml")));
+  EXPECT_EQ(rec.case_found_by, "ICARUS_CASE_PATH (" + src("configs/cases") + ")");
+  // where it sits, the record folder wins
+  EXPECT_EQ(fit::load_record(src("testdata/records/sled-300kt")).case_found_by, "the record folder");
+  fs::remove_all(d);
 }
 
 }  // namespace record_tests
