@@ -119,6 +119,19 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       ok = false;
     }
   }
+  // every input's path and every record id goes into fit.json: refused now if it cannot
+  // (not UTF-8), rather than after the fit (issue 33)
+  for (const auto& f : inputs)
+    if (!json_text(f)) {
+      std::cerr << fmt::format("icarus: {}: the file name '{}' is not UTF-8 text (fit.json records it): rename it\n",
+                               a.spec, f);
+      ok = false;
+    }
+  for (const auto& [rec, m] : tests)
+    if (!json_text(rec.id)) {
+      std::cerr << fmt::format("{}: id: '{}' is not UTF-8 text (fit.json records it)\n", rec.yaml_path, rec.id);
+      ok = false;
+    }
   // each test's outputs go into a folder named by its record id
   for (std::size_t i = 0; i < tests.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)

@@ -1,4 +1,5 @@
 #pragma once
+#include <nlohmann/json.hpp>
 // Subcommands of `icarus` beyond check, params and sim, each in its own file.
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -38,8 +39,23 @@ inline const CLI::Validator seed_number(
       return std::string("'") + s + "' is not a seed: a whole number from 0 to 18446744073709551615";
     },
     "SEED");
+// Whether text can go into a JSON output (nlohmann's own rule: valid UTF-8). A folder or
+// file name that cannot failed a fit only when fit.json was written, after all its work
+// (issue 33).
+inline bool json_text(const std::string& s) {
+  try {
+    (void)nlohmann::json(s).dump();
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
 inline const CLI::Validator output_folder(
-    [](std::string& s) { return s.empty() ? std::string("an empty folder name: give the folder to write") : std::string(); },
+    [](std::string& s) {
+      if (s.empty()) return std::string("an empty folder name: give the folder to write");
+      if (!json_text(s)) return std::string("the folder's name is not UTF-8 text (the outputs' JSON records it): rename it");
+      return std::string();
+    },
     "FOLDER");
 
 constexpr int exit_ok = 0;

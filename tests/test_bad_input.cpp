@@ -275,6 +275,12 @@ TEST(BadInput, SilentAcceptancesOfTheAuditAreRefusedWhereTheyAre) {
                  {"mark.csv:12:", "'3.0457691742' is not a number (decimal mark ',')"}, "a decimal point among commas");
   EXPECT_FALSE(fs::exists(s.path("imp1")));
   EXPECT_FALSE(fs::exists(s.path("imp2")));
+  // a folder name that is not UTF-8 goes into no JSON: refused before the fit, not after it
+  const std::string bad_name = s.path("fit\xff");
+  expect_refused(run("fit " + s.spec("utf", "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\n") + " -q -o '" +
+                     bad_name + "'"),
+                 {"--output: the folder's name is not UTF-8 text"}, "a non-UTF-8 output folder");
+  EXPECT_FALSE(fs::exists(bad_name));
 }
 
 // Issue 34: `check` passes nothing `fit` refuses before it simulates: a channel setting
