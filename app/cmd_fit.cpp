@@ -206,8 +206,9 @@ int run_fit_cmd(const FitArgs& a) {
   }
   const fit::FitProblem& p = *run.problem;
   if (!run.result.usable) {
-    std::cerr << fmt::format("icarus: {}: the fit found no point where every test simulates ({})\n", a.spec,
-                             run.result.termination);
+    const std::string why = p.last_failure();
+    std::cerr << fmt::format("icarus: {}: the fit found no point where every test simulates ({}){}\n", a.spec,
+                             run.result.termination, why.empty() ? std::string() : "; the last failure: " + why);
     return exit_check_failed;
   }
   std::vector<double> r(static_cast<std::size_t>(p.num_residuals()));

@@ -221,6 +221,16 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
       const Observation& ob = t.record.observations[static_cast<std::size_t>(j)];
       const double w = spec.channel(ob.name).weight;
       if (!(w > 0.0)) continue;
+      // a window the run cannot reach (it ends at the case's end time, if not before)
+      // would fail every evaluation: refused here, at the record's key (issue 33: it was
+      // "the fit found no point where every test simulates", exit 1)
+      const double run_end_record_s = t.model.settings.end_time_s + t.record.time_zero_s;
+      if (ob.window_s && ob.window_s->first > run_end_record_s + 0.5)
+        throw std::invalid_argument(fmt::format(
+            "{}: observations.{}.window_s: [{:g}, {:g}] s of record time starts after the run ends (the case's "
+            "end.time_s {:g} s is record time {:g} s): no sample of the model in it",
+            t.record.yaml_path, ob.name, ob.window_s->first, ob.window_s->second, t.model.settings.end_time_s,
+            run_end_record_s));
       info_.push_back({k, ResidualInfo::observation, j});
       ob_used.push_back({j, std::sqrt(w)});
       if (ob.window_s) {
@@ -368,9 +378,10 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   try {
     pred = t.predictor->predict(p, offset, {}, needed_[k], stop_record_s_[k], mounting, static_error,
                                 start ? &*start : nullptr, location);
-  } catch (const std::exception&) {  // SimulationError, TableRangeError, a bad parameter value
+  } catch (const std::exception& e) {  // SimulationError, TableRangeError, a bad parameter value
     account();
     ++failed_;
+    note_failure(fmt::format("test {}: the simulation failed: {}", t.record.id, e.what()));
     return false;
   }
   account();
@@ -406,9 +417,28 @@ bool FitProblem::test_residuals(int k, const std::vector<double>& x, double* r) 
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(r[i])) {
       ++failed_;
+      const ResidualInfo& ri = info_[t.offset + i];
+      const std::string what =
+          ri.channel >= 0 ? "channel " + t.record.channels[static_cast<std::size_t>(ri.channel)].name
+          : ri.channel == ResidualInfo::observation
+              ? "observation " + t.record.observations[static_cast<std::size_t>(ri.row)].name +
+                    " (no model value: its event not reached, or no sample of the run in its window; did the run end "
+                    "first?)"
+              : "event " + t.record.events[static_cast<std::size_t>(ri.row)].name;
+      note_failure(fmt::format("test {}: {} has no finite residual", t.record.id, what));
       return false;
     }
   return true;
+}
+
+void FitProblem::note_failure(std::string why) const {
+  const std::lock_guard<std::mutex> lock(failure_mutex_);
+  last_failure_ = std::move(why);
+}
+
+std::string FitProblem::last_failure() const {
+  const std::lock_guard<std::mutex> lock(failure_mutex_);
+  return last_failure_;
 }
 
 std::vector<std::pair<TestRecord, Model>> FitProblem::pseudo_tests(const std::vector<double>& r,

@@ -87,6 +87,9 @@ class FitProblem {
   double report_end_record_s(int k) const;
 
   long simulations() const { return sims_.load(); }
+  // Why the last failed evaluation failed (a simulation's error, or the residual of which
+  // test and which channel, event or observation had no value); empty when none failed.
+  std::string last_failure() const;
   long failed_simulations() const { return failed_.load(); }
   // CPU seconds spent inside the simulations and their sensor models (all threads).
   double simulation_seconds() const { return static_cast<double>(sim_ns_.load()) * 1e-9; }
@@ -129,6 +132,9 @@ class FitProblem {
   std::vector<std::vector<char>> needed_;      // per test: record rows any residual reads
   std::vector<double> stop_record_s_;          // per test: run at least to this record time
   mutable std::atomic<long> sims_{0}, failed_{0};
+  mutable std::mutex failure_mutex_;
+  mutable std::string last_failure_;
+  void note_failure(std::string why) const;
   mutable std::atomic<long long> sim_ns_{0};
 };
 

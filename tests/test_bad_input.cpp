@@ -298,4 +298,32 @@ TEST(BadInput, CheckRefusesWhatFitRefusesBeforeItSimulates) {
   const CmdResult ok = run("check " + s.spec("good", par));
   EXPECT_EQ(ok.status, 0) << ok.out;
 }
+
+// Issue 33: an observation window the run cannot reach is refused at the record's key
+// before any work (check and fit); one the run may miss (it ends inside the margin) fails
+// the fit with the test and observation named, not only "no point where every test
+// simulates".
+TEST(BadInput, AnObservationWindowPastTheRunIsNamed) {
+  Scratch s("obs-window");
+  auto record_with_window = [&](const std::string& name, const std::string& window) {
+    fs::copy(src("testdata/records/drop-c9-campaign-1"), s.d / name, fs::copy_options::recursive);
+    std::string y = replaced(slurp(s.d / name / "record.yaml"), "case: ../../../configs/cases/drop-test-c9.yaml",
+                             "case: " + src("configs/cases/drop-test-c9.yaml"));
+    write(s.d / name / "record.yaml", replaced(y, "window_s: [12, 18]", "window_s: " + window));
+    write(s.d / (name + ".yaml"), "schema: icarus-fit/1\nname: " + name + "\ntests:\n  - record: " + s.path(name) +
+                                      "\nparameters:\n  - {id: k_RC, lower: 50, upper: 300}\noptimizer: {max_iterations: 2}\n");
+    return s.path(name + ".yaml");
+  };
+  const std::string late = record_with_window("late", "[120, 128]");
+  for (const std::string& cmd : {"check " + late, "fit " + late + " -q -o " + s.path("f1")})
+    expect_refused(run(cmd), {"late/record.yaml: observations.descent_rate.window_s: [120, 128] s of record time starts "
+                              "after the run ends (the case's end.time_s 20 s"},
+                   cmd);
+  const std::string edge = record_with_window("edge", "[20.2, 21]");
+  const CmdResult r = run("fit " + edge + " -q -o " + s.path("f2"));
+  EXPECT_EQ(r.status, 1) << r.out;
+  EXPECT_NE(r.out.find("the last failure: test drop-c9-campaign-1: observation descent_rate (no model value"),
+            std::string::npos)
+      << r.out;
+}
 }  // namespace bad_input_tests
