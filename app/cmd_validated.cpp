@@ -201,6 +201,9 @@ int run_accept(const AcceptArgs& a) {
       }
     }
     for (const auto& f : j.value("fixed", nlohmann::json::array())) v.held.push_back({f.at("id"), f.at("value")});
+    for (const auto& t : j.at("tests"))  // fit.json since issue 33; an older one has none
+      if (t.contains("n_residuals") && t["n_residuals"].is_number_integer() && t["n_residuals"].get<long>() >= 0)
+        v.residuals_per_test.push_back({t.at("id").get<std::string>(), t["n_residuals"].get<long>()});
     for (std::size_t k = 0; k < v.parameters.size(); ++k) {
       const fit::AcceptedParameter& ap = v.parameters[k];
       const auto& p = ps[k];
@@ -362,7 +365,9 @@ int run_rerun(const RerunArgs& a) {
           std::cout << fmt::format("{:<{}}        NO: {} {} {} = {} (limit {:.4g})\n", "", wc, r["test"].get<std::string>(),
                                    r["item"].get<std::string>(), r["metric"].get<std::string>(),
                                    r["value"].is_number() ? fmt::format("{:.4g}", r["value"].get<double>()) : "-",
-                                   r["limit"].get<double>());
+                                   r["limit"].get<double>())
+                    << (r.value("note", "").empty() ? "" : fmt::format("{:<{}}            ({})\n", "", wc,
+                                                                           r["note"].get<std::string>()));
     }
     std::cout << fmt::format("{} of {} cases pass; wrote {}/rerun.json, rerun.html, rerun.md\n", passed, cases.size(), a.out);
   } else if (!a.quiet) {
@@ -384,7 +389,8 @@ int run_rerun(const RerunArgs& a) {
                                      wc, r["test"].get<std::string>(), wt, r["item"].get<std::string>(), wi,
                                      r["metric"].get<std::string>(), wm, r["limit"].get<double>(),
                                      r["value"].is_number() ? fmt::format("{:.4g}", r["value"].get<double>()) : "-",
-                                     want ? "yes" : "NO");
+                                     want ? "yes" : "NO")
+                      << (r.value("note", "").empty() ? "" : "      (" + r["note"].get<std::string>() + ")\n");
     std::cout << fmt::format("{} of {} cases pass; wrote {}/rerun.json, rerun.html, rerun.md\n", passed, cases.size(), a.out);
   }
   return rj["pass"].get<bool>() ? exit_ok : exit_check_failed;

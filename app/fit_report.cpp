@@ -253,7 +253,7 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
     tests.push_back({{"id", t.record.id}, {"record", t.record.dir}, {"case", t.model.case_file},
                      {"case_found_by", t.record.case_found_by},
                      {"time_zero_s", t.record.time_zero_s}, {"time_offset_s", offset},
-                     {"shown_to_record_s", num(horizon)}, {"channels", chans}});
+                     {"shown_to_record_s", num(horizon)}, {"n_residuals", t.count}, {"channels", chans}});
     // the fitted run at the case's own output rate through the shown span, and its residuals
     SimOptions so;
     if (const double end = horizon - t.record.time_zero_s - offset; end < t.model.settings.end_time_s)

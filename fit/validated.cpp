@@ -119,6 +119,16 @@ ValidatedCase load_validated(const std::string& dir) {
         r.error_at(*cv, "covariance", fmt::format("{} rows for {} parameters", v.covariance.size(), v.parameters.size()));
     }
     if (auto c = r.optional_map("criteria")) read_criteria(*c, v.criteria);
+    if (const auto rs = r.optional_node("residuals"); rs && !rs->IsMap()) {
+      r.error_at(*rs, "residuals", "expected a map of test id: count");
+    } else if (rs) {
+      MapReader m(*rs, "residuals", path, errors);
+      for (const auto& kv : *rs) {
+        const std::string id = kv.first.Scalar();
+        v.residuals_per_test.push_back({id, static_cast<long>(m.number(id, config::Range{0, 1e12}))});
+      }
+      m.finish();
+    }
     r.finish();
     std::error_code ec;
     if (!fs::is_regular_file(v.spec_path, ec))
@@ -163,6 +173,11 @@ std::string validated_yaml(const ValidatedCase& v) {
     y << YAML::EndSeq;
   }
   y << YAML::EndSeq;
+  if (!v.residuals_per_test.empty()) {
+    y << YAML::Key << "residuals" << YAML::Value << YAML::BeginMap;
+    for (const auto& [id, n] : v.residuals_per_test) y << YAML::Key << id << YAML::Value << n;
+    y << YAML::EndMap;
+  }
   const Criteria& k = v.criteria;
   y << YAML::Key << "criteria" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "rms_over_sigma" << YAML::Value << num(k.rms_over_sigma);
@@ -264,6 +279,15 @@ RerunResult rerun(const ValidatedCase& v) {
       else if (info[i].channel == ResidualInfo::event) events.push_back(info[i].row);
       else observations.push_back(info[i].row);
     }
+    // the record must give the residuals it gave the accepted fit: a record replaced by
+    // one of another span left a rerun to pass on 1 of its 19 checks, saying nothing
+    for (const auto& [id, n] : v.residuals_per_test)
+      if (id == test.record.id && n != static_cast<long>(test.count))
+        out.rows.push_back({test.record.id, "residuals", "count", static_cast<double>(n),
+                            static_cast<double>(test.count), false,
+                            fmt::format("the accepted fit had {} residuals in this test's windows, the rerun {}: the "
+                                        "record or the spec changed since",
+                                        n, test.count)});
     for (std::size_t c = 0; c < test.record.channels.size(); ++c) {
       if (rows[c].empty()) continue;
       const ChannelSpec& ch = test.record.channels[c];

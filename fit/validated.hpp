@@ -48,6 +48,10 @@ struct ValidatedCase {
   Criteria criteria;
   std::string accepted_by, accepted_at, from_fit, program, forced;  // provenance; forced: why, or empty
   std::string spec_path;  // DIR/spec.yaml
+  // per test id: the residuals its record gave the accepted fit (the samples in the
+  // windows, the events, the observations); a rerun whose record gives another count
+  // fails (issue 33). Empty for a case accepted before: not compared.
+  std::vector<std::pair<std::string, long>> residuals_per_test;
 };
 
 // Reads DIR/validated.yaml (and checks DIR/spec.yaml is there). Throws

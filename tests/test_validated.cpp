@@ -414,4 +414,41 @@ TEST(Validated, AnAcceptedCaseIsReplacedOnlyWhenAskedAndKeptInItsHistory) {
   EXPECT_EQ(run_icarus("rerun " + out + " -q -o " + (d.p / "rerun").string()).status, 0);
 }
 
+
+// Issue 33: accept records the residuals each test's record gave the fit; a rerun whose
+// record gives another count (a record replaced by a shorter one: most of its windows'
+// samples gone, the checks that remain still passing) fails on it, and says why.
+TEST(Validated, ARerunWhoseRecordLostItsSamplesFailsOnTheirCount) {
+  Dir d("residual_count");
+  fs::copy(src("testdata/records/drop-test-c9"), d.p / "rec", fs::copy_options::recursive);
+  const std::string y = slurp(d.p / "rec" / "record.yaml");
+  const std::string rel = "case: ../../../configs/cases/drop-test-c9.yaml";
+  ASSERT_NE(y.find(rel), std::string::npos);
+  std::ofstream(d.p / "rec" / "record.yaml") << std::string(y).replace(y.find(rel), rel.size(),
+                                                                        "case: " + src("configs/cases/drop-test-c9.yaml"));
+  std::ofstream(d.p / "spec.yaml") << "schema: icarus-fit/1\nname: count\ntests:\n  - record: " + (d.p / "rec").string() +
+                                          "\nparameters:\n  - {id: k_RC, lower: 50, upper: 300}\n"
+                                          "  - {id: n, lower: 1, upper: 4}\n  - {id: k_SRC, lower: 100, upper: 2000}\n";
+  ASSERT_EQ(run_icarus("fit " + (d.p / "spec.yaml").string() + " -q --no-report -o " + (d.p / "fit").string()).status, 0);
+  const auto acc = run_icarus("accept " + (d.p / "fit").string() + " --by tester -q -o " + (d.p / "val").string());
+  ASSERT_EQ(acc.status, 0) << acc.out;
+  const fit::ValidatedCase v = fit::load_validated((d.p / "val").string());
+  ASSERT_EQ(v.residuals_per_test.size(), 1u);
+  const long n = v.residuals_per_test[0].second;
+  EXPECT_GT(n, 1000);
+  const auto good = run_icarus("rerun " + (d.p / "val").string() + " --summary -o " + (d.p / "rr1").string());
+  EXPECT_EQ(good.status, 0) << good.out;
+  // a third of the telemetry's rows left
+  std::istringstream in(slurp(d.p / "rec" / "telemetry.csv"));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::ofstream out(d.p / "rec" / "telemetry.csv");
+  for (std::size_t i = 0; i < lines.size() / 3; ++i) out << lines[i] << "\n";
+  out.close();
+  const auto bad = run_icarus("rerun " + (d.p / "val").string() + " -o " + (d.p / "rr2").string());
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  EXPECT_NE(bad.out.find(fmt::format("the accepted fit had {} residuals in this test's windows", n)), std::string::npos)
+      << bad.out;
+}
+
 }  // namespace validated_tests
