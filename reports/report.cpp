@@ -375,8 +375,40 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       corr.emplace_back();
       for (const auto& x : row) corr.back().push_back(jnum(x));
     }
-    const std::string corr_svg = svg::heatmap("Correlation of the estimates", labels, corr);
+    // Issue 34: with per-test parameters the matrix grows with the tests (46 x 46 for the
+    // system validation's stage 1): shown collapsed, a row per shared parameter and one
+    // per per-test parameter's id ("time_offset[*]"), each cell the correlation of
+    // largest magnitude over its members' pairs; the full matrix a click away.
+    std::vector<std::string> group_of(labels.size());
+    std::vector<std::string> groups;
+    for (std::size_t a = 0; a < labels.size(); ++a) {
+      const bool per_test = a < params.size() && params[a].contains("test") && params[a]["test"].is_string();
+      group_of[a] = per_test ? labels[a].substr(0, labels[a].find('[')) + "[*]" : labels[a];
+      if (std::find(groups.begin(), groups.end(), group_of[a]) == groups.end()) groups.push_back(group_of[a]);
+    }
+    const bool collapse = groups.size() < labels.size() && labels.size() > 12;
+    std::vector<std::vector<double>> corr_collapsed;
+    if (collapse) {
+      corr_collapsed.assign(groups.size(), std::vector<double>(groups.size(), NAN));
+      for (std::size_t a = 0; a < labels.size(); ++a)
+        for (std::size_t b = 0; b < labels.size(); ++b) {
+          if (a == b || a >= corr.size() || b >= corr[a].size() || !std::isfinite(corr[a][b])) continue;
+          const auto ga = static_cast<std::size_t>(std::find(groups.begin(), groups.end(), group_of[a]) - groups.begin());
+          const auto gb = static_cast<std::size_t>(std::find(groups.begin(), groups.end(), group_of[b]) - groups.begin());
+          double& cell = corr_collapsed[ga][gb];
+          if (!std::isfinite(cell) || std::abs(corr[a][b]) > std::abs(cell)) cell = corr[a][b];
+        }
+      for (std::size_t g = 0; g < groups.size(); ++g)
+        if (!std::isfinite(corr_collapsed[g][g])) corr_collapsed[g][g] = 1.0;  // a group of one: itself
+    }
+    const std::string corr_svg =
+        collapse ? svg::heatmap("Correlation of the estimates (per-test parameters collapsed: the largest |rho| of each)",
+                                groups, corr_collapsed)
+                 : svg::heatmap("Correlation of the estimates", labels, corr);
+    const std::string corr_full_svg = collapse ? svg::heatmap("Correlation of the estimates, every parameter", labels, corr)
+                                               : std::string();
     rep.plots.push_back({"correlation.svg", corr_svg});
+    if (collapse) rep.plots.push_back({"correlation-full.svg", corr_full_svg});
     std::vector<svg::TimelineRow> rows;
     for (const auto& e : fit.at("events")) {
       svg::TimelineRow r{jstr(e, "test") + ": " + jstr(e, "event"), std::nullopt, std::nullopt, std::nullopt};
@@ -626,7 +658,19 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       for (const auto& [file, fsvg] : forests) h += "<div class=\"figure\">" + inline_svg(fsvg) + "</div>\n";
       h += "</section>\n";
     }
-    h += "<section id=\"correlation\"><h2>Correlation</h2>\n<div class=\"figure\">" + inline_svg(corr_svg) + "</div></section>\n";
+    h += "<section id=\"correlation\"><h2>Correlation</h2>\n";
+    if (collapse)
+      h += fmt::format("<p class=\"note\">{} parameters, {} of them per test: each per-test parameter's row and column "
+                       "(NAME[*]) holds the correlation of largest magnitude over its tests.</p>\n",
+                       labels.size(), labels.size() - std::count_if(params.begin(), params.end(), [](const json& p) {
+                         return !(p.contains("test") && p["test"].is_string());
+                       }));
+    h += "<div class=\"figure\">" + inline_svg(corr_svg) + "</div>\n";
+    if (collapse)
+      h += fmt::format("<details id=\"correlation-full\"><summary>The full matrix ({0} x {0})</summary>\n<div class=\"figure\">",
+                       labels.size()) +
+           inline_svg(corr_full_svg) + "</div></details>\n";
+    h += "</section>\n";
     h += "<section id=\"events\"><h2>Events</h2>\n" + html_table(ev_h, ev_rows, "event-table");
     if (!rows.empty()) h += "<div class=\"figure\">" + inline_svg(events_svg) + "</div>";
     h += "</section>\n";
@@ -697,7 +741,11 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       m += "## Population of the tests\n\n" + md_table(pop_h, pop_rows) + pop_note + "\n\n";
       for (const auto& [file, fsvg] : forests) m += "![" + file + "](" + opt.plots_dir + "/" + file + ")\n\n";
     }
-    m += "## Correlation\n\n![correlation](" + opt.plots_dir + "/correlation.svg)\n\n" + md_table(corr_h, corr_rows);
+    m += "## Correlation\n\n![correlation](" + opt.plots_dir + "/correlation.svg)\n\n";
+    if (collapse)
+      m += "Per-test parameters collapsed (NAME[*]: the correlation of largest magnitude over its tests); every "
+           "parameter: ![correlation, every parameter](" + opt.plots_dir + "/correlation-full.svg)\n\n";
+    m += md_table(corr_h, corr_rows);
     m += "## Events\n\n" + md_table(ev_h, ev_rows);
     if (!rows.empty()) m += "![events](" + opt.plots_dir + "/events.svg)\n\n";
     if (!obs_rows.empty()) m += "## Observations\n\n" + md_table(obs_h, obs_rows);

@@ -523,4 +523,43 @@ TEST(Report, ADamagedFitJsonIsRefusedAtItsPointerAndNothingIsRewritten) {
   fs::remove_all(d);
 }
 
+// Issue 34: a fit with many per-test parameters shows the correlation collapsed: a row per
+// shared parameter and one per per-test id (NAME[*]), each cell the correlation of largest
+// magnitude over the members' pairs; the full matrix in a <details> a click away.
+TEST(Report, ManyPerTestParametersShowTheirCorrelationCollapsed) {
+  icarus::reports::FitFolder f =
+      icarus::reports::load_fit_folder(icarus::reports::folder_reader(fit_folder().string()), fit_folder().string());
+  json& params = f.fit["parameters"];
+  const std::size_t n0 = params.size();
+  // six per-test offsets of made-up tests beside the fixture's parameters
+  for (int k = 0; k < 6; ++k) {
+    json p = params[0];
+    p["id"] = fmt::format("lag[t{}]", k);
+    p["test"] = fmt::format("t{}", k);
+    params.push_back(p);
+  }
+  const std::size_t n = params.size();
+  json corr = json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    json row = json::array();
+    for (std::size_t j = 0; j < n; ++j) row.push_back(i == j ? 1.0 : 0.0);
+    corr.push_back(row);
+  }
+  corr[0][n0 + 3] = corr[n0 + 3][0] = -0.71;  // the largest with the first shared parameter
+  corr[0][n0 + 1] = corr[n0 + 1][0] = 0.40;
+  corr[n0 + 2][n0 + 4] = corr[n0 + 4][n0 + 2] = 0.33;  // between two members
+  f.fit["correlation"] = corr;
+  const icarus::reports::Report r = icarus::reports::build_report(f);
+  const auto svg = std::find_if(r.plots.begin(), r.plots.end(), [](const auto& p) { return p.first == "correlation.svg"; });
+  ASSERT_NE(svg, r.plots.end());
+  EXPECT_NE(svg->second.find(">lag[*]<"), std::string::npos);
+  EXPECT_EQ(svg->second.find(">lag[t3]<"), std::string::npos);
+  EXPECT_NE(svg->second.find(">-0.71<"), std::string::npos);  // first shared x lag[*]
+  EXPECT_NE(svg->second.find(">0.33<"), std::string::npos);   // lag[*] x lag[*]
+  EXPECT_EQ(svg->second.find(">0.40<"), std::string::npos);   // not the largest: collapsed away
+  EXPECT_TRUE(std::any_of(r.plots.begin(), r.plots.end(), [](const auto& p) { return p.first == "correlation-full.svg"; }));
+  EXPECT_NE(r.html.find(fmt::format("<details id=\"correlation-full\"><summary>The full matrix ({0} x {0})", n)),
+            std::string::npos);
+}
+
 }  // namespace report_tests
