@@ -130,13 +130,35 @@ std::string plot(const std::string& title, const std::string& x_label, const std
                        left_px + plot_w, Y(0), Y(0));
     o += fmt::format("<text transform=\"translate({:.1f},{:.1f}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n",
                      18.0, y0 + h / 2, escape(p.y_label));
-    for (const auto& m : p.markers) {
-      if (m.x < xr.lo || m.x > xr.hi) continue;
-      o += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"{3}\"{4}/>\n", X(m.x),
-                       y0, y0 + h, m.solid ? "#2a7" : "#999", m.solid ? "" : " stroke-dasharray=\"4 3\"");
-      o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"9\" fill=\"#555\" transform=\"rotate(-90 {:.1f} {:.1f})\" "
-                       "text-anchor=\"end\">{}</text>\n",
-                       X(m.x) - 2, y0 + 4, X(m.x) - 2, y0 + 4, escape(m.label));
+    // Event labels without overlap (issue 34): markers at the same pixel share one label
+    // ("a, b"); a label closer than a line of 9 px text to the last one drawn is left
+    // off, its line kept with the name as its tooltip (<title>); events.svg lists all.
+    std::vector<const Marker*> shown;
+    for (const auto& m : p.markers)
+      if (m.x >= xr.lo && m.x <= xr.hi) shown.push_back(&m);
+    std::stable_sort(shown.begin(), shown.end(), [](const Marker* a, const Marker* b) { return a->x < b->x; });
+    constexpr double label_gap_px = 10.0;
+    double last_label_px = -1e300;
+    for (std::size_t i = 0; i < shown.size();) {
+      const double px = X(shown[i]->x);
+      std::size_t j = i;
+      std::string label;
+      for (; j < shown.size() && std::abs(X(shown[j]->x) - px) < 0.5; ++j) {  // the same pixel
+        const Marker& m = *shown[j];
+        o += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"{3}\"{4}><title>{5}"
+                         "</title></line>\n",
+                         X(m.x), y0, y0 + h, m.solid ? "#2a7" : "#999", m.solid ? "" : " stroke-dasharray=\"4 3\"",
+                         escape(m.label));
+        if (m.label.empty() || label.find(m.label) != std::string::npos) continue;
+        label += (label.empty() ? "" : ", ") + m.label;
+      }
+      if (!label.empty() && px - last_label_px >= label_gap_px) {
+        o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"9\" fill=\"#555\" transform=\"rotate(-90 {:.1f} {:.1f})\" "
+                         "text-anchor=\"end\">{}</text>\n",
+                         px - 2, y0 + 4, px - 2, y0 + 4, escape(label));
+        last_label_px = px;
+      }
+      i = j;
     }
     for (const auto& s : p.series) {
       const std::size_t n = std::min(s.x.size(), s.y.size());

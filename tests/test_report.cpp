@@ -562,4 +562,27 @@ TEST(Report, ManyPerTestParametersShowTheirCorrelationCollapsed) {
             std::string::npos);
 }
 
+// Issue 34: event labels do not overlap: two events at one instant share a label, one a
+// few pixels later keeps its line (and its name as the line's tooltip) but no label,
+// one well apart gets its own.
+TEST(Report, EventLabelsAreMergedOrLeftOffRatherThanOverlapped) {
+  namespace svg = icarus::reports::svg;
+  svg::Panel p;
+  p.y_label = "a [g]";
+  p.series.push_back({"model", "#d02020", {0.0, 1.0}, {0.0, 1.0}, false, false, 1.3});
+  p.markers = {{0.100, "slider_block_1_exit", false}, {0.100, "slider_block_4_exit", false},
+               {0.105, "catapult_unlock", false}, {0.600, "drogue_line_stretch", true}};
+  const std::string o = svg::plot("labels", "t [s]", {p});
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = o.find(what); at != std::string::npos; at = o.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count(">slider_block_1_exit, slider_block_4_exit</text>"), 1u);
+  EXPECT_EQ(count(">catapult_unlock</text>"), 0u);
+  EXPECT_EQ(count("<title>catapult_unlock</title>"), 1u);
+  EXPECT_EQ(count(">drogue_line_stretch</text>"), 1u);
+  EXPECT_EQ(count("</title></line>"), 4u);  // every marker's line drawn, each named
+}
+
 }  // namespace report_tests
