@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, ASan + UBSan), seeds each from the bundled
 # files and runs it. Usage: bash scripts/fuzz.sh [SECONDS_PER_HARNESS] [HARNESS ...]
-# (default 30 s each, all four: config_file fit_spec record cli). CI runs 10 s at -O0;
+# (default 30 s each, all seven: config_file fit_spec record cli import_map fit_folder validated). CI runs 10 s at -O0;
 # a longer run: bash scripts/fuzz.sh 3600. Exit 1 when a fuzzer finds a crash: its input
 # is in build-fuzz/artifacts/HARNESS/; fix the cause, then move the input into
 # tests/fuzz/regressions/<config|fit_spec|record|cli>/ so the suite replays it. The libFuzzer
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(config_file fit_spec record cli)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(config_file fit_spec record cli import_map fit_folder validated)
 if ! command -v clang++ >/dev/null; then
   SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get install -y -qq --no-install-recommends clang libclang-rt-14-dev
@@ -25,7 +25,13 @@ cmake --build build-fuzz -j"$(nproc)" --target "${harnesses[@]/#/fuzz_}"
 # seed corpora from the bundled files (kept out of git: they are made anew each run)
 corpus=build-fuzz/corpus
 rm -rf "$corpus"
-mkdir -p "$corpus"/{config_file,fit_spec,record,cli}
+mkdir -p "$corpus"/{config_file,fit_spec,record,cli,import_map,fit_folder,validated}
+cp testdata/logs/*-map.yaml "$corpus/import_map/"
+for v in configs/validated/*/; do cp "$v/validated.yaml" "$corpus/validated/$(basename "$v").yaml"; done
+for f in build/report-fixture/fit.json out/fit-*/fit.json; do  # a fit.json when one was made
+  [ -f "$f" ] && cp "$f" "$corpus/fit_folder/$(echo "$f" | tr '/' '_')"
+done
+printf '{"schema":"icarus-fit-result/1","parameters":[],"tests":[{"id":"t","channels":[{"channel":"seat_ax","unit":"g"}]}],"events":[],"result":{},"uncertainty":{},"correlation":[],"cost_history":[]}' > "$corpus/fit_folder/minimal.json"
 # a system and a case may share a name (drop-test-c9.yaml): prefix them
 for f in configs/systems/*.yaml; do cp "$f" "$corpus/config_file/system-$(basename "$f")"; done
 for f in configs/cases/*.yaml; do cp "$f" "$corpus/config_file/case-$(basename "$f")"; done
@@ -40,9 +46,9 @@ while IFS= read -r line; do  # the README's examples, one word per NUL
   i=$((i + 1))
   printf '%s' "${line#build/bin/icarus }" | tr ' ' '\0' > "$corpus/cli/example-$i"
 done < <(grep -h '^build/bin/icarus ' README.md)
-declare -A regress=([config_file]=config [fit_spec]=fit_spec [record]=record [cli]=cli)
+declare -A regress=([config_file]=config [fit_spec]=fit_spec [record]=record [cli]=cli [import_map]=import_map [fit_folder]=fit_folder [validated]=validated)
 # git keeps no empty folder: a harness with no regression input yet still gets one
-mkdir -p tests/fuzz/regressions/{config,fit_spec,record,cli}
+mkdir -p tests/fuzz/regressions/{config,fit_spec,record,cli,import_map,fit_folder,validated}
 
 status=0
 for h in "${harnesses[@]}"; do

@@ -23,7 +23,10 @@ const std::map<std::string, Harness>& harnesses() {
   static const std::map<std::string, Harness> h = {{"config", icarus::fuzz::config_file},
                                                    {"fit_spec", icarus::fuzz::fit_spec},
                                                    {"record", icarus::fuzz::record},
-                                                   {"cli", icarus::fuzz::cli}};
+                                                   {"cli", icarus::fuzz::cli},
+                                                   {"import_map", icarus::fuzz::import_map},
+                                                   {"fit_folder", icarus::fuzz::fit_folder},
+                                                   {"validated", icarus::fuzz::validated}};
   return h;
 }
 void feed(const std::string& harness, const std::string& s) {
@@ -67,5 +70,18 @@ TEST(FuzzRegressions, HandMadeInputsOfEachClass) {
                               std::string("jaccheck\0x\0--steps\0", 19), std::string("sim\0x\0-o\0a/b/c", 14),
                               std::string("params\0x\0--set\0n=1e999", 22)})
     feed("cli", s);
+  // issue 33's loaders: a map, a fit.json and a validated.yaml of each class above, and
+  // of the wrong JSON types
+  for (const std::string& s : {std::string(), std::string("\0\xff\xfe", 3), std::string(5000, '['),
+                              std::string("schema: icarus-import/1\nformat: {separator: ';'}\n"),
+                              std::string("schema: icarus-validated/1\nparameters: 3\n"),
+                              std::string("{\"schema\":\"icarus-fit-result/1\",\"parameters\":[{\"id\":1}]}"),
+                              std::string("{\"schema\":\"icarus-fit-result/1\",\"parameters\":[],\"tests\":{},"
+                                          "\"events\":[],\"result\":{},\"uncertainty\":[],\"correlation\":[],"
+                                          "\"cost_history\":[]}")}) {
+    feed("import_map", s);
+    feed("fit_folder", s);
+    feed("validated", s);
+  }
 }
 }  // namespace fuzz_regressions_tests

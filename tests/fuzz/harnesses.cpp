@@ -9,9 +9,13 @@
 
 #include "app/commands.hpp"
 #include "fit/files.hpp"
+#include "fit/import.hpp"
+#include "fit/validated.hpp"
 #include "fit/record.hpp"
 #include "fit/spec.hpp"
 #include "sim/config/loader.hpp"
+#include "reports/fit_folder.hpp"
+#include "reports/report.hpp"
 #include "sim/params.hpp"
 
 namespace fs = std::filesystem;
@@ -117,6 +121,67 @@ void cli(const std::uint8_t* data, std::size_t size) {
       } catch (const fs::filesystem_error&) {
       }
     }
+  }
+}
+
+
+namespace {
+std::string source_text(const std::string& rel, std::size_t max_bytes = std::string::npos) {
+  std::ifstream f(std::string(ICARUS_SOURCE_DIR) + "/" + rel, std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return s.substr(0, max_bytes);
+}
+}  // namespace
+
+void import_map(const std::uint8_t* data, std::size_t size) {
+  // the first 60 rows of the bundled box logger's file, read by the input as its map
+  static const std::string log = [] {
+    const std::string all = source_text("testdata/logs/drop-1.csv");
+    std::size_t at = 0;
+    for (int i = 0; i < 60 && at != std::string::npos; ++i) at = all.find('\n', at + 1);
+    return all.substr(0, at == std::string::npos ? all.size() : at + 1);
+  }();
+  const fs::path dir = fs::path(scratch_dir()) / "import";
+  fs::create_directories(dir);
+  write_file(dir / "log.csv", log);
+  write_file(dir / "map.yaml", view(data, size));
+  try {
+    (void)fit::import_log((dir / "log.csv").string(), (dir / "map.yaml").string());
+  } catch (const config::ConfigException&) {
+  }
+}
+
+void fit_folder(const std::uint8_t* data, std::size_t size) {
+  // the input as fit.json beside a test's residuals.csv and events.csv, through the
+  // report's loader and builder (icarus report FITDIR)
+  static const std::string residuals =
+      "t[s],channel,unit,measured,model_initial,model,whitened_residual,used\n"
+      "0.000000000,seat_ax,g,0.1,0.0,0.1,0.5,1\n0.001000000,seat_ax,g,0.2,0.1,0.2,-0.5,1\n";
+  static const std::string events = "event,t[s]\ncatapult_ignition,0.000000000\n";
+  const std::string fit_json(view(data, size));
+  // (list_reader reads the list where it is: it must outlive the reader)
+  const std::vector<std::pair<std::string, std::string>> files = {{"fit.json", fit_json},
+                                                                  {"t/residuals.csv", residuals},
+                                                                  {"t/events.csv", events},
+                                                                  {"spec.yaml", "schema: icarus-fit/1\n"}};
+  const reports::FileReader read = reports::list_reader(files);
+  try {
+    const reports::FitFolder f = reports::load_fit_folder(read, "fit");
+    (void)reports::build_report(f);
+  } catch (const reports::ReportError&) {
+  }
+}
+
+void validated(const std::uint8_t* data, std::size_t size) {
+  // the input as validated.yaml beside the bundled drop-test-c9 case's spec.yaml
+  static const std::string spec = source_text("configs/validated/drop-test-c9/spec.yaml");
+  const fs::path dir = fs::path(scratch_dir()) / "validated";
+  fs::create_directories(dir);
+  write_file(dir / "spec.yaml", spec);
+  write_file(dir / "validated.yaml", view(data, size));
+  try {
+    (void)fit::load_validated(dir.string());
+  } catch (const config::ConfigException&) {
   }
 }
 

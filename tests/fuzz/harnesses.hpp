@@ -22,6 +22,15 @@ void record(const std::uint8_t* data, std::size_t size);
 // every --set checked; the folder after -o is claimed and released in a sandbox.
 void cli(const std::uint8_t* data, std::size_t size);
 
+// An import map (icarus-import/1) over the first rows of the bundled box logger's file:
+// fit::import_log (issue 33).
+void import_map(const std::uint8_t* data, std::size_t size);
+// A fit folder's fit.json (beside a small residuals.csv and events.csv): the report's
+// loader and builder, as `icarus report FITDIR` (issue 33).
+void fit_folder(const std::uint8_t* data, std::size_t size);
+// A validated case's validated.yaml (beside a bundled spec.yaml): fit::load_validated.
+void validated(const std::uint8_t* data, std::size_t size);
+
 // A scratch folder of this process for the files a harness writes.
 const std::string& scratch_dir();
 
