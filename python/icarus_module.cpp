@@ -94,7 +94,20 @@ Run simulate_case(const Case& c, const py::dict& params, std::optional<double> r
 
 // A fit from its spec: fit.json's content (the estimates, intervals, adequacy, tests),
 // as `icarus fit SPEC` would write it, without the folder.
-py::object run_fit_spec(const std::string& spec_path, int threads) {
+py::object run_fit_spec(const std::string& spec_path, int threads, const py::dict& sets) {
+  // `icarus fit --set ID=VALUE` as a dict: a parameter held there for every test, or a
+  // fitted one started there (read here, under the GIL)
+  std::vector<std::pair<Param, double>> held;
+  for (const auto& [k, v] : sets) {
+    const std::string name = py::str(k);
+    const auto q = find_param(name);
+    if (!q) throw py::key_error(fmt::format("'{}' is not a model parameter (icarus.parameters() lists them)", name));
+    const double x = v.cast<double>();
+    if (!param_info(*q).contains(x))
+      throw py::value_error(fmt::format("{} = {:g} is outside its range {} {}", name, x, describe_range(param_info(*q)),
+                                        param_info(*q).unit));
+    held.push_back({*q, x});
+  }
   nlohmann::json fj;
   {
     py::gil_scoped_release free;
@@ -105,7 +118,21 @@ py::object run_fit_spec(const std::string& spec_path, int threads) {
     if (fit::interval_method_of(spec.interval_method) == fit::IntervalMethod::bootstrap)
       throw std::invalid_argument(fmt::format("{}: uncertainty.method bootstrap: run it with icarus fit (the module "
                                               "gives classic, newey_west and auto intervals)", spec_path));
-    const auto tests = fit::load_tests(spec);
+    auto tests = fit::load_tests(spec);
+    for (const auto& [q, x] : held) {
+      bool bound = false;
+      for (auto& [rec, model] : tests) {
+        const std::vector<Param> b = bound_parameters(model);
+        if (std::find(b.begin(), b.end(), q) == b.end()) continue;
+        bound = true;
+        ParameterSet nominal = model.nominal();
+        nominal[q] = x;
+        model.set_nominal(nominal);
+      }
+      if (!bound)
+        throw std::invalid_argument(fmt::format("set {}: no test's system binds it: it would change nothing",
+                                                param_info(q).name));
+    }
     const fit::FitRun run = fit::run_fit(spec, tests, fit::Progress());
     const fit::FitProblem& p = *run.problem;
     if (!run.result.usable)
@@ -185,8 +212,9 @@ PYBIND11_MODULE(icarus, m) {
         py::arg("end_time_s") = py::none(),
         "Run a case with parameters on top of its nominal ones ({'T_C_scale': 1.05}); rate_hz: the output rate "
         "(default the case's); end_time_s: stop earlier");
-  m.def("fit", &run_fit_spec, py::arg("spec"), py::arg("threads") = -1,
-        "Run a fit spec (schema icarus-fit/1) and return fit.json's content as a dict; threads: -1 the spec's");
+  m.def("fit", &run_fit_spec, py::arg("spec"), py::arg("threads") = -1, py::arg("set") = py::dict(),
+        "Run a fit spec (schema icarus-fit/1) and return fit.json's content as a dict; threads: -1 the spec's; "
+        "set: {id: value}, as icarus fit --set (held there, or a fitted parameter started there)");
   m.def("parameters", []() {
     std::vector<py::dict> out;
     for (const auto& info : all_params()) {

@@ -105,3 +105,19 @@ def test_a_bootstrap_spec_is_sent_to_the_command_line(tmp_path):
     spec.write_text(text + "\nuncertainty: {method: bootstrap}\n")
     with pytest.raises(ValueError, match="bootstrap: run it with icarus fit"):
         icarus.fit(str(spec))
+
+
+def test_a_fit_takes_set_as_the_command_line_does():
+    """set= is `icarus fit --set`: the case's value there (fit.json's nominal), refused when unknown, out of range or bound by no test."""
+    spec = src("configs/fits/sled-300kt-catapult.yaml")
+    with pytest.raises(KeyError, match="is not a model parameter"):
+        icarus.fit(spec, set={"k_XYZ": 1.0})
+    with pytest.raises(ValueError, match="outside its range"):
+        icarus.fit(spec, set={"T_C_scale": -1.0})
+    with pytest.raises(ValueError, match="no test's system binds it"):
+        icarus.fit(spec, set={"m_P_scale": 1.1})
+    fj = icarus.fit(spec, threads=2, set={"k_DC": 46.0})
+    est = {p["id"]: p for p in fj["parameters"]}
+    assert est["k_DC"]["nominal"] == 46.0
+    lo, hi = est["k_DC"]["ci95"]
+    assert lo <= 46.0 <= hi
