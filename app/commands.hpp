@@ -1,7 +1,7 @@
 #pragma once
-#include <nlohmann/json.hpp>
 // Subcommands of `icarus` beyond check, params and sim, each in its own file.
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <cmath>
 #include <functional>
 #include <optional>

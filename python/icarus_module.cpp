@@ -56,9 +56,7 @@ ParameterSet parameters_of(const Model& m, const py::dict& params) {
     if (std::find(bound.begin(), bound.end(), *q) == bound.end())
       throw py::value_error(fmt::format("the system does not bind {}: it would change nothing", name));
     const double x = v.cast<double>();
-    if (!param_info(*q).contains(x))
-      throw py::value_error(fmt::format("{} = {:g} is outside its range {} {}", name, x, describe_range(param_info(*q)),
-                                        param_info(*q).unit));
+    if (const std::string err = check_value(param_info(*q), x); !err.empty()) throw py::value_error(err);
     p[*q] = x;
   }
   return p;
@@ -103,9 +101,7 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
     const auto q = find_param(name);
     if (!q) throw py::key_error(fmt::format("'{}' is not a model parameter (icarus.parameters() lists them)", name));
     const double x = v.cast<double>();
-    if (!param_info(*q).contains(x))
-      throw py::value_error(fmt::format("{} = {:g} is outside its range {} {}", name, x, describe_range(param_info(*q)),
-                                        param_info(*q).unit));
+    if (const std::string err = check_value(param_info(*q), x); !err.empty()) throw py::value_error(err);
     held.push_back({*q, x});
   }
   nlohmann::json fj;

@@ -379,12 +379,14 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
     // system validation's stage 1): shown collapsed, a row per shared parameter and one
     // per per-test parameter's id ("time_offset[*]"), each cell the correlation of
     // largest magnitude over its members' pairs; the full matrix a click away.
-    std::vector<std::string> group_of(labels.size());
+    std::vector<std::size_t> group_of(labels.size());  // each label's row of the collapsed matrix
     std::vector<std::string> groups;
     for (std::size_t a = 0; a < labels.size(); ++a) {
       const bool per_test = a < params.size() && params[a].contains("test") && params[a]["test"].is_string();
-      group_of[a] = per_test ? labels[a].substr(0, labels[a].find('[')) + "[*]" : labels[a];
-      if (std::find(groups.begin(), groups.end(), group_of[a]) == groups.end()) groups.push_back(group_of[a]);
+      const std::string g = per_test ? labels[a].substr(0, labels[a].find('[')) + "[*]" : labels[a];
+      const auto at = std::find(groups.begin(), groups.end(), g);
+      group_of[a] = static_cast<std::size_t>(at - groups.begin());
+      if (at == groups.end()) groups.push_back(g);
     }
     const bool collapse = groups.size() < labels.size() && labels.size() > 12;
     std::vector<std::vector<double>> corr_collapsed;
@@ -393,9 +395,7 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       for (std::size_t a = 0; a < labels.size(); ++a)
         for (std::size_t b = 0; b < labels.size(); ++b) {
           if (a == b || a >= corr.size() || b >= corr[a].size() || !std::isfinite(corr[a][b])) continue;
-          const auto ga = static_cast<std::size_t>(std::find(groups.begin(), groups.end(), group_of[a]) - groups.begin());
-          const auto gb = static_cast<std::size_t>(std::find(groups.begin(), groups.end(), group_of[b]) - groups.begin());
-          double& cell = corr_collapsed[ga][gb];
+          double& cell = corr_collapsed[group_of[a]][group_of[b]];
           if (!std::isfinite(cell) || std::abs(corr[a][b]) > std::abs(cell)) cell = corr[a][b];
         }
       for (std::size_t g = 0; g < groups.size(); ++g)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <vector>
 
 namespace icarus::reports::svg {
 
@@ -143,13 +144,17 @@ std::string plot(const std::string& title, const std::string& x_label, const std
       const double px = X(shown[i]->x);
       std::size_t j = i;
       std::string label;
+      std::vector<const std::string*> named;  // each name once in the shared label
       for (; j < shown.size() && std::abs(X(shown[j]->x) - px) < 0.5; ++j) {  // the same pixel
         const Marker& m = *shown[j];
         o += fmt::format("<line x1=\"{0:.1f}\" x2=\"{0:.1f}\" y1=\"{1:.1f}\" y2=\"{2:.1f}\" stroke=\"{3}\"{4}><title>{5}"
                          "</title></line>\n",
                          X(m.x), y0, y0 + h, m.solid ? "#2a7" : "#999", m.solid ? "" : " stroke-dasharray=\"4 3\"",
                          escape(m.label));
-        if (m.label.empty() || label.find(m.label) != std::string::npos) continue;
+        if (m.label.empty() ||
+            std::any_of(named.begin(), named.end(), [&](const std::string* n) { return *n == m.label; }))
+          continue;
+        named.push_back(&m.label);
         label += (label.empty() ? "" : ", ") + m.label;
       }
       if (!label.empty() && px - last_label_px >= label_gap_px) {

@@ -571,7 +571,8 @@ TEST(Report, EventLabelsAreMergedOrLeftOffRatherThanOverlapped) {
   p.y_label = "a [g]";
   p.series.push_back({"model", "#d02020", {0.0, 1.0}, {0.0, 1.0}, false, false, 1.3});
   p.markers = {{0.100, "slider_block_1_exit", false}, {0.100, "slider_block_4_exit", false},
-               {0.105, "catapult_unlock", false}, {0.600, "drogue_line_stretch", true}};
+               {0.105, "catapult_unlock", false}, {0.600, "drogue_line_stretch", true},
+               {0.900, "rail_exit", false}, {0.900, "exit", true}, {0.900, "rail_exit", true}};
   const std::string o = svg::plot("labels", "t [s]", {p});
   auto count = [&](const std::string& what) {
     std::size_t n = 0;
@@ -582,7 +583,9 @@ TEST(Report, EventLabelsAreMergedOrLeftOffRatherThanOverlapped) {
   EXPECT_EQ(count(">catapult_unlock</text>"), 0u);
   EXPECT_EQ(count("<title>catapult_unlock</title>"), 1u);
   EXPECT_EQ(count(">drogue_line_stretch</text>"), 1u);
-  EXPECT_EQ(count("</title></line>"), 4u);  // every marker's line drawn, each named
+  // a name inside another is its own (not taken as already there); a repeated one once
+  EXPECT_EQ(count(">rail_exit, exit</text>"), 1u);
+  EXPECT_EQ(count("</title></line>"), 7u);  // every marker's line drawn, each named
 }
 
 }  // namespace report_tests
