@@ -189,12 +189,17 @@ int run_fit_cmd(const FitArgs& a) {
     std::size_t free_params = 0;
     for (const auto& ps : spec.parameters) free_params += ps.per_test ? tests.size() : 1;
     const auto& o = spec.optimizer;
-    std::cerr << fmt::format("fit {}: {} tests, up to {} parameters\n  {}{}, {} start{}, {} threads{}\n", spec.name,
+    std::string scan;
+    for (const auto& sc : o.scan)
+      scan += fmt::format("{}{} x {}", scan.empty() ? "a scan of " : ", ", spec.parameters[static_cast<std::size_t>(sc.spec_index)].id,
+                          sc.points);
+    if (!scan.empty()) scan = ", after " + scan;
+    std::cerr << fmt::format("fit {}: {} tests, up to {} parameters\n  {}{}, {} start{}{}, {} threads{}\n", spec.name,
                              tests.size(), free_params, fit::to_string(o.method),
                              fit::is_ceres(o.method) ? fmt::format(" (at most {} iterations)", o.max_iterations)
                                                      : fmt::format(" (at most {} evaluations{})", o.max_evaluations,
                                                                    o.polish ? ", then an LM polish" : ""),
-                             o.multistart, o.multistart == 1 ? "" : "s", threads,
+                             o.multistart, o.multistart == 1 ? "" : "s", scan, threads,
                              o.max_time_s > 0 ? fmt::format(", a budget of {:g} s", o.max_time_s) : std::string());
   }
   fit::FitRun run;

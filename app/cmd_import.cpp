@@ -47,7 +47,7 @@ int run_import(const ImportArgs& a) {
     prov.push_back({fmt::format("join_{}", k), res.joined[k]});
     prov.push_back({fmt::format("join_{}_hash", k), file_hash(res.joined[k])});
   }
-  if (res.release_s) prov.push_back({"release", fmt::format("detected at {:.6g} s of the log (time_zero_s)", *res.release_s)});
+  if (res.release_s) prov.push_back({"release", fmt::format("detected at {:.6g} s of the log: the record's time zero", *res.release_s)});
   if (res.window_s) prov.push_back({"window", fmt::format("{:.6g} to {:.6g} s of the log", res.window_s->first, res.window_s->second)});
   if (!res.dropped.empty())
     prov.push_back({"dropped", fmt::format("{} row(s) outside the window that could not be read; the first: {}",
@@ -70,7 +70,7 @@ int run_import(const ImportArgs& a) {
   if (!a.quiet) {
     std::cout << fmt::format("wrote {}: {} channels x {} rows (of {} in the log){}\n", a.out, res.record.channels.size(),
                              res.rows_kept, res.rows_read,
-                             res.release_s ? fmt::format("; release at {:.4g} s (time_zero_s)", *res.release_s) : "");
+                             res.release_s ? fmt::format("; release at {:.4g} s of the log, the record's time zero", *res.release_s) : "");
   }
   return exit_ok;
 }

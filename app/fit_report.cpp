@@ -286,6 +286,11 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
                     {"bounds", "box manifold (clamped steps, no projected line search)"},
                     {"function_tolerance", o.function_tolerance}, {"parameter_tolerance", o.parameter_tolerance},
                     {"gradient_tolerance", o.gradient_tolerance}};
+  if (!o.scan.empty()) {
+    nlohmann::json scan = nlohmann::json::object();
+    for (const auto& sc : o.scan) scan[spec.parameters[static_cast<std::size_t>(sc.spec_index)].id] = sc.points;
+    j["optimizer"]["scan"] = scan;
+  }
   nlohmann::json prof = nlohmann::json::array();
   for (const auto& pr : profiles) {
     nlohmann::json pts = nlohmann::json::array();

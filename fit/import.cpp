@@ -816,8 +816,9 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
                              "tolerated){}",
                              m.release_channel, m.release_threshold_g, m.release_hold_s, m.release_spike_s,
                              numeric_window ? " in window_s" : ""));
-    else
-      rec.time_zero_s = *out.release_s;
+    // the record's time from the release (its time zero, as the case's): the windows
+    // of its observations and of a fit are then times after the release, which a user
+    // knows before the import finds where in the log it lies
   }
   // the window's ends in record time
   std::optional<std::pair<double, double>> window;
@@ -889,10 +890,11 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
   if (!errors.empty()) throw config::ConfigException(errors);
 
   rec.values.assign(rec.channels.size(), {});
+  const double shift = out.release_s ? *out.release_s : 0.0;
   for (std::size_t i = 0; i < t_rec.size(); ++i) {
     const double t = t_rec[i];
     if (window && (t < window->first || t > window->second)) continue;
-    rec.t_s.push_back(t);
+    rec.t_s.push_back(t - shift);
     for (std::size_t c = 0; c < rec.channels.size(); ++c) rec.values[c].push_back(vals[c][i]);
   }
   out.rows_kept = rec.t_s.size();

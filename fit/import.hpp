@@ -20,8 +20,10 @@ namespace icarus::fit {
 struct ImportResult {
   TestRecord record;        // spec, telemetry and time_zero_s; case_path absolute
   std::size_t rows_read = 0, rows_kept = 0;
-  std::optional<double> release_s;  // the detected release, record time, when asked for
-  std::optional<std::pair<double, double>> window_s;  // the rows kept, record time (the map's window_s resolved)
+  // the detected release, when asked for, in the log's time (from its first row); the
+  // record's time then counts from it (its time_zero_s 0)
+  std::optional<double> release_s;
+  std::optional<std::pair<double, double>> window_s;  // the rows kept, the log's time (the map's window_s resolved)
   // rows that could not be read and lay outside the window: "file:line:column: key: message"
   std::vector<std::string> dropped;
   std::vector<std::string> joined;  // the map's `join:` files, as read (their paths)

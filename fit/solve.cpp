@@ -308,11 +308,128 @@ SolveResult solve_nlopt(const FitProblem& p, std::vector<double> z, Method metho
 
 double steady_seconds() { return now_s(); }
 
+namespace {
+// optimizer.scan (docs/fitting.md "A scan for a timing parameter"): the grid's lowest
+// point as the first start. Every point of the product grid of the scanned parameters
+// is simulated with the others at the start; each per-test copy of a scanned parameter
+// takes one value per point (all copies alike), and since it moves only its own test's
+// part of the cost, each test then takes the value of its own lowest part: the grid of
+// shared values is searched for the lowest sum over tests of each test's best part.
+// Returns the start (z) and a note for the termination line; nullopt without a scan.
+struct ScanOutcome {
+  std::vector<double> z;
+  std::string note;
+};
+std::optional<ScanOutcome> scan_start(const FitProblem& p, std::vector<double> z, int threads, const Progress& progress,
+                                      double deadline_s) {
+  const OptimizerSettings& o = p.spec().optimizer;
+  struct Dim {
+    std::string id;
+    std::vector<double> values;  // in the parameter's own units
+    std::vector<int> copies;     // free-parameter indices (one, or one per test)
+    bool per_test = false;
+  };
+  std::vector<Dim> dims;
+  for (const auto& sc : o.scan) {
+    Dim d;
+    d.id = p.spec().parameters[static_cast<std::size_t>(sc.spec_index)].id;
+    for (int j = 0; j < p.num_params(); ++j)
+      if (p.free_params()[j].spec_index == sc.spec_index) {
+        d.copies.push_back(j);
+        d.per_test = p.free_params()[j].test >= 0;
+      }
+    if (d.copies.empty()) continue;  // held here (a profile point, a discrete value)
+    const FreeParam& f = p.free_params()[d.copies[0]];
+    for (int i = 0; i < sc.points; ++i) d.values.push_back(f.lower + (f.upper - f.lower) * i / (sc.points - 1));
+    dims.push_back(std::move(d));
+  }
+  if (dims.empty()) return std::nullopt;
+  // point index = shared part * (per-test grid size) + per-test part
+  std::size_t n_shared = 1, n_test = 1;
+  for (const Dim& d : dims) (d.per_test ? n_test : n_shared) *= d.values.size();
+  const std::size_t n_points = n_shared * n_test, nt = p.tests().size();
+  auto point_values = [&](std::size_t point) {  // each dim's value index at a point
+    std::vector<std::size_t> idx(dims.size());
+    std::size_t a = point / n_test, b = point % n_test;
+    for (std::size_t d = dims.size(); d-- > 0;) {
+      std::size_t& rest = dims[d].per_test ? b : a;
+      idx[d] = rest % dims[d].values.size();
+      rest /= dims[d].values.size();
+    }
+    return idx;
+  };
+  auto set_point = [&](std::vector<double>& zz, const std::vector<std::size_t>& idx, int only_test) {
+    for (std::size_t d = 0; d < dims.size(); ++d)
+      for (int j : dims[d].copies) {
+        const FreeParam& f = p.free_params()[j];
+        if (only_test >= 0 && f.test >= 0 && f.test != only_test) continue;
+        zz[j] = dims[d].values[idx[d]] / f.scale;
+      }
+  };
+  // part[point][k]: test k's half sum of squares at the point (inf: a failed simulation)
+  std::vector<std::vector<double>> part(n_points, std::vector<double>(nt, HUGE_VAL));
+  parallel_for(static_cast<int>(n_points), threads, [&](int point) {
+    if (deadline_s > 0 && now_s() >= deadline_s) return;
+    std::vector<double> zz = z, res(static_cast<std::size_t>(p.num_residuals()));
+    set_point(zz, point_values(static_cast<std::size_t>(point)), -1);
+    if (!p.residuals(zz.data(), res.data(), 1)) return;
+    for (std::size_t k = 0; k < nt; ++k) {
+      const Test& t = p.tests()[k];
+      double c = 0.0;
+      for (std::size_t i = t.offset; i < t.offset + t.count; ++i) c += 0.5 * res[i] * res[i];
+      part[static_cast<std::size_t>(point)][k] = std::isfinite(c) ? c : HUGE_VAL;
+    }
+  });
+  double best_total = HUGE_VAL;
+  std::size_t best_shared = 0;
+  std::vector<std::size_t> best_test(nt, 0);
+  for (std::size_t a = 0; a < n_shared; ++a) {
+    double total = 0.0;
+    std::vector<std::size_t> which(nt, 0);
+    for (std::size_t k = 0; k < nt; ++k) {
+      double lowest = HUGE_VAL;
+      for (std::size_t b = 0; b < n_test; ++b)
+        if (part[a * n_test + b][k] < lowest) { lowest = part[a * n_test + b][k]; which[k] = b; }
+      total += lowest;
+    }
+    if (total < best_total) { best_total = total; best_shared = a; best_test = which; }
+  }
+  std::string note;
+  if (!std::isfinite(best_total) || best_total >= HUGE_VAL) {
+    note = fmt::format("scan of {} points: no point simulated; started from the spec's initial values", n_points);
+    if (progress) progress(note);
+    return ScanOutcome{z, note};
+  }
+  for (std::size_t k = 0; k < nt; ++k) set_point(z, point_values(best_shared * n_test + best_test[k]), static_cast<int>(k));
+  if (n_test == 1 || nt == 0) set_point(z, point_values(best_shared * n_test), -1);
+  std::string at;
+  for (std::size_t d = 0; d < dims.size(); ++d) {
+    const int j0 = dims[d].copies[0];
+    at += fmt::format("{}{} = {:.6g}", d ? ", " : "", dims[d].id, z[j0] * p.free_params()[j0].scale);
+    if (dims[d].copies.size() > 1) at += " (test 1)";
+  }
+  note = fmt::format("scan of {} points, lowest cost {:.6e} at {}", n_points, best_total, at);
+  if (progress) progress(note);
+  return ScanOutcome{z, note};
+}
+}  // namespace
+
+SolveResult solve_from(const FitProblem& p, const Progress& progress, double deadline_s, const std::vector<double>& first);
+
 SolveResult solve(const FitProblem& p, const Progress& progress, double deadline_s) {
+  const int threads = resolve_threads(p.spec().optimizer.threads);
+  const auto scanned = scan_start(p, p.initial_z(), threads, progress, deadline_s);
+  if (!scanned) return solve_from(p, progress, deadline_s, p.initial_z());
+  SolveResult r = solve_from(p, progress, deadline_s, scanned->z);
+  r.termination = scanned->note + "; " + r.termination;
+  return r;
+}
+
+SolveResult solve_from(const FitProblem& p, const Progress& progress, double deadline_s, const std::vector<double>& first) {
   const OptimizerSettings& o = p.spec().optimizer;
   const int threads = resolve_threads(o.threads);
   const int starts = std::max(1, o.multistart);
-  std::vector<std::vector<double>> z0(starts, p.initial_z());
+  std::vector<std::vector<double>> z0(starts, first);
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int s = 1; s < starts; ++s)

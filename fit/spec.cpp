@@ -274,6 +274,32 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
     s.seed = static_cast<std::uint64_t>(o->number_or("seed", 1.0, config::Range{0, 1.8e19}));
     s.multistart = static_cast<int>(o->number_or("multistart", 1.0, config::Range{1, 1e4}));
     s.max_runs = static_cast<int>(o->number_or("max_runs", 1000.0, config::Range{1, 1e6}));
+    if (auto sc = o->optional_map("scan")) {
+      double grid = 1.0;
+      for (const std::string& id : sc->keys()) {
+        const int points = static_cast<int>(sc->number(id, config::Range{2, 1000}));
+        int index = -1;
+        for (std::size_t i = 0; i < spec.parameters.size(); ++i)
+          if (spec.parameters[i].id == id) index = static_cast<int>(i);
+        if (index < 0) {
+          std::string ids;
+          for (const auto& ps : spec.parameters) ids += (ids.empty() ? "" : ", ") + ps.id;
+          sc->error(id, fmt::format("'{}' is not a parameter of this fit (parameters: {})", id, ids));
+          continue;
+        }
+        const ParamSpec& ps = spec.parameters[static_cast<std::size_t>(index)];
+        if (!ps.discrete.empty()) {
+          sc->error(id, "a discrete parameter is fitted at each of its values already; scan a continuous one");
+          continue;
+        }
+        // (every parameter has both bounds, each within 1e12: the grid runs between them)
+        grid *= points;
+        s.scan.push_back({index, points});
+      }
+      // each point is one simulation of every test: a grid of more is a global search
+      if (grid > 10000.0)
+        o->error("scan", fmt::format("the scan's grid has {:.0f} points (the product of its counts); at most 10,000", grid));
+    }
     s.threads = static_cast<int>(o->number_or("threads", 0.0, config::Range{0, 1024}));
     const std::string polish = o->string_or("polish", "true");
     if (polish != "true" && polish != "false") o->error("polish", fmt::format("expected true or false, found '{}'", polish));

@@ -72,6 +72,16 @@ struct OptimizerSettings {
   int max_runs = 1000;             // resource guard: discrete combinations x starts
   std::uint64_t seed = 1;
   int multistart = 1;              // starts (the first is the spec's initial point)
+  // A scan before the local fit (docs/fitting.md "A scan for a timing parameter"): the
+  // cost at `points` evenly spaced values of each of these parameters over its bounds,
+  // the others at their start; the first start is the grid's lowest point. For a timing
+  // unknown whose cost has a basin narrower than its prior uncertainty (a pack's opening
+  // after release: the snatch must line up within about 0.1 s).
+  struct Scan {
+    int spec_index = 0;  // into FitSpec::parameters
+    int points = 0;
+  };
+  std::vector<Scan> scan;
   int threads = 0;                 // 0: hardware concurrency
   DiffMethod diff = DiffMethod::central;
   double relative_step = 1e-5;     // see docs/fitting.md (jaccheck)

@@ -2,7 +2,8 @@
 # Makes the worked examples of docs/drop-campaign.md, as a test house's loggers write them:
 # three drops of one C-9 canopy with ballast payloads of different mass (drop-N), and a
 # campaign of five drops of five canopies drawn from a known population (pop-N; its
-# population fitted in "A campaign of different canopies").
+# population fitted in "A campaign of different canopies"), and a drop logged from
+# before its release (release-1; "From release, step by step").
 # 1. icarus synth: each drop's record at its truth (testdata/README.md, "Drop campaign"):
 #    the first campaign's shared canopy k_RC 135 ft, n 2.3, CDS_RC_scale 1.05; per drop the
 #    payload mass scale and the logger clock's lag; white noise of each channel's sigma,
@@ -88,3 +89,60 @@ for row in "${pop[@]}"; do
   drop "pop-$i" "drop-population-$i" "$((20 + i))" "$off" "${pop_clocks[$((i - 1))]}" "$m" "$k" "$n" "$cds" \
     "drop $i of the population campaign" "Drop $i of the population campaign, its own canopy"
 done
+
+# A drop logged from before its release (docs/drop-campaign.md, "From release, step by
+# step"): the box logs 30 s hanging under the aircraft, the payload is released (record
+# time zero of the synthetic record), the pack opens t_deploy later. Its truth:
+# t_deploy 1.35 s, k_RC 128 ft, n 2.25, CDS_RC_scale 0.97; noise seed 41. The file has
+# what a real box's has: a duplicated instant 25 s before the release (a logger hiccup,
+# outside the window: dropped and listed), and a knock of +0.45 g 0.1 s after the
+# release (the payload's strap snapping tight), which the release detection tolerates.
+release_drop() {
+  local stem=release-1 id=drop-c9-release-1 start="14:20:30"
+  "$icarus" synth configs/cases/drop-test-c9-release.yaml --like testdata/specs/drop-c9-release-box.yaml --id "$stem" \
+    --seed 41 --set t_deploy=1.35 --set k_RC=128 --set n=2.25 --set CDS_RC_scale=0.97 -o "$tmp/$stem" -q
+  {
+    printf 'Zeit;Temp;a_abs;w_abs;p_alt\n'
+    printf 'hh:mm:ss,zzz;\xb0C;g;\xb0/s;m\n'
+    awk -F, -v start="$start" 'NR > 1 {
+      split(start, hms, ":"); ms = (hms[1] * 3600 + hms[2] * 60 + hms[3]) * 1000 + int(($1 + 30.0) * 1000 + 0.5)
+      clock = sprintf("2026-11-05 %02d:%02d:%02d,%03d", int(ms / 3600000), int(ms / 60000) % 60, int(ms / 1000) % 60, ms % 1000)
+      a = $2; if ($1 > 0.099 && $1 < 0.101) a = sprintf("%.12g", a + 0.45)
+      w = $3; p = $4; gsub(/\./, ",", a); gsub(/\./, ",", w); gsub(/\./, ",", p)
+      line = sprintf("%s;21,%d;%s;%s;%s", clock, NR % 10, a, w, p)
+      print line
+      if ($1 > -25.001 && $1 < -24.999) print line }' "$tmp/$stem/telemetry.csv"
+  } > "testdata/logs/$stem.csv"
+  value_of() { awk -v name="  $1:" '$0 == name { f = 1; next } f && /value:/ { print $2; exit }' "$tmp/$stem/record.yaml"; }
+  local peak descent
+  peak=$(value_of opening_peak)
+  descent=$(value_of descent_rate)
+  cat > "testdata/logs/$stem-map.yaml" <<MAP
+# How to read testdata/logs/$stem.csv, the box logger's file of a drop logged from
+# before its release (made by scripts/make-drop-campaign.sh; docs/drop-campaign.md, "From
+# release, step by step"). Time zero is the release, found in the box's |f|: 1 g hanging
+# under the aircraft, about 0.55 g of drag falling at 80 kt, so the threshold lies
+# between them; the window keeps 1.5 s of the hang and 19.5 s after the release.
+schema: icarus-import/1
+format: {separator: ';', decimal: ',', header_lines: 2, names_line: 1, units_line: 2, encoding: latin1}
+time: {column: Zeit, format: clock}
+release: {channel: box_a, threshold_g: 0.75, onset_g: 0.8}
+window_s: {from: release - 1.5, to: release + 19.5}
+record:
+  id: $id
+  kind: drop
+  case: ../../configs/cases/drop-test-c9-release.yaml
+  description: A drop of the C-9 from release, imported from the box logger's file
+channels:
+  # the box's anti-alias filter (8 Hz, a first order) is part of its sensor model
+  box_a: {column: a_abs, raw_unit: g, quantity: specific_force, body: payload, axis: magnitude, location_ft: [0.3, 0.2, -0.4], unit: g, sigma: 0.05, lowpass_hz: 8}
+  box_w: {column: w_abs, raw_unit: °/s, quantity: angular_rate, body: payload, axis: magnitude, unit: deg/s, sigma: 1.0}
+  baro: {column: p_alt, raw_unit: m, quantity: pressure_altitude, body: payload, unit: m, sigma: 0.5, lag_s: 0.4}
+observations:
+  # read off the 200 Hz peak logger, and the tracking
+  opening_peak: {kind: peak, value: $peak, quantity: specific_force, body: payload, axis: magnitude, location_ft: [0.3, 0.2, -0.4], unit: g, sigma: 0.1, window_s: [0.0, 8.0], rate_hz: 200}
+  descent_rate: {kind: mean, value: $descent, quantity: velocity, body: payload, axis: y, unit: m/s, sigma: 0.1, window_s: [12.0, 18.0]}
+MAP
+  "$icarus" import "testdata/logs/$stem.csv" --map "testdata/logs/$stem-map.yaml" -o "testdata/records/$id"
+}
+release_drop

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "fit/import.hpp"
 #include "fit/solve.hpp"
 #include "fit/synth.hpp"
 #include "fit/uncertainty.hpp"
@@ -446,6 +447,33 @@ TEST(FitSpec, ErrorsNameFileLineAndKey) {
   fs::remove(p);
 }
 
+// optimizer.scan names continuous fitted parameters (each has its bounds), on a grid of at most
+// 10,000 points; each refusal names the key.
+TEST(FitSpec, AScanNamesABoundedContinuousParameterOfTheFit) {
+  const fs::path p = fs::temp_directory_path() / "icarus_bad_scan_fitspec.yaml";
+  auto errors_of = [&](const std::string& params, const std::string& scan) {
+    std::ofstream(p) << "schema: icarus-fit/1\ntests:\n  - record: " << src("testdata/records/drop-test-c9")
+                     << "\nparameters:\n" << params << "optimizer: {scan: " << scan << "}\n";
+    try {
+      fit::load_fit_spec(p.string());
+    } catch (const config::ConfigException& e) {
+      return e.errors().format();
+    }
+    return std::string();
+  };
+  const std::string two = "  - {id: k_RC, lower: 50, upper: 300}\n  - {id: k_SRC, lower: 100, upper: 1000}\n";
+  std::string m = errors_of(two, "{k_DC: 10}");
+  EXPECT_NE(m.find("optimizer.scan.k_DC: 'k_DC' is not a parameter of this fit (parameters: k_RC, k_SRC)"), std::string::npos) << m;
+  m = errors_of(two, "{k_RC: 1}");
+  EXPECT_NE(m.find("optimizer.scan.k_RC"), std::string::npos) << m;
+  m = errors_of(two, "{k_RC: 200, k_SRC: 51}");
+  EXPECT_NE(m.find("optimizer.scan: the scan's grid has 10200 points"), std::string::npos) << m;
+  m = errors_of("  - {id: n, discrete: [1, 2]}\n", "{n: 20}");
+  EXPECT_NE(m.find("optimizer.scan.n: a discrete parameter"), std::string::npos) << m;
+  EXPECT_EQ(errors_of(two, "{k_RC: 26}"), "");
+  fs::remove(p);
+}
+
 // The issue's coverage test: noisy records, 20 seeds; the 95 % interval must cover the
 // truth in at least 17 of 20 fits for each parameter. Binomial(20, 0.95): P(<= 16) = 1.6 %.
 // The fits start at the truth: this tests the intervals, not the optimizer.
@@ -616,40 +644,103 @@ TEST(FitCoverage, TheDropCampaignIntervalsHoldTheDocumentedTruth) {
   for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
 }
 
+// The bundled drop logged from before its release (docs/drop-campaign.md, "From release,
+// step by step"; configs/fits/drop-c9-release.yaml), from the nominal canopy and timer,
+// holds each truth of scripts/make-drop-campaign.sh within its 95 % interval: t_deploy
+// 1.35 s, k_RC 128 ft, n 2.25, CDS_RC_scale 0.97, and the release's place between the
+// box's samples: the log's first row is 30 s before the true release, so the record's
+// clock (from the detected release) runs 30 - release_s late (about 0.03 s). One
+// realisation of five intervals: this records the bundled data's outcome (all covered).
+TEST(FitCoverage, TheBundledDropFromReleaseHoldsItsTruth) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a 4 s fit: the optimized build runs it";
+#endif
+  const fit::ImportResult imported = fit::import_log(src("testdata/logs/release-1.csv"), src("testdata/logs/release-1-map.yaml"));
+  ASSERT_TRUE(imported.release_s);
+  const fit::FitSpec spec = fit::load_fit_spec(src("configs/fits/drop-c9-release.yaml"));
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable);
+  const fit::Uncertainty u = uncertainty_of(run);
+  const std::vector<std::pair<std::string, double>> truth = {
+      {"t_deploy", 1.35}, {"k_RC", 128.0}, {"n", 2.25}, {"CDS_RC_scale", 0.97},
+      {"time_offset[drop-c9-release-1]", 30.0 - *imported.release_s}};
+  for (const auto& [label, v] : truth) EXPECT_TRUE(covered(run, u, label, v)) << label << " = " << estimate_of(run, label);
+}
+
 // A drop test from release (docs/formulation.md R-1): the record starts at the release,
 // so the free fall before the pack opens and the deployment to line stretch are in it.
-// From the nominal start (t_deploy 1 s, k_RC 150 ft, n 2) the fit finds the pack's
-// opening time and the fill of a record made at t_deploy 1.25 s, k_RC 135 ft, n 2.3,
-// each within its 95 % interval. Levenberg-Marquardt alone does not: started 0.25 s
-// early, the snatch peaks of model and record miss each other and it walks k_RC to its
-// bound (a timing unknown makes the cost multi-modal); CRS2 with the polish does.
-TEST(Fit, AReleaseRecordGivesTheDeploymentTimeAndTheFill) {
+// The pack's opening time has a cost basin about 0.1 s wide (the snatch of model and
+// record must line up), so a local fit from the nominal 1 s of a record made at 1.55 s
+// ends in another basin; a scan of t_deploy over its bounds (optimizer.scan, every
+// 0.05 s) starts Levenberg-Marquardt in the right one, and the opening time and the
+// fill come back within their 95 % intervals (k_RC 135 ft, n 2.3 from 150 ft, 2).
+TEST(Fit, AScanOfTheOpeningTimeStartsTheFitInItsBasin) {
 #ifdef ICARUS_SANITIZED
-  GTEST_SKIP() << "a global search of three minutes here; the deployment's code runs under the sanitizers in "
-                  "Deployment.*, this fit in the optimized build";
+  GTEST_SKIP() << "two fits of 3-10 s here; the deployment's code runs under the sanitizers in Deployment.*";
 #endif
-  const std::vector<std::pair<Param, double>> truth = {{Param::t_deploy, 1.25}, {Param::k_RC, 135.0}, {Param::n_RC, 2.3}};
-  const SynthRecord rec("drop_release", "configs/cases/drop-test-c9-release.yaml", "testdata/specs/drop-c9-release.yaml",
+  const std::vector<std::pair<Param, double>> truth = {{Param::t_deploy, 1.55}, {Param::k_RC, 135.0}, {Param::n_RC, 2.3}};
+  const SynthRecord rec("drop_release", "configs/cases/drop-test-c9-release.yaml", "testdata/specs/drop-c9-release-box.yaml",
                         truth, 0.0, true, 9);
-  const fit::FitSpec spec = make_spec("drop_release", {&rec}, R"(parameters:
+  const std::string body = R"(parameters:
   - {id: t_deploy, lower: 0.2, upper: 3, scale: 0.01}
   - {id: k_RC, lower: 50, upper: 300, scale: 1}
   - {id: n, lower: 0.5, upper: 4, scale: 0.01}
 channels:
-  default: {window_s: [0.0, 5.0]}
-  events: {window_s: [0.0, 5.0]}
-optimizer: {method: crs2_lm, max_evaluations: 100, seed: 3, threads: 2}
-)");
+  default: {window_s: [-1.5, 19.5]}
+  box_a: {window_s: [0.1, 19.5]}
+)";
+  {  // from the nominal start alone: another basin, far from the noise
+    const fit::FitSpec spec = make_spec("drop_release_local", {&rec}, body + "optimizer: {threads: 2}\n");
+    const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+    ASSERT_TRUE(run.result.usable) << run.result.termination;
+    EXPECT_GT(2.0 * run.result.final_cost / (run.problem->num_residuals() - 3), 10.0)
+        << "s^2 from the nominal start: t_deploy " << estimate_of(run, "t_deploy");
+  }
+  const fit::FitSpec spec = make_spec("drop_release", {&rec}, body + "optimizer: {threads: 2, scan: {t_deploy: 57}}\n");
+  ASSERT_EQ(spec.optimizer.scan.size(), 1u);
   const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
   ASSERT_TRUE(run.result.usable) << run.result.termination;
+  // the grid's lowest point is the grid point next to the truth (1.55 lies on it)
+  EXPECT_NE(run.result.termination.find("scan of 57 points"), std::string::npos) << run.result.termination;
+  EXPECT_NE(run.result.termination.find("t_deploy = 1.55"), std::string::npos) << run.result.termination;
   const fit::Uncertainty u = uncertainty_of(run);
   // one noisy record: each 95 % interval misses 1 time in 20, so the three are checked at
-  // 1.5 half-widths (2.9 sigma: all three hold but 1 time in 100; measured at seed 9
-  // since the fill by distance, docs P-11: n 2.2959 +- 0.0020 against 2.3, 2.1 sigma)
+  // 1.5 half-widths (2.9 sigma: all three hold but 1 time in 100)
   for (const auto& [id, v] : truth) {
     const std::string label(param_info(id).name);
     EXPECT_TRUE(covered_widened(run, u, label, v, 1.5)) << label << " = " << estimate_of(run, label) << ", truth " << v;
   }
+}
+
+// A scanned per-test parameter: each test's copy takes the grid value of its own part of
+// the cost (it moves nothing else), so two drops whose packs opened at 0.7 and 2.1 s are
+// each found from one grid of 29 points, with their shared canopy (noise-free: each back
+// to 1e-3).
+TEST(Fit, AScanOfAPerTestOpeningTimeFindsEachTestsBasin) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "a fit of two records; the optimized build runs it";
+#endif
+  const SynthRecord early("drop_scan_early", "configs/cases/drop-test-c9-release.yaml",
+                          "testdata/specs/drop-c9-release-box.yaml",
+                          {{Param::t_deploy, 0.7}, {Param::k_RC, 120.0}, {Param::n_RC, 2.4}}, 0.0, false);
+  const SynthRecord late("drop_scan_late", "configs/cases/drop-test-c9-release.yaml",
+                         "testdata/specs/drop-c9-release-box.yaml",
+                         {{Param::t_deploy, 2.1}, {Param::k_RC, 120.0}, {Param::n_RC, 2.4}}, 0.0, false);
+  const fit::FitSpec spec = make_spec("drop_scan_two", {&early, &late}, R"(parameters:
+  - {id: t_deploy, lower: 0.2, upper: 3, scale: 0.01, per_test: true}
+  - {id: k_RC, lower: 50, upper: 300, scale: 1}
+  - {id: n, lower: 0.5, upper: 4, scale: 0.01}
+channels:
+  default: {window_s: [-1.5, 19.5]}
+  box_a: {window_s: [0.1, 19.5]}
+optimizer: {threads: 2, scan: {t_deploy: 29}}
+)");
+  const fit::FitRun run = fit::run_fit(spec, fit::load_tests(spec), fit::Progress());
+  ASSERT_TRUE(run.result.usable) << run.result.termination;
+  EXPECT_NEAR(estimate_of(run, "t_deploy[drop_scan_early]"), 0.7, 1e-3);
+  EXPECT_NEAR(estimate_of(run, "t_deploy[drop_scan_late]"), 2.1, 2e-3);
+  EXPECT_NEAR(estimate_of(run, "k_RC"), 120.0, 0.12);
+  EXPECT_NEAR(estimate_of(run, "n"), 2.4, 2.4e-3);
 }
 
 namespace {

@@ -187,9 +187,10 @@ TEST(Import, TheReleaseIsTheStartOfTheFreeFall) {
   EXPECT_NEAR(*res.release_s, expected, 1e-9);
   EXPECT_GT(*res.release_s, 3.95);
   EXPECT_LT(*res.release_s, 4.0);
-  EXPECT_NEAR(res.record.time_zero_s, *res.release_s, 1e-12);
-  EXPECT_NEAR(res.record.t_s.front(), 1.0, 1e-9);
-  EXPECT_NEAR(res.record.t_s.back(), 9.0, 1e-9);
+  // the record's time counts from the release: its time zero
+  EXPECT_EQ(res.record.time_zero_s, 0.0);
+  EXPECT_NEAR(res.record.t_s.front(), 1.0 - *res.release_s, 1e-9);
+  EXPECT_NEAR(res.record.t_s.back(), 9.0 - *res.release_s, 1e-9);
   EXPECT_EQ(res.rows_read, 201u);
   EXPECT_EQ(res.rows_kept, 161u);
 }
@@ -414,7 +415,7 @@ join:
     imu += has_a;
     baro += has_b;
     if (has_b) {  // the pressure altitude of the standard atmosphere at the logged instant
-      const double t_log = rec.t_s[i] + 1.0;
+      const double t_log = rec.t_s[i] + *res.release_s + 1.0;  // record time from the release
       EXPECT_NEAR(rec.values[static_cast<std::size_t>(b)][i], h_ft(t_log), 0.05) << "row " << i;
       EXPECT_NEAR(std::fmod(t_log * 1000.0 + 1e-6, 50.0), 5.0, 1e-3) << "row " << i;
     }
@@ -471,8 +472,8 @@ TEST(Import, BadRowsOutsideTheWindowAreDroppedAndListedInsideRefused) {
   ASSERT_TRUE(res.window_s);
   EXPECT_NEAR(res.window_s->first, *res.release_s - 1.0, 1e-12);
   EXPECT_NEAR(res.window_s->second, 13.45 + 2.0, 1e-9);  // the last sample before 13.5 s: 1 + 6 x 0.45 g
-  EXPECT_NEAR(res.record.t_s.front(), 11.0, 0.05 + 1e-9);
-  EXPECT_LE(res.record.t_s.back(), 15.45 + 1e-9);
+  EXPECT_NEAR(res.record.t_s.front() + *res.release_s, 11.0, 0.05 + 1e-9);  // from the release
+  EXPECT_LE(res.record.t_s.back() + *res.release_s, 15.45 + 1e-9);
   ASSERT_EQ(res.dropped.size(), 2u);
   const std::string log = (d.p / "log.csv").string();
   EXPECT_NE(res.dropped[0].find(log + ":13:6: channels.box_a: column 'AccAbs': 'x' is not a number"), std::string::npos)
@@ -572,6 +573,16 @@ TEST(Import, TheBundledLogsImportToTheBundledRecords) {
     for (std::size_t j = 0; j < bundled.observations.size(); ++j)
       EXPECT_EQ(res.record.observations[j].value, bundled.observations[j].value) << bundled.observations[j].name;
     EXPECT_EQ(fs::canonical(res.record.case_path), fs::canonical(bundled.case_path));
+  }
+  {  // the drop logged from before its release: its time from the detected release
+    const fit::ImportResult res = fit::import_log(src("testdata/logs/release-1.csv"), src("testdata/logs/release-1-map.yaml"));
+    const fit::TestRecord bundled = fit::load_record(src("testdata/records/drop-c9-release-1"));
+    EXPECT_EQ(res.record.time_zero_s, 0.0);
+    expect_same(bundled, res.record, 1e-9);
+    ASSERT_EQ(res.dropped.size(), 1u);  // the duplicated instant 25 s before the release
+    EXPECT_NE(res.dropped[0].find("release-1.csv:104:1: time:"), std::string::npos) << res.dropped[0];
+    ASSERT_TRUE(res.release_s);
+    EXPECT_NEAR(*res.release_s, 30.0, 0.05) << "within a sample of the release, despite the knock after it";
   }
 }
 }  // namespace import_tests
