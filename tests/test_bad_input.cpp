@@ -218,6 +218,35 @@ TEST(BadInput, AStiffLineIsIntegratedNotReportedAsAnAtmosphereError) {
   EXPECT_EQ(r.status, 0) << r.out;
 }
 
+// A bag's force of 1e6 lbf (the strip-out law F tanh(v / 0.1 ft/s) on a 14.5 lb canopy: a
+// damper of time constant 4.5e-8 s) once ran 70 s into the step guard before it was
+// refused; now at its key, before any step, with the largest force the canopy can take
+// (9,013 lbf: m 0.1 ft/s / 5e-6 s), and a force under it runs. The seat's strip-out and
+// stowage forces likewise.
+TEST(BadInput, ABagForceThatWouldStiffenTheRunIsRefusedAtItsKey) {
+  const Scratch s("bagforce");
+  const std::string sys = slurp(src("configs/systems/drop-test-c9.yaml"));
+  const std::string cs = replaced(slurp(src("configs/cases/drop-test-c9-release.yaml")), "system: ../systems/drop-test-c9.yaml",
+                                  "system: " + s.path("sys.yaml"));
+  write(s.d / "case.yaml", cs);
+  write(s.d / "sys.yaml", replaced(sys, "strip_force_lbf: 15.0", "strip_force_lbf: 1.0e6"));
+  expect_refused(run("sim " + s.path("case.yaml") + " -q -o " + s.path("o")),
+                 {"sys.yaml:41:26: components[1].canopy.deployment.strip_force_lbf: 1e+06 lbf on the canopy 'canopy' of 14.5 lb",
+                  "at most 9013 lbf here"},
+                 "strip force 1e6");
+  EXPECT_FALSE(fs::exists(s.path("o")));
+  write(s.d / "sys.yaml", replaced(sys, "strip_force_lbf: 15.0", "strip_force_lbf: 5000"));
+  EXPECT_EQ(run("check " + s.path("case.yaml")).status, 0);
+  const std::string seat = slurp(src("configs/systems/seu3a.yaml"));
+  for (const std::string key : {"strip_out_force_lbf", "line_stowage_force_lbf"}) {
+    const std::size_t at = seat.find(key + ": ");
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = seat.find_first_of(" \n#", at + key.size() + 2);
+    write(s.d / "seat.yaml", seat.substr(0, at) + key + ": 1.0e7" + seat.substr(end));
+    expect_refused(run("check " + s.path("seat.yaml")), {key + ": 1e+07 lbf on the recovery chute"}, key);
+  }
+}
+
 TEST(BadInput, TheWholeFitTimeBudgetSkipsStartsPastTheDeadline) {
   using namespace icarus;
   const Scratch s("budget");

@@ -467,6 +467,26 @@ parachute::FillLaw read_fill_law(MapReader& c) {
 }
 
 // The `recovery_chute:` block: the recovery chute, phases 1-5 (sim/seat/recovery_chute.*; sec. III.G; docs P-1, P-6, P-7).
+// A bag's strip-out and stowage forces act as F tanh(v / 0.1 ft/s) on the point mass they
+// hold back: near v = 0 a damper of F / 0.1 lbf s/ft, whose time constant m 0.1 / F an
+// explicit integrator must resolve. Below 5e-6 s a run of 100 s needs more steps than the
+// integrator's guard allows (HybridOptions::max_steps): refused here, with the largest
+// force this mass can take, instead of after a minute of steps (issue 33: 1e6 lbf on the
+// drop test's 14.5 lb canopy ran 70 s into the guard).
+void check_friction_force(MapReader& r, const std::string& key, double force_lbf, double mass_slug,
+                          const std::string& what) {
+  constexpr double velocity_scale_ft_s = 0.1, min_time_constant_s = 5e-6;
+  if (!(force_lbf > 0.0) || !(mass_slug > 0.0)) return;
+  const double tau_s = mass_slug * velocity_scale_ft_s / force_lbf;
+  if (tau_s >= min_time_constant_s) return;
+  const double run_s = min_time_constant_s * static_cast<double>(HybridOptions{}.max_steps);
+  r.error(key, fmt::format("{:g} lbf on {} of {:.4g} lb is a damper with a time constant of {:.2g} s (the law "
+                           "F tanh(v / {:g} ft/s)): a run of {:g} s would take more than the integrator's {} steps; "
+                           "at most {:.4g} lbf here (a bag's forces are tens of lbf)",
+                           force_lbf, what, mass_slug * units::g0_ft_s2, tau_s, velocity_scale_ft_s, run_s,
+                           HybridOptions{}.max_steps, mass_slug * velocity_scale_ft_s / min_time_constant_s));
+}
+
 void read_recovery_chute(MapReader& root, SeatSystem& s) {
   MapReader c = root.map("recovery_chute");
   auto& rc = s.recovery_chute;
@@ -506,11 +526,13 @@ void read_recovery_chute(MapReader& root, SeatSystem& s) {
   rc.l_SG_ft = c.number("spreader_gun_length_ft", non_negative());
   rc.l_FL_ft = c.number("firing_lanyard_length_ft", non_negative());
   rc.F_OSO_lbf = c.number("strip_out_force_lbf", non_negative());
+  check_friction_force(c, "strip_out_force_lbf", rc.F_OSO_lbf, rc.mass_slug, "the recovery chute");
   if (c.has("deployment_bag")) {  // docs P-7
     MapReader b = c.map("deployment_bag");
     rc.bag = true;
     rc.bag_drag_area_ft2 = b.number("drag_area_ft2", non_negative());
     rc.F_LS_lbf = b.number("line_stowage_force_lbf", non_negative());
+    check_friction_force(b, "line_stowage_force_lbf", rc.F_LS_lbf, rc.mass_slug, "the recovery chute");
     if (b.has("canopy_hold_force_lbf")) {  // docs P-15: the progressive strip
       if (b.has("strip_time_s"))
         b.error("strip_time_s", "give strip_time_s (a timed strip) or canopy_hold_force_lbf (the progressive "
@@ -854,6 +876,8 @@ std::shared_ptr<CanopySpec> read_canopy(MapReader c, Binder& binder, const std::
       d->error("method", fmt::format("expected 'pilot_chute' or 'static_line', found '{}'", method));
     }
     dep.strip_force_lbf = d->number_or("strip_force_lbf", 0.0, non_negative());
+    check_friction_force(*d, "strip_force_lbf", dep.strip_force_lbf, cs->weight_lbf / units::g0_ft_s2,
+                         "the canopy '" + cs->name + "'");
     d->finish();
     cs->deployment = dep;
   }
