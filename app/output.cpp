@@ -76,7 +76,10 @@ std::string trajectory_csv(const Trajectory& t) {
   std::size_t total = s.size();
   for (const auto& p : parts) total += p.size();
   s.reserve(total);
-  for (const auto& p : parts) s += p;
+  for (auto& p : parts) {  // each block freed once copied: the file's text is held once, not twice
+    s += p;
+    std::string().swap(p);
+  }
   return s;
 }
 

@@ -85,12 +85,17 @@ void PeakSet::update(double t, const Vec3& a) {
 
 namespace {
 
-// Resource guard: one more row may not take the trajectory past SimOptions::max_output_bytes.
+// Resource guard: one more row may not take the output past SimOptions::max_output_bytes,
+// counted as what the run holds at its end: each value in memory (8 bytes) and as CSV
+// text (a %.10g cell and its comma: 6.6 bytes on average in a zero/zero trajectory, 8 counted), so that
+// the resident memory stays near the limit (issue 33: a 2 GiB limit on the doubles alone
+// let a run reach 3.1 GB with its CSV).
 void check_output_limit(const Trajectory& traj, const SimOptions& opt, double t, double rate, double t_end) {
+  constexpr std::size_t bytes_per_value = sizeof(double) + 8;
   const std::size_t ncol = traj.channels.size();
-  if ((traj.data.size() + ncol) * sizeof(double) > opt.max_output_bytes)
+  if ((traj.data.size() + ncol) * bytes_per_value > opt.max_output_bytes)
     throw SimulationError(fmt::format(
-        "the trajectory reached the output limit of {} MiB at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
+        "the trajectory reached the output limit of {} MiB (its values in memory and as CSV) at t = {:.6g} s ({} rows of {} channels at {:g} Hz, end "
         "time {:g} s); lower output.rate_hz or end.time_s, or raise the limit (--max-output-mb)",
         opt.max_output_bytes >> 20, t, traj.data.size() / ncol, ncol, rate, t_end));
 }

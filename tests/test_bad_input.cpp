@@ -189,6 +189,18 @@ TEST(BadInput, ResourceGuardsRefuseRunawayWork) {
   expect_refused(run("sim " + s.path("fast.yaml") + " --max-output-mb 8 -o " + s.path("fast")),
                  {"reached the output limit of 8 MiB", "100000 Hz", "output.rate_hz"}, "output guard");
   EXPECT_FALSE(fs::exists(s.d / "fast"));
+  write(s.d / "zz.yaml", s.zz_case);
+  {  // the limit counts each value twice over, in memory and as CSV text (16 bytes): zero/zero
+     // holds about 12 MB of doubles (10,987 rows of 136) and writes 9.6 MB of CSV, so 15 MiB
+     // (which the doubles alone fit) is too little and 30 MiB enough
+    expect_refused(run("sim " + s.path("zz.yaml") + " --max-output-mb 15 -q -o " + s.path("zz15")),
+                   {"reached the output limit of 15 MiB (its values in memory and as CSV)"}, "output guard counts the CSV");
+    const CmdResult ok = run("sim " + s.path("zz.yaml") + " --max-output-mb 30 -q -o " + s.path("zz30"));
+    ASSERT_EQ(ok.status, 0) << ok.out;
+    const auto csv_bytes = fs::file_size(s.path("zz30") + "/trajectory.csv");
+    EXPECT_GT(csv_bytes, 8u << 20);
+    EXPECT_LT(csv_bytes, 30u << 20);
+  }
   // an end time far past the run's real end: no up-front allocation, the run ends on impact
   write(s.d / "long.yaml", replaced(s.zz_case, "time_s: 30.0", "time_s: 30000"));
   const CmdResult l = run("sim " + s.path("long.yaml") + " -q -o " + s.path("long"));
