@@ -385,6 +385,22 @@ void OutputTarget::publish(const FileList& files) {
   if (const std::string why = why_not_replaceable(s.target, s.command); !why.empty())
     throw OutputError(fmt::format("{}: {}", s.target.string(), why));
   fault_point("before-swap");
+  // From the swap until the old output is removed, SIGINT, SIGTERM and SIGHUP wait: the
+  // new output is in place and the old one sits at the temporary name, which the
+  // cleanup handler cannot remove (it is not this run's and not empty), so a signal there
+  // left it behind (issue 33). Delivered when the mask is restored, the signal then
+  // finds the publish complete and nothing to clean.
+  struct SignalsHeld {
+    sigset_t held{}, before{};
+    SignalsHeld() {
+      sigemptyset(&held);
+      for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&held, sig);
+      ::pthread_sigmask(SIG_BLOCK, &held, &before);
+    }
+    ~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &before, nullptr); }
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+  } held_during_swap;
   bool swapped = false;
   if (::renameat2(AT_FDCWD, s.tmp.c_str(), AT_FDCWD, s.target.c_str(), RENAME_NOREPLACE) == 0) {
     swapped = true;

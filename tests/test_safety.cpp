@@ -287,20 +287,33 @@ TEST(FaultInjection, SigtermRemovesTheTemporaryFolderAndTheLock) {
   const fs::path target = d / "target";
   ASSERT_EQ(run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
   const auto old_tree = tree(target);
-  for (const std::string step : {"tmp-created", "file-1", "marker"}) {
+  // before the swap the old output stays; from it, the new one is in place and the old
+  // one, at the temporary name, is removed before the signal is let through (issue 33:
+  // a SIGTERM after the swap left it behind)
+  for (const std::string step : {"tmp-created", "file-1", "marker", "before-swap", "after-swap", "done"}) {
+    const bool after = step == "after-swap" || step == "done";
+    if (after) {  // the old output again, so that the swap has one to put aside
+      ASSERT_EQ(run_env({"sim", zz, "-o", target.string(), "-q", "--set", "T_C_scale=1.05"}).status, 0);
+    }
     const CmdResult k = run_env({"sim", zz, "-o", target.string(), "-q"},
                                 {{"ICARUS_FAULT_AT", step}, {"ICARUS_FAULT_SIGNAL", std::to_string(SIGTERM)}});
     EXPECT_EQ(k.signal, SIGTERM) << step << k.out;
-    EXPECT_EQ(tree(target), old_tree) << step;
+    // (compared whole, not printed: the trees hold whole trajectories)
+    if (after) {
+      EXPECT_TRUE(tree(target) != old_tree) << step << ": the new output is in place";
+    } else {
+      EXPECT_TRUE(tree(target) == old_tree) << step << ": the old output is kept";
+    }
     EXPECT_TRUE(litter(target).empty()) << step << ": " << (litter(target).empty() ? "" : litter(target)[0]);
   }
+  const auto last_tree = tree(target);
   // into a folder whose parents the run made: they go too, and only they
   const fs::path nested = d / "new1" / "new2" / "run";
   const CmdResult k = run_env({"sim", zz, "-o", nested.string(), "-q"},
                               {{"ICARUS_FAULT_AT", "file-1"}, {"ICARUS_FAULT_SIGNAL", std::to_string(SIGTERM)}});
   EXPECT_EQ(k.signal, SIGTERM) << k.out;
   EXPECT_FALSE(fs::exists(d / "new1"));
-  EXPECT_EQ(tree(target), old_tree);
+  EXPECT_TRUE(tree(target) == last_tree);
 }
 
 TEST(FaultInjection, AKilledFitLeavesTheOldFitOrTheNewOneWhole) {
