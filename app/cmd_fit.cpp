@@ -111,7 +111,7 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       tests.push_back({std::move(rec), std::move(m)});
       if (const std::string err = fit::unbound_parameter_error(spec, tests.back().first, tests.back().second);
           !err.empty()) {
-        std::cerr << a.spec << ": " << err << "\n";
+        std::cerr << err << "\n";
         ok = false;
       }
     } catch (const config::ConfigException& e) {
@@ -136,19 +136,32 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
   for (std::size_t i = 0; i < tests.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
       if (tests[i].first.id == tests[k].first.id) {
-        std::cerr << fmt::format("{}: tests[{}]: record id '{}' is also the id of tests[{}] ({}); each test of a fit needs "
-                                 "its own id\n", a.spec, i, tests[i].first.id, k, tests[k].first.dir);
+        std::cerr << fmt::format("{}tests[{}].record: record id '{}' is also the id of tests[{}] ({}); each test of a fit "
+                                 "needs its own id\n",
+                                 i < spec.tests.size() ? spec.tests[i].at.prefix(a.spec) : a.spec + ": ", i,
+                                 tests[i].first.id, k, tests[k].first.dir);
         ok = false;
       }
   // every per-channel setting must name a channel of some test
-  for (const auto& [name, s] : spec.channels) {
+  for (std::size_t c = 0; c < spec.channels.size(); ++c) {
+    const std::string& name = spec.channels[c].first;
     bool any = false;
     for (const auto& [rec, m] : tests) {
       any |= rec.channel_index(name) >= 0;
       for (const auto& o : rec.observations) any |= o.name == name;
     }
     if (!any && ok) {
-      std::cerr << fmt::format("{}: channels.{}: no test record has this channel or observation\n", a.spec, name);
+      std::string have;  // what the records have, to choose from (each name once)
+      std::set<std::string> listed;
+      for (const auto& [rec, m] : tests) {
+        for (const auto& ch : rec.channels)
+          if (listed.insert(ch.name).second) have += (have.empty() ? "" : ", ") + ch.name;
+        for (const auto& o : rec.observations)
+          if (listed.insert(o.name).second) have += (have.empty() ? "" : ", ") + o.name;
+      }
+      const fit::SpecPosition at = c < spec.channel_at.size() ? spec.channel_at[c] : fit::SpecPosition{};
+      std::cerr << fmt::format("{}channels.{}: no test record has this channel or observation (they have: {})\n",
+                               at.prefix(a.spec), name, have.empty() ? "none" : have);
       ok = false;
     }
   }
@@ -164,6 +177,12 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
         ok = false;
       }
   return ok;
+}
+
+// A refusal of the fit problem: as it is when it already starts with the spec's path (a
+// position in the spec: "SPEC:LINE:COL: key: ..."), else under the spec's name.
+std::string spec_refusal(const std::string& spec, const std::string& what) {
+  return what.rfind(spec + ":", 0) == 0 ? what + "\n" : fmt::format("icarus: {}: {}\n", spec, what);
 }
 
 bool show_progress(const FitArgs& a) { return !a.quiet && (a.progress || ::isatty(STDERR_FILENO)); }
@@ -206,7 +225,7 @@ int run_fit_cmd(const FitArgs& a) {
   try {
     run = fit::run_fit(spec, tests, progress);
   } catch (const std::invalid_argument& e) {
-    std::cerr << fmt::format("icarus: {}: {}\n", a.spec, e.what());
+    std::cerr << spec_refusal(a.spec, e.what());
     return exit_bad_input;
   }
   const fit::FitProblem& p = *run.problem;
@@ -270,7 +289,7 @@ int run_fit_cmd(const FitArgs& a) {
         u.flags.push_back(fmt::format("{} of {} bootstrap refits failed: the intervals come from the others", b.failed,
                                       b.replicates));
     } catch (const std::invalid_argument& e) {
-      std::cerr << fmt::format("icarus: {}: {}\n", a.spec, e.what());
+      std::cerr << spec_refusal(a.spec, e.what());
       return exit_bad_input;
     }
   }
@@ -470,7 +489,7 @@ int run_jaccheck(const JacArgs& a) {
   try {
     base_ptr = std::make_unique<fit::FitProblem>(spec, tests, fixed);
   } catch (const std::invalid_argument& e) {
-    std::cerr << fmt::format("icarus: {}: {}\n", a.fit.spec, e.what());
+    std::cerr << spec_refusal(a.fit.spec, e.what());
     return exit_bad_input;
   }
   const fit::FitProblem& base = *base_ptr;
@@ -547,7 +566,7 @@ bool check_fit_inputs(const std::string& spec_path) {
       if (!ps.discrete.empty()) fixed.push_back({ps.id, ps.discrete.front()});
     const fit::FitProblem problem(spec, std::move(tests), fixed);
   } catch (const std::invalid_argument& e) {
-    std::cerr << fmt::format("icarus: {}: {}\n", spec_path, e.what());
+    std::cerr << spec_refusal(spec_path, e.what());
     return false;
   }
   return true;

@@ -19,8 +19,9 @@ std::string unbound_parameter_error(const FitSpec& spec, const TestRecord& recor
     if (ps.kind != ParamKind::model || std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
     std::string list;
     for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
-    return fmt::format("parameters: {} has no effect on the system of test {} ({}; its parameters: {})", ps.id, record.id,
-                       model.system_file, list.empty() ? "none" : list);
+    const std::size_t i = static_cast<std::size_t>(&ps - spec.parameters.data());
+    return fmt::format("{}parameters[{}].id: {} has no effect on the system of test {} ({}; its parameters: {})",
+                       ps.at.prefix(spec.path), i, ps.id, record.id, model.system_file, list.empty() ? "none" : list);
   }
   return "";
 }
@@ -30,17 +31,17 @@ std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec) {
   for (const auto& ts : spec.tests) {
     TestRecord r = load_record(ts.record_dir);
     Model m = config::load_case(r.case_path);
-    if (const std::string err = unbound_parameter_error(spec, r, m); !err.empty())
-      throw std::invalid_argument(spec.path + ": " + err);
+    if (const std::string err = unbound_parameter_error(spec, r, m); !err.empty()) throw std::invalid_argument(err);
     // the test's own measured values over the case's (record.yaml known:); a fit of one
     // of them would fit what was measured
     apply_known(r, m);
     for (const auto& ps : spec.parameters)
       for (const auto& [q, v] : r.known.parameters)
         if (ps.kind == ParamKind::model && ps.model_param == q)
-          throw std::invalid_argument(fmt::format("{}: parameters: {} is known for test {} ({}: known.parameters.{} = "
+          throw std::invalid_argument(fmt::format("{}parameters[{}].id: {} is known for test {} ({}: known.parameters.{} = "
                                                   "{:.6g}): hold it, or leave it out of the record's known values",
-                                                  spec.path, ps.id, r.id, r.yaml_path, ps.id, v));
+                                                  ps.at.prefix(spec.path), &ps - spec.parameters.data(), ps.id, r.id,
+                                                  r.yaml_path, ps.id, v));
     for (const auto& ps : spec.parameters) {
       if (ps.kind != ParamKind::start) continue;
       const auto& k = r.known;
@@ -48,9 +49,10 @@ std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec) {
       if ((speed && k.true_airspeed_ft_s) || (ps.start_field == StartField::altitude_ft && k.altitude_ft) ||
           (ps.start_field == StartField::flight_path_deg && k.flight_path_deg) ||
           (ps.start_field == StartField::heading_deg && k.heading_deg))
-        throw std::invalid_argument(fmt::format("{}: parameters: {} is known for test {} ({}: known.start): hold it, or "
-                                                "leave it out of the record's known values",
-                                                spec.path, ps.id, r.id, r.yaml_path));
+        throw std::invalid_argument(fmt::format("{}parameters[{}].id: {} is known for test {} ({}: known.start): hold it, "
+                                                "or leave it out of the record's known values",
+                                                ps.at.prefix(spec.path), &ps - spec.parameters.data(), ps.id, r.id,
+                                                r.yaml_path));
     }
     t.push_back({std::move(r), std::move(m)});
   }
@@ -147,10 +149,15 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
   for (const auto& f : free_)
     if (!(f.initial >= f.lower && f.initial <= f.upper))
       throw std::invalid_argument(fmt::format(
-          "parameter {} starts at {:g} ({}), outside its bounds [{:g}, {:g}]: give an initial value inside them or "
+          "{}parameter {} starts at {:g} ({}), outside its bounds [{:g}, {:g}]: give an initial value inside them or "
           "widen them",
-          f.label, f.initial, spec.parameters[static_cast<std::size_t>(f.spec_index)].has_initial ? "the spec's initial" : "the case's nominal value or --set",
+          spec.parameters[static_cast<std::size_t>(f.spec_index)].at.prefix(spec.path), f.label, f.initial, spec.parameters[static_cast<std::size_t>(f.spec_index)].has_initial ? "the spec's initial" : "the case's nominal value or --set",
           f.lower, f.upper));
+  // "SPEC:LINE:COL: parameters[i].id: " of a parameter's entry (bare "" without a position)
+  auto where = [&](const ParamSpec& ps) {
+    return ps.at.line > 0 ? ps.at.prefix(spec.path) + fmt::format("parameters[{}].id: ", &ps - spec.parameters.data())
+                          : std::string();
+  };
   for (const auto& ps : spec.parameters)
     if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale ||
          ps.kind == ParamKind::static_error)) {
@@ -161,26 +168,26 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
         if (c >= 0 && ps.kind == ParamKind::static_error) {
           const Quantity q = t.record.channels[static_cast<std::size_t>(c)].sensor.quantity;
           if (q != Quantity::pressure_altitude && q != Quantity::vertical_speed)
-            throw std::invalid_argument(fmt::format("{}: channel '{}' of test {} is not a barometer (pressure_altitude or "
+            throw std::invalid_argument(fmt::format("{}{}: channel '{}' of test {} is not a barometer (pressure_altitude or "
                                                     "vertical_speed): it has no static port",
-                                                    ps.id, ps.channel, t.record.id));
+                                                    where(ps), ps.id, ps.channel, t.record.id));
         }
       }
-      if (!any) throw std::invalid_argument(fmt::format("{}: no test has a channel '{}'", ps.id, ps.channel));
+      if (!any) throw std::invalid_argument(fmt::format("{}{}: no test has a channel '{}'", where(ps), ps.id, ps.channel));
     } else if (ps.kind == ParamKind::mounting || ps.kind == ParamKind::lever) {
       bool any = false;
       for (const auto& t : tests_) any |= t.record.box_channel(ps.channel) >= 0;
       if (!any)
-        throw std::invalid_argument(fmt::format("{}: no test has a sensor box '{}' (a channel's 'box:' in record.yaml)",
-                                                ps.id, ps.channel));
+        throw std::invalid_argument(fmt::format("{}{}: no test has a sensor box '{}' (a channel's 'box:' in record.yaml)",
+                                                where(ps), ps.id, ps.channel));
       if (ps.kind == ParamKind::lever)  // a point off the C.G. needs the body's attitude and rates
         for (const auto& t : tests_) {
           const ModelNames names = model_names(t.model);
           for (const auto& ch : t.record.channels)
             if (ch.sensor.box == ps.channel && !names.is_rigid_body(ch.sensor.body))
               throw std::invalid_argument(fmt::format(
-                  "{}: box '{}' of test {} is on '{}', a point mass: a sensor's lever arm needs a rigid body", ps.id,
-                  ps.channel, t.record.id, ch.sensor.body));
+                  "{}{}: box '{}' of test {} is on '{}', a point mass: a sensor's lever arm needs a rigid body",
+                  where(ps), ps.id, ps.channel, t.record.id, ch.sensor.body));
         }
     }
 

@@ -11,6 +11,19 @@
 
 namespace icarus::fit {
 
+std::string SpecPosition::prefix(const std::string& file) const {
+  return line > 0 ? fmt::format("{}:{}:{}: ", file, line, column) : file + ": ";
+}
+
+namespace {
+SpecPosition position_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
+}  // namespace
+
+
 namespace fs = std::filesystem;
 using config::MapReader;
 
@@ -105,6 +118,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
             t.error("record", fmt::format("no record folder '{}' (resolved against the spec's folder)", ts.record_dir));
         }
         t.finish();
+        ts.at = position_of(tests[i].IsMap() && tests[i]["record"].IsDefined() ? tests[i]["record"] : tests[i]);
         spec.tests.push_back(ts);
       }
     }
@@ -120,6 +134,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
         MapReader p(params[i], fmt::format("parameters[{}]", i), path, errors);
         ParamSpec ps;
         ps.id = p.string("id");
+        ps.at = position_of(params[i]["id"].IsDefined() ? params[i]["id"] : params[i]);
         if (!ps.id.empty() && !seen.insert(ps.id).second) p.error("id", fmt::format("'{}' is listed twice", ps.id));
         bool nuisance = true;
         if (ps.id == "time_offset") {
@@ -253,6 +268,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
       ch->node(name);  // mark used
       spec.channels.push_back({name, read_channel_settings(MapReader(kv.second, "channels." + name, path, errors),
                                                            spec.default_channel)});
+      spec.channel_at.push_back(position_of(kv.first));
     }
     ch->finish();
   }

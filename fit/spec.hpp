@@ -23,6 +23,14 @@ namespace icarus::fit {
 enum class ParamKind { model, time_offset, channel_bias, channel_scale, mounting, static_error, start, lever };
 enum class StartField : int { speed_ktas, true_airspeed_ft_s, altitude_ft, flight_path_deg, heading_deg };
 
+// Where a spec's entry is in its file (1-based; 0: not from a file), for the checks made
+// once the records are read (issue 33: they named the key but not its line).
+struct SpecPosition {
+  int line = 0, column = 0;
+  // "FILE:LINE:COL: " (or "FILE: " without a position)
+  std::string prefix(const std::string& file) const;
+};
+
 struct ParamSpec {
   std::string id;            // as written: "k_RC", "time_offset", "bias.seat_az", "scale.seat_az"
   ParamKind kind = ParamKind::model;
@@ -40,6 +48,7 @@ struct ParamSpec {
   bool population = false;
   std::vector<double> discrete;  // when not empty: fit the others for each value, keep the best
   bool has_initial = false;  // false: the case's nominal value (model) or 0 / 1 (nuisance)
+  SpecPosition at;           // its entry's `id` in the spec file
 };
 
 enum class Loss { none, huber, cauchy, soft_l1 };
@@ -97,6 +106,7 @@ inline StepControl fit_step_control() {
 
 struct TestSpec {
   std::string record_dir;  // resolved against the spec's folder
+  SpecPosition at;
 };
 
 struct FitSpec {
@@ -106,6 +116,7 @@ struct FitSpec {
   std::vector<ParamSpec> parameters;
   ChannelSettings default_channel;
   std::vector<std::pair<std::string, ChannelSettings>> channels;  // by channel name (all tests)
+  std::vector<SpecPosition> channel_at;                            // each one's key in the file
   double event_weight = 1.0;
   std::optional<std::pair<double, double>> event_window_s;  // record time of the markers used
   OptimizerSettings optimizer;

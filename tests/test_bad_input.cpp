@@ -330,9 +330,18 @@ TEST(BadInput, CheckRefusesWhatFitRefusesBeforeItSimulates) {
   Scratch s("check-as-fit");
   const std::string par = "parameters:\n  - {id: k_DC, lower: 20, upper: 80}\n";
   const std::string misspelt = s.spec("misspelt", par + "channels:\n  seat_axx: {weight: 0}\n");
-  expect_refused(run("check " + misspelt), {"channels.seat_axx: no test record has this channel or observation",
-                                            "misspelt.yaml: tests: refused by the checks `icarus fit` makes"},
+  // at its key's line and column, with the channels there are (issue 33: no position)
+  expect_refused(run("check " + misspelt),
+                 {"misspelt.yaml:8:3: channels.seat_axx: no test record has this channel or observation (they have: seat_ax,",
+                  "misspelt.yaml: tests: refused by the checks `icarus fit` makes"},
                  "a misspelt channel setting");
+  // a parameter no test's system binds, a bias of a channel no record has: at the entry
+  const std::string unbound = s.spec("unbound", par + "  - {id: t_deploy, lower: 0.2, upper: 3}\n");
+  expect_refused(run("check " + unbound), {"unbound.yaml:7:10: parameters[1].id: t_deploy has no effect on the system"},
+                 "an unbound parameter");
+  const std::string nobias = s.spec("nobias", par + "  - {id: bias.seat_qq, lower: -1, upper: 1}\n");
+  expect_refused(run("fit " + nobias + " -q -o " + s.path("fit2")),
+                 {"nobias.yaml:7:10: parameters[1].id: bias.seat_qq: no test has a channel 'seat_qq'"}, "a bias of no channel");
   expect_refused(run("fit " + misspelt + " -q -o " + s.path("fit1")), {"channels.seat_axx"}, "the same, fitted");
   const std::string late = s.spec("late", par + "channels:\n  default: {window_s: [500, 600]}\n  events: {weight: 0}\n");
   expect_refused(run("check " + late), {"late.yaml", "no residuals"}, "windows past the record");
