@@ -18,6 +18,7 @@
 #include "fit/solve.hpp"
 #include "fit/spec.hpp"
 #include "fit/uncertainty.hpp"
+#include "fit/validated.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/config/yaml_reader.hpp"
 #include "sim/simulate.hpp"
@@ -46,8 +47,11 @@ Case load(const std::string& path) {
 // The parameter set of a run: the case's nominal values with `params` on top. An unknown
 // name is a KeyError, a parameter the system does not bind or a value outside its range
 // a ValueError (as `icarus sim --set` refuses them).
-ParameterSet parameters_of(const Model& m, const py::dict& params) {
+// validated: a validated case's folder (as `--params`): its shared and held values under
+// `params`.
+ParameterSet parameters_of(const Model& m, const py::dict& params, const std::optional<std::string>& validated) {
   ParameterSet p = m.nominal();
+  if (validated) fit::apply_validated(fit::load_validated(*validated), p);
   const std::vector<Param> bound = bound_parameters(m);
   for (const auto& [k, v] : params) {
     const std::string name = py::str(k);
@@ -76,8 +80,9 @@ struct Run {
   }
 };
 
-Run simulate_case(const Case& c, const py::dict& params, std::optional<double> rate_hz, std::optional<double> end_time_s) {
-  const ParameterSet p = parameters_of(*c.model, params);
+Run simulate_case(const Case& c, const py::dict& params, std::optional<double> rate_hz, std::optional<double> end_time_s,
+                  const std::optional<std::string>& validated) {
+  const ParameterSet p = parameters_of(*c.model, params, validated);
   SimOptions opt;
   if (rate_hz) opt.output_rate_hz = *rate_hz;
   if (end_time_s) opt.end_time_s = *end_time_s;
@@ -92,7 +97,8 @@ Run simulate_case(const Case& c, const py::dict& params, std::optional<double> r
 
 // A fit from its spec: fit.json's content (the estimates, intervals, adequacy, tests),
 // as `icarus fit SPEC` would write it, without the folder.
-py::object run_fit_spec(const std::string& spec_path, int threads, const py::dict& sets) {
+py::object run_fit_spec(const std::string& spec_path, int threads, const py::dict& sets,
+                        const std::optional<std::string>& validated_dir) {
   // `icarus fit --set ID=VALUE` as a dict: a parameter held there for every test, or a
   // fitted one started there (read here, under the GIL)
   std::vector<std::pair<Param, double>> held;
@@ -115,6 +121,23 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
       throw std::invalid_argument(fmt::format("{}: uncertainty.method bootstrap: run it with icarus fit (the module "
                                               "gives classic, newey_west and auto intervals)", spec_path));
     auto tests = fit::load_tests(spec);
+    // validated= is `icarus fit --params`: the case's shared and held values in every
+    // test's nominal (under set=); those the spec does not fit are held, and their
+    // covariance carried into the intervals (below)
+    std::optional<fit::ValidatedCase> validated;
+    std::vector<std::pair<std::string, double>> from_case;
+    if (validated_dir) {
+      validated = fit::load_validated(*validated_dir);
+      for (auto& [rec, model] : tests) {
+        ParameterSet nominal = model.nominal();
+        const auto ids = fit::apply_validated(*validated, nominal);
+        model.set_nominal(nominal);
+        if (&rec == &tests.front().first)
+          for (const auto& id : ids)
+            if (std::none_of(spec.parameters.begin(), spec.parameters.end(), [&](const auto& ps) { return ps.id == id; }))
+              from_case.push_back({id, nominal[*find_param(id)]});
+      }
+    }
     for (const auto& [q, x] : held) {
       bool bound = false;
       for (auto& [rec, model] : tests) {
@@ -144,11 +167,44 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
     bool any_correlated = false;
     for (const auto& ch : adequacy.channels) any_correlated |= !ch.white;
     const fit::IntervalMethod method = fit::interval_method_of(spec.interval_method);
-    const fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated);
+    fit::HeldCovariance carried;
+    if (validated && !from_case.empty()) {
+      try {
+        carried = fit::held_covariance(spec, tests, run.fixed, from_case, *validated, run.result.z, J, nt);
+      } catch (const std::exception& e) {
+        carried.failure = e.what();
+      }
+    }
+    fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated,
+                                                   carried.ids.empty() ? nullptr : &carried.cov_z);
+    if (!carried.ids.empty())
+      u.method_reason += fmt::format("{}with the covariance of {} held from {} carried in (consider covariance)",
+                                     u.method_reason.empty() ? "" : "; ", fmt::join(carried.ids, ", "), *validated_dir);
+    if (!carried.failure.empty())
+      u.flags.push_back(fmt::format("the held values' uncertainty from {} is not in the intervals: {}", *validated_dir,
+                                    carried.failure));
+    // the spec's profiles, as icarus fit computes them
+    std::vector<fit::Profile> profiles;
+    for (const auto& id : spec.profiles) {
+      int j = -1;
+      for (int k = 0; k < p.num_params(); ++k)
+        if (p.free_params()[k].label == id) j = k;
+      if (j < 0) continue;  // a per-test or discrete parameter (the command line says so)
+      profiles.push_back(fit::profile_likelihood(run, tests, id, u.estimate[j], u.std_error[j], u.s2, u.t95,
+                                                 spec.profile_points, nt, fit::Progress()));
+    }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    app::FitOutputs outs = app::build_fit_outputs(run, u, r, {}, wall, "python: icarus.fit(" + spec_path + ")",
+    app::FitOutputs outs = app::build_fit_outputs(run, u, r, profiles, wall, "python: icarus.fit(" + spec_path + ")",
                                                   {spec_path}, nt);
     outs.fit_json["adequacy"] = app::adequacy_json(adequacy, p);
+    for (const auto& [id, v] : from_case)
+      outs.fit_json["fixed"].push_back({{"id", id}, {"value", v}, {"why", "--params " + *validated_dir}});
+    if (!carried.ids.empty()) {
+      nlohmann::json c = {{"from", *validated_dir}, {"method", "consider covariance: S C_h S^T added, S = -(J^T J)^+ J^T J_h"}};
+      for (std::size_t k = 0; k < carried.ids.size(); ++k)
+        c["parameters"].push_back({{"id", carried.ids[k]}, {"std_error", carried.std_error[k]}});
+      outs.fit_json["held_covariance"] = c;
+    }
     fj = std::move(outs.fit_json);
   }
   return to_python(fj);
@@ -205,12 +261,16 @@ PYBIND11_MODULE(icarus, m) {
 
   m.def("load_case", &load, py::arg("path"), "Load a case file (schema icarus-case/1) and its system");
   m.def("simulate", &simulate_case, py::arg("case"), py::arg("params") = py::dict(), py::arg("rate_hz") = py::none(),
-        py::arg("end_time_s") = py::none(),
+        py::arg("end_time_s") = py::none(), py::arg("validated") = py::none(),
         "Run a case with parameters on top of its nominal ones ({'T_C_scale': 1.05}); rate_hz: the output rate "
-        "(default the case's); end_time_s: stop earlier");
+        "(default the case's); end_time_s: stop earlier; validated: a validated case's folder whose values go "
+        "under params (icarus sim --params)");
   m.def("fit", &run_fit_spec, py::arg("spec"), py::arg("threads") = -1, py::arg("set") = py::dict(),
+        py::arg("validated") = py::none(),
         "Run a fit spec (schema icarus-fit/1) and return fit.json's content as a dict; threads: -1 the spec's; "
-        "set: {id: value}, as icarus fit --set (held there, or a fitted parameter started there)");
+        "set: {id: value}, as icarus fit --set (held there, or a fitted parameter started there); validated: a "
+        "validated case's folder, as icarus fit --params (its values held, their covariance carried); the "
+        "spec's profiles are computed as icarus fit computes them");
   m.def("parameters", []() {
     std::vector<py::dict> out;
     for (const auto& info : all_params()) {

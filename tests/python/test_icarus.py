@@ -121,3 +121,50 @@ def test_a_fit_takes_set_as_the_command_line_does():
     assert est["k_DC"]["nominal"] == 46.0
     lo, hi = est["k_DC"]["ci95"]
     assert lo <= 46.0 <= hi
+
+
+def test_a_run_takes_a_validated_case_as_sim_params_does(tmp_path):
+    """validated= is `icarus sim --params`: the case's accepted values under params, the command line's numbers."""
+    case = icarus.load_case(src("configs/cases/drop-test-c9.yaml"))
+    folder = src("configs/validated/drop-test-c9")
+    run = icarus.simulate(case, validated=folder)
+    out = tmp_path / "run"
+    subprocess.run([BIN, "sim", src("configs/cases/drop-test-c9.yaml"), "--params", folder, "-q", "-o", str(out)],
+                   check=True)
+    with open(out / "summary.json") as f:
+        cli = json.load(f)
+    assert run.summary["parameters"] == cli["parameters"]
+    assert abs(run.summary["parameters"]["k_RC"] - 134.97494619586499) < 1e-9
+    assert run.summary["events"] == cli["events"]
+    # params go on top of the validated values
+    on_top = icarus.simulate(case, {"k_RC": 150.0}, validated=folder)
+    assert on_top.summary["parameters"]["k_RC"] == 150.0
+    assert on_top.summary["parameters"]["n"] == cli["parameters"]["n"]
+    with pytest.raises(ValueError, match="validated.yaml"):
+        icarus.simulate(case, validated=str(tmp_path))
+
+
+def test_a_fit_takes_a_validated_case_and_profiles_as_the_command_line_does(tmp_path):
+    """validated= is `icarus fit --params` (the values the spec does not fit held, their covariance carried), and the
+    spec's profiles come back: fit.json's estimates, intervals and profiles as the command line writes them."""
+    spec = tmp_path / "stage2.yaml"
+    spec.write_text("schema: icarus-fit/1\nname: stage2\ntests:\n  - record: " + src("testdata/records/drop-test-c9") +
+                    "\nparameters:\n  - {id: k_SRC, lower: 100, upper: 1000, scale: 10}\n"
+                    "channels:\n  default: {window_s: [0.0, 3.0]}\nprofiles: [k_SRC]\n")
+    folder = src("configs/validated/drop-test-c9")
+    fj = icarus.fit(str(spec), threads=2, validated=folder)
+    out = tmp_path / "fit"
+    subprocess.run([BIN, "fit", str(spec), "--params", folder, "-q", "-o", str(out), "--threads", "2"], check=True)
+    with open(out / "fit.json") as f:
+        cli = json.load(f)
+    assert fj["parameters"][0]["estimate"] == pytest.approx(cli["parameters"][0]["estimate"], rel=1e-12)
+    assert fj["parameters"][0]["ci95"] == pytest.approx(cli["parameters"][0]["ci95"], rel=1e-9)
+    assert fj["held_covariance"]["parameters"] == cli["held_covariance"]["parameters"]
+    assert {h["id"] for h in fj["fixed"] if h["why"].startswith("--params")} == {"k_RC", "n"}
+    assert len(fj["profiles"]) == 1 and fj["profiles"][0]["id"] == "k_SRC"
+    assert fj["profiles"][0]["ci95"] == pytest.approx(cli["profiles"][0]["ci95"], rel=1e-9)
+    # the carried covariance widens k_SRC's interval over the fit without it
+    alone = icarus.fit(str(spec), threads=2, set={"k_RC": 134.97494619586499, "n": 2.0012435180191357})
+    lo, hi = fj["parameters"][0]["ci95"]
+    lo0, hi0 = alone["parameters"][0]["ci95"]
+    assert hi - lo > hi0 - lo0
