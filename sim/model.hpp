@@ -62,6 +62,8 @@ struct RecoveryChute {
   double skirt_radius_ft = 0.0;
   // docs P-11: tau by the distance it moves through the air (clock: t_fRC = k_RC / V as printed)
   parachute::FillLaw fill_law = parachute::FillLaw::clock;
+  // docs P-13: it overinflates (parameters Cx, t_Cx; false: the printed drag area)
+  bool overinflates = false;
   Table coefficients;          // C_TP, C_NP (projected area) vs alpha [deg]
   // Deployment (phases 1-2)
   Vec3 r_SRC_ft = Vec3::Zero(); // seat/man C.G. to the canopy in its container, SMCS

@@ -361,6 +361,63 @@ TEST(Overinflation, TheDropTestsCanopyCarriesCxTimesItsDragAreaUntilTheRampEnds)
 }
 
 
+// P-13 on the seat's recovery chute (its own unit, sim/seat/recovery_chute.*): the seat
+// file's recovery_chute with overinflation_factor 1.4 and overinflation_ramp_s 0.6 binds
+// Cx and t_Cx, and on every row of flight-300kt-5000ft from the fill's start the chute's
+// drag area over S_p tau^n C_D(alpha) CDS_RC_scale is the factor of that instant (Cx while
+// it fills, the ramp back to 1, then 1), to 1e-9; the larger drag area slows the man
+// sooner, so the fill by distance ends later; without the keys the factor is 1 (the
+// printed drag area) and Cx is not bound.
+TEST(Overinflation, TheSeatsRecoveryChuteCarriesCxTimesItsDragAreaUntilTheRampEnds) {
+  const fs::path dir = test::temp_dir("seat_overinflation");
+  const std::string at = "recovery_chute:                  # sec. III.G\n";
+  const std::string seat = test::slurp(src("configs/systems/seu3a.yaml"));
+  ASSERT_NE(seat.find(at), std::string::npos);
+  const Model over = config::load_case(test::case_with_system(
+      dir, "configs/cases/flight-300kt-5000ft.yaml",
+      test::replace_all(seat, at, at + "  overinflation_factor: 1.4\n  overinflation_ramp_s: 0.6\n")));
+  const Model plain = config::load_case(src("configs/cases/flight-300kt-5000ft.yaml"));
+  EXPECT_EQ(over.nominal()[Param::Cx], 1.4);
+  EXPECT_EQ(over.nominal()[Param::t_Cx], 0.6);
+  const auto bound = [](const Model& m, Param q) {
+    const auto b = bound_parameters(m);
+    return std::find(b.begin(), b.end(), q) != b.end();
+  };
+  EXPECT_TRUE(bound(over, Param::Cx) && bound(over, Param::t_Cx));
+  EXPECT_FALSE(bound(plain, Param::Cx) || bound(plain, Param::t_Cx));
+  const RecoveryChute& rc = plain.system.recovery_chute;
+  const double n = plain.nominal()[Param::n_RC], scale = plain.nominal()[Param::CDS_RC_scale];
+  auto factors = [&](const Trajectory& t) {
+    const int ca = t.column("chute.drag_area"), ct = t.column("chute.tau"), cal = t.column("chute.alpha");
+    std::vector<std::pair<double, double>> f;  // (t, factor)
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      const double tau = t.at(r, ct), a_deg = t.at(r, cal);
+      if (!std::isfinite(tau) || tau < 0.2 || !(a_deg < 89.0)) continue;
+      double ctn[2];
+      rc.coefficients.eval(&a_deg, ctn);
+      const auto cf = parachute::drag_lift(ctn[0], ctn[1], a_deg * units::deg);
+      f.push_back({t.at(r, 0), t.at(r, ca) / (parachute::projected_area_ft2(rc.D0_ft) * std::pow(tau, n) * cf.CD * scale)});
+    }
+    return f;
+  };
+  const Trajectory to = simulate(over, over.nominal()), tp = simulate(plain, plain.nominal());
+  const auto full_o = to.event_time("full_inflation"), full_p = tp.event_time("full_inflation");
+  ASSERT_TRUE(full_o && full_p);
+  EXPECT_GT(*full_o, *full_p + 0.1);
+  int filling = 0, ramping = 0, after = 0;
+  for (const auto& [ts, f] : factors(to)) {
+    const double since = ts - *full_o;
+    const double expected = since < 0.0 ? 1.4 : (since < 0.6 ? 1.4 - 0.4 * since / 0.6 : 1.0);
+    EXPECT_NEAR(f, expected, 1e-9) << ts;
+    (since < 0.0 ? filling : since < 0.6 ? ramping : after)++;
+  }
+  EXPECT_GT(filling, 10);
+  EXPECT_GT(ramping, 10);
+  EXPECT_GT(after, 10);
+  for (const auto& [ts, f] : factors(tp)) EXPECT_NEAR(f, 1.0, 1e-9) << ts;
+  fs::remove_all(dir);
+}
+
 // P-14: a reefed canopy. The bundled drop test with two reefed stages (0.15 and 0.45 of
 // the full drag area, cutters at 1.5 and 3 s, fill distances 40 and 60 ft): each stage
 // fills over its own distance flown through the air to its steady fraction and holds it

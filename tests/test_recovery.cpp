@@ -283,8 +283,9 @@ TEST(RecoveryChuteUnit, ItsStageMovesOnlyThroughItsFivePhases) {
   rc.separate();
   EXPECT_EQ(rc.stage(), Stage::on_risers);
   EXPECT_FALSE(rc.before_separation() || rc.full());
-  rc.full_inflation();
+  rc.full_inflation(3.0);
   EXPECT_TRUE(rc.full());
+  EXPECT_EQ(rc.state().t_full_s, 3.0);
 }
 
 TEST(RecoveryChuteUnit, PhaseTwoIsTheCollapsedCanopysDragAndWeightAndPhaseOneReactsTheStripOutOnTheSeat) {

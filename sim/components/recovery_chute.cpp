@@ -31,6 +31,7 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
   // its fill (k_RC, n), drag-area and mass scales (its risers' k_SRC and eta_RC are
   // theirs, the harness damper's c_H the harness's)
   declare_parameters({Param::k_RC, Param::n_RC, Param::CDS_RC_scale, Param::m_RC_scale});
+  if (sys_.recovery_chute.overinflates) declare_parameters({Param::Cx, Param::t_Cx});  // docs P-13
   // sec. III.G: recovery line stretch (the WORD lanyard taut with the container open:
   // its reaction logs it, as the container's opening may), the ends of phases 1, 2
   // (spreader-gun fire, logged by its reaction) and 3 (riser stretch: seat/man
@@ -284,7 +285,7 @@ void RecoveryChuteComponent::witness_values(double, const double* y, double* g) 
 
 void RecoveryChuteComponent::on_witness(int i, double* y, EventControl& ctl) {
   if (i == full_w_) {
-    unit_.full_inflation(state(y));  // phase 5 (docs P-11)
+    unit_.full_inflation(ctl.t_s(), state(y));  // phase 5 (docs P-11)
   } else if (i == canopy_stretch_w_) {
     // docs P-15: the canopy out of its bag; its fill starts (t_fRC = k_RC / V_M)
     unit_.canopy_stretch(state(y), riser_midpoint(y));
@@ -312,7 +313,7 @@ void RecoveryChuteComponent::on_witness(int i, double* y, EventControl& ctl) {
 }
 
 void RecoveryChuteComponent::on_timed(int id, double* y, EventControl& ctl) {
-  if (id == timed_full_inflation) unit_.full_inflation();  // phase 5
+  if (id == timed_full_inflation) unit_.full_inflation(ctl.t_s());  // phase 5
   if (id == timed_canopy_stretch) fire_spreader_gun(airspeed_of(man_->state(y)), ctl);  // docs P-7: t_fRC = k_RC / V_M
 }
 

@@ -509,8 +509,17 @@ void read_recovery_chute(MapReader& root, SeatSystem& s) {
   s.nominal[Param::CDS_RC_scale] = c.number_or("drag_area_scale", 1.0, param_range(Param::CDS_RC_scale));
   s.nominal[Param::m_P_scale] = 1.0;  // a component payload's; a seat system has none
   s.nominal[Param::t_deploy] = 0.0;   // a component canopy's; the seat's sequencer deploys its own
-  s.nominal[Param::Cx] = 1.0;         // a component canopy's overinflation (docs P-13): the seat's has none
+  // docs P-13: its overinflation (CPAS Cx and t_k), bound when given; without it the
+  // printed drag area (1 and 0, as an assembly's unbound parameters)
+  s.nominal[Param::Cx] = 1.0;
   s.nominal[Param::t_Cx] = 0.0;
+  if (c.has("overinflation_factor")) {
+    rc.overinflates = true;
+    s.nominal[Param::Cx] = c.number("overinflation_factor", param_range(Param::Cx));
+    s.nominal[Param::t_Cx] = c.number("overinflation_ramp_s", param_range(Param::t_Cx));
+  } else if (c.has("overinflation_ramp_s")) {
+    c.error("overinflation_ramp_s", "a ramp-down time needs its overinflation_factor (give both, or neither)");
+  }
   // a component canopy's reefed stages (docs P-14): the seat's chute has none (1.0, as an
   // assembly's unbound parameters)
   for (Param p : {Param::reef1_ratio, Param::reef2_ratio, Param::t_disreef1, Param::t_disreef2, Param::k_reef1,

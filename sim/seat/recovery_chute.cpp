@@ -183,7 +183,7 @@ void RecoveryChuteDynamics::before_separation_forces(double t, const double* y, 
     tau = this->tau(t, y);
     const parachute::CanopyLoad cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau,
                                                             false, s_.fill.rate_time_s(V_A.norm()), rho, V_A, r_RRC,
-                                                            p_[Param::CDS_RC_scale]);
+                                                            p_[Param::CDS_RC_scale] * overinflation(t));
     drag_area = cl.drag_area_ft2;
     m_a = cl.added_mass_slug;
     a = (cl.force - Vec3(0.0, m_RC * units::g0_ft_s2, 0.0)) / (m_RC + m_a);
@@ -223,7 +223,8 @@ void RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double* 
   const bool out_of_bag = s_.filling || s_.full;
   if (out_of_bag) {
     cl = parachute::canopy_load(rc.D0_ft, rc.k_SQ, rc.coefficients, p_[Param::n_RC], tau, s_.full,
-                                s_.fill.rate_time_s(V_A.norm()), rho, V_A, r_RRC, p_[Param::CDS_RC_scale]);
+                                s_.fill.rate_time_s(V_A.norm()), rho, V_A, r_RRC,
+                                p_[Param::CDS_RC_scale] * overinflation(t));
   } else {  // docs P-7: still stripping out of its bag, the bag's drag
     cl.drag_area_ft2 = rc.bag_drag_area_ft2;
     cl.force = -0.5 * rho * rc.bag_drag_area_ft2 * V_A.norm() * V_A;
@@ -242,6 +243,13 @@ void RecoveryChuteDynamics::on_risers_forces(double t, const double* y, double* 
     d->alpha_rad = cl.alpha_rad;
     d->added_mass_slug = cl.added_mass_slug;
   }
+}
+
+// docs P-13, as the canopy component's: Cx while it fills, ramping back to 1 over t_Cx
+// from full inflation (the printed drag area, exactly 1, without the seat file's keys)
+double RecoveryChuteDynamics::overinflation(double t) const {
+  if (!rc_.overinflates) return 1.0;
+  return parachute::overinflation_factor(p_[Param::Cx], s_.full, t - s_.t_full_s, p_[Param::t_Cx]);
 }
 
 }  // namespace icarus

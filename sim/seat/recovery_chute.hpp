@@ -46,6 +46,7 @@ class RecoveryChuteDynamics {
     Stage stage = Stage::packed;
     bool out = false;             // out of its container: its slice is integrated (chute_active)
     bool full = false;            // after full_inflation (phase 5)
+    double t_full_s = 0.0;        // when (docs P-13: the overinflation's ramp starts there)
     // t_SG (= t_LSRC): spreader-gun fire, start of filling; t_fRC = k_RC / V there
     parachute::FillProgress fill;
     bool filling = false;         // from spreader-gun fire (with a bag, docs P-7: canopy stretch)
@@ -107,13 +108,18 @@ class RecoveryChuteDynamics {
   // the risers of their own length (moved toward their attach midpoint by s: their
   // stretch, so their pull, unchanged), its velocity kept (the canopy's momentum).
   void canopy_stretch(double* y, const Vec3& suspension_E);
-  void full_inflation() { s_.full = true; }
+  void full_inflation(double t) {
+    s_.full = true;
+    s_.t_full_s = t;
+  }
   // docs P-11: tau reached 1 (the fill by distance); tau is held at 1 from now (y: as
   // the forces functions get it).
-  void full_inflation(double* y) {
-    s_.full = true;
+  void full_inflation(double t, double* y) {
+    full_inflation(t);
     y[slice_ + point_states] = 1.0;
   }
+  // docs P-13: its drag area over the printed one at t (1 without overinflation)
+  double overinflation(double t) const;
   // docs P-11, the fill by distance: tau - 1, the guard of full inflation (y: as the
   // forces functions get it)
   double full_inflation_guard(const double* y) const { return y[slice_ + point_states] - 1.0; }
