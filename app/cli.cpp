@@ -18,6 +18,7 @@
 #include "app/output.hpp"
 #include "app/sim_report.hpp"
 #include "fit/files.hpp"
+#include "fit/import.hpp"
 #include "fit/record.hpp"
 #include "fit/spec.hpp"
 #include "sim/config/loader.hpp"
@@ -117,6 +118,11 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
     if (schema == "icarus-sweep/1") {  // what `icarus sweep` refuses before it runs
       what = "sweep specification";
       fit::load_sweep_spec(path);
+      return {};
+    }
+    if (schema == "icarus-import/1") {  // a logger file's map: everything but the log
+      what = "import map";
+      fit::check_import_map(path);
       return {};
     }
     if (schema == "icarus-record/1") {

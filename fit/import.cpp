@@ -699,7 +699,7 @@ SourceRows read_rows(const Source& src, const std::string& map_path, const MapRe
   return out;
 }
 
-ImportResult import_unguarded(const std::string& log_path, const std::string& map_path) {
+ImportResult import_unguarded(const std::string& log_path, const std::string& map_path, bool map_only = false) {
   ErrorList errors;
   ImportResult out;
   TestRecord& rec = out.record;
@@ -754,6 +754,7 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
                  fmt::format("'{}' is not a specific force: the release is the free fall of |f|", m.release_channel));
   }
   if (!errors.empty()) throw config::ConfigException(errors);
+  if (map_only) return out;  // `icarus check MAP`: the map and its case, no log read
 
   // ---- the log files
   for (std::size_t k = 1; k < m.sources.size(); ++k) out.joined.push_back(m.sources[k].log_path);
@@ -918,6 +919,10 @@ ImportResult import_unguarded(const std::string& log_path, const std::string& ma
 
 ImportResult import_log(const std::string& log_path, const std::string& map_path) {
   return config::with_yaml_errors(map_path, [&] { return import_unguarded(log_path, map_path); });
+}
+
+void check_import_map(const std::string& map_path) {
+  config::with_yaml_errors(map_path, [&] { return import_unguarded("", map_path, true); });
 }
 
 }  // namespace icarus::fit

@@ -31,6 +31,10 @@ struct ImportResult {
 
 // Throws config::ConfigException with every problem found (map or log file). The map's
 // `join:` files (relative to the map) are read beside log_path, on its clock.
+// The map alone, as `icarus check` reads it: its layout, channels, observations, window,
+// release block and the case they name, every problem with file:line:column (throws
+// config::ConfigException); no log is read.
+void check_import_map(const std::string& map_path);
 ImportResult import_log(const std::string& log_path, const std::string& map_path);
 
 }  // namespace icarus::fit

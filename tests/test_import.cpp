@@ -557,6 +557,27 @@ TEST(Import, MalformedLogsAndMapsAreRefusedWithFileLineAndColumn) {
 
 // The bundled campaigns (scripts/make-drop-campaign.sh): each raw log with its map
 // imports to the bundled record, times, values, observations and time zero alike.
+// `icarus check MAP` reads an import map as import does, without its log: the bundled
+// maps pass; a bad one is refused at each key's line and column, exit 2.
+TEST(Import, CheckReadsAMapWithoutItsLog) {
+  for (const std::string stem : {"drop-1", "pop-3", "release-1"}) {
+    const test::CmdResult r = test::run_icarus("check " + src("testdata/logs/" + stem + "-map.yaml"));
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("ok (import map)"), std::string::npos) << r.out;
+  }
+  Dir d("check-map");
+  std::ofstream(d.p / "map.yaml") << "schema: icarus-import/1\nformat: {separator: ';'}\ntime: {column: Zeit, format: clok}\n"
+                                     "record: {id: x, kind: drop, case: "
+                                  << src("configs/cases/drop-test-c9.yaml")
+                                  << "}\nchannels:\n  a: {column: A, quantity: specific_force, body: payloadd, axis: "
+                                     "magnitude, unit: g, sigma: 0.1}\n";
+  const test::CmdResult r = test::run_icarus("check " + (d.p / "map.yaml").string());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("map.yaml:3:30: time.format: unknown time format 'clok'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("map.yaml:6:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("channels.a.body: the model has no body 'payloadd'"), std::string::npos) << r.out;
+}
+
 TEST(Import, TheBundledLogsImportToTheBundledRecords) {
   // the one-canopy campaign's three drops and the population campaign's five
   for (int i = 1; i <= 8; ++i) {
