@@ -280,9 +280,9 @@ void read_layout(MapReader& r, Source& src) {
     if (dec == "." || dec == ",") src.decimal = dec[0];
     else f->error("decimal", fmt::format("'{}' is not a decimal mark (one of: '.', ',')", dec));
     if (src.decimal == ',' && src.separator == ',') f->error("decimal", "a decimal comma needs another separator (';' or tab)");
-    src.header_lines = static_cast<int>(f->number_or("header_lines", 1, config::between(0, 100)));
-    src.names_line = static_cast<int>(f->number_or("names_line", 1, config::between(1, 100)));
-    src.units_line = static_cast<int>(f->number_or("units_line", 0, config::between(0, 100)));
+    src.header_lines = static_cast<int>(f->whole_number_or("header_lines", 1, config::between(0, 100)));
+    src.names_line = static_cast<int>(f->whole_number_or("names_line", 1, config::between(1, 100)));
+    src.units_line = static_cast<int>(f->whole_number_or("units_line", 0, config::between(0, 100)));
     if (src.names_line > src.header_lines) f->error("names_line", "must be one of the header lines (1 to header_lines)");
     if (src.units_line > src.header_lines) f->error("units_line", "must be one of the header lines (1 to header_lines)");
     const std::string enc = f->string_or("encoding", "utf-8");

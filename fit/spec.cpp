@@ -284,16 +284,16 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
       for (const auto& [k, v] : methods) names += (names.empty() ? "" : ", ") + std::string(v);
       o->error("method", fmt::format("unknown method '{}' ({})", m, names));
     }
-    s.max_iterations = static_cast<int>(o->number_or("max_iterations", s.max_iterations, config::Range{1, 1e6}));
-    s.max_evaluations = static_cast<int>(o->number_or("max_evaluations", s.max_evaluations, config::Range{1, 1e9}));
+    s.max_iterations = static_cast<int>(o->whole_number_or("max_iterations", s.max_iterations, config::Range{1, 1e6}));
+    s.max_evaluations = static_cast<int>(o->whole_number_or("max_evaluations", s.max_evaluations, config::Range{1, 1e9}));
     s.max_time_s = o->number_or("max_time_s", 0.0, config::non_negative());
-    s.seed = static_cast<std::uint64_t>(o->number_or("seed", 1.0, config::Range{0, 1.8e19}));
-    s.multistart = static_cast<int>(o->number_or("multistart", 1.0, config::Range{1, 1e4}));
-    s.max_runs = static_cast<int>(o->number_or("max_runs", 1000.0, config::Range{1, 1e6}));
+    s.seed = static_cast<std::uint64_t>(o->whole_number_or("seed", 1.0, config::Range{0, 1.8e19}));
+    s.multistart = static_cast<int>(o->whole_number_or("multistart", 1.0, config::Range{1, 1e4}));
+    s.max_runs = static_cast<int>(o->whole_number_or("max_runs", 1000.0, config::Range{1, 1e6}));
     if (auto sc = o->optional_map("scan")) {
       double grid = 1.0;
       for (const std::string& id : sc->keys()) {
-        const int points = static_cast<int>(sc->number(id, config::Range{2, 1000}));
+        const int points = static_cast<int>(sc->whole_number(id, config::Range{2, 1000}));
         int index = -1;
         for (std::size_t i = 0; i < spec.parameters.size(); ++i)
           if (spec.parameters[i].id == id) index = static_cast<int>(i);
@@ -316,7 +316,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
       if (grid > 10000.0)
         o->error("scan", fmt::format("the scan's grid has {:.0f} points (the product of its counts); at most 10,000", grid));
     }
-    s.threads = static_cast<int>(o->number_or("threads", 0.0, config::Range{0, 1024}));
+    s.threads = static_cast<int>(o->whole_number_or("threads", 0.0, config::Range{0, 1024}));
     const std::string polish = o->string_or("polish", "true");
     if (polish != "true" && polish != "false") o->error("polish", fmt::format("expected true or false, found '{}'", polish));
     s.polish = polish == "true";
@@ -355,8 +355,8 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
       if (spec.interval_method != "bootstrap") un->error(un->has("replicates") ? "replicates" : "seed", "only for method: bootstrap");
       // each replicate is a whole refit: 20 is the least a 95 % percentile interval
       // can be read from, 10,000 a day of refits for a fit of seconds
-      spec.bootstrap_replicates = static_cast<int>(un->number_or("replicates", 200, config::between(20, 10000)));
-      spec.bootstrap_seed = static_cast<std::uint64_t>(un->number_or("seed", 1, config::between(0, 4294967295.0)));
+      spec.bootstrap_replicates = static_cast<int>(un->whole_number_or("replicates", 200, config::between(20, 10000)));
+      spec.bootstrap_seed = static_cast<std::uint64_t>(un->whole_number_or("seed", 1, config::between(0, 4294967295.0)));
     }
     if (spec.interval_method == "bootstrap") {
       // the bootstrap resamples plain residuals: a robust loss has none to resample
@@ -385,7 +385,7 @@ static FitSpec load_fit_spec_unguarded(const std::string& path) {
         spec.profiles.push_back(id);
       }
   }
-  spec.profile_points = static_cast<int>(r.number_or("profile_points", 7.0, config::Range{3, 101}));
+  spec.profile_points = static_cast<int>(r.whole_number_or("profile_points", 7.0, config::Range{3, 101}));
   r.finish();
   if (!errors.empty()) throw config::ConfigException(errors);
   return spec;

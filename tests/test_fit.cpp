@@ -447,6 +447,32 @@ TEST(FitSpec, ErrorsNameFileLineAndKey) {
   fs::remove(p);
 }
 
+// Counts are whole numbers: 2.5 starts, 10.5 iterations, a scan of 20.5 points or 7.5
+// profile points are refused at their key (issue 33: they were truncated silently).
+TEST(FitSpec, CountsAreWholeNumbers) {
+  const fs::path p = fs::temp_directory_path() / "icarus_counts_fitspec.yaml";
+  auto errors_of = [&](const std::string& tail) {
+    std::ofstream(p) << "schema: icarus-fit/1\ntests:\n  - record: " << src("testdata/records/drop-test-c9")
+                     << "\nparameters:\n  - {id: k_RC, lower: 50, upper: 300}\n" << tail;
+    try {
+      fit::load_fit_spec(p.string());
+    } catch (const config::ConfigException& e) {
+      return e.errors().format();
+    }
+    return std::string();
+  };
+  for (const auto& [tail, key] : std::vector<std::pair<std::string, std::string>>{
+           {"optimizer: {multistart: 2.5}\n", "optimizer.multistart"},
+           {"optimizer: {max_iterations: 10.5}\n", "optimizer.max_iterations"},
+           {"optimizer: {scan: {k_RC: 20.5}}\n", "optimizer.scan.k_RC"},
+           {"profiles: [k_RC]\nprofile_points: 7.5\n", "profile_points"}}) {
+    const std::string m = errors_of(tail);
+    EXPECT_NE(m.find(key + ": expected a whole number, found"), std::string::npos) << tail << m;
+  }
+  EXPECT_EQ(errors_of("optimizer: {multistart: 3, max_iterations: 1e2}\n"), "");
+  fs::remove(p);
+}
+
 // optimizer.scan names continuous fitted parameters (each has its bounds), on a grid of at most
 // 10,000 points; each refusal names the key.
 TEST(FitSpec, AScanNamesABoundedContinuousParameterOfTheFit) {

@@ -406,6 +406,24 @@ double MapReader::number_or(const std::string& key, double fallback, Range r) {
   return number(key, r);
 }
 
+double MapReader::whole_number(const std::string& key, Range r) {
+  const std::size_t before = errors_->size();
+  const double x = number(key, r);
+  if (errors_->size() == before && has(key) && x != std::floor(x)) {
+    error_at(node(key), key, fmt::format("expected a whole number, found {:g}", x));
+    return std::floor(x);
+  }
+  return x;
+}
+
+double MapReader::whole_number_or(const std::string& key, double fallback, Range r) {
+  if (!has(key)) {
+    used_.insert(key);
+    return fallback;
+  }
+  return whole_number(key, r);
+}
+
 std::string MapReader::string(const std::string& key) {
   YAML::Node n = node(key);
   if (!n.IsDefined()) return {};

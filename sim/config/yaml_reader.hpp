@@ -129,6 +129,10 @@ class MapReader {
 
   double number(const std::string& key, Range r = {});
   double number_or(const std::string& key, double fallback, Range r = {});
+  // A count, a line number, a seed: a number as number() reads it that must be whole
+  // (2.5 starts or 1e3.5 iterations are refused, not truncated: issue 33).
+  double whole_number(const std::string& key, Range r = {});
+  double whole_number_or(const std::string& key, double fallback, Range r = {});
   std::string string(const std::string& key);
   std::string string_or(const std::string& key, const std::string& fallback);
   Vec3 vec3(const std::string& key);
