@@ -120,6 +120,11 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
       fit::load_sweep_spec(path);
       return {};
     }
+    if (schema == "icarus-validated/1") {  // an accepted case: its values, covariance, criteria
+      what = "validated case";
+      fit::load_validated(fs::path(path).parent_path().string());
+      return {};
+    }
     if (schema == "icarus-import/1") {  // a logger file's map: everything but the log
       what = "import map";
       fit::check_import_map(path);
@@ -139,6 +144,26 @@ config::ErrorList check_any_file(const std::string& f, std::string& what) {
     }
   } catch (const config::ConfigException& e) {
     return e.errors();
+  }
+  if (schema != "icarus-system/1" && schema != "icarus-case/1") {
+    // none of the kinds check reads: say which those are (a criteria file, a validated
+    // case's validated.yaml or fit.json are read by the command that takes them)
+    config::ErrorList e;
+    config::ConfigError err{path, 0, 0, "schema",
+                            fmt::format("{}: check reads systems (icarus-system/1), cases (icarus-case/1), fit specs "
+                                        "(icarus-fit/1), sweeps (icarus-sweep/1), records and channel specs "
+                                        "(icarus-record/1), import maps (icarus-import/1) and validated cases (icarus-validated/1)",
+                                        schema.empty() ? "no schema line" : "schema '" + schema + "' is not one of them")};
+    config::ErrorList loaded;
+    if (const auto n = config::load_yaml_file(path, loaded)) {  // at the schema line, or the file's start
+      const YAML::Node at = (*n)["schema"] ? (*n)["schema"] : *n;
+      err.line = at.Mark().line + 1;
+      err.column = at.Mark().column + 1;
+    } else {
+      return loaded;
+    }
+    e.add(err);
+    return e;
   }
   return config::check_file(path, &what);
 }
@@ -281,12 +306,13 @@ int run_cli(int argc, char** argv, bool parse_only) {
   app.footer("Run 'icarus SUBCOMMAND --help' for the options of one subcommand.");
 
   std::vector<std::string> check_files;
-  auto* check = app.add_subcommand("check", "Validate system or case files without running them");
+  auto* check = app.add_subcommand("check", "Validate input files without running them (what the commands that read them refuse)");
   check->add_option("FILE", check_files,
-                    "YAML files (icarus-system/1, icarus-case/1, icarus-fit/1, icarus-record/1) or record folders")
+                    "YAML files (icarus-system/1, icarus-case/1, icarus-fit/1, icarus-sweep/1, icarus-record/1, "
+                    "icarus-import/1, icarus-validated/1) or record folders")
       ->required()->check(CLI::ExistingPath);
   check->footer("Example:\n  icarus check configs/systems/seu3a.yaml configs/cases/zero-zero.yaml \\\n"
-                "      configs/fits/sled-joint.yaml testdata/records/sled-300kt\n"
+                "      configs/fits/sled-joint.yaml testdata/records/sled-300kt testdata/logs/drop-1-map.yaml\n"
                 "Exit status: 0 all valid, 2 any error (each printed as file:line:column: key: message).");
 
   std::string params_case, params_validated;

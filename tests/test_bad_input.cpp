@@ -324,6 +324,29 @@ TEST(BadInput, SilentAcceptancesOfTheAuditAreRefusedWhereTheyAre) {
   EXPECT_FALSE(fs::exists(bad_name));
 }
 
+// `check` reads a validated case's validated.yaml as --params does, and a file of no kind
+// it reads (no schema line, or another one) gets the list of those it does, at the
+// schema line.
+TEST(BadInput, CheckReadsAValidatedCaseAndNamesTheKindsItReads) {
+  Scratch s("check-kinds");
+  const CmdResult v = run("check " + src("configs/validated/drop-test-c9/validated.yaml"));
+  EXPECT_EQ(v.status, 0) << v.out;
+  EXPECT_NE(v.out.find("ok (validated case)"), std::string::npos) << v.out;
+  const std::string text = slurp(src("configs/validated/drop-test-c9/validated.yaml"));
+  write(s.d / "bad" / "validated.yaml", replaced(text, "std_error: 0.032916930679540643", "std_error: -1"));
+  write(s.d / "bad" / "spec.yaml", slurp(src("configs/validated/drop-test-c9/spec.yaml")));
+  expect_refused(run("check " + s.path("bad/validated.yaml")),
+                 {"validated.yaml:11:67: parameters[0].std_error: value -1 is out of range: must be >= 0"},
+                 "a negative standard error");
+  write(s.d / "none.yaml", "# criteria\nrms_over_sigma: 1.5\n");
+  expect_refused(run("check " + s.path("none.yaml")),
+                 {"none.yaml:2:1: schema: no schema line: check reads systems (icarus-system/1)", "icarus-validated/1"},
+                 "no schema");
+  write(s.d / "other.yaml", "schema: icarus-foo/1\n");
+  expect_refused(run("check " + s.path("other.yaml")), {"other.yaml:1:9: schema: schema 'icarus-foo/1' is not one of them"},
+                 "another schema");
+}
+
 // Issue 34: `check` passes nothing `fit` refuses before it simulates: a channel setting
 // no record has (a misspelt name), windows that hold no sample of the record.
 TEST(BadInput, CheckRefusesWhatFitRefusesBeforeItSimulates) {
