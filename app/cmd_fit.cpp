@@ -73,6 +73,7 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
   bool ok = true;
   std::set<Param> bound_any;              // what some test's system binds
   std::set<std::string> bound_systems;
+  std::vector<std::size_t> spec_index;  // of each loaded test in spec.tests (a record that fails to load is skipped)
   for (const auto& t : spec.tests) {
     try {
       fit::TestRecord rec = fit::load_record(t.record_dir);
@@ -109,6 +110,7 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       inputs.push_back(m.case_file);
       inputs.push_back(m.system_file);
       tests.push_back({std::move(rec), std::move(m)});
+      spec_index.push_back(static_cast<std::size_t>(&t - spec.tests.data()));
       if (const std::string err = fit::unbound_parameter_error(spec, tests.back().first, tests.back().second);
           !err.empty()) {
         std::cerr << err << "\n";
@@ -138,8 +140,8 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
       if (tests[i].first.id == tests[k].first.id) {
         std::cerr << fmt::format("{}tests[{}].record: record id '{}' is also the id of tests[{}] ({}); each test of a fit "
                                  "needs its own id\n",
-                                 i < spec.tests.size() ? spec.tests[i].at.prefix(a.spec) : a.spec + ": ", i,
-                                 tests[i].first.id, k, tests[k].first.dir);
+                                 spec.tests[spec_index[i]].at.prefix(a.spec), spec_index[i], tests[i].first.id,
+                                 spec_index[k], tests[k].first.dir);
         ok = false;
       }
   // every per-channel setting must name a channel of some test
@@ -252,21 +254,11 @@ int run_fit_cmd(const FitArgs& a) {
     std::vector<std::pair<std::string, double>> from_case;
     for (const HeldValue& h : held)
       if (h.why == "--params " + a.params_dir) from_case.push_back({h.id, h.value});
-    try {
-      carried = fit::held_covariance(spec, tests, run.fixed, from_case, fit::load_validated(a.params_dir), run.result.z,
-                                     J, threads);
-    } catch (const std::exception& e) {
-      carried.failure = e.what();
-    }
+    carried = carry_held_covariance(run, tests, from_case, fit::load_validated(a.params_dir), J, threads);
   }
   fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated,
                                                  carried.ids.empty() ? nullptr : &carried.cov_z);
-  if (!carried.ids.empty())
-    u.method_reason += fmt::format("{}with the covariance of {} held from {} carried in (consider covariance)",
-                                   u.method_reason.empty() ? "" : "; ", fmt::join(carried.ids, ", "), a.params_dir);
-  if (!carried.failure.empty())
-    u.flags.push_back(fmt::format("the held values' uncertainty from {} is not in the intervals: {}", a.params_dir,
-                                  carried.failure));
+  note_held_covariance(u, carried, a.params_dir);
   if (method == fit::IntervalMethod::bootstrap) {
     // percentile intervals and standard errors from refits of resampled residuals
     try {
@@ -331,12 +323,7 @@ int run_fit_cmd(const FitArgs& a) {
     // every test: fit.json says so, and `icarus accept` keeps it with the accepted set
     // (an earlier stage of a staged fit); for a fitted one it was only the start
     for (const HeldValue& h : held) outs.fit_json["fixed"].push_back({{"id", h.id}, {"value", h.value}, {"why", h.why}});
-    if (!carried.ids.empty()) {
-      nlohmann::json c = {{"from", a.params_dir}, {"method", "consider covariance: S C_h S^T added, S = -(J^T J)^+ J^T J_h"}};
-      for (std::size_t k = 0; k < carried.ids.size(); ++k)
-        c["parameters"].push_back({{"id", carried.ids[k]}, {"std_error", carried.std_error[k]}});
-      outs.fit_json["held_covariance"] = c;
-    }
+    if (!carried.ids.empty()) outs.fit_json["held_covariance"] = held_covariance_json(carried, a.params_dir);
     if (population) {
       outs.fit_json["population"] = fit::population_json(*population);
       outs.files.push_back({"population.yaml", fit::population_yaml(*population)});

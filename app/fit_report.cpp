@@ -314,4 +314,31 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   return out;
 }
 
+fit::HeldCovariance carry_held_covariance(const fit::FitRun& run, const std::vector<std::pair<fit::TestRecord, Model>>& tests,
+                                          const std::vector<std::pair<std::string, double>>& held,
+                                          const fit::ValidatedCase& validated, const std::vector<double>& J, int threads) {
+  fit::HeldCovariance carried;
+  try {
+    carried = fit::held_covariance(run.problem->spec(), tests, run.fixed, held, validated, run.result.z, J, threads);
+  } catch (const std::exception& e) {
+    carried.failure = e.what();
+  }
+  return carried;
+}
+
+void note_held_covariance(fit::Uncertainty& u, const fit::HeldCovariance& c, const std::string& from) {
+  if (!c.ids.empty())
+    u.method_reason += fmt::format("{}with the covariance of {} held from {} carried in (consider covariance)",
+                                   u.method_reason.empty() ? "" : "; ", fmt::join(c.ids, ", "), from);
+  if (!c.failure.empty())
+    u.flags.push_back(fmt::format("the held values' uncertainty from {} is not in the intervals: {}", from, c.failure));
+}
+
+nlohmann::json held_covariance_json(const fit::HeldCovariance& c, const std::string& from) {
+  if (c.ids.empty()) return nullptr;
+  nlohmann::json j = {{"from", from}, {"method", "consider covariance: S C_h S^T added, S = -(J^T J)^+ J^T J_h"}};
+  for (std::size_t k = 0; k < c.ids.size(); ++k) j["parameters"].push_back({{"id", c.ids[k]}, {"std_error", c.std_error[k]}});
+  return j;
+}
+
 }  // namespace icarus::app

@@ -8,6 +8,7 @@
 #include "fit/files.hpp"
 #include "fit/solve.hpp"
 #include "fit/uncertainty.hpp"
+#include "fit/validated.hpp"
 
 namespace icarus::app {
 
@@ -29,6 +30,17 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
 
 // fit.json's "adequacy": the chi-square test and each channel's whiteness tests.
 nlohmann::json adequacy_json(const fit::Adequacy& a, const fit::FitProblem& p);
+
+// `--params FOLDER` (icarus fit and the Python module): the covariance of the values held
+// from a validated case carried into the intervals (fit::held_covariance; its failure,
+// a run that did not simulate, kept as the reason instead of thrown).
+fit::HeldCovariance carry_held_covariance(const fit::FitRun& run, const std::vector<std::pair<fit::TestRecord, Model>>& tests,
+                                          const std::vector<std::pair<std::string, double>>& held,
+                                          const fit::ValidatedCase& validated, const std::vector<double>& J, int threads);
+// What the carried covariance did, in u's method reason (or its flags, when it failed).
+void note_held_covariance(fit::Uncertainty& u, const fit::HeldCovariance& c, const std::string& from);
+// fit.json's `held_covariance` (null when nothing was carried).
+nlohmann::json held_covariance_json(const fit::HeldCovariance& c, const std::string& from);
 
 // SHA-256 of a file's bytes, "sha256:" and hex; "missing" when it cannot be read.
 std::string file_hash(const std::string& path);

@@ -13,15 +13,21 @@
 
 namespace icarus::fit {
 
+namespace {
+// "SPEC:LINE:COL: parameters[i].id: " of a parameter's entry (SPEC: alone without a position)
+std::string where(const FitSpec& spec, const ParamSpec& ps) {
+  return ps.at.prefix(spec.path) + fmt::format("parameters[{}].id: ", &ps - spec.parameters.data());
+}
+}  // namespace
+
 std::string unbound_parameter_error(const FitSpec& spec, const TestRecord& record, const Model& model) {
   const std::vector<Param> b = bound_parameters(model);
   for (const auto& ps : spec.parameters) {
     if (ps.kind != ParamKind::model || std::find(b.begin(), b.end(), ps.model_param) != b.end()) continue;
     std::string list;
     for (Param p : b) list += (list.empty() ? "" : ", ") + std::string(param_info(p).name);
-    const std::size_t i = static_cast<std::size_t>(&ps - spec.parameters.data());
-    return fmt::format("{}parameters[{}].id: {} has no effect on the system of test {} ({}; its parameters: {})",
-                       ps.at.prefix(spec.path), i, ps.id, record.id, model.system_file, list.empty() ? "none" : list);
+    return fmt::format("{}{} has no effect on the system of test {} ({}; its parameters: {})", where(spec, ps), ps.id,
+                       record.id, model.system_file, list.empty() ? "none" : list);
   }
   return "";
 }
@@ -38,10 +44,9 @@ std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec) {
     for (const auto& ps : spec.parameters)
       for (const auto& [q, v] : r.known.parameters)
         if (ps.kind == ParamKind::model && ps.model_param == q)
-          throw std::invalid_argument(fmt::format("{}parameters[{}].id: {} is known for test {} ({}: known.parameters.{} = "
-                                                  "{:.6g}): hold it, or leave it out of the record's known values",
-                                                  ps.at.prefix(spec.path), &ps - spec.parameters.data(), ps.id, r.id,
-                                                  r.yaml_path, ps.id, v));
+          throw std::invalid_argument(fmt::format("{}{} is known for test {} ({}: known.parameters.{} = {:.6g}): hold "
+                                                  "it, or leave it out of the record's known values",
+                                                  where(spec, ps), ps.id, r.id, r.yaml_path, ps.id, v));
     for (const auto& ps : spec.parameters) {
       if (ps.kind != ParamKind::start) continue;
       const auto& k = r.known;
@@ -49,10 +54,9 @@ std::vector<std::pair<TestRecord, Model>> load_tests(const FitSpec& spec) {
       if ((speed && k.true_airspeed_ft_s) || (ps.start_field == StartField::altitude_ft && k.altitude_ft) ||
           (ps.start_field == StartField::flight_path_deg && k.flight_path_deg) ||
           (ps.start_field == StartField::heading_deg && k.heading_deg))
-        throw std::invalid_argument(fmt::format("{}parameters[{}].id: {} is known for test {} ({}: known.start): hold it, "
-                                                "or leave it out of the record's known values",
-                                                ps.at.prefix(spec.path), &ps - spec.parameters.data(), ps.id, r.id,
-                                                r.yaml_path));
+        throw std::invalid_argument(fmt::format("{}{} is known for test {} ({}: known.start): hold it, or leave it out "
+                                                "of the record's known values",
+                                                where(spec, ps), ps.id, r.id, r.yaml_path));
     }
     t.push_back({std::move(r), std::move(m)});
   }
@@ -151,13 +155,8 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
       throw std::invalid_argument(fmt::format(
           "{}parameter {} starts at {:g} ({}), outside its bounds [{:g}, {:g}]: give an initial value inside them or "
           "widen them",
-          spec.parameters[static_cast<std::size_t>(f.spec_index)].at.prefix(spec.path), f.label, f.initial, spec.parameters[static_cast<std::size_t>(f.spec_index)].has_initial ? "the spec's initial" : "the case's nominal value or --set",
+          where(spec, spec.parameters[static_cast<std::size_t>(f.spec_index)]), f.label, f.initial, spec.parameters[static_cast<std::size_t>(f.spec_index)].has_initial ? "the spec's initial" : "the case's nominal value or --set",
           f.lower, f.upper));
-  // "SPEC:LINE:COL: parameters[i].id: " of a parameter's entry (bare "" without a position)
-  auto where = [&](const ParamSpec& ps) {
-    return ps.at.line > 0 ? ps.at.prefix(spec.path) + fmt::format("parameters[{}].id: ", &ps - spec.parameters.data())
-                          : std::string();
-  };
   for (const auto& ps : spec.parameters)
     if ((ps.kind == ParamKind::channel_bias || ps.kind == ParamKind::channel_scale ||
          ps.kind == ParamKind::static_error)) {
@@ -170,16 +169,16 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
           if (q != Quantity::pressure_altitude && q != Quantity::vertical_speed)
             throw std::invalid_argument(fmt::format("{}{}: channel '{}' of test {} is not a barometer (pressure_altitude or "
                                                     "vertical_speed): it has no static port",
-                                                    where(ps), ps.id, ps.channel, t.record.id));
+                                                    where(spec, ps), ps.id, ps.channel, t.record.id));
         }
       }
-      if (!any) throw std::invalid_argument(fmt::format("{}{}: no test has a channel '{}'", where(ps), ps.id, ps.channel));
+      if (!any) throw std::invalid_argument(fmt::format("{}{}: no test has a channel '{}'", where(spec, ps), ps.id, ps.channel));
     } else if (ps.kind == ParamKind::mounting || ps.kind == ParamKind::lever) {
       bool any = false;
       for (const auto& t : tests_) any |= t.record.box_channel(ps.channel) >= 0;
       if (!any)
         throw std::invalid_argument(fmt::format("{}{}: no test has a sensor box '{}' (a channel's 'box:' in record.yaml)",
-                                                where(ps), ps.id, ps.channel));
+                                                where(spec, ps), ps.id, ps.channel));
       if (ps.kind == ParamKind::lever)  // a point off the C.G. needs the body's attitude and rates
         for (const auto& t : tests_) {
           const ModelNames names = model_names(t.model);
@@ -187,7 +186,7 @@ FitProblem::FitProblem(const FitSpec& spec, std::vector<std::pair<TestRecord, Mo
             if (ch.sensor.box == ps.channel && !names.is_rigid_body(ch.sensor.body))
               throw std::invalid_argument(fmt::format(
                   "{}{}: box '{}' of test {} is on '{}', a point mass: a sensor's lever arm needs a rigid body",
-                  where(ps), ps.id, ps.channel, t.record.id, ch.sensor.body));
+                  where(spec, ps), ps.id, ps.channel, t.record.id, ch.sensor.body));
         }
     }
 

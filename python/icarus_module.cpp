@@ -128,11 +128,12 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
     std::vector<std::pair<std::string, double>> from_case;
     if (validated_dir) {
       validated = fit::load_validated(*validated_dir);
-      for (auto& [rec, model] : tests) {
+      for (std::size_t k = 0; k < tests.size(); ++k) {
+        Model& model = tests[k].second;
         ParameterSet nominal = model.nominal();
         const auto ids = fit::apply_validated(*validated, nominal);
         model.set_nominal(nominal);
-        if (&rec == &tests.front().first)
+        if (k == 0)  // the same for every test (as the command line reads them: from the first)
           for (const auto& id : ids)
             if (std::none_of(spec.parameters.begin(), spec.parameters.end(), [&](const auto& ps) { return ps.id == id; }))
               from_case.push_back({id, nominal[*find_param(id)]});
@@ -168,21 +169,10 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
     for (const auto& ch : adequacy.channels) any_correlated |= !ch.white;
     const fit::IntervalMethod method = fit::interval_method_of(spec.interval_method);
     fit::HeldCovariance carried;
-    if (validated && !from_case.empty()) {
-      try {
-        carried = fit::held_covariance(spec, tests, run.fixed, from_case, *validated, run.result.z, J, nt);
-      } catch (const std::exception& e) {
-        carried.failure = e.what();
-      }
-    }
+    if (validated && !from_case.empty()) carried = app::carry_held_covariance(run, tests, from_case, *validated, J, nt);
     fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated,
                                                    carried.ids.empty() ? nullptr : &carried.cov_z);
-    if (!carried.ids.empty())
-      u.method_reason += fmt::format("{}with the covariance of {} held from {} carried in (consider covariance)",
-                                     u.method_reason.empty() ? "" : "; ", fmt::join(carried.ids, ", "), *validated_dir);
-    if (!carried.failure.empty())
-      u.flags.push_back(fmt::format("the held values' uncertainty from {} is not in the intervals: {}", *validated_dir,
-                                    carried.failure));
+    if (validated) app::note_held_covariance(u, carried, *validated_dir);
     // the spec's profiles, as icarus fit computes them
     std::vector<fit::Profile> profiles;
     for (const auto& id : spec.profiles) {
@@ -199,12 +189,7 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
     outs.fit_json["adequacy"] = app::adequacy_json(adequacy, p);
     for (const auto& [id, v] : from_case)
       outs.fit_json["fixed"].push_back({{"id", id}, {"value", v}, {"why", "--params " + *validated_dir}});
-    if (!carried.ids.empty()) {
-      nlohmann::json c = {{"from", *validated_dir}, {"method", "consider covariance: S C_h S^T added, S = -(J^T J)^+ J^T J_h"}};
-      for (std::size_t k = 0; k < carried.ids.size(); ++k)
-        c["parameters"].push_back({{"id", carried.ids[k]}, {"std_error", carried.std_error[k]}});
-      outs.fit_json["held_covariance"] = c;
-    }
+    if (!carried.ids.empty()) outs.fit_json["held_covariance"] = app::held_covariance_json(carried, *validated_dir);
     fj = std::move(outs.fit_json);
   }
   return to_python(fj);

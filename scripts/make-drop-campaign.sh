@@ -23,26 +23,39 @@ cd "$(dirname "$0")/.."
 icarus=${ICARUS:-build/bin/icarus}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# box_log RECORD_DIR LOG_FILE DATE CLOCK SHIFT_S [KNOCK_T DUPLICATE_T]: the record's
+# telemetry in the box logger's own layout: clock time (the record's time + SHIFT_S after
+# CLOCK on DATE), ';' and decimal comma, a Latin-1 units line, a temperature column; with
+# KNOCK_T, +0.45 g on |f| at that record time (the strap snapping tight), with
+# DUPLICATE_T that row written twice (a logger hiccup)
+box_log() {
+  local rec=$1 log=$2 date=$3 start=$4 shift_s=$5 knock=${6:--1e9} dup=${7:--1e9}
+  {
+    printf 'Zeit;Temp;a_abs;w_abs;p_alt\n'
+    printf 'hh:mm:ss,zzz;\xb0C;g;\xb0/s;m\n'
+    awk -F, -v start="$start" -v date="$date" -v shift_s="$shift_s" -v knock="$knock" -v dup="$dup" 'NR > 1 {
+      split(start, hms, ":"); ms = (hms[1] * 3600 + hms[2] * 60 + hms[3]) * 1000 + int(($1 + shift_s) * 1000 + 0.5)
+      clock = sprintf("%s %02d:%02d:%02d,%03d", date, int(ms / 3600000), int(ms / 60000) % 60, int(ms / 1000) % 60, ms % 1000)
+      a = $2; if ($1 > knock - 0.001 && $1 < knock + 0.001) a = sprintf("%.12g", a + 0.45)
+      w = $3; p = $4; gsub(/\./, ",", a); gsub(/\./, ",", w); gsub(/\./, ",", p)
+      line = sprintf("%s;21,%d;%s;%s;%s", clock, NR % 10, a, w, p)
+      print line
+      if ($1 > dup - 0.001 && $1 < dup + 0.001) print line }' "$rec/telemetry.csv"
+  } > "$log"
+}
+# value_of RECORD_DIR OBSERVATION: its value in record.yaml
+value_of() { awk -v name="  $2:" '$0 == name { f = 1; next } f && /value:/ { print $2; exit }' "$1/record.yaml"; }
+
 # drop FILE_STEM RECORD_ID SEED LAG CLOCK MASS K N CDS LABEL DESCRIPTION
 drop() {
   local stem=$1 id=$2 seed=$3 off=$4 start=$5 m=$6 k=$7 n=$8 cds=$9 label=${10} description=${11}
   "$icarus" synth configs/cases/drop-test-c9.yaml --like testdata/specs/drop-c9-campaign.yaml --id "$stem" \
     --seed "$seed" --time-offset "$off" --set "k_RC=$k" --set "n=$n" --set "CDS_RC_scale=$cds" --set "m_P_scale=$m" \
     -o "$tmp/$stem" -q
-  # the box logger's file: clock time from its start, ';' and decimal comma, Latin-1 units
-  {
-    printf 'Zeit;Temp;a_abs;w_abs;p_alt\n'
-    printf 'hh:mm:ss,zzz;\xb0C;g;\xb0/s;m\n'
-    awk -F, -v start="$start" 'NR > 1 {
-      split(start, hms, ":"); ms = (hms[1] * 3600 + hms[2] * 60 + hms[3]) * 1000 + int($1 * 1000 + 0.5)
-      clock = sprintf("2026-11-03 %02d:%02d:%02d,%03d", int(ms / 3600000), int(ms / 60000) % 60, int(ms / 1000) % 60, ms % 1000)
-      a = $2; w = $3; p = $4; gsub(/\./, ",", a); gsub(/\./, ",", w); gsub(/\./, ",", p)
-      printf "%s;21,%d;%s;%s;%s\n", clock, NR % 10, a, w, p }' "$tmp/$stem/telemetry.csv"
-  } > "testdata/logs/$stem.csv"
-  value_of() { awk -v name="  $1:" '$0 == name { f = 1; next } f && /value:/ { print $2; exit }' "$tmp/$stem/record.yaml"; }
+  box_log "$tmp/$stem" "testdata/logs/$stem.csv" 2026-11-03 "$start" 0
   local peak descent
-  peak=$(value_of opening_peak)
-  descent=$(value_of descent_rate)
+  peak=$(value_of "$tmp/$stem" opening_peak)
+  descent=$(value_of "$tmp/$stem" descent_rate)
   cat > "testdata/logs/$stem-map.yaml" <<MAP
 # How to read testdata/logs/$stem.csv, the box logger's file of $label (made by
 # scripts/make-drop-campaign.sh; docs/drop-campaign.md). time_zero_s is line stretch
@@ -101,22 +114,10 @@ release_drop() {
   local stem=release-1 id=drop-c9-release-1 start="14:20:30"
   "$icarus" synth configs/cases/drop-test-c9-release.yaml --like testdata/specs/drop-c9-release-box.yaml --id "$stem" \
     --seed 41 --set t_deploy=1.35 --set k_RC=128 --set n=2.25 --set CDS_RC_scale=0.97 -o "$tmp/$stem" -q
-  {
-    printf 'Zeit;Temp;a_abs;w_abs;p_alt\n'
-    printf 'hh:mm:ss,zzz;\xb0C;g;\xb0/s;m\n'
-    awk -F, -v start="$start" 'NR > 1 {
-      split(start, hms, ":"); ms = (hms[1] * 3600 + hms[2] * 60 + hms[3]) * 1000 + int(($1 + 30.0) * 1000 + 0.5)
-      clock = sprintf("2026-11-05 %02d:%02d:%02d,%03d", int(ms / 3600000), int(ms / 60000) % 60, int(ms / 1000) % 60, ms % 1000)
-      a = $2; if ($1 > 0.099 && $1 < 0.101) a = sprintf("%.12g", a + 0.45)
-      w = $3; p = $4; gsub(/\./, ",", a); gsub(/\./, ",", w); gsub(/\./, ",", p)
-      line = sprintf("%s;21,%d;%s;%s;%s", clock, NR % 10, a, w, p)
-      print line
-      if ($1 > -25.001 && $1 < -24.999) print line }' "$tmp/$stem/telemetry.csv"
-  } > "testdata/logs/$stem.csv"
-  value_of() { awk -v name="  $1:" '$0 == name { f = 1; next } f && /value:/ { print $2; exit }' "$tmp/$stem/record.yaml"; }
+  box_log "$tmp/$stem" "testdata/logs/$stem.csv" 2026-11-05 "$start" 30.0 0.1 -25.0
   local peak descent
-  peak=$(value_of opening_peak)
-  descent=$(value_of descent_rate)
+  peak=$(value_of "$tmp/$stem" opening_peak)
+  descent=$(value_of "$tmp/$stem" descent_rate)
   cat > "testdata/logs/$stem-map.yaml" <<MAP
 # How to read testdata/logs/$stem.csv, the box logger's file of a drop logged from
 # before its release (made by scripts/make-drop-campaign.sh; docs/drop-campaign.md, "From

@@ -313,6 +313,23 @@ TEST(Overinflation, TheFactorIsCxWhileFillingAndRampsBackToOne) {
 // instant (1.5 while it fills, 1.25 a quarter second after full inflation, 1 after the
 // ramp), read back from its own channels; without the key the factor is 1 on every row;
 // the bigger drag area slows the system sooner, so the fill by distance ends later.
+namespace {
+// Each (t, factor) of a run against P-13's law: Cx while filling (before t_full), the
+// linear ramp back to 1 over ramp_s, then 1 (to 1e-9), with more than 10 rows in each.
+void expect_overinflation(const std::vector<std::pair<double, double>>& factors, double t_full, double Cx, double ramp_s) {
+  int filling = 0, ramping = 0, after = 0;
+  for (const auto& [ts, f] : factors) {
+    const double since = ts - t_full;
+    const double expected = since < 0.0 ? Cx : (since < ramp_s ? Cx + (1.0 - Cx) * since / ramp_s : 1.0);
+    EXPECT_NEAR(f, expected, 1e-9) << ts;
+    (since < 0.0 ? filling : since < ramp_s ? ramping : after)++;
+  }
+  EXPECT_GT(filling, 10);
+  EXPECT_GT(ramping, 10);
+  EXPECT_GT(after, 10);
+}
+}  // namespace
+
 TEST(Overinflation, TheDropTestsCanopyCarriesCxTimesItsDragAreaUntilTheRampEnds) {
   const fs::path dir = test::temp_dir("overinflation");
   const Model over = config::load_case(test::drop_test_with_canopy_keys(
@@ -343,16 +360,7 @@ TEST(Overinflation, TheDropTestsCanopyCarriesCxTimesItsDragAreaUntilTheRampEnds)
   const auto full_o = to.event_time("canopy.full_inflation"), full_p = tp.event_time("canopy.full_inflation");
   ASSERT_TRUE(full_o && full_p);
   EXPECT_GT(*full_o, *full_p + 0.1);
-  int filling = 0, ramping = 0, after = 0;
-  for (const auto& [ts, f] : factors(to, n)) {
-    const double since = ts - *full_o;
-    const double expected = since < 0.0 ? 1.5 : (since < 0.5 ? 1.5 - 0.5 * since / 0.5 : 1.0);
-    EXPECT_NEAR(f, expected, 1e-9) << ts;
-    (since < 0.0 ? filling : since < 0.5 ? ramping : after)++;
-  }
-  EXPECT_GT(filling, 10);
-  EXPECT_GT(ramping, 10);
-  EXPECT_GT(after, 10);
+  expect_overinflation(factors(to, n), *full_o, 1.5, 0.5);
   for (const auto& [ts, f] : factors(tp, n)) EXPECT_NEAR(f, 1.0, 1e-9) << ts;
   // a ramp-down time without its factor is refused
   EXPECT_THROW(config::load_case(test::drop_test_with_canopy_keys(dir, "      overinflation_ramp_s: 0.5\n", "drop-test-c9")),
@@ -404,16 +412,7 @@ TEST(Overinflation, TheSeatsRecoveryChuteCarriesCxTimesItsDragAreaUntilTheRampEn
   const auto full_o = to.event_time("full_inflation"), full_p = tp.event_time("full_inflation");
   ASSERT_TRUE(full_o && full_p);
   EXPECT_GT(*full_o, *full_p + 0.1);
-  int filling = 0, ramping = 0, after = 0;
-  for (const auto& [ts, f] : factors(to)) {
-    const double since = ts - *full_o;
-    const double expected = since < 0.0 ? 1.4 : (since < 0.6 ? 1.4 - 0.4 * since / 0.6 : 1.0);
-    EXPECT_NEAR(f, expected, 1e-9) << ts;
-    (since < 0.0 ? filling : since < 0.6 ? ramping : after)++;
-  }
-  EXPECT_GT(filling, 10);
-  EXPECT_GT(ramping, 10);
-  EXPECT_GT(after, 10);
+  expect_overinflation(factors(to), *full_o, 1.4, 0.6);
   for (const auto& [ts, f] : factors(tp)) EXPECT_NEAR(f, 1.0, 1e-9) << ts;
   fs::remove_all(dir);
 }
