@@ -96,17 +96,24 @@ fit::SweepSpec bench_sweep(const std::string& name, const std::string& axes, con
   return s;
 }
 
-// One Monte Carlo sample of the 300 KEAS / 5,000 ft point (a full sequence to 12 s,
-// events and summary only), 16 samples an iteration on 1 or 2 threads: samples per second
-// and, at 2 threads, the parallel efficiency against 1 (the 10,000 sequences in 2
-// minutes on 2 cores need 42 a second per core pair).
+// Monte Carlo samples of the 300 KEAS / 5,000 ft point (events and summary only), 64 an
+// iteration (and the nominal run) on 1 or 2 threads: samples per second. The issue's
+// 10,000 sequences in 2 minutes on 2 cores need 83 a second. Second argument 1: each run
+// a full sequence as TR-3098's, catapult to full inflation (the bundled sweeps'
+// end_after_full_inflation_s: 1, full inflation at 3.1 s); 0: every run on to 12 s of
+// descent under the canopy as well.
 void BM_SweepMonteCarloSamples(benchmark::State& state) {
+  const bool to_full_inflation = state.range(1) == 1;
   const fit::SweepSpec s = bench_sweep("mc", "  speed_keas: [300]\n  altitude_ft: [5000]\n",
-                                       "monte_carlo: {samples: 16, seed: 1}\nend_time_s: 12\n");
+                                       std::string("monte_carlo: {samples: 64, seed: 1}\nend_time_s: 12\n") +
+                                           (to_full_inflation ? "end_after_full_inflation_s: 1\n" : ""));
   for (auto _ : state) benchmark::DoNotOptimize(fit::run_sweep(s, static_cast<int>(state.range(0))));
-  state.counters["samples_per_s"] = benchmark::Counter(17.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(to_full_inflation ? "to full inflation + 1 s" : "to 12 s");
+  state.counters["samples_per_s"] = benchmark::Counter(65.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SweepMonteCarloSamples)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_SweepMonteCarloSamples)
+    ->Args({1, 1})->Args({2, 1})->Args({1, 0})->Args({2, 0})
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // One minimum-safe-altitude search (250 KEAS sinking at 60 ft/s, clearance 50 ft, bracket
 // 10-3,000 ft to 10 ft): its runs and its time.

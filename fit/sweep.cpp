@@ -87,6 +87,8 @@ SweepSpec load_unguarded(const std::string& path) {
     set->finish();
   }
   if (r.has("end_time_s")) s.end_time_s = r.number("end_time_s", config::positive());
+  if (r.has("end_after_full_inflation_s"))
+    s.end_after_full_inflation_s = r.number("end_after_full_inflation_s", config::between(0, 1e6));
   if (auto m = r.optional_map("minimum_safe_altitude")) {
     SweepSpec::MinimumSafeAltitude msa;
     msa.clearance_ft = m->number_or("clearance_ft", 0.0, config::between(-1000, 100000));
@@ -289,10 +291,14 @@ YAML::Node point_case(const YAML::Node& base, const SweepSpec& spec, const std::
     set_only("flight_path_deg", -std::asin(*sink / V_T) / units::deg, {});
     a.remove("load_factor");  // flown straight and steady: the loader's n_x = sin(gamma), n_y = cos(gamma)
   }
-  if (spec.end_time_s) {
+  if (spec.end_time_s || spec.end_after_full_inflation_s) {
     YAML::Node e = n["end"];
     if (!e.IsMap()) e = YAML::Node(YAML::NodeType::Map);
-    e["time_s"] = *spec.end_time_s;
+    if (spec.end_time_s) e["time_s"] = *spec.end_time_s;
+    if (spec.end_after_full_inflation_s) {  // in place of the base case's own end event
+      e["event"] = "full_inflation";
+      e["delay_s"] = *spec.end_after_full_inflation_s;
+    }
     n["end"] = e;
   }
   return n;
@@ -349,7 +355,9 @@ void run_model(const PointModel& pm, const ParameterSet* held, SweepRow& row) {
     row.man_alone_peak_g = s.man_alone.seen ? s.man_alone.magnitude.value : sweep_nan;
     row.riser_peak_lbf = std::max(s.riser_tension_lbf[0].value, s.riser_tension_lbf[1].value);
     row.bridle_peak_lbf = s.bridle_tension_lbf.value;
-    row.final_descent_ft_s = s.final_descent_rate_ft_s;
+    // stopped after full inflation (end_after_full_inflation_s), the man is still
+    // swinging under the canopy: no descent rate to report, rather than a misleading one
+    row.final_descent_ft_s = s.end_reason == "end_event" ? sweep_nan : s.final_descent_rate_ft_s;
   } catch (const std::exception& e) {
     row.reason = failure(e);
   }
@@ -931,6 +939,7 @@ nlohmann::json sweep_json(const SweepSpec& spec, const std::vector<SweepRow>& ro
                       {"axes", axes},
                       {"points_failed", failed},
                       {"points", points}};
+  if (spec.end_after_full_inflation_s) j["end_after_full_inflation_s"] = *spec.end_after_full_inflation_s;
   if (spec.monte_carlo) {
     const auto& mc = *spec.monte_carlo;
     nlohmann::json d = nlohmann::json::object();

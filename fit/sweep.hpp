@@ -38,6 +38,11 @@ struct SweepSpec {
   std::vector<std::pair<Param, double>> set;  // on top of them
   std::vector<SweepAxis> axes;
   std::optional<double> end_time_s;  // each run stops by then (default: the base case's end)
+  // Each run stops this long after the canopy is full (the case's end.event
+  // full_inflation, end.delay_s), or at its end time if that comes first: TR-3098's
+  // sequence ends at full inflation, and every figure of a row but the descent rate is
+  // settled by then (issue 32: the time after it is most of a run's cost).
+  std::optional<double> end_after_full_inflation_s;
   struct MinimumSafeAltitude {
     double clearance_ft = 0.0;        // full inflation at least this high above terrain
     double lo_ft = 0.0, hi_ft = 0.0;  // the bracket (above terrain, ft)

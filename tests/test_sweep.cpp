@@ -97,6 +97,48 @@ TEST(Sweep, EachPointIsARunAFailedPointIsARowAndTheThreadsChangeNoByte) {
   fs::remove_all(dir);
 }
 
+// A full sequence as TR-3098's ends at full inflation (issue 32's speed): each run of a
+// sweep with end_after_full_inflation_s stops that long after the canopy is full, and
+// every figure of its row is the one of the run carried on to its end time (the events
+// before, the peak accelerations, DRI and the line loads all come by then: a later peak
+// would show as a difference here); the descent rate, the man still swinging under the
+// canopy, is left blank rather than read off that swing. A point whose ground impact comes
+// first keeps its impact rate. A negative delay is refused at its key.
+TEST(Sweep, ARunStoppedAfterFullInflationGivesTheFiguresOfTheWholeRun) {
+  const fs::path dir = test::temp_dir("sweep_full_inflation");
+  // 10 ft sinking at 120 ft/s: the ground comes before the canopy is full
+  const std::string axes = "axes:\n  speed_keas: [150, 450]\n  altitude_ft: [10, 5000]\n  sink_rate_ft_s: [120]\nend_time_s: 6\n";
+  const auto whole = fit::run_sweep(fit::load_sweep_spec(write_spec(dir / "whole", axes)), 2);
+  const auto cut = fit::run_sweep(fit::load_sweep_spec(write_spec(dir / "cut", axes + "end_after_full_inflation_s: 1\n")), 2);
+  ASSERT_EQ(whole.size(), 4u);
+  ASSERT_EQ(cut.size(), 4u);
+  for (std::size_t i = 0; i < whole.size(); ++i) {
+    const auto &w = whole[i], &c = cut[i];
+    ASSERT_TRUE(w.ok && c.ok) << w.reason << c.reason;
+    EXPECT_EQ(c.mode, w.mode);
+    auto same = [&](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+    for (auto f : {&fit::SweepRow::t_rail_exit_s, &fit::SweepRow::t_separation_s, &fit::SweepRow::t_full_inflation_s,
+                   &fit::SweepRow::full_inflation_height_ft, &fit::SweepRow::dri, &fit::SweepRow::seat_man_peak_g,
+                   &fit::SweepRow::man_alone_peak_g, &fit::SweepRow::riser_peak_lbf, &fit::SweepRow::bridle_peak_lbf})
+      EXPECT_TRUE(same(c.*f, w.*f)) << "point " << i << ": " << c.*f << " vs " << w.*f;
+    const bool high = w.coords[1] == 5000.0;
+    EXPECT_EQ(std::isfinite(w.full_inflation_height_ft), high) << "point " << i;
+    EXPECT_TRUE(std::isfinite(w.final_descent_ft_s)) << "point " << i;
+    if (high)  // stopped 1 s after full inflation
+      EXPECT_TRUE(std::isnan(c.final_descent_ft_s)) << "point " << i << ": " << c.final_descent_ft_s;
+    else  // the ground first: its impact rate
+      EXPECT_EQ(c.final_descent_ft_s, w.final_descent_ft_s) << "point " << i;
+  }
+  const std::string bad = write_spec(dir / "bad", axes + "end_after_full_inflation_s: -1\n");
+  try {
+    fit::load_sweep_spec(bad);
+    ADD_FAILURE() << "a negative delay was accepted";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(e.errors().format().find("end_after_full_inflation_s"), std::string::npos) << e.errors().format();
+  }
+  fs::remove_all(dir);
+}
+
 // A bad sweep spec is refused up front with the file, line and key: an unknown axis, an
 // altitude axis beside the search that finds it, a parameter the system does not bind, a
 // base case that does not eject from an aircraft; the command exits 2 and writes nothing.

@@ -19,3 +19,4 @@ monte_carlo:
     T_C_scale: {sd: 0.02}                  # a catapult lot's thrust, 2 % (assumed)
     delay_intermediate: {uniform: [0.9, 1.1]}  # the WORD's intermediate delay +-0.1 s (assumed)
 end_time_s: 12
+end_after_full_inflation_s: 1   # TR-3098's sequence ends at full inflation; every figure but the descent rate is settled by then

@@ -13,3 +13,4 @@ minimum_safe_altitude:
   altitude_ft: [50, 2000]
   tolerance_ft: 10
 end_time_s: 12
+end_after_full_inflation_s: 1   # TR-3098's sequence ends at full inflation; every figure but the descent rate is settled by then
