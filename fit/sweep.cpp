@@ -119,9 +119,13 @@ SweepSpec load_unguarded(const std::string& path) {
     if (auto d = m->optional_map("dispersions")) {
       for (const std::string& id : d->keys()) {
         const auto q = find_param(id);
+        // the wind: a component of the case's wind_ft_s (EFCS), as the wind axes
+        const int wind = id == "wind_x_ft_s" ? 0 : id == "wind_z_ft_s" ? 2 : -1;
+        const AxisKind* wind_kind = wind < 0 ? nullptr : find_axis(id);
         MapReader dm = d->map(id);
-        SweepSpec::Dispersion disp{q.value_or(Param::count)};
-        if (!q) d->error(id, fmt::format("unknown parameter '{}' (icarus params lists them)", id));
+        SweepSpec::Dispersion disp{q.value_or(Param::count), wind};
+        if (!q && wind < 0)
+          d->error(id, fmt::format("unknown parameter '{}' (icarus params lists them; or wind_x_ft_s, wind_z_ft_s)", id));
         if (dm.has("sd") == dm.has("uniform")) {
           dm.error("sd", "give sd (normal about the run's value) or uniform: [lo, hi], one of them");
         } else if (dm.has("sd")) {
@@ -132,10 +136,12 @@ SweepSpec load_unguarded(const std::string& path) {
           if (u.size() != 2 || !(u[1] > u[0])) dm.error("uniform", "expected [lo, hi] with hi > lo");
           else if (q && !(param_info(*q).contains(u[0]) && param_info(*q).contains(u[1])))
             dm.error("uniform", fmt::format("outside the range of {}, {}", id, describe_range(param_info(*q))));
+          else if (wind_kind && !(u[0] >= wind_kind->lo && u[1] <= wind_kind->hi))
+            dm.error("uniform", fmt::format("outside [{:g}, {:g}] ft/s, the wind the case takes", wind_kind->lo, wind_kind->hi));
           else disp.lo = u[0], disp.hi = u[1];
         }
         dm.finish();
-        if (q) mc.dispersions.push_back(disp);
+        if (q || wind >= 0) mc.dispersions.push_back(disp);
       }
       d->finish();
     }
@@ -231,7 +237,7 @@ SweepSpec load_unguarded(const std::string& path) {
             fmt::format("the base case's system does not bind {}: it would change nothing", param_info(q).name));
   if (s.monte_carlo)
     for (const auto& d : s.monte_carlo->dispersions)
-      if (std::find(bound.begin(), bound.end(), d.id) == bound.end())
+      if (d.wind_axis < 0 && std::find(bound.begin(), bound.end(), d.id) == bound.end())
         e.add(path, root->Mark(), "monte_carlo.dispersions." + std::string(param_info(d.id).name),
               fmt::format("the base case's system does not bind {}: it would change nothing", param_info(d.id).name));
   if (s.monte_carlo)
@@ -329,11 +335,16 @@ std::string failure(const std::exception& e) {
 
 // One run of a point's model with held's values of the parameters its system binds (the
 // validated and --set values; none: the nominal), its numbers into row.
-void run_model(const PointModel& pm, const ParameterSet* held, SweepRow& row) {
+void run_model(const PointModel& pm, const ParameterSet* held, SweepRow& row, const Vec3* wind_efcs_ft_s = nullptr) {
   ++row.runs;
   row.ok = false;
   try {
-    const Model& m = pm.model;
+    std::optional<Model> windy;  // a Monte Carlo sample's own wind: the model's setting (simulate reads it)
+    if (wind_efcs_ft_s) {
+      windy = pm.model;
+      windy->settings.wind_efcs_ft_s = *wind_efcs_ft_s;
+    }
+    const Model& m = windy ? *windy : pm.model;
     ParameterSet p = m.nominal();
     if (held)
       for (Param q : pm.bound) p[q] = (*held)[q];
@@ -375,6 +386,11 @@ void run_point(const YAML::Node& base, const SweepSpec& spec, const ParameterSet
   }
 }
 }  // namespace
+
+std::string SweepSpec::Dispersion::name() const {
+  if (wind_axis >= 0) return wind_axis == 0 ? "wind_x_ft_s" : "wind_z_ft_s";
+  return std::string(param_info(id).name);
+}
 
 std::mt19937_64 sample_stream(std::uint64_t seed, std::uint64_t point, std::uint64_t sample) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
@@ -591,7 +607,25 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
         const std::vector<double> xp = population.draw(rng);
         for (std::size_t a = 0; a < mc.population_ids.size(); ++a) p[mc.population_ids[a]] = xp[a];
       }
+      std::optional<Vec3> wind;  // the sample's wind, when it is dispersed
       for (const auto& d : mc.dispersions) {
+        if (d.wind_axis >= 0) {
+          // about the point's wind (the case's, or a wind axis'); within what the case takes
+          if (!wind) wind = models[static_cast<std::size_t>(j)] ? models[static_cast<std::size_t>(j)]->model.settings.wind_efcs_ft_s
+                                                                : Vec3::Zero();
+          double& w = (*wind)[d.wind_axis];
+          if (d.uniform) {
+            w = d.lo + (d.hi - d.lo) * uniform01(rng);
+          } else {
+            const double centre = w;
+            int tries = 0;
+            do {
+              w = centre + d.sd * standard_normal(rng);
+            } while (!(std::abs(w) <= 500.0) && ++tries < 1000);
+            if (!(std::abs(w) <= 500.0)) throw std::runtime_error(fmt::format("1,000 draws of {} fell outside +-500 ft/s", d.name()));
+          }
+          continue;
+        }
         const ParamInfo& info = param_info(d.id);
         if (d.uniform) {
           p[d.id] = d.lo + (d.hi - d.lo) * uniform01(rng);
@@ -606,7 +640,7 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
         }
       }
       if (!models[static_cast<std::size_t>(j)]) throw std::runtime_error(unreadable[static_cast<std::size_t>(j)]);
-      run_model(*models[static_cast<std::size_t>(j)], &p, row);
+      run_model(*models[static_cast<std::size_t>(j)], &p, row, wind ? &*wind : nullptr);
       s.ok = row.ok;
       s.height = row.full_inflation_height_ft;
       s.complete = row.ok && std::isfinite(row.full_inflation_height_ft) && row.full_inflation_height_ft >= mc.clearance_ft;
@@ -944,7 +978,7 @@ nlohmann::json sweep_json(const SweepSpec& spec, const std::vector<SweepRow>& ro
     const auto& mc = *spec.monte_carlo;
     nlohmann::json d = nlohmann::json::object();
     for (const auto& x : mc.dispersions)
-      d[std::string(param_info(x.id).name)] = x.uniform ? nlohmann::json{{"uniform", {x.lo, x.hi}}} : nlohmann::json{{"sd", x.sd}};
+      d[x.name()] = x.uniform ? nlohmann::json{{"uniform", {x.lo, x.hi}}} : nlohmann::json{{"sd", x.sd}};
     j["monte_carlo"] = {{"samples", mc.samples}, {"seed", mc.seed}, {"clearance_ft", mc.clearance_ft},
                         {"covariance", mc.covariance}, {"dispersions", d},
                         {"population", mc.population_path.empty() ? nlohmann::json(nullptr) : nlohmann::json(mc.population_path)},

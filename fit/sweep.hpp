@@ -54,10 +54,12 @@ struct SweepSpec {
   // range) and the dispersions on top; sample i of point j draws from the stream
   // (seed, j, i) alone, so the results do not depend on how the work is split.
   struct Dispersion {
-    Param id;
+    Param id;         // Param::count for a wind component
+    int wind_axis = -1;  // 0 wind_x_ft_s, 2 wind_z_ft_s (EFCS): the case's wind, not a parameter
     bool uniform = false;
     double sd = 0.0;          // normal about the run's value (truncated to the range)
     double lo = 0.0, hi = 0.0;  // uniform
+    std::string name() const;   // its key: the parameter's id or the wind's axis
   };
   // until_ci (issue 32): stop sampling a point once the 95 % interval of P(complete), or
   // of a percentile of a figure, is within +-half_width; samples is then the cap. The

@@ -97,6 +97,45 @@ TEST(Sweep, EachPointIsARunAFailedPointIsARowAndTheThreadsChangeNoByte) {
   fs::remove_all(dir);
 }
 
+// The wind dispersed (issue 32: "crew mass, wind, ignition delays"): a sample's wind is
+// drawn from its own stream and the sample is then the run of the point with that wind, as
+// a wind axis would give it: one sample of wind_z_ft_s uniform in [-30, 30] reproduces the
+// sweep at the drawn value, figure for figure. A 15 ft/s crosswind spread over 12 samples
+// spreads the man-alone peak (the canopy opens in a crosswind); a wind the case cannot take
+// is refused at its key.
+TEST(MonteCarlo, AWindDispersionIsThePointAtTheDrawnWind) {
+  const fs::path dir = test::temp_dir("sweep_mc_wind");
+  const std::string point = "axes:\n  speed_keas: [300]\n  altitude_ft: [400]\nend_time_s: 6\nend_after_full_inflation_s: 1\n";
+  const auto mc = fit::run_sweep(fit::load_sweep_spec(write_spec(
+      dir / "mc", point + "monte_carlo: {samples: 1, seed: 11, covariance: false, dispersions: {wind_z_ft_s: {uniform: [-30, 30]}}}\n")), 1);
+  std::mt19937_64 rng = fit::sample_stream(11, 0, 0);
+  const double w = -30.0 + 60.0 * fit::uniform01(rng);
+  ASSERT_GT(std::abs(w), 1.0) << "a draw near calm would not tell the wind was applied";
+  const std::string axis = fmt::format("axes:\n  speed_keas: [300]\n  altitude_ft: [400]\n  wind_z_ft_s: [{:.17g}]\nend_time_s: 6\n"
+                                       "end_after_full_inflation_s: 1\n", w);
+  const auto at = fit::run_sweep(fit::load_sweep_spec(write_spec(dir / "axis", axis)), 1);
+  const auto calm = fit::run_sweep(fit::load_sweep_spec(write_spec(dir / "calm", point)), 1);
+  ASSERT_TRUE(mc[0].ok && at[0].ok && calm[0].ok);
+  EXPECT_EQ(mc[0].mc_failed, 0);
+  EXPECT_EQ(mc[0].mc_full_height_ft.p50, at[0].full_inflation_height_ft);
+  EXPECT_EQ(mc[0].mc_man_alone_g.p50, at[0].man_alone_peak_g);
+  EXPECT_EQ(mc[0].mc_seat_man_g.p50, at[0].seat_man_peak_g);
+  EXPECT_NE(at[0].man_alone_peak_g, calm[0].man_alone_peak_g);  // the wind changed the run
+  EXPECT_EQ(mc[0].man_alone_peak_g, calm[0].man_alone_peak_g);   // the row's own run is the point's, calm
+  const auto spread = fit::run_sweep(fit::load_sweep_spec(write_spec(
+      dir / "spread", point + "monte_carlo: {samples: 12, seed: 2, covariance: false, dispersions: {wind_z_ft_s: {sd: 15}}}\n")), 2);
+  EXPECT_EQ(spread[0].mc_failed, 0);
+  EXPECT_LT(spread[0].mc_man_alone_g.p5, spread[0].mc_man_alone_g.p95);
+  try {
+    fit::load_sweep_spec(write_spec(dir / "bad", point + "monte_carlo: {samples: 2, covariance: false, dispersions: "
+                                                          "{wind_x_ft_s: {uniform: [-600, 0]}}}\n"));
+    ADD_FAILURE() << "a 600 ft/s wind was accepted";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(e.errors().format().find("monte_carlo.dispersions.wind_x_ft_s.uniform"), std::string::npos) << e.errors().format();
+  }
+  fs::remove_all(dir);
+}
+
 // A full sequence as TR-3098's ends at full inflation (issue 32's speed): each run of a
 // sweep with end_after_full_inflation_s stops that long after the canopy is full, and
 // every figure of its row is the one of the run carried on to its end time (the events
