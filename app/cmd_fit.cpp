@@ -273,6 +273,11 @@ int run_fit_cmd(const FitArgs& a) {
       u.ci95 = b.ci95;
       u.ci95_kind.assign(u.ci95.size(), "bootstrap");
       u.std_error = b.std_error;
+      if (!b.samples.empty())
+        for (std::size_t k = 0; k < b.samples.front().size(); ++k) {
+          u.bootstrap_samples.emplace_back();
+          for (const auto& param : b.samples) u.bootstrap_samples.back().push_back(param[k]);
+        }
       const auto [lo, hi] = std::minmax_element(b.block_lengths.begin(), b.block_lengths.end());
       u.method_reason = fmt::format("moving-block bootstrap: {} refits ({} failed), seed {}, block lengths {} to {} samples",
                                     b.replicates, b.failed, spec.bootstrap_seed, b.block_lengths.empty() ? 0 : *lo,

@@ -200,6 +200,15 @@ int run_accept(const AcceptArgs& a) {
         v.covariance.back().push_back(rho * se[r] * se[c]);
       }
     }
+    // the bootstrap's refits (a fit whose intervals are the bootstrap's): kept for a
+    // sweep's Monte Carlo, which resamples them in place of the covariance's normal
+    if (j.contains("bootstrap"))
+      for (const auto& row : j.at("bootstrap").at("samples")) {
+        std::vector<double> x = row.get<std::vector<double>>();
+        if (x.size() != ps.size())
+          throw std::runtime_error(fmt::format("bootstrap.samples: a refit of {} values for {} parameters", x.size(), ps.size()));
+        v.bootstrap.push_back(std::move(x));
+      }
     for (const auto& f : j.value("fixed", nlohmann::json::array())) v.held.push_back({f.at("id"), f.at("value")});
     for (const auto& t : j.at("tests"))  // fit.json since issue 33; an older one has none
       if (t.contains("n_residuals") && t["n_residuals"].is_number_integer() && t["n_residuals"].get<long>() >= 0)

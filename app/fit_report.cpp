@@ -119,6 +119,10 @@ FitOutputs build_fit_outputs(const fit::FitRun& run, const fit::Uncertainty& u, 
   }
   if (run.discrete_costs.size() > 1) j["discrete"] = disc;
   j["correlation"] = u.correlation;
+  if (!u.bootstrap_samples.empty())
+    j["bootstrap"] = {{"refits", u.bootstrap_samples.size()},
+                      {"samples", u.bootstrap_samples},
+                      {"note", "one row a usable refit, in the order of parameters, x units"}};
   j["interval_method"] = {{"method", fit::to_string(u.method)}, {"why", u.method_reason},
                          {"hac_bandwidths", u.hac_bandwidths}};
   j["uncertainty"] = {{"n_residuals", u.n_residuals}, {"n_params", u.n_params}, {"dof", u.dof}, {"ssr", u.ssr},

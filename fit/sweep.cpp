@@ -230,6 +230,14 @@ SweepSpec load_unguarded(const std::string& path) {
           fmt::format("the base case {} does not eject from an aircraft (a sled, a stand or a later stage): a sweep "
                       "varies an aircraft's flight condition at handle pull",
                       s.case_path));
+  if (s.end_after_full_inflation_s) {
+    const auto names = model_event_names(base);
+    if (std::find(names.begin(), names.end(), "full_inflation") == names.end())
+      e.add(path, (*root)["end_after_full_inflation_s"].Mark(), "end_after_full_inflation_s",
+            "the base case's system logs no full_inflation event to count from");
+  }
+  if (s.monte_carlo && s.monte_carlo->covariance && !s.params_dir.empty())
+    s.monte_carlo->bootstrap_refits = load_validated(s.params_dir).bootstrap.size();
   const std::vector<Param> bound = bound_parameters(base);
   for (const auto& [q, v] : s.set)
     if (std::find(bound.begin(), bound.end(), q) == bound.end())
@@ -561,6 +569,8 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
     for (std::size_t b = 0; b < ids.size(); ++b) cov.back().push_back(validated->covariance[at[a]][at[b]]);
   }
   const NormalSampler sampler(mean, cov, lo, hi);
+  // the validated case carries its fit's bootstrap refits: resample them (issue 32)
+  const bool resample = !ids.empty() && !validated->bootstrap.empty();
   const NormalSampler population(mc.population_mean, mc.population_cov, mc.population_lo, mc.population_hi);
   const int n = static_cast<int>(rows.size()), N = mc.samples;
   struct Sample {
@@ -601,8 +611,17 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
     Sample& s = res[static_cast<std::size_t>(t)];
     try {
       ParameterSet p = held;
-      const std::vector<double> x = sampler.draw(rng);
-      for (std::size_t a = 0; a < ids.size(); ++a) p[ids[a]] = x[a];
+      if (resample) {
+        // a refit of the fit's bootstrap, each with the same chance (the sample's own
+        // stream): the parameters' joint spread as the bootstrap found it, within the bounds
+        const std::vector<double>& refit = validated->bootstrap[std::min(
+            validated->bootstrap.size() - 1,
+            static_cast<std::size_t>(uniform01(rng) * static_cast<double>(validated->bootstrap.size())))];
+        for (std::size_t a = 0; a < ids.size(); ++a) p[ids[a]] = refit[at[a]];
+      } else {
+        const std::vector<double> x = sampler.draw(rng);
+        for (std::size_t a = 0; a < ids.size(); ++a) p[ids[a]] = x[a];
+      }
       if (!mc.population_ids.empty()) {
         const std::vector<double> xp = population.draw(rng);
         for (std::size_t a = 0; a < mc.population_ids.size(); ++a) p[mc.population_ids[a]] = xp[a];
@@ -985,6 +1004,8 @@ nlohmann::json sweep_json(const SweepSpec& spec, const std::vector<SweepRow>& ro
                         {"until_ci", mc.until_ci ? nlohmann::json({{"interval", mc.until_ci->text}, {"batch", mc.until_ci->batch}})
                                                  : nlohmann::json(nullptr)},
                         {"streams", "sample i of point j: std::seed_seq(seed, j, i) into mt19937_64; normals by Box-Muller"}};
+    if (mc.bootstrap_refits > 0)
+      j["monte_carlo"]["parameters_from"] = fmt::format("the validated case's {} bootstrap refits, resampled", mc.bootstrap_refits);
   }
   if (spec.minimum_safe_altitude) {
     const auto& m = *spec.minimum_safe_altitude;

@@ -79,6 +79,7 @@ struct SweepSpec {
     std::uint64_t seed = 1;
     double clearance_ft = 0.0;  // a sample completes when its canopy is full this high above terrain
     bool covariance = true;     // draw the validated case's parameters (false: its values only)
+    std::size_t bootstrap_refits = 0;  // > 0: the validated case carries its bootstrap's refits, resampled in place of the normal
     std::vector<Dispersion> dispersions;
     // a campaign's population file (icarus-population/1, fit/population.hpp): its
     // parameters drawn from N(mean, predictive covariance) within their ranges, in place

@@ -46,6 +46,9 @@ struct Uncertainty {
   std::vector<bool> at_bound;
   std::vector<std::string> flags;           // human-readable warnings
   std::vector<std::string> null_directions; // e.g. "0.71 k_x - 0.70 k_z"
+  // method bootstrap: the usable refits, [refit][parameter] in x units (fit.json's
+  // bootstrap.samples; accept keeps them, a sweep's Monte Carlo draws from them)
+  std::vector<std::vector<double>> bootstrap_samples;
 };
 
 // J: row-major N x p Jacobian dr/dz at z (z = x / scale); r the residuals there.

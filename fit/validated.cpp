@@ -118,6 +118,29 @@ ValidatedCase load_validated(const std::string& dir) {
       if (v.covariance.size() != v.parameters.size())
         r.error_at(*cv, "covariance", fmt::format("{} rows for {} parameters", v.covariance.size(), v.parameters.size()));
     }
+    if (const auto bs = r.optional_node("bootstrap"); bs && !bs->IsSequence() && !bs->IsNull()) {
+      r.error_at(*bs, "bootstrap", "expected a list of refits, each a list of the parameters' values");
+    } else if (bs && bs->IsSequence()) {
+      for (std::size_t i = 0; i < bs->size(); ++i) {
+        const std::string key = fmt::format("bootstrap[{}]", i);
+        const auto row = config::read_numbers((*bs)[i], key, path, errors);
+        if (!row) continue;
+        if (row->size() != v.parameters.size()) {
+          errors.add(path, (*bs)[i].Mark(), key, fmt::format("{} values for {} parameters", row->size(), v.parameters.size()));
+          continue;
+        }
+        for (std::size_t k = 0; k < row->size(); ++k) {
+          const auto mp = find_param(v.parameters[k].label);
+          if (!std::isfinite((*row)[k]) || (mp && !param_info(*mp).contains((*row)[k]))) {
+            errors.add(path, (*bs)[i].Mark(), key,
+                       fmt::format("{} = {:g} is not a value of {} (outside its range, or not finite)", v.parameters[k].label,
+                                   (*row)[k], v.parameters[k].label));
+            break;
+          }
+        }
+        v.bootstrap.push_back(*row);
+      }
+    }
     if (auto c = r.optional_map("criteria")) read_criteria(*c, v.criteria);
     if (const auto rs = r.optional_node("residuals"); rs && !rs->IsMap()) {
       r.error_at(*rs, "residuals", "expected a map of test id: count");
@@ -173,6 +196,15 @@ std::string validated_yaml(const ValidatedCase& v) {
     y << YAML::EndSeq;
   }
   y << YAML::EndSeq;
+  if (!v.bootstrap.empty()) {
+    y << YAML::Key << "bootstrap" << YAML::Value << YAML::BeginSeq;
+    for (const auto& row : v.bootstrap) {
+      y << YAML::Flow << YAML::BeginSeq;
+      for (double x : row) y << num(x);
+      y << YAML::EndSeq;
+    }
+    y << YAML::EndSeq;
+  }
   if (!v.residuals_per_test.empty()) {
     y << YAML::Key << "residuals" << YAML::Value << YAML::BeginMap;
     for (const auto& [id, n] : v.residuals_per_test) y << YAML::Key << id << YAML::Value << n;

@@ -45,6 +45,9 @@ struct ValidatedCase {
   std::vector<AcceptedParameter> parameters;
   std::vector<std::pair<std::string, double>> held;  // discrete values chosen, held in every rerun
   std::vector<std::vector<double>> covariance;       // of parameters, in their units
+  // the fit's bootstrap refits when its intervals are the bootstrap's: [refit][parameter]
+  // in the order of parameters (empty: none); a sweep's Monte Carlo resamples them
+  std::vector<std::vector<double>> bootstrap;
   Criteria criteria;
   std::string accepted_by, accepted_at, from_fit, program, forced;  // provenance; forced: why, or empty
   std::string spec_path;  // DIR/spec.yaml

@@ -289,7 +289,7 @@ TEST(Population, TheBundledCampaignOfFiveCanopiesGivesItsPopulation) {
       const std::string label = fmt::format("{}[drop-population-{}]", ids[a], i + 1);
       bool seen = false;
       for (const auto& p : fj["parameters"])
-        if (p["id"] == label) {
+        if (p["id"].get<std::string>() == label) {
           seen = true;
           EXPECT_LE(std::abs(p["estimate"].get<double>() - truth[i][a]), 4.0 * p["std_error"].get<double>())
               << label << " = " << p["estimate"] << " +- " << p["std_error"] << ", truth " << truth[i][a];

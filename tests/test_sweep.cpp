@@ -12,7 +12,10 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include "fit/sweep.hpp"
+#include "fit/validated.hpp"
 #include "sim/config/yaml_reader.hpp"
 #include "tests/test_util.hpp"
 
@@ -133,6 +136,119 @@ TEST(MonteCarlo, AWindDispersionIsThePointAtTheDrawnWind) {
   } catch (const config::ConfigException& e) {
     EXPECT_NE(e.errors().format().find("monte_carlo.dispersions.wind_x_ft_s.uniform"), std::string::npos) << e.errors().format();
   }
+  fs::remove_all(dir);
+}
+
+// A validated case that carries its fit's bootstrap refits (issue 32: "or from the
+// bootstrap sample when the case carries one"): validated.yaml keeps them to the last bit,
+// a refit of the wrong length or outside its parameter's range is refused at its key, and
+// a Monte Carlo sample is then one of the refits, chosen from the sample's own stream: one
+// sample reproduces the point run with that refit's values held by `set`, figure for
+// figure, and sweep.json says where the parameters came from.
+TEST(MonteCarlo, AValidatedCasesBootstrapRefitsAreResampled) {
+  const fs::path dir = test::temp_dir("sweep_mc_bootstrap");
+  fit::ValidatedCase v = fit::load_validated(src("configs/validated/seu3a-escape"));
+  ASSERT_TRUE(v.bootstrap.empty());
+  std::size_t tc = 0, kdc = 0;
+  for (std::size_t k = 0; k < v.parameters.size(); ++k) {
+    if (v.parameters[k].label == "T_C_scale") tc = k;
+    if (v.parameters[k].label == "k_DC") kdc = k;
+  }
+  for (int r = 0; r < 3; ++r) {  // three refits far apart, none the accepted values (catapults 3-6 % off)
+    std::vector<double> x;
+    for (const auto& ap : v.parameters) x.push_back(ap.value);
+    x[tc] *= r == 0 ? 0.95 : r == 1 ? 1.03 : 1.06;
+    x[kdc] += 6.0 * (r - 1) + 0.123456789012345;
+    v.bootstrap.push_back(x);
+  }
+  const fs::path vc = dir / "case";
+  fs::create_directories(vc);
+  std::ofstream(vc / "validated.yaml") << fit::validated_yaml(v);
+  fs::copy_file(src("configs/validated/seu3a-escape/spec.yaml"), vc / "spec.yaml");
+  const fit::ValidatedCase back = fit::load_validated(vc.string());
+  EXPECT_EQ(back.bootstrap, v.bootstrap);  // bit for bit
+  // refused: a refit of 2 values; a drogue filling distance of -5 ft
+  for (const char* bad : {"bootstrap:\n  - [1.0, 2.0]\n", "bad-range"}) {
+    fit::ValidatedCase w = v;
+    const fs::path wd = dir / (std::string(bad) == "bad-range" ? "range" : "short");
+    fs::create_directories(wd);
+    fs::copy_file(src("configs/validated/seu3a-escape/spec.yaml"), wd / "spec.yaml");
+    std::string text;
+    if (std::string(bad) == "bad-range") {
+      w.bootstrap[1][kdc] = -5.0;
+      text = fit::validated_yaml(w);
+    } else {
+      w.bootstrap.clear();
+      text = fit::validated_yaml(w) + bad;
+    }
+    std::ofstream(wd / "validated.yaml") << text;
+    try {
+      fit::load_validated(wd.string());
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const config::ConfigException& e) {
+      const std::string m = e.errors().format();
+      EXPECT_NE(m.find(std::string(bad) == "bad-range" ? "bootstrap[1]: k_DC = -5" : "bootstrap[0]: 2 values for 46 parameters"),
+                std::string::npos) << m;
+    }
+  }
+  auto spec_with = [&](const std::string& name, const std::string& body) {
+    const fs::path d = dir / name;
+    fs::create_directories(d);
+    std::ofstream(d / "sweep.yaml") << "schema: icarus-sweep/1\nname: b\ncase: " << src("configs/cases/flight-300kt-5000ft.yaml")
+                                    << "\nparams: " << vc.string() << "\naxes:\n  speed_keas: [300]\n  altitude_ft: [400]\n"
+                                    << "end_time_s: 6\nend_after_full_inflation_s: 1\n" << body;
+    return (d / "sweep.yaml").string();
+  };
+  const std::string mc_spec = spec_with("mc", "monte_carlo: {samples: 1, seed: 5}\n");
+  const auto mc = fit::run_sweep(fit::load_sweep_spec(mc_spec), 1);
+  std::mt19937_64 rng = fit::sample_stream(5, 0, 0);
+  const std::size_t r = std::min<std::size_t>(2, static_cast<std::size_t>(fit::uniform01(rng) * 3.0));
+  std::string set = "set:\n";
+  for (std::size_t k = 0; k < v.parameters.size(); ++k)
+    if (v.parameters[k].test.empty() && find_param(v.parameters[k].label))
+      set += fmt::format("  {}: {:.17g}\n", v.parameters[k].label, v.bootstrap[r][k]);
+  const auto at = fit::run_sweep(fit::load_sweep_spec(spec_with("at", set)), 1);
+  ASSERT_TRUE(mc[0].ok && at[0].ok) << mc[0].reason << at[0].reason;
+  EXPECT_EQ(mc[0].mc_failed, 0);
+  EXPECT_EQ(mc[0].mc_dri.p50, at[0].dri) << "refit " << r;
+  EXPECT_EQ(mc[0].mc_seat_man_g.p50, at[0].seat_man_peak_g);
+  EXPECT_EQ(mc[0].mc_full_height_ft.p50, at[0].full_inflation_height_ft);
+  EXPECT_NE(mc[0].mc_dri.p50, mc[0].dri);  // not the accepted values' run
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(test::run_icarus("sweep " + mc_spec + " -q -o " + out).status, 0);
+  EXPECT_NE(test::slurp(fs::path(out) / "sweep.json").find("the validated case's 3 bootstrap refits, resampled"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+// From the fit to the sweep: a fit whose intervals are the bootstrap's writes its usable
+// refits into fit.json (each parameter's standard error their sample sd), and accept
+// keeps them in validated.yaml, every value to the bit.
+TEST(MonteCarlo, ABootstrapFitsRefitsGoThroughAcceptIntoTheValidatedCase) {
+#ifdef ICARUS_SANITIZED
+  GTEST_SKIP() << "21 fits of the catapult phase (minutes under the sanitizers): the optimized build runs them; the "
+                  "refits' path through validated.yaml runs under them in the test above";
+#endif
+  const fs::path dir = test::temp_dir("bootstrap_accept");
+  fs::create_directories(dir);
+  std::string spec = test::slurp(src("configs/fits/sled-300kt-catapult.yaml"));
+  const std::string rec = "../../testdata/records/sled-300kt";
+  spec.replace(spec.find(rec), rec.size(), src("testdata/records/sled-300kt"));
+  std::ofstream(dir / "fit.yaml") << spec << "uncertainty: {method: bootstrap, replicates: 20, seed: 1}\n";
+  ASSERT_EQ(test::run_icarus("fit " + (dir / "fit.yaml").string() + " -q -o " + (dir / "fit").string()).status, 0);
+  const auto j = nlohmann::json::parse(test::slurp(dir / "fit" / "fit.json"));
+  const auto samples = j.at("bootstrap").at("samples").get<std::vector<std::vector<double>>>();
+  ASSERT_GE(samples.size(), 20u);  // 20 refits, the failed ones left out (none here)
+  const auto& ps = j.at("parameters");
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    double m = 0.0, ss = 0.0;
+    for (const auto& row : samples) m += row.at(k) / static_cast<double>(samples.size());
+    for (const auto& row : samples) ss += (row[k] - m) * (row[k] - m);
+    EXPECT_NEAR(std::sqrt(ss / static_cast<double>(samples.size() - 1)), ps[k].at("std_error").get<double>(),
+                1e-9 * ps[k].at("std_error").get<double>())
+        << ps[k].at("id");
+  }
+  ASSERT_EQ(test::run_icarus("accept " + (dir / "fit").string() + " -q --by tester -o " + (dir / "case").string()).status, 0);
+  EXPECT_EQ(fit::load_validated((dir / "case").string()).bootstrap, samples);
   fs::remove_all(dir);
 }
 
