@@ -51,7 +51,7 @@ bool load_with_overrides(const std::string& path, const std::vector<std::string>
     // a validated parameter set under the --set values: its shared parameters and held
     // values (a per-test parameter belongs to its own test)
     try {
-      const fit::ValidatedCase v = fit::load_validated(validated_dir);
+      const fit::ValidatedCase v = fit::load_parameter_set(validated_dir);  // a validated case or a fit folder
       fit::apply_validated(v, params);
     } catch (const config::ConfigException& e) {
       std::cerr << e.errors().format();
@@ -320,7 +320,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   auto* params = app.add_subcommand("params", "List the fittable parameters of a case with nominal values");
   params->add_option("CASE", params_case, "case file")->required()->check(CLI::ExistingFile);
   params->add_option("--set", params_sets, "override a parameter: ID=VALUE (repeatable)");
-  params->add_option("--params", params_validated, "a validated case's folder: its accepted parameters, under --set")
+  params->add_option("--params", params_validated, "a validated case's folder (or a fit folder: its estimates): its parameters, under --set")
       ->check(CLI::ExistingDirectory);
   params->footer("Example:\n  icarus params configs/cases/sled-300kt.yaml --set k_x=2e5\n"
                  "  icarus params configs/cases/drop-test-c9.yaml --params configs/validated/drop-c9-campaign");
@@ -333,7 +333,7 @@ int run_cli(int argc, char** argv, bool parse_only) {
   sim->add_option("CASE", sim_case, "case file")->required()->check(CLI::ExistingFile);
   sim->add_option("-o,--output", sim_out, "output folder (default: out/<case name>)")->check(output_folder);
   sim->add_option("--set", sim_sets, "override a parameter: ID=VALUE (repeatable; see 'icarus params')");
-  sim->add_option("--params", sim_validated, "a validated case's folder: run with its accepted parameters (--set on top)")
+  sim->add_option("--params", sim_validated, "a validated case's folder (or a fit folder: its estimates): run with its parameters (--set on top)")
       ->check(CLI::ExistingDirectory);
   sim->add_flag("-q,--quiet", sim_quiet, "print nothing on success");
   sim->add_flag("--report", sim_report,

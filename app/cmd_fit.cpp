@@ -63,12 +63,12 @@ bool load_fit_inputs(const FitArgs& a, fit::FitSpec& spec, std::vector<std::pair
   std::optional<fit::ValidatedCase> validated;
   if (!a.params_dir.empty()) {
     try {
-      validated = fit::load_validated(a.params_dir);
+      validated = fit::load_parameter_set(a.params_dir);  // a validated case or a fit folder
     } catch (const config::ConfigException& e) {
       std::cerr << e.errors().format() << fmt::format("icarus: --params {}: {} error(s)\n", a.params_dir, e.errors().size());
       return false;
     }
-    inputs.push_back((fs::path(a.params_dir) / "validated.yaml").string());
+    inputs.push_back(fit::parameter_set_file(a.params_dir));
   }
   bool ok = true;
   std::set<Param> bound_any;              // what some test's system binds
@@ -254,7 +254,7 @@ int run_fit_cmd(const FitArgs& a) {
     std::vector<std::pair<std::string, double>> from_case;
     for (const HeldValue& h : held)
       if (h.why == "--params " + a.params_dir) from_case.push_back({h.id, h.value});
-    carried = carry_held_covariance(run, tests, from_case, fit::load_validated(a.params_dir), J, threads);
+    carried = carry_held_covariance(run, tests, from_case, fit::load_parameter_set(a.params_dir), J, threads);
   }
   fit::Uncertainty u = fit::estimate_uncertainty(p, run.result.z, r, J, method, any_correlated,
                                                  carried.ids.empty() ? nullptr : &carried.cov_z);
@@ -570,7 +570,7 @@ Runner add_fit(CLI::App& app) {
   add_common(c, *a);
   c->add_option("-o,--output", a->out, "output folder (default: out/fit-<spec name>), replaced atomically")->check(output_folder);
   c->add_option("--params", a->params_dir,
-                "a validated case's folder: hold its accepted values (an earlier stage), --set on top")
+                "a validated case's folder (or a fit folder): hold its values (an earlier stage), --set on top")
       ->check(CLI::ExistingDirectory);
   c->add_flag("--progress", a->progress, "print a line per iteration even when stderr is not a terminal");
   c->add_flag("-q,--quiet", a->quiet, "print nothing on success");

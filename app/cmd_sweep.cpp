@@ -33,7 +33,7 @@ nlohmann::json sweep_inputs(const fit::SweepSpec& spec, const std::string& spec_
     if (!m.system_file.empty()) files.push_back(m.system_file);
   } catch (const std::exception&) {
   }
-  if (!spec.params_dir.empty()) files.push_back((fs::path(spec.params_dir) / "validated.yaml").string());
+  if (!spec.params_dir.empty()) files.push_back(fit::parameter_set_file(spec.params_dir));
   if (spec.monte_carlo && !spec.monte_carlo->population_path.empty()) files.push_back(spec.monte_carlo->population_path);
   nlohmann::json j = nlohmann::json::array();
   for (const auto& f : files) {

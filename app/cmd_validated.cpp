@@ -180,51 +180,7 @@ int run_accept(const AcceptArgs& a) {
   // fit.json as icarus fit writes it: a value of another JSON type, a number out of its
   // range, is a damaged or hand-edited file (bad input), never an abort
   try {
-    const auto& ps = j.at("parameters");
-    std::vector<double> se;
-    for (const auto& p : ps) {
-      fit::AcceptedParameter ap;
-      ap.label = p.at("id").get<std::string>();
-      ap.unit = p.value("unit", "");
-      ap.value = p.at("estimate").get<double>();
-      ap.std_error = p["std_error"].is_number() ? p["std_error"].get<double>() : 0.0;
-      ap.test = p["test"].is_string() ? p["test"].get<std::string>() : "";
-      se.push_back(ap.std_error);
-      v.parameters.push_back(ap);
-    }
-    const auto& corr = j.at("correlation");
-    for (std::size_t r = 0; r < ps.size(); ++r) {
-      v.covariance.emplace_back();
-      for (std::size_t c = 0; c < ps.size(); ++c) {
-        const double rho = r < corr.size() && c < corr[r].size() && corr[r][c].is_number() ? corr[r][c].get<double>() : 0.0;
-        v.covariance.back().push_back(rho * se[r] * se[c]);
-      }
-    }
-    // the bootstrap's refits (a fit whose intervals are the bootstrap's): kept for a
-    // sweep's Monte Carlo, which resamples them in place of the covariance's normal
-    if (j.contains("bootstrap"))
-      for (const auto& row : j.at("bootstrap").at("samples")) {
-        std::vector<double> x = row.get<std::vector<double>>();
-        if (x.size() != ps.size())
-          throw std::runtime_error(fmt::format("bootstrap.samples: a refit of {} values for {} parameters", x.size(), ps.size()));
-        v.bootstrap.push_back(std::move(x));
-      }
-    for (const auto& f : j.value("fixed", nlohmann::json::array())) v.held.push_back({f.at("id"), f.at("value")});
-    for (const auto& t : j.at("tests"))  // fit.json since issue 33; an older one has none
-      if (t.contains("n_residuals") && t["n_residuals"].is_number_integer() && t["n_residuals"].get<long>() >= 0)
-        v.residuals_per_test.push_back({t.at("id").get<std::string>(), t["n_residuals"].get<long>()});
-    for (std::size_t k = 0; k < v.parameters.size(); ++k) {
-      const fit::AcceptedParameter& ap = v.parameters[k];
-      const auto& p = ps[k];
-      if (!std::isfinite(ap.value) || !std::isfinite(ap.std_error) || ap.std_error < 0.0)
-        throw std::runtime_error(fmt::format("parameter {}: estimate {} +- {}: not a finite value with a standard error "
-                                             ">= 0",
-                                             ap.label, ap.value, ap.std_error));
-      const double lo = p.value("lower", -1e300), hi = p.value("upper", 1e300);
-      if (ap.value < lo || ap.value > hi)
-        throw std::runtime_error(fmt::format("parameter {}: estimate {} outside its bounds [{}, {}]", ap.label, ap.value,
-                                             lo, hi));
-    }
+    fit::read_fit_result(j, v);
   } catch (const std::exception& e) {  // nlohmann::json::exception, or the checks above
     std::cerr << fmt::format("icarus: {}/fit.json: {}\n", a.fit_dir, e.what());
     return exit_bad_input;

@@ -71,9 +71,9 @@ SweepSpec load_unguarded(const std::string& path) {
   }
   if (r.has("params")) {
     s.params_dir = resolve(r.string("params"));
-    std::error_code ec;
-    if (!fs::is_regular_file(fs::path(s.params_dir) / "validated.yaml", ec))
-      r.error("params", fmt::format("'{}' is not a validated case's folder (no validated.yaml)", s.params_dir));
+    if (parameter_set_file(s.params_dir).empty())
+      r.error("params", fmt::format("'{}' is neither a validated case's folder (validated.yaml) nor a fit folder (fit.json)",
+                                    s.params_dir));
   }
   if (auto set = r.optional_map("set")) {
     for (const std::string& id : set->keys()) {
@@ -237,7 +237,7 @@ SweepSpec load_unguarded(const std::string& path) {
             "the base case's system logs no full_inflation event to count from");
   }
   if (s.monte_carlo && s.monte_carlo->covariance && !s.params_dir.empty())
-    s.monte_carlo->bootstrap_refits = load_validated(s.params_dir).bootstrap.size();
+    s.monte_carlo->bootstrap_refits = load_parameter_set(s.params_dir).bootstrap.size();
   const std::vector<Param> bound = bound_parameters(base);
   for (const auto& [q, v] : s.set)
     if (std::find(bound.begin(), bound.end(), q) == bound.end())
@@ -825,7 +825,7 @@ std::vector<SweepRow> run_sweep(const SweepSpec& spec, int threads,
     const Model m = config::load_case(spec.case_path);
     ParameterSet p = m.nominal();
     if (!spec.params_dir.empty()) {
-      validated = load_validated(spec.params_dir);
+      validated = load_parameter_set(spec.params_dir);
       apply_validated(*validated, p);
     }
     for (const auto& [q, v] : spec.set) p[q] = v;

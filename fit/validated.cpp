@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "sim/config/yaml_reader.hpp"
@@ -52,6 +54,91 @@ Criteria load_criteria(const std::string& path) {
     if (!errors.empty()) throw config::ConfigException(errors);
     return k;
   });
+}
+
+void read_fit_result(const nlohmann::json& j, ValidatedCase& v) {
+  const auto& ps = j.at("parameters");
+  std::vector<double> se;
+  for (const auto& p : ps) {
+    AcceptedParameter ap;
+    ap.label = p.at("id").get<std::string>();
+    ap.unit = p.value("unit", "");
+    ap.value = p.at("estimate").get<double>();
+    // (find, not a const operator[], which must not be asked for a key that is not there)
+    const auto se_it = p.find("std_error"), test_it = p.find("test");
+    ap.std_error = se_it != p.end() && se_it->is_number() ? se_it->get<double>() : 0.0;
+    ap.test = test_it != p.end() && test_it->is_string() ? test_it->get<std::string>() : "";
+    se.push_back(ap.std_error);
+    v.parameters.push_back(ap);
+  }
+  const auto& corr = j.at("correlation");
+  for (std::size_t r = 0; r < ps.size(); ++r) {
+    v.covariance.emplace_back();
+    for (std::size_t c = 0; c < ps.size(); ++c) {
+      const double rho = r < corr.size() && c < corr[r].size() && corr[r][c].is_number() ? corr[r][c].get<double>() : 0.0;
+      v.covariance.back().push_back(rho * se[r] * se[c]);
+    }
+  }
+  // the bootstrap's refits (a fit whose intervals are the bootstrap's): kept for a
+  // sweep's Monte Carlo, which resamples them in place of the covariance's normal
+  if (j.contains("bootstrap"))
+    for (const auto& row : j.at("bootstrap").at("samples")) {
+      std::vector<double> x = row.get<std::vector<double>>();
+      if (x.size() != ps.size())
+        throw std::runtime_error(fmt::format("bootstrap.samples: a refit of {} values for {} parameters", x.size(), ps.size()));
+      v.bootstrap.push_back(std::move(x));
+    }
+  for (const auto& f : j.value("fixed", nlohmann::json::array())) v.held.push_back({f.at("id"), f.at("value")});
+  for (const auto& t : j.at("tests"))  // fit.json since issue 33; an older one has none
+    if (t.contains("n_residuals") && t.at("n_residuals").is_number_integer() && t.at("n_residuals").get<long>() >= 0)
+      v.residuals_per_test.push_back({t.at("id").get<std::string>(), t.at("n_residuals").get<long>()});
+  for (std::size_t k = 0; k < v.parameters.size(); ++k) {
+    const AcceptedParameter& ap = v.parameters[k];
+    const auto& p = ps[k];
+    if (!std::isfinite(ap.value) || !std::isfinite(ap.std_error) || ap.std_error < 0.0)
+      throw std::runtime_error(fmt::format("parameter {}: estimate {} +- {}: not a finite value with a standard error "
+                                           ">= 0",
+                                           ap.label, ap.value, ap.std_error));
+    const double lo = p.value("lower", -1e300), hi = p.value("upper", 1e300);
+    if (ap.value < lo || ap.value > hi)
+      throw std::runtime_error(fmt::format("parameter {}: estimate {} outside its bounds [{}, {}]", ap.label, ap.value,
+                                           lo, hi));
+  }
+}
+
+std::string parameter_set_file(const std::string& dir) {
+  std::error_code ec;
+  if (fs::is_regular_file(fs::path(dir) / "validated.yaml", ec)) return (fs::path(dir) / "validated.yaml").string();
+  if (fs::is_regular_file(fs::path(dir) / "fit.json", ec)) return (fs::path(dir) / "fit.json").string();
+  return {};
+}
+
+ValidatedCase load_parameter_set(const std::string& dir) {
+  const std::string file = parameter_set_file(dir);
+  if (file.empty()) {
+    ErrorList errors;
+    errors.add(config::ConfigError{dir, 0, 0, "(parameter set)",
+                                   "neither a validated case's folder (validated.yaml) nor a fit folder (fit.json)"});
+    throw config::ConfigException(errors);
+  }
+  if (fs::path(file).filename() == "validated.yaml") return load_validated(dir);
+  ValidatedCase v;
+  v.dir = dir;
+  v.name = fs::path(dir).lexically_normal().filename().string();
+  v.from_fit = dir;
+  v.spec_path = (fs::path(dir) / "spec.yaml").string();
+  try {
+    std::ifstream in(file, std::ios::binary);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (!j.is_object() || j.value("schema", "") != "icarus-fit-result/1")
+      throw std::runtime_error("not the result of icarus fit (schema icarus-fit-result/1)");
+    read_fit_result(j, v);
+  } catch (const std::exception& e) {  // a parse error, a value of the wrong type, a check
+    ErrorList errors;
+    errors.add(config::ConfigError{file, 0, 0, "(fit result)", e.what()});
+    throw config::ConfigException(errors);
+  }
+  return v;
 }
 
 ValidatedCase load_validated(const std::string& dir) {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "fit/problem.hpp"
 #include "fit/spec.hpp"
 #include "sim/params.hpp"
@@ -62,6 +64,18 @@ struct ValidatedCase {
 ValidatedCase load_validated(const std::string& dir);
 // Reads criteria from a YAML file (`icarus accept --criteria`); throws ConfigException.
 Criteria load_criteria(const std::string& path);
+
+// A fit folder's result as a parameter set (what accept reads from fit.json): every
+// fitted parameter with its standard error, the covariance (correlation times standard
+// errors), the values held, the bootstrap's refits, each test's residual count. Throws
+// (nlohmann::json::exception, std::runtime_error) on a file icarus fit did not write.
+void read_fit_result(const nlohmann::json& fit_json, ValidatedCase& v);
+// A parameter set for --params and a sweep's params: DIR/validated.yaml (a validated
+// case) or, without one, DIR/fit.json (a fit folder, not reviewed: its estimates as
+// fitted). Throws config::ConfigException naming the file.
+ValidatedCase load_parameter_set(const std::string& dir);
+// The file load_parameter_set reads in DIR (validated.yaml, else fit.json; empty: neither).
+std::string parameter_set_file(const std::string& dir);
 
 // validated.yaml's text.
 std::string validated_yaml(const ValidatedCase& v);

@@ -51,7 +51,7 @@ Case load(const std::string& path) {
 // `params`.
 ParameterSet parameters_of(const Model& m, const py::dict& params, const std::optional<std::string>& validated) {
   ParameterSet p = m.nominal();
-  if (validated) fit::apply_validated(fit::load_validated(*validated), p);
+  if (validated) fit::apply_validated(fit::load_parameter_set(*validated), p);
   const std::vector<Param> bound = bound_parameters(m);
   for (const auto& [k, v] : params) {
     const std::string name = py::str(k);
@@ -127,7 +127,7 @@ py::object run_fit_spec(const std::string& spec_path, int threads, const py::dic
     std::optional<fit::ValidatedCase> validated;
     std::vector<std::pair<std::string, double>> from_case;
     if (validated_dir) {
-      validated = fit::load_validated(*validated_dir);
+      validated = fit::load_parameter_set(*validated_dir);
       for (std::size_t k = 0; k < tests.size(); ++k) {
         Model& model = tests[k].second;
         ParameterSet nominal = model.nominal();

@@ -248,7 +248,50 @@ TEST(MonteCarlo, ABootstrapFitsRefitsGoThroughAcceptIntoTheValidatedCase) {
         << ps[k].at("id");
   }
   ASSERT_EQ(test::run_icarus("accept " + (dir / "fit").string() + " -q --by tester -o " + (dir / "case").string()).status, 0);
-  EXPECT_EQ(fit::load_validated((dir / "case").string()).bootstrap, samples);
+  const fit::ValidatedCase accepted = fit::load_validated((dir / "case").string());
+  EXPECT_EQ(accepted.bootstrap, samples);
+  // the fit folder itself is a parameter set (issue 32: "a validated case folder or a fit
+  // folder"): the values, covariance and refits accept keeps, and the same run with it
+  const fit::ValidatedCase from_fit = fit::load_parameter_set((dir / "fit").string());
+  ASSERT_EQ(from_fit.parameters.size(), accepted.parameters.size());
+  for (std::size_t k = 0; k < accepted.parameters.size(); ++k) {
+    EXPECT_EQ(from_fit.parameters[k].label, accepted.parameters[k].label);
+    EXPECT_EQ(from_fit.parameters[k].value, accepted.parameters[k].value);
+    EXPECT_EQ(from_fit.parameters[k].std_error, accepted.parameters[k].std_error);
+  }
+  EXPECT_EQ(from_fit.covariance, accepted.covariance);
+  EXPECT_EQ(from_fit.bootstrap, accepted.bootstrap);
+  const std::string c = src("configs/cases/sled-300kt.yaml");
+  ASSERT_EQ(test::run_icarus("sim " + c + " -q --params " + (dir / "fit").string() + " -o " + (dir / "a").string()).status, 0);
+  ASSERT_EQ(test::run_icarus("sim " + c + " -q --params " + (dir / "case").string() + " -o " + (dir / "b").string()).status, 0);
+  EXPECT_EQ(test::slurp(dir / "a" / "trajectory.csv"), test::slurp(dir / "b" / "trajectory.csv"));
+  fs::remove_all(dir);
+}
+
+// A parameter set that is neither (no validated.yaml, no fit.json), or a fit.json icarus
+// fit did not write, is refused naming the folder or the file.
+TEST(Sweep, AParameterSetThatIsNeitherAValidatedCaseNorAFitIsRefused) {
+  const fs::path dir = test::temp_dir("params_neither");
+  fs::create_directories(dir / "empty");
+  const std::string e = write_spec(dir / "s", "axes:\n  speed_keas: [300]\n");
+  std::string text = test::slurp(e);
+  const std::string from = src("configs/validated/seu3a-escape");
+  text.replace(text.find(from), from.size(), (dir / "empty").string());
+  std::ofstream(e) << text;
+  try {
+    fit::load_sweep_spec(e);
+    ADD_FAILURE() << "an empty folder was taken for a parameter set";
+  } catch (const config::ConfigException& x) {
+    EXPECT_NE(x.errors().format().find("neither a validated case's folder (validated.yaml) nor a fit folder (fit.json)"),
+              std::string::npos) << x.errors().format();
+  }
+  fs::create_directories(dir / "broken");
+  std::ofstream(dir / "broken" / "fit.json") << "{\"schema\": \"icarus-fit-result/1\", \"parameters\": 3}";
+  const auto r = test::run_icarus("sim " + src("configs/cases/sled-300kt.yaml") + " --params " + (dir / "broken").string() +
+                                  " -o " + (dir / "out").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find((dir / "broken" / "fit.json").string()), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
 }
 
