@@ -9,7 +9,7 @@
 #include "app/output.hpp"
 #include "fit/synth.hpp"
 #include "sim/config/yaml_reader.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace fs = std::filesystem;
 

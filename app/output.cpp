@@ -12,6 +12,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "sim/simulate.hpp"
+
 namespace icarus::io {
 
 const char* version() { return ICARUS_VERSION; }

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "sim/model.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus::io {
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus::app {
 

@@ -49,6 +49,7 @@ add_library(icarus_sim
   components/twist.cpp
   components/ejection_seat.cpp
   simulate.cpp
+  trajectory.cpp
 )
 target_include_directories(icarus_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(icarus_sim PUBLIC icarus_core yaml-cpp fmt::fmt)

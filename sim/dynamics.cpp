@@ -6,7 +6,7 @@
 
 #include "sim/core/units.hpp"
 #include "sim/seat/points.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

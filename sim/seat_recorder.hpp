@@ -12,9 +12,15 @@
 #include "sim/dynamics.hpp"
 #include "sim/seat/sequencer.hpp"
 #include "sim/components/line.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
+
+// The channels of a seat system's escape sequence in column order: t, then those its
+// units declare (sim/seat/channels.hpp). A run of a seat system adds its drogue's, its
+// recovery chute's, its man alone's and its seat alone's after them (components of
+// their own: model_channels has the run's whole list).
+const std::vector<Channel>& trajectory_channels();
 
 class SeatRecorder {
  public:

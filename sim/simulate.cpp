@@ -8,7 +8,6 @@
 #include "sim/analysis/descent.hpp"
 #include "sim/analysis/dri.hpp"
 #include "sim/dynamics.hpp"
-#include "sim/dynamics.hpp"
 #include "sim/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
 #include "sim/components/carrier.hpp"
@@ -20,34 +19,6 @@
 #include "sim/core/units.hpp"
 
 namespace icarus {
-
-int Trajectory::column(const std::string& name) const {
-  for (std::size_t i = 0; i < channels.size(); ++i)
-    if (channels[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
-std::optional<double> Trajectory::event_time(const std::string& name) const {
-  for (const auto& e : events)
-    if (e.name == name) return e.t_s;
-  return std::nullopt;
-}
-
-void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* s) {
-  // Initial conditions of sec. III.A: D_AS = D_CA^T D_SC^T, r_AS = r_AC + D_CA^T r_CS,
-  // r_S = r_A + A_AE^T r_AS, w_S = D_AS^T w_A, V_S = D_AS^T (V_A + w_A x r_AS),
-  // A_SE = D_AS^T A_AE.
-  const Mat3 D_AS = sys.D_CA.transpose() * sys.D_SC0.transpose();
-  const Vec3 r_AS = sys.r_AC_ft + sys.D_CA.transpose() * sys.r_CS0_ft;
-  const Vec3 r_S = k.r_A + k.A_AE.transpose() * r_AS;
-  const Vec3 w_S = D_AS.transpose() * k.omega_A;
-  const Vec3 V_S = D_AS.transpose() * (k.V_A + k.omega_A.cross(r_AS));
-  const Quat4 q = quaternion_from_dcm(D_AS.transpose() * k.A_AE);
-  s[0] = V_S.x(); s[1] = V_S.y(); s[2] = V_S.z();
-  s[3] = w_S.x(); s[4] = w_S.y(); s[5] = w_S.z();
-  s[6] = q[0]; s[7] = q[1]; s[8] = q[2]; s[9] = q[3];
-  s[10] = r_S.x(); s[11] = r_S.y(); s[12] = r_S.z();
-}
 
 namespace {
 
@@ -67,20 +38,6 @@ void check_parameters(const ParameterSet& p) {
 }
 
 }  // namespace
-
-void PeakSet::update(double t, const Vec3& a) {
-  if (!seen) {
-    for (int i = 0; i < 3; ++i) max[i] = min[i] = {a[i], t};
-    magnitude = {a.norm(), t};
-    seen = true;
-    return;
-  }
-  for (int i = 0; i < 3; ++i) {
-    if (a[i] > max[i].value) max[i] = {a[i], t};
-    if (a[i] < min[i].value) min[i] = {a[i], t};
-  }
-  if (a.norm() > magnitude.value) magnitude = {a.norm(), t};
-}
 
 
 namespace {

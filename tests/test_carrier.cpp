@@ -7,6 +7,7 @@
 #include "sim/config/loader.hpp"
 #include "sim/core/ode.hpp"
 #include "sim/core/units.hpp"
+#include "sim/seat/seat_man_body.hpp"
 #include "sim/simulate.hpp"
 #include "test_util.hpp"
 

@@ -6,6 +6,7 @@
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
 #include "sim/forces/seat_forces.hpp"
+#include "sim/seat/seat_man_body.hpp"
 #include "sim/simulate.hpp"
 #include "test_util.hpp"
 

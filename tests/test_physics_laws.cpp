@@ -16,6 +16,7 @@
 #include "sim/forces/harness.hpp"
 #include "sim/forces/parachute.hpp"
 #include "sim/forces/seat_forces.hpp"
+#include "sim/seat/seat_man_body.hpp"
 #include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
 

@@ -16,7 +16,7 @@
 
 #include "sim/carriers/carrier.hpp"
 #include "sim/params.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus::test {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

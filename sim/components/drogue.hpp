@@ -26,7 +26,7 @@
 #include "sim/components/component.hpp"
 #include "sim/components/line.hpp"
 #include "sim/seat/drogue.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

@@ -38,7 +38,7 @@
 #include "sim/dynamics.hpp"
 #include "sim/model.hpp"
 #include "sim/seat_recorder.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

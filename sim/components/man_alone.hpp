@@ -15,7 +15,7 @@
 
 #include "sim/components/component.hpp"
 #include "sim/seat/man_alone.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

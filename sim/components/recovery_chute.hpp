@@ -33,7 +33,7 @@
 #include "sim/components/component.hpp"
 #include "sim/components/line.hpp"
 #include "sim/seat/recovery_chute.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

@@ -8,7 +8,7 @@
 
 #include "sim/core/units.hpp"
 #include "sim/forces/seat_forces.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

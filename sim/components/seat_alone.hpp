@@ -12,7 +12,7 @@
 
 #include "sim/components/component.hpp"
 #include "sim/seat/seat_alone.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

@@ -22,7 +22,7 @@
 #include "sim/components/component.hpp"
 #include "sim/components/line.hpp"
 #include "sim/seat/word.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 

@@ -5,9 +5,25 @@
 
 #include "sim/core/units.hpp"
 #include "sim/dynamics.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
+
+void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* s) {
+  // Initial conditions of sec. III.A: D_AS = D_CA^T D_SC^T, r_AS = r_AC + D_CA^T r_CS,
+  // r_S = r_A + A_AE^T r_AS, w_S = D_AS^T w_A, V_S = D_AS^T (V_A + w_A x r_AS),
+  // A_SE = D_AS^T A_AE.
+  const Mat3 D_AS = sys.D_CA.transpose() * sys.D_SC0.transpose();
+  const Vec3 r_AS = sys.r_AC_ft + sys.D_CA.transpose() * sys.r_CS0_ft;
+  const Vec3 r_S = k.r_A + k.A_AE.transpose() * r_AS;
+  const Vec3 w_S = D_AS.transpose() * k.omega_A;
+  const Vec3 V_S = D_AS.transpose() * (k.V_A + k.omega_A.cross(r_AS));
+  const Quat4 q = quaternion_from_dcm(D_AS.transpose() * k.A_AE);
+  s[0] = V_S.x(); s[1] = V_S.y(); s[2] = V_S.z();
+  s[3] = w_S.x(); s[4] = w_S.y(); s[5] = w_S.z();
+  s[6] = q[0]; s[7] = q[1]; s[8] = q[2]; s[9] = q[3];
+  s[10] = r_S.x(); s[11] = r_S.y(); s[12] = r_S.z();
+}
 
 namespace {
 constexpr double g = units::g0_ft_s2;

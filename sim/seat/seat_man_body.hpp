@@ -13,6 +13,10 @@
 
 namespace icarus {
 
+// The seat/man state locked to the carrier (the initial conditions of sec. III.A), its
+// 13 states written to seat13.
+void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* seat13);
+
 class SeatChannelTable;
 
 struct Outputs;

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "sim/core/atmosphere.hpp"
-#include "sim/simulate.hpp"
+#include "sim/trajectory.hpp"
 
 namespace icarus {
 
