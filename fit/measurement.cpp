@@ -4,17 +4,13 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sim/components/canopy.hpp"
-#include "sim/components/ejection_seat.hpp"
-#include "sim/components/drogue.hpp"
-#include "sim/components/word.hpp"
-#include "sim/components/line.hpp"
-#include "sim/components/man_alone.hpp"
 #include "sim/components/assembly.hpp"
-#include "sim/simulate.hpp"
+#include "sim/components/drogue.hpp"
 #include "sim/components/recovery_chute.hpp"
-#include "sim/components/rigid_body.hpp"
+#include "sim/components/seat_alone.hpp"
+#include "sim/components/word.hpp"
 #include "sim/core/units.hpp"
+#include "sim/simulate.hpp"
 #include "sim/dynamics.hpp"
 #include <algorithm>
 
@@ -58,6 +54,7 @@ const SeatNames& seat_names() {
     const SeatChannelTable& t = SeatManDynamics::channel_table();
     for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? s.rigid : s.particles).push_back(name);
     s.rigid.push_back("man");  // the man alone: a component beside the seat (sim/components/man_alone.*)
+    s.rigid.push_back(SeatAloneComponent::body_name);  // the seat alone, after separation (seat_alone.*)
     // the recovery chute and its risers, the drogue and its bridle, the WORD and its
     // lanyard: components beside the seat (sim/components/recovery_chute.*, drogue.*,
     // word.*), listed as they were when the seat's table declared them
@@ -124,27 +121,8 @@ ModelNames model_names(const Model& model) {
   ModelNames n;
   const std::unique_ptr<Assembly> a = make_assembly(model, model.nominal(), Environment{});
   for (const auto& c : a->components()) {
-    const std::string pre = c->name().empty() ? std::string() : c->name() + ".";
-    if (dynamic_cast<const RigidBodyComponent*>(c.get())) {
-      n.rigid_bodies.push_back(c->name());
-    } else if (dynamic_cast<const CanopyComponent*>(c.get())) {
-      n.particles.push_back(c->name());
-    } else if (dynamic_cast<const LineComponent*>(c.get())) {
-      n.lines.push_back(c->name());
-    } else if (dynamic_cast<const EjectionSeatComponent*>(c.get())) {
-      // the seat/man's own (its channel table: sim/seat/channels.hpp)
-      const SeatChannelTable& t = SeatManDynamics::channel_table();
-      for (const auto& [name, is_rigid] : t.bodies()) (is_rigid ? n.rigid_bodies : n.particles).push_back(pre + name);
-      for (const auto& l : t.lines()) n.lines.push_back(pre + l);
-    } else if (dynamic_cast<const ManAloneComponent*>(c.get())) {
-      n.rigid_bodies.push_back(pre + "man");
-    } else if (dynamic_cast<const DrogueComponent*>(c.get())) {
-      n.particles.push_back(pre + DrogueComponent::body_name);  // (its bridle is a line component)
-    } else if (dynamic_cast<const WordComponent*>(c.get())) {
-      n.particles.push_back(pre + WordComponent::body_name);  // (its lanyard is a line component)
-    } else if (dynamic_cast<const RecoveryChuteComponent*>(c.get())) {
-      n.particles.push_back(pre + RecoveryChuteComponent::body_name);  // (its risers are line components)
-    }
+    for (const Body* b : c->bodies()) (b->rigid ? n.rigid_bodies : n.particles).push_back(b->name);
+    for (const std::string& l : c->line_names()) n.lines.push_back(l);
   }
   n.events = a->event_names();
   return n;

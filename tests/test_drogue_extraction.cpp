@@ -196,4 +196,37 @@ TEST(DrogueExtraction, ARecordOfASeatWithoutAWordCannotNameAWord) {
   fs::remove_all(dir);
 }
 
+// What a record may name is read from what each component declares (its bodies() and
+// line_names(), no list of kinds): the seat alone, a rigid body whose channels a sensor
+// reads, is one of the seat's bodies; an angular-rate sensor on it reads its own q
+// column after separation (NaN before it flies), and its specific force its az.
+TEST(DrogueExtraction, TheSeatAloneIsABodyARecordMayName) {
+  const Model m = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const fit::ModelNames n = fit::model_names(m);
+  EXPECT_TRUE(n.is_rigid_body("seat_alone"));
+  EXPECT_TRUE(fit::seat_system_names().is_rigid_body("seat_alone"));
+  SimOptions o;
+  o.end_time_s = 3.0;
+  const Trajectory t = simulate(m, m.nominal(), o);
+  fit::SensorSpec gyro;
+  gyro.quantity = fit::Quantity::angular_rate;
+  gyro.body = "seat_alone";
+  gyro.axis = 1;
+  fit::SensorSpec acc = gyro;
+  acc.quantity = fit::Quantity::specific_force;
+  acc.axis = 2;
+  const fit::SensorModel q(gyro, t.channels), az(acc, t.channels);
+  const int cq = t.column("seat_alone.q"), caz = t.column("seat_alone.az");
+  ASSERT_GE(cq, 0);
+  ASSERT_GE(caz, 0);
+  int flying = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (std::isnan(t.at(r, cq))) continue;
+    ++flying;
+    EXPECT_EQ(q.value(t, r), t.at(r, cq)) << "row " << r;
+    EXPECT_EQ(az.value(t, r), t.at(r, caz)) << "row " << r;
+  }
+  EXPECT_GT(flying, 100);  // separation at about 1.4 s, rows at the case's rate to 3 s
+}
+
 }  // namespace drogue_extraction_tests

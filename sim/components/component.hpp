@@ -181,8 +181,12 @@ class Component {
   // --set of any other is refused, as it would change nothing).
   const std::vector<Param>& parameters() const { return parameters_; }
 
-  // The bodies it owns (registered in the assembly under their names).
+  // The bodies it owns (registered in the assembly under their names; a record's sensors
+  // name them: fit::model_names reads them here).
   virtual std::vector<Body*> bodies() { return {}; }
+  // The lines it is, under the names a record's line_tension channel gives (a line
+  // component: itself); what a record may name is read from bodies() and these.
+  virtual std::vector<std::string> line_names() const { return {}; }
   // Finds the bodies it acts on (after every component has registered its bodies).
   virtual void connect(Assembly& /*assembly*/) {}
 

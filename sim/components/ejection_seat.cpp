@@ -398,4 +398,10 @@ void EjectionSeatComponent::after_events(double t, const std::vector<HybridEvent
 }
 void EjectionSeatComponent::finish(double t, const std::string& end_reason) { recorder_.finish(t, end_reason); }
 
+std::vector<std::string> EjectionSeatComponent::line_names() const {
+  std::vector<std::string> v;
+  for (const auto& l : SeatManDynamics::channel_table().lines()) v.push_back(prefix_ + l);
+  return v;
+}
+
 }  // namespace icarus

@@ -75,6 +75,7 @@ class EjectionSeatComponent : public Component {
   // Its initial state for the case's start stage (the release of a test article does
   // not apply to it: it starts from handle pull in its carrier, or at the case's stage).
   std::vector<Body*> bodies() override { return {&seat_body_}; }
+  std::vector<std::string> line_names() const override;  // its sequence's own (none since the lines moved out)
   void connect(Assembly& assembly) override;
   void kinematics(double t, const double* y) override;
   void release(const Release& r, double* y) override;

@@ -78,6 +78,7 @@ class LineComponent : public Component {
   void on_event(const std::string& name, double* y, EventControl& ctl) override;
   void take_stage_of(const Component& other) override;
 
+  std::vector<std::string> line_names() const override { return {name()}; }
   const LineSpec& spec() const { return spec_; }
   Stage stage() const { return stage_; }
   // the tension of this evaluation's forces pass (zero while slack, loose or absent)

@@ -25,7 +25,7 @@ SeatAloneComponent::SeatAloneComponent(const EjectionSeatComponent& seat)
   // its aerodynamics' scales and its rate damping's (sec. III.I, docs P-3)
   declare_parameters({Param::CF_SA_scale, Param::CM_SA_scale, Param::damp_SA_scale});
   ground_ = declare_witness(SeatAloneDynamics::ground_event, Crossing::falling, true);
-  body_.name = prefix_ + "seat_alone";
+  body_.name = prefix_ + body_name;
   body_.rigid = true;
   out_.r_E = out_.v_E = out_.accel_g = w_dot_ = nan3();
   out_.A_SAE = Mat3::Constant(std::numeric_limits<double>::quiet_NaN());

@@ -20,6 +20,7 @@ class EjectionSeatComponent;
 
 class SeatAloneComponent : public Component {
  public:
+  static constexpr const char* body_name = "seat_alone";
   // `seat`: the ejection seat it leaves (its system, its parameters, its case).
   explicit SeatAloneComponent(const EjectionSeatComponent& seat);
 
