@@ -1,4 +1,5 @@
 #include "fit/bootstrap.hpp"
+#include "fit/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,15 +78,14 @@ BootstrapResult moving_block_bootstrap(const FitRun& run, const std::vector<doub
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       const auto [b0, b1] = blocks[k];
       const int n = b1 - b0, L = out.block_lengths[k];
-      std::uniform_int_distribution<int> start(0, n - L);
       for (int filled = 0; filled < n;) {
-        const int s = start(rng);
+        // a block's start uniform in [0, n - L] (fit/random.hpp: any standard library)
+        const int s = static_cast<int>(random::below(rng, static_cast<std::uint64_t>(n - L) + 1));
         for (int i = 0; i < L && filled < n; ++i) rs[static_cast<std::size_t>(b0 + filled++)] = r[static_cast<std::size_t>(b0 + s + i)];
       }
     }
     if (!events.empty()) {
-      std::uniform_int_distribution<std::size_t> pick(0, events.size() - 1);
-      for (int e : events) rs[static_cast<std::size_t>(e)] = r[static_cast<std::size_t>(events[pick(rng)])];
+      for (int e : events) rs[static_cast<std::size_t>(e)] = r[static_cast<std::size_t>(events[random::below(rng, events.size())])];
     }
     const FitProblem rep(p.spec(), p.pseudo_tests(r, rs), run.fixed);
     const SolveResult sr = solve_ceres(rep, run.result.z, Method::levenberg_marquardt, 1, Progress());

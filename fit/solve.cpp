@@ -1,4 +1,5 @@
 #include "fit/solve.hpp"
+#include "fit/random.hpp"
 
 #include <ceres/ceres.h>
 #include <nlopt.hpp>
@@ -431,7 +432,7 @@ SolveResult solve_from(const FitProblem& p, const Progress& progress, double dea
   const int starts = std::max(1, o.multistart);
   std::vector<std::vector<double>> z0(starts, first);
   std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto u = [](std::mt19937_64& g) { return random::canonical(g); };  // fit/random.hpp: any standard library
   for (int s = 1; s < starts; ++s)
     for (int j = 0; j < p.num_params(); ++j) {
       const auto& f = p.free_params()[j];

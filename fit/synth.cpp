@@ -9,6 +9,7 @@
 #include <random>
 
 #include "fit/files.hpp"
+#include "fit/random.hpp"
 #include "fit/prediction.hpp"
 
 namespace icarus::fit {
@@ -38,11 +39,11 @@ TestRecord synthesize(const TestRecord& tmpl, const Model& model, const Paramete
     const ChannelSpec& ch = rec.channels[c];
     const SynthNoise& nz = ch.noise;
     std::mt19937_64 rng = stream(req.seed, "channel:" + ch.name);
-    std::normal_distribution<double> normal(0.0, 1.0);
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    random::StandardNormal normal;  // (fit/random.hpp: the same numbers with any standard library)
+    auto uniform = [](std::mt19937_64& g) { return random::canonical(g); };
     // the vibration's phase from its own stream: a record without vibration keeps its bytes
     std::mt19937_64 vrng = stream(req.seed, "vibration:" + ch.name);
-    const double phase = 2.0 * 3.14159265358979323846 * std::uniform_real_distribution<double>(0.0, 1.0)(vrng);
+    const double phase = 2.0 * 3.14159265358979323846 * random::canonical(vrng);
     double ar = 0.0, t_prev = std::numeric_limits<double>::quiet_NaN(), t_first = t_prev;
     for (std::size_t i = 0; i < rec.t_s.size(); ++i) {
       // draw the same numbers for every cell, sampled or not, so that one cell's
@@ -81,7 +82,7 @@ TestRecord synthesize(const TestRecord& tmpl, const Model& model, const Paramete
     }
   }
   std::mt19937_64 erng = stream(req.seed, "events");
-  std::normal_distribution<double> normal(0.0, 1.0);
+  random::StandardNormal normal;
   std::vector<EventMarker> events;
   for (std::size_t k = 0; k < rec.events.size(); ++k) {
     const double n = normal(erng);
@@ -97,7 +98,7 @@ TestRecord synthesize(const TestRecord& tmpl, const Model& model, const Paramete
   for (std::size_t j = 0; j < rec.observations.size(); ++j) {
     Observation o = rec.observations[j];
     std::mt19937_64 orng = stream(req.seed, "observation:" + o.name);
-    const double n = std::normal_distribution<double>(0.0, 1.0)(orng);
+    const double n = random::StandardNormal()(orng);
     const double m = pred.observation[j];
     if (std::isnan(m)) continue;
     o.value = req.noise ? o.sensor.noise.gain * m + o.sensor.noise.bias + o.sensor.sigma * n : m;

@@ -14,6 +14,7 @@
 #include "fit/adequacy.hpp"
 #include "fit/bootstrap.hpp"
 #include "fit/problem.hpp"
+#include "fit/random.hpp"
 #include "fit/record.hpp"
 #include "fit/solve.hpp"
 #include "fit/spec.hpp"
@@ -27,6 +28,52 @@ namespace synth_noise_tests {
 
 using namespace icarus;
 using icarus::test::src;
+
+// fit/random.hpp (issue 34: the same bytes with any standard library): on a libstdc++
+// build its draws are libstdc++'s own, draw for draw and bit for bit (so the records and
+// fits made with std::normal_distribution keep their bytes), through 200,000 normals,
+// uniforms and integers in ranges that take Lemire's rejection branch (n near 2^63); on
+// any build the normals have mean 0 and variance 1 and the integers of [0, 10) each
+// their tenth, within 4 standard errors.
+TEST(PortableRandom, TheDrawsAreLibstdcxxsOwnAndHaveTheirMoments) {
+  const int N = 200000;
+  std::seed_seq seq{7u, 0u, 42u, 1u};
+  std::mt19937_64 a(seq), b(seq);
+  fit::random::StandardNormal mine;
+  double m = 0.0, v = 0.0;
+  std::vector<int> count(10, 0);
+  std::mt19937_64 c(seq);
+  for (int k = 0; k < N; ++k) {
+    const double z = mine(a);
+    m += z / N;
+    v += z * z / N;
+    ++count[static_cast<std::size_t>(fit::random::below(c, 10))];
+  }
+  EXPECT_LT(std::abs(m), 4.0 / std::sqrt(N));
+  EXPECT_LT(std::abs(v - 1.0), 4.0 * std::sqrt(2.0 / N));
+  for (int n : count) EXPECT_LT(std::abs(n - N / 10.0), 4.0 * std::sqrt(N * 0.1 * 0.9)) << n;
+#if defined(__GLIBCXX__)
+  std::mt19937_64 g1(seq), g2(seq);
+  fit::random::StandardNormal ours;
+  std::normal_distribution<double> theirs(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int differ = 0;
+  for (int k = 0; k < N; ++k) {
+    if (ours(g1) != theirs(g2)) ++differ;
+    if (fit::random::canonical(g1) != u(g2)) ++differ;
+    for (std::uint64_t n : {std::uint64_t{1}, std::uint64_t{7}, std::uint64_t{3000}, (std::uint64_t{1} << 63) + 12345}) {
+      std::uniform_int_distribution<std::uint64_t> pick(0, n - 1);
+      if (fit::random::below(g1, n) != pick(g2)) ++differ;
+    }
+    std::uniform_int_distribution<int> block(0, 2999);
+    if (static_cast<int>(fit::random::below(g1, 3000)) != block(g2)) ++differ;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(g1(), g2());  // and the engines drew as many numbers
+#else
+  GTEST_SKIP() << "not libstdc++: the moments above are checked; the draw-for-draw identity is libstdc++'s";
+#endif
+}
 
 namespace {
 
