@@ -671,7 +671,10 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
                        labels.size()) +
            inline_svg(corr_full_svg) + "</div></details>\n";
     h += "</section>\n";
-    h += "<section id=\"events\"><h2>Events</h2>\n" + html_table(ev_h, ev_rows, "event-table");
+    // no markers in any test: say so, rather than an empty table's header
+    h += "<section id=\"events\"><h2>Events</h2>\n" +
+         (ev_rows.empty() ? std::string("<p class=\"note\">No event markers in the records of this fit.</p>\n")
+                          : html_table(ev_h, ev_rows, "event-table"));
     if (!rows.empty()) h += "<div class=\"figure\">" + inline_svg(events_svg) + "</div>";
     h += "</section>\n";
     if (!obs_rows.empty())
@@ -746,7 +749,7 @@ Report build_report(const FitFolder& folder, const ReportOptions& opt) {
       m += "Per-test parameters collapsed (NAME[*]: the correlation of largest magnitude over its tests); every "
            "parameter: ![correlation, every parameter](" + opt.plots_dir + "/correlation-full.svg)\n\n";
     m += md_table(corr_h, corr_rows);
-    m += "## Events\n\n" + md_table(ev_h, ev_rows);
+    m += "## Events\n\n" + (ev_rows.empty() ? std::string("No event markers in the records of this fit.\n\n") : md_table(ev_h, ev_rows));
     if (!rows.empty()) m += "![events](" + opt.plots_dir + "/events.svg)\n\n";
     if (!obs_rows.empty()) m += "## Observations\n\n" + md_table(obs_h, obs_rows);
     m += decimation_note + "\n\n";

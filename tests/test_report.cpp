@@ -562,6 +562,21 @@ TEST(Report, ManyPerTestParametersShowTheirCorrelationCollapsed) {
             std::string::npos);
 }
 
+// A fit whose records carry no event markers says so in its Events section (HTML and
+// Markdown), where an empty table's header stood; one with markers keeps its table.
+TEST(Report, AFitWithoutEventMarkersSaysSo) {
+  icarus::reports::FitFolder f =
+      icarus::reports::load_fit_folder(icarus::reports::folder_reader(fit_folder().string()), fit_folder().string());
+  const icarus::reports::Report with = icarus::reports::build_report(f);
+  ASSERT_NE(with.html.find("id=\"event-table\""), std::string::npos) << "the fixture's fit has markers";
+  EXPECT_EQ(with.html.find("No event markers"), std::string::npos);
+  f.fit["events"] = json::array();
+  const icarus::reports::Report without = icarus::reports::build_report(f);
+  EXPECT_EQ(without.html.find("id=\"event-table\""), std::string::npos);
+  EXPECT_NE(without.html.find("No event markers in the records of this fit."), std::string::npos);
+  EXPECT_NE(without.markdown.find("## Events\n\nNo event markers in the records of this fit."), std::string::npos);
+}
+
 // Issue 34: event labels do not overlap: two events at one instant share a label, one a
 // few pixels later keeps its line (and its name as the line's tooltip) but no label,
 // one well apart gets its own.
