@@ -40,7 +40,7 @@ constexpr AxisKind axis_kinds[] = {
     {"flight_path_deg", "deg", -90.0, 90.0},     {"sink_rate_ft_s", "ft/s", -2000.0, 2000.0},
     {"bank_deg", "deg", -180.0, 180.0},          {"roll_rate_deg_s", "deg/s", -720.0, 720.0},
     {"angle_of_attack_deg", "deg", -90.0, 90.0}, {"wind_x_ft_s", "ft/s", -500.0, 500.0},
-    {"wind_z_ft_s", "ft/s", -500.0, 500.0},
+    {"wind_z_ft_s", "ft/s", -500.0, 500.0},      {"crew_weight_lbf", "lb", 50.0, 500.0},
 };
 const AxisKind* find_axis(const std::string& key) {
   for (const auto& a : axis_kinds)
@@ -121,11 +121,15 @@ SweepSpec load_unguarded(const std::string& path) {
         const auto q = find_param(id);
         // the wind: a component of the case's wind_ft_s (EFCS), as the wind axes
         const int wind = id == "wind_x_ft_s" ? 0 : id == "wind_z_ft_s" ? 2 : -1;
-        const AxisKind* wind_kind = wind < 0 ? nullptr : find_axis(id);
+        const bool crew = id == "crew_weight_lbf";  // the case's crew.weight_lbf (the loader's apply_crew_weight)
+        const AxisKind* wind_kind = wind < 0 && !crew ? nullptr : find_axis(id);
         MapReader dm = d->map(id);
         SweepSpec::Dispersion disp{q.value_or(Param::count), wind};
-        if (!q && wind < 0)
-          d->error(id, fmt::format("unknown parameter '{}' (icarus params lists them; or wind_x_ft_s, wind_z_ft_s)", id));
+        disp.crew = crew;
+        if (!q && wind < 0 && !crew)
+          d->error(id, fmt::format("unknown parameter '{}' (icarus params lists them; or wind_x_ft_s, wind_z_ft_s, "
+                                   "crew_weight_lbf)",
+                                   id));
         if (dm.has("sd") == dm.has("uniform")) {
           dm.error("sd", "give sd (normal about the run's value) or uniform: [lo, hi], one of them");
         } else if (dm.has("sd")) {
@@ -137,11 +141,12 @@ SweepSpec load_unguarded(const std::string& path) {
           else if (q && !(param_info(*q).contains(u[0]) && param_info(*q).contains(u[1])))
             dm.error("uniform", fmt::format("outside the range of {}, {}", id, describe_range(param_info(*q))));
           else if (wind_kind && !(u[0] >= wind_kind->lo && u[1] <= wind_kind->hi))
-            dm.error("uniform", fmt::format("outside [{:g}, {:g}] ft/s, the wind the case takes", wind_kind->lo, wind_kind->hi));
+            dm.error("uniform", fmt::format("outside [{:g}, {:g}] {}, what the case takes", wind_kind->lo, wind_kind->hi,
+                                            wind_kind->unit));
           else disp.lo = u[0], disp.hi = u[1];
         }
         dm.finish();
-        if (q || wind >= 0) mc.dispersions.push_back(disp);
+        if (q || wind >= 0 || crew) mc.dispersions.push_back(disp);
       }
       d->finish();
     }
@@ -170,7 +175,7 @@ SweepSpec load_unguarded(const std::string& path) {
       const AxisKind* kind = find_axis(key);
       if (!kind) {
         axes->error(key, "unknown axis (speed_keas, altitude_ft, flight_path_deg, sink_rate_ft_s, bank_deg, "
-                         "roll_rate_deg_s, angle_of_attack_deg, wind_x_ft_s, wind_z_ft_s)");
+                         "roll_rate_deg_s, angle_of_attack_deg, wind_x_ft_s, wind_z_ft_s, crew_weight_lbf)");
         axes->node(key);
         continue;
       }
@@ -230,6 +235,13 @@ SweepSpec load_unguarded(const std::string& path) {
           fmt::format("the base case {} does not eject from an aircraft (a sled, a stand or a later stage): a sweep "
                       "varies an aircraft's flight condition at handle pull",
                       s.case_path));
+  const bool crew_axis = std::any_of(s.axes.begin(), s.axes.end(), [](const auto& a) { return a.key == "crew_weight_lbf"; });
+  const bool crew_dispersed = s.monte_carlo && std::any_of(s.monte_carlo->dispersions.begin(), s.monte_carlo->dispersions.end(),
+                                                           [](const auto& d) { return d.crew; });
+  if ((crew_axis || crew_dispersed) && base.assembly)
+    e.add(path, root->Mark(), crew_axis ? "axes.crew_weight_lbf" : "monte_carlo.dispersions.crew_weight_lbf",
+          fmt::format("the base case's system {} is a system of components: a crew weight recomposes a seat system file "
+                      "run alone", base.system_file));
   if (s.end_after_full_inflation_s) {
     const auto names = model_event_names(base);
     if (std::find(names.begin(), names.end(), "full_inflation") == names.end())
@@ -245,7 +257,7 @@ SweepSpec load_unguarded(const std::string& path) {
             fmt::format("the base case's system does not bind {}: it would change nothing", param_info(q).name));
   if (s.monte_carlo)
     for (const auto& d : s.monte_carlo->dispersions)
-      if (d.wind_axis < 0 && std::find(bound.begin(), bound.end(), d.id) == bound.end())
+      if (d.wind_axis < 0 && !d.crew && std::find(bound.begin(), bound.end(), d.id) == bound.end())
         e.add(path, root->Mark(), "monte_carlo.dispersions." + std::string(param_info(d.id).name),
               fmt::format("the base case's system does not bind {}: it would change nothing", param_info(d.id).name));
   if (s.monte_carlo)
@@ -283,7 +295,12 @@ YAML::Node point_case(const YAML::Node& base, const SweepSpec& spec, const std::
     else if (k == "bank_deg") set_only("bank_deg", v, {});
     else if (k == "roll_rate_deg_s") set_only("roll_rate_deg_s", v, {});
     else if (k == "angle_of_attack_deg") set_only("angle_of_attack_deg", v, {});
-    else if (k == "wind_x_ft_s" || k == "wind_z_ft_s") {
+    else if (k == "crew_weight_lbf") {
+      YAML::Node c = n["crew"];
+      if (!c.IsMap()) c = YAML::Node(YAML::NodeType::Map);
+      c["weight_lbf"] = v;
+      n["crew"] = c;
+    } else if (k == "wind_x_ft_s" || k == "wind_z_ft_s") {
       YAML::Node w = n["wind_ft_s"];
       if (!w.IsMap()) w = YAML::Node(YAML::NodeType::Map);
       w[k == "wind_x_ft_s" ? "x" : "z"] = v;
@@ -325,8 +342,15 @@ struct PointModel {
   std::vector<Param> bound;
 };
 PointModel point_model(const YAML::Node& base, const SweepSpec& spec, const std::vector<double>& coords,
-                       std::optional<double> altitude_ft) {
-  Model m = config::load_case_node(point_case(base, spec, coords, altitude_ft), spec.case_path);
+                       std::optional<double> altitude_ft, std::optional<double> crew_weight_lbf = std::nullopt) {
+  YAML::Node n = point_case(base, spec, coords, altitude_ft);
+  if (crew_weight_lbf) {  // a Monte Carlo sample's occupant: the case's crew block, read anew
+    YAML::Node c = n["crew"];
+    if (!c.IsMap()) c = YAML::Node(YAML::NodeType::Map);
+    c["weight_lbf"] = *crew_weight_lbf;
+    n["crew"] = c;
+  }
+  Model m = config::load_case_node(n, spec.case_path);
   std::vector<Param> bound = bound_parameters(m);
   return {std::move(m), std::move(bound)};
 }
@@ -396,6 +420,7 @@ void run_point(const YAML::Node& base, const SweepSpec& spec, const ParameterSet
 }  // namespace
 
 std::string SweepSpec::Dispersion::name() const {
+  if (crew) return "crew_weight_lbf";
   if (wind_axis >= 0) return wind_axis == 0 ? "wind_x_ft_s" : "wind_z_ft_s";
   return std::string(param_info(id).name);
 }
@@ -626,8 +651,29 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
         const std::vector<double> xp = population.draw(rng);
         for (std::size_t a = 0; a < mc.population_ids.size(); ++a) p[mc.population_ids[a]] = xp[a];
       }
-      std::optional<Vec3> wind;  // the sample's wind, when it is dispersed
+      std::optional<Vec3> wind;         // the sample's wind, when it is dispersed
+      std::optional<double> crew_lbf;   // the sample's occupant, when his weight is dispersed
       for (const auto& d : mc.dispersions) {
+        if (d.crew) {
+          // about the point's crewman (the case's, an axis', or the system file's)
+          const double centre = models[static_cast<std::size_t>(j)]
+                                    ? models[static_cast<std::size_t>(j)]->model.system.man.weight_lbf
+                                    : 0.0;
+          const AxisKind& k = *find_axis("crew_weight_lbf");
+          double w = centre;
+          if (d.uniform) {
+            w = d.lo + (d.hi - d.lo) * uniform01(rng);
+          } else {
+            int tries = 0;
+            do {
+              w = centre + d.sd * standard_normal(rng);
+            } while (!(w >= k.lo && w <= k.hi) && ++tries < 1000);
+            if (!(w >= k.lo && w <= k.hi))
+              throw std::runtime_error(fmt::format("1,000 draws of crew_weight_lbf fell outside [{:g}, {:g}] lb", k.lo, k.hi));
+          }
+          crew_lbf = w;
+          continue;
+        }
         if (d.wind_axis >= 0) {
           // about the point's wind (the case's, or a wind axis'); within what the case takes
           if (!wind) wind = models[static_cast<std::size_t>(j)] ? models[static_cast<std::size_t>(j)]->model.settings.wind_efcs_ft_s
@@ -659,7 +705,12 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
         }
       }
       if (!models[static_cast<std::size_t>(j)]) throw std::runtime_error(unreadable[static_cast<std::size_t>(j)]);
-      run_model(*models[static_cast<std::size_t>(j)], &p, row, wind ? &*wind : nullptr);
+      if (crew_lbf) {  // this sample's own case (its crewman recomposes the seat/man)
+        const PointModel own = point_model(base, spec, row.coords, std::nullopt, crew_lbf);
+        run_model(own, &p, row, wind ? &*wind : nullptr);
+      } else {
+        run_model(*models[static_cast<std::size_t>(j)], &p, row, wind ? &*wind : nullptr);
+      }
       s.ok = row.ok;
       s.height = row.full_inflation_height_ft;
       s.complete = row.ok && std::isfinite(row.full_inflation_height_ft) && row.full_inflation_height_ft >= mc.clearance_ft;

@@ -56,6 +56,7 @@ struct SweepSpec {
   struct Dispersion {
     Param id;         // Param::count for a wind component
     int wind_axis = -1;  // 0 wind_x_ft_s, 2 wind_z_ft_s (EFCS): the case's wind, not a parameter
+    bool crew = false;   // crew_weight_lbf: the case's crew.weight_lbf (each sample's case read anew)
     bool uniform = false;
     double sd = 0.0;          // normal about the run's value (truncated to the range)
     double lo = 0.0, hi = 0.0;  // uniform

@@ -16,7 +16,9 @@
 
 #include "fit/sweep.hpp"
 #include "fit/validated.hpp"
+#include "sim/config/loader.hpp"
 #include "sim/config/yaml_reader.hpp"
+#include "sim/simulate.hpp"
 #include "tests/test_util.hpp"
 
 // Each test file in its own namespace: the unity build compiles several as one unit.
@@ -292,6 +294,109 @@ TEST(Sweep, AParameterSetThatIsNeitherAValidatedCaseNorAFitIsRefused) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.out.find((dir / "broken" / "fit.json").string()), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "out"));
+  fs::remove_all(dir);
+}
+
+// The crewman's weight (issue 32: "crew mass" as a dispersion; the case's
+// crew.weight_lbf, the loader's apply_crew_weight). At the file's own weight nothing
+// changes, to the bit. At another, the seat/man weighs the seat alone plus the man, its
+// C.G. is theirs (m_SA r_SSA + m_M r_SM keeps the file's residual: both measured from the
+// new C.G.), and its inertia changes by what the parallel-axis theorem gives for the two
+// parts at their loaded positions (re-derived here from the loaded SMCS positions, the
+// man's inertia scaled with his weight). A light crewman takes more of the catapult
+// (DRI 150 lb > 230 lb > 300 lb). A system of components is refused at the key.
+TEST(Crew, AWeightRecomposesTheSeatManAndTheFilesOwnChangesNothing) {
+  const fs::path dir = test::temp_dir("crew_weight");
+  fs::create_directories(dir);
+  const std::string base = test::slurp(src("configs/cases/sled-300kt.yaml"));
+  auto with_crew = [&](double w) {
+    std::string c = base;
+    const std::string sys = "system: ";
+    const auto at = c.find(sys);
+    const auto end = c.find('\n', at);
+    const std::string rel = c.substr(at + sys.size(), end - at - sys.size());
+    c.replace(at, end - at, sys + (fs::path(src("configs/cases")) / rel).lexically_normal().string() +
+                                 fmt::format("\ncrew: {{weight_lbf: {:.17g}}}", w));
+    const fs::path f = dir / fmt::format("crew-{}.yaml", w);
+    std::ofstream(f) << c;
+    return config::load_case(f.string());
+  };
+  const Model plain = config::load_case(src("configs/cases/sled-300kt.yaml"));
+  const SeatSystem& p = plain.system;
+  const Model same = with_crew(p.man.weight_lbf);
+  const SeatSystem& s = same.system;
+  EXPECT_EQ(s.weight_lbf, p.weight_lbf);
+  EXPECT_EQ(s.seat_man.inertia, p.seat_man.inertia);
+  EXPECT_EQ(s.r_CS0_ft, p.r_CS0_ft);
+  EXPECT_EQ(s.man.r_SM, p.man.r_SM);
+  EXPECT_EQ(s.seat_alone.r_SSA, p.seat_alone.r_SSA);
+  EXPECT_EQ(s.r_SRRE, p.r_SRRE);
+  const Model heavy = with_crew(300.0);
+  const SeatSystem& h = heavy.system;
+  EXPECT_DOUBLE_EQ(h.man.weight_lbf, 300.0);
+  EXPECT_DOUBLE_EQ(h.weight_lbf, p.weight_lbf + (300.0 - p.man.weight_lbf));
+  EXPECT_EQ(h.seat_alone.weight_lbf, p.seat_alone.weight_lbf);
+  // the parts' C.G. from the seat/man's (zero when the file's parts compose to it exactly;
+  // kept as the file has it)
+  auto offset = [](const SeatSystem& x) {
+    const double ma = x.seat_alone.mass.mass_slug, mm = x.man.mass.mass_slug;
+    return Vec3((ma * x.seat_alone.r_SSA + mm * x.man.r_SM) / (ma + mm));
+  };
+  EXPECT_LT((offset(h) - offset(p)).norm(), 1e-12);
+  EXPECT_GT((h.man.r_SM - p.man.r_SM).norm(), 0.01);  // the C.G. moved toward the man
+  auto parts = [](const SeatSystem& x) {
+    auto P = [](double m, const Vec3& d) { return Mat3(m * (d.squaredNorm() * Mat3::Identity() - d * d.transpose())); };
+    return Mat3(x.man.mass.inertia + P(x.seat_alone.mass.mass_slug, x.seat_alone.r_SSA) + P(x.man.mass.mass_slug, x.man.r_SM));
+  };
+  EXPECT_LT((Mat3(h.seat_man.inertia - p.seat_man.inertia) - Mat3(parts(h) - parts(p))).norm(), 1e-9);
+  EXPECT_LT((h.man.mass.inertia - (300.0 / p.man.weight_lbf) * p.man.mass.inertia).norm(), 1e-12);
+  // the catapult's load on a light, a file and a heavy crewman
+  auto dri = [](const Model& m) {
+    SimOptions o;
+    o.record = false;
+    o.end_time_s = 0.4;
+    return simulate(m, m.nominal(), o).summary.dri;
+  };
+  const double light = dri(with_crew(150.0)), file = dri(plain), heavier = dri(heavy);
+  EXPECT_GT(light, file + 1.0);
+  EXPECT_GT(file, heavier + 1.0);
+  // refused: a system of components
+  std::string drop = test::slurp(src("configs/cases/drop-test-c9.yaml"));
+  const auto at = drop.find("system: ");
+  const auto end = drop.find('\n', at);
+  drop.replace(at, end - at, "system: " + src("configs/systems/drop-test-c9.yaml") + "\ncrew: {weight_lbf: 200}");
+  std::ofstream(dir / "drop.yaml") << drop;
+  try {
+    config::load_case((dir / "drop.yaml").string());
+    ADD_FAILURE() << "a crew weight on a system of components was accepted";
+  } catch (const config::ConfigException& e) {
+    EXPECT_NE(e.errors().format().find("crew.weight_lbf"), std::string::npos) << e.errors().format();
+  }
+  fs::remove_all(dir);
+}
+
+// The crewman's weight in a sweep: an axis, and a Monte Carlo dispersion whose one sample
+// is the point at the drawn weight as the axis gives it, figure for figure.
+TEST(Crew, AnAxisAndADispersionOfTheCrewmansWeight) {
+  const fs::path dir = test::temp_dir("crew_sweep");
+  const std::string point = "axes:\n  speed_keas: [300]\n  altitude_ft: [400]\nend_time_s: 6\nend_after_full_inflation_s: 1\n";
+  const auto axis = fit::run_sweep(
+      fit::load_sweep_spec(write_spec(dir / "axis", "axes:\n  speed_keas: [300]\n  altitude_ft: [400]\n  crew_weight_lbf: [150, 300]\n"
+                                                    "end_time_s: 6\nend_after_full_inflation_s: 1\n")), 2);
+  ASSERT_EQ(axis.size(), 2u);
+  ASSERT_TRUE(axis[0].ok && axis[1].ok) << axis[0].reason << axis[1].reason;
+  EXPECT_GT(axis[0].dri, axis[1].dri + 1.0);
+  const auto mc = fit::run_sweep(fit::load_sweep_spec(write_spec(
+      dir / "mc", point + "monte_carlo: {samples: 1, seed: 4, covariance: false, dispersions: {crew_weight_lbf: {uniform: [150, 300]}}}\n")), 1);
+  std::mt19937_64 rng = fit::sample_stream(4, 0, 0);
+  const double w = 150.0 + 150.0 * fit::uniform01(rng);
+  const auto at = fit::run_sweep(fit::load_sweep_spec(write_spec(
+      dir / "at", fmt::format("axes:\n  speed_keas: [300]\n  altitude_ft: [400]\n  crew_weight_lbf: [{:.17g}]\nend_time_s: 6\n"
+                              "end_after_full_inflation_s: 1\n", w))), 1);
+  ASSERT_TRUE(mc[0].ok && at[0].ok) << mc[0].reason << at[0].reason;
+  EXPECT_EQ(mc[0].mc_failed, 0);
+  EXPECT_EQ(mc[0].mc_dri.p50, at[0].dri) << "crewman of " << w << " lb";
+  EXPECT_EQ(mc[0].mc_full_height_ft.p50, at[0].full_inflation_height_ft);
   fs::remove_all(dir);
 }
 

@@ -1211,6 +1211,70 @@ bool has_key(const YAML::Node& n, const char* key) {
   return false;
 }
 
+// A case's `crew: {weight_lbf: W}` (issue 32: the occupant's weight as a sweep axis and
+// a Monte Carlo dispersion): the seat system file's crewman weighs W with his gear, his
+// C.G. where the file puts it (man_alone.cg_ccs_ft) and his inertia about it scaled with
+// his weight (the same shape); the seat alone is the file's. The seat/man's weight is
+// W_SA + W, its C.G. and inertia move by what the composition of the seat alone and the
+// man gives between the file's man and this one (so W = the file's weight changes no
+// number), and the loader then derives every point of the seat from them as from the
+// file. Edits the system file's YAML before it is read; the keys must be the imperial
+// ones (an SI twin is refused at the case's key).
+void apply_crew_weight(YAML::Node sys, double W, MapReader& crew, const std::string& system_file) {
+  auto at = [&](const YAML::Node& parent, const char* key) {
+    YAML::Node n = parent.IsMap() ? parent[key] : YAML::Node(YAML::NodeType::Undefined);
+    if (!n.IsDefined() || n.IsNull())
+      crew.error("weight_lbf", fmt::format("the system file {} gives no {} in the imperial key (an SI twin, or none): "
+                                           "a crew weight recomposes the seat/man from it",
+                                           system_file, key));
+    return n;
+  };
+  YAML::Node seat_man = sys["seat_man"], man = sys["man_alone"], alone = sys["seat_alone"], inst = sys["installation"];
+  YAML::Node sm_w = at(seat_man, "weight_lbf"), sm_i = at(seat_man, "inertia_slug_ft2"), r_cs = at(inst, "r_CS_ft"),
+             angles = at(inst, "smcs_angles_deg"), m_w = at(man, "weight_lbf"), m_i = at(man, "inertia_slug_ft2"),
+             m_cg = at(man, "cg_ccs_ft"), a_w = at(alone, "weight_lbf"), a_cg = at(alone, "cg_ccs_ft");
+  if (!crew.errors().empty()) return;
+  try {
+    auto vec = [](const YAML::Node& n) { return Vec3(n[0].as<double>(), n[1].as<double>(), n[2].as<double>()); };
+    auto tensor = [](const YAML::Node& n) {
+      return inertia_tensor({n["Ixx"].as<double>(), n["Iyy"].as<double>(), n["Izz"].as<double>(), n["Ixy"].as<double>(),
+                             n["Ixz"].as<double>(), n["Iyz"].as<double>()});
+    };
+    const Mat3 D_SC = modified_euler_dcm(angles["psi"].as<double>() * deg, angles["theta"].as<double>() * deg,
+                                         angles["phi"].as<double>() * deg);
+    const double W_S = sm_w.as<double>(), W_M = m_w.as<double>(), W_SA = a_w.as<double>();
+    const Vec3 r_CS = vec(r_cs), r_CM = vec(m_cg), r_CSA = vec(a_cg);
+    const Mat3 J_S = tensor(sm_i), J_M = tensor(m_i);
+    if (!(W_M > 0.0)) return;  // the reader refuses it, at its own key
+    // the C.G. of the seat alone and a man of weight w (CCS), and the parts' inertia
+    // about a point (SMCS; the parallel-axis theorem, J + m (|d|^2 E - d d^T))
+    auto cg_of = [&](double w) { return Vec3((W_SA * r_CSA + w * r_CM) / (W_SA + w)); };
+    auto parts_about = [&](double w, const Vec3& o) {
+      auto shifted = [&](double weight, const Vec3& r) {
+        const Vec3 d = D_SC * (r - o);
+        return Mat3((weight / units::g0_ft_s2) * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+      };
+      return Mat3(shifted(W_SA, r_CSA) + (w / W_M) * J_M + shifted(w, r_CM));
+    };
+    // the file's seat/man moved by what its parts give (its own C.G. and inertia kept
+    // where the file's parts do not compose to them exactly)
+    const Vec3 cg = r_CS + (cg_of(W) - cg_of(W_M));
+    const Mat3 J = J_S + (parts_about(W, cg) - parts_about(W_M, r_CS));
+    const Mat3 JM = (W / W_M) * J_M;
+    auto write = [](YAML::Node n, const Mat3& T) {
+      n["Ixx"] = T(0, 0), n["Iyy"] = T(1, 1), n["Izz"] = T(2, 2);
+      n["Ixy"] = -T(0, 1), n["Ixz"] = -T(0, 2), n["Iyz"] = -T(1, 2);
+    };
+    sm_w = W_S + (W - W_M);
+    m_w = W;
+    for (int k = 0; k < 3; ++k) r_cs[k] = cg[k];
+    write(sm_i, J);
+    write(m_i, JM);
+  } catch (const YAML::Exception&) {
+    // a value of the wrong type: the system file's reader names it at its own key
+  }
+}
+
 void read_case(MapReader root, Model& model, const std::string& file, ErrorList& errors) {
   std::optional<YAML::Node> end_event_node;
   expect_schema(root, case_schema);
@@ -1241,6 +1305,9 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
     st.finish();
     model.carrier = Carrier::make_stand({0.0, 0.0});  // no carrier: nothing is installed
   }
+  std::optional<double> crew_weight_lbf;  // apply_crew_weight, once the system file is read
+  std::optional<MapReader> crew = root.optional_map("crew");
+  if (crew) crew_weight_lbf = crew->number("weight_lbf", between(50, 500));
   if (auto w = root.optional_map("wind_ft_s")) {
     model.settings.wind_efcs_ft_s = Vec3(w->number_or("x", 0.0, between(-500, 500)), 0.0, w->number_or("z", 0.0, between(-500, 500)));
     w->finish();
@@ -1304,6 +1371,15 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
   if (!sys_rel.empty()) {
     model.system_file = resolve(file, sys_rel);
     auto sys_node = load_yaml_file(model.system_file, errors);
+    if (sys_node && crew_weight_lbf) {
+      if (has_key(*sys_node, "components"))
+        crew->error("weight_lbf", fmt::format("'{}' is a system of components: a crew weight applies to a seat system "
+                                              "file run alone (a system's seats name their own seat files)",
+                                              model.system_file));
+      else
+        apply_crew_weight(*sys_node, *crew_weight_lbf, *crew, model.system_file);
+    }
+    if (crew) crew->finish();
     if (sys_node) {
       if (has_key(*sys_node, "components")) {
         auto spec = std::make_shared<AssemblySpec>();
