@@ -275,6 +275,14 @@ SweepSpec load_unguarded(const std::string& path) {
   return s;
 }
 
+// A case's crew.weight_lbf (the loader's apply_crew_weight, docs P-16).
+void set_crew_weight(YAML::Node& n, double weight_lbf) {
+  YAML::Node c = n["crew"];
+  if (!c.IsMap()) c = YAML::Node(YAML::NodeType::Map);
+  c["weight_lbf"] = weight_lbf;
+  n["crew"] = c;
+}
+
 // The base case's YAML with point's numbers put into its carrier.aircraft and its wind.
 YAML::Node point_case(const YAML::Node& base, const SweepSpec& spec, const std::vector<double>& coords,
                       std::optional<double> altitude_ft) {
@@ -295,12 +303,8 @@ YAML::Node point_case(const YAML::Node& base, const SweepSpec& spec, const std::
     else if (k == "bank_deg") set_only("bank_deg", v, {});
     else if (k == "roll_rate_deg_s") set_only("roll_rate_deg_s", v, {});
     else if (k == "angle_of_attack_deg") set_only("angle_of_attack_deg", v, {});
-    else if (k == "crew_weight_lbf") {
-      YAML::Node c = n["crew"];
-      if (!c.IsMap()) c = YAML::Node(YAML::NodeType::Map);
-      c["weight_lbf"] = v;
-      n["crew"] = c;
-    } else if (k == "wind_x_ft_s" || k == "wind_z_ft_s") {
+    else if (k == "crew_weight_lbf") set_crew_weight(n, v);
+    else if (k == "wind_x_ft_s" || k == "wind_z_ft_s") {
       YAML::Node w = n["wind_ft_s"];
       if (!w.IsMap()) w = YAML::Node(YAML::NodeType::Map);
       w[k == "wind_x_ft_s" ? "x" : "z"] = v;
@@ -344,12 +348,7 @@ struct PointModel {
 PointModel point_model(const YAML::Node& base, const SweepSpec& spec, const std::vector<double>& coords,
                        std::optional<double> altitude_ft, std::optional<double> crew_weight_lbf = std::nullopt) {
   YAML::Node n = point_case(base, spec, coords, altitude_ft);
-  if (crew_weight_lbf) {  // a Monte Carlo sample's occupant: the case's crew block, read anew
-    YAML::Node c = n["crew"];
-    if (!c.IsMap()) c = YAML::Node(YAML::NodeType::Map);
-    c["weight_lbf"] = *crew_weight_lbf;
-    n["crew"] = c;
-  }
+  if (crew_weight_lbf) set_crew_weight(n, *crew_weight_lbf);  // a Monte Carlo sample's occupant, read anew
   Model m = config::load_case_node(n, spec.case_path);
   std::vector<Param> bound = bound_parameters(m);
   return {std::move(m), std::move(bound)};
@@ -565,6 +564,21 @@ std::optional<SweepSpec::UntilCi> parse_until_ci(const std::string& text, std::s
   return fail(fmt::format("'{}': expected P(complete) or pNN(FIGURE)", what));
 }
 
+// One dispersion's draw from a sample's stream: uniform in [lo, hi], or normal about
+// centre redrawn until `inside` holds (1,000 tries, then the sample fails naming it).
+template <class Inside>
+static double draw(const SweepSpec::Dispersion& d, std::mt19937_64& rng, double centre, const Inside& inside,
+            const std::string& where) {
+  if (d.uniform) return d.lo + (d.hi - d.lo) * uniform01(rng);
+  double x = centre;
+  int tries = 0;
+  do {
+    x = centre + d.sd * standard_normal(rng);
+  } while (!inside(x) && ++tries < 1000);
+  if (!inside(x)) throw std::runtime_error(fmt::format("1,000 draws of {} fell outside {}", d.name(), where));
+  return x;
+}
+
 static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const ParameterSet& held,
                             const ValidatedCase* validated, int threads, std::vector<SweepRow>& rows,
                             const std::vector<int>& mine, const std::function<void(int, int, const SweepRow&)>& progress) {
@@ -653,55 +667,19 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
       }
       std::optional<Vec3> wind;         // the sample's wind, when it is dispersed
       std::optional<double> crew_lbf;   // the sample's occupant, when his weight is dispersed
+      const PointModel* pm = models[static_cast<std::size_t>(j)] ? &*models[static_cast<std::size_t>(j)] : nullptr;
       for (const auto& d : mc.dispersions) {
-        if (d.crew) {
-          // about the point's crewman (the case's, an axis', or the system file's)
-          const double centre = models[static_cast<std::size_t>(j)]
-                                    ? models[static_cast<std::size_t>(j)]->model.system.man.weight_lbf
-                                    : 0.0;
+        if (d.crew) {  // about the point's crewman (the case's, an axis', or the system file's)
           const AxisKind& k = *find_axis("crew_weight_lbf");
-          double w = centre;
-          if (d.uniform) {
-            w = d.lo + (d.hi - d.lo) * uniform01(rng);
-          } else {
-            int tries = 0;
-            do {
-              w = centre + d.sd * standard_normal(rng);
-            } while (!(w >= k.lo && w <= k.hi) && ++tries < 1000);
-            if (!(w >= k.lo && w <= k.hi))
-              throw std::runtime_error(fmt::format("1,000 draws of crew_weight_lbf fell outside [{:g}, {:g}] lb", k.lo, k.hi));
-          }
-          crew_lbf = w;
-          continue;
-        }
-        if (d.wind_axis >= 0) {
-          // about the point's wind (the case's, or a wind axis'); within what the case takes
-          if (!wind) wind = models[static_cast<std::size_t>(j)] ? models[static_cast<std::size_t>(j)]->model.settings.wind_efcs_ft_s
-                                                                : Vec3::Zero();
+          crew_lbf = draw(d, rng, pm ? pm->model.system.man.weight_lbf : 0.0, [&](double w) { return w >= k.lo && w <= k.hi; },
+                          fmt::format("[{:g}, {:g}] lb", k.lo, k.hi));
+        } else if (d.wind_axis >= 0) {  // about the point's wind (the case's, or a wind axis')
+          if (!wind) wind = pm ? pm->model.settings.wind_efcs_ft_s : Vec3::Zero();
           double& w = (*wind)[d.wind_axis];
-          if (d.uniform) {
-            w = d.lo + (d.hi - d.lo) * uniform01(rng);
-          } else {
-            const double centre = w;
-            int tries = 0;
-            do {
-              w = centre + d.sd * standard_normal(rng);
-            } while (!(std::abs(w) <= 500.0) && ++tries < 1000);
-            if (!(std::abs(w) <= 500.0)) throw std::runtime_error(fmt::format("1,000 draws of {} fell outside +-500 ft/s", d.name()));
-          }
-          continue;
-        }
-        const ParamInfo& info = param_info(d.id);
-        if (d.uniform) {
-          p[d.id] = d.lo + (d.hi - d.lo) * uniform01(rng);
+          w = draw(d, rng, w, [](double x) { return std::abs(x) <= 500.0; }, "+-500 ft/s");
         } else {
-          const double centre = p[d.id];
-          int tries = 0;
-          do {
-            p[d.id] = centre + d.sd * standard_normal(rng);
-          } while (!info.contains(p[d.id]) && ++tries < 1000);
-          if (!info.contains(p[d.id]))
-            throw std::runtime_error(fmt::format("1,000 draws of {} fell outside its range", info.name));
+          const ParamInfo& info = param_info(d.id);
+          p[d.id] = draw(d, rng, p[d.id], [&](double x) { return info.contains(x); }, "its range");
         }
       }
       if (!models[static_cast<std::size_t>(j)]) throw std::runtime_error(unreadable[static_cast<std::size_t>(j)]);
