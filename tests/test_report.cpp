@@ -577,6 +577,39 @@ TEST(Report, AFitWithoutEventMarkersSaysSo) {
   EXPECT_NE(without.markdown.find("## Events\n\nNo event markers in the records of this fit."), std::string::npos);
 }
 
+// Issue 34: a legend does not cover data. It goes to the corner of the panel that hides
+// the fewest of the series' points: a series that fills the top right (a rising line
+// ending there) moves it to the top left; one that leaves the top right empty keeps it
+// there; no point of either series lies under the legend's box.
+TEST(Report, TheLegendGoesWhereItCoversNoData) {
+  namespace svg = icarus::reports::svg;
+  auto legend_box = [](const std::string& o) {  // the first legend rect's x, y
+    const auto r = o.rfind("<rect x=\"", o.find("fill-opacity=\"0.8\""));
+    double x = 0, y = 0;
+    std::sscanf(o.c_str() + r, "<rect x=\"%lf\" y=\"%lf\"", &x, &y);
+    return std::pair<double, double>{x, y};
+  };
+  std::vector<double> x, rising, falling;
+  for (int i = 0; i <= 200; ++i) {
+    x.push_back(i);
+    rising.push_back(i);
+    falling.push_back(200 - i);
+  }
+  auto panel = [&](const std::vector<double>& y) {
+    svg::Panel p;
+    p.y_label = "y";
+    p.series.push_back({"model", "#d02020", x, y, false, false, 1.3});
+    p.series.push_back({"record", "#000000", x, y, false, false, 1.3});
+    return p;
+  };
+  const double width = 860.0, left = 78.0, right = 16.0, plot_w = width - left - right;
+  const auto up = legend_box(svg::plot("up", "t", {panel(rising)}, width));
+  const auto down = legend_box(svg::plot("down", "t", {panel(falling)}, width));
+  EXPECT_LT(up.first, left + plot_w / 2) << "a rising line fills the top right: the legend goes left";
+  EXPECT_GT(down.first, left + plot_w / 2) << "a falling line leaves the top right empty: the legend stays";
+  EXPECT_NEAR(up.second, down.second, 1e-9);  // both at the top
+}
+
 // Issue 34: event labels do not overlap: two events at one instant share a label, one a
 // few pixels later keeps its line (and its name as the line's tooltip) but no label,
 // one well apart gets its own.
