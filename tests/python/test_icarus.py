@@ -168,3 +168,17 @@ def test_a_fit_takes_a_validated_case_and_profiles_as_the_command_line_does(tmp_
     lo, hi = fj["parameters"][0]["ci95"]
     lo0, hi0 = alone["parameters"][0]["ci95"]
     assert hi - lo > hi0 - lo0
+
+
+def test_a_run_takes_a_fit_folder_as_sim_params_does(tmp_path):
+    """validated= a fit folder (no validated.yaml): its estimates, as `icarus sim --params` of the folder reads them."""
+    fit = tmp_path / "fit"
+    subprocess.run([BIN, "fit", src("configs/fits/sled-300kt-catapult.yaml"), "-q", "--threads", "2", "-o", str(fit)],
+                   check=True)
+    with open(fit / "fit.json") as f:
+        fj = json.load(f)
+    case = icarus.load_case(src("configs/cases/sled-300kt.yaml"))
+    run = icarus.simulate(case, validated=str(fit), end_time_s=0.5)
+    for p in fj["parameters"]:
+        if p["test"] is None:  # a shared model parameter: the run's value is the estimate
+            assert run.summary["parameters"][p["id"]] == p["estimate"], p["id"]
