@@ -476,7 +476,7 @@ TEST(Sweep, ABadSpecIsRefusedWithItsFileLineAndKey) {
   const auto checked = test::run_icarus("check " + write_spec(dir / "axis", "axes:\n  speed_kts: [200]\n"));
   EXPECT_EQ(checked.status, 2);
   EXPECT_NE(checked.out.find("axes.speed_kts: unknown axis"), std::string::npos) << checked.out;
-  for (const char* f : {"small", "seu3a-envelope", "monte-carlo"}) {
+  for (const char* f : {"small", "seu3a-envelope", "monte-carlo", "crew-weight"}) {
     const auto ok = test::run_icarus_in(src(""), std::string("check configs/sweeps/") + f + ".yaml");
     EXPECT_EQ(ok.status, 0) << ok.out;
     EXPECT_NE(ok.out.find("ok (sweep specification)"), std::string::npos) << ok.out;
