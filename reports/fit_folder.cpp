@@ -151,7 +151,9 @@ FitFolder load_fit_folder(const FileReader& read, const std::string& where) {
   } catch (const nlohmann::json::exception& e) {  // a syntax error, or a number beyond a double (out_of_range 406)
     throw ReportError(fmt::format("{}: not JSON ({})", fit_file, e.what()));
   }
-  if (!f.fit.is_object() || f.fit.value("schema", "") != "icarus-fit-result/1")
+  // (value() throws on a schema of another type: a list where the text should be)
+  if (!f.fit.is_object() || !f.fit.contains("schema") || !f.fit.at("schema").is_string() ||
+      f.fit.at("schema").get<std::string>() != "icarus-fit-result/1")
     throw ReportError(fmt::format("{}: schema is not icarus-fit-result/1: not the result of icarus fit", fit_file));
   try {
     for (const char* key : {"parameters", "tests", "events", "result", "uncertainty", "correlation", "cost_history"})
