@@ -665,16 +665,18 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
         const std::vector<double> xp = population.draw(rng);
         for (std::size_t a = 0; a < mc.population_ids.size(); ++a) p[mc.population_ids[a]] = xp[a];
       }
+      // a point whose case did not read: its reason, before any dispersion is drawn about it
+      if (!models[static_cast<std::size_t>(j)]) throw std::runtime_error(unreadable[static_cast<std::size_t>(j)]);
       std::optional<Vec3> wind;         // the sample's wind, when it is dispersed
       std::optional<double> crew_lbf;   // the sample's occupant, when his weight is dispersed
-      const PointModel* pm = models[static_cast<std::size_t>(j)] ? &*models[static_cast<std::size_t>(j)] : nullptr;
+      const PointModel* pm = &*models[static_cast<std::size_t>(j)];
       for (const auto& d : mc.dispersions) {
         if (d.crew) {  // about the point's crewman (the case's, an axis', or the system file's)
           const AxisKind& k = *find_axis("crew_weight_lbf");
-          crew_lbf = draw(d, rng, pm ? pm->model.system.man.weight_lbf : 0.0, [&](double w) { return w >= k.lo && w <= k.hi; },
+          crew_lbf = draw(d, rng, pm->model.system.man.weight_lbf, [&](double w) { return w >= k.lo && w <= k.hi; },
                           fmt::format("[{:g}, {:g}] lb", k.lo, k.hi));
         } else if (d.wind_axis >= 0) {  // about the point's wind (the case's, or a wind axis')
-          if (!wind) wind = pm ? pm->model.settings.wind_efcs_ft_s : Vec3::Zero();
+          if (!wind) wind = pm->model.settings.wind_efcs_ft_s;
           double& w = (*wind)[d.wind_axis];
           w = draw(d, rng, w, [](double x) { return std::abs(x) <= 500.0; }, "+-500 ft/s");
         } else {
@@ -682,7 +684,6 @@ static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const
           p[d.id] = draw(d, rng, p[d.id], [&](double x) { return info.contains(x); }, "its range");
         }
       }
-      if (!models[static_cast<std::size_t>(j)]) throw std::runtime_error(unreadable[static_cast<std::size_t>(j)]);
       if (crew_lbf) {  // this sample's own case (its crewman recomposes the seat/man)
         const PointModel own = point_model(base, spec, row.coords, std::nullopt, crew_lbf);
         run_model(own, &p, row, wind ? &*wind : nullptr);

@@ -276,22 +276,18 @@ std::string validated_yaml(const ValidatedCase& v) {
         << num(val) << YAML::EndMap;
     y << YAML::EndSeq;
   }
-  y << YAML::Key << "covariance" << YAML::Value << YAML::BeginSeq;
-  for (const auto& row : v.covariance) {
-    y << YAML::Flow << YAML::BeginSeq;
-    for (double x : row) y << num(x);
-    y << YAML::EndSeq;
-  }
-  y << YAML::EndSeq;
-  if (!v.bootstrap.empty()) {
-    y << YAML::Key << "bootstrap" << YAML::Value << YAML::BeginSeq;
-    for (const auto& row : v.bootstrap) {
+  // a matrix as a list of rows, each on one line
+  auto rows = [&](const char* key, const std::vector<std::vector<double>>& m) {
+    y << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (const auto& row : m) {
       y << YAML::Flow << YAML::BeginSeq;
       for (double x : row) y << num(x);
       y << YAML::EndSeq;
     }
     y << YAML::EndSeq;
-  }
+  };
+  rows("covariance", v.covariance);
+  if (!v.bootstrap.empty()) rows("bootstrap", v.bootstrap);
   if (!v.residuals_per_test.empty()) {
     y << YAML::Key << "residuals" << YAML::Value << YAML::BeginMap;
     for (const auto& [id, n] : v.residuals_per_test) y << YAML::Key << id << YAML::Value << n;
