@@ -65,9 +65,36 @@ namespace {
 
 // Watches a run of an assembly: rows from the channels its components declare, the
 // peaks of each rigid body's specific force and of each line's tension, the apex, the
-// first canopy's full inflation.
+// first main canopy's full inflation (main_canopies).
 class AssemblyRecorder : public HybridObserver {
  public:
+  // The canopies the system descends under at the end: every canopy but the stages
+  // before them (docs/architecture.md "Summary"): one whose event another canopy's
+  // deployment waits for (a drogue whose full inflation starts the main's timer, R-2),
+  // or whose every line is cut on an event (a drogue let go as the main opens). None
+  // left (each is a stage of another): all of them.
+  static std::vector<const CanopyComponent*> main_canopies(Assembly& a) {
+    const auto canopies = a.parts<const CanopyComponent>();
+    const auto lines = a.parts<const LineComponent>();
+    std::vector<const CanopyComponent*> mains;
+    for (const CanopyComponent* cn : canopies) {
+      const std::string prefix = cn->name() + ".";
+      bool stage = false;
+      for (const CanopyComponent* other : canopies)
+        if (other != cn)
+          for (const std::string& e : other->deployment_on()) stage = stage || e.starts_with(prefix);
+      const Body* body = a.find_body(cn->name());
+      int tied = 0, cut = 0;
+      for (const LineComponent* l : lines)
+        if (l->ties(body)) {
+          ++tied;
+          cut += l->spec().cut_on.empty() ? 0 : 1;
+        }
+      if (!stage && (tied == 0 || cut < tied)) mains.push_back(cn);
+    }
+    return mains.empty() ? canopies : mains;
+  }
+
   AssemblyRecorder(Assembly& a, const SimOptions& opt, Trajectory& traj, double rate, double t_end)
       : a_(a), opt_(opt), traj_(traj), rate_(rate), t_end_(t_end) {
     for (const RigidBodyComponent* rb : a.parts<const RigidBodyComponent>()) {
@@ -80,18 +107,20 @@ class AssemblyRecorder : public HybridObserver {
         traj.summary.line_peaks.push_back({l->name(), PeakValue{}});
       }
     seats_ = a.parts<EjectionSeatComponent>();
-    if (const auto canopies = a.parts<const CanopyComponent>(); !canopies.empty()) {
-      canopy_ = canopies.front();
+    const std::vector<const CanopyComponent*> mains = main_canopies(a);
+    if (!mains.empty()) {
+      canopy_ = mains.front();
       first_canopy_ = canopy_->name();
       canopy_body_ = a.find_body(canopy_->name());
     }
-    // the descent is read on the first canopy and the rigid body it hangs from, with
-    // every canopy that body carries (a cluster: their lines' pull together carry it)
+    // the descent is read on the first main canopy and the rigid body it hangs from, with
+    // every main canopy that body carries (a cluster: their lines' pull together carry it)
     if (canopy_)
       for (const auto* rb : bodies_)
         if (&rb->body() == canopy_->carrier()) carried_ = rb;
     for (const CanopyComponent* cn : a.parts<const CanopyComponent>()) {
-      if (canopy_ && cn->carrier() == canopy_->carrier()) cluster_.push_back({cn, a.find_body(cn->name())});
+      if (canopy_ && cn->carrier() == canopy_->carrier() && std::find(mains.begin(), mains.end(), cn) != mains.end())
+        cluster_.push_back({cn, a.find_body(cn->name())});
       canopies_.push_back({cn, a.find_body(cn->name())});
       Summary::CanopyMilestones c;
       c.name = cn->name();

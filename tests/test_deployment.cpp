@@ -353,6 +353,45 @@ TEST(Deployment, AMainOpensItsTimersDelayAfterItsDroguesFullInflation) {
               0.02 * std::sqrt(2.0 * W / (rho * S_CD)));
 }
 
+// The run's summary reads the canopy the payload descends under at the end: a drogue
+// whose full inflation starts the main's timer is a stage before it, and so is one whose
+// every line is cut on an event (the same drogue, the main opened by an altitude switch);
+// summary.json's full_inflation is the main's, its descent counts only the main, and
+// `canopies` still has each one's own.
+TEST(Deployment, ATwoStageSystemsSummaryReadsItsMainNotTheDrogueBeforeIt) {
+  const fs::path dir = test::temp_dir("two_stage_summary");
+  std::string sys = test::slurp(src("configs/systems/drop-test-two-stage.yaml"));
+  const std::string baro = test::replace_all(
+      test::replace_all(sys, "on: drogue.full_inflation    # the timer starts when the drogue is full (docs R-2)", "on: baro.fired"),
+      "delay_s: 3.0                 # main.t_deploy; assumed", "delay_s: 0.0") +
+                           "  - altitude_switch:\n      name: baro\n      body: payload\n      height_above_terrain_ft: 5900.0\n";
+  ASSERT_NE(baro.find("on: baro.fired"), std::string::npos);
+  for (const std::string& system : {sys, baro}) {
+    const Model m = config::load_case(test::case_with_system(dir, "configs/cases/drop-test-two-stage.yaml", system));
+    SimOptions opt;
+    opt.rows_at_events = true;
+    const Trajectory t = simulate(m, m.nominal(), opt);
+    const Summary& s = t.summary;
+    const auto drogue_full = t.event_time("drogue.full_inflation"), main_full = t.event_time("main.full_inflation");
+    ASSERT_TRUE(drogue_full && main_full);
+    ASSERT_GT(*main_full, *drogue_full + 1.0);
+    ASSERT_TRUE(s.full_inflation);
+    EXPECT_EQ(s.full_inflation_t_s, *main_full);
+    EXPECT_NEAR(s.full_inflation_altitude_ft, value_at_event(t, "main.y", *main_full, false), 1e-6);
+    ASSERT_EQ(s.canopies.size(), 2u);
+    EXPECT_EQ(s.canopies[0].name, "drogue");
+    EXPECT_EQ(s.canopies[0].full_inflation_t_s, *drogue_full);
+    EXPECT_EQ(s.canopies[1].full_inflation_t_s, *main_full);
+    // the descent is the main's: carried after its full inflation, on its drag area alone
+    ASSERT_TRUE(s.canopy_carrying && s.steady_descent);
+    EXPECT_GE(s.canopy_carrying_t_s, *main_full);
+    const double S_CD = 1.974 * 28.0 * 28.0 / M_PI + 6.0, W = 200.0 + 14.5;
+    const double rho = atmosphere(AtmosphereModel::us1976, s.steady_descent_altitude_ft).density_slug_ft3;
+    EXPECT_NEAR(s.steady_descent_rate_ft_s, std::sqrt(2.0 * W / (rho * S_CD)), 0.05 * std::sqrt(2.0 * W / (rho * S_CD)));
+  }
+  fs::remove_all(dir);
+}
+
 // docs R-2 refused at the key: an event no component logs, a static line's `on`, a
 // line_stretch start whose canopies all wait, canopies at a release that wait for one
 // another.

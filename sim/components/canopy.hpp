@@ -112,6 +112,11 @@ class CanopyComponent : public Component {
   // (settle_point_mass_step, as the drogue's and the recovery chute's).
   bool after_step(double t, double* y) override;
   Stage stage() const { return stage_; }
+  // docs R-2: the events its pack waits for (empty: it opens on its own timer)
+  const std::vector<std::string>& deployment_on() const {
+    static const std::vector<std::string> none;
+    return spec_.deployment ? spec_.deployment->on : none;
+  }
   const Body& body() const { return body_; }
   const Body* carrier() const { return carrier_; }  // the body its pack and lines are on
   double drag_area_ft2() const { return drag_area_ft2_; }  // last evaluation
