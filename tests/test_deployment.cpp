@@ -412,8 +412,34 @@ TEST(Deployment, ACanopyOpenedByAnEventNamesAKnownEventAndSomethingOpensFirst) {
       "      line_twist: free\n      deployment: {method: pilot_chute, on: main.full_inflation, delay_s: 0.5, "
       "launch_speed_ft_s: 25.0, pilot_drag_area_ft2: 0.8}\n");
   ASSERT_NE(drogue_waits, sys);
-  refused(drogue_waits, two, {"start.stage", "every canopy", "waits packed"});
-  refused(drogue_waits, "configs/cases/drop-test-c9-release.yaml", {"start.stage", "none opens"});
+  // and they wait for each other: neither opens at any start (refused in the system file)
+  for (const std::string& c : {two, std::string("configs/cases/drop-test-c9-release.yaml")})
+    refused(drogue_waits, c, {"sys.yaml:28:", "deployment.on", "canopy 'drogue' never opens", "'main.full_inflation'"});
+  // the drogue on an altitude switch instead: it opens, but not at the start's line stretch
+  const std::string drogue_on_switch =
+      test::replace_all(drogue_waits, "on: main.full_inflation,", "on: baro.fired,") +
+      "  - altitude_switch: {name: baro, body: payload, height_above_terrain_ft: 5000.0}\n";
+  refused(drogue_on_switch, two, {"start.stage", "every canopy", "waits packed"});
+  // an event listed twice; a canopy waiting for its own event (it comes only after it
+  // opens); two canopies waiting for each other beside a drogue that opens at line
+  // stretch: none of the three is the whole system, and both are refused at their key
+  refused(test::replace_all(sys, "on: drogue.full_inflation ", "on: [drogue.full_inflation, drogue.full_inflation] "), two,
+          {"sys.yaml:46:", "deployment.on", "'drogue.full_inflation' is listed twice"});
+  refused(test::replace_all(sys, "on: drogue.full_inflation ", "on: main.full_inflation "), two,
+          {"sys.yaml:46:", "deployment.on", "canopy 'main' never opens", "'main.full_inflation'"});
+  const auto main_at = sys.find("  - canopy:\n      name: main"), line_at = sys.find("  - line:", main_at);
+  ASSERT_NE(main_at, std::string::npos);
+  std::string reserve = test::replace_all(sys.substr(main_at, line_at - main_at), "name: main", "name: reserve");
+  reserve = test::replace_all(reserve, "on: drogue.full_inflation ", "on: main.full_inflation ");
+  const std::string with_reserve =
+      std::string(sys).insert(line_at, reserve) +
+      "  - line: {name: reserve_right, from: payload.riser_right, to: reserve, length_ft: 27.0, stiffness_lbf_ft: 400.0}\n"
+      "  - line: {name: reserve_left, from: payload.riser_left, to: reserve, length_ft: 27.0, stiffness_lbf_ft: 400.0}\n";
+  refused(test::replace_all(with_reserve, "on: drogue.full_inflation ", "on: reserve.full_inflation "), two,
+          {"sys.yaml:", "deployment.on", "never opens", "'reserve.full_inflation'"});
+  // the same reserve on the main's full inflation, the main on the drogue's: it opens
+  const Model m = config::load_case(test::case_with_system(dir, two, with_reserve));
+  EXPECT_TRUE(simulate(m, m.nominal()).event_time("reserve.deployment"));
   fs::remove_all(dir);
 }
 

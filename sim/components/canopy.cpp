@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 #include "sim/components/assembly.hpp"
@@ -229,8 +230,37 @@ void CanopyComponent::on_event(const std::string& event, double*, EventControl& 
 
 void CanopyComponent::connect(Assembly& a) {
   // the events that open its pack are events of the assembly
-  if (deploys_on_event())
-    a.require_events(name(), "deployment.on", spec_.deployment->on, fmt::format("canopy '{}'", name()));
+  if (!deploys_on_event()) return;
+  a.require_events(name(), "deployment.on", spec_.deployment->on, fmt::format("canopy '{}'", name()));
+  // It opens if one of its events can come: another component's (a seat's, a switch's),
+  // or a canopy's that opens itself; its own come only after it opens. A fixed point
+  // over the assembly's canopies: canopies that wait only for one another never open,
+  // at any start.
+  const auto canopies = a.parts<const CanopyComponent>();
+  std::set<std::string> opens;
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const CanopyComponent* c : canopies) {
+      if (opens.count(c->name())) continue;
+      bool can = c->deployment_on().empty();
+      for (const std::string& e : c->deployment_on()) {
+        const std::string owner = e.substr(0, e.find('.'));
+        const bool of_a_canopy = std::any_of(canopies.begin(), canopies.end(),
+                                             [&](const CanopyComponent* o) { return o->name() == owner; });
+        can = can || !of_a_canopy || (owner != c->name() && opens.count(owner) > 0);
+      }
+      if (can) grew = opens.insert(c->name()).second || grew;
+    }
+  }
+  if (!opens.count(name())) {
+    std::string list;
+    for (const std::string& e : spec_.deployment->on) list += (list.empty() ? "'" : ", '") + e + "'";
+    throw ConnectionError(name(), "deployment.on",
+                          fmt::format("canopy '{}' never opens: it waits for {}, events of itself or of canopies "
+                                      "that wait in turn for it (a canopy's own events come only after it opens); "
+                                      "wait for an event of a canopy that opens, a seat's or an altitude switch's",
+                                      name(), list));
+  }
 }
 
 void CanopyComponent::on_timed(int id, double* y, EventControl& ctl) {

@@ -837,6 +837,8 @@ std::vector<std::string> read_events(MapReader& m, const std::string& key) {
   if (!n) return out;
   auto one = [&](const YAML::Node& e) {
     if (!e.IsScalar() || e.Scalar().empty()) m.error_at(e, key, "expected an event name (component.event)");
+    else if (std::find(out.begin(), out.end(), e.Scalar()) != out.end())
+      m.error_at(e, key, fmt::format("the event '{}' is listed twice", e.Scalar()));
     else out.push_back(e.Scalar());
   };
   if (n->IsSequence()) {
@@ -1550,26 +1552,6 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
                      fmt::format("stage 'line_stretch' starts a canopy at its line stretch, and every canopy of "
                                  "'{}' waits packed for an event (deployment.on); start at release, or take "
                                  "'on' off the canopy that is at line stretch when the run starts",
-                                 model.system_file));
-      }
-      // at a release start, canopies that all wait for one another's events never open
-      if (components && model.settings.start == StartStage::release) {
-        std::set<std::string> canopies;
-        bool all_wait = true;
-        for (const auto& c : model.assembly->components)
-          if (auto* cs = dynamic_cast<const CanopySpec*>(c.get())) {
-            canopies.insert(cs->name);
-            all_wait = all_wait && cs->deployment && !cs->deployment->on.empty();
-          }
-        bool only_canopies_events = true;
-        for (const auto& c : model.assembly->components)
-          if (auto* cs = dynamic_cast<const CanopySpec*>(c.get()); cs && cs->deployment)
-            for (const std::string& e : cs->deployment->on)
-              only_canopies_events = only_canopies_events && canopies.count(e.substr(0, e.find('.'))) > 0;
-        if (!canopies.empty() && all_wait && only_canopies_events)
-          errors.add(file, root.mark(), "start.stage",
-                     fmt::format("every canopy of '{}' waits packed for another canopy's event (deployment.on), so "
-                                 "none opens: one of them deploys after release (its deployment without 'on')",
                                  model.system_file));
       }
       if (end_event_node) {
