@@ -160,6 +160,73 @@ TEST(EjectionSeat, TwoCrewSideBySideAreTwoComponentsOneSeatWidthApart) {
     EXPECT_TRUE(set.count(c)) << c;
 }
 
+// Issue 31: two seats of one system that differ are configuration. The copilot's
+// `parameters: own` binds his seat's and its units' parameters as his own (copilot.k_RC,
+// copilot.T_C_scale, ...: every one the pilot's seat binds, under his name), at the seat
+// file's nominals: the run is the shared system's bit for bit. His catapult 5 % up moves
+// his seat alone: his DRI and peak up, the pilot's the nominal run's to the integrator's
+// tolerance (each seat's step control sees the other's states), his own full inflation
+// the shared system's with T_C_scale 1.05 for both; and his fill distance his recovery
+// chute's alone. A value other than shared or own is refused at the key.
+TEST(EjectionSeat, TwoSeatsOfOneSystemDifferWhenOneOwnsItsParameters) {
+  const fs::path dir = temp_dir("two_crew_own");
+  const std::string shared = test::replace_all(test::slurp(src("configs/systems/two-crew-seu3a.yaml")),
+                                               "system: seu3a.yaml", "system: " + src("configs/systems/seu3a.yaml"));
+  const std::string own = test::replace_all(shared, "      name: copilot\n", "      name: copilot\n      parameters: own\n");
+  ASSERT_NE(own, shared);
+  const Model ms = config::load_case(test::case_with_system(dir, "configs/cases/two-crew-250kt.yaml", shared));
+  const Model mo = config::load_case(test::case_with_system(dir, "configs/cases/two-crew-250kt.yaml", own));
+  const auto ids = bound_parameters(mo);
+  auto bound = [&](const ParamId& id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); };
+  const auto shared_ids = bound_parameters(ms);
+  for (const ParamId& id : shared_ids) {
+    EXPECT_TRUE(bound(id)) << param_name(id);                            // the pilot's
+    EXPECT_TRUE(bound(ParamId(id.role, "copilot"))) << param_name(id);  // and the copilot's own
+    EXPECT_EQ(mo.nominal()[ParamId(id.role, "copilot")], ms.nominal()[id]) << param_name(id);
+  }
+  EXPECT_EQ(ids.size(), 2 * shared_ids.size());
+  const Trajectory ts = simulate(ms, ms.nominal()), to = simulate(mo, mo.nominal());
+  ASSERT_EQ(to.data.size(), ts.data.size());
+  for (std::size_t i = 0; i < to.data.size(); ++i)
+    if (!(to.data[i] == ts.data[i]) && !(std::isnan(to.data[i]) && std::isnan(ts.data[i]))) {
+      ADD_FAILURE() << "value " << i << " (row " << i / to.channels.size() << ", " << to.channels[i % to.channels.size()].name
+                    << "): " << to.data[i] << " != " << ts.data[i];
+      break;
+    }
+  // his catapult alone
+  ParameterSet p = mo.nominal();
+  p[ParamId(Param::T_C_scale, "copilot")] = 1.05;
+  const Trajectory t = simulate(mo, p);
+  ParameterSet both = ms.nominal();
+  both[Param::T_C_scale] = 1.05;
+  const Trajectory tb = simulate(ms, both);
+  ASSERT_EQ(t.summary.seats.size(), 2u);
+  const Summary &pilot = t.summary.seats[0], &copilot = t.summary.seats[1];
+  EXPECT_NEAR(pilot.dri, ts.summary.seats[0].dri, 1e-4);
+  EXPECT_NEAR(pilot.full_inflation_t_s, ts.summary.seats[0].full_inflation_t_s, 1e-5);
+  EXPECT_GT(copilot.dri, ts.summary.seats[1].dri + 0.3);
+  EXPECT_NEAR(copilot.dri, tb.summary.seats[1].dri, 1e-4);
+  EXPECT_NEAR(copilot.full_inflation_t_s, tb.summary.seats[1].full_inflation_t_s, 1e-5);
+  // his fill distance alone
+  ParameterSet k = mo.nominal();
+  k[ParamId(Param::k_RC, "copilot")] = 1.3 * k[ParamId(Param::k_RC, "copilot")];
+  const Trajectory tk = simulate(mo, k);
+  EXPECT_NEAR(tk.summary.seats[0].full_inflation_t_s, ts.summary.seats[0].full_inflation_t_s, 1e-5);
+  EXPECT_GT(tk.summary.seats[1].full_inflation_t_s, ts.summary.seats[1].full_inflation_t_s + 0.1);
+  // refused at the key
+  try {
+    config::load_case(test::case_with_system(dir, "configs/cases/two-crew-250kt.yaml",
+                                             test::replace_all(own, "parameters: own", "parameters: mine")));
+    ADD_FAILURE() << "accepted parameters: mine";
+  } catch (const config::ConfigException& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("sys.yaml:"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("ejection_seat.parameters"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'shared'"), std::string::npos) << msg;
+  }
+  fs::remove_all(dir);
+}
+
 // Two crew leave one aircraft: the carrier is one component whose seven wind-axis
 // states (V, chi, gamma, mu, x, y, z) the assembly integrates once, and each seat
 // reads them from there (before, each seat integrated a copy of the aircraft). Shown

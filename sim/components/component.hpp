@@ -295,8 +295,13 @@ class Component {
     return static_cast<const T&>(other);  // (its role is its class's: role_name)
   }
   void declare_parameter(const ParamId& p) {
-    if (std::find(parameters_.begin(), parameters_.end(), p) == parameters_.end()) parameters_.push_back(p);
+    const ParamId id = owns_parameters_ && p.shared() ? ParamId(p.role, name()) : p;
+    if (std::find(parameters_.begin(), parameters_.end(), id) == parameters_.end()) parameters_.push_back(id);
   }
+  // issue 31: an ejection seat's `parameters: own` (and each of its units'): the registry
+  // ids it declares are its own, NAME.k_RC, which its units read in the registry's slots
+  // of the seat's copy of the parameters (EjectionSeatComponent::params)
+  void declare_parameters_as_own(bool own) { owns_parameters_ = own; }
   void declare_parameters(std::initializer_list<ParamId> ps) {
     for (const ParamId& p : ps) declare_parameter(p);
   }
@@ -317,6 +322,7 @@ class Component {
   std::vector<Witness> witnesses_;
   std::vector<std::string> event_names_;
   std::vector<ParamId> parameters_;
+  bool owns_parameters_ = false;
   std::vector<ReadsFrom> reads_from_;
   int witness_base_ = 0, timed_base_ = 0;
 };

@@ -80,6 +80,7 @@ DrogueComponent::DrogueComponent(const EjectionSeatComponent& seat)
                          state_size(sys_.drogue));
   // its projection time (sec. III.D), fill distance, drag-area and mass scales (III.E);
   // its bridle's k_SDC is the bridle's
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   declare_parameters({Param::t_DP, Param::k_DC, Param::CDS_DC_scale, Param::m_DC_scale});
   // sec. III.E: line stretch (|r_WRDDC| reaches l_DCL); its bridle's taut or slack is
   // the bridle's own witness
@@ -127,8 +128,8 @@ LineSpec DrogueComponent::bridle_spec(const EjectionSeatComponent& seat) {
     l.cut_on = RecoveryChuteComponent::extractor_cut_on(sys, pre);
   }
   l.free_length_ft = sys.drogue.l_DCL_ft + sys.drogue.l_SLDC_ft;
-  l.stiffness_param = Param::k_SDC;
-  l.hysteresis_param = Param::eta_SDC;  // docs P-1, P-12 (0: the printed spring)
+  l.stiffness_param = seat.parameter(Param::k_SDC);
+  l.hysteresis_param = seat.parameter(Param::eta_SDC);  // docs P-1, P-12 (0: the printed spring)
   l.hysteresis_velocity_ft_s = sys.drogue.bridle_hysteresis_velocity_ft_s;
   return l;
 }

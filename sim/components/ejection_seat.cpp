@@ -43,6 +43,21 @@ std::string state_name(const SeatManDynamics& dyn, int i) {
 }
 }  // namespace
 
+// issue 31: a seat with `parameters: own` reads its values (pilot.k_RC) in the registry's
+// slots, where its units look (they know the report's symbols, not owners), and keeps
+// them under its own ids too (its lines read their stiffness by the id they declare).
+// An own id the set lacks (the loader's probe, before binding) is the registry's value.
+static ParameterSet own_parameter_view(const ParameterSet& p, const std::string& owner, bool own) {
+  if (!own) return p;
+  ParameterSet v = p;
+  for (const auto& info : all_params()) {
+    const ParamId id(info.id, owner);
+    if (p.has(id)) v[info.id] = p[id];
+    else v[id] = p[info.id];
+  }
+  return v;
+}
+
 std::unique_ptr<Component> EjectionSeatSpec::make(const ParameterSet& p, const Environment& env) const {
   return std::make_unique<EjectionSeatComponent>(*this, p, env);
 }
@@ -89,15 +104,17 @@ void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatCompo
 EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p,
                                              const Environment& env)
     : Component(spec.name),
+      owns_parameters_(spec.own_parameters),
       owned_model_(std::make_unique<const Model>(Model{spec.system, nullptr, env.carrier ? *env.carrier : no_carrier(),
                                                        env.settings ? *env.settings : CaseSettings{}, {}, {}})),
       model_(*owned_model_),
-      params_(p),
+      params_(own_parameter_view(p, spec.name, spec.own_parameters)),
       prefix_(spec.name + "."),
       ode_(model_, params_),
       recorder_(ode_, summary_, prefix_),
       row_(trajectory_channels().size(), nan()) {
   summary_.component = spec.name;
+  declare_parameters_as_own(owns_parameters_);
   declare(env.carrier != nullptr);
   publish_bodies(prefix_);
 }

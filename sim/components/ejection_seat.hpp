@@ -52,6 +52,9 @@ class SequencerComponent;
 struct EjectionSeatSpec : ComponentSpec {
   using ComponentSpec::ComponentSpec;
   SeatSystem system;  // the seat system file, with this seat's installation
+  // issue 31: `parameters: own`: its parameters and its units' are its own (pilot.k_RC),
+  // so two seats of one system differ (a copilot's catapult, each canopy's fill distance)
+  bool own_parameters = false;
   std::unique_ptr<Component> make(const ParameterSet& p, const Environment& env) const override;
   // the seat, its drogue, WORD and recovery chute, then the man alone and the seat alone
   // that leave it at separation (sim/components/drogue.*, word.*, recovery_chute.*,
@@ -110,6 +113,11 @@ class EjectionSeatComponent : public Component {
   // seat/man's 13 states within the assembly's state y.
   const Model& model() const { return model_; }
   const ParameterSet& params() const { return params_; }
+  // issue 31: whether its parameters are its own (`parameters: own`: NAME.ID, read by its
+  // units in the registry's slots of params(), which holds both), and a role's id as
+  // it binds it
+  bool owns_parameters() const { return owns_parameters_; }
+  ParamId parameter(Param role) const { return owns_parameters_ ? ParamId(role, name()) : ParamId(role); }
   const double* seat_man_state(const double* y) const { return own(y) + ode_.layout().seat; }
 
   // the seat/man's stage and switches (its recorder's summary is the run's own)
@@ -131,6 +139,7 @@ class EjectionSeatComponent : public Component {
 
   void declare(bool shared_carrier);
 
+  bool owns_parameters_ = false;
   std::unique_ptr<const Model> owned_model_;  // an assembly's seat: its system, the case's carrier and settings
   const Model& model_;
   ParameterSet params_;

@@ -16,6 +16,7 @@ HarnessComponent::HarnessComponent(const EjectionSeatComponent& seat)
       reference_tension_lbf_(seat.model().system.man.weight_lbf),
       r_MRR_(seat.model().system.man.r_MRR),
       r_MLR_(seat.model().system.man.r_MLR) {
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   declare_parameter(Param::c_H);  // docs P-6
   const RecoveryChute& rc = seat.model().system.recovery_chute;
   if (rc.line_twist) {  // docs P-10

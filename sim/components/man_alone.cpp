@@ -67,6 +67,7 @@ ManAloneComponent::ManAloneComponent(const EjectionSeatComponent& seat)
       starts_free_(seat.model().settings.start == StartStage::man_chute) {
   state_ = declare_state("man alone (u v w p q r lambda0-3 x y z)", state_size);
   // his aerodynamics' scales and his rate damping's (sec. III.H, docs P-3)
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   declare_parameters({Param::CF_M_scale, Param::CM_M_scale, Param::damp_M_scale});
   // his landing ends the run, as the seat/man's does (one event name: listed once)
   ground_ = declare_witness("ground_impact", Crossing::falling, true);

@@ -270,6 +270,7 @@ RecoveryChuteComponent::RecoveryChuteComponent(const EjectionSeatComponent& seat
                          state_size(spec_));
   // its fill (k_RC, n), drag-area and mass scales (its risers' k_SRC and eta_RC are
   // theirs, the harness damper's c_H the harness's)
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   declare_parameters({Param::k_RC, Param::n_RC, Param::CDS_RC_scale, Param::m_RC_scale});
   if (sys_.recovery_chute.overinflates) declare_parameters({Param::Cx, Param::t_Cx});  // docs P-13
   // sec. III.G: recovery line stretch (the WORD lanyard taut with the container open:
@@ -314,8 +315,8 @@ LineSpec RecoveryChuteComponent::riser_spec(const EjectionSeatComponent& seat, i
   l.to = pre + body_name;
   if (seat.model().settings.start != StartStage::man_chute) l.enters_on = {pre + "seat_man_separation"};
   l.free_length_ft = sys.recovery_chute.l_SL_ft + sys.recovery_chute.l_riser_ft;
-  l.stiffness_param = Param::k_SRC;
-  l.hysteresis_param = Param::eta_RC;  // docs P-1
+  l.stiffness_param = seat.parameter(Param::k_SRC);
+  l.hysteresis_param = seat.parameter(Param::eta_RC);  // docs P-1
   l.hysteresis_velocity_ft_s = sys.recovery_chute.riser_hysteresis_velocity_ft_s;
   return l;
 }

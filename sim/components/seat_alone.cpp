@@ -25,6 +25,7 @@ SeatAloneComponent::SeatAloneComponent(const EjectionSeatComponent& seat)
       terrain_ft_(seat.model().settings.terrain_elevation_ft) {
   state_ = declare_state("seat alone (u v w p q r lambda0-3 x y z)", state_size);
   // its aerodynamics' scales and its rate damping's (sec. III.I, docs P-3)
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   declare_parameters({Param::CF_SA_scale, Param::CM_SA_scale, Param::damp_SA_scale});
   ground_ = declare_witness(ground_event, Crossing::falling, true);
   body_.name = prefix_ + body_name;

@@ -43,6 +43,7 @@ Param SequencerComponent::delay_parameter_of(int delay) {
 
 SequencerComponent::SequencerComponent(const EjectionSeatComponent& seat)
     : Component(seat.name()), seat_(seat), spec_(seat.model().system.sequencer) {
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   // the WORD release delays its decision table's rows name (sec. II)
   for (const SequencerRow& r : seat.model().system.sequencer.rows)
     declare_parameter(delay_parameter_of(r.delay));

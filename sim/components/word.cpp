@@ -63,6 +63,7 @@ WordComponent::WordComponent(const EjectionSeatComponent& seat)
       sys_(seat.model().system),
       p_(seat.params()) {
   state_ = declare_state("WORD rocket (x y z xdot ydot zdot)", state_size);
+  declare_parameters_as_own(seat.owns_parameters());  // issue 31: NAME.ID
   declare_parameter(Param::dt_WRDI);  // its ignition after release (docs F-2); k_SWRD is its lanyard's
   ignition_event_ = declare_event("word_ignition");
   release_event_ = event_name("word_release");  // its seat's sequencer's
@@ -88,8 +89,8 @@ LineSpec WordComponent::lanyard_spec(const EjectionSeatComponent& seat) {
   // docs F-4, P-7, P-15: where the recovery chute lets its extractor go
   l.cut_on = RecoveryChuteComponent::extractor_cut_on(sys, pre);
   l.free_length_ft = sys.word.l_WRDL_ft;
-  l.stiffness_param = Param::k_SWRD;
-  l.hysteresis_param = Param::eta_WRD;  // docs E-3, P-1 (0: the printed spring)
+  l.stiffness_param = seat.parameter(Param::k_SWRD);
+  l.hysteresis_param = seat.parameter(Param::eta_WRD);  // docs E-3, P-1 (0: the printed spring)
   l.hysteresis_velocity_ft_s = sys.word.lanyard_hysteresis_velocity_ft_s;
   return l;
 }

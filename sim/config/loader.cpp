@@ -1035,6 +1035,13 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
   if (m.has("r_AC_ft")) r_AC = m.vec3("r_AC_ft");
   // a sequenced ejection: this seat's handle pull after the run's start
   const double delay_s = m.number_or("handle_pull_delay_s", 0.0, between(0, 1e4));
+  // issue 31: its parameters the system's (shared with every seat that binds them, one
+  // nominal each) or its own (NAME.k_RC, NAME.T_C_scale, ...: two seats that differ)
+  const std::string params = m.string_or("parameters", "shared");
+  if (params == "own") es->own_parameters = true;
+  else if (params != "shared")
+    m.error("parameters", fmt::format("expected 'shared' (the system's k_RC, T_C_scale, ...) or 'own' ({0}.k_RC, "
+                                      "{0}.T_C_scale, ...), found '{1}'", es->name, params));
   m.finish();
   if (rel.empty()) return es;
   const std::string path = resolve(m.file(), rel);
@@ -1059,7 +1066,7 @@ std::shared_ptr<EjectionSeatSpec> read_ejection_seat(MapReader m, Binder& binder
   std::vector<std::unique_ptr<Component>> parts;
   es->make_into(parts, es->system.nominal, Environment{});
   for (const auto& c : parts)
-    for (const ParamId& p : c->parameters()) binder.bind(m, "system", p, es->system.nominal[p], es->name);
+    for (const ParamId& p : c->parameters()) binder.bind(m, "system", p, es->system.nominal[p.role], es->name);
   return es;
 }
 
