@@ -59,13 +59,9 @@ double value_at_event(const Trajectory& t, const std::string& channel, double t_
 // loader with every one of `needles` in its message.
 void expect_case_refused(const fs::path& dir, const std::string& case_rel, const std::string& text,
                          const std::vector<std::string>& needles) {
-  try {
-    config::load_case(test::case_with_system(dir, case_rel, text));
-    ADD_FAILURE() << "accepted: " << needles.front();
-  } catch (const config::ConfigException& e) {
-    const std::string msg = e.what();
-    for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << msg;
-  }
+  const std::string msg = test::case_refusal(dir, case_rel, text);
+  if (msg.empty()) ADD_FAILURE() << "accepted: " << needles.front();
+  for (const auto& n : needles) EXPECT_NE(msg.find(n), std::string::npos) << msg;
 }
 
 }  // namespace

@@ -214,16 +214,10 @@ TEST(EjectionSeat, TwoSeatsOfOneSystemDifferWhenOneOwnsItsParameters) {
   EXPECT_NEAR(tk.summary.seats[0].full_inflation_t_s, ts.summary.seats[0].full_inflation_t_s, 1e-5);
   EXPECT_GT(tk.summary.seats[1].full_inflation_t_s, ts.summary.seats[1].full_inflation_t_s + 0.1);
   // refused at the key
-  try {
-    config::load_case(test::case_with_system(dir, "configs/cases/two-crew-250kt.yaml",
-                                             test::replace_all(own, "parameters: own", "parameters: mine")));
-    ADD_FAILURE() << "accepted parameters: mine";
-  } catch (const config::ConfigException& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("sys.yaml:"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("ejection_seat.parameters"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("'shared'"), std::string::npos) << msg;
-  }
+  const std::string msg = test::case_refusal(dir, "configs/cases/two-crew-250kt.yaml",
+                                             test::replace_all(own, "parameters: own", "parameters: mine"));
+  for (const char* n : {"sys.yaml:", "ejection_seat.parameters", "'shared'"})
+    EXPECT_NE(msg.find(n), std::string::npos) << msg;
   fs::remove_all(dir);
 }
 

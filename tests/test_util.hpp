@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim/carriers/carrier.hpp"
+#include "sim/config/loader.hpp"
 #include "sim/params.hpp"
 #include "sim/trajectory.hpp"
 
@@ -173,6 +174,18 @@ inline std::string case_with_system(const std::filesystem::path& dir, const std:
   c.replace(at + 1, c.find('\n', at + 1) - at - 1, "system: sys.yaml");
   std::ofstream(dir / "case.yaml") << c;
   return (dir / "case.yaml").string();
+}
+
+// The loader's message for a bundled case on another system (case_with_system), or
+// empty when it loads.
+inline std::string case_refusal(const std::filesystem::path& dir, const std::string& case_rel,
+                                const std::string& system_text) {
+  try {
+    config::load_case(case_with_system(dir, case_rel, system_text));
+    return "";
+  } catch (const config::ConfigException& e) {
+    return e.what();
+  }
 }
 
 // The bundled seat file's deployment bag line (docs P-15, P-17: the progressive strip,
