@@ -63,9 +63,16 @@ Table::Table(std::string name, std::vector<TableAxis> axes, std::vector<std::str
 }
 
 namespace {
+[[noreturn]] __attribute__((noinline, cold)) void out_of_range(const TableAxis& axis, const std::string& table, double x) {
+  const auto& bp = axis.breakpoints;
+  std::ostringstream os;
+  os << "table " << table << ": " << axis.name << " = " << x << " is outside [" << bp.front() << ", " << bp.back() << "]";
+  throw TableRangeError(os.str());
+}
+
 // Locates x on one axis: lower index i and weight w of node i+1. Returns false when
 // the policy says the table is zero here.
-bool locate(const TableAxis& axis, const std::string& table, double x, int& i, double& w) {
+inline bool locate(const TableAxis& axis, const std::string& table, double x, int& i, double& w) {
   const auto& bp = axis.breakpoints;
   const int n = static_cast<int>(bp.size());
   if (n == 1) {
@@ -85,12 +92,7 @@ bool locate(const TableAxis& axis, const std::string& table, double x, int& i, d
       case Extrapolation::clamp:
         if (x < bp.front()) { i = 0; w = 0.0; } else { i = n - 2; w = 1.0; }
         return true;
-      case Extrapolation::error: {
-        std::ostringstream os;
-        os << "table " << table << ": " << axis.name << " = " << x << " is outside ["
-           << bp.front() << ", " << bp.back() << "]";
-        throw TableRangeError(os.str());
-      }
+      case Extrapolation::error: out_of_range(axis, table, x);
       case Extrapolation::periodic: break;
     }
   }
@@ -117,43 +119,54 @@ void Table::eval(const double* x, double* out) const {
       return;
     }
   }
-  // Multilinear blend of the 2^nd corners, unrolled per dimension. A single-
-  // breakpoint axis has weight 0 on its (absent) upper node, which is never read.
-  const int nc = ncols_;
-  const double* v = values_.data();
-  auto blend = [&](double w, int offset, bool first) {
-    const double* p = v + offset;
-    if (first) for (int c = 0; c < nc; ++c) out[c] = w * p[c];
-    else if (w != 0.0) for (int c = 0; c < nc; ++c) out[c] += w * p[c];
+  // Multilinear blend of the 2^nd corners: each column is the first corner's weighted
+  // value plus those of the others in order, a corner of zero weight skipped (so a
+  // single-breakpoint axis's absent upper node is never read). The corners' weights
+  // and offsets are listed first and the columns summed over them in one loop (the
+  // same sums, term for term, as corner by corner: issue 31's speed).
+  double w[8];
+  int off[8];
+  int m = 0;
+  auto corner = [&](double weight, int offset) {
+    if (m == 0 || weight != 0.0) {
+      w[m] = weight;
+      off[m++] = offset;
+    }
   };
   const int o0 = idx[0] * stride_[0];
   const double a1 = wt[0], a0 = 1.0 - a1;
   const int s0 = stride_[0];
   if (nd == 1) {
-    blend(a0, o0, true);
-    blend(a1, o0 + s0, false);
-    return;
+    corner(a0, o0);
+    corner(a1, o0 + s0);
+  } else {
+    const int o1 = idx[1] * stride_[1], s1 = stride_[1];
+    const double b1 = wt[1], b0 = 1.0 - b1;
+    if (nd == 2) {
+      corner(a0 * b0, o0 + o1);
+      corner(a0 * b1, o0 + o1 + s1);
+      corner(a1 * b0, o0 + s0 + o1);
+      corner(a1 * b1, o0 + s0 + o1 + s1);
+    } else {
+      const int o2 = idx[2] * stride_[2], s2 = stride_[2];
+      const double c1 = wt[2], c0 = 1.0 - c1;
+      const int base = o0 + o1 + o2;
+      corner(a0 * b0 * c0, base);
+      corner(a0 * b0 * c1, base + s2);
+      corner(a0 * b1 * c0, base + s1);
+      corner(a0 * b1 * c1, base + s1 + s2);
+      corner(a1 * b0 * c0, base + s0);
+      corner(a1 * b0 * c1, base + s0 + s2);
+      corner(a1 * b1 * c0, base + s0 + s1);
+      corner(a1 * b1 * c1, base + s0 + s1 + s2);
+    }
   }
-  const int o1 = idx[1] * stride_[1], s1 = stride_[1];
-  const double b1 = wt[1], b0 = 1.0 - b1;
-  if (nd == 2) {
-    blend(a0 * b0, o0 + o1, true);
-    blend(a0 * b1, o0 + o1 + s1, false);
-    blend(a1 * b0, o0 + s0 + o1, false);
-    blend(a1 * b1, o0 + s0 + o1 + s1, false);
-    return;
+  const double* v = values_.data();
+  for (int c = 0; c < ncols_; ++c) {
+    double acc = w[0] * v[off[0] + c];
+    for (int k = 1; k < m; ++k) acc += w[k] * v[off[k] + c];
+    out[c] = acc;
   }
-  const int o2 = idx[2] * stride_[2], s2 = stride_[2];
-  const double c1 = wt[2], c0 = 1.0 - c1;
-  const int base = o0 + o1 + o2;
-  blend(a0 * b0 * c0, base, true);
-  blend(a0 * b0 * c1, base + s2, false);
-  blend(a0 * b1 * c0, base + s1, false);
-  blend(a0 * b1 * c1, base + s1 + s2, false);
-  blend(a1 * b0 * c0, base + s0, false);
-  blend(a1 * b0 * c1, base + s0 + s2, false);
-  blend(a1 * b1 * c0, base + s0 + s1, false);
-  blend(a1 * b1 * c1, base + s0 + s1 + s2, false);
 }
 
 double Table::eval1(double x) const {
