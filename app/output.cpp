@@ -149,7 +149,9 @@ nlohmann::json summary_json(const Model& m, const ParameterSet& p, const Traject
     j["peak_line_tension_lbf"] = {
         {"riser_right", {{"max_lbf", s.riser_tension_lbf[0].value}, {"t_s", s.riser_tension_lbf[0].t_s}}},
         {"riser_left", {{"max_lbf", s.riser_tension_lbf[1].value}, {"t_s", s.riser_tension_lbf[1].t_s}}},
-        {"drogue_bridle", {{"max_lbf", s.bridle_tension_lbf.value}, {"t_s", s.bridle_tension_lbf.t_s}}},
+        {"drogue_bridle", s.has_drogue ? nlohmann::json{{"max_lbf", s.bridle_tension_lbf.value},
+                                                        {"t_s", s.bridle_tension_lbf.t_s}}
+                                       : nlohmann::json(nullptr)},  // no drogue (issue 31)
         {"word_lanyard", s.has_word ? nlohmann::json{{"max_lbf", s.lanyard_tension_lbf.value},
                                                      {"t_s", s.lanyard_tension_lbf.t_s}}
                                     : nlohmann::json(nullptr)}};  // no WORD (docs P-8)

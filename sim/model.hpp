@@ -186,6 +186,12 @@ struct SeatSystem {
   RecoveryChute recovery_chute;
   SeatAlone seat_alone;
   Drogue drogue;
+  // issue 31: the parts the seat is built from, in the order its passes run them (the
+  // seat file's `parts:`; docs/configuration.md "A seat's parts"), and whether the two
+  // optional ones are among them: without a drogue the WORD extracts the recovery canopy
+  // (its Inertia-WORD, sec. III.F); without a WORD the drogue does (docs P-8)
+  std::vector<std::string> parts = {"sequencer", "drogue", "word", "recovery_chute", "harness", "man_alone", "seat_alone"};
+  bool has_drogue = true;
   // false: no `word:` block, the drogue extracts the recovery canopy (docs P-8)
   bool has_word = true;
   Word word;

@@ -152,6 +152,7 @@ void SeatRecorder::finish(double t, const std::string& end_reason) {
   }
   sm_.word_mode = word_ ? word_->mode() : "";
   sm_.has_word = word_ != nullptr;
+  sm_.has_drogue = drogue_ != nullptr;
   sm_.t_end_s = t;
   sm_.end_reason = end_reason;
 }

@@ -93,6 +93,7 @@ struct Summary {
   PeakSet seat_alone;
   PeakValue bridle_tension_lbf, lanyard_tension_lbf;
   bool has_word = true;  // false: a seat without a WORD (docs P-8): no lanyard, no word_mode
+  bool has_drogue = true;  // false: a seat without a drogue (issue 31): no bridle
   StateSnapshot rail_exit;
   StateSnapshot final_state;
   // A system of components: the peaks of each body and line under its own name (the

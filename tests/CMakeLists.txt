@@ -11,6 +11,7 @@ add_executable(icarus_tests
   test_output.cpp
   test_ejection_seat.cpp
   test_drogue_extraction.cpp
+  test_seat_parts.cpp
   test_physics_laws.cpp
   test_synth_noise.cpp
   test_rigid_body.cpp

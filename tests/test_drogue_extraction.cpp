@@ -1,6 +1,7 @@
 // A seat without a WORD (docs/formulation.md P-8; issue 9: "a seat without a WORD is
 // configuration, not code"): the bundled SEU-3/A seat file with its `word:` block taken
-// out and the drogue's bridle tied where the WORD's drogue line was. Its drogue, tied
+// out (and `word` out of its parts) and the drogue's bridle tied where the WORD's drogue
+// line was. Its drogue, tied
 // to the seat until the sequencer opens the recovery container, then extracts the
 // recovery canopy on its bridle and is cut loose when the WORD's lanyard would be.
 #include <gtest/gtest.h>
@@ -40,6 +41,10 @@ std::string seat_without_word(bool attach = true) {
   EXPECT_NE(a, std::string::npos);
   EXPECT_NE(b, std::string::npos);
   s.erase(a, b - a);
+  // (and out of the seat's parts, issue 31)
+  const std::string parts = "parts: [sequencer, drogue, word, recovery_chute,";
+  EXPECT_NE(s.find(parts), std::string::npos);
+  s = test::replace_all(s, parts, "parts: [sequencer, drogue, recovery_chute,");
   EXPECT_NE(s.find(drogue_line), std::string::npos);
   if (attach) s = test::replace_all(s, drogue_line, drogue_line + attach_line);
   return s;

@@ -11,6 +11,13 @@ notes: >
   Representative data only; not SEU-3/A data. Geometry in the catapult coordinate
   system (CCS: origin at the catapult base, y_C up the rails, x_C forward, z_C right).
 
+# The parts the seat is built from beside its seat/man (each a component of its own,
+# under the seat's name, with the lines it owns; each reads its block below), in the
+# order its passes run them. The drogue and the WORD are optional, one at least: without
+# a WORD the drogue extracts the recovery canopy (docs P-8), without a drogue the WORD
+# does, always as the Inertia-WORD (sec. III.F). docs/configuration.md "A seat's parts".
+parts: [sequencer, drogue, word, recovery_chute, harness, man_alone, seat_alone]
+
 seat_man:
   weight_lbf: 380.0            # assumed: seat ~150 lbf + crewman with gear ~230 lbf
   inertia_slug_ft2:            # SMCS (x fwd, y right, z down the spine); assumed,

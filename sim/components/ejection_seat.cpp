@@ -1,5 +1,6 @@
 #include "sim/components/ejection_seat.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -67,38 +68,57 @@ void EjectionSeatSpec::make_into(std::vector<std::unique_ptr<Component>>& out, c
   EjectionSeatComponent::add_with_its_units(std::make_unique<EjectionSeatComponent>(*this, p, env), out);
 }
 
-void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
-                                               std::vector<std::unique_ptr<Component>>& out) {
-  auto sequencer = std::make_unique<SequencerComponent>(*seat);
-  auto drogue = std::make_unique<DrogueComponent>(*seat);
-  auto bridle = std::make_unique<LineComponent>(DrogueComponent::bridle_spec(*seat), seat->params());
-  const std::optional<LineSpec> lower_spec = DrogueComponent::lower_bridle_spec(*seat);  // docs P-12
-  auto lower_bridle = lower_spec ? std::make_unique<LineComponent>(*lower_spec, seat->params()) : nullptr;
-  // (a seat without a WORD: its drogue extracts the recovery canopy, docs P-8)
-  const bool has_word = seat->model().system.has_word;
-  auto word = has_word ? std::make_unique<WordComponent>(*seat) : nullptr;
-  auto lanyard = has_word ? std::make_unique<LineComponent>(WordComponent::lanyard_spec(*seat), seat->params()) : nullptr;
-  auto chute = std::make_unique<RecoveryChuteComponent>(*seat);
-  auto riser_right = std::make_unique<LineComponent>(RecoveryChuteComponent::riser_spec(*seat, 0), seat->params());
-  auto riser_left = std::make_unique<LineComponent>(RecoveryChuteComponent::riser_spec(*seat, 1), seat->params());
-  auto harness = std::make_unique<HarnessComponent>(*seat);
-  auto man = std::make_unique<ManAloneComponent>(*seat);
-  auto alone = std::make_unique<SeatAloneComponent>(*seat);
-  // (each line right after its owner: what the lines add into a body sums in this
-  // order, the bridle's before the lanyard's)
+namespace {
+using Parts = std::vector<std::unique_ptr<Component>>;
+void add_line(const EjectionSeatComponent& seat, const LineSpec& spec, Parts& out) {
+  out.push_back(std::make_unique<LineComponent>(spec, seat.params()));
+}
+}  // namespace
+
+// Each kind builds its component, then the lines it owns right after it (what the lines
+// add into a body sums in this order: the bridle's before the lanyard's; the right riser,
+// the left, then the harness, as the man's body sums them).
+const std::vector<SeatPartKind>& seat_part_kinds() {
+  static const std::vector<SeatPartKind> kinds = {
+      {"sequencer", false, "the sequencer (sec. II: its decision table, the WORD's release, the container's opening)",
+       [](EjectionSeatComponent& s, Parts& out) { out.push_back(std::make_unique<SequencerComponent>(s)); }},
+      {"drogue", true, "the drogue and its bridle (sec. III.D-E; docs P-12)",
+       [](EjectionSeatComponent& s, Parts& out) {
+         out.push_back(std::make_unique<DrogueComponent>(s));
+         add_line(s, DrogueComponent::bridle_spec(s), out);
+         if (const std::optional<LineSpec> lower = DrogueComponent::lower_bridle_spec(s)) add_line(s, *lower, out);
+       }},
+      {"word", true, "the WORD and its lanyard (sec. III.F)",
+       [](EjectionSeatComponent& s, Parts& out) {
+         out.push_back(std::make_unique<WordComponent>(s));
+         add_line(s, WordComponent::lanyard_spec(s), out);
+       }},
+      {"recovery_chute", false, "the recovery chute and its two risers (sec. III.G)",
+       [](EjectionSeatComponent& s, Parts& out) {
+         out.push_back(std::make_unique<RecoveryChuteComponent>(s));
+         add_line(s, RecoveryChuteComponent::riser_spec(s, 0), out);
+         add_line(s, RecoveryChuteComponent::riser_spec(s, 1), out);
+       }},
+      {"harness", false, "the man's harness on the risers: its damper and the risers' twist (docs P-6)",
+       [](EjectionSeatComponent& s, Parts& out) { out.push_back(std::make_unique<HarnessComponent>(s)); }},
+      {"man_alone", false, "the man alone after separation (sec. III.H)",
+       [](EjectionSeatComponent& s, Parts& out) { out.push_back(std::make_unique<ManAloneComponent>(s)); }},
+      {"seat_alone", false, "the seat alone after separation (sec. III.I)",
+       [](EjectionSeatComponent& s, Parts& out) { out.push_back(std::make_unique<SeatAloneComponent>(s)); }},
+  };
+  return kinds;
+}
+
+void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat, Parts& out) {
+  EjectionSeatComponent& s = *seat;
   out.push_back(std::move(seat));
-  out.push_back(std::move(sequencer));
-  out.push_back(std::move(drogue));
-  out.push_back(std::move(bridle));
-  if (lower_bridle) out.push_back(std::move(lower_bridle));
-  if (word) out.push_back(std::move(word));
-  if (lanyard) out.push_back(std::move(lanyard));
-  out.push_back(std::move(chute));
-  out.push_back(std::move(riser_right));  // (right, then left, then the harness: as the man's body sums them)
-  out.push_back(std::move(riser_left));
-  out.push_back(std::move(harness));
-  out.push_back(std::move(man));
-  out.push_back(std::move(alone));
+  for (const std::string& part : s.model().system.parts) {
+    const auto& kinds = seat_part_kinds();
+    const auto k = std::find_if(kinds.begin(), kinds.end(), [&](const SeatPartKind& x) { return part == x.name; });
+    if (k == kinds.end())
+      throw std::logic_error("ejection seat '" + s.name() + "': no part kind '" + part + "' (seat_part_kinds)");
+    k->build(s, out);
+  }
 }
 
 EjectionSeatComponent::EjectionSeatComponent(const EjectionSeatSpec& spec, const ParameterSet& p,
@@ -214,7 +234,8 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   seat_alone_ = assembly.part<const SeatAloneComponent>(name());
   man_ = &assembly.required_part<const ManAloneComponent>(name(), who);
   chute_ = &assembly.required_part<const RecoveryChuteComponent>(name(), who);
-  drogue_ = &assembly.required_part<const DrogueComponent>(name(), who);
+  drogue_ = assembly.part<const DrogueComponent>(name());  // (none: its WORD extracts the canopy, issue 31)
+  if (!drogue_ && model_.system.has_drogue) throw std::logic_error(who + ": the assembly has no drogue");
   word_ = assembly.part<const WordComponent>(name());
   if (!word_ && model_.system.has_word) throw std::logic_error(who + ": the assembly has no word");
   sequencer_ = &assembly.required_part<const SequencerComponent>(name(), who);
@@ -237,7 +258,7 @@ void EjectionSeatComponent::connect(Assembly& assembly) {
   };
   recorder_.read_chute_from(chute_, &chute_->outputs(), line(RecoveryChuteComponent::riser_names[0]),
                             line(RecoveryChuteComponent::riser_names[1]));
-  recorder_.read_drogue_from(drogue_, &drogue_->outputs(), line(DrogueComponent::bridle_name));
+  if (drogue_) recorder_.read_drogue_from(drogue_, &drogue_->outputs(), line(DrogueComponent::bridle_name));
   if (word_) recorder_.read_word_from(word_, &word_->outputs(), line(WordComponent::lanyard_name));
   recorder_.read_sequencer_from(sequencer_);
 }

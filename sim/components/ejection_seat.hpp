@@ -63,6 +63,20 @@ struct EjectionSeatSpec : ComponentSpec {
                  const Environment& env) const override;
 };
 
+// issue 31: a part an ejection seat is built from (the seat file's `parts:`), a
+// component of its own under the seat's name with the lines it owns; `optional`: a
+// seat may be built without it (the drogue, the WORD: one of the two extracts the
+// recovery canopy). In the order the seat's passes run them.
+class EjectionSeatComponent;
+struct SeatPartKind {
+  const char* name;
+  bool optional;
+  const char* what;  // for messages and docs
+  // builds the part into the assembly's list after its seat (its component, then its lines)
+  void (*build)(EjectionSeatComponent& seat, std::vector<std::unique_ptr<Component>>& out);
+};
+const std::vector<SeatPartKind>& seat_part_kinds();
+
 class EjectionSeatComponent : public Component {
  public:
   static constexpr const char* role_name = "ejection_seat";
@@ -71,9 +85,9 @@ class EjectionSeatComponent : public Component {
   // A seat system's model run alone: no name, the model's carrier and case (not copied:
   // `model` must outlive the component).
   EjectionSeatComponent(const Model& model, const ParameterSet& p);
-  // The seat into `out`, then the components built beside it (named like it): its
-  // drogue, its WORD, its recovery chute, and the man alone and the seat alone that
-  // leave it at separation.
+  // The seat into `out`, then the parts its system file lists (SeatSystem::parts, named
+  // like it, each with its lines): its sequencer, drogue, WORD, recovery chute, harness,
+  // and the man alone and the seat alone that leave it at separation.
   static void add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat,
                                  std::vector<std::unique_ptr<Component>>& out);
 

@@ -358,7 +358,9 @@ void RecoveryChuteComponent::connect(Assembly& assembly) {
   word_ = assembly.part<const WordComponent>(name());
   if (!word_ && sys_.has_word) throw std::logic_error(who + ": the assembly has no word");
   sequencer_ = &assembly.required_part<const SequencerComponent>(name(), who);
-  drogue_ = &assembly.required_part<const DrogueComponent>(name(), who);
+  drogue_ = assembly.part<const DrogueComponent>(name());  // (none: its WORD extracts it, issue 31)
+  if (!drogue_ && sys_.has_drogue) throw std::logic_error(who + ": the assembly has no drogue");
+  if (!drogue_ && !word_) throw std::logic_error(who + ": nothing extracts it (no drogue, no WORD)");
   if (word_) lanyard_ = &assembly.required_part<const LineComponent>(pre + WordComponent::lanyard_name, who);
   for (int side = 0; side < 2; ++side)
     riser_[side] = &assembly.required_part<const LineComponent>(pre + riser_names[side], who);

@@ -98,7 +98,8 @@ LineSpec WordComponent::lanyard_spec(const EjectionSeatComponent& seat) {
 void WordComponent::connect(Assembly& assembly) {
   const std::string lanyard = (name().empty() ? std::string() : name() + ".") + lanyard_name;
   const std::string who = "WORD of '" + name() + "'";
-  drogue_ = &assembly.required_part<const DrogueComponent>(name(), who);  // its seat's, under its name
+  drogue_ = assembly.part<const DrogueComponent>(name());  // its seat's, under its name (none: always the Inertia-WORD)
+  if (!drogue_ && sys_.has_drogue) throw std::logic_error(who + ": the assembly has no drogue");
   lanyard_ = &assembly.required_part<const LineComponent>(lanyard, who);
   reads_in_the_same_pass(seat_, "the WORD: the air its seat computed (derivatives pass)");
 }
@@ -121,7 +122,7 @@ void WordComponent::on_event(const std::string& name, double*, EventControl& ctl
 void WordComponent::on_timed(int id, double* y, EventControl& ctl) {
   if (id != timed_ignition) return;
   const double* s = seat_.seat_man_state(y);
-  ignite(sys_.word, sys_.u_RR + sys_.u_LR, s_, ctl.t_s(), state(y), s, seat::attitude(s), drogue_->on_its_line(y));
+  ignite(sys_.word, sys_.u_RR + sys_.u_LR, s_, ctl.t_s(), state(y), s, seat::attitude(s), (drogue_ ? drogue_->on_its_line(y) : std::nullopt));
 }
 
 void WordComponent::evaluate(double t, const double* y, double* dy, WordOutputs* d) {
@@ -129,7 +130,7 @@ void WordComponent::evaluate(double t, const double* y, double* dy, WordOutputs*
   // the lines on the WORD (their forces pass): the drogue's bridle (F_DCW = -F_WDC, sec.
   // III.E), then the lanyard; in the air its seat evaluated for this instant (docs G-3)
   rocket_forces(sys_.word, seat_.model().settings.wind_efcs_ft_s, s_, t, state(y), slice(dy, state_), body_.force_E,
-                drogue_->on_its_line(y), seat_.dynamics().principal_air(), d);
+                (drogue_ ? drogue_->on_its_line(y) : std::nullopt), seat_.dynamics().principal_air(), d);
 }
 
 void WordComponent::derivatives(double t, const double* y, double* dy) { evaluate(t, y, dy, nullptr); }

@@ -587,8 +587,80 @@ void read_seat_alone(MapReader& root, SeatSystem& s) {
   m.finish();
 }
 
+// The seat's parts (issue 31; docs/configuration.md "A seat's parts"): `parts:`, the
+// components the seat is built from, each once, in the order its passes run them
+// (seat_part_kinds); the drogue and the WORD optional, one of them at least (the
+// recovery canopy's extractor), and a part's block given exactly when it is listed.
+// Absent: the SEU-3/A's, with the WORD when the file has its block (docs P-8).
+void read_parts(MapReader& root, SeatSystem& s) {
+  const std::vector<SeatPartKind>& kinds = seat_part_kinds();
+  std::string known;
+  for (const auto& k : kinds) known += (known.empty() ? "" : ", ") + std::string(k.name);
+  s.parts.clear();
+  const auto n = root.optional_node("parts");
+  if (!n) {
+    for (const auto& k : kinds)
+      if (std::string(k.name) != "word" || root.has("word")) s.parts.push_back(k.name);
+  } else if (!n->IsSequence() || n->size() == 0) {
+    root.error_at(*n, "parts", fmt::format("expected a list of the seat's parts, in this order: {}", known));
+    return;
+  } else {
+    std::size_t last = 0;  // the index in kinds of the last part listed
+    for (const YAML::Node& e : *n) {
+      const std::string name = e.IsScalar() ? e.Scalar() : std::string();
+      const auto it = std::find_if(kinds.begin(), kinds.end(), [&](const SeatPartKind& k) { return name == k.name; });
+      if (it == kinds.end()) {
+        root.error_at(e, "parts", fmt::format("unknown part '{}' (a seat's parts: {})", name, known));
+        continue;
+      }
+      const std::size_t i = static_cast<std::size_t>(it - kinds.begin());
+      if (std::find(s.parts.begin(), s.parts.end(), name) != s.parts.end()) {
+        root.error_at(e, "parts", fmt::format("the part '{}' is listed twice", name));
+        continue;
+      }
+      if (!s.parts.empty() && i < last)  // (listed all the same: its block is the seat's)
+        root.error_at(e, "parts", fmt::format("the part '{}' is listed after '{}': a seat's parts run in this order: {}",
+                                              name, kinds[last].name, known));
+      last = std::max(last, i);
+      s.parts.push_back(name);
+    }
+    std::string required;
+    for (const auto& k : kinds)
+      if (!k.optional) required += (required.empty() ? "" : ", ") + std::string(k.name);
+    for (const auto& k : kinds)
+      if (!k.optional && std::find(s.parts.begin(), s.parts.end(), k.name) == s.parts.end())
+        root.error_at(*n, "parts", fmt::format("the seat lists no {} ({}): every seat has its {}", k.name, k.what,
+                                               required));
+  }
+  auto listed = [&](const char* k) { return std::find(s.parts.begin(), s.parts.end(), k) != s.parts.end(); };
+  for (const char* k : {"drogue", "word"})
+    if (n && listed(k) && !root.has(k)) {  // (one message, not one per key of the absent block)
+      root.error_at(*n, "parts", fmt::format("the part '{0}' is listed, and the file has no {0}: block (its numbers: "
+                                             "docs/configuration.md)", k));
+      s.parts.erase(std::find(s.parts.begin(), s.parts.end(), k));
+    }
+  s.has_drogue = listed("drogue");
+  s.has_word = listed("word");
+  if (n && !s.has_drogue && !s.has_word)
+    root.error_at(*n, "parts", "nothing extracts the recovery canopy: a seat lists its drogue (docs P-8), its word "
+                               "(sec. III.F) or both");
+  for (const char* k : {"drogue", "word"})
+    if (n && !listed(k) && root.optional_node(k))  // (the block is refused here, not as an unknown key)
+      root.error(k, fmt::format("a {0}: block, but the seat's parts do not list {0} (add it to parts, or remove the "
+                                "block)", k));
+}
+
 // The `drogue:` block: the drogue container and chute (sim/components/drogue.*; sec. III.D-E).
+// Absent from the seat's parts: a seat whose WORD extracts its canopy (issue 31).
 void read_drogue(MapReader& root, SeatSystem& s) {
+  if (!s.has_drogue) {
+    // its parameters have no effect then: an unbound parameter's value (read_components)
+    for (Param p : {Param::t_DP, Param::k_SDC, Param::eta_SDC, Param::k_DC, Param::CDS_DC_scale, Param::m_DC_scale}) {
+      const ParamInfo& info = param_info(p);
+      s.nominal[p] = info.contains(1.0) ? 1.0 : info.lo;
+    }
+    return;
+  }
   MapReader d = root.map("drogue");
   auto& dr = s.drogue;
   dr.r_SDC = to_smcs(s, d.vec3("container_point_ccs_ft"));
@@ -619,7 +691,7 @@ void read_drogue(MapReader& root, SeatSystem& s) {
   dr.coefficients = read_canopy_table(d.map("coefficients"));
   // docs P-8: a seat without a WORD ties the bridle here (with one, the WORD's block
   // gives the point: one place for it)
-  if (!root.has("word")) dr.r_bridle_attach = to_smcs(s, d.vec3("bridle_attach_ccs_ft"));
+  if (!s.has_word) dr.r_bridle_attach = to_smcs(s, d.vec3("bridle_attach_ccs_ft"));
   else if (d.has("bridle_attach_ccs_ft"))
     d.error("bridle_attach_ccs_ft", "a seat with a WORD ties the drogue's bridle at word.drogue_line_attach_ccs_ft "
                                     "(give it there, or remove the word: block)");
@@ -629,7 +701,6 @@ void read_drogue(MapReader& root, SeatSystem& s) {
 // The `word:` block: the WORD rocket and its lanyard (sim/components/word.*; sec. III.F; docs P-5).
 // Absent: a seat without a WORD, whose drogue extracts the recovery canopy (docs P-8).
 void read_word(MapReader& root, SeatSystem& s) {
-  s.has_word = root.has("word");
   if (!s.has_word) {
     // its parameters have no effect then: an unbound parameter's value (read_components)
     for (Param p : {Param::dt_WRDI, Param::k_SWRD, Param::eta_WRD}) {
@@ -713,6 +784,7 @@ void read_system(MapReader root, SeatSystem& s) {
   expect_schema(root, system_schema);
   s.name = root.string("name");
   root.string_or("notes", "");
+  read_parts(root, s);
   read_seat_man_mass(root, s);
   read_installation(root, s);
   read_rails(root, s);
@@ -1560,6 +1632,17 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
                                  "'{}' waits packed for an event (deployment.on); start at release, or take "
                                  "'on' off the canopy that is at line stretch when the run starts",
                                  model.system_file));
+      }
+      // issue 31: a drogue test starts a seat on its drogue
+      if (model.settings.start == StartStage::seat_drogue) {
+        bool drogueless = !components && !model.system.has_drogue;
+        if (components)
+          for (const auto& c : model.assembly->components)
+            if (auto* es = dynamic_cast<const EjectionSeatSpec*>(c.get()); es && !es->system.has_drogue) drogueless = true;
+        if (drogueless)
+          errors.add(file, root.mark(), "start.stage",
+                     fmt::format("stage 'seat_drogue' starts a seat on its drogue, and a seat of '{}' lists no "
+                                 "drogue among its parts", model.system_file));
       }
       if (end_event_node) {
         const YAML::Node& ev = *end_event_node;
