@@ -232,11 +232,11 @@ int cmd_sim(const std::string& path, std::string out_dir, const std::vector<std:
   try {
     // everything is computed before anything is written, then published as one folder
     const nlohmann::json summary = io::summary_json(model, params, traj);
-    std::vector<std::pair<std::string, std::string>> files = {{"trajectory.csv", io::trajectory_csv(traj)},
-                                                              {"events.csv", io::events_csv(traj)},
+    // (trajectory.csv written as it is formatted, a few blocks of rows at a time)
+    std::vector<std::pair<std::string, std::string>> files = {{"events.csv", io::events_csv(traj)},
                                                               {"summary.json", summary.dump(2) + "\n"}};
     if (report) files.push_back({"report.html", app::sim_report_html(traj, summary)});
-    target->publish(files);
+    target->publish(files, {{"trajectory.csv", [&traj](const fit::Sink& sink) { io::write_trajectory_csv(traj, sink); }}});
   } catch (const std::exception& e) {
     std::cerr << "icarus: " << e.what() << "\n";
     return exit_bad_input;

@@ -24,12 +24,12 @@ namespace {
 // case (a %.10g number is at most 17 characters: sign, 10 digits, point, e-XXX).
 // std::to_chars with a precision is printf's %.10g in the C locale: the bytes fmt's
 // {:.10g} gave, at less than half the cost.
-std::string csv_rows(const Trajectory& t, std::size_t begin, std::size_t end) {
+void csv_rows(const Trajectory& t, std::size_t begin, std::size_t end, std::string& s) {
   const std::size_t nc = t.channels.size();
   constexpr std::size_t kMaxCell = 24;
   std::vector<char> row_buf(nc * kMaxCell + 1);
   char* const row_end = row_buf.data() + row_buf.size();
-  std::string s;
+  s.clear();  // (its capacity kept: a block's buffer is reused for the next)
   s.reserve((end - begin) * (nc * 12 + 1));
   for (std::size_t r = begin; r < end; ++r) {
     const double* row = t.data.data() + r * nc;
@@ -44,44 +44,52 @@ std::string csv_rows(const Trajectory& t, std::size_t begin, std::size_t end) {
     *out++ = '\n';
     s.append(row_buf.data(), out);
   }
-  return s;
 }
 }  // namespace
 
-std::string trajectory_csv(const Trajectory& t) {
+void write_trajectory_csv(const Trajectory& t, const std::function<void(std::string_view)>& sink) {
   const std::size_t nc = t.channels.size();
-  std::string s;
+  std::string header;
   for (std::size_t c = 0; c < nc; ++c) {
-    if (c) s += ',';
-    s += t.channels[c].header();
+    if (c) header += ',';
+    header += t.channels[c].header();
   }
-  s += '\n';
-  // Long runs are formatted in blocks of rows on the machine's cores and joined in order
-  // (the same bytes for any number of threads; issue 31: `icarus sim` spent two thirds
-  // of its instructions formatting this file). Short ones stay on the calling thread.
+  header += '\n';
+  sink(header);
+  // Blocks of rows formatted on the machine's cores, a round of one block per core at a
+  // time, and handed on in order (the same bytes for any number of threads; issue 31:
+  // `icarus sim` spent two thirds of its instructions formatting this file). Each core's
+  // buffer is reused round after round, so the text is held a round at a time (a few
+  // MB), not whole: the 38 MB of the longest bundled case cost as many page faults
+  // again. Short runs stay on the calling thread.
   constexpr std::size_t kRowsPerBlock = 4096;
   const std::size_t rows = t.rows();
   const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t blocks = std::min(hw, (rows + kRowsPerBlock - 1) / kRowsPerBlock);
-  if (blocks <= 1) return s + csv_rows(t, 0, rows);
-  std::vector<std::string> parts(blocks);
-  std::vector<std::thread> workers;
-  workers.reserve(blocks - 1);
-  auto block_range = [&](std::size_t k) { return std::pair{rows * k / blocks, rows * (k + 1) / blocks}; };
-  for (std::size_t k = 1; k < blocks; ++k)
-    workers.emplace_back([&, k] { const auto [b, e] = block_range(k); parts[k] = csv_rows(t, b, e); });
-  {
-    const auto [b, e] = block_range(0);
-    parts[0] = csv_rows(t, b, e);
+  const std::size_t blocks = (rows + kRowsPerBlock - 1) / kRowsPerBlock;
+  const std::size_t lanes = std::min(hw, blocks);
+  std::vector<std::string> buf(std::max<std::size_t>(lanes, 1));
+  auto block_range = [&](std::size_t k) { return std::pair{k * kRowsPerBlock, std::min(rows, (k + 1) * kRowsPerBlock)}; };
+  for (std::size_t first = 0; first < blocks; first += lanes) {
+    const std::size_t n = std::min(lanes, blocks - first);
+    std::vector<std::thread> workers;
+    workers.reserve(n - 1);
+    for (std::size_t j = 1; j < n; ++j)
+      workers.emplace_back([&, j] {
+        const auto [b, e] = block_range(first + j);
+        csv_rows(t, b, e, buf[j]);
+      });
+    {
+      const auto [b, e] = block_range(first);
+      csv_rows(t, b, e, buf[0]);
+    }
+    for (auto& w : workers) w.join();
+    for (std::size_t j = 0; j < n; ++j) sink(buf[j]);
   }
-  for (auto& w : workers) w.join();
-  std::size_t total = s.size();
-  for (const auto& p : parts) total += p.size();
-  s.reserve(total);
-  for (auto& p : parts) {  // each block freed once copied: the file's text is held once, not twice
-    s += p;
-    std::string().swap(p);
-  }
+}
+
+std::string trajectory_csv(const Trajectory& t) {
+  std::string s;
+  write_trajectory_csv(t, [&](std::string_view piece) { s += piece; });
   return s;
 }
 

@@ -84,7 +84,7 @@ void fault_point(const std::string& step) {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
-void write_all(int fd, const std::string& content, const fs::path& p) {
+void write_all(int fd, std::string_view content, const fs::path& p) {
   std::size_t off = 0;
   while (off < content.size()) {
     const ssize_t w = ::write(fd, content.data() + off, content.size() - off);
@@ -330,14 +330,16 @@ OutputTarget OutputTarget::claim(const std::string& dir, std::string_view comman
   return OutputTarget(std::move(s));
 }
 
-void OutputTarget::publish(const FileList& files) {
+void OutputTarget::publish(const FileList& files, const StreamedFiles& streamed) {
   State& s = *s_;
   if (s.published) throw OutputError(fmt::format("{}: already published", s.target.string()));
   std::vector<std::string> names;
-  for (const auto& [rel, content] : files) {
+  auto take_name = [&](const std::string& rel) {
     if (!valid_relative(rel)) throw OutputError(fmt::format("{}: bad output file name '{}'", s.target.string(), rel));
     names.push_back(fs::path(rel).generic_string());
-  }
+  };
+  for (const auto& f : files) take_name(f.first);
+  for (const auto& f : streamed) take_name(f.first);
   std::sort(names.begin(), names.end());
   if (std::adjacent_find(names.begin(), names.end()) != names.end())
     throw OutputError(fmt::format("{}: two outputs share the name '{}'", s.target.string(),
@@ -349,12 +351,14 @@ void OutputTarget::publish(const FileList& files) {
     if (::mkdir(d.c_str(), 0777) != 0 && errno != EEXIST)
       throw OutputError(fmt::format("{}: cannot create {}: {}", s.target.string(), d.string(), errno_text(errno)));
   };
-  auto write_file = [&](const fs::path& p, const std::string& content) {
+  // (a file given whole, or made in pieces by its producer: each written as it comes)
+  auto write_file = [&](const fs::path& p, const std::string* content, const std::function<void(const Sink&)>* make) {
     s.tmp_slots.push_back(register_cleanup(p));
     const int fd = ::open(p.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) throw OutputError(fmt::format("{}: cannot create: {}", p.string(), errno_text(errno)));
     try {
-      write_all(fd, content, p);
+      if (content) write_all(fd, *content, p);
+      else (*make)([&](std::string_view piece) { write_all(fd, piece, p); });
     } catch (...) {
       ::close(fd);
       throw;
@@ -365,19 +369,24 @@ void OutputTarget::publish(const FileList& files) {
   make_dir(s.tmp);
   fault_point("tmp-created");
   std::set<fs::path> dirs = {s.tmp};
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    const fs::path p = s.tmp / files[i].first;
+  // the streamed files first, then those given whole (fault points file-0, file-1, ... in
+  // that order)
+  for (std::size_t i = 0; i < streamed.size() + files.size(); ++i) {
+    const bool whole = i >= streamed.size();
+    const fs::path p = s.tmp / (whole ? files[i - streamed.size()].first : streamed[i].first);
     std::vector<fs::path> missing;
     for (fs::path d = p.parent_path(); !dirs.count(d); d = d.parent_path()) missing.push_back(d);
     for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
       make_dir(*it);
       dirs.insert(*it);
     }
-    write_file(p, files[i].second);
+    if (whole) write_file(p, &files[i - streamed.size()].second, nullptr);
+    else write_file(p, nullptr, &streamed[i].second);
     fault_point(fmt::format("file-{}", i));
   }
   nlohmann::json marker = {{"schema", "icarus-output/1"}, {"command", s.command}, {"files", names}};
-  write_file(s.tmp / output_marker, marker.dump(1) + "\n");
+  const std::string marker_text = marker.dump(1) + "\n";
+  write_file(s.tmp / output_marker, &marker_text, nullptr);
   for (const auto& d : dirs) fsync_path(d, true);
   fault_point("marker");
 

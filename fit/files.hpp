@@ -14,6 +14,7 @@
 // 3. SIGINT, SIGTERM and SIGHUP remove the temporary folder and the lock before the
 //    process ends; temporary folders of killed runs (SIGKILL, power loss) are swept by
 //    the next run into the same target.
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,10 @@ class OutputError : public std::runtime_error {
 };
 
 using FileList = std::vector<std::pair<std::string, std::string>>;  // relative path -> content
+// A file made in pieces, never held whole (a long trajectory.csv, issue 31): `make`
+// hands each piece to the sink, in order, as it is made.
+using Sink = std::function<void(std::string_view)>;
+using StreamedFiles = std::vector<std::pair<std::string, std::function<void(const Sink&)>>>;
 
 // The marker's name inside every folder icarus writes.
 inline constexpr const char* output_marker = ".icarus-output.json";
@@ -44,7 +49,7 @@ class OutputTarget {
 
   // Writes files and swaps them in atomically; throws OutputError (the target is then
   // unchanged). Relative paths must be plain names joined by '/'.
-  void publish(const FileList& files);
+  void publish(const FileList& files, const StreamedFiles& streamed = {});
   const std::string& path() const;
 
   struct State;
