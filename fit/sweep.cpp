@@ -345,11 +345,18 @@ struct PointModel {
   Model model;
   std::vector<ParamId> bound;
 };
-PointModel point_model(const YAML::Node& base, const SweepSpec& spec, const std::vector<double>& coords,
+// The base case's tree and the system file its points read, parsed once for them all
+// (issue 31: parsing the 89 kB seat file again at each point was 42 % of a
+// minimum-safe-altitude search).
+struct SweepBase {
+  YAML::Node node;
+  mutable config::SystemFileCache systems;
+};
+PointModel point_model(const SweepBase& base, const SweepSpec& spec, const std::vector<double>& coords,
                        std::optional<double> altitude_ft, std::optional<double> crew_weight_lbf = std::nullopt) {
-  YAML::Node n = point_case(base, spec, coords, altitude_ft);
+  YAML::Node n = point_case(base.node, spec, coords, altitude_ft);
   if (crew_weight_lbf) set_crew_weight(n, *crew_weight_lbf);  // a Monte Carlo sample's occupant, read anew
-  Model m = config::load_case_node(n, spec.case_path);
+  Model m = config::load_case_node(n, spec.case_path, &base.systems);
   std::vector<ParamId> bound = bound_parameters(m);
   return {std::move(m), std::move(bound)};
 }
@@ -406,7 +413,7 @@ void run_model(const PointModel& pm, const ParameterSet* held, SweepRow& row, co
 }
 
 // One run of a point (at altitude_ft when the search sets it): its case read, then run.
-void run_point(const YAML::Node& base, const SweepSpec& spec, const ParameterSet* held, SweepRow& row,
+void run_point(const SweepBase& base, const SweepSpec& spec, const ParameterSet* held, SweepRow& row,
                std::optional<double> altitude_ft) {
   try {
     run_model(point_model(base, spec, row.coords, altitude_ft), held, row);
@@ -579,7 +586,7 @@ static double draw(const SweepSpec::Dispersion& d, std::mt19937_64& rng, double 
   return x;
 }
 
-static void run_monte_carlo(const YAML::Node& base, const SweepSpec& spec, const ParameterSet& held,
+static void run_monte_carlo(const SweepBase& base, const SweepSpec& spec, const ParameterSet& held,
                             const ValidatedCase* validated, int threads, std::vector<SweepRow>& rows,
                             const std::vector<int>& mine, const std::function<void(int, int, const SweepRow&)>& progress) {
   const auto& mc = *spec.monte_carlo;
@@ -847,7 +854,7 @@ SweepSpec load_sweep_spec(const std::string& path) { return load_unguarded(path)
 
 std::vector<SweepRow> run_sweep(const SweepSpec& spec, int threads,
                                 const std::function<void(int, int, const SweepRow&)>& progress, SweepShard shard) {
-  const YAML::Node base = YAML::LoadFile(spec.case_path);
+  const SweepBase base{YAML::LoadFile(spec.case_path), {}};
   // the parameter set: the validated case's values, then the spec's set
   std::optional<ParameterSet> held;
   std::optional<ValidatedCase> validated;

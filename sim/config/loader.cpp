@@ -1468,7 +1468,8 @@ void apply_crew_weight(YAML::Node sys, double W, MapReader& crew, const std::str
   }
 }
 
-void read_case(MapReader root, Model& model, const std::string& file, ErrorList& errors) {
+void read_case(MapReader root, Model& model, const std::string& file, ErrorList& errors,
+               SystemFileCache* systems = nullptr) {
   std::optional<YAML::Node> end_event_node;
   expect_schema(root, case_schema);
   model.settings.name = root.string("name");
@@ -1563,6 +1564,10 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
   root.finish();
   if (!sys_rel.empty()) {
     model.system_file = resolve(file, sys_rel);
+    // a sweep's points read their system once (SystemFileCache; not with a crew weight,
+    // which recomposes the seat/man in the file's tree)
+    bool have_system = systems && !crew_weight_lbf && systems->find(model.system_file, model.system, model.assembly);
+    if (!have_system) {
     auto sys_node = load_yaml_file(model.system_file, errors);
     if (sys_node && crew_weight_lbf) {
       if (has_key(*sys_node, "components"))
@@ -1581,6 +1586,11 @@ void read_case(MapReader root, Model& model, const std::string& file, ErrorList&
       } else {
         read_system(MapReader(*sys_node, "", model.system_file, errors), model.system);
       }
+      have_system = true;
+      if (systems && !crew_weight_lbf && errors.empty()) systems->store(model.system_file, model.system, model.assembly);
+    }
+    }
+    if (have_system) {
       if (!errors.empty()) return;
       const bool components = model.assembly != nullptr;
       const bool seats = components && model.assembly->seats;
@@ -1685,12 +1695,28 @@ Model load_case(const std::string& path) {
   });
 }
 
-Model load_case_node(const YAML::Node& node, const std::string& path) {
+bool SystemFileCache::find(const std::string& path, SeatSystem& system,
+                           std::shared_ptr<const AssemblySpec>& assembly) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = systems_.find(path);
+  if (it == systems_.end()) return false;
+  system = it->second.first;
+  assembly = it->second.second;
+  return true;
+}
+
+void SystemFileCache::store(const std::string& path, const SeatSystem& system,
+                            const std::shared_ptr<const AssemblySpec>& assembly) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  systems_.emplace(path, std::make_pair(system, assembly));
+}
+
+Model load_case_node(const YAML::Node& node, const std::string& path, SystemFileCache* systems) {
   return with_yaml_errors(path, [&] {
     ErrorList errors;
     Model m;
     m.case_file = path;
-    read_case(MapReader(node, "", path, errors), m, path, errors);
+    read_case(MapReader(node, "", path, errors), m, path, errors, systems);
     if (!errors.empty()) throw ConfigException(std::move(errors));
     return m;
   });
