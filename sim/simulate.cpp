@@ -78,11 +78,8 @@ class AssemblyRecorder : public HybridObserver {
     const auto lines = a.parts<const LineComponent>();
     std::vector<const CanopyComponent*> mains;
     for (const CanopyComponent* cn : canopies) {
-      const std::string prefix = cn->name() + ".";
       bool stage = false;
-      for (const CanopyComponent* other : canopies)
-        if (other != cn)
-          for (const std::string& e : other->deployment_on()) stage = stage || e.starts_with(prefix);
+      for (const CanopyComponent* other : canopies) stage = stage || (other != cn && other->waits_for(*cn));
       const Body* body = a.find_body(cn->name());
       int tied = 0, cut = 0;
       for (const LineComponent* l : lines)

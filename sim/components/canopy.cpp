@@ -228,6 +228,21 @@ void CanopyComponent::on_event(const std::string& event, double*, EventControl& 
   schedule(ctl, ctl.t_s() + t_deploy_s_, timed_pack_opening, deployment_);
 }
 
+const CanopyComponent* CanopyComponent::owner_of(const std::string& event,
+                                                 const std::vector<const CanopyComponent*>& canopies) {
+  for (const CanopyComponent* c : canopies)  // (a component's name has no '.': its events are NAME.event)
+    if (event.size() > c->name().size() && event.compare(0, c->name().size(), c->name()) == 0 &&
+        event[c->name().size()] == '.')
+      return c;
+  return nullptr;
+}
+
+bool CanopyComponent::waits_for(const CanopyComponent& other) const {
+  const std::vector<const CanopyComponent*> one = {&other};
+  return std::any_of(deployment_on().begin(), deployment_on().end(),
+                     [&](const std::string& e) { return owner_of(e, one) != nullptr; });
+}
+
 void CanopyComponent::connect(Assembly& a) {
   // the events that open its pack are events of the assembly
   if (!deploys_on_event()) return;
@@ -244,10 +259,8 @@ void CanopyComponent::connect(Assembly& a) {
       if (opens.count(c->name())) continue;
       bool can = c->deployment_on().empty();
       for (const std::string& e : c->deployment_on()) {
-        const std::string owner = e.substr(0, e.find('.'));
-        const bool of_a_canopy = std::any_of(canopies.begin(), canopies.end(),
-                                             [&](const CanopyComponent* o) { return o->name() == owner; });
-        can = can || !of_a_canopy || (owner != c->name() && opens.count(owner) > 0);
+        const CanopyComponent* owner = owner_of(e, canopies);
+        can = can || !owner || (owner != c && opens.count(owner->name()) > 0);
       }
       if (can) grew = opens.insert(c->name()).second || grew;
     }

@@ -117,6 +117,12 @@ class CanopyComponent : public Component {
     static const std::vector<std::string> none;
     return spec_.deployment ? spec_.deployment->on : none;
   }
+  // The canopy among `canopies` whose event `event` is ("main.full_inflation": main's),
+  // or null (a seat's, a switch's): the one reading of "A waits for B" that the
+  // never-opens check and the summary's main canopies share.
+  static const CanopyComponent* owner_of(const std::string& event, const std::vector<const CanopyComponent*>& canopies);
+  // Whether one of its deployment's events is `other`'s.
+  bool waits_for(const CanopyComponent& other) const;
   const Body& body() const { return body_; }
   const Body* carrier() const { return carrier_; }  // the body its pack and lines are on
   double drag_area_ft2() const { return drag_area_ft2_; }  // last evaluation
