@@ -69,6 +69,9 @@ TEST(SeatParts, TheBundledSeatIsBuiltFromThePartsItLists) {
   const std::vector<std::string> listed = {"sequencer", "drogue", "word", "recovery_chute", "harness", "man_alone",
                                            "seat_alone"};
   EXPECT_EQ(m.system.parts, listed);
+  std::vector<std::string> table;  // (a seat system built in code has every kind, the table's)
+  for (const SeatPartKind& k : seat_part_kinds()) table.push_back(k.name);
+  EXPECT_EQ(SeatSystem{}.parts, table);
   EXPECT_TRUE(m.system.has_drogue);
   EXPECT_TRUE(m.system.has_word);
   const std::vector<std::string> expected = {"carrier", "ejection_seat", "sequencer", "drogue", "line", "line",

@@ -228,19 +228,20 @@ void CanopyComponent::on_event(const std::string& event, double*, EventControl& 
   schedule(ctl, ctl.t_s() + t_deploy_s_, timed_pack_opening, deployment_);
 }
 
+bool CanopyComponent::logs(const std::string& event) const {
+  // (a component's name has no '.': its events are NAME.event)
+  return event.size() > name().size() && event.compare(0, name().size(), name()) == 0 && event[name().size()] == '.';
+}
+
 const CanopyComponent* CanopyComponent::owner_of(const std::string& event,
                                                  const std::vector<const CanopyComponent*>& canopies) {
-  for (const CanopyComponent* c : canopies)  // (a component's name has no '.': its events are NAME.event)
-    if (event.size() > c->name().size() && event.compare(0, c->name().size(), c->name()) == 0 &&
-        event[c->name().size()] == '.')
-      return c;
+  for (const CanopyComponent* c : canopies)
+    if (c->logs(event)) return c;
   return nullptr;
 }
 
 bool CanopyComponent::waits_for(const CanopyComponent& other) const {
-  const std::vector<const CanopyComponent*> one = {&other};
-  return std::any_of(deployment_on().begin(), deployment_on().end(),
-                     [&](const std::string& e) { return owner_of(e, one) != nullptr; });
+  return std::any_of(deployment_on().begin(), deployment_on().end(), [&](const std::string& e) { return other.logs(e); });
 }
 
 void CanopyComponent::connect(Assembly& a) {

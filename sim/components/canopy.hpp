@@ -121,6 +121,8 @@ class CanopyComponent : public Component {
   // or null (a seat's, a switch's): the one reading of "A waits for B" that the
   // never-opens check and the summary's main canopies share.
   static const CanopyComponent* owner_of(const std::string& event, const std::vector<const CanopyComponent*>& canopies);
+  // Whether `event` is one of this canopy's (NAME.event).
+  bool logs(const std::string& event) const;
   // Whether one of its deployment's events is `other`'s.
   bool waits_for(const CanopyComponent& other) const;
   const Body& body() const { return body_; }

@@ -109,14 +109,18 @@ const std::vector<SeatPartKind>& seat_part_kinds() {
   return kinds;
 }
 
+const SeatPartKind* find_seat_part_kind(const std::string& name) {
+  for (const SeatPartKind& k : seat_part_kinds())
+    if (name == k.name) return &k;
+  return nullptr;
+}
+
 void EjectionSeatComponent::add_with_its_units(std::unique_ptr<EjectionSeatComponent> seat, Parts& out) {
   EjectionSeatComponent& s = *seat;
   out.push_back(std::move(seat));
   for (const std::string& part : s.model().system.parts) {
-    const auto& kinds = seat_part_kinds();
-    const auto k = std::find_if(kinds.begin(), kinds.end(), [&](const SeatPartKind& x) { return part == x.name; });
-    if (k == kinds.end())
-      throw std::logic_error("ejection seat '" + s.name() + "': no part kind '" + part + "' (seat_part_kinds)");
+    const SeatPartKind* k = find_seat_part_kind(part);
+    if (!k) throw std::logic_error("ejection seat '" + s.name() + "': no part kind '" + part + "' (seat_part_kinds)");
     k->build(s, out);
   }
 }

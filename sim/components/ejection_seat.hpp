@@ -76,6 +76,7 @@ struct SeatPartKind {
   void (*build)(EjectionSeatComponent& seat, std::vector<std::unique_ptr<Component>>& out);
 };
 const std::vector<SeatPartKind>& seat_part_kinds();
+const SeatPartKind* find_seat_part_kind(const std::string& name);  // null: no such kind
 
 class EjectionSeatComponent : public Component {
  public:

@@ -587,6 +587,15 @@ void read_seat_alone(MapReader& root, SeatSystem& s) {
   m.finish();
 }
 
+// A part the seat does not have: its parameters have no effect, so they take an unbound
+// parameter's value (as read_components gives one).
+void unbound_nominals(SeatSystem& s, std::initializer_list<Param> params) {
+  for (Param p : params) {
+    const ParamInfo& info = param_info(p);
+    s.nominal[p] = info.contains(1.0) ? 1.0 : info.lo;
+  }
+}
+
 // The seat's parts (issue 31; docs/configuration.md "A seat's parts"): `parts:`, the
 // components the seat is built from, each once, in the order its passes run them
 // (seat_part_kinds); the drogue and the WORD optional, one of them at least (the
@@ -608,12 +617,12 @@ void read_parts(MapReader& root, SeatSystem& s) {
     std::size_t last = 0;  // the index in kinds of the last part listed
     for (const YAML::Node& e : *n) {
       const std::string name = e.IsScalar() ? e.Scalar() : std::string();
-      const auto it = std::find_if(kinds.begin(), kinds.end(), [&](const SeatPartKind& k) { return name == k.name; });
-      if (it == kinds.end()) {
+      const SeatPartKind* kind = find_seat_part_kind(name);
+      if (!kind) {
         root.error_at(e, "parts", fmt::format("unknown part '{}' (a seat's parts: {})", name, known));
         continue;
       }
-      const std::size_t i = static_cast<std::size_t>(it - kinds.begin());
+      const std::size_t i = static_cast<std::size_t>(kind - kinds.data());
       if (std::find(s.parts.begin(), s.parts.end(), name) != s.parts.end()) {
         root.error_at(e, "parts", fmt::format("the part '{}' is listed twice", name));
         continue;
@@ -654,11 +663,7 @@ void read_parts(MapReader& root, SeatSystem& s) {
 // Absent from the seat's parts: a seat whose WORD extracts its canopy (issue 31).
 void read_drogue(MapReader& root, SeatSystem& s) {
   if (!s.has_drogue) {
-    // its parameters have no effect then: an unbound parameter's value (read_components)
-    for (Param p : {Param::t_DP, Param::k_SDC, Param::eta_SDC, Param::k_DC, Param::CDS_DC_scale, Param::m_DC_scale}) {
-      const ParamInfo& info = param_info(p);
-      s.nominal[p] = info.contains(1.0) ? 1.0 : info.lo;
-    }
+    unbound_nominals(s, {Param::t_DP, Param::k_SDC, Param::eta_SDC, Param::k_DC, Param::CDS_DC_scale, Param::m_DC_scale});
     return;
   }
   MapReader d = root.map("drogue");
@@ -702,11 +707,7 @@ void read_drogue(MapReader& root, SeatSystem& s) {
 // Absent: a seat without a WORD, whose drogue extracts the recovery canopy (docs P-8).
 void read_word(MapReader& root, SeatSystem& s) {
   if (!s.has_word) {
-    // its parameters have no effect then: an unbound parameter's value (read_components)
-    for (Param p : {Param::dt_WRDI, Param::k_SWRD, Param::eta_WRD}) {
-      const ParamInfo& info = param_info(p);
-      s.nominal[p] = info.contains(1.0) ? 1.0 : info.lo;
-    }
+    unbound_nominals(s, {Param::dt_WRDI, Param::k_SWRD, Param::eta_WRD});
     return;
   }
   MapReader w = root.map("word");
