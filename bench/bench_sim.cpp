@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "sim/config/loader.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/components/assembly.hpp"
 #include "sim/components/drogue.hpp"
 #include "sim/components/ejection_seat.hpp"

@@ -11,7 +11,7 @@
 #include "sim/components/word.hpp"
 #include "sim/core/units.hpp"
 #include "sim/simulate.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include <algorithm>
 
 namespace icarus::fit {

@@ -17,7 +17,7 @@
 #include <set>
 
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 
 namespace icarus::fit {
 

@@ -17,7 +17,7 @@ add_library(icarus_sim
   bodies/rigid_body.cpp
   carriers/carrier.cpp
   forces/seat_forces.cpp
-  dynamics.cpp
+  components/seat_man_dynamics.cpp
   seat/seat_man_body.cpp
   forces/parachute.cpp
   forces/elastic_line.cpp
@@ -27,7 +27,7 @@ add_library(icarus_sim
   config/yaml_reader.cpp
   config/loader.cpp
   params.cpp
-  seat_recorder.cpp
+  components/seat_recorder.cpp
   components/assembly.cpp
   components/carrier.cpp
   components/man_alone.cpp

@@ -7,8 +7,8 @@
 
 #include "sim/analysis/descent.hpp"
 #include "sim/analysis/dri.hpp"
-#include "sim/dynamics.hpp"
-#include "sim/seat_recorder.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
+#include "sim/components/seat_recorder.hpp"
 #include "sim/components/canopy.hpp"
 #include "sim/components/carrier.hpp"
 #include "sim/components/ejection_seat.hpp"

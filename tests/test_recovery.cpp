@@ -9,7 +9,7 @@
 #include "sim/config/loader.hpp"
 #include "sim/core/ode.hpp"
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/forces/parachute.hpp"
 #include "sim/seat/points.hpp"
 #include "sim/components/assembly.hpp"

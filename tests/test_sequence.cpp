@@ -18,7 +18,7 @@
 #include "sim/components/word.hpp"
 #include "sim/config/loader.hpp"
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/simulate.hpp"
 
 // Each test file in its own namespace: the unity build compiles several as one unit.

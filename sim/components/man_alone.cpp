@@ -10,7 +10,7 @@
 #include "sim/components/recovery_chute.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/seat/points.hpp"
 
 namespace icarus {

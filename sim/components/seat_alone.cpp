@@ -7,7 +7,7 @@
 #include "sim/components/ejection_seat.hpp"
 #include "sim/components/rigid_body.hpp"
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/forces/seat_forces.hpp"
 #include "sim/seat/points.hpp"
 

@@ -14,7 +14,7 @@
 #include "sim/components/altitude_switch.hpp"
 #include "sim/components/harness_damper.hpp"
 #include "sim/components/twist.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/simulate.hpp"
 #include <map>
 #include <set>

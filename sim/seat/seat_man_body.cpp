@@ -2,12 +2,28 @@
 #include "sim/seat/channels.hpp"
 
 #include <fmt/format.h>
+#include <limits>
 
 #include "sim/core/units.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/seat/outputs.hpp"
 #include "sim/trajectory.hpp"
 
 namespace icarus {
+
+Outputs Outputs::inactive() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Vec3 v = Vec3::Constant(nan);
+  Outputs o;
+  o.r_S = o.v_E = o.V_S = o.w_S = o.accel_g = v;
+  o.w_dot_S = v;
+  o.A_SE = Mat3::Constant(nan);
+  o.aero = AeroState{nan, nan, nan, nan, nan, nan};
+  o.rail_travel = nan;
+  for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total})
+    *w = Wrench{v, v};
+  return o;
+}
+
 
 void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* s) {
   // Initial conditions of sec. III.A: D_AS = D_CA^T D_SC^T, r_AS = r_AC + D_CA^T r_CS,

@@ -1,4 +1,4 @@
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,20 +24,6 @@ const std::vector<std::string>& known_event_names() {
       "seat_man_separation", "seat_alone_ground_impact", "drogue_full_inflation", "firing_lanyard_stretch", "canopy_stretch",
       "drogue_not_deployed"};
   return names;
-}
-
-Outputs Outputs::inactive() {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const Vec3 v = Vec3::Constant(nan);
-  Outputs o;
-  o.r_S = o.v_E = o.V_S = o.w_S = o.accel_g = v;
-  o.w_dot_S = v;
-  o.A_SE = Mat3::Constant(nan);
-  o.aero = AeroState{nan, nan, nan, nan, nan, nan};
-  o.rail_travel = nan;
-  for (Wrench* w : {&o.catapult, &o.sbr, &o.slider, &o.aero_w, &o.dart, &o.aps, &o.total})
-    *w = Wrench{v, v};
-  return o;
 }
 
 StateLayout::StateLayout(int nc) {

@@ -1,7 +1,8 @@
 #pragma once
-// The ODE system of a run: carrier states followed by the seat/man's 13 states, its
-// units (sim/seat/: each owns its stage), the right-hand side and the guard functions
-// of the state events. simulate() drives it; tests and benchmarks may call it directly.
+// An ejection seat's own ODE system (EjectionSeatComponent holds it): carrier states
+// followed by the seat/man's 13 states (sim/seat/: the body owns its stage), the
+// right-hand side and the guard functions of the state events. Tests and benchmarks
+// may call it directly.
 // Its drogue, WORD, recovery chute, man alone and seat alone are components of their own
 // beside it (sim/components/), which it reads where it needs them.
 #include <optional>
@@ -12,6 +13,7 @@
 #include "sim/model.hpp"
 #include "sim/params.hpp"
 #include "sim/seat/channels.hpp"
+#include "sim/seat/outputs.hpp"
 #include "sim/seat/seat_man_body.hpp"
 
 namespace icarus {
@@ -37,37 +39,6 @@ struct SeatSlice {
 // model_event_names(), its components' declarations; the test
 // SeatEvents.TheKnownNamesAreWhatTheSeatSystemsComponentsDeclare keeps the two equal.
 const std::vector<std::string>& known_event_names();
-
-// Everything an output row or a summary needs at one instant.
-struct Outputs {
-  Vec3 r_S, v_E, V_S, w_S;
-  // Angular acceleration (body axes, rad/s^2): filled by its recorder from the
-  // derivative (zero for the seat while locked to the carrier).
-  Vec3 w_dot_S;
-  Vec3 accel_g;  // specific force at the seat/man C.G., body axes, g
-  Mat3 A_SE;
-  AeroState aero;
-  double rail_travel = 0.0;
-  Wrench catapult, sbr, slider, aero_w, dart, aps, total;
-  CarrierKinematics kin;
-  double carrier_speed = 0.0;
-  // Every body channel NaN (written as an empty cell): the state of an absent body.
-  static Outputs inactive();
-};
-
-// A load on one of the seat system's rigid bodies from outside it (a line or canopy of
-// another component of an assembly tied to the seat/man or the man): the force in EFCS at
-// the C.G. and the moment about the C.G. in the body's own axes (Body::add_force_at).
-struct OutsideLoad {
-  Vec3 force_E = Vec3::Zero();
-  Vec3 moment_B = Vec3::Zero();
-  Vec3 force_B = Vec3::Zero();  // force_E in body axes, each load turned on its own (Body::force_B)
-};
-// null: none (a seat system on its own). The seat/man takes one only when off its lock
-// (locked, the carrier carries it).
-struct OutsideLoads {
-  const OutsideLoad* seat_man = nullptr;
-};
 
 class SeatManDynamics {
  public:

@@ -1,6 +1,7 @@
 #pragma once
-// What a run records of one SEU-3/A ejection seat (sim/components/ejection_seat.hpp, its
-// seat/man's dynamics sim/dynamics.hpp and the units beside it): its outputs at an instant (one evaluation with the angular accelerations from the
+// What a run records of one SEU-3/A ejection seat (sim/components/ejection_seat.hpp; its
+// seat/man's dynamics, sim/components/seat_man_dynamics.hpp, and the units beside it):
+// its outputs at an instant (one evaluation with the angular accelerations from the
 // derivative), the channel row of them (trajectory_channels() lists its columns), and
 // the summary's peaks, DRI and snapshots at named events. simulate()'s recorder of a
 // seat system and an ejection-seat component of an assembly both use it.
@@ -9,7 +10,7 @@
 #include <vector>
 
 #include "sim/analysis/descent.hpp"
-#include "sim/dynamics.hpp"
+#include "sim/components/seat_man_dynamics.hpp"
 #include "sim/components/line.hpp"
 #include "sim/trajectory.hpp"
 

@@ -1,4 +1,4 @@
-#include "sim/seat_recorder.hpp"
+#include "sim/components/seat_recorder.hpp"
 
 #include <algorithm>
 #include <cmath>
