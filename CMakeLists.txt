@@ -85,13 +85,15 @@ if(ICARUS_MPI)
 endif()
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # SHA-256 of provenance (nettle-dev)
 
-# Revision baked into outputs for provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE ICARUS_GIT_REVISION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ICARUS_GIT_REVISION)
-  set(ICARUS_GIT_REVISION "unknown")
-endif()
+# The revision outputs name for provenance (fit.json, summary.json, validated cases):
+# read at every build, not once at configure (a commit made after configuring was
+# named by the one before it), "-dirty" when the tree has uncommitted changes.
+set(ICARUS_GIT_REVISION_HEADER ${CMAKE_BINARY_DIR}/generated/icarus_git_revision.hpp)
+add_custom_target(icarus_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${ICARUS_GIT_REVISION_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${ICARUS_GIT_REVISION_HEADER}
+  VERBATIM)
 
 add_subdirectory(sim)
 add_subdirectory(fit)

@@ -17,7 +17,6 @@
 namespace icarus::io {
 
 const char* version() { return ICARUS_VERSION; }
-const char* git_revision() { return ICARUS_GIT_REVISION; }
 
 namespace {
 // Rows [begin, end) of trajectory.csv. A row at a time into a buffer sized for its worst

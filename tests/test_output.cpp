@@ -4,7 +4,9 @@
 // formatted their blocks.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <limits>
 #include <random>
@@ -82,4 +84,18 @@ TEST(FileHash, IsSha256OfTheBytes) {
             "sha256:cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
   EXPECT_EQ(app::file_hash((dir / "absent").string()), "missing");
   fs::remove_all(dir);
+}
+
+// Provenance: the revision outputs name is the build's own, read at build time
+// (cmake/git_revision.cmake): twelve hex digits of a commit of this source tree, with
+// "-dirty" when its tracked files differed from it, or "unknown" outside a checkout.
+// (Read once at configure, it named the commit before any made since.)
+TEST(Provenance, TheRevisionIsACommitOfThisSourceTree) {
+  const std::string rev = io::git_revision();
+  if (rev == "unknown") GTEST_SKIP() << "not built from a git checkout";
+  const std::string commit = rev.substr(0, 12);
+  ASSERT_TRUE(rev.size() == 12 || rev.substr(12) == "-dirty") << rev;
+  for (char c : commit) ASSERT_TRUE(std::isxdigit(static_cast<unsigned char>(c)) && !std::isupper(c)) << rev;
+  const std::string cmd = std::string("git -C '") + ICARUS_SOURCE_DIR + "' cat-file -e " + commit + "^{commit} 2>/dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << commit << " is not a commit of " << ICARUS_SOURCE_DIR;
 }
