@@ -30,3 +30,13 @@ channels:
 optimizer:
   method: levenberg_marquardt
   max_iterations: 60
+  # A grid over the canopy's filling distance and exponent first (every 10 ft, every
+  # 0.5; k_SRC at its start), then the local fit from its lowest point (docs/fitting.md,
+  # "A scan for a timing parameter"): the opening's snatch in model and record must line
+  # up before Levenberg-Marquardt sees the way. Measured (session 28), from the corners
+  # (k_RC, n, k_SRC) = (87.5, 3.475, 235) and (262.5, 1.025, 865) of the box: without the
+  # scan both end elsewhere (60 iterations creeping to k_RC 112, or k_SRC at its 1,000
+  # bound; s^2 27-163, NOT ADEQUATE); with it both find the truth, and so do those
+  # corners and the nominal start on records made at (200, 2.6, 320) and (90, 1.5, 700),
+  # each in 70-80 s on two cores.
+  scan: {k_RC: 26, n: 8}
