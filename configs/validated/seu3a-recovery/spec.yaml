@@ -20,3 +20,4 @@ channels:
 optimizer:
   method: levenberg_marquardt
   max_iterations: 60
+  scan: {k_RC: 26, n: 8}
