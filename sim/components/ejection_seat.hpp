@@ -1,9 +1,9 @@
 #pragma once
 // An ejection seat as one component of an assembly (issue 9): the seat/man of a seat
 // system file, riding its carrier, on its rails and free (its unit SeatManDynamics,
-// sim/components/seat_man_dynamics.hpp, over SeatManBodyDynamics, sim/seat/seat_man_body.hpp: the catapult,
-// the slider blocks, the SBR, the DART), in its own state slices, with its own channels
-// ("<name>.seat.ax", ...), witnesses, timed events (its catapult's and rocket's, appendix
+// sim/components/seat_man_dynamics.hpp, over SeatManBodyDynamics,
+// sim/seat/seat_man_body.hpp: the catapult, the slider blocks, the SBR, the DART), in
+// its own state slices, with its own channels ("<name>.seat.ax", ...), witnesses, timed events (its catapult's and rocket's, appendix
 // B) and their reactions, events ("<name>.rail_exit", ...) and its own summary. Its
 // sequencer, drogue, WORD and recovery chute, and the man alone and the seat alone that
 // leave it at separation, are components of their own, built beside it. Two crew members are two of
@@ -36,8 +36,8 @@
 #include "sim/components/carrier.hpp"
 #include "sim/components/component.hpp"
 #include "sim/components/seat_man_dynamics.hpp"
-#include "sim/model.hpp"
 #include "sim/components/seat_recorder.hpp"
+#include "sim/model.hpp"
 #include "sim/trajectory.hpp"
 
 namespace icarus {

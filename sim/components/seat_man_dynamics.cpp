@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "sim/components/drogue.hpp"
 #include "sim/components/man_alone.hpp"

@@ -24,7 +24,6 @@ Outputs Outputs::inactive() {
   return o;
 }
 
-
 void locked_seat_state(const SeatSystem& sys, const CarrierKinematics& k, double* s) {
   // Initial conditions of sec. III.A: D_AS = D_CA^T D_SC^T, r_AS = r_AC + D_CA^T r_CS,
   // r_S = r_A + A_AE^T r_AS, w_S = D_AS^T w_A, V_S = D_AS^T (V_A + w_A x r_AS),
